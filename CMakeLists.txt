@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.16)
+project(PlushLab VERSION 0.1.0 LANGUAGES C CXX)   # C: VTK's config pulls in MPI::MPI_C
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(PLUSH_BUILD_TESTS "Build the tests and benchmarks" ON)
+option(PLUSH_BUILD_FUZZER "Build the reader fuzzer with clang++ when present" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)   # NO_MODULE: skip CGAL's own FindEigen3
+find_package(CGAL REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersSources
+  IOXML IOLegacy IOImage RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+  InteractionStyle)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+add_subdirectory(src)
+add_subdirectory(filters)
+add_subdirectory(ui)
+
+if(PLUSH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

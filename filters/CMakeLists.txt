@@ -1,0 +1,16 @@
+# plushfilters: thin VTK filters around plushcore, and the pipeline object.
+add_library(plushfilters STATIC
+  PolyDataConversion.cxx
+  MeshFileIO.cxx
+  vtkPlushAlgorithm.cxx
+  vtkPlushPrepare.cxx
+  vtkPlushCurvature.cxx
+  vtkPlushConformalFactor.cxx
+  vtkPlushSkeleton.cxx
+  vtkPlushEdgeWeights.cxx
+  PlushPipeline.cxx
+)
+target_include_directories(plushfilters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(plushfilters PUBLIC plushcore
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  VTK::FiltersCore VTK::IOXML VTK::IOLegacy)

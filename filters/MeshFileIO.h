@@ -1,0 +1,31 @@
+// Reading any supported mesh file, and writing VTK files whole or not at all.
+#pragma once
+
+#include "mesh/TriMesh.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace plush {
+
+/// OFF/COFF, OBJ, PLY, STL through the core readers; VTP and legacy VTK
+/// through VTK's readers (polygons and strips become triangles; SourceFace and
+/// FaceLabel cell arrays are kept when the file has them).
+/// Throws InvalidInput naming the file and the problem.
+TriMesh readMeshFile(const std::string& path);
+
+/// File extensions readMeshFile understands, lower case without the dot.
+const std::vector<std::string>& supportedMeshExtensions();
+
+/// Writes each (file name, data) into `directory` (created when missing):
+/// every file goes to a temporary name first and all are renamed only when
+/// all were written, so a failure leaves no partial output. Throws
+/// std::runtime_error naming the file that could not be written.
+void writePolyDataFiles(const std::string& directory,
+                        const std::vector<std::pair<std::string, vtkPolyData*>>& files);
+
+}  // namespace plush

@@ -1,0 +1,156 @@
+#include "PlushPipeline.h"
+
+#include "MeshFileIO.h"
+#include "PolyDataConversion.h"
+#include "mesh/Errors.h"
+#include "vtkPlushConformalFactor.h"
+#include "vtkPlushCurvature.h"
+#include "vtkPlushEdgeWeights.h"
+#include "vtkPlushPrepare.h"
+#include "vtkPlushSkeleton.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkFieldData.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <chrono>
+#include <filesystem>
+
+namespace plush {
+namespace {
+const char* const kStageNames[] = {"prepare", "curvature", "conformal_factor", "skeleton", "edge_weights"};
+}  // namespace
+
+PlushPipeline::PlushPipeline() {
+  curvature_->SetInputConnection(prepare_->GetOutputPort());
+  conformal_->SetInputConnection(curvature_->GetOutputPort());
+  skeleton_->SetInputConnection(prepare_->GetOutputPort());
+  edgeWeights_->SetInputConnection(0, conformal_->GetOutputPort(0));
+  edgeWeights_->SetInputConnection(1, skeleton_->GetOutputPort(0));
+  applyParameters();
+  for (vtkPlushAlgorithm* stage : stages()) {
+    vtkNew<vtkCallbackCommand> onStart;
+    onStart->SetClientData(this);
+    onStart->SetCallback([](vtkObject* caller, unsigned long, void* self, void*) {
+      auto* pipeline = static_cast<PlushPipeline*>(self);
+      if (!pipeline->progress_) return;
+      int k = 0;
+      for (vtkPlushAlgorithm* s : pipeline->stages()) {
+        if (s == caller) pipeline->progress_(kStageNames[k]);
+        ++k;
+      }
+    });
+    stage->AddObserver(vtkCommand::StartEvent, onStart);
+  }
+}
+
+PlushPipeline::~PlushPipeline() = default;
+
+void PlushPipeline::setInputFile(const std::string& path) {
+  const auto start = std::chrono::steady_clock::now();
+  const TriMesh mesh = readMeshFile(path);
+  readSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  setInputMesh(toPolyData(mesh), std::filesystem::path(path).filename().string());
+}
+
+void PlushPipeline::setInputMesh(vtkPolyData* mesh, const std::string& name) {
+  input_ = mesh;
+  inputName_ = name;
+  prepare_->SetSourceName(name.c_str());
+  prepare_->SetInputData(input_);
+}
+
+void PlushPipeline::setParameters(const Parameters& p) {
+  validateParameters(p, "parameters");
+  parameters_ = p;
+  applyParameters();
+}
+
+// vtkSetMacro only calls Modified() when a value changes, so pushing every
+// parameter re-runs exactly the filters whose parameters differ.
+void PlushPipeline::applyParameters() {
+  const Parameters& p = parameters_;
+  prepare_->SetFillHoles(p.fillHoles);
+  prepare_->SetCheckSelfIntersections(p.checkSelfIntersections);
+  conformal_->SetMaxExtremePoints(p.maxExtremePoints);
+  conformal_->SetMinMagnitude(p.extremeMinMagnitude);
+  skeleton_->SetBoneTolerance(p.boneTolerance);
+  skeleton_->SetBoneSmoothing(p.boneSmoothing);
+  edgeWeights_->SetAlpha(p.alpha);
+  edgeWeights_->SetBeta(p.beta);
+  edgeWeights_->SetGamma(p.gamma);
+}
+
+#define PLUSH_SETTER(Name, field, Type)   \
+  void PlushPipeline::set##Name(Type v) { \
+    Parameters p = parameters_;           \
+    p.field = v;                          \
+    setParameters(p);                     \
+  }
+PLUSH_SETTER(Alpha, alpha, double)
+PLUSH_SETTER(Beta, beta, double)
+PLUSH_SETTER(Gamma, gamma, double)
+PLUSH_SETTER(FillHoles, fillHoles, bool)
+PLUSH_SETTER(MaxExtremePoints, maxExtremePoints, int)
+PLUSH_SETTER(ExtremeMinMagnitude, extremeMinMagnitude, double)
+PLUSH_SETTER(BoneTolerance, boneTolerance, double)
+PLUSH_SETTER(BoneSmoothing, boneSmoothing, double)
+#undef PLUSH_SETTER
+
+std::vector<vtkPlushAlgorithm*> PlushPipeline::stages() {
+  return {prepare_, curvature_, conformal_, skeleton_, edgeWeights_};
+}
+
+void PlushPipeline::update() {
+  if (!input_) throw InvalidInput("no input mesh: set a file or a mesh first");
+  // Prepare first: a refused mesh is reported before any field runs.
+  prepare_->Update();
+  edgeWeights_->Update();
+  for (vtkPlushAlgorithm* stage : stages()) {
+    if (stage->GetErrorKind() == vtkPlushAlgorithm::InvalidInputError)
+      throw InvalidInput(stage->GetErrorMessage());
+    if (stage->GetErrorKind() != vtkPlushAlgorithm::NoError)
+      throw SolverFailure(stage->GetErrorMessage());
+  }
+}
+
+vtkPolyData* PlushPipeline::preparedMesh() { return prepare_->GetOutput(); }
+vtkPolyData* PlushPipeline::fields() { return edgeWeights_->GetOutput(0); }
+vtkPolyData* PlushPipeline::edges() { return edgeWeights_->GetOutput(1); }
+vtkPolyData* PlushPipeline::skeleton() { return skeleton_->GetOutput(1); }
+vtkPolyData* PlushPipeline::extremePoints() { return conformal_->GetOutput(1); }
+const MeshCheckReport& PlushPipeline::checkReport() const { return prepare_->GetReport(); }
+
+std::vector<std::pair<std::string, double>> PlushPipeline::stageSeconds() const {
+  auto* self = const_cast<PlushPipeline*>(this);
+  std::vector<std::pair<std::string, double>> out{{"read", readSeconds_}};
+  int i = 0;
+  for (vtkPlushAlgorithm* stage : self->stages())
+    out.push_back({kStageNames[i++], stage->GetLastExecutionSeconds()});
+  return out;
+}
+
+void PlushPipeline::setProgressCallback(std::function<void(const std::string&)> callback) {
+  progress_ = std::move(callback);
+}
+
+void PlushPipeline::writeFields(const std::string& directory) {
+  auto withParameters = vtkSmartPointer<vtkPolyData>::New();
+  withParameters->ShallowCopy(fields());
+  // A fresh field data object, so the filter's output is left untouched.
+  vtkNew<vtkFieldData> fieldData;
+  fieldData->ShallowCopy(fields()->GetFieldData());
+  vtkNew<vtkStringArray> json;
+  json->SetName("PlushParameters");
+  json->InsertNextValue(parametersToJson(parameters_));
+  fieldData->AddArray(json);
+  withParameters->SetFieldData(fieldData);
+  writePolyDataFiles(directory, {{"fields.vtp", withParameters},
+                                 {"edges.vtp", edges()},
+                                 {"skeleton.vtp", skeleton()},
+                                 {"extreme_points.vtp", extremePoints()}});
+}
+
+}  // namespace plush

@@ -1,0 +1,103 @@
+// PlushPipeline: the one place where the filters are wired (DESIGN.md section 1).
+// The CLI and the workbench build the pipeline through this class only.
+//
+//   input ─ Prepare ─┬─ Curvature ─ ConformalFactor ─┬─ EdgeWeights
+//                    └─ Skeleton ────────────────────┘
+//
+// A parameter setter calls Modified() on the one filter that uses it, so an
+// update re-runs only that filter and what is downstream of it (alpha, beta,
+// gamma: EdgeWeights only).
+#pragma once
+
+#include "Parameters.h"
+#include "mesh/MeshCheck.h"
+
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
+
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+class vtkPolyData;
+class vtkPlushAlgorithm;
+class vtkPlushPrepare;
+class vtkPlushCurvature;
+class vtkPlushConformalFactor;
+class vtkPlushSkeleton;
+class vtkPlushEdgeWeights;
+
+namespace plush {
+
+class PlushPipeline {
+ public:
+  PlushPipeline();
+  ~PlushPipeline();
+  PlushPipeline(const PlushPipeline&) = delete;
+  PlushPipeline& operator=(const PlushPipeline&) = delete;
+
+  /// Reads a mesh file (any format of readMeshFile). Throws InvalidInput.
+  void setInputFile(const std::string& path);
+  /// Uses an in-memory mesh; `name` is what messages call it.
+  void setInputMesh(vtkPolyData* mesh, const std::string& name);
+  const std::string& inputName() const { return inputName_; }
+
+  void setParameters(const Parameters& p);
+  const Parameters& parameters() const { return parameters_; }
+  void setAlpha(double v);
+  void setBeta(double v);
+  void setGamma(double v);
+  void setFillHoles(bool v);
+  void setMaxExtremePoints(int v);
+  void setExtremeMinMagnitude(double v);
+  void setBoneTolerance(double v);
+  void setBoneSmoothing(double v);
+
+  /// Brings every output up to date. Throws InvalidInput (the mesh was
+  /// refused, with the check's message) or SolverFailure (a stage failed).
+  void update();
+
+  /// Outputs (valid after update()).
+  vtkPolyData* preparedMesh();   // normalised mesh with SourceFace, FaceLabel, SourceVertex
+  vtkPolyData* fields();         // the mesh with every point array of the field stages
+  vtkPolyData* edges();          // one line per edge with Wg, Ws, Wc, W
+  vtkPolyData* skeleton();       // bone polylines
+  vtkPolyData* extremePoints();  // extreme points as vertices
+  const MeshCheckReport& checkReport() const;
+
+  /// Called with a stage name ("skeleton", ...) whenever a stage starts.
+  void setProgressCallback(std::function<void(const std::string&)> callback);
+
+  /// Writes fields.vtp, edges.vtp, skeleton.vtp and extreme_points.vtp into
+  /// `directory`, all or none (see writePolyDataFiles). fields.vtp carries the
+  /// parameters as JSON in the field array PlushParameters. Call update() first.
+  void writeFields(const std::string& directory);
+
+  /// Seconds of each stage's last execution, in pipeline order ("read" first).
+  std::vector<std::pair<std::string, double>> stageSeconds() const;
+
+  /// The filters, for views and tests (execution counts).
+  vtkPlushPrepare* prepareFilter() { return prepare_; }
+  vtkPlushCurvature* curvatureFilter() { return curvature_; }
+  vtkPlushConformalFactor* conformalFactorFilter() { return conformal_; }
+  vtkPlushSkeleton* skeletonFilter() { return skeleton_; }
+  vtkPlushEdgeWeights* edgeWeightsFilter() { return edgeWeights_; }
+
+ private:
+  std::vector<vtkPlushAlgorithm*> stages();
+  void applyParameters();
+
+  std::function<void(const std::string&)> progress_;
+  Parameters parameters_;
+  std::string inputName_ = "mesh";
+  double readSeconds_ = 0.0;
+  vtkSmartPointer<vtkPolyData> input_;
+  vtkNew<vtkPlushPrepare> prepare_;
+  vtkNew<vtkPlushCurvature> curvature_;
+  vtkNew<vtkPlushConformalFactor> conformal_;
+  vtkNew<vtkPlushSkeleton> skeleton_;
+  vtkNew<vtkPlushEdgeWeights> edgeWeights_;
+};
+
+}  // namespace plush

@@ -1,0 +1,56 @@
+// vtkPlushAlgorithm: the common base of PlushLab's filters.
+//
+// It times each execution, counts executions (the pipeline tests use the
+// count to prove that a parameter change re-runs only what depends on it),
+// and turns the core's typed exceptions into an error state that
+// PlushPipeline reads after Update(): VTK's executive would only print them.
+// A filter whose input is empty (an upstream stage failed) produces an empty
+// output without running.
+#pragma once
+
+#include <vtkPolyDataAlgorithm.h>
+
+#include <string>
+
+class vtkPlushAlgorithm : public vtkPolyDataAlgorithm {
+ public:
+  vtkTypeMacro(vtkPlushAlgorithm, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum ErrorKinds { NoError = 0, InvalidInputError = 1, InternalError = 3 };
+
+  /// Number of times RequestData ran (including failed runs).
+  vtkGetMacro(ExecutionCount, int);
+  /// Wall-clock seconds of the last execution.
+  vtkGetMacro(LastExecutionSeconds, double);
+  /// NoError, InvalidInputError or InternalError for the last execution.
+  vtkGetMacro(ErrorKind, int);
+  /// The message of the last failure, empty after a successful run.
+  const std::string& GetErrorMessage() const { return this->ErrorMessage; }
+
+  vtkPlushAlgorithm(const vtkPlushAlgorithm&) = delete;
+  void operator=(const vtkPlushAlgorithm&) = delete;
+
+ protected:
+  vtkPlushAlgorithm() = default;
+  ~vtkPlushAlgorithm() override = default;
+
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+                  vtkInformationVector* outputVector) final;
+
+  /// The work of the filter. Throw plush::InvalidInput or plush::SolverFailure.
+  virtual void Execute(vtkPolyData* input, vtkInformationVector* outputVector) = 0;
+
+  /// Whether an empty input should be passed on (true) or fed to Execute (false).
+  virtual bool SkipsEmptyInput() const { return true; }
+
+  /// Input on `port` during Execute (connection 0), or nullptr.
+  vtkPolyData* GetInputPolyData(int port);
+
+ private:
+  vtkInformationVector** CurrentInputs = nullptr;
+  int ExecutionCount = 0;
+  double LastExecutionSeconds = 0.0;
+  int ErrorKind = NoError;
+  std::string ErrorMessage;
+};

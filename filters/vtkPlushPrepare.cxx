@@ -1,0 +1,49 @@
+#include "vtkPlushPrepare.h"
+
+#include "PolyDataConversion.h"
+#include "mesh/Errors.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkPlushPrepare);
+
+void vtkPlushPrepare::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FillHoles: " << this->FillHoles << "\n";
+  os << indent << "CheckSelfIntersections: " << this->CheckSelfIntersections << "\n";
+  os << indent << "SourceName: " << this->SourceName << "\n";
+}
+
+void vtkPlushPrepare::Execute(vtkPolyData* input, vtkInformationVector* outputVector) {
+  const plush::TriMesh raw = plush::toTriMesh(input);
+  plush::PrepareOptions options;
+  options.fillHoles = this->FillHoles;
+  options.checkSelfIntersections = this->CheckSelfIntersections;
+  this->Holes = {};
+  this->Flipped = 0;
+  plush::PreparedMesh prepared;
+  try {
+    prepared = plush::prepareMesh(raw, this->SourceName, options);
+  } catch (const plush::InvalidInput&) {
+    this->Report = plush::checkMesh(raw, this->SourceName, {options.fillHoles, false});
+    throw;
+  }
+  this->Report = prepared.report;
+  this->Holes = prepared.holes;
+  this->Flipped = prepared.flippedTriangles;
+
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->ShallowCopy(plush::toPolyData(prepared.mesh));
+  vtkNew<vtkDoubleArray> center;
+  center->SetName("NormalizeCenter");
+  center->SetNumberOfComponents(3);
+  center->InsertNextTuple(prepared.transform.center.data());
+  vtkNew<vtkDoubleArray> scale;
+  scale->SetName("NormalizeScale");
+  scale->InsertNextValue(prepared.transform.scale);
+  output->GetFieldData()->AddArray(center);
+  output->GetFieldData()->AddArray(scale);
+}

@@ -1,0 +1,58 @@
+// vtkPlushPrepare: checks the mesh as read, refuses it or repairs it, orients
+// it outward and normalises it to unit bounding-box diagonal (core: mesh/Prepare.h).
+//
+// Input: polygons as read (cell array SourceFace optional, FaceLabel optional).
+// Output: triangles with
+//   cell data  SourceFace (int, input face id), FaceLabel (int, texture/material id)
+//   point data SourceVertex (int, input vertex id, -1 for vertices added by hole filling)
+//   field data NormalizeCenter (3 doubles, input units), NormalizeScale (1 double):
+//              mesh = (input - center) * scale.
+// A refused mesh gives an empty output and ErrorKind InvalidInputError.
+#pragma once
+
+#include "vtkPlushAlgorithm.h"
+
+#include "mesh/Prepare.h"
+
+class vtkPlushPrepare : public vtkPlushAlgorithm {
+ public:
+  static vtkPlushPrepare* New();
+  vtkTypeMacro(vtkPlushPrepare, vtkPlushAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Close open boundaries with faired patches instead of refusing the mesh. Default off.
+  vtkSetMacro(FillHoles, bool);
+  vtkGetMacro(FillHoles, bool);
+  vtkBooleanMacro(FillHoles, bool);
+
+  /// Report self-intersecting faces (the only check that is not linear). Default on.
+  vtkSetMacro(CheckSelfIntersections, bool);
+  vtkGetMacro(CheckSelfIntersections, bool);
+  vtkBooleanMacro(CheckSelfIntersections, bool);
+
+  /// The name used in messages (the file name).
+  vtkSetStdStringFromCharMacro(SourceName);
+  vtkGetCharFromStdStringMacro(SourceName);
+
+  /// The check of the last execution (valid also when the mesh was refused).
+  const plush::MeshCheckReport& GetReport() const { return this->Report; }
+  const plush::HoleFillResult& GetHoleFill() const { return this->Holes; }
+  int GetFlippedTriangles() const { return this->Flipped; }
+
+  vtkPlushPrepare(const vtkPlushPrepare&) = delete;
+  void operator=(const vtkPlushPrepare&) = delete;
+
+ protected:
+  vtkPlushPrepare() = default;
+  ~vtkPlushPrepare() override = default;
+  void Execute(vtkPolyData* input, vtkInformationVector* outputVector) override;
+  bool SkipsEmptyInput() const override { return false; }  // an empty mesh is refused with a message
+
+ private:
+  bool FillHoles = false;
+  bool CheckSelfIntersections = true;
+  std::string SourceName = "mesh";
+  plush::MeshCheckReport Report;
+  plush::HoleFillResult Holes;
+  int Flipped = 0;
+};

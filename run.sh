@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# PlushLab: one entry point for setting up, building, testing and running.
+#   ./run.sh demo    install dependencies, build, compute the sample teddy's fields into out/
+#   ./run.sh test    install dependencies, build, run the whole test suite (ctest, under Xvfb)
+#   ./run.sh bench   build and run the Google Benchmark timings (tests/bench)
+#   ./run.sh gui     start the workbench (once it is built)
+#   ./run.sh build | deps | samples | fuzz SECONDS
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+ROOT=$(pwd)
+BUILD="$ROOT/build"
+SAMPLES="$ROOT/data/samples"
+
+# Debian packages the build, the tests and the demo need.
+PACKAGES=(
+  build-essential cmake ccache pkg-config
+  libvtk9-dev libvtk9-qt-dev qtbase5-dev libqt5svg5-dev
+  libcgal-dev libeigen3-dev libsuitesparse-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  nlohmann-json3-dev libcli11-dev libpolyclipping-dev libnest2d-dev
+  xvfb xauth clang libclang-rt-dev poppler-utils
+)
+
+log() { printf '[run.sh] %s\n' "$*" >&2; }
+
+as_root() {
+  if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
+}
+
+deps() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    log "installing ${#missing[@]} Debian packages: ${missing[*]}"
+    as_root apt-get update -qq
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  fi
+}
+
+# The sample meshes (bear.off, triceratops.off, ...) come from Debian's
+# libcgal-demo package; they are unpacked into data/samples/ and never committed.
+samples() {
+  [ -f "$SAMPLES/bear.off" ] && [ -f "$SAMPLES/triceratops.off" ] && return 0
+  log "fetching the sample meshes from Debian's libcgal-demo package"
+  local tmp; tmp=$(mktemp -d)
+  trap 'rm -rf "$tmp"' RETURN
+  local deb
+  deb=$(ls /var/cache/apt/archives/libcgal-demo_*.deb 2>/dev/null | head -n 1 || true)
+  if [ -z "$deb" ]; then
+    (cd "$tmp" && apt-get download libcgal-demo >/dev/null 2>&1) || {
+      as_root apt-get update -qq
+      (cd "$tmp" && apt-get download libcgal-demo >/dev/null 2>&1)
+    }
+    deb=$(ls "$tmp"/libcgal-demo_*.deb | head -n 1)
+  fi
+  dpkg-deb -x "$deb" "$tmp/x"
+  tar -xzf "$tmp/x/usr/share/doc/libcgal-dev/data.tar.gz" -C "$tmp" data/meshes
+  mkdir -p "$SAMPLES"
+  cp "$tmp"/data/meshes/* "$SAMPLES/"
+  log "$(ls "$SAMPLES" | wc -l) sample meshes in data/samples/"
+}
+
+build() {
+  deps
+  samples
+  if [ ! -f "$BUILD/CMakeCache.txt" ]; then
+    cmake --preset release >/dev/null
+  fi
+  cmake --build "$BUILD" -j 2
+}
+
+cmd=${1:-help}
+shift || true
+case "$cmd" in
+  deps) deps ;;
+  samples) samples ;;
+  build) build ;;
+  demo)
+    build
+    mkdir -p out
+    log "computing the fields of the sample teddy (data/samples/bear.off) into out/"
+    "$BUILD/ui/cli/plushlab" fields "$SAMPLES/bear.off" -o out "$@"
+    if command -v xvfb-run >/dev/null; then
+      xvfb-run -a -s "-screen 0 1280x1024x24" "$BUILD/ui/views/plushlab-render" out/fields.vtp \
+        --array ConformalFactor --extreme-points out/extreme_points.vtp --skeleton out/skeleton.vtp \
+        -o out/conformal_factor.png
+      xvfb-run -a -s "-screen 0 1280x1024x24" "$BUILD/ui/views/plushlab-render" out/fields.vtp \
+        --array SeamCost --skeleton out/skeleton.vtp -o out/seam_cost.png
+    fi
+    log "done: $(ls out | tr '\n' ' ')"
+    ;;
+  test)
+    build
+    cd "$BUILD"
+    xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure "$@"
+    ;;
+  bench)
+    build
+    "$BUILD/tests/bench/plush_bench" --benchmark_min_time=0.5 "$@"
+    ;;
+  fuzz)
+    build
+    seconds=${1:-60}
+    corpus=$(mktemp -d)
+    cp "$ROOT"/tests/fuzz/corpus/* "$corpus/"
+    "$BUILD/tests/fuzz/fuzz_readers" -max_total_time="$seconds" -rss_limit_mb=512 -timeout=2 "$corpus"
+    ;;
+  gui)
+    build
+    if [ -x "$BUILD/ui/workbench/plushlab-workbench" ]; then
+      exec "$BUILD/ui/workbench/plushlab-workbench" "$@"
+    else
+      log "the workbench is not built yet (see the workbench issue)"; exit 2
+    fi
+    ;;
+  help|*)
+    sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'
+    [ "$cmd" = help ] || exit 2
+    ;;
+esac

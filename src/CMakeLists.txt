@@ -1,0 +1,36 @@
+# plushcore: the algorithms. No VTK, no Qt. CGAL only inside the two
+# translation units of plushcore_cgal, behind plain headers.
+add_library(plushcore_cgal STATIC
+  mesh/MeshRepair.cpp
+  fields/CurveSkeleton.cpp
+)
+target_include_directories(plushcore_cgal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(plushcore_cgal PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+
+add_library(plushcore STATIC
+  Parameters.cpp
+  mesh/TriMesh.cpp
+  mesh/MeshReader.cpp
+  mesh/OffReader.cpp
+  mesh/ObjReader.cpp
+  mesh/PlyReader.cpp
+  mesh/StlReader.cpp
+  mesh/ReaderSupport.cpp
+  mesh/MeshTopology.cpp
+  mesh/MeshCheck.cpp
+  mesh/MeshOrient.cpp
+  mesh/Normalize.cpp
+  mesh/Prepare.cpp
+  fields/Laplacian.cpp
+  fields/Curvature.cpp
+  fields/ConformalFactor.cpp
+  fields/ExtremePoints.cpp
+  fields/SkeletonBones.cpp
+  fields/AxisAverage.cpp
+  fields/BoneWeights.cpp
+  fields/Skeleton.cpp
+  fields/EdgeWeights.cpp
+)
+target_include_directories(plushcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(plushcore PUBLIC Eigen3::Eigen plushcore_cgal PRIVATE nlohmann_json::nlohmann_json)
+set_target_properties(plushcore plushcore_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,75 @@
+#include "Parameters.h"
+
+#include "mesh/Errors.h"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <map>
+
+namespace plush {
+namespace {
+
+using nlohmann::json;
+
+// One table of (key, accessor) pairs serves reading and writing.
+template <class F>
+void forEachParameter(Parameters& p, F&& f) {
+  f("fill_holes", p.fillHoles);
+  f("check_self_intersections", p.checkSelfIntersections);
+  f("max_extreme_points", p.maxExtremePoints);
+  f("extreme_min_magnitude", p.extremeMinMagnitude);
+  f("bone_tolerance", p.boneTolerance);
+  f("bone_smoothing", p.boneSmoothing);
+  f("alpha", p.alpha);
+  f("beta", p.beta);
+  f("gamma", p.gamma);
+}
+
+}  // namespace
+
+std::string parametersToJson(const Parameters& parameters) {
+  Parameters p = parameters;
+  json j = json::object();
+  forEachParameter(p, [&](const char* key, auto& value) { j[key] = value; });
+  return j.dump(2);
+}
+
+Parameters parametersFromJson(const std::string& text, const std::string& sourceName,
+                              Parameters base) {
+  json j = json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object())
+    throw InvalidInput(sourceName + ": not a JSON object of parameters");
+  std::map<std::string, bool> known;
+  forEachParameter(base, [&](const char* key, auto& value) {
+    known[key] = true;
+    if (!j.contains(key)) return;
+    using T = std::decay_t<decltype(value)>;
+    const json& v = j[key];
+    const bool ok = std::is_same_v<T, bool> ? v.is_boolean()
+                    : std::is_integral_v<T> ? v.is_number_integer()
+                                            : v.is_number();
+    if (!ok) throw InvalidInput(sourceName + ": parameter \"" + key + "\" has the wrong type");
+    value = v.get<T>();
+  });
+  for (const auto& item : j.items())
+    if (!known.count(item.key()))
+      throw InvalidInput(sourceName + ": unknown parameter \"" + item.key() + "\"");
+  validateParameters(base, sourceName);
+  return base;
+}
+
+void validateParameters(const Parameters& p, const std::string& sourceName) {
+  auto require = [&](bool ok, const char* what) {
+    if (!ok) throw InvalidInput(sourceName + ": parameter " + what);
+  };
+  require(p.alpha >= 0 && p.alpha <= 10, "alpha must be in [0, 10]");
+  require(p.beta >= 0 && p.beta <= 10, "beta must be in [0, 10]");
+  require(p.gamma >= 0 && p.gamma <= 10, "gamma must be in [0, 10]");
+  require(p.maxExtremePoints >= 0, "max_extreme_points must be >= 0");
+  require(p.extremeMinMagnitude >= 0, "extreme_min_magnitude must be >= 0");
+  require(p.boneTolerance > 0 && p.boneTolerance < 1, "bone_tolerance must be in (0, 1)");
+  require(p.boneSmoothing > 0 && p.boneSmoothing < 1, "bone_smoothing must be in (0, 1)");
+}
+
+}  // namespace plush

@@ -1,0 +1,37 @@
+// Every parameter of the pipeline, with its default: the one place where the
+// defaults live (DESIGN.md section 6). The CLI, the GUI and params.json files
+// all start from `Parameters{}`.
+#pragma once
+
+#include <string>
+
+namespace plush {
+
+struct Parameters {
+  // Prepare
+  bool fillHoles = false;               // close open boundaries instead of refusing the mesh
+  bool checkSelfIntersections = true;
+  // Extreme points
+  int maxExtremePoints = 0;             // 0: sqrt(|V|)
+  double extremeMinMagnitude = 0.05;    // |u| below this is not an extremum worth a seam
+  // Skeleton
+  double boneTolerance = 0.02;          // fraction of the bounding-box diagonal
+  double boneSmoothing = 0.03;          // fraction of the bounding-box diagonal
+  // Edge weights W = Wg^alpha Ws^beta Wc^gamma (seed defaults)
+  double alpha = 0.3;
+  double beta = 0.3;
+  double gamma = 0.8;
+};
+
+/// Parameters as a JSON object text (keys as in params.json: "alpha", "fill_holes", ...).
+std::string parametersToJson(const Parameters& p);
+
+/// Reads a params.json text over `base`: keys present replace values, unknown
+/// keys or values out of range throw InvalidInput naming `sourceName` and the key.
+Parameters parametersFromJson(const std::string& text, const std::string& sourceName,
+                              Parameters base = {});
+
+/// Throws InvalidInput naming the first parameter out of its range.
+void validateParameters(const Parameters& p, const std::string& sourceName);
+
+}  // namespace plush

@@ -1,0 +1,44 @@
+#include "fields/CurveSkeleton.h"
+
+#include "mesh/SurfaceMeshConversion.h"
+
+#include <CGAL/extract_mean_curvature_flow_skeleton.h>
+
+#include <cmath>
+
+namespace plush {
+
+CurveSkeleton computeCurveSkeleton(const TriMesh& mesh) {
+  using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<SurfaceMesh>;
+  const SurfaceMesh sm = toSurfaceMesh(mesh);
+  Skeletonization::Skeleton skeleton;
+  try {
+    CGAL::extract_mean_curvature_flow_skeleton(sm, skeleton);
+  } catch (const std::exception& e) {
+    throw SolverFailure(std::string("mean curvature flow skeleton failed: ") + e.what());
+  }
+  CurveSkeleton out;
+  out.vertexNode.assign(mesh.numVertices(), -1);
+  for (auto v : CGAL::make_range(vertices(skeleton))) {
+    const auto& p = skeleton[v].point;
+    const int id = static_cast<int>(out.nodes.size());
+    out.nodes.emplace_back(p.x(), p.y(), p.z());
+    for (auto mv : skeleton[v].vertices) out.vertexNode[mv.idx()] = id;
+  }
+  for (auto e : CGAL::make_range(edges(skeleton)))
+    out.edges.push_back({static_cast<int>(source(e, skeleton)), static_cast<int>(target(e, skeleton))});
+  if (out.nodes.empty()) throw SolverFailure("mean curvature flow skeleton is empty");
+  // CGAL's correspondence covers every vertex; should one be missing, the
+  // nearest node stands in for it.
+  for (int v = 0; v < mesh.numVertices(); ++v) {
+    if (out.vertexNode[v] >= 0) continue;
+    double best = INFINITY;
+    for (int k = 0; k < static_cast<int>(out.nodes.size()); ++k) {
+      const double d = (out.nodes[k] - mesh.positions[v]).squaredNorm();
+      if (d < best) { best = d; out.vertexNode[v] = k; }
+    }
+  }
+  return out;
+}
+
+}  // namespace plush

@@ -1,0 +1,275 @@
+#include "mesh/MeshCheck.h"
+
+#include "mesh/Errors.h"
+#include "mesh/MeshOrient.h"
+#include "mesh/MeshRepair.h"
+#include "mesh/MeshTopology.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace plush {
+namespace {
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(int a, int b) { parent[find(a)] = find(b); }
+};
+
+std::string plural(long long n, const std::string& one, const std::string& many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+void add(MeshCheckReport& r, std::string kind, long long count, std::string description,
+         std::string example, Severity severity, std::string hint = {}) {
+  r.problems.push_back({std::move(kind), std::move(description), std::move(example), count,
+                        severity, std::move(hint)});
+}
+
+}  // namespace
+
+bool MeshCheckReport::hasFatal() const {
+  for (const auto& p : problems)
+    if (p.severity == Severity::Fatal) return true;
+  return false;
+}
+
+int MeshCheckReport::genus() const {
+  if (hasFatal() || boundaryEdges > 0 || components != 1) return -1;
+  return (2 - eulerCharacteristic) / 2;
+}
+
+std::string MeshCheckReport::text() const {
+  std::ostringstream s;
+  s << source << "\n";
+  s << "  vertices " << vertices << ", triangles " << triangles << ", edges " << edges << "\n";
+  s << "  components " << components << ", boundary loops " << boundaryLoops
+    << ", Euler characteristic " << eulerCharacteristic;
+  if (genus() >= 0) s << ", genus " << genus();
+  s << "\n";
+  s << "  bounding box [" << bboxMin.transpose() << "] .. [" << bboxMax.transpose() << "]\n";
+  if (selfIntersections >= 0) s << "  self-intersecting face pairs " << selfIntersections << "\n";
+  if (problems.empty()) s << "  no problems found\n";
+  for (const auto& p : problems) {
+    const char* tag = p.severity == Severity::Fatal ? "error" : p.severity == Severity::Warning ? "warning" : "note";
+    s << "  " << tag << ": " << p.description;
+    if (!p.example.empty()) s << ", " << p.example;
+    s << "\n";
+    if (!p.hint.empty()) s << "    hint: " << p.hint << "\n";
+  }
+  s << (hasFatal() ? "  verdict: refused\n" : "  verdict: usable\n");
+  return s.str();
+}
+
+std::string MeshCheckReport::refusal() const {
+  std::ostringstream s;
+  bool first = true;
+  for (const auto& p : problems) {
+    if (p.severity != Severity::Fatal) continue;
+    s << (first ? "" : "\n") << source << ": " << p.description;
+    if (!p.example.empty()) s << ", " << p.example;
+    if (!p.hint.empty()) s << " (" << p.hint << ")";
+    first = false;
+  }
+  return s.str();
+}
+
+MeshCheckReport checkMesh(const TriMesh& mesh, const std::string& sourceName,
+                          const CheckOptions& options) {
+  MeshCheckReport r;
+  r.source = sourceName;
+  r.vertices = mesh.numVertices();
+  r.triangles = mesh.numTriangles();
+  if (r.vertices == 0 || r.triangles == 0) {
+    add(r, "empty", 0,
+        "the mesh is empty (" + plural(r.vertices, "vertex", "vertices") + ", " +
+            plural(r.triangles, "face", "faces") + ")",
+        "", Severity::Fatal);
+    return r;
+  }
+
+  // Non-finite coordinates make every later number meaningless: stop here.
+  long long nonFinite = 0;
+  int firstNonFinite = -1;
+  for (int v = 0; v < r.vertices; ++v)
+    if (!mesh.positions[v].allFinite()) {
+      if (firstNonFinite < 0) firstNonFinite = v;
+      ++nonFinite;
+    }
+  if (nonFinite > 0) {
+    std::ostringstream ex;
+    ex << "e.g. vertex " << firstNonFinite << " at (" << mesh.positions[firstNonFinite].transpose()
+       << ")";
+    add(r, "non-finite", nonFinite,
+        plural(nonFinite, "vertex has", "vertices have") + " a non-finite coordinate (NaN or infinity)",
+        ex.str(), Severity::Fatal);
+    return r;
+  }
+
+  const MeshTopology topo = buildTopology(mesh);
+  r.edges = topo.numEdges();
+
+  std::vector<char> referenced(r.vertices, 0);
+  for (const auto& t : mesh.triangles)
+    for (int v : t) referenced[v] = 1;
+  r.bboxMin = Eigen::Vector3d::Constant(INFINITY);
+  r.bboxMax = Eigen::Vector3d::Constant(-INFINITY);
+  int firstUnreferenced = -1;
+  for (int v = 0; v < r.vertices; ++v) {
+    if (!referenced[v]) {
+      if (firstUnreferenced < 0) firstUnreferenced = v;
+      ++r.unreferencedVertices;
+      continue;
+    }
+    r.bboxMin = r.bboxMin.cwiseMin(mesh.positions[v]);
+    r.bboxMax = r.bboxMax.cwiseMax(mesh.positions[v]);
+  }
+  const double diagonal = (r.bboxMax - r.bboxMin).norm();
+  if (r.unreferencedVertices > 0)
+    add(r, "unreferenced-vertex", r.unreferencedVertices,
+        plural(r.unreferencedVertices, "vertex is", "vertices are") + " used by no face and will be dropped",
+        "e.g. vertex " + std::to_string(firstUnreferenced), Severity::Note);
+
+  // Degenerate faces: a repeated corner, or an area that vanishes at the mesh's scale.
+  long long degenerate = 0;
+  int firstDegenerate = -1;
+  const double minDoubleArea = 1e-12 * diagonal * diagonal;
+  for (int f = 0; f < r.triangles; ++f) {
+    const auto& t = mesh.triangles[f];
+    const bool repeated = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+    const double doubleArea = (mesh.positions[t[1]] - mesh.positions[t[0]])
+                                  .cross(mesh.positions[t[2]] - mesh.positions[t[0]])
+                                  .norm();
+    if (repeated || !(doubleArea > minDoubleArea)) {
+      if (firstDegenerate < 0) firstDegenerate = f;
+      ++degenerate;
+    }
+  }
+  if (degenerate > 0) {
+    const auto& t = mesh.triangles[firstDegenerate];
+    add(r, "degenerate-face", degenerate,
+        plural(degenerate, "face is", "faces are") + " degenerate (zero area or a repeated corner)",
+        "e.g. face " + std::to_string(firstDegenerate) + " (vertices " + std::to_string(t[0]) + ", " +
+            std::to_string(t[1]) + ", " + std::to_string(t[2]) + ")",
+        Severity::Fatal, "remove or collapse these faces in a mesh editor");
+  }
+
+  // Edges: boundary (one face) and non-manifold (more than two faces).
+  long long nonManifoldEdges = 0;
+  int firstNonManifoldEdge = -1;
+  UnionFind boundaryVertices(r.vertices);
+  std::vector<char> onBoundary(r.vertices, 0);
+  int firstBoundaryEdge = -1;
+  for (int e = 0; e < r.edges; ++e) {
+    const std::size_t n = topo.edgeFaces[e].size();
+    if (n == 1) {
+      if (firstBoundaryEdge < 0) firstBoundaryEdge = e;
+      ++r.boundaryEdges;
+      boundaryVertices.unite(topo.edges[e][0], topo.edges[e][1]);
+      onBoundary[topo.edges[e][0]] = onBoundary[topo.edges[e][1]] = 1;
+    } else if (n > 2) {
+      if (firstNonManifoldEdge < 0) firstNonManifoldEdge = e;
+      ++nonManifoldEdges;
+    }
+  }
+  for (int v = 0; v < r.vertices; ++v)
+    if (onBoundary[v] && boundaryVertices.find(v) == v) ++r.boundaryLoops;
+  if (nonManifoldEdges > 0) {
+    const auto& e = topo.edges[firstNonManifoldEdge];
+    std::string faces;
+    for (int f : topo.edgeFaces[firstNonManifoldEdge])
+      faces += (faces.empty() ? "" : ", ") + std::to_string(f);
+    add(r, "non-manifold-edge", nonManifoldEdges,
+        plural(nonManifoldEdges, "edge is", "edges are") + " non-manifold (shared by more than two faces)",
+        "e.g. edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]) + " (faces " + faces + ")",
+        Severity::Fatal, "PlushLab needs a 2-manifold surface; split or remove the extra faces");
+  }
+
+  // Non-manifold vertices: the faces around a vertex must form one fan.
+  // Corners (face, vertex) are joined across every manifold edge; more than one
+  // group of corners at a vertex means several fans meet there.
+  UnionFind corners(3 * r.triangles);
+  auto cornerOf = [&](int f, int v) {
+    const auto& t = mesh.triangles[f];
+    return 3 * f + (t[0] == v ? 0 : t[1] == v ? 1 : 2);
+  };
+  for (int e = 0; e < r.edges; ++e) {
+    if (topo.edgeFaces[e].size() != 2) continue;
+    const int f = topo.edgeFaces[e][0], g = topo.edgeFaces[e][1];
+    for (int v : topo.edges[e]) corners.unite(cornerOf(f, v), cornerOf(g, v));
+  }
+  long long nonManifoldVertices = 0;
+  int firstNonManifoldVertex = -1;
+  if (nonManifoldEdges == 0) {
+    for (int v = 0; v < r.vertices; ++v) {
+      const auto& faces = topo.vertexFaces[v];
+      if (faces.empty()) continue;
+      const int root = corners.find(cornerOf(faces[0], v));
+      for (int f : faces)
+        if (corners.find(cornerOf(f, v)) != root) {
+          if (firstNonManifoldVertex < 0) firstNonManifoldVertex = v;
+          ++nonManifoldVertices;
+          break;
+        }
+    }
+  }
+  if (nonManifoldVertices > 0)
+    add(r, "non-manifold-vertex", nonManifoldVertices,
+        plural(nonManifoldVertices, "vertex is", "vertices are") +
+            " non-manifold (several fans of faces meet there)",
+        "e.g. vertex " + std::to_string(firstNonManifoldVertex), Severity::Fatal,
+        "PlushLab needs a 2-manifold surface; duplicate the vertex for each fan");
+
+  if (r.boundaryEdges > 0) {
+    const auto& e = topo.edges[firstBoundaryEdge];
+    add(r, "open-boundary", r.boundaryLoops,
+        "the surface is open: " + plural(r.boundaryLoops, "hole", "holes") + " bounded by " +
+            plural(r.boundaryEdges, "edge", "edges"),
+        "e.g. boundary edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]),
+        options.fillHoles ? Severity::Note : Severity::Fatal,
+        options.fillHoles ? "the holes will be filled and faired"
+                          : "run again with --fill-holes to close them with faired patches");
+  }
+
+  std::vector<int> componentOfFace;
+  r.components = faceComponents(topo, r.triangles, componentOfFace);
+  if (r.components > 1) {
+    int exampleFace = 0;
+    for (int f = 0; f < r.triangles; ++f)
+      if (componentOfFace[f] == 1) { exampleFace = f; break; }
+    add(r, "several-components", r.components,
+        "the mesh has " + std::to_string(r.components) + " connected components",
+        "e.g. face " + std::to_string(exampleFace) + " is not connected to face 0", Severity::Fatal,
+        "save each part as its own file; PlushLab patterns one closed surface at a time");
+  }
+  r.eulerCharacteristic = (r.vertices - r.unreferencedVertices) - r.edges + r.triangles;
+
+  // Self-intersections need a consistently oriented manifold copy.
+  if (options.checkSelfIntersections && !r.hasFatal()) {
+    TriMesh oriented = mesh;
+    try {
+      orientOutward(oriented, sourceName);
+      SelfIntersection si = findSelfIntersections(oriented);
+      r.selfIntersections = si.pairs;
+      if (si.pairs > 0)
+        add(r, "self-intersection", si.pairs,
+            plural(si.pairs, "pair of faces intersects", "pairs of faces intersect"),
+            "e.g. faces " + std::to_string(si.exampleA) + " and " + std::to_string(si.exampleB),
+            Severity::Warning, "the pattern is computed on the surface, but the sewn toy may differ");
+    } catch (const InvalidInput&) {
+      add(r, "non-orientable", 1, "the surface is not orientable (a Moebius band)", "",
+          Severity::Fatal);
+    }
+  }
+  return r;
+}
+
+}  // namespace plush

@@ -1,0 +1,87 @@
+#include "mesh/MeshTopology.h"
+
+#include <algorithm>
+#include <unordered_map>
+
+namespace plush {
+
+MeshTopology buildTopology(const TriMesh& mesh) {
+  MeshTopology topo;
+  const int nv = mesh.numVertices();
+  const int nf = mesh.numTriangles();
+  topo.faceEdges.resize(nf);
+  topo.vertexFaces.assign(nv, {});
+  topo.vertexNeighbours.assign(nv, {});
+  std::unordered_map<long long, int> edgeIndex;
+  edgeIndex.reserve(static_cast<std::size_t>(nf) * 2);
+  topo.edges.reserve(static_cast<std::size_t>(nf) * 3 / 2 + 1);
+  for (int f = 0; f < nf; ++f) {
+    const auto& t = mesh.triangles[f];
+    for (int k = 0; k < 3; ++k) {
+      int a = t[k], b = t[(k + 1) % 3];
+      if (a > b) std::swap(a, b);
+      const long long key = static_cast<long long>(a) * nv + b;
+      auto [it, inserted] = edgeIndex.emplace(key, topo.numEdges());
+      if (inserted) {
+        topo.edges.push_back({a, b});
+        topo.edgeFaces.emplace_back();
+      }
+      topo.edgeFaces[it->second].push_back(f);
+      topo.faceEdges[f][k] = it->second;
+      topo.vertexFaces[t[k]].push_back(f);
+    }
+  }
+  for (const auto& e : topo.edges) {
+    if (e[0] == e[1]) continue;
+    topo.vertexNeighbours[e[0]].push_back(e[1]);
+    topo.vertexNeighbours[e[1]].push_back(e[0]);
+  }
+  for (auto& n : topo.vertexNeighbours) std::sort(n.begin(), n.end());
+  return topo;
+}
+
+std::vector<int> ringNeighbourhood(const MeshTopology& topo, int v, int rings,
+                                   std::vector<int>& mark) {
+  // `mark` holds the visiting vertex + 1 so it never needs clearing between calls.
+  if (mark.size() != topo.vertexNeighbours.size()) mark.assign(topo.vertexNeighbours.size(), 0);
+  std::vector<int> result;
+  std::vector<int> frontier{v};
+  mark[v] = v + 1;
+  for (int r = 0; r < rings; ++r) {
+    std::vector<int> next;
+    for (int u : frontier)
+      for (int w : topo.vertexNeighbours[u])
+        if (mark[w] != v + 1) {
+          mark[w] = v + 1;
+          next.push_back(w);
+          result.push_back(w);
+        }
+    frontier.swap(next);
+  }
+  return result;
+}
+
+int faceComponents(const MeshTopology& topo, int numFaces, std::vector<int>& comp) {
+  comp.assign(numFaces, -1);
+  int count = 0;
+  std::vector<int> stack;
+  for (int seed = 0; seed < numFaces; ++seed) {
+    if (comp[seed] >= 0) continue;
+    comp[seed] = count;
+    stack.push_back(seed);
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      for (int e : topo.faceEdges[f])
+        for (int g : topo.edgeFaces[e])
+          if (comp[g] < 0) {
+            comp[g] = count;
+            stack.push_back(g);
+          }
+    }
+    ++count;
+  }
+  return count;
+}
+
+}  // namespace plush

@@ -1,0 +1,34 @@
+// Prepare: the first stage. Checks a mesh as read, refuses it with a clear
+// message or repairs what may be repaired, orients it outward and normalises it.
+#pragma once
+
+#include "mesh/MeshCheck.h"
+#include "mesh/MeshRepair.h"
+#include "mesh/Normalize.h"
+#include "mesh/TriMesh.h"
+
+#include <string>
+
+namespace plush {
+
+struct PrepareOptions {
+  bool fillHoles = false;               // close open boundaries instead of refusing them
+  bool checkSelfIntersections = true;
+};
+
+struct PreparedMesh {
+  TriMesh mesh;                  // oriented outward, unit diagonal, sourceFace/sourceVertex kept
+  NormalizeTransform transform;  // from input coordinates to mesh coordinates
+  MeshCheckReport report;        // the check of the input as read
+  HoleFillResult holes;
+  int flippedTriangles = 0;
+  int droppedVertices = 0;       // unreferenced input vertices
+};
+
+/// Input: a mesh as read (sourceFace may be empty: then 0..F-1).
+/// Output: see PreparedMesh. Throws InvalidInput with report.refusal() when
+/// the check finds a fatal problem; `sourceName` is the file name in messages.
+PreparedMesh prepareMesh(const TriMesh& input, const std::string& sourceName,
+                         const PrepareOptions& options = {});
+
+}  // namespace plush

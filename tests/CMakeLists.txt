@@ -1,0 +1,44 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(PLUSH_SAMPLES_DIR "${PROJECT_SOURCE_DIR}/data/samples")
+set(PLUSH_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# Shapes made in code (icosphere, ellipsoid, capsule, star, torus).
+add_library(plushshapes STATIC support/Shapes.cpp)
+target_include_directories(plushshapes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(plushshapes PUBLIC plushcore)
+
+add_executable(unit_tests
+  unit/test_readers.cpp
+  unit/test_check.cpp
+  unit/test_curvature.cpp
+  unit/test_conformal_factor.cpp
+  unit/test_skeleton.cpp
+  unit/test_edge_weights.cpp
+  unit/test_parameters.cpp
+  unit/test_samples.cpp
+)
+target_link_libraries(unit_tests PRIVATE plushshapes plushcore GTest::gtest_main)
+target_compile_definitions(unit_tests PRIVATE
+  PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}")
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(filter_tests filters/test_pipeline.cpp)
+target_link_libraries(filter_tests PRIVATE plushshapes plushfilters GTest::gtest_main)
+target_compile_definitions(filter_tests PRIVATE
+  PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}")
+gtest_discover_tests(filter_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(e2e_tests e2e/test_cli.cpp)
+target_link_libraries(e2e_tests PRIVATE plushfilters GTest::gtest_main)
+target_compile_definitions(e2e_tests PRIVATE
+  PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}"
+  PLUSHLAB_EXE="$<TARGET_FILE:plushlab>" PLUSHLAB_RENDER_EXE="$<TARGET_FILE:plushlab-render>")
+add_dependencies(e2e_tests plushlab plushlab-render)
+gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(bench)
+if(PLUSH_BUILD_FUZZER)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,125 @@
+// Timings of the field stages on the paper's meshes (Google Benchmark).
+// ./run.sh bench   (the bar: bear < 2 s, triceratops < 0.4 s for all fields)
+#include "PlushPipeline.h"
+#include "fields/ConformalFactor.h"
+#include "fields/Curvature.h"
+#include "fields/EdgeWeights.h"
+#include "fields/ExtremePoints.h"
+#include "fields/Skeleton.h"
+#include "mesh/MeshReader.h"
+#include "mesh/MeshTopology.h"
+#include "mesh/Prepare.h"
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <map>
+
+using namespace plush;
+
+namespace {
+
+const TriMesh& rawSample(const std::string& name) {
+  static std::map<std::string, TriMesh> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) it = cache.emplace(name, readMesh(std::string(PLUSH_SAMPLES_DIR) + "/" + name)).first;
+  return it->second;
+}
+
+const TriMesh& preparedSample(const std::string& name) {
+  static std::map<std::string, TriMesh> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) it = cache.emplace(name, prepareMesh(rawSample(name), name).mesh).first;
+  return it->second;
+}
+
+bool available(benchmark::State& state, const std::string& name) {
+  if (std::filesystem::exists(std::string(PLUSH_SAMPLES_DIR) + "/" + name)) return true;
+  state.SkipWithError("sample mesh missing: run ./run.sh samples");
+  return false;
+}
+
+void BM_Read(benchmark::State& state, const std::string& name) {
+  if (!available(state, name)) return;
+  for (auto _ : state) benchmark::DoNotOptimize(readMesh(std::string(PLUSH_SAMPLES_DIR) + "/" + name));
+}
+
+void BM_Prepare(benchmark::State& state, const std::string& name) {
+  if (!available(state, name)) return;
+  const TriMesh& raw = rawSample(name);
+  for (auto _ : state) benchmark::DoNotOptimize(prepareMesh(raw, name));
+}
+
+void BM_Curvature(benchmark::State& state, const std::string& name) {
+  if (!available(state, name)) return;
+  const TriMesh& m = preparedSample(name);
+  for (auto _ : state) benchmark::DoNotOptimize(computeCurvature(m));
+}
+
+void BM_ConformalFactorAndExtremePoints(benchmark::State& state, const std::string& name) {
+  if (!available(state, name)) return;
+  const TriMesh& m = preparedSample(name);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(findExtremePoints(buildTopology(m), computeConformalFactor(m)));
+}
+
+void BM_Skeleton(benchmark::State& state, const std::string& name) {
+  if (!available(state, name)) return;
+  const TriMesh& m = preparedSample(name);
+  for (auto _ : state) benchmark::DoNotOptimize(computeSkeleton(m));
+}
+
+void BM_EdgeWeights(benchmark::State& state, const std::string& name) {
+  if (!available(state, name)) return;
+  const TriMesh& m = preparedSample(name);
+  const SkeletonField s = computeSkeleton(m);
+  const Eigen::VectorXd h = computeCurvature(m).mean;
+  std::vector<Eigen::Vector3d> axes;
+  for (const auto& b : s.bones.bones) axes.push_back(b.direction);
+  for (auto _ : state) {
+    const MeshTopology topo = buildTopology(m);
+    benchmark::DoNotOptimize(computeEdgeWeights(m, topo, h, axes, s.weights));
+  }
+}
+
+// The whole field pipeline as the CLI runs it, file reading included.
+void BM_PipelineAllFields(benchmark::State& state, const std::string& name) {
+  if (!available(state, name)) return;
+  for (auto _ : state) {
+    PlushPipeline pipeline;
+    pipeline.setInputFile(std::string(PLUSH_SAMPLES_DIR) + "/" + name);
+    pipeline.update();
+    benchmark::DoNotOptimize(pipeline.fields());
+  }
+}
+
+// Re-running after alpha changes: what the workbench's slider costs.
+void BM_PipelineAlphaChange(benchmark::State& state, const std::string& name) {
+  if (!available(state, name)) return;
+  PlushPipeline pipeline;
+  pipeline.setInputFile(std::string(PLUSH_SAMPLES_DIR) + "/" + name);
+  pipeline.update();
+  double alpha = 0.3;
+  for (auto _ : state) {
+    alpha = alpha == 0.3 ? 0.4 : 0.3;
+    pipeline.setAlpha(alpha);
+    pipeline.update();
+  }
+}
+
+}  // namespace
+
+#define PLUSH_BENCH(fn)                                                               \
+  BENCHMARK_CAPTURE(fn, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond); \
+  BENCHMARK_CAPTURE(fn, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond);
+
+PLUSH_BENCH(BM_Read)
+PLUSH_BENCH(BM_Prepare)
+PLUSH_BENCH(BM_Curvature)
+PLUSH_BENCH(BM_ConformalFactorAndExtremePoints)
+PLUSH_BENCH(BM_Skeleton)
+PLUSH_BENCH(BM_EdgeWeights)
+PLUSH_BENCH(BM_PipelineAllFields)
+PLUSH_BENCH(BM_PipelineAlphaChange)
+
+BENCHMARK_MAIN();

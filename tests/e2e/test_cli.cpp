@@ -1,0 +1,169 @@
+// The plushlab program end to end: exit codes, messages, files written.
+#include <gtest/gtest.h>
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int exitCode;
+  std::string output;  // stdout and stderr
+};
+
+CliRun run(const std::string& args) {
+  const std::string command = std::string(PLUSHLAB_EXE) + " " + args + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  std::string out;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe.get())) > 0) out.append(buf.data(), n);
+  const int status = pclose(pipe.release());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
+}
+
+std::string data(const std::string& name) { return std::string(PLUSH_TEST_DATA_DIR) + "/" + name; }
+std::string sample(const std::string& name) { return std::string(PLUSH_SAMPLES_DIR) + "/" + name; }
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("plushlab-e2e-" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+vtkSmartPointer<vtkPolyData> readVtp(const fs::path& p) {
+  vtkNew<vtkXMLPolyDataReader> r;
+  r->SetFileName(p.string().c_str());
+  r->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(r->GetOutput());
+  return out;
+}
+
+struct BadInput {
+  const char* file;
+  const char* expected;  // words the message must contain
+};
+
+class CliBadInput : public ::testing::TestWithParam<BadInput> {};
+
+}  // namespace
+
+TEST_P(CliBadInput, ExitsWithOneNamesTheProblemAndWritesNothing) {
+  const BadInput& bad = GetParam();
+  const fs::path out = freshDir(std::string("bad-") + fs::path(bad.file).stem().string());
+  const fs::path input = data(std::string("bad/") + bad.file);
+  const auto before = fs::last_write_time(input);
+  const CliRun r = run("fields " + input.string() + " -o " + out.string() + " -q");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find(fs::path(bad.file).filename().string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(bad.expected), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "output written for a refused mesh";
+  EXPECT_EQ(fs::last_write_time(input), before);
+  const CliRun info = run("info " + input.string());
+  EXPECT_EQ(info.exitCode, 1) << info.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Files, CliBadInput,
+    ::testing::Values(BadInput{"empty.off", "empty"}, BadInput{"truncated.off", "truncated"},
+                      BadInput{"nan.off", "non-finite"}, BadInput{"nonmanifold_edge.off", "non-manifold"},
+                      BadInput{"open.off", "open"}, BadInput{"two_components.off", "2 connected components"},
+                      BadInput{"huge_header.off", "truncated"}, BadInput{"huge_header.ply", "truncated"},
+                      BadInput{"huge_header.stl", "truncated"}, BadInput{"random.off", "random.off"},
+                      BadInput{"random.obj", "random.obj"}, BadInput{"random.ply", "random.ply"},
+                      BadInput{"random.stl", "random.stl"}, BadInput{"random.vtp", "random.vtp"}),
+    [](const auto& info) {
+      std::string n = info.param.file;
+      for (char& c : n)
+        if (!isalnum(static_cast<unsigned char>(c))) c = '_';
+      return n;
+    });
+
+TEST(Cli, MissingFileIsBadInput) {
+  const CliRun r = run("fields /nonexistent/teddy.off -o /tmp/x -q");
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("teddy.off"), std::string::npos);
+}
+
+TEST(Cli, BadArgumentsExitWithTwo) {
+  EXPECT_EQ(run("").exitCode, 2);
+  EXPECT_EQ(run("fields").exitCode, 2);
+  EXPECT_EQ(run("fields " + data("cube.off") + " -o /tmp/x --alpha -3").exitCode, 2);
+  EXPECT_EQ(run("frobnicate").exitCode, 2);
+}
+
+TEST(Cli, HelpForEveryCommand) {
+  for (const char* cmd : {"--help", "info --help", "fields --help", "params --help"}) {
+    const CliRun r = run(cmd);
+    EXPECT_EQ(r.exitCode, 0) << cmd;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << cmd << r.output;
+  }
+}
+
+TEST(Cli, ParamsPrintsTheDefaults) {
+  const CliRun r = run("params");
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.output.find("\"gamma\": 0.8"), std::string::npos) << r.output;
+}
+
+TEST(Cli, InfoReportsAClosedMesh) {
+  const CliRun r = run("info " + data("cube.off"));
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("genus 0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("triangles 12"), std::string::npos) << r.output;
+}
+
+TEST(Cli, FieldsOfTheTriceratopsOpenWithTheDesignArrays) {
+  if (!fs::exists(sample("triceratops.off"))) GTEST_SKIP() << "samples missing: run ./run.sh samples";
+  const fs::path out = freshDir("triceratops");
+  const CliRun r = run("fields " + sample("triceratops.off") + " -o " + out.string() + " --gamma 1.0");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const char* f : {"fields.vtp", "edges.vtp", "skeleton.vtp", "extreme_points.vtp"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  for (const auto& entry : fs::directory_iterator(out))
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos);
+  auto fields = readVtp(out / "fields.vtp");
+  EXPECT_EQ(fields->GetNumberOfPoints(), 2832);
+  for (const char* name : {"MeanCurvature", "GaussianCurvature", "ConformalFactor", "ExtremePoint", "BoneIds",
+                           "BoneWeights", "BoneDirection", "SeamCost"})
+    EXPECT_NE(fields->GetPointData()->GetArray(name), nullptr) << name;
+  auto* params = fields->GetFieldData()->GetAbstractArray("PlushParameters");
+  ASSERT_NE(params, nullptr);
+  EXPECT_NE(params->GetVariantValue(0).ToString().find("\"gamma\": 1.0"), std::string::npos);
+  auto edges = readVtp(out / "edges.vtp");
+  EXPECT_EQ(edges->GetNumberOfCells(), 2832 + 5660 - 2);
+  EXPECT_NE(edges->GetCellData()->GetArray("W"), nullptr);
+  EXPECT_GT(readVtp(out / "extreme_points.vtp")->GetNumberOfPoints(), 5);
+  EXPECT_GT(readVtp(out / "skeleton.vtp")->GetNumberOfCells(), 5);
+  EXPECT_NE(r.output.find("skeleton"), std::string::npos) << "no progress report";
+}
+
+TEST(Cli, FillHolesMakesAnOpenMeshUsable) {
+  const fs::path out = freshDir("filled");
+  const CliRun refused = run("fields " + data("bad/open.off") + " -o " + out.string() + " -q");
+  EXPECT_EQ(refused.exitCode, 1);
+  EXPECT_NE(refused.output.find("--fill-holes"), std::string::npos) << refused.output;
+  const CliRun r = run("fields " + data("bad/open.off") + " -o " + out.string() + " -q --fill-holes");
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "fields.vtp"));
+}
+
+TEST(Cli, OtherFormatsRead) {
+  for (const char* f : {"tetra.obj", "tetra_ascii.ply", "tetra_binary.ply", "tetra_ascii.stl", "tetra_binary.stl"}) {
+    const CliRun r = run("info " + data(f));
+    EXPECT_EQ(r.exitCode, 0) << f << "\n" << r.output;
+    EXPECT_NE(r.output.find("vertices 4"), std::string::npos) << f << "\n" << r.output;
+  }
+}

@@ -1,0 +1,132 @@
+// PlushPipeline: arrays named as in DESIGN.md and re-execution counts.
+#include "PlushPipeline.h"
+#include "PolyDataConversion.h"
+#include "Shapes.h"
+#include "mesh/Errors.h"
+#include "vtkPlushConformalFactor.h"
+#include "vtkPlushCurvature.h"
+#include "vtkPlushEdgeWeights.h"
+#include "vtkPlushPrepare.h"
+#include "vtkPlushSkeleton.h"
+
+#include <gtest/gtest.h>
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+using namespace plush;
+
+namespace {
+
+struct Counts {
+  int prepare, curvature, conformal, skeleton, edges;
+  bool operator==(const Counts& o) const {
+    return prepare == o.prepare && curvature == o.curvature && conformal == o.conformal &&
+           skeleton == o.skeleton && edges == o.edges;
+  }
+};
+
+std::ostream& operator<<(std::ostream& os, const Counts& c) {
+  return os << "prepare " << c.prepare << ", curvature " << c.curvature << ", conformal " << c.conformal
+            << ", skeleton " << c.skeleton << ", edges " << c.edges;
+}
+
+Counts counts(PlushPipeline& p) {
+  return {p.prepareFilter()->GetExecutionCount(), p.curvatureFilter()->GetExecutionCount(),
+          p.conformalFactorFilter()->GetExecutionCount(), p.skeletonFilter()->GetExecutionCount(),
+          p.edgeWeightsFilter()->GetExecutionCount()};
+}
+
+class Pipeline : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    pipeline.setInputMesh(toPolyData(shapes::capsule(1.2, 0.4, 0.08)), "capsule");
+    pipeline.update();
+  }
+  PlushPipeline pipeline;
+};
+
+}  // namespace
+
+TEST_F(Pipeline, OutputsCarryTheArraysOfDesign) {
+  vtkPolyData* f = pipeline.fields();
+  ASSERT_GT(f->GetNumberOfPoints(), 100);
+  for (const char* name : {"MeanCurvature", "GaussianCurvature", "ConformalFactor", "ExtremePoint", "BoneIds",
+                           "BoneWeights", "BoneDirection", "SeamCost", "SourceVertex"})
+    EXPECT_NE(f->GetPointData()->GetArray(name), nullptr) << name;
+  EXPECT_EQ(f->GetPointData()->GetArray("BoneIds")->GetNumberOfComponents(), 4);
+  EXPECT_EQ(f->GetPointData()->GetArray("BoneWeights")->GetNumberOfComponents(), 4);
+  EXPECT_EQ(f->GetPointData()->GetArray("BoneDirection")->GetNumberOfComponents(), 3);
+  EXPECT_NE(f->GetCellData()->GetArray("SourceFace"), nullptr);
+  EXPECT_NE(f->GetCellData()->GetArray("FaceLabel"), nullptr);
+  EXPECT_NE(f->GetFieldData()->GetArray("NormalizeScale"), nullptr);
+  vtkPolyData* e = pipeline.edges();
+  for (const char* name : {"Wg", "Ws", "Wc", "W"}) {
+    ASSERT_NE(e->GetCellData()->GetArray(name), nullptr) << name;
+    EXPECT_EQ(e->GetCellData()->GetArray(name)->GetNumberOfTuples(), e->GetNumberOfCells());
+  }
+  // Euler: E = V + F - 2 on a sphere-like surface.
+  EXPECT_EQ(e->GetNumberOfCells(), f->GetNumberOfPoints() + f->GetNumberOfCells() - 2);
+  EXPECT_GE(pipeline.skeleton()->GetNumberOfCells(), 1);
+  EXPECT_EQ(pipeline.extremePoints()->GetNumberOfPoints(), 2);  // the capsule's two ends
+}
+
+TEST_F(Pipeline, AlphaBetaGammaRerunOnlyTheEdgeWeights) {
+  const Counts first = counts(pipeline);
+  EXPECT_EQ(first, (Counts{1, 1, 1, 1, 1}));
+  pipeline.update();
+  EXPECT_EQ(counts(pipeline), first);
+  pipeline.setAlpha(0.5);
+  pipeline.update();
+  EXPECT_EQ(counts(pipeline), (Counts{1, 1, 1, 1, 2}));
+  pipeline.setBeta(0.9);
+  pipeline.setGamma(0.1);
+  pipeline.update();
+  EXPECT_EQ(counts(pipeline), (Counts{1, 1, 1, 1, 3}));
+  pipeline.setGamma(0.1);  // the same value: nothing to do
+  pipeline.update();
+  EXPECT_EQ(counts(pipeline), (Counts{1, 1, 1, 1, 3}));
+}
+
+TEST_F(Pipeline, ExtremePointThresholdDoesNotRerunTheSkeleton) {
+  pipeline.setExtremeMinMagnitude(0.2);
+  pipeline.update();
+  EXPECT_EQ(counts(pipeline), (Counts{1, 1, 2, 1, 2}));
+  pipeline.setBoneSmoothing(0.05);
+  pipeline.update();
+  EXPECT_EQ(counts(pipeline), (Counts{1, 1, 2, 2, 3}));
+}
+
+TEST_F(Pipeline, ChangingAlphaChangesWButNotWs) {
+  vtkDataArray* w = pipeline.edges()->GetCellData()->GetArray("W");
+  const double w0 = w->GetTuple1(5), ws0 = pipeline.edges()->GetCellData()->GetArray("Ws")->GetTuple1(5);
+  pipeline.setAlpha(2.0);
+  pipeline.update();
+  EXPECT_NE(pipeline.edges()->GetCellData()->GetArray("W")->GetTuple1(5), w0);
+  EXPECT_DOUBLE_EQ(pipeline.edges()->GetCellData()->GetArray("Ws")->GetTuple1(5), ws0);
+}
+
+TEST(PipelineErrors, RefusedMeshThrowsInvalidInputWithTheName) {
+  TriMesh open = shapes::icosphere(2);
+  open.triangles.pop_back();
+  PlushPipeline pipeline;
+  pipeline.setInputMesh(toPolyData(open), "open-sphere");
+  try {
+    pipeline.update();
+    FAIL() << "no refusal";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("open-sphere"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(pipeline.curvatureFilter()->GetErrorKind(), 0);
+  EXPECT_EQ(pipeline.fields()->GetNumberOfPoints(), 0);
+  // With hole filling the same mesh goes through.
+  pipeline.setFillHoles(true);
+  pipeline.update();
+  EXPECT_GT(pipeline.fields()->GetNumberOfPoints(), open.numVertices() - 1);
+}
+
+TEST(PipelineErrors, NoInputIsAClearError) {
+  PlushPipeline pipeline;
+  EXPECT_THROW(pipeline.update(), InvalidInput);
+}

@@ -1,0 +1,38 @@
+# libFuzzer target for the mesh readers, built with clang++ beside the main
+# (gcc) build: the readers need only the standard library and Eigen headers.
+find_program(CLANGXX_PROGRAM NAMES clang++ clang++-14)
+if(NOT CLANGXX_PROGRAM)
+  message(STATUS "clang++ not found: the reader fuzzer is not built")
+  return()
+endif()
+
+set(FUZZ_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_readers.cpp
+  ${PROJECT_SOURCE_DIR}/src/mesh/MeshReader.cpp
+  ${PROJECT_SOURCE_DIR}/src/mesh/OffReader.cpp
+  ${PROJECT_SOURCE_DIR}/src/mesh/ObjReader.cpp
+  ${PROJECT_SOURCE_DIR}/src/mesh/PlyReader.cpp
+  ${PROJECT_SOURCE_DIR}/src/mesh/StlReader.cpp
+  ${PROJECT_SOURCE_DIR}/src/mesh/ReaderSupport.cpp
+  ${PROJECT_SOURCE_DIR}/src/mesh/TriMesh.cpp)
+get_target_property(EIGEN_INCLUDE Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+set(FUZZER ${CMAKE_CURRENT_BINARY_DIR}/fuzz_readers)
+add_custom_command(
+  OUTPUT ${FUZZER}
+  COMMAND ${CLANGXX_PROGRAM} -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined
+          -fno-sanitize-recover=undefined
+          -I${PROJECT_SOURCE_DIR}/src -I${EIGEN_INCLUDE} ${FUZZ_SOURCES} -o ${FUZZER}
+  DEPENDS ${FUZZ_SOURCES} ${PROJECT_SOURCE_DIR}/src/mesh/ReaderSupport.h
+          ${PROJECT_SOURCE_DIR}/src/mesh/MeshReader.h ${PROJECT_SOURCE_DIR}/src/mesh/TriMesh.h
+  COMMENT "Building the reader fuzzer with clang++"
+  VERBATIM)
+add_custom_target(fuzz_readers ALL DEPENDS ${FUZZER})
+
+# A short fuzzing run in the test suite; new inputs go to the build tree, the
+# committed seed corpus is only read.
+set(FUZZ_OUT ${CMAKE_CURRENT_BINARY_DIR}/corpus)
+file(MAKE_DIRECTORY ${FUZZ_OUT})
+add_test(NAME fuzz_readers_30s
+  COMMAND ${FUZZER} -max_total_time=30 -rss_limit_mb=1024 -timeout=5 -print_final_stats=1
+          ${FUZZ_OUT} ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+set_tests_properties(fuzz_readers_30s PROPERTIES TIMEOUT 120)

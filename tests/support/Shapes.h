@@ -1,0 +1,37 @@
+// Analytic test shapes made in code, with known answers.
+#pragma once
+
+#include "mesh/TriMesh.h"
+
+#include <functional>
+
+namespace plush::shapes {
+
+/// Icosahedron subdivided `level` times, projected to the sphere:
+/// 10 * 4^level + 2 vertices (level 5: 10242).
+TriMesh icosphere(int level, double radius = 1.0);
+
+/// The icosphere scaled to semi-axes (a, b, c) along x, y, z.
+TriMesh ellipsoid(int level, double a, double b, double c);
+
+/// Surface of a region star-shaped about the origin given by its signed
+/// distance (negative inside): the icosphere's directions are pushed out to
+/// the boundary, then the mesh is remeshed isotropically to `edgeLength`.
+TriMesh starShaped(const std::function<double(const Eigen::Vector3d&)>& signedDistance,
+                   double maxRadius, double edgeLength, int level = 6);
+
+/// Capsule around the z axis: a cylinder of `radius` from z = -h to z = h with
+/// hemispherical caps (total length 2h + 2 radius).
+TriMesh capsule(double halfLength, double radius, double edgeLength);
+
+/// Six capsules from the origin along +-x, +-y, +-z, tips at distance
+/// `armLength` + `radius` from the origin.
+TriMesh capsuleStar(double armLength, double radius, double edgeLength);
+
+/// Torus around the z axis (genus 1): `nu` x `nv` quads split in two.
+TriMesh torus(double majorRadius, double minorRadius, int nu, int nv);
+
+/// Mean edge length.
+double meanEdgeLength(const TriMesh& mesh);
+
+}  // namespace plush::shapes

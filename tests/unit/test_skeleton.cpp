@@ -1,0 +1,77 @@
+// Skeleton on shapes with a known axis structure.
+#include "Shapes.h"
+#include "fields/Skeleton.h"
+#include "fields/SkeletonBones.h"
+
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+using namespace plush;
+
+namespace {
+const Bone& longestBone(const BoneSet& set) {
+  const Bone* best = &set.bones.front();
+  for (const auto& b : set.bones)
+    if ((b.end - b.start).norm() > (best->end - best->start).norm()) best = &b;
+  return *best;
+}
+}  // namespace
+
+TEST(Skeleton, CapsuleMainBoneIsParallelToTheAxis) {
+  const TriMesh capsule = shapes::capsule(1.5, 0.4, 0.05);
+  const SkeletonField s = computeSkeleton(capsule);
+  const Bone& main = longestBone(s.bones);
+  EXPECT_GT(std::abs(main.direction.dot(Eigen::Vector3d::UnitZ())), 0.99);
+  EXPECT_GT((main.end - main.start).norm(), 1.5);  // most of the 3.8 length
+}
+
+TEST(Skeleton, WeightsSumToOneAndAreSorted) {
+  const TriMesh capsule = shapes::capsule(1.0, 0.4, 0.06);
+  const SkeletonField s = computeSkeleton(capsule);
+  for (int v = 0; v < capsule.numVertices(); ++v) {
+    const auto& w = s.weights.weight[v];
+    EXPECT_NEAR(std::accumulate(w.begin(), w.end(), 0.0), 1.0, 1e-12);
+    for (int k = 1; k < kBonesPerVertex; ++k) EXPECT_LE(w[k], w[k - 1]);
+    EXPECT_GE(s.weights.bone[v][0], 0);
+  }
+}
+
+TEST(Skeleton, StarOfSixCapsulesHasSixLeaves) {
+  const TriMesh star = shapes::capsuleStar(1.0, 0.22, 0.04);
+  const SkeletonField s = computeSkeleton(star);
+  ASSERT_EQ(s.bones.leaves.size(), 6u);
+  // One leaf per arm, near its tip.
+  int arms = 0;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double sign : {1.0, -1.0}) {
+      Eigen::Vector3d tip = Eigen::Vector3d::Zero();
+      tip[axis] = sign * 1.22;
+      for (int leaf : s.bones.leaves)
+        if ((s.curve.nodes[leaf] - tip).norm() < 0.5) { ++arms; break; }
+    }
+  EXPECT_EQ(arms, 6);
+}
+
+TEST(SkeletonBones, BentChainIsSplitAtTheBend) {
+  // An L-shaped chain of 21 nodes: 10 steps along x, then 10 along y.
+  CurveSkeleton c;
+  for (int i = 0; i <= 10; ++i) c.nodes.emplace_back(i * 0.1, 0, 0);
+  for (int i = 1; i <= 10; ++i) c.nodes.emplace_back(1.0, i * 0.1, 0);
+  for (int i = 0; i < 20; ++i) c.edges.push_back({i, i + 1});
+  const BoneSet set = splitIntoBones(c, 0.01);
+  ASSERT_EQ(set.bones.size(), 2u);
+  EXPECT_EQ(set.leaves.size(), 2u);
+  EXPECT_NEAR(std::abs(set.bones[0].direction.x()), 1.0, 1e-12);
+  EXPECT_NEAR(std::abs(set.bones[1].direction.y()), 1.0, 1e-12);
+}
+
+TEST(SkeletonBones, JunctionSplitsChains) {
+  // A T: three arms from node 0.
+  CurveSkeleton c;
+  c.nodes = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {-1, 0, 0}, {-2, 0, 0}, {0, 1, 0}, {0, 2, 0}};
+  c.edges = {{0, 1}, {1, 2}, {0, 3}, {3, 4}, {0, 5}, {5, 6}};
+  const BoneSet set = splitIntoBones(c, 0.01);
+  EXPECT_EQ(set.bones.size(), 3u);
+  EXPECT_EQ(set.leaves.size(), 3u);
+}

@@ -1,0 +1,161 @@
+// plushlab: the command-line program.
+//   plushlab info MESH               the input check report
+//   plushlab fields MESH -o DIR      the weight fields as VTK files
+//   plushlab params                  the default parameters as params.json
+// Exit codes (DESIGN.md section 7): 0 done, 1 bad input, 2 bad arguments, 3 internal failure.
+#include "MeshFileIO.h"
+#include "Parameters.h"
+#include "PlushPipeline.h"
+#include "mesh/Errors.h"
+#include "mesh/MeshCheck.h"
+
+#include <CLI/CLI.hpp>
+#include <vtkObject.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace {
+
+enum ExitCode { kDone = 0, kBadInput = 1, kBadArguments = 2, kInternal = 3 };
+
+std::string readTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw plush::InvalidInput(path + ": cannot open file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The parameter options shared by every command that runs the pipeline.
+struct ParameterOptions {
+  std::string paramsFile;
+  plush::Parameters values;
+
+  void addTo(CLI::App* cmd) {
+    const plush::Parameters d;
+    cmd->add_option("--params", paramsFile, "params.json with parameters (options given here win)")
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--alpha", values.alpha, "exponent of the geodesic-length weight Wg")
+        ->default_val(d.alpha)->check(CLI::Range(0.0, 10.0));
+    cmd->add_option("--beta", values.beta, "exponent of the skeleton-direction weight Ws")
+        ->default_val(d.beta)->check(CLI::Range(0.0, 10.0));
+    cmd->add_option("--gamma", values.gamma, "exponent of the curvature weight Wc")
+        ->default_val(d.gamma)->check(CLI::Range(0.0, 10.0));
+    cmd->add_flag("--fill-holes", values.fillHoles, "close open boundaries with faired patches");
+    cmd->add_option("--max-extreme-points", values.maxExtremePoints, "at most this many extreme points (0: sqrt(V))")
+        ->default_val(d.maxExtremePoints)->check(CLI::NonNegativeNumber);
+    cmd->add_option("--extreme-threshold", values.extremeMinMagnitude,
+                    "ignore conformal-factor extrema with |u| below this")
+        ->default_val(d.extremeMinMagnitude)->check(CLI::NonNegativeNumber);
+    cmd->add_option("--bone-tolerance", values.boneTolerance,
+                    "bone straightness tolerance, fraction of the bounding-box diagonal")
+        ->default_val(d.boneTolerance)->check(CLI::Range(1e-4, 1.0));
+    cmd->add_option("--bone-smoothing", values.boneSmoothing,
+                    "vertex-bone weight diffusion length, fraction of the diagonal")
+        ->default_val(d.boneSmoothing)->check(CLI::Range(1e-4, 1.0));
+  }
+
+  // params.json first, then every option the user typed on top of it.
+  plush::Parameters resolve(CLI::App* cmd) const {
+    plush::Parameters p;
+    if (!paramsFile.empty()) p = plush::parametersFromJson(readTextFile(paramsFile), paramsFile);
+    auto given = [&](const char* name) { return cmd->count(name) > 0; };
+    if (given("--alpha")) p.alpha = values.alpha;
+    if (given("--beta")) p.beta = values.beta;
+    if (given("--gamma")) p.gamma = values.gamma;
+    if (given("--fill-holes")) p.fillHoles = values.fillHoles;
+    if (given("--max-extreme-points")) p.maxExtremePoints = values.maxExtremePoints;
+    if (given("--extreme-threshold")) p.extremeMinMagnitude = values.extremeMinMagnitude;
+    if (given("--bone-tolerance")) p.boneTolerance = values.boneTolerance;
+    if (given("--bone-smoothing")) p.boneSmoothing = values.boneSmoothing;
+    return p;
+  }
+};
+
+int runInfo(const std::string& mesh, bool selfIntersections, bool fillHoles) {
+  const plush::TriMesh raw = plush::readMeshFile(mesh);
+  plush::CheckOptions options;
+  options.checkSelfIntersections = selfIntersections;
+  options.fillHoles = fillHoles;
+  const plush::MeshCheckReport report =
+      plush::checkMesh(raw, std::filesystem::path(mesh).filename().string(), options);
+  std::cout << report.text();
+  return report.hasFatal() ? kBadInput : kDone;
+}
+
+int runFields(const std::string& mesh, const std::string& outDir, const plush::Parameters& params,
+              bool quiet) {
+  const auto start = std::chrono::steady_clock::now();
+  plush::PlushPipeline pipeline;
+  pipeline.setParameters(params);
+  if (!quiet)
+    pipeline.setProgressCallback([](const std::string& stage) { std::cerr << "  " << stage << "...\n"; });
+  if (!quiet) std::cerr << "plushlab: reading " << mesh << "\n";
+  pipeline.setInputFile(mesh);
+  pipeline.update();
+  pipeline.writeFields(outDir);
+  if (!quiet) {
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cerr << "plushlab: wrote fields.vtp, edges.vtp, skeleton.vtp, extreme_points.vtp to " << outDir << "\n";
+    std::cerr << std::fixed << std::setprecision(3);
+    for (const auto& [stage, seconds] : pipeline.stageSeconds())
+      std::cerr << "  " << std::setw(18) << std::left << stage << seconds << " s\n";
+    std::cerr << "  " << std::setw(18) << std::left << "total" << total << " s\n";
+  }
+  return kDone;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  vtkObject::GlobalWarningDisplayOff();  // failures reach the user as messages below, once
+  CLI::App app{"PlushLab: plush sewing patterns from closed triangle meshes"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "plushlab 0.1.0");
+
+  std::string mesh, outDir;
+  bool noSelfIntersections = false, infoFillHoles = false, quiet = false;
+
+  CLI::App* info = app.add_subcommand("info", "check a mesh and print the report (exit 1 if it would be refused)");
+  info->add_option("MESH", mesh, "mesh file (.off .obj .ply .stl .vtp .vtk)")->required();
+  info->add_flag("--no-self-intersections", noSelfIntersections, "skip the self-intersection test");
+  info->add_flag("--fill-holes", infoFillHoles, "treat open boundaries as repairable");
+
+  CLI::App* fields = app.add_subcommand("fields", "compute curvature, conformal factor, skeleton and edge weights");
+  fields->add_option("MESH", mesh, "mesh file (.off .obj .ply .stl .vtp .vtk)")->required();
+  fields->add_option("-o,--output", outDir, "output directory (created when missing)")->required();
+  fields->add_flag("-q,--quiet", quiet, "print nothing but errors");
+  ParameterOptions parameterOptions;
+  parameterOptions.addTo(fields);
+
+  app.add_subcommand("params", "print the default parameters as params.json");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kDone : kBadArguments;
+  }
+
+  try {
+    if (app.got_subcommand("info")) return runInfo(mesh, !noSelfIntersections, infoFillHoles);
+    if (app.got_subcommand("fields"))
+      return runFields(mesh, outDir, parameterOptions.resolve(fields), quiet);
+    std::cout << plush::parametersToJson(plush::Parameters{}) << "\n";
+    return kDone;
+  } catch (const plush::InvalidInput& e) {
+    std::cerr << "plushlab: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const plush::SolverFailure& e) {
+    std::cerr << "plushlab: internal failure: " << e.what() << "\n";
+    return kInternal;
+  } catch (const std::exception& e) {
+    std::cerr << "plushlab: internal failure: " << e.what() << "\n";
+    return kInternal;
+  }
+}

@@ -1,0 +1,12 @@
+# Render setups shared by the workbench, reports and plushlab-render.
+add_library(plushviews STATIC FieldView.cxx)
+target_include_directories(plushviews PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(plushviews PUBLIC
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::RenderingFreeType
+  VTK::InteractionStyle VTK::IOXML VTK::IOImage)
+
+add_executable(plushlab-render render_main.cpp)
+target_link_libraries(plushlab-render PRIVATE plushviews CLI11::CLI11)
+vtk_module_autoinit(TARGETS plushlab-render MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)

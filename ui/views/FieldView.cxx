@@ -1,0 +1,131 @@
+#include "FieldView.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkDataArray.h>
+#include <vtkGlyph3D.h>
+#include <vtkLookupTable.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSphereSource.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace plush {
+namespace {
+
+// Robust colour range: a few spikes (curvature at a needle vertex) must not
+// flatten the whole map.
+void percentileRange(vtkDataArray* a, bool clamp, double range[2]) {
+  a->GetRange(range, 0);
+  if (!clamp || a->GetNumberOfTuples() < 50) return;
+  std::vector<double> v(a->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i) v[i] = a->GetComponent(i, 0);
+  std::sort(v.begin(), v.end());
+  range[0] = v[v.size() * 2 / 100];
+  range[1] = v[v.size() * 98 / 100];
+  if (range[1] <= range[0]) a->GetRange(range, 0);
+}
+
+}  // namespace
+
+vtkSmartPointer<vtkRenderer> makeFieldView(vtkPolyData* mesh, vtkPolyData* extremePoints,
+                                           vtkPolyData* skeleton, const FieldViewOptions& options) {
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  renderer->SetBackground(1.0, 1.0, 1.0);
+
+  vtkNew<vtkPolyDataMapper> meshMapper;
+  meshMapper->SetInputData(mesh);
+  vtkDataArray* field = options.array.empty() ? nullptr : mesh->GetPointData()->GetArray(options.array.c_str());
+  if (field) {
+    double range[2];
+    percentileRange(field, options.clampOutliers, range);
+    vtkNew<vtkLookupTable> lut;  // blue (low: good seam places) to red (high)
+    lut->SetHueRange(0.667, 0.0);
+    lut->SetNumberOfTableValues(256);
+    lut->SetRange(range);
+    lut->Build();
+    meshMapper->SetLookupTable(lut);
+    meshMapper->SetScalarModeToUsePointFieldData();
+    meshMapper->SelectColorArray(options.array.c_str());
+    meshMapper->SetScalarRange(range);
+    meshMapper->ScalarVisibilityOn();
+    vtkNew<vtkScalarBarActor> bar;
+    bar->SetLookupTable(lut);
+    bar->SetTitle((options.title.empty() ? options.array : options.title).c_str());
+    bar->SetNumberOfLabels(5);
+    bar->GetTitleTextProperty()->SetColor(0, 0, 0);
+    bar->GetLabelTextProperty()->SetColor(0, 0, 0);
+    bar->SetWidth(0.08);
+    bar->SetHeight(0.5);
+    renderer->AddActor2D(bar);
+  } else {
+    meshMapper->ScalarVisibilityOff();
+  }
+  vtkNew<vtkActor> meshActor;
+  meshActor->SetMapper(meshMapper);
+  if (!field) meshActor->GetProperty()->SetColor(0.85, 0.75, 0.6);
+  if (skeleton) meshActor->GetProperty()->SetOpacity(0.85);
+  renderer->AddActor(meshActor);
+
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+                                    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+                                    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+
+  if (extremePoints && extremePoints->GetNumberOfPoints() > 0) {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetRadius(0.012 * diagonal);
+    sphere->SetThetaResolution(16);
+    sphere->SetPhiResolution(12);
+    vtkNew<vtkGlyph3D> glyphs;
+    glyphs->SetInputData(extremePoints);
+    glyphs->SetSourceConnection(sphere->GetOutputPort());
+    glyphs->ScalingOff();
+    glyphs->SetColorModeToColorByScalar();
+    glyphs->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "ExtremeKind");
+    vtkNew<vtkLookupTable> kindColours;
+    kindColours->SetNumberOfTableValues(2);
+    kindColours->SetTableValue(0, 0.1, 0.3, 1.0);  // -1: protrusion tip
+    kindColours->SetTableValue(1, 0.9, 0.1, 0.1);  // +1: maximum
+    kindColours->SetRange(-1, 1);
+    kindColours->Build();
+    vtkNew<vtkPolyDataMapper> glyphMapper;
+    glyphMapper->SetInputConnection(glyphs->GetOutputPort());
+    glyphMapper->SetLookupTable(kindColours);
+    glyphMapper->SetScalarRange(-1, 1);
+    glyphMapper->SetScalarModeToUsePointFieldData();
+    glyphMapper->SelectColorArray("ExtremeKind");
+    vtkNew<vtkActor> glyphActor;
+    glyphActor->SetMapper(glyphMapper);
+    renderer->AddActor(glyphActor);
+  }
+  if (skeleton && skeleton->GetNumberOfPoints() > 0) {
+    vtkNew<vtkPolyDataMapper> boneMapper;
+    boneMapper->SetInputData(skeleton);
+    boneMapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> boneActor;
+    boneActor->SetMapper(boneMapper);
+    boneActor->GetProperty()->SetColor(0.1, 0.1, 0.1);
+    boneActor->GetProperty()->SetLineWidth(3.0);
+    renderer->AddActor(boneActor);
+  }
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double cx = 0.5 * (bounds[0] + bounds[1]), cy = 0.5 * (bounds[2] + bounds[3]),
+               cz = 0.5 * (bounds[4] + bounds[5]);
+  camera->SetFocalPoint(cx, cy, cz);
+  camera->SetPosition(cx, cy - 2.5 * diagonal, cz);
+  camera->SetViewUp(0, 0, 1);
+  renderer->ResetCamera();
+  return renderer;
+}
+
+}  // namespace plush

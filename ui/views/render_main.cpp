@@ -1,0 +1,78 @@
+// plushlab-render: renders a fields.vtp to PNG (needs a display: run under xvfb-run).
+//   plushlab-render fields.vtp --array ConformalFactor --extreme-points extreme_points.vtp
+//                   --skeleton skeleton.vtp -o view.png [--size 1000x800] [--view front|side|top]
+#include "FieldView.h"
+
+#include <CLI/CLI.hpp>
+#include <vtkCamera.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPolyData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkWindowToImageFilter.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <filesystem>
+#include <iostream>
+
+namespace {
+
+vtkSmartPointer<vtkPolyData> readVtp(const std::string& path) {
+  if (path.empty()) return nullptr;
+  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": cannot open file");
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(reader->GetOutput());
+  if (out->GetNumberOfPoints() == 0) throw std::runtime_error(path + ": no points");
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Render a PlushLab field to PNG"};
+  std::string meshPath, extremePath, skeletonPath, outPath, view = "front";
+  plush::FieldViewOptions options;
+  int width = 1000, height = 800;
+  app.add_option("MESH", meshPath, "fields.vtp (or any .vtp mesh)")->required();
+  app.add_option("--array", options.array, "point array to colour by");
+  app.add_option("--extreme-points", extremePath, "extreme_points.vtp to overlay");
+  app.add_option("--skeleton", skeletonPath, "skeleton.vtp to overlay");
+  app.add_option("-o,--output", outPath, "PNG file to write")->required();
+  app.add_option("--width", width, "image width in pixels")->check(CLI::Range(64, 8192));
+  app.add_option("--height", height, "image height in pixels")->check(CLI::Range(64, 8192));
+  app.add_option("--view", view, "camera: front, side, top")->check(CLI::IsMember({"front", "side", "top"}));
+  CLI11_PARSE(app, argc, argv);
+  try {
+    auto mesh = readVtp(meshPath);
+    auto extremes = readVtp(extremePath);
+    auto skeleton = readVtp(skeletonPath);
+    auto renderer = plush::makeFieldView(mesh, extremes, skeleton, options);
+    vtkCamera* camera = renderer->GetActiveCamera();
+    if (view == "side") camera->Azimuth(90);
+    if (view == "top") camera->Elevation(89);
+    renderer->ResetCamera();
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->SetSize(width, height);
+    window->AddRenderer(renderer);
+    window->Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    const std::string tmp = outPath + ".partial";
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetFileName(tmp.c_str());
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->Write();
+    std::filesystem::rename(tmp, outPath);
+  } catch (const std::exception& e) {
+    std::cerr << "plushlab-render: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
