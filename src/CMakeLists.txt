@@ -26,6 +26,7 @@ add_library(plushcore STATIC
   fields/ConformalFactor.cpp
   fields/ExtremePoints.cpp
   fields/SkeletonBones.cpp
+  fields/SkeletonLeaves.cpp
   fields/AxisAverage.cpp
   fields/BoneWeights.cpp
   fields/Skeleton.cpp

@@ -2,6 +2,7 @@
 
 #include "mesh/SurfaceMeshConversion.h"
 
+#include <CGAL/Random.h>
 #include <CGAL/extract_mean_curvature_flow_skeleton.h>
 
 #include <cmath>
@@ -12,6 +13,9 @@ CurveSkeleton computeCurveSkeleton(const TriMesh& mesh) {
   using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<SurfaceMesh>;
   const SurfaceMesh sm = toSurfaceMesh(mesh);
   Skeletonization::Skeleton skeleton;
+  // CGAL draws from its default random generator inside the flow; a fixed
+  // seed makes the skeleton a function of the mesh alone.
+  CGAL::get_default_random() = CGAL::Random(0);
   try {
     CGAL::extract_mean_curvature_flow_skeleton(sm, skeleton);
   } catch (const std::exception& e) {

@@ -11,8 +11,11 @@ std::vector<ExtremePoint> findExtremePoints(const MeshTopology& topo, const Eige
   std::vector<ExtremePoint> found;
   std::vector<int> mark;
   for (int v = 0; v < n; ++v) {
+    // A tip shrinks the metric (u < 0), a saddle region stretches it (u > 0);
+    // a dip of u inside a stretched region (the corner between two limbs) is
+    // not a protrusion, so minima must be negative and maxima positive.
     if (std::abs(u[v]) < options.minMagnitude) continue;
-    bool isMin = true, isMax = true;
+    bool isMin = u[v] < 0, isMax = u[v] > 0;
     for (int w : ringNeighbourhood(topo, v, 2, mark)) {
       if (u[w] <= u[v]) isMin = false;
       if (u[w] >= u[v]) isMax = false;

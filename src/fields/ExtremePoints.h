@@ -23,6 +23,7 @@ struct ExtremePointOptions {
   int maxCount = 0;
   /// Ignore extrema with |u| below this: on a sphere u is discretisation
   /// noise of order 1e-3, a real tip has |u| well above 0.1 (u is dimensionless).
+  /// Minima count only where u < 0 and maxima only where u > 0.
   double minMagnitude = 0.05;
 };
 

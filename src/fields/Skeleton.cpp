@@ -1,6 +1,7 @@
 #include "fields/Skeleton.h"
 
 #include "fields/AxisAverage.h"
+#include "fields/SkeletonLeaves.h"
 #include "mesh/Normalize.h"
 
 namespace plush {
@@ -9,6 +10,8 @@ SkeletonField computeSkeleton(const TriMesh& mesh, const SkeletonOptions& option
   const double diagonal = boundingBoxDiagonal(mesh);
   SkeletonField field;
   field.curve = computeCurveSkeleton(mesh);
+  pruneSpurs(field.curve, mesh);
+  extendLeavesToSurface(field.curve, mesh);
   field.bones = splitIntoBones(field.curve, options.boneTolerance * diagonal);
 
   std::vector<int> vertexBone(mesh.numVertices());

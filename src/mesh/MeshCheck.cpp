@@ -252,8 +252,13 @@ MeshCheckReport checkMesh(const TriMesh& mesh, const std::string& sourceName,
   }
   r.eulerCharacteristic = (r.vertices - r.unreferencedVertices) - r.edges + r.triangles;
 
-  // Self-intersections need a consistently oriented manifold copy.
-  if (options.checkSelfIntersections && !r.hasFatal()) {
+  // Self-intersections need a consistently oriented manifold copy; open
+  // boundaries and several components do not get in the way.
+  bool intersectionTestPossible = true;
+  for (const auto& p : r.problems)
+    if (p.severity == Severity::Fatal && p.kind != "open-boundary" && p.kind != "several-components")
+      intersectionTestPossible = false;
+  if (options.checkSelfIntersections && intersectionTestPossible) {
     TriMesh oriented = mesh;
     try {
       orientOutward(oriented, sourceName);

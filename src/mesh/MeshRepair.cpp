@@ -28,7 +28,6 @@ SelfIntersection findSelfIntersections(const TriMesh& mesh) {
 }
 
 HoleFillResult fillHoles(TriMesh& mesh) {
-  ensureFaceArrays(mesh);
   SurfaceMesh sm = toSurfaceMesh(mesh);
   std::vector<SurfaceMesh::Halfedge_index> holes;
   PMP::extract_boundary_cycles(sm, std::back_inserter(holes));
@@ -47,12 +46,18 @@ HoleFillResult fillHoles(TriMesh& mesh) {
   const int oldVertices = mesh.numVertices();
   const int oldTriangles = mesh.numTriangles();
   TriMesh filled = fromSurfaceMesh(sm);
-  filled.sourceVertex = mesh.sourceVertex;
-  filled.sourceVertex.resize(filled.numVertices(), -1);
-  filled.sourceFace = mesh.sourceFace;
-  filled.sourceFace.resize(filled.numTriangles(), -1);
-  filled.faceLabel = mesh.faceLabel;
-  filled.faceLabel.resize(filled.numTriangles(), 0);
+  // Empty source arrays mean "the identity" for the elements that were there.
+  auto extended = [](std::vector<int> values, int oldCount, int newCount, int fill, bool identity) {
+    if (static_cast<int>(values.size()) != oldCount) {
+      values.resize(oldCount);
+      for (int i = 0; i < oldCount; ++i) values[i] = identity ? i : 0;
+    }
+    values.resize(newCount, fill);
+    return values;
+  };
+  filled.sourceVertex = extended(mesh.sourceVertex, oldVertices, filled.numVertices(), -1, true);
+  filled.sourceFace = extended(mesh.sourceFace, oldTriangles, filled.numTriangles(), -1, true);
+  filled.faceLabel = extended(mesh.faceLabel, oldTriangles, filled.numTriangles(), 0, false);
   result.addedVertices = filled.numVertices() - oldVertices;
   result.addedTriangles = filled.numTriangles() - oldTriangles;
   mesh = std::move(filled);

@@ -131,9 +131,9 @@ TriMesh readOff(std::string_view bytes, std::string_view name) {
     if (layout.colour) {
       const size_t numColour = tokens.size() - fixedNumbers;
       if (numColour != 0 && numColour != 1 && numColour != 3 && numColour != 4)
-        failAtLine(
-            name, line,
-            where.str() + " has " + std::to_string(numColour) + " colour values (expected 3 or 4)");
+        failAtLine(name, line,
+                   where.str() + " has " + std::to_string(numColour) +
+                       " colour values (expected 1, 3 or 4)");
       vertexColourId.push_back(
           vertexColours.idOf(colourFromTokens(tokens, colourStart, numColour, name, line, where)));
     }

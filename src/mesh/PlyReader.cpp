@@ -287,7 +287,9 @@ void readElement(Source& src, const PlyElement& element, std::string_view name, 
     minBytes = 2 * element.properties.size();  // ascii: a digit and a separator each
   }
   if (isVertex) {
-    if (fixedSize && element.count > kMaxElements) fail(name, "too many vertices");
+    // Binary and fixed size: the check above proved the file holds them all.
+    const bool fitsFile = fixedSize && std::is_same_v<Source, BinarySource>;
+    if (fitsFile && element.count > kMaxElements) fail(name, "too many vertices");
     result.mesh.positions.reserve(cappedReserve(element.count, src.remainingBytes(), minBytes));
   }
 

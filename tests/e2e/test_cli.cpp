@@ -56,6 +56,8 @@ struct BadInput {
   const char* expected;  // words the message must contain
 };
 
+void PrintTo(const BadInput& b, std::ostream* os) { *os << b.file; }
+
 class CliBadInput : public ::testing::TestWithParam<BadInput> {};
 
 }  // namespace

@@ -69,7 +69,12 @@ TEST_F(Pipeline, OutputsCarryTheArraysOfDesign) {
   // Euler: E = V + F - 2 on a sphere-like surface.
   EXPECT_EQ(e->GetNumberOfCells(), f->GetNumberOfPoints() + f->GetNumberOfCells() - 2);
   EXPECT_GE(pipeline.skeleton()->GetNumberOfCells(), 1);
-  EXPECT_EQ(pipeline.extremePoints()->GetNumberOfPoints(), 2);  // the capsule's two ends
+  // The capsule's two ends are its only protrusions (ExtremeKind -1).
+  vtkDataArray* kind = pipeline.extremePoints()->GetPointData()->GetArray("ExtremeKind");
+  ASSERT_NE(kind, nullptr);
+  int tips = 0;
+  for (vtkIdType i = 0; i < kind->GetNumberOfTuples(); ++i) tips += kind->GetTuple1(i) == -1;
+  EXPECT_EQ(tips, 2);
 }
 
 TEST_F(Pipeline, AlphaBetaGammaRerunOnlyTheEdgeWeights) {

@@ -293,6 +293,23 @@ TEST(Readers, OffOutOfRangeIndices) {
       {"memory.off: 2 faces use a vertex index outside 0..2, e.g. face 0 uses 3"});
 }
 
+TEST(Readers, ByteOrderMarkAndCrLfAreAccepted) {
+  const TriMesh mesh =
+      fromString("\xEF\xBB\xBFOFF\r\n3 1 0\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n", "off");
+  EXPECT_EQ(mesh.numTriangles(), 1);
+}
+
+TEST(Readers, AsciiPlyHugeCountIsTruncatedNotAllocated) {
+  expectInvalid(
+      [] {
+        fromString(
+            "ply\nformat ascii 1.0\nelement vertex 1000000000000\nproperty float x\n"
+            "property float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n",
+            "ply");
+      },
+      {"truncated", "1000000000000 vertices", "after 2"});
+}
+
 TEST(Readers, MissingFileAndUnknownExtension) {
   expectInvalid([] { readMesh(dataPath("does_not_exist.off")); },
                 {"does_not_exist.off", "cannot open file"});
