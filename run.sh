@@ -83,11 +83,12 @@ case "$cmd" in
     log "computing the fields of the sample teddy (data/samples/bear.off) into out/"
     "$BUILD/ui/cli/plushlab" fields "$SAMPLES/bear.off" -o out "$@"
     if command -v xvfb-run >/dev/null; then
-      xvfb-run -a -s "-screen 0 1280x1024x24" "$BUILD/ui/views/plushlab-render" out/fields.vtp \
-        --array ConformalFactor --extreme-points out/extreme_points.vtp --skeleton out/skeleton.vtp \
-        -o out/conformal_factor.png
-      xvfb-run -a -s "-screen 0 1280x1024x24" "$BUILD/ui/views/plushlab-render" out/fields.vtp \
-        --array SeamCost --skeleton out/skeleton.vtp -o out/seam_cost.png
+      # The teddy stands along +y in bear.off.
+      render() { xvfb-run -a -s "-screen 0 1280x1024x24" "$BUILD/ui/views/plushlab-render" out/fields.vtp \
+                   --look -z --up y --width 900 --height 900 "$@"; }
+      render --array ConformalFactor --extreme-points out/extreme_points.vtp -o out/conformal_factor.png
+      render --array SeamCost --skeleton out/skeleton.vtp --opacity 0.6 -o out/seam_cost.png
+      render --array MeanCurvature -o out/mean_curvature.png
     fi
     log "done: $(ls out | tr '\n' ' ')"
     ;;

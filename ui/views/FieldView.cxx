@@ -15,10 +15,15 @@
 #include <vtkTextProperty.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
 #include <vector>
 
 namespace plush {
 namespace {
+
+using Eigen3Less = std::array<double, 3>;  // plain axis vector; views need no Eigen
 
 // Robust colour range: a few spikes (curvature at a needle vertex) must not
 // flatten the whole map.
@@ -33,7 +38,41 @@ void percentileRange(vtkDataArray* a, bool clamp, double range[2]) {
   if (range[1] <= range[0]) a->GetRange(range, 0);
 }
 
+Eigen3Less parseAxis(const std::string& text) {
+  Eigen3Less v{0, 0, 0};
+  const bool negative = !text.empty() && text[0] == '-';
+  const std::string name = negative ? text.substr(1) : text;
+  if (name != "x" && name != "y" && name != "z") throw std::invalid_argument("not an axis: " + text);
+  v[name[0] - 'x'] = negative ? -1.0 : 1.0;
+  return v;
+}
+
 }  // namespace
+
+void setCameraAxes(vtkRenderer* renderer, const CameraAxes& axes) {
+  double bounds[6];
+  renderer->ComputeVisiblePropBounds(bounds);
+  Eigen3Less look{0, 0, 0}, up{0, 0, 0};
+  if (axes.look.empty() || axes.up.empty()) {
+    // Thinnest extent as the view direction, middle extent up.
+    int order[3] = {0, 1, 2};
+    std::sort(order, order + 3, [&](int a, int b) {
+      return bounds[2 * a + 1] - bounds[2 * a] < bounds[2 * b + 1] - bounds[2 * b];
+    });
+    look[order[0]] = 1.0;
+    up[order[1]] = 1.0;
+  }
+  if (!axes.look.empty()) look = parseAxis(axes.look);
+  if (!axes.up.empty()) up = parseAxis(axes.up);
+  if (std::abs(look[0] * up[0] + look[1] * up[1] + look[2] * up[2]) > 0.5)
+    throw std::invalid_argument("the up axis must differ from the look axis");
+  const double c[3] = {0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])};
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(c);
+  camera->SetPosition(c[0] - look[0], c[1] - look[1], c[2] - look[2]);
+  camera->SetViewUp(up.data());
+  renderer->ResetCamera();
+}
 
 vtkSmartPointer<vtkRenderer> makeFieldView(vtkPolyData* mesh, vtkPolyData* extremePoints,
                                            vtkPolyData* skeleton, const FieldViewOptions& options) {
@@ -71,7 +110,7 @@ vtkSmartPointer<vtkRenderer> makeFieldView(vtkPolyData* mesh, vtkPolyData* extre
   vtkNew<vtkActor> meshActor;
   meshActor->SetMapper(meshMapper);
   if (!field) meshActor->GetProperty()->SetColor(0.85, 0.75, 0.6);
-  if (skeleton) meshActor->GetProperty()->SetOpacity(0.85);
+  meshActor->GetProperty()->SetOpacity(options.meshOpacity);
   renderer->AddActor(meshActor);
 
   double bounds[6];
@@ -118,13 +157,7 @@ vtkSmartPointer<vtkRenderer> makeFieldView(vtkPolyData* mesh, vtkPolyData* extre
     renderer->AddActor(boneActor);
   }
 
-  vtkCamera* camera = renderer->GetActiveCamera();
-  const double cx = 0.5 * (bounds[0] + bounds[1]), cy = 0.5 * (bounds[2] + bounds[3]),
-               cz = 0.5 * (bounds[4] + bounds[5]);
-  camera->SetFocalPoint(cx, cy, cz);
-  camera->SetPosition(cx, cy - 2.5 * diagonal, cz);
-  camera->SetViewUp(0, 0, 1);
-  renderer->ResetCamera();
+  setCameraAxes(renderer, {});
   return renderer;
 }
 

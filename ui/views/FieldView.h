@@ -15,12 +15,25 @@ struct FieldViewOptions {
   std::string array;            // point array to colour by; empty: plain shading
   bool clampOutliers = true;    // colour range from the 2nd to 98th percentile
   std::string title;            // scalar bar title; empty: the array name
+  double meshOpacity = 1.0;     // below 1 shows the skeleton inside the mesh
 };
+
+/// Camera direction, as the axis the camera looks along ("x", "-y", ...) and
+/// the axis that points up on screen. Empty: look along the mesh's thinnest
+/// extent with its middle extent up.
+struct CameraAxes {
+  std::string look;
+  std::string up;
+};
+
+/// Points the renderer's camera at its visible props from the given axes.
+/// Throws std::invalid_argument for an axis that is not x, y, z, -x, -y, -z
+/// or an up axis parallel to the look axis.
+void setCameraAxes(vtkRenderer* renderer, const CameraAxes& axes);
 
 /// A renderer showing `mesh` coloured by options.array, the extreme points
 /// (may be null) as spheres (blue: protrusion minima, red: maxima) and the
-/// skeleton bones (may be null) as lines. The camera looks at the mesh from
-/// its front (-y towards +y, z up) so figures of one mesh compare.
+/// skeleton bones (may be null) as lines, with the default camera of setCameraAxes.
 vtkSmartPointer<vtkRenderer> makeFieldView(vtkPolyData* mesh, vtkPolyData* extremePoints,
                                            vtkPolyData* skeleton, const FieldViewOptions& options);
 

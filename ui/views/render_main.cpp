@@ -1,10 +1,9 @@
 // plushlab-render: renders a fields.vtp to PNG (needs a display: run under xvfb-run).
 //   plushlab-render fields.vtp --array ConformalFactor --extreme-points extreme_points.vtp
-//                   --skeleton skeleton.vtp -o view.png [--size 1000x800] [--view front|side|top]
+//                   --skeleton skeleton.vtp -o view.png [--width W --height H] [--look -z --up x]
 #include "FieldView.h"
 
 #include <CLI/CLI.hpp>
-#include <vtkCamera.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPolyData.h>
@@ -34,7 +33,8 @@ vtkSmartPointer<vtkPolyData> readVtp(const std::string& path) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Render a PlushLab field to PNG"};
-  std::string meshPath, extremePath, skeletonPath, outPath, view = "front";
+  std::string meshPath, extremePath, skeletonPath, outPath;
+  plush::CameraAxes axes;
   plush::FieldViewOptions options;
   int width = 1000, height = 800;
   app.add_option("MESH", meshPath, "fields.vtp (or any .vtp mesh)")->required();
@@ -44,17 +44,18 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", outPath, "PNG file to write")->required();
   app.add_option("--width", width, "image width in pixels")->check(CLI::Range(64, 8192));
   app.add_option("--height", height, "image height in pixels")->check(CLI::Range(64, 8192));
-  app.add_option("--view", view, "camera: front, side, top")->check(CLI::IsMember({"front", "side", "top"}));
+  const auto axisNames = CLI::IsMember({"x", "y", "z", "-x", "-y", "-z"});
+  app.add_option("--look", axes.look, "axis the camera looks along (default: the thinnest extent)")->check(axisNames);
+  app.add_option("--up", axes.up, "axis pointing up on screen (default: the middle extent)")->check(axisNames);
+  app.add_option("--opacity", options.meshOpacity, "mesh opacity, below 1 shows the skeleton inside")
+      ->check(CLI::Range(0.0, 1.0));
   CLI11_PARSE(app, argc, argv);
   try {
     auto mesh = readVtp(meshPath);
     auto extremes = readVtp(extremePath);
     auto skeleton = readVtp(skeletonPath);
     auto renderer = plush::makeFieldView(mesh, extremes, skeleton, options);
-    vtkCamera* camera = renderer->GetActiveCamera();
-    if (view == "side") camera->Azimuth(90);
-    if (view == "top") camera->Elevation(89);
-    renderer->ResetCamera();
+    plush::setCameraAxes(renderer, axes);
     vtkNew<vtkRenderWindow> window;
     window->SetOffScreenRendering(1);
     window->SetSize(width, height);
