@@ -45,7 +45,6 @@ samples() {
   [ -f "$SAMPLES/bear.off" ] && [ -f "$SAMPLES/triceratops.off" ] && return 0
   log "fetching the sample meshes from Debian's libcgal-demo package"
   local tmp; tmp=$(mktemp -d)
-  trap 'rm -rf "$tmp"' RETURN
   local deb
   deb=$(ls /var/cache/apt/archives/libcgal-demo_*.deb 2>/dev/null | head -n 1 || true)
   if [ -z "$deb" ]; then
@@ -59,6 +58,7 @@ samples() {
   tar -xzf "$tmp/x/usr/share/doc/libcgal-dev/data.tar.gz" -C "$tmp" data/meshes
   mkdir -p "$SAMPLES"
   cp "$tmp"/data/meshes/* "$SAMPLES/"
+  rm -rf "$tmp"
   log "$(ls "$SAMPLES" | wc -l) sample meshes in data/samples/"
 }
 
