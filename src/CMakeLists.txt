@@ -31,6 +31,10 @@ add_library(plushcore STATIC
   fields/BoneWeights.cpp
   fields/Skeleton.cpp
   fields/EdgeWeights.cpp
+  flatten/Patch.cpp
+  flatten/BoundaryFirstFlattening.cpp
+  flatten/Distortion.cpp
+  flatten/OverlapCheck.cpp
 )
 target_include_directories(plushcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(plushcore PUBLIC Eigen3::Eigen plushcore_cgal PRIVATE nlohmann_json::nlohmann_json)

@@ -18,6 +18,7 @@ add_executable(unit_tests
   unit/test_edge_weights.cpp
   unit/test_parameters.cpp
   unit/test_samples.cpp
+  unit/test_flatten.cpp
 )
 target_link_libraries(unit_tests PRIVATE plushshapes plushcore GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE

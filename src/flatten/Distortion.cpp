@@ -1,0 +1,28 @@
+#include "flatten/Distortion.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+namespace plush {
+
+FlatteningQuality measureFlattening(const TriMesh& mesh, const std::vector<Eigen::Vector2d>& uv) {
+  FlatteningQuality q;
+  q.triangleAreaRatio.resize(mesh.numTriangles());
+  for (int f = 0; f < mesh.numTriangles(); ++f) {
+    const auto& t = mesh.triangles[f];
+    const double a3 = 0.5 * (mesh.positions[t[1]] - mesh.positions[t[0]])
+                                .cross(mesh.positions[t[2]] - mesh.positions[t[0]])
+                                .norm();
+    const Eigen::Vector2d e1 = uv[t[1]] - uv[t[0]], e2 = uv[t[2]] - uv[t[0]];
+    const double a2 = 0.5 * (e1.x() * e2.y() - e1.y() * e2.x());
+    if (!(a2 > 0)) ++q.flippedTriangles;
+    q.area3d += a3;
+    q.area2d += a2;
+    q.triangleAreaRatio[f] = a3 > 0 ? a2 / a3 : 0.0;
+  }
+  q.areaChange = q.area3d > 0 ? std::abs(q.area2d - q.area3d) / q.area3d : 0.0;
+  return q;
+}
+
+}  // namespace plush

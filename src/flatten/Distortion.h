@@ -1,0 +1,21 @@
+// How far a flattening is from its 3D piece.
+#pragma once
+
+#include "mesh/TriMesh.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace plush {
+
+struct FlatteningQuality {
+  double area3d = 0.0, area2d = 0.0;
+  double areaChange = 0.0;       // |A2D - A3D| / A3D
+  int flippedTriangles = 0;      // signed 2D area <= 0
+  std::vector<double> triangleAreaRatio;  // A2D / A3D per triangle (AreaDistortion)
+};
+
+FlatteningQuality measureFlattening(const TriMesh& mesh, const std::vector<Eigen::Vector2d>& uv);
+
+}  // namespace plush

@@ -1,0 +1,63 @@
+#include "flatten/Patch.h"
+
+#include "mesh/MeshTopology.h"
+
+#include <unordered_map>
+
+namespace plush {
+
+int Patch::eulerCharacteristic() const {
+  const MeshTopology topo = buildTopology(mesh);
+  return mesh.numVertices() - topo.numEdges() + mesh.numTriangles();
+}
+
+bool Patch::isDisk() const {
+  return !pinched && boundary.size() == 1 && eulerCharacteristic() == 1;
+}
+
+Patch extractPatch(const TriMesh& source, const std::vector<int>& faces) {
+  Patch patch;
+  std::unordered_map<int, int> local;
+  local.reserve(faces.size() * 2);
+  for (int f : faces) {
+    std::array<int, 3> t{};
+    for (int k = 0; k < 3; ++k) {
+      const int g = source.triangles[f][k];
+      auto [it, inserted] = local.emplace(g, patch.mesh.numVertices());
+      if (inserted) {
+        patch.mesh.positions.push_back(source.positions[g]);
+        patch.globalVertex.push_back(g);
+      }
+      t[k] = it->second;
+    }
+    patch.mesh.triangles.push_back(t);
+    patch.globalFace.push_back(f);
+  }
+  // Boundary halfedges: those whose opposite halfedge is in no triangle of the patch.
+  const int n = patch.mesh.numVertices();
+  std::unordered_map<long long, int> halfedges;  // (a, b) -> count
+  auto key = [n](int a, int b) { return static_cast<long long>(a) * n + b; };
+  for (const auto& t : patch.mesh.triangles)
+    for (int k = 0; k < 3; ++k) ++halfedges[key(t[k], t[(k + 1) % 3])];
+  std::vector<int> next(n, -1);
+  for (const auto& t : patch.mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (halfedges.count(key(b, a))) continue;
+      if (next[a] >= 0) patch.pinched = true;  // two boundary halfedges leave a
+      next[a] = b;
+    }
+  std::vector<char> visited(n, 0);
+  for (int start = 0; start < n; ++start) {
+    if (next[start] < 0 || visited[start]) continue;
+    std::vector<int> loop;
+    for (int v = start; v >= 0 && !visited[v]; v = next[v]) {
+      visited[v] = 1;
+      loop.push_back(v);
+    }
+    patch.boundary.push_back(std::move(loop));
+  }
+  return patch;
+}
+
+}  // namespace plush

@@ -1,0 +1,163 @@
+// Length-preserving flattening on pieces whose flat shape is known.
+#include "Shapes.h"
+#include "flatten/BoundaryFirstFlattening.h"
+#include "flatten/Distortion.h"
+#include "flatten/OverlapCheck.h"
+#include "flatten/Patch.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace plush;
+
+namespace {
+
+Patch facesWhere(const TriMesh& mesh, const std::function<bool(const Eigen::Vector3d&)>& keep) {
+  std::vector<int> faces;
+  for (int f = 0; f < mesh.numTriangles(); ++f) {
+    const auto& t = mesh.triangles[f];
+    if (keep((mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0)) faces.push_back(f);
+  }
+  return extractPatch(mesh, faces);
+}
+
+// An open tube of `nu` x `nv` quads, not closed around: a developable disk.
+TriMesh openTube(double radius, double height, int nu, int nv, double sweep) {
+  TriMesh m;
+  for (int i = 0; i <= nu; ++i)
+    for (int j = 0; j <= nv; ++j) {
+      const double a = sweep * i / nu;
+      m.positions.emplace_back(radius * std::cos(a), radius * std::sin(a), height * j / nv);
+    }
+  auto id = [&](int i, int j) { return i * (nv + 1) + j; };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+// Spherical cap of the unit sphere from the north pole down to polar angle
+// `maxPolar`, in latitude rings: its rim is an exact regular polygon.
+TriMesh sphericalCap(double maxPolar, int rings, int sectors) {
+  TriMesh m;
+  m.positions.emplace_back(0, 0, 1);
+  for (int i = 1; i <= rings; ++i) {
+    const double polar = maxPolar * i / rings;
+    for (int j = 0; j < sectors; ++j) {
+      const double a = 2 * M_PI * j / sectors;
+      m.positions.emplace_back(std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar));
+    }
+  }
+  auto id = [&](int ring, int j) { return 1 + (ring - 1) * sectors + (j % sectors); };
+  for (int j = 0; j < sectors; ++j) m.triangles.push_back({0, id(1, j), id(1, j + 1)});
+  for (int i = 1; i < rings; ++i)
+    for (int j = 0; j < sectors; ++j) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+Patch wholeMesh(const TriMesh& m) {
+  std::vector<int> f(m.numTriangles());
+  for (int i = 0; i < m.numTriangles(); ++i) f[i] = i;
+  return extractPatch(m, f);
+}
+
+std::vector<Eigen::Vector2d> outline(const Patch& p, const Flattening& f) {
+  std::vector<Eigen::Vector2d> o;
+  for (int v : p.boundary[0]) o.push_back(f.uv[v]);
+  return o;
+}
+
+}  // namespace
+
+TEST(Patch, HemisphereIsADiskAndSphereIsNot) {
+  const TriMesh sphere = shapes::icosphere(3);
+  const Patch half = facesWhere(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
+  EXPECT_TRUE(half.isDisk());
+  const Patch band = facesWhere(sphere, [](const Eigen::Vector3d& c) { return std::abs(c.z()) < 0.5; });
+  EXPECT_FALSE(band.isDisk());
+  EXPECT_EQ(band.boundary.size(), 2u);
+  std::vector<int> all(sphere.numTriangles());
+  for (int f = 0; f < sphere.numTriangles(); ++f) all[f] = f;
+  EXPECT_TRUE(extractPatch(sphere, all).boundary.empty());
+}
+
+TEST(Flatten, DevelopableTubeUnrollsIsometrically) {
+  const double r = 1.0, h = 2.0, sweep = 1.5 * M_PI;
+  const TriMesh tube = openTube(r, h, 60, 20, sweep);
+  const Patch p = extractPatch(tube, [&] {
+    std::vector<int> f(tube.numTriangles());
+    for (int i = 0; i < tube.numTriangles(); ++i) f[i] = i;
+    return f;
+  }());
+  ASSERT_TRUE(p.isDisk());
+  const Flattening flat = flattenLengthPreserving(p.mesh, p.boundary[0]);
+  EXPECT_LT(flat.maxBoundaryLengthChange, 1e-9);
+  const FlatteningQuality q = measureFlattening(p.mesh, flat.uv);
+  EXPECT_EQ(q.flippedTriangles, 0);
+  EXPECT_LT(q.areaChange, 1e-9);
+  // Every edge keeps its length: an isometry.
+  for (const auto& t : p.mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      const double l3 = (p.mesh.positions[a] - p.mesh.positions[b]).norm();
+      ASSERT_NEAR((flat.uv[a] - flat.uv[b]).norm(), l3, 1e-9 * (1 + l3));
+    }
+  EXPECT_TRUE(isSimplePolygon(outline(p, flat)));
+  EXPECT_GT(signedArea(outline(p, flat)), 0.0);
+}
+
+TEST(Flatten, HemisphereBecomesTheStereographicDisk) {
+  // With boundary lengths kept, the conformal flattening of a hemisphere is
+  // its stereographic projection: the unit disk, area pi, rim a unit circle.
+  const Patch p = wholeMesh(sphericalCap(M_PI / 2, 40, 120));
+  ASSERT_TRUE(p.isDisk());
+  const Flattening flat = flattenLengthPreserving(p.mesh, p.boundary[0]);
+  const FlatteningQuality q = measureFlattening(p.mesh, flat.uv);
+  EXPECT_EQ(q.flippedTriangles, 0);
+  EXPECT_TRUE(isSimplePolygon(outline(p, flat)));
+  EXPECT_LT(flat.maxBoundaryLengthChange, 0.005);
+  EXPECT_NEAR(q.area2d, M_PI, 0.01 * M_PI);
+  EXPECT_NEAR(q.areaChange, 0.5, 0.01);
+  const auto o = outline(p, flat);
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const auto& x : o) centre += x / static_cast<double>(o.size());
+  for (const auto& x : o) ASSERT_NEAR((x - centre).norm(), 1.0, 0.01);
+}
+
+TEST(Flatten, ShallowCapHasTheAreaChangeOfItsStereographicDisk) {
+  // A cap of polar angle t on the unit sphere has area 2 pi (1 - cos t); the
+  // flat disk with its rim's length, pi sin^2 t.
+  const double t = 0.45;
+  const Patch p = wholeMesh(sphericalCap(t, 30, 90));
+  const Flattening flat = flattenLengthPreserving(p.mesh, p.boundary[0]);
+  const FlatteningQuality q = measureFlattening(p.mesh, flat.uv);
+  EXPECT_EQ(q.flippedTriangles, 0);
+  const double expected = 1.0 - std::sin(t) * std::sin(t) / (2 * (1 - std::cos(t)));
+  EXPECT_NEAR(q.areaChange, expected, 0.005) << "expected " << expected;
+}
+
+TEST(Flatten, JaggedHemisphereOfAnIcosphereFlattensWithoutFlips) {
+  const TriMesh sphere = shapes::icosphere(4);
+  const Patch p = facesWhere(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
+  ASSERT_TRUE(p.isDisk());
+  const Flattening flat = flattenLengthPreserving(p.mesh, p.boundary[0]);
+  EXPECT_EQ(measureFlattening(p.mesh, flat.uv).flippedTriangles, 0);
+  EXPECT_TRUE(isSimplePolygon(outline(p, flat)));
+  EXPECT_LT(flat.maxBoundaryLengthChange, 0.01);
+}
+
+TEST(OverlapCheck, SimpleAndCrossingPolygons) {
+  const std::vector<Eigen::Vector2d> square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const std::vector<Eigen::Vector2d> bowtie{{0, 0}, {1, 1}, {1, 0}, {0, 1}};
+  const std::vector<Eigen::Vector2d> spike{{0, 0}, {2, 0}, {1, 0}, {1, 1}};
+  EXPECT_TRUE(isSimplePolygon(square));
+  EXPECT_FALSE(isSimplePolygon(bowtie));
+  EXPECT_FALSE(isSimplePolygon(spike));
+  EXPECT_NEAR(signedArea(square), 1.0, 1e-15);
+}
