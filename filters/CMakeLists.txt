@@ -8,6 +8,7 @@ add_library(plushfilters STATIC
   vtkPlushConformalFactor.cxx
   vtkPlushSkeleton.cxx
   vtkPlushEdgeWeights.cxx
+  PatternExport.cxx
   PlushPipeline.cxx
 )
 target_include_directories(plushfilters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

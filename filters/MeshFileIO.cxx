@@ -103,7 +103,8 @@ TriMesh readMeshFile(const std::string& path) {
 }
 
 void writePolyDataFiles(const std::string& directory,
-                        const std::vector<std::pair<std::string, vtkPolyData*>>& files) {
+                        const std::vector<std::pair<std::string, vtkPolyData*>>& files,
+                        const std::vector<std::pair<std::string, std::string>>& textFiles) {
   fs::create_directories(directory);
   std::vector<std::pair<fs::path, fs::path>> written;  // temporary, final
   auto discard = [&] {
@@ -120,6 +121,18 @@ void writePolyDataFiles(const std::string& directory,
     writer->SetDataModeToAppended();
     writer->SetCompressorTypeToZLib();
     if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
+      discard();
+      throw std::runtime_error("cannot write " + final.string());
+    }
+  }
+  for (const auto& [name, text] : textFiles) {
+    const fs::path final = fs::path(directory) / name;
+    const fs::path tmp = fs::path(directory) / ("." + name + ".partial");
+    written.push_back({tmp, final});
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
       discard();
       throw std::runtime_error("cannot write " + final.string());
     }

@@ -21,11 +21,12 @@ TriMesh readMeshFile(const std::string& path);
 /// File extensions readMeshFile understands, lower case without the dot.
 const std::vector<std::string>& supportedMeshExtensions();
 
-/// Writes each (file name, data) into `directory` (created when missing):
+/// Writes each (file name, data) and each (file name, text) into `directory` (created when missing):
 /// every file goes to a temporary name first and all are renamed only when
 /// all were written, so a failure leaves no partial output. Throws
 /// std::runtime_error naming the file that could not be written.
 void writePolyDataFiles(const std::string& directory,
-                        const std::vector<std::pair<std::string, vtkPolyData*>>& files);
+                        const std::vector<std::pair<std::string, vtkPolyData*>>& files,
+                        const std::vector<std::pair<std::string, std::string>>& textFiles = {});
 
 }  // namespace plush

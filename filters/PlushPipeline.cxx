@@ -1,6 +1,8 @@
 #include "PlushPipeline.h"
 
 #include "MeshFileIO.h"
+#include "PatternExport.h"
+#include "pattern/PatternJson.h"
 #include "PolyDataConversion.h"
 #include "mesh/Errors.h"
 #include "vtkPlushConformalFactor.h"
@@ -10,11 +12,15 @@
 #include "vtkPlushSkeleton.h"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
 #include <vtkCommand.h>
 #include <vtkFieldData.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
@@ -130,6 +136,51 @@ std::vector<std::pair<std::string, double>> PlushPipeline::stageSeconds() const 
   for (vtkPlushAlgorithm* stage : self->stages())
     out.push_back({kStageNames[i++], stage->GetLastExecutionSeconds()});
   return out;
+}
+
+PatternResult PlushPipeline::makePattern() {
+  vtkPolyData* prepared = preparedMesh();
+  if (prepared->GetNumberOfPoints() == 0) throw SolverFailure("makePattern: run update() first");
+  const TriMesh mesh = toTriMesh(prepared);
+  PatternRequest request;
+  request.mesh = &mesh;
+  vtkDataArray* center = prepared->GetFieldData()->GetArray("NormalizeCenter");
+  vtkDataArray* scale = prepared->GetFieldData()->GetArray("NormalizeScale");
+  if (center && scale) {
+    request.transform.center = Eigen::Vector3d(center->GetComponent(0, 0), center->GetComponent(0, 1), center->GetComponent(0, 2));
+    request.transform.scale = scale->GetTuple1(0);
+  }
+  vtkDataArray* w = edges()->GetCellData()->GetArray("W");
+  request.w.resize(w->GetNumberOfTuples());
+  for (vtkIdType e = 0; e < w->GetNumberOfTuples(); ++e) request.w[e] = w->GetTuple1(e);
+  vtkDataArray* extreme = extremePoints()->GetPointData()->GetArray("MeshVertex");
+  for (vtkIdType i = 0; extreme && i < extreme->GetNumberOfTuples(); ++i)
+    request.extremePoints.push_back(static_cast<int>(extreme->GetTuple1(i)));
+  request.meshName = inputName_;
+  request.inputVertices = checkReport().vertices;
+  for (int f : mesh.sourceFace) request.inputFaces = std::max(request.inputFaces, f + 1);
+  request.removal.maxAreaChange = parameters_.h;
+  request.layout.targetSizeMm = parameters_.sizeMm;
+  request.layout.fabricWidthMm = parameters_.fabricWidthMm;
+  if (progress_) progress_("seams");
+  PatternResult result = plush::makePattern(request);
+  result.pattern.parameters = {{"alpha", parameters_.alpha}, {"beta", parameters_.beta}, {"gamma", parameters_.gamma},
+                               {"h", parameters_.h},         {"size_mm", parameters_.sizeMm}};
+  for (const auto& [stage, t] : stageSeconds()) result.pattern.seconds[stage] = t;
+  return result;
+}
+
+void PlushPipeline::writePattern(const std::string& directory, const PatternResult& result, bool timings) {
+  Pattern pattern = result.pattern;
+  if (!timings) pattern.seconds.clear();
+  const auto seams = seamLines(preparedMesh(), result.finalKinds);
+  const auto candidates = seamLines(preparedMesh(), result.candidateKinds);
+  const auto pieces = piecesOnMesh(fields(), pattern);
+  const auto flat = placedPieces(pattern);
+  writePolyDataFiles(directory,
+                     {{"seams.vtp", seams}, {"seam_candidates.vtp", candidates}, {"pieces.vtp", pieces},
+                      {"pieces2d.vtp", flat}},
+                     {{"pattern.json", patternToJson(pattern)}});
 }
 
 void PlushPipeline::setProgressCallback(std::function<void(const std::string&)> callback) {

@@ -11,6 +11,7 @@
 
 #include "Parameters.h"
 #include "mesh/MeshCheck.h"
+#include "pattern/MakePattern.h"
 
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
@@ -73,6 +74,16 @@ class PlushPipeline {
   /// `directory`, all or none (see writePolyDataFiles). fields.vtp carries the
   /// parameters as JSON in the field array PlushParameters. Call update() first.
   void writeFields(const std::string& directory);
+
+  /// Seams, pieces and the flat pattern from the current fields (call
+  /// update() first): seam candidates, greedy removal, flattening, layout.
+  /// Throws SolverFailure. (Not yet VTK filters: one core call for now.)
+  PatternResult makePattern();
+
+  /// Writes pattern.json, seams.vtp, seam_candidates.vtp, pieces.vtp and
+  /// pieces2d.vtp into `directory`, all or none. `timings`: keep the per-stage
+  /// seconds in pattern.json (they make two runs differ byte for byte).
+  void writePattern(const std::string& directory, const PatternResult& result, bool timings);
 
   /// Seconds of each stage's last execution, in pipeline order ("read" first).
   std::vector<std::pair<std::string, double>> stageSeconds() const;

@@ -35,7 +35,18 @@ add_library(plushcore STATIC
   flatten/BoundaryFirstFlattening.cpp
   flatten/Distortion.cpp
   flatten/OverlapCheck.cpp
+  seams/SeamGraph.cpp
+  seams/Pieces.cpp
+  seams/ShortestPaths.cpp
+  seams/SeamCandidates.cpp
+  seams/SeamRemoval.cpp
+  pattern/JointClosing.cpp
+  pattern/AssemblePattern.cpp
+  pattern/Layout.cpp
+  pattern/PatternJson.cpp
+  pattern/MakePattern.cpp
 )
 target_include_directories(plushcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(plushcore PUBLIC Eigen3::Eigen plushcore_cgal PRIVATE nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(plushcore PUBLIC Eigen3::Eigen plushcore_cgal Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
 set_target_properties(plushcore plushcore_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)

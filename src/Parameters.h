@@ -21,6 +21,10 @@ struct Parameters {
   double alpha = 0.3;
   double beta = 0.3;
   double gamma = 0.8;
+  // Seam removal and pattern
+  double h = 0.05;                      // largest area change |A2D - A3D| / A3D of a piece
+  double sizeMm = 300.0;                // largest extent of the sewn toy
+  double fabricWidthMm = 1100.0;
 };
 
 /// Parameters as a JSON object text (keys as in params.json: "alpha", "fill_holes", ...).

@@ -4,98 +4,98 @@
 #include "mesh/Errors.h"
 
 #include <Eigen/Dense>
-#include <Eigen/SparseCholesky>
 
 #include <cmath>
 
 namespace plush {
-namespace {
 
-// Splits A into the interior-interior and boundary-interior blocks.
-void splitBlocks(const SparseMatrix& a, const std::vector<int>& interiorIndex,
-                 const std::vector<int>& boundaryIndex, int ni, int nb, SparseMatrix& aII,
-                 SparseMatrix& aBI) {
+FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>& loop)
+    : disk_(disk), loop_(loop) {
+  const int n = disk.numVertices();
+  const int nb = static_cast<int>(loop.size());
+  if (nb < 3) throw InvalidInput("flattening: the boundary loop has fewer than 3 vertices");
+  std::vector<int> boundaryIndex(n, -1);
+  interiorIndex_.assign(n, -1);
+  for (int k = 0; k < nb; ++k) boundaryIndex[loop[k]] = k;
+  for (int v = 0; v < n; ++v)
+    if (boundaryIndex[v] < 0) interiorIndex_[v] = interiorCount_++;
+  const int ni = interiorCount_;
+
+  // Blocks A_II and A_BI of the cotangent stiffness.
+  const SparseMatrix a = cotanStiffness(disk);
   std::vector<Eigen::Triplet<double>> ii, bi;
   for (int col = 0; col < a.outerSize(); ++col)
     for (SparseMatrix::InnerIterator it(a, col); it; ++it) {
       const int r = static_cast<int>(it.row()), c = static_cast<int>(it.col());
-      if (interiorIndex[c] < 0) continue;
-      if (interiorIndex[r] >= 0) ii.emplace_back(interiorIndex[r], interiorIndex[c], it.value());
-      else bi.emplace_back(boundaryIndex[r], interiorIndex[c], it.value());
+      if (interiorIndex_[c] < 0) continue;
+      if (interiorIndex_[r] >= 0) ii.emplace_back(interiorIndex_[r], interiorIndex_[c], it.value());
+      else bi.emplace_back(boundaryIndex[r], interiorIndex_[c], it.value());
     }
-  aII.resize(ni, ni);
+  SparseMatrix aII(ni, ni);
   aII.setFromTriplets(ii.begin(), ii.end());
-  aBI.resize(nb, ni);
-  aBI.setFromTriplets(bi.begin(), bi.end());
-}
+  aBI_.resize(nb, ni);
+  aBI_.setFromTriplets(bi.begin(), bi.end());
 
-}  // namespace
-
-Flattening flattenLengthPreserving(const TriMesh& disk, const std::vector<int>& loop) {
-  const int n = disk.numVertices();
-  const int nb = static_cast<int>(loop.size());
-  if (nb < 3) throw InvalidInput("flattening: the boundary loop has fewer than 3 vertices");
-  std::vector<int> boundaryIndex(n, -1), interiorIndex(n, -1);
-  for (int k = 0; k < nb; ++k) boundaryIndex[loop[k]] = k;
-  int ni = 0;
-  for (int v = 0; v < n; ++v)
-    if (boundaryIndex[v] < 0) interiorIndex[v] = ni++;
-
-  const SparseMatrix a = cotanStiffness(disk);
   const Eigen::VectorXd deficit = angleDeficits(disk);  // 2 pi - sum of angles
-  SparseMatrix aII, aBI;
-  splitBlocks(a, interiorIndex, boundaryIndex, ni, nb, aII, aBI);
-
-  Eigen::SimplicialLDLT<SparseMatrix> solver;
-  Eigen::VectorXd uI = Eigen::VectorXd::Zero(ni);
+  Eigen::VectorXd h = Eigen::VectorXd::Zero(nb);
   if (ni > 0) {
-    solver.compute(aII);
-    if (solver.info() != Eigen::Success) throw SolverFailure("flattening: the Laplacian could not be factorised");
+    solver_.compute(aII);
+    if (solver_.info() != Eigen::Success) throw SolverFailure("flattening: the Laplacian could not be factorised");
     Eigen::VectorXd omega(ni);
     for (int v = 0; v < n; ++v)
-      if (interiorIndex[v] >= 0) omega[interiorIndex[v]] = deficit[v];
-    uI = solver.solve(-omega);
+      if (interiorIndex_[v] >= 0) omega[interiorIndex_[v]] = deficit[v];
+    const Eigen::VectorXd uI = solver_.solve(-omega);
+    // Normal derivative of u at the boundary (u_B = 0).
+    h = aBI_ * uI;
   }
-  // Boundary turning angles: geodesic curvature k = pi - sum of angles, plus
-  // the normal derivative of u (with u_B = 0).
-  const Eigen::VectorXd h = ni > 0 ? Eigen::VectorXd(aBI * uI) : Eigen::VectorXd::Zero(nb);
-  Eigen::VectorXd length(nb);
-  for (int k = 0; k < nb; ++k) length[k] = (disk.positions[loop[(k + 1) % nb]] - disk.positions[loop[k]]).norm();
-
-  // Edge k runs from loop[k] to loop[k+1]; it turns at loop[k] from edge k-1.
-  Eigen::MatrixXd tangent(2, nb);
+  length_.resize(nb);
+  for (int k = 0; k < nb; ++k) length_[k] = (disk.positions[loop[(k + 1) % nb]] - disk.positions[loop[k]]).norm();
+  // Edge k turns at loop[k] from edge k-1 by the geodesic curvature
+  // pi - (sum of angles) plus the normal derivative.
+  tangent_.resize(2, nb);
   double angle = 0.0;
   for (int k = 0; k < nb; ++k) {
     if (k > 0) angle += (deficit[loop[k]] - M_PI) + h[k];
-    tangent(0, k) = std::cos(angle);
-    tangent(1, k) = std::sin(angle);
+    tangent_(0, k) = std::cos(angle);
+    tangent_(1, k) = std::sin(angle);
   }
-  // Closing: the smallest change of lengths, weighted by 1/l, with sum l T = 0.
-  const Eigen::MatrixXd nInv = length.asDiagonal();
-  const Eigen::Matrix2d gram = tangent * nInv * tangent.transpose();
-  const Eigen::Vector2d gap = tangent * length;
-  const Eigen::VectorXd closed = length - nInv * tangent.transpose() * gram.ldlt().solve(gap);
+}
 
+Flattening FlatteningProblem::extend(const Eigen::VectorXd& lengths) const {
+  const int n = disk_.numVertices();
+  const int nb = static_cast<int>(loop_.size());
   Flattening out;
   out.uv.assign(n, Eigen::Vector2d::Zero());
   Eigen::Vector2d p = Eigen::Vector2d::Zero();
   for (int k = 0; k < nb; ++k) {
-    if (!(closed[k] > 0)) throw SolverFailure("flattening: closing the boundary needs a non-positive edge length");
-    out.maxBoundaryLengthChange = std::max(out.maxBoundaryLengthChange, std::abs(closed[k] - length[k]) / length[k]);
-    out.uv[loop[k]] = p;
-    p += closed[k] * tangent.col(k);
+    if (!(lengths[k] > 0)) throw SolverFailure("flattening: closing the boundary needs a non-positive edge length");
+    out.maxBoundaryLengthChange = std::max(out.maxBoundaryLengthChange, std::abs(lengths[k] - length_[k]) / length_[k]);
+    out.uv[loop_[k]] = p;
+    p += lengths[k] * tangent_.col(k);
   }
-  if (ni > 0) {
+  if (interiorCount_ > 0) {
     Eigen::MatrixXd xB(nb, 2);
-    for (int k = 0; k < nb; ++k) xB.row(k) = out.uv[loop[k]].transpose();
-    const Eigen::MatrixXd rhs = -(SparseMatrix(aBI.transpose()) * xB);
-    const Eigen::MatrixXd xI = solver.solve(rhs);
-    if (solver.info() != Eigen::Success || !xI.allFinite())
+    for (int k = 0; k < nb; ++k) xB.row(k) = out.uv[loop_[k]].transpose();
+    const Eigen::MatrixXd rhs = -(SparseMatrix(aBI_.transpose()) * xB);
+    const Eigen::MatrixXd xI = solver_.solve(rhs);
+    if (solver_.info() != Eigen::Success || !xI.allFinite())
       throw SolverFailure("flattening: the harmonic extension failed");
     for (int v = 0; v < n; ++v)
-      if (interiorIndex[v] >= 0) out.uv[v] = xI.row(interiorIndex[v]).transpose();
+      if (interiorIndex_[v] >= 0) out.uv[v] = xI.row(interiorIndex_[v]).transpose();
   }
   return out;
+}
+
+Eigen::VectorXd closeCurve(const Eigen::VectorXd& lengths, const Eigen::MatrixXd& tangents) {
+  const Eigen::MatrixXd nInv = lengths.asDiagonal();
+  const Eigen::Matrix2d gram = tangents * nInv * tangents.transpose();
+  const Eigen::Vector2d gap = tangents * lengths;
+  return lengths - nInv * tangents.transpose() * gram.ldlt().solve(gap);
+}
+
+Flattening flattenLengthPreserving(const TriMesh& disk, const std::vector<int>& loop) {
+  const FlatteningProblem problem(disk, loop);
+  return problem.extend(closeCurve(problem.boundaryLengths(), problem.boundaryTangents()));
 }
 
 }  // namespace plush

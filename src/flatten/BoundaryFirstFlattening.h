@@ -10,13 +10,16 @@
 // length-weighted change of its edge lengths; the interior is the harmonic
 // extension of the boundary (the coordinates of a conformal map are harmonic).
 //
-// Input: a disk mesh (Patch::isDisk) and its boundary loop, counter-clockwise.
-// Output: one 2D position per vertex, triangles counter-clockwise.
+// Closing one piece on its own changes its boundary lengths a little (0.5 %
+// on a hemisphere), so the two sides of a seam could drift apart; the pattern
+// closes all pieces together instead, with one length per seam edge
+// (pattern/JointClosing.h), and then calls FlatteningProblem::extend.
 #pragma once
 
 #include "mesh/TriMesh.h"
 
 #include <Eigen/Core>
+#include <Eigen/SparseCholesky>
 
 #include <vector>
 
@@ -28,9 +31,41 @@ struct Flattening {
   double maxBoundaryLengthChange = 0.0;
 };
 
-/// Throws SolverFailure when the factorisation fails or the closed curve
-/// would need a non-positive edge length. Throws InvalidInput when the loop
-/// has fewer than 3 vertices.
+/// One disk, factorised once: its boundary's flat turning, then any closed
+/// boundary lengths extended to the interior.
+class FlatteningProblem {
+ public:
+  /// Input: a disk mesh (Patch::isDisk) and its boundary loop, counter-clockwise.
+  /// Throws InvalidInput for a loop of fewer than 3 vertices, SolverFailure
+  /// when the factorisation fails.
+  FlatteningProblem(const TriMesh& disk, const std::vector<int>& boundaryLoop);
+
+  /// 3D length of boundary edge k (loop[k] to loop[k+1]).
+  const Eigen::VectorXd& boundaryLengths() const { return length_; }
+  /// Unit direction of boundary edge k in the plane (edge 0 along +x).
+  const Eigen::MatrixXd& boundaryTangents() const { return tangent_; }
+
+  /// Lays the boundary edges with the given lengths along the tangents
+  /// (they should close: sum l_k T_k = 0; any gap is left at the last edge)
+  /// and extends harmonically inside. Throws SolverFailure on a non-positive length.
+  Flattening extend(const Eigen::VectorXd& lengths) const;
+
+ private:
+  const TriMesh& disk_;
+  std::vector<int> loop_;
+  std::vector<int> interiorIndex_;
+  Eigen::SparseMatrix<double> aBI_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
+  int interiorCount_ = 0;
+  Eigen::VectorXd length_;
+  Eigen::MatrixXd tangent_;  // 2 x boundary edges
+};
+
+/// The smallest change of `lengths`, weighted by 1 / length, that closes the
+/// curve: sum_k l_k T_k = 0 (T: 2 x n tangents).
+Eigen::VectorXd closeCurve(const Eigen::VectorXd& lengths, const Eigen::MatrixXd& tangents);
+
+/// One piece on its own: FlatteningProblem + closeCurve + extend.
 Flattening flattenLengthPreserving(const TriMesh& disk, const std::vector<int>& boundaryLoop);
 
 }  // namespace plush

@@ -20,7 +20,9 @@ FlatteningQuality measureFlattening(const TriMesh& mesh, const std::vector<Eigen
     q.area3d += a3;
     q.area2d += a2;
     q.triangleAreaRatio[f] = a3 > 0 ? a2 / a3 : 0.0;
+    q.meanAreaDistortion += a3 * std::abs(q.triangleAreaRatio[f] - 1.0);
   }
+  if (q.area3d > 0) q.meanAreaDistortion /= q.area3d;
   q.areaChange = q.area3d > 0 ? std::abs(q.area2d - q.area3d) / q.area3d : 0.0;
   return q;
 }

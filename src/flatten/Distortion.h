@@ -12,6 +12,9 @@ namespace plush {
 struct FlatteningQuality {
   double area3d = 0.0, area2d = 0.0;
   double areaChange = 0.0;       // |A2D - A3D| / A3D
+  /// Area-weighted mean of |A2D/A3D - 1| over triangles: unlike areaChange,
+  /// stretch in one place cannot hide shrinkage in another.
+  double meanAreaDistortion = 0.0;
   int flippedTriangles = 0;      // signed 2D area <= 0
   std::vector<double> triangleAreaRatio;  // A2D / A3D per triangle (AreaDistortion)
 };

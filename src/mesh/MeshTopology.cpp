@@ -31,10 +31,14 @@ MeshTopology buildTopology(const TriMesh& mesh) {
       topo.vertexFaces[t[k]].push_back(f);
     }
   }
-  for (const auto& e : topo.edges) {
+  topo.vertexEdges.assign(nv, {});
+  for (int i = 0; i < topo.numEdges(); ++i) {
+    const auto& e = topo.edges[i];
     if (e[0] == e[1]) continue;
     topo.vertexNeighbours[e[0]].push_back(e[1]);
     topo.vertexNeighbours[e[1]].push_back(e[0]);
+    topo.vertexEdges[e[0]].push_back(i);
+    topo.vertexEdges[e[1]].push_back(i);
   }
   for (auto& n : topo.vertexNeighbours) std::sort(n.begin(), n.end());
   return topo;

@@ -15,6 +15,7 @@ struct MeshTopology {
   std::vector<std::array<int, 3>> faceEdges;    // edge index of (v0v1, v1v2, v2v0)
   std::vector<std::vector<int>> vertexNeighbours;  // 1-ring, sorted
   std::vector<std::vector<int>> vertexFaces;    // faces incident to each vertex
+  std::vector<std::vector<int>> vertexEdges;    // edges incident to each vertex
 
   int numEdges() const { return static_cast<int>(edges.size()); }
 };

@@ -1,6 +1,7 @@
 // plushlab: the command-line program.
 //   plushlab info MESH               the input check report
 //   plushlab fields MESH -o DIR      the weight fields as VTK files
+//   plushlab pattern MESH -o DIR     seams, pieces and the flat pattern (pattern.json)
 //   plushlab params                  the default parameters as params.json
 // Exit codes (DESIGN.md section 7): 0 done, 1 bad input, 2 bad arguments, 3 internal failure.
 #include "MeshFileIO.h"
@@ -60,6 +61,16 @@ struct ParameterOptions {
         ->default_val(d.boneSmoothing)->check(CLI::Range(1e-4, 1.0));
   }
 
+  void addPatternOptionsTo(CLI::App* cmd) {
+    const plush::Parameters d;
+    cmd->add_option("--h", values.h, "largest area change of a flattened piece, |A2D - A3D| / A3D")
+        ->default_val(d.h)->check(CLI::Range(1e-3, 0.5));
+    cmd->add_option("--size", values.sizeMm, "largest extent of the sewn toy in mm")
+        ->default_val(d.sizeMm)->check(CLI::Range(10.0, 10000.0));
+    cmd->add_option("--fabric-width", values.fabricWidthMm, "fabric width in mm for placing the pieces")
+        ->default_val(d.fabricWidthMm)->check(CLI::Range(100.0, 10000.0));
+  }
+
   // params.json first, then every option the user typed on top of it.
   plush::Parameters resolve(CLI::App* cmd) const {
     plush::Parameters p;
@@ -73,6 +84,9 @@ struct ParameterOptions {
     if (given("--extreme-threshold")) p.extremeMinMagnitude = values.extremeMinMagnitude;
     if (given("--bone-tolerance")) p.boneTolerance = values.boneTolerance;
     if (given("--bone-smoothing")) p.boneSmoothing = values.boneSmoothing;
+    if (given("--h")) p.h = values.h;
+    if (given("--size")) p.sizeMm = values.sizeMm;
+    if (given("--fabric-width")) p.fabricWidthMm = values.fabricWidthMm;
     return p;
   }
 };
@@ -110,6 +124,33 @@ int runFields(const std::string& mesh, const std::string& outDir, const plush::P
   return kDone;
 }
 
+int runPattern(const std::string& mesh, const std::string& outDir, const plush::Parameters& params,
+               bool quiet, bool timings) {
+  const auto start = std::chrono::steady_clock::now();
+  plush::PlushPipeline pipeline;
+  pipeline.setParameters(params);
+  if (!quiet)
+    pipeline.setProgressCallback([](const std::string& stage) { std::cerr << "  " << stage << "...\n"; });
+  if (!quiet) std::cerr << "plushlab: reading " << mesh << "\n";
+  pipeline.setInputFile(mesh);
+  pipeline.update();
+  const plush::PatternResult result = pipeline.makePattern();
+  pipeline.writePattern(outDir, result, timings);
+  if (!quiet) {
+    const plush::Pattern& p = result.pattern;
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cerr << "plushlab: wrote pattern.json, seams.vtp, seam_candidates.vtp, pieces.vtp, pieces2d.vtp to "
+              << outDir << "\n";
+    std::cerr << "  pieces " << p.pieces.size() << ", seams " << p.seams.size() << ", seam length "
+              << std::fixed << std::setprecision(0) << p.seamLengthMm << " mm, largest area change "
+              << std::setprecision(3) << p.maxAreaChange << ", largest seam mismatch " << p.maxSeamMismatch << "\n";
+    for (const auto& [stage, seconds] : p.seconds)
+      std::cerr << "  " << std::setw(18) << std::left << stage << seconds << " s\n";
+    std::cerr << "  " << std::setw(18) << std::left << "total" << total << " s\n";
+  }
+  return kDone;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -133,6 +174,16 @@ int main(int argc, char** argv) {
   ParameterOptions parameterOptions;
   parameterOptions.addTo(fields);
 
+  CLI::App* pattern = app.add_subcommand("pattern", "place seams, cut and flatten the pieces, write pattern.json");
+  pattern->add_option("MESH", mesh, "mesh file (.off .obj .ply .stl .vtp .vtk)")->required();
+  pattern->add_option("-o,--output", outDir, "output directory (created when missing)")->required();
+  pattern->add_flag("-q,--quiet", quiet, "print nothing but errors");
+  bool noTimings = false;
+  pattern->add_flag("--no-timings", noTimings, "leave the per-stage seconds out of pattern.json (byte-identical runs)");
+  ParameterOptions patternParameters;
+  patternParameters.addTo(pattern);
+  patternParameters.addPatternOptionsTo(pattern);
+
   app.add_subcommand("params", "print the default parameters as params.json");
 
   try {
@@ -146,6 +197,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("info")) return runInfo(mesh, !noSelfIntersections, infoFillHoles);
     if (app.got_subcommand("fields"))
       return runFields(mesh, outDir, parameterOptions.resolve(fields), quiet);
+    if (app.got_subcommand("pattern"))
+      return runPattern(mesh, outDir, patternParameters.resolve(pattern), quiet, !noTimings);
     std::cout << plush::parametersToJson(plush::Parameters{}) << "\n";
     return kDone;
   } catch (const plush::InvalidInput& e) {

@@ -2,6 +2,7 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkGlyph3D.h>
 #include <vtkLookupTable.h>
@@ -82,6 +83,8 @@ vtkSmartPointer<vtkRenderer> makeFieldView(vtkPolyData* mesh, vtkPolyData* extre
   vtkNew<vtkPolyDataMapper> meshMapper;
   meshMapper->SetInputData(mesh);
   vtkDataArray* field = options.array.empty() ? nullptr : mesh->GetPointData()->GetArray(options.array.c_str());
+  const bool onCells = !field && !options.array.empty() && mesh->GetCellData()->GetArray(options.array.c_str());
+  if (onCells) field = mesh->GetCellData()->GetArray(options.array.c_str());
   if (field) {
     double range[2];
     percentileRange(field, options.clampOutliers, range);
@@ -91,7 +94,8 @@ vtkSmartPointer<vtkRenderer> makeFieldView(vtkPolyData* mesh, vtkPolyData* extre
     lut->SetRange(range);
     lut->Build();
     meshMapper->SetLookupTable(lut);
-    meshMapper->SetScalarModeToUsePointFieldData();
+    if (onCells) meshMapper->SetScalarModeToUseCellFieldData();
+    else meshMapper->SetScalarModeToUsePointFieldData();
     meshMapper->SelectColorArray(options.array.c_str());
     meshMapper->SetScalarRange(range);
     meshMapper->ScalarVisibilityOn();

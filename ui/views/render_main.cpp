@@ -10,6 +10,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkWindowToImageFilter.h>
+#include <vtkPolyDataReader.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <filesystem>
@@ -20,11 +21,18 @@ namespace {
 vtkSmartPointer<vtkPolyData> readVtp(const std::string& path) {
   if (path.empty()) return nullptr;
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": cannot open file");
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
   auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->ShallowCopy(reader->GetOutput());
+  if (std::filesystem::path(path).extension() == ".vtk") {
+    vtkNew<vtkPolyDataReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    out->ShallowCopy(reader->GetOutput());
+  } else {
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    out->ShallowCopy(reader->GetOutput());
+  }
   if (out->GetNumberOfPoints() == 0) throw std::runtime_error(path + ": no points");
   return out;
 }
@@ -37,10 +45,10 @@ int main(int argc, char** argv) {
   plush::CameraAxes axes;
   plush::FieldViewOptions options;
   int width = 1000, height = 800;
-  app.add_option("MESH", meshPath, "fields.vtp (or any .vtp mesh)")->required();
-  app.add_option("--array", options.array, "point array to colour by");
+  app.add_option("MESH", meshPath, "fields.vtp (or any .vtp or legacy .vtk mesh)")->required();
+  app.add_option("--array", options.array, "point or cell array to colour by");
   app.add_option("--extreme-points", extremePath, "extreme_points.vtp to overlay");
-  app.add_option("--skeleton", skeletonPath, "skeleton.vtp to overlay");
+  app.add_option("--skeleton", skeletonPath, "skeleton.vtp (or any lines, e.g. seams.vtp) to overlay");
   app.add_option("-o,--output", outPath, "PNG file to write")->required();
   app.add_option("--width", width, "image width in pixels")->check(CLI::Range(64, 8192));
   app.add_option("--height", height, "image height in pixels")->check(CLI::Range(64, 8192));

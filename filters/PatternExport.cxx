@@ -1,0 +1,98 @@
+#include "PatternExport.h"
+
+#include "PolyDataConversion.h"
+
+#include <Eigen/Geometry>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+#include <unordered_map>
+
+namespace plush {
+
+vtkSmartPointer<vtkPolyData> seamLines(vtkPolyData* mesh, const std::vector<std::uint8_t>& kinds) {
+  const MeshTopology topo = buildTopology(toTriMesh(mesh));
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(mesh->GetPoints());
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> type;
+  type->SetName("SeamType");
+  for (int e = 0; e < topo.numEdges(); ++e) {
+    if (!kinds[e]) continue;
+    const vtkIdType ids[2] = {topo.edges[e][0], topo.edges[e][1]};
+    lines->InsertNextCell(2, ids);
+    type->InsertNextValue(kinds[e]);
+  }
+  out->SetLines(lines);
+  out->GetCellData()->AddArray(type);
+  return out;
+}
+
+vtkSmartPointer<vtkPolyData> piecesOnMesh(vtkPolyData* mesh, const Pattern& pattern) {
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(mesh);
+  // Pieces list input face ids; the prepared mesh's SourceFace maps back.
+  std::unordered_map<int, int> pieceOfSourceFace;
+  for (std::size_t p = 0; p < pattern.pieces.size(); ++p)
+    for (int f : pattern.pieces[p].faces) pieceOfSourceFace[f] = static_cast<int>(p);
+  vtkDataArray* source = mesh->GetCellData()->GetArray("SourceFace");
+  vtkNew<vtkIntArray> piece;
+  piece->SetName("PieceId");
+  piece->SetNumberOfValues(mesh->GetNumberOfCells());
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c) {
+    const int f = source ? static_cast<int>(source->GetTuple1(c)) : static_cast<int>(c);
+    auto it = pieceOfSourceFace.find(f);
+    piece->SetValue(c, it == pieceOfSourceFace.end() ? -1 : it->second);
+  }
+  out->GetCellData()->AddArray(piece);
+  return out;
+}
+
+vtkSmartPointer<vtkPolyData> placedPieces(const Pattern& pattern) {
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> tris;
+  vtkNew<vtkIntArray> pieceId, sourceVertex;
+  pieceId->SetName("PieceId");
+  sourceVertex->SetName("SourceVertex");
+  vtkNew<vtkDoubleArray> distortion;
+  distortion->SetName("AreaDistortion");
+  for (std::size_t p = 0; p < pattern.pieces.size(); ++p) {
+    const PatternPiece& piece = pattern.pieces[p];
+    const double a = piece.placement.rotationDeg * M_PI / 180.0;
+    const vtkIdType base = points->GetNumberOfPoints();
+    for (std::size_t v = 0; v < piece.vertices2d.size(); ++v) {
+      const Eigen::Vector2d& q = piece.vertices2d[v];
+      points->InsertNextPoint(std::cos(a) * q.x() - std::sin(a) * q.y() + piece.placement.x,
+                              std::sin(a) * q.x() + std::cos(a) * q.y() + piece.placement.y, 0.0);
+      sourceVertex->InsertNextValue(piece.vertexSource[v]);
+    }
+    for (const auto& t : piece.triangles) {
+      const vtkIdType ids[3] = {base + t[0], base + t[1], base + t[2]};
+      tris->InsertNextCell(3, ids);
+      pieceId->InsertNextValue(static_cast<int>(p));
+      const Eigen::Vector2d e1 = piece.vertices2d[t[1]] - piece.vertices2d[t[0]];
+      const Eigen::Vector2d e2 = piece.vertices2d[t[2]] - piece.vertices2d[t[0]];
+      const double a2 = 0.5 * (e1.x() * e2.y() - e1.y() * e2.x());
+      const double a3 = 0.5 * (piece.vertices3d[t[1]] - piece.vertices3d[t[0]])
+                                  .cross(piece.vertices3d[t[2]] - piece.vertices3d[t[0]])
+                                  .norm();
+      distortion->InsertNextValue(a3 > 0 ? a2 / a3 : 0.0);
+    }
+  }
+  out->SetPoints(points);
+  out->SetPolys(tris);
+  out->GetCellData()->AddArray(pieceId);
+  out->GetCellData()->AddArray(distortion);
+  out->GetPointData()->AddArray(sourceVertex);
+  return out;
+}
+
+}  // namespace plush

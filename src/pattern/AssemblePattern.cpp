@@ -1,0 +1,174 @@
+#include "pattern/AssemblePattern.h"
+
+#include "flatten/BoundaryFirstFlattening.h"
+#include "flatten/Distortion.h"
+#include "mesh/Errors.h"
+#include "pattern/JointClosing.h"
+#include "pattern/Layout.h"
+#include "seams/Pieces.h"
+#include "seams/SeamGraph.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <map>
+#include <memory>
+
+namespace plush {
+namespace {
+
+int edgeBetween(const MeshTopology& topo, int a, int b) {
+  for (int e : topo.vertexEdges[a])
+    if (topo.edges[e][0] == b || topo.edges[e][1] == b) return e;
+  return -1;
+}
+
+std::string seamType(std::uint8_t kinds, bool dart) {
+  if (kinds & kTexture) return "texture";
+  if (dart) return "dart";
+  if (kinds & kSegmentation) return "segmentation";
+  return "structural";
+}
+
+}  // namespace
+
+Pattern assemblePattern(const PatternInput& in, const PatternOptions& options) {
+  const TriMesh& mesh = *in.mesh;
+  const MeshTopology& topo = *in.topo;
+  Pattern pattern;
+  pattern.meshName = in.meshName;
+  pattern.inputVertices = in.inputVertices;
+  pattern.inputFaces = in.inputFaces;
+  // Largest extent of the mesh, in mesh units; the input's is that / scale.
+  Eigen::Vector3d lo = mesh.positions.front(), hi = lo;
+  for (const auto& p : mesh.positions) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+  const double extent = (hi - lo).maxCoeff();
+  pattern.mmPerUnit = options.targetSizeMm * in.transform.scale / extent;
+  const double mmPerMeshUnit = options.targetSizeMm / extent;
+
+  // Segments, with closed loops split in two so every seam side has two ends.
+  std::vector<SeamSegment> segments = seamSegments(mesh, topo, in.edgeKinds, in.w, in.nodes);
+  std::vector<int> edgeSegment(topo.numEdges(), -1);
+  std::vector<char> endpoint(mesh.numVertices(), 0);
+  std::vector<std::uint8_t> segmentKinds;
+  for (const auto& s : segments) {
+    const bool closed = s.vertices.front() == s.vertices.back() && s.edges.size() >= 2;
+    const std::size_t half = closed ? s.edges.size() / 2 : s.edges.size();
+    for (std::size_t i = 0; i < s.edges.size(); ++i)
+      edgeSegment[s.edges[i]] = static_cast<int>(segmentKinds.size()) + (i >= half ? 1 : 0);
+    endpoint[s.vertices.front()] = endpoint[s.vertices.back()] = 1;
+    if (closed) endpoint[s.vertices[half]] = 1;
+    segmentKinds.push_back(s.kinds);
+    if (closed) segmentKinds.push_back(s.kinds);
+  }
+
+  // Pieces cut open and their flat boundary directions.
+  const PieceSet pieces = findPieces(topo, mesh.numTriangles(), in.edgeKinds);
+  std::vector<std::unique_ptr<Patch>> patches;
+  std::vector<std::unique_ptr<FlatteningProblem>> problems;
+  std::vector<ClosingPiece> closing;
+  std::map<int, int> column;  // seam edge -> column of the joint closing
+  std::vector<int> columnEdge;
+  for (const auto& faces : pieces.faces) {
+    patches.push_back(std::make_unique<Patch>(cutPiece(mesh, topo, faces, in.edgeKinds)));
+    const Patch& patch = *patches.back();
+    if (!patch.isDisk())
+      throw SolverFailure("piece " + std::to_string(patches.size()) + " is not a disk (" +
+                          std::to_string(patch.boundary.size()) + " boundary loops)");
+    problems.push_back(std::make_unique<FlatteningProblem>(patch.mesh, patch.boundary[0]));
+    ClosingPiece cp;
+    cp.tangents = problems.back()->boundaryTangents();
+    const auto& loop = patch.boundary[0];
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const int e = edgeBetween(topo, patch.globalVertex[loop[k]], patch.globalVertex[loop[(k + 1) % loop.size()]]);
+      if (e < 0 || edgeSegment[e] < 0) throw SolverFailure("a piece's outline leaves the seams");
+      auto [it, inserted] = column.emplace(e, static_cast<int>(columnEdge.size()));
+      if (inserted) columnEdge.push_back(e);
+      cp.edge.push_back(it->second);
+    }
+    closing.push_back(std::move(cp));
+  }
+  Eigen::VectorXd rest(columnEdge.size());
+  for (std::size_t c = 0; c < columnEdge.size(); ++c) {
+    const auto& e = topo.edges[columnEdge[c]];
+    rest[c] = (mesh.positions[e[0]] - mesh.positions[e[1]]).norm();
+  }
+  const Eigen::VectorXd closed = closeJointly(closing, rest);
+
+  // Pieces in millimetres.
+  for (std::size_t p = 0; p < patches.size(); ++p) {
+    const Patch& patch = *patches[p];
+    Eigen::VectorXd lengths(closing[p].edge.size());
+    for (std::size_t k = 0; k < closing[p].edge.size(); ++k) lengths[k] = closed[closing[p].edge[k]];
+    const Flattening flat = problems[p]->extend(lengths);
+    const FlatteningQuality q = measureFlattening(patch.mesh, flat.uv);
+    PatternPiece piece;
+    piece.id = "P" + std::to_string(p + 1);
+    piece.name = piece.id;
+    for (int f : patch.globalFace) piece.faces.push_back(mesh.sourceFace.empty() ? f : mesh.sourceFace[f]);
+    for (int v = 0; v < patch.mesh.numVertices(); ++v) {
+      const int g = patch.globalVertex[v];
+      piece.vertices2d.push_back(flat.uv[v] * mmPerMeshUnit);
+      piece.vertexSource.push_back(mesh.sourceVertex.empty() ? g : mesh.sourceVertex[g]);
+      piece.vertices3d.push_back(in.transform.toOriginal(mesh.positions[g]) * pattern.mmPerUnit);
+    }
+    piece.triangles = patch.mesh.triangles;
+    piece.outline = patch.boundary[0];
+    piece.areaChange = q.areaChange;
+    piece.flippedTriangles = q.flippedTriangles;
+    pattern.maxAreaChange = std::max(pattern.maxAreaChange, q.areaChange);
+    pattern.pieces.push_back(std::move(piece));
+  }
+
+  // Seam sides: runs of outline edges of one segment, broken at segment ends.
+  std::vector<std::vector<PatternSeamSide>> sidesOfSegment(segmentKinds.size());
+  for (std::size_t p = 0; p < patches.size(); ++p) {
+    const Patch& patch = *patches[p];
+    const auto& loop = patch.boundary[0];
+    const int n = static_cast<int>(loop.size());
+    auto segmentOf = [&](int k) {
+      return edgeSegment[edgeBetween(topo, patch.globalVertex[loop[k % n]], patch.globalVertex[loop[(k + 1) % n]])];
+    };
+    auto breaksAt = [&](int k) {  // a side starts at outline vertex k
+      return endpoint[patch.globalVertex[loop[k % n]]] || segmentOf(k) != segmentOf((k + n - 1) % n);
+    };
+    int start = 0;
+    while (start < n && !breaksAt(start)) ++start;
+    if (start == n) throw SolverFailure("a piece's outline has no seam end");
+    for (int k = start; k < start + n;) {
+      PatternSeamSide side;
+      side.piece = static_cast<int>(p);
+      side.outlineFrom = k % n;
+      const int segment = segmentOf(k);
+      int end = k + 1;
+      while (end < start + n && !breaksAt(end)) ++end;
+      side.outlineTo = end % n;
+      for (int i = k; i < end; ++i)
+        side.length2d += (pattern.pieces[p].vertices2d[loop[(i + 1) % n]] - pattern.pieces[p].vertices2d[loop[i % n]]).norm();
+      sidesOfSegment[segment].push_back(side);
+      k = end;
+    }
+  }
+  for (std::size_t s = 0; s < sidesOfSegment.size(); ++s) {
+    auto& sides = sidesOfSegment[s];
+    if (sides.empty()) continue;
+    PatternSeam seam;
+    seam.id = "S" + std::to_string(pattern.seams.size() + 1);
+    const bool dart = sides.size() == 2 && sides[0].piece == sides[1].piece;
+    seam.type = seamType(segmentKinds[s], dart);
+    for (int e = 0; e < topo.numEdges(); ++e)
+      if (edgeSegment[e] == static_cast<int>(s))
+        seam.length3d += (mesh.positions[topo.edges[e][0]] - mesh.positions[topo.edges[e][1]]).norm() * mmPerMeshUnit;
+    if (sides.size() == 2) {
+      const double a = sides[0].length2d, b = sides[1].length2d;
+      pattern.maxSeamMismatch = std::max(pattern.maxSeamMismatch, std::abs(a - b) / std::max(a, b));
+    }
+    pattern.seamLengthMm += seam.length3d;
+    seam.sides = std::move(sides);
+    pattern.seams.push_back(std::move(seam));
+  }
+  placeInRows(pattern, options.fabricWidthMm, options.gapMm);
+  return pattern;
+}
+
+}  // namespace plush

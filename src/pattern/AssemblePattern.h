@@ -1,0 +1,36 @@
+// From the final seams to the pattern: pieces cut open, flattened with one
+// shared length per seam edge, seam sides found along the outlines, scaled
+// to millimetres and placed side by side.
+#pragma once
+
+#include "mesh/MeshTopology.h"
+#include "mesh/Normalize.h"
+#include "pattern/Pattern.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace plush {
+
+struct PatternOptions {
+  double targetSizeMm = 300.0;   // largest extent of the sewn toy
+  double fabricWidthMm = 1100.0; // pieces are placed in rows this wide
+  double gapMm = 10.0;           // between placed pieces
+};
+
+struct PatternInput {
+  const TriMesh* mesh = nullptr;          // normalised, with sourceFace and sourceVertex
+  const MeshTopology* topo = nullptr;
+  NormalizeTransform transform;           // mesh = (input - center) * scale
+  std::vector<std::uint8_t> edgeKinds;    // final seams (SeamKind bits per edge)
+  std::vector<double> w;                  // seam cost per edge (segment costs)
+  std::vector<int> nodes;                 // vertices that end seam segments (extreme points)
+  std::string meshName;
+  int inputVertices = 0, inputFaces = 0;
+};
+
+/// Throws SolverFailure when a piece is not a disk or cannot be flattened.
+Pattern assemblePattern(const PatternInput& input, const PatternOptions& options = {});
+
+}  // namespace plush

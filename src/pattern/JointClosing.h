@@ -1,0 +1,25 @@
+// Closing the boundaries of all pieces together, with one length per seam
+// edge, so the two sides of every seam keep exactly the same length.
+//
+// Each piece p gives its boundary edges' flat directions T_pk (Boundary
+// First Flattening). The lengths l_e, one per seam edge e shared by the two
+// sides, minimise sum_e (l_e - L_e)^2 / L_e (L: 3D lengths) subject to every
+// piece's curve closing: sum_k l_e(k) T_pk = 0. A KKT system of size 2P.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace plush {
+
+struct ClosingPiece {
+  std::vector<int> edge;      // seam edge (column) of each boundary edge, in loop order
+  Eigen::MatrixXd tangents;   // 2 x boundary edges
+};
+
+/// `restLength[e]`: 3D length of seam edge e. Returns the closed lengths.
+/// Throws SolverFailure when the system is singular.
+Eigen::VectorXd closeJointly(const std::vector<ClosingPiece>& pieces, const Eigen::VectorXd& restLength);
+
+}  // namespace plush

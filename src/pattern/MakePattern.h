@@ -1,0 +1,41 @@
+// The second half of the pipeline in one call: seam candidates, greedy
+// removal, pattern assembly (DESIGN.md section 4, "Seam candidates" to
+// "Flatten"), with the seconds of each stage.
+#pragma once
+
+#include "mesh/MeshTopology.h"
+#include "mesh/Normalize.h"
+#include "pattern/AssemblePattern.h"
+#include "pattern/Pattern.h"
+#include "seams/SeamRemoval.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace plush {
+
+struct PatternRequest {
+  const TriMesh* mesh = nullptr;       // prepared (normalised) mesh
+  NormalizeTransform transform;
+  std::vector<double> w;               // seam cost per buildTopology(*mesh) edge
+  std::vector<int> extremePoints;      // vertices
+  std::vector<int> facePart;           // segmentation part per triangle; empty: no segmentation seams
+  std::string meshName;
+  int inputVertices = 0, inputFaces = 0;
+  SeamRemovalOptions removal;
+  PatternOptions layout;
+  int threads = 2;
+};
+
+struct PatternResult {
+  Pattern pattern;
+  std::vector<std::uint8_t> candidateKinds;  // per edge, before removal
+  std::vector<std::uint8_t> finalKinds;      // per edge, the seams of the pattern
+  SeamRemovalStats removal;
+};
+
+/// Throws SolverFailure when a stage fails.
+PatternResult makePattern(const PatternRequest& request);
+
+}  // namespace plush

@@ -1,0 +1,89 @@
+#include "pattern/PatternJson.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace plush {
+namespace {
+
+using nlohmann::json;
+
+// Millimetres to a micrometre: enough for cutting, stable across runs.
+double round6(double v) {
+  const double r = std::round(v * 1e6) / 1e6;
+  return r == 0.0 ? 0.0 : r;  // no "-0.0"
+}
+
+json point(const Eigen::Vector2d& p) { return json::array({round6(p.x()), round6(p.y())}); }
+json point(const Eigen::Vector3d& p) { return json::array({round6(p.x()), round6(p.y()), round6(p.z())}); }
+
+}  // namespace
+
+std::string patternToJson(const Pattern& pattern) {
+  json j;
+  j["format"] = "plushlab-pattern";
+  j["version"] = 1;
+  j["units"] = "mm";
+  j["source"] = {{"mesh", pattern.meshName},
+                 {"vertices", pattern.inputVertices},
+                 {"faces", pattern.inputFaces},
+                 {"mm_per_unit", pattern.mmPerUnit}};
+  json parameters = json::object();
+  for (const auto& [key, value] : pattern.parameters) parameters[key] = value;
+  j["parameters"] = parameters;
+  json pieces = json::array();
+  for (const auto& p : pattern.pieces) {
+    json piece;
+    piece["id"] = p.id;
+    piece["name"] = p.name;
+    piece["mirror_of"] = p.mirrorOf.empty() ? json(nullptr) : json(p.mirrorOf);
+    piece["faces"] = p.faces;
+    json v2 = json::array(), v3 = json::array(), tris = json::array(), cut = json::array();
+    for (const auto& x : p.vertices2d) v2.push_back(point(x));
+    for (const auto& x : p.vertices3d) v3.push_back(point(x));
+    for (const auto& t : p.triangles) tris.push_back(json::array({t[0], t[1], t[2]}));
+    for (const auto& x : p.cutOutline) cut.push_back(point(x));
+    piece["vertices_2d"] = v2;
+    piece["vertex_source"] = p.vertexSource;
+    piece["vertices_3d"] = v3;
+    piece["triangles"] = tris;
+    piece["outline"] = p.outline;
+    piece["cut_outline"] = cut;
+    piece["placement"] = {{"sheet", p.placement.sheet},
+                          {"x", round6(p.placement.x)},
+                          {"y", round6(p.placement.y)},
+                          {"rotation_deg", round6(p.placement.rotationDeg)}};
+    pieces.push_back(piece);
+  }
+  j["pieces"] = pieces;
+  json seams = json::array();
+  for (const auto& s : pattern.seams) {
+    json seam;
+    seam["id"] = s.id;
+    seam["type"] = s.type;
+    seam["length_3d"] = round6(s.length3d);
+    json sides = json::array();
+    for (const auto& side : s.sides)
+      sides.push_back({{"piece", pattern.pieces[side.piece].id},
+                       {"outline_from", side.outlineFrom},
+                       {"outline_to", side.outlineTo},
+                       {"length_2d", round6(side.length2d)}});
+    seam["sides"] = sides;
+    seams.push_back(seam);
+  }
+  j["seams"] = seams;
+  json metrics = {{"pieces", static_cast<int>(pattern.pieces.size())},
+                  {"max_area_change", round6(pattern.maxAreaChange)},
+                  {"max_seam_mismatch", round6(pattern.maxSeamMismatch)},
+                  {"seam_length_mm", round6(pattern.seamLengthMm)}};
+  if (!pattern.seconds.empty()) {
+    json seconds = json::object();
+    for (const auto& [stage, t] : pattern.seconds) seconds[stage] = std::round(t * 1e3) / 1e3;
+    metrics["seconds"] = seconds;
+  }
+  j["metrics"] = metrics;
+  return j.dump(1) + "\n";
+}
+
+}  // namespace plush

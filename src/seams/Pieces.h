@@ -1,0 +1,30 @@
+// Pieces: the face components that the seams separate, and each piece cut
+// open along its seams as a patch of its own (vertices on a seam are split,
+// one copy per side; the tip of a dart stays one vertex).
+#pragma once
+
+#include "flatten/Patch.h"
+#include "mesh/MeshTopology.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace plush {
+
+struct PieceSet {
+  std::vector<int> facePiece;              // piece id per triangle
+  std::vector<std::vector<int>> faces;     // triangles of each piece, ascending
+  int count() const { return static_cast<int>(faces.size()); }
+};
+
+/// Face components over non-seam edges (`seam[e]` != 0 marks a seam edge).
+/// Pieces are numbered in order of their smallest face.
+PieceSet findPieces(const MeshTopology& topo, int numFaces, const std::vector<std::uint8_t>& seam);
+
+/// The piece made of `faces`, cut along every seam edge: two faces share a
+/// corner vertex only across a non-seam edge of the piece. The patch's
+/// globalVertex maps each copy back to the mesh vertex.
+Patch cutPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
+               const std::vector<std::uint8_t>& seam);
+
+}  // namespace plush

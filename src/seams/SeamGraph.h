@@ -1,0 +1,40 @@
+// The seam graph: which mesh edges are seams, of which kinds, and how they
+// chain into segments between nodes (DESIGN.md section 4, "Seam candidates").
+#pragma once
+
+#include "mesh/MeshTopology.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace plush {
+
+/// Kinds of seam, as bits: an edge may be on several candidate seams at once.
+enum SeamKind : std::uint8_t {
+  kStructural = 1,    // shortest path under W between extreme points
+  kSegmentation = 2,  // boundary between parts
+  kTexture = 4,       // boundary between face labels: never removed
+  kCut = 8            // added to cut a piece open into a disk
+};
+
+struct SeamSegment {
+  std::vector<int> edges;     // topology edges, in order along the chain
+  std::vector<int> vertices;  // edges.size() + 1 vertices (first == last for a closed loop)
+  std::uint8_t kinds = 0;     // union of the kinds of its edges
+  double cost = 0.0;          // length-weighted mean W
+  double length = 0.0;
+};
+
+/// Splits the seam edges into segments: maximal chains whose inner vertices
+/// have seam-degree 2 and are not nodes. Nodes: vertices whose seam-degree is
+/// not 2, the vertices in `extraNodes` (extreme points), and vertices where
+/// the kind of the chain changes. A closed loop without a node becomes one
+/// segment starting at its smallest vertex. Segments are ordered by their
+/// first edge index, so the result depends on the seam set only.
+/// `edgeKinds[e]` != 0 marks a seam; `w[e]` and edge lengths give the costs.
+std::vector<SeamSegment> seamSegments(const TriMesh& mesh, const MeshTopology& topo,
+                                      const std::vector<std::uint8_t>& edgeKinds,
+                                      const std::vector<double>& w,
+                                      const std::vector<int>& extraNodes);
+
+}  // namespace plush

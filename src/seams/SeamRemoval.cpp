@@ -1,0 +1,222 @@
+#include "seams/SeamRemoval.h"
+
+#include "flatten/BoundaryFirstFlattening.h"
+#include "flatten/Distortion.h"
+#include "flatten/OverlapCheck.h"
+#include "mesh/Errors.h"
+#include "seams/ShortestPaths.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+
+namespace plush {
+
+PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
+                        const std::vector<std::uint8_t>& seam, double maxAreaChange) {
+  PieceVerdict v;
+  const Patch patch = cutPiece(mesh, topo, faces, seam);
+  if (!patch.isDisk()) {
+    v.reason = "not a disk";
+    return v;
+  }
+  Flattening flat;
+  try {
+    flat = flattenLengthPreserving(patch.mesh, patch.boundary[0]);
+  } catch (const SolverFailure&) {
+    v.reason = "flattening failed";
+    return v;
+  }
+  const FlatteningQuality q = measureFlattening(patch.mesh, flat.uv);
+  v.areaChange = q.areaChange;
+  if (q.flippedTriangles > 0) {
+    v.reason = "flipped triangles";
+    return v;
+  }
+  if (q.areaChange > maxAreaChange || q.meanAreaDistortion > maxAreaChange) {
+    v.reason = "area change " + std::to_string(q.areaChange) + ", mean distortion " +
+               std::to_string(q.meanAreaDistortion);
+    return v;
+  }
+  std::vector<Eigen::Vector2d> outline;
+  for (int b : patch.boundary[0]) outline.push_back(flat.uv[b]);
+  if (!isSimplePolygon(outline)) {
+    v.reason = "outline not simple";
+    return v;
+  }
+  v.ok = true;
+  return v;
+}
+
+namespace {
+
+// A cut through `piece` that makes it closer to developable, or empty.
+std::vector<int> cutFor(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                        const std::vector<int>& faces, const std::vector<std::uint8_t>& seam) {
+  const Patch patch = cutPiece(mesh, topo, faces, seam);
+  std::vector<char> allowed(mesh.numVertices(), 0);
+  for (int g : patch.globalVertex) allowed[g] = 1;
+  if (patch.boundary.empty()) {
+    // Closed: a slit between two far vertices (double sweep of Dijkstra).
+    // The farthest vertex in hops from the first one: the last one a
+    // breadth-first sweep reaches.
+    const int start = patch.globalVertex.front();
+    int far = start;
+    {
+      std::vector<int> frontier{start};
+      std::vector<char> seen(mesh.numVertices(), 0);
+      seen[start] = 1;
+      while (!frontier.empty()) {
+        std::vector<int> next;
+        for (int v : frontier)
+          for (int u : topo.vertexNeighbours[v])
+            if (allowed[u] && !seen[u]) { seen[u] = 1; next.push_back(u); far = u; }
+        frontier.swap(next);
+      }
+    }
+    return shortestPathBetweenSets(topo, w, {start}, {far}, allowed, seam);
+  }
+  std::vector<int> loopGlobal0;
+  for (int b : patch.boundary[0]) loopGlobal0.push_back(patch.globalVertex[b]);
+  if (patch.boundary.size() > 1) {
+    std::vector<int> others;
+    for (std::size_t l = 1; l < patch.boundary.size(); ++l)
+      for (int b : patch.boundary[l]) others.push_back(patch.globalVertex[b]);
+    return shortestPathBetweenSets(topo, w, loopGlobal0, others, allowed, seam);
+  }
+  // Across the piece: from a boundary vertex to the one half-way round the
+  // loop, through interior vertices only, so the piece falls in two.
+  std::vector<char> interior = allowed;
+  for (int g : loopGlobal0) interior[g] = 0;
+  const int n = static_cast<int>(loopGlobal0.size());
+  for (int offset = 0; offset < n; offset += std::max(1, n / 8)) {
+    const int a = loopGlobal0[offset], b = loopGlobal0[(offset + n / 2) % n];
+    if (a == b) continue;
+    std::vector<char> through = interior;
+    through[a] = through[b] = 1;
+    const std::vector<int> path = shortestPathBetweenSets(topo, w, {a}, {b}, through, seam);
+    if (path.size() >= 2) return path;
+  }
+  // Too small to cross: a dart from the boundary to the interior vertex with
+  // the most curvature, or else a chord between two boundary vertices.
+  int cone = -1;
+  double worst = -1.0;
+  for (int local = 0; local < patch.mesh.numVertices(); ++local) {
+    const int g = patch.globalVertex[local];
+    if (!interior[g]) continue;
+    double angles = 0.0;
+    for (const auto& t : patch.mesh.triangles)
+      for (int k = 0; k < 3; ++k)
+        if (t[k] == local) {
+          const Eigen::Vector3d u = patch.mesh.positions[t[(k + 1) % 3]] - patch.mesh.positions[local];
+          const Eigen::Vector3d v = patch.mesh.positions[t[(k + 2) % 3]] - patch.mesh.positions[local];
+          angles += std::atan2(u.cross(v).norm(), u.dot(v));
+        }
+    if (std::abs(2 * M_PI - angles) > worst) { worst = std::abs(2 * M_PI - angles); cone = g; }
+  }
+  if (cone >= 0) {
+    std::vector<char> through = interior;
+    for (int g : loopGlobal0) through[g] = 1;
+    return shortestPathBetweenSets(topo, w, {cone}, loopGlobal0, through, seam);
+  }
+  for (int f : faces)
+    for (int e : topo.faceEdges[f])
+      if (!seam[e]) return {e};
+  return {};
+}
+
+}  // namespace
+
+int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                          std::vector<std::uint8_t>& kinds, const SeamRemovalOptions& options) {
+  int cuts = 0;
+  while (cuts < options.maxCuts) {
+    const PieceSet pieces = findPieces(topo, mesh.numTriangles(), kinds);
+    bool added = false;
+    for (const auto& faces : pieces.faces) {
+      if (checkPiece(mesh, topo, faces, kinds, options.maxAreaChange).ok) continue;
+      const std::vector<int> cut = cutFor(mesh, topo, w, faces, kinds);
+      if (cut.empty()) continue;
+      for (int e : cut) kinds[e] |= kCut;
+      ++cuts;
+      added = true;
+    }
+    if (!added) break;
+  }
+  return cuts;
+}
+
+SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                                     const std::vector<int>& nodes, std::vector<std::uint8_t>& kinds,
+                                     const SeamRemovalOptions& options) {
+  SeamRemovalStats stats;
+  stats.cutsAdded = makePiecesDevelopable(mesh, topo, w, kinds, options);
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    ++stats.passes;
+    std::vector<SeamSegment> segments = seamSegments(mesh, topo, kinds, w, nodes);
+    std::vector<int> order(segments.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return segments[a].cost > segments[b].cost; });
+    for (int s : order) {
+      const SeamSegment& segment = segments[s];
+      if (segment.kinds & kTexture) continue;
+      ++stats.segmentsTried;
+      // Remove the segment, then every seam chain left dangling by it: a
+      // removal merges pieces and leaves no dart behind.
+      std::vector<std::pair<int, std::uint8_t>> saved;
+      bool skip = false;
+      for (int e : segment.edges) {
+        if (!kinds[e]) { skip = true; break; }  // already gone with an earlier dangling chain
+        saved.push_back({e, kinds[e]});
+        kinds[e] = 0;
+      }
+      if (skip) {
+        for (auto [e, k] : saved) kinds[e] = k;
+        continue;
+      }
+      if (options.pruneDarts) {
+        std::vector<int> frontier;
+        for (int e : segment.edges)
+          for (int v : topo.edges[e]) frontier.push_back(v);
+        while (!frontier.empty()) {
+          const int v = frontier.back();
+          frontier.pop_back();
+          int count = 0, last = -1;
+          for (int e : topo.vertexEdges[v])
+            if (kinds[e]) { ++count; last = e; }
+          if (count != 1 || (kinds[last] & kTexture)) continue;
+          saved.push_back({last, kinds[last]});
+          kinds[last] = 0;
+          for (int u : topo.edges[last]) frontier.push_back(u);
+        }
+      }
+      const PieceSet pieces = findPieces(topo, mesh.numTriangles(), kinds);
+      std::set<int> touched;
+      for (auto [e, k] : saved)
+        for (int f : topo.edgeFaces[e]) touched.insert(pieces.facePiece[f]);
+      bool ok = true;
+      for (int p : touched) {
+        ++stats.pieceChecks;
+        if (!checkPiece(mesh, topo, pieces.faces[p], kinds, options.maxAreaChange).ok) {
+          ok = false;
+          break;
+        }
+      }
+      if (ok) {
+        ++stats.segmentsRemoved;
+        changed = true;
+      } else {
+        for (auto [e, k] : saved) kinds[e] = k;
+      }
+    }
+  }
+  return stats;
+}
+
+}  // namespace plush

@@ -1,0 +1,54 @@
+// Greedy seam removal (seed chapter 5.3): starting from the candidates, take
+// segments away, worst (highest cost) first, keeping a removal only when
+// every piece it touches is still a disk that flattens with area change
+// <= h, no flipped triangle and a simple outline.
+#pragma once
+
+#include "seams/Pieces.h"
+#include "seams/SeamGraph.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace plush {
+
+struct SeamRemovalOptions {
+  double maxAreaChange = 0.05;   // h
+  int maxCuts = 400;             // cuts added to make the starting pieces developable
+  bool pruneDarts = true;        // a removal also takes away the seam chains it leaves dangling
+};
+
+struct PieceVerdict {
+  bool ok = false;
+  std::string reason;            // "not a disk", "area change 0.081", "flipped", "outline not simple", ""
+  double areaChange = 0.0;
+};
+
+/// The developability test of one piece.
+PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
+                        const std::vector<std::uint8_t>& seam, double maxAreaChange);
+
+/// Adds cut seams (kCut) until every piece passes checkPiece: closed pieces
+/// get a slit between two far vertices, pieces with several boundary loops a
+/// path joining two loops, others a path across them between opposite
+/// boundary vertices. Paths follow the seam cost `w`. Returns the cuts added.
+int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                          std::vector<std::uint8_t>& edgeKinds, const SeamRemovalOptions& options);
+
+struct SeamRemovalStats {
+  int cutsAdded = 0;
+  int segmentsTried = 0;
+  int segmentsRemoved = 0;
+  int passes = 0;
+  int pieceChecks = 0;
+};
+
+/// Runs makePiecesDevelopable, then the greedy removal to a fixed point.
+/// Texture seams are never removed. `nodes`: vertices that always end
+/// segments (the extreme points). Deterministic.
+SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                                     const std::vector<int>& nodes, std::vector<std::uint8_t>& edgeKinds,
+                                     const SeamRemovalOptions& options = {});
+
+}  // namespace plush

@@ -1,0 +1,173 @@
+#include "seams/SegmentationParts.h"
+
+#include "mesh/SurfaceMeshConversion.h"
+
+#include <CGAL/mesh_segmentation.h>
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <string>
+
+// Determinism (CGAL 5.5.1): the SDF rays follow a fixed Vogel (golden-angle)
+// disk pattern and the k-means / EM clustering use their own CGAL::Random
+// with a fixed seed, so nothing reads CGAL's process-wide default random;
+// seeding it here would only disturb other users of it. The result is a
+// function of the mesh (including vertex and face order), the options, the
+// CGAL version and the floating-point code the compiler generated.
+
+namespace plush {
+namespace {
+
+using Face = SurfaceMesh::Face_index;
+using SdfMap = SurfaceMesh::Property_map<Face, double>;
+
+void checkOptions(const TriMesh& mesh, const SegmentationOptions& options) {
+  if (options.clusters < 1 || options.clusters > mesh.numTriangles())
+    throw InvalidInput("segmentation: " + std::to_string(options.clusters) + " clusters for " +
+                       std::to_string(mesh.numTriangles()) + " triangles");
+  if (!std::isfinite(options.smoothing) || !std::isfinite(options.minPartArea))
+    throw InvalidInput("segmentation: smoothing and minPartArea must be finite");
+}
+
+// Labels split into edge-connected parts, numbered in order of their first face.
+int connectedParts(const SurfaceMesh& sm, const std::vector<int>& label, std::vector<int>& part) {
+  part.assign(label.size(), -1);
+  int count = 0;
+  std::vector<Face> stack;
+  for (std::size_t seed = 0; seed < label.size(); ++seed) {
+    if (part[seed] >= 0) continue;
+    part[seed] = count;
+    stack.push_back(Face(seed));
+    while (!stack.empty()) {
+      const Face f = stack.back();
+      stack.pop_back();
+      for (auto h : CGAL::halfedges_around_face(sm.halfedge(f), sm)) {
+        const Face g = sm.face(sm.opposite(h));
+        if (g == SurfaceMesh::null_face() || part[g] >= 0 || label[g] != label[f]) continue;
+        part[g] = count;
+        stack.push_back(g);
+      }
+    }
+    ++count;
+  }
+  return count;
+}
+
+// Merges parts below `minFraction` of the area, smallest first, each into the
+// neighbour sharing the longest boundary (ties: the lower id). Merging a
+// connected part into an adjacent one keeps every part connected.
+int mergeSmallParts(const TriMesh& mesh, const SurfaceMesh& sm, double minFraction, int parts,
+                    std::vector<int>& part) {
+  std::vector<double> area(parts, 0.0);
+  for (int f = 0; f < mesh.numTriangles(); ++f) {
+    const auto& t = mesh.triangles[f];
+    const auto& p = mesh.positions;
+    area[part[f]] += 0.5 * (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]).norm();
+  }
+  const double minArea = minFraction * std::accumulate(area.begin(), area.end(), 0.0);
+  // Shared boundary length per pair of adjacent parts; std::map keeps the
+  // iteration order, hence the tie breaking, independent of insertion.
+  std::vector<std::map<int, double>> boundary(parts);
+  for (auto e : sm.edges()) {
+    const auto h = sm.halfedge(e);
+    const Face f = sm.face(h), g = sm.face(sm.opposite(h));
+    if (f == SurfaceMesh::null_face() || g == SurfaceMesh::null_face() || part[f] == part[g]) continue;
+    const double length = (mesh.positions[sm.source(h)] - mesh.positions[sm.target(h)]).norm();
+    boundary[part[f]][part[g]] += length;
+    boundary[part[g]][part[f]] += length;
+  }
+  std::vector<int> into(parts);  // each part's surviving part after the merges
+  std::iota(into.begin(), into.end(), 0);
+  for (;;) {
+    // Parts merged away, and whole small components, have no neighbours.
+    int small = -1;
+    for (int p = 0; p < parts; ++p)
+      if (!boundary[p].empty() && area[p] < minArea && (small < 0 || area[p] < area[small])) small = p;
+    if (small < 0) break;
+    int target = -1;
+    double longest = -1.0;
+    for (const auto& [q, length] : boundary[small])
+      if (length > longest) target = q, longest = length;
+    area[target] += area[small];
+    into[small] = target;
+    for (const auto& [q, length] : boundary[small]) {
+      boundary[q].erase(small);
+      if (q == target) continue;
+      boundary[target][q] += length;
+      boundary[q][target] += length;
+    }
+    boundary[small].clear();
+  }
+  std::vector<int> number(parts, -1);
+  int count = 0;
+  for (int& p : part) {
+    while (into[p] != p) p = into[p];
+    if (number[p] < 0) number[p] = count++;
+    p = number[p];
+  }
+  return count;
+}
+
+// Segments `sm` (the conversion of `mesh`) given its SDF values in `sdfMap`.
+SegmentationParts segmentWithSdf(const TriMesh& mesh, SurfaceMesh& sm, SdfMap sdfMap,
+                                 const SegmentationOptions& options) {
+  auto segmentMap = sm.add_property_map<Face, std::size_t>("f:segment", 0).first;
+  try {
+    CGAL::segmentation_from_sdf_values(sm, sdfMap, segmentMap, static_cast<std::size_t>(options.clusters),
+                                       options.smoothing);
+  } catch (const std::exception& e) {
+    throw SolverFailure(std::string("SDF segmentation failed: ") + e.what());
+  }
+  const int nf = mesh.numTriangles();
+  SegmentationParts result;
+  result.sdf.resize(nf);
+  std::vector<int> segment(nf);
+  for (int f = 0; f < nf; ++f) {
+    result.sdf[f] = sdfMap[Face(f)];
+    segment[f] = static_cast<int>(segmentMap[Face(f)]);
+  }
+  // CGAL's segments are connected already; relabelling makes it a guarantee
+  // and numbers the parts by first face.
+  const int parts = connectedParts(sm, segment, result.facePart);
+  result.parts = mergeSmallParts(mesh, sm, options.minPartArea, parts, result.facePart);
+  return result;
+}
+
+}  // namespace
+
+SegmentationParts segmentParts(const TriMesh& mesh, const SegmentationOptions& options) {
+  checkOptions(mesh, options);
+  SurfaceMesh sm = toSurfaceMesh(mesh);
+  const SdfMap sdfMap = sm.add_property_map<Face, double>("f:sdf", 0.0).first;
+  try {
+    CGAL::sdf_values(sm, sdfMap);  // cone 2pi/3, 25 rays, postprocessed
+  } catch (const std::exception& e) {
+    throw SolverFailure(std::string("SDF computation failed: ") + e.what());
+  }
+  for (auto f : sm.faces())
+    if (!std::isfinite(sdfMap[f]))
+      throw SolverFailure("SDF computation gave a non-finite value on face " + std::to_string(f.idx()));
+  return segmentWithSdf(mesh, sm, sdfMap, options);
+}
+
+SegmentationParts segmentPartsFromSdf(const TriMesh& mesh, const std::vector<double>& sdf,
+                                      const SegmentationOptions& options) {
+  checkOptions(mesh, options);
+  if (static_cast<int>(sdf.size()) != mesh.numTriangles())
+    throw InvalidInput("segmentation: " + std::to_string(sdf.size()) + " SDF values for " +
+                       std::to_string(mesh.numTriangles()) + " triangles");
+  SurfaceMesh sm = toSurfaceMesh(mesh);
+  const SdfMap sdfMap = sm.add_property_map<Face, double>("f:sdf", 0.0).first;
+  for (int f = 0; f < mesh.numTriangles(); ++f) {
+    // The log-normalisation inside CGAL expects postprocessed values in [0, 1].
+    if (!(sdf[f] >= 0.0 && sdf[f] <= 1.0))
+      throw InvalidInput("segmentation: SDF value " + std::to_string(sdf[f]) + " of triangle " +
+                         std::to_string(f) + " is outside [0, 1]");
+    sdfMap[Face(f)] = sdf[f];
+  }
+  return segmentWithSdf(mesh, sm, sdfMap, options);
+}
+
+}  // namespace plush

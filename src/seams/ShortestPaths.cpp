@@ -1,0 +1,98 @@
+#include "seams/ShortestPaths.h"
+
+#include <cstdint>
+#include <limits>
+#include <queue>
+#include <thread>
+
+namespace plush {
+namespace {
+
+struct Tree {
+  std::vector<double> distance;
+  std::vector<int> viaEdge;  // edge to the predecessor, -1 at a source
+};
+
+// Dijkstra from several sources at once; `allowed`/`forbidden` may be empty.
+Tree dijkstra(const MeshTopology& topo, const std::vector<double>& w, const std::vector<int>& sources,
+              const std::vector<char>* allowed, const std::vector<std::uint8_t>* forbidden, int stopAt = -1,
+              const std::vector<char>* stopSet = nullptr, int* reached = nullptr) {
+  const int n = static_cast<int>(topo.vertexNeighbours.size());
+  Tree t;
+  t.distance.assign(n, std::numeric_limits<double>::infinity());
+  t.viaEdge.assign(n, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (int s : sources) {
+    t.distance[s] = 0.0;
+    queue.push({0.0, s});
+  }
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > t.distance[v]) continue;
+    if (v == stopAt || (stopSet && (*stopSet)[v])) {
+      if (reached) *reached = v;
+      break;
+    }
+    for (int e : topo.vertexEdges[v]) {
+      if (forbidden && (*forbidden)[e]) continue;
+      const int u = topo.edges[e][0] == v ? topo.edges[e][1] : topo.edges[e][0];
+      if (allowed && !(*allowed)[u]) continue;
+      const double nd = d + w[e];
+      if (nd < t.distance[u] || (nd == t.distance[u] && t.viaEdge[u] >= 0 && e < t.viaEdge[u])) {
+        t.distance[u] = nd;
+        t.viaEdge[u] = e;
+        queue.push({nd, u});
+      }
+    }
+  }
+  return t;
+}
+
+std::vector<int> pathTo(const MeshTopology& topo, const Tree& tree, int target) {
+  std::vector<int> path;
+  if (!(tree.distance[target] < std::numeric_limits<double>::infinity())) return path;
+  for (int v = target; tree.viaEdge[v] >= 0;) {
+    const int e = tree.viaEdge[v];
+    path.push_back(e);
+    v = topo.edges[e][0] == v ? topo.edges[e][1] : topo.edges[e][0];
+  }
+  return path;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> allPairsShortestPaths(const MeshTopology& topo, const std::vector<double>& w,
+                                                    const std::vector<int>& sources, int threads) {
+  const int k = static_cast<int>(sources.size());
+  std::vector<std::vector<std::vector<int>>> fromSource(k);
+  auto work = [&](int first) {
+    for (int i = first; i < k; i += threads) {
+      const Tree tree = dijkstra(topo, w, {sources[i]}, nullptr, nullptr);
+      for (int j = i + 1; j < k; ++j) fromSource[i].push_back(pathTo(topo, tree, sources[j]));
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& t : pool) t.join();
+  std::vector<std::vector<int>> paths;
+  for (auto& list : fromSource)
+    for (auto& p : list) paths.push_back(std::move(p));
+  return paths;
+}
+
+std::vector<int> shortestPathBetweenSets(const MeshTopology& topo, const std::vector<double>& w,
+                                         const std::vector<int>& from, const std::vector<int>& to,
+                                         const std::vector<char>& allowed,
+                                         const std::vector<std::uint8_t>& forbidden) {
+  std::vector<char> target(topo.vertexNeighbours.size(), 0);
+  for (int v : to) target[v] = 1;
+  int reached = -1;
+  const Tree tree = dijkstra(topo, w, from, &allowed, &forbidden, -1, &target, &reached);
+  if (reached < 0) return {};
+  return pathTo(topo, tree, reached);
+}
+
+}  // namespace plush
