@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # PlushLab: one entry point for setting up, building, testing and running.
-#   ./run.sh demo    install dependencies, build, compute the sample teddy's fields into out/
+#   ./run.sh demo    install dependencies, build, compute the sample teddy's fields and pattern into out/
 #   ./run.sh test    install dependencies, build, run the whole test suite (ctest, under Xvfb)
 #   ./run.sh bench   build and run the Google Benchmark timings (tests/bench)
 #   ./run.sh gui     start the workbench (once it is built)
@@ -80,8 +80,9 @@ case "$cmd" in
   demo)
     build
     mkdir -p out
-    log "computing the fields of the sample teddy (data/samples/bear.off) into out/"
+    log "computing the fields and the pattern of the sample teddy (data/samples/bear.off) into out/"
     "$BUILD/ui/cli/plushlab" fields "$SAMPLES/bear.off" -o out "$@"
+    "$BUILD/ui/cli/plushlab" pattern "$SAMPLES/bear.off" -o out "$@"
     if command -v xvfb-run >/dev/null; then
       # The teddy stands along +y in bear.off.
       render() { xvfb-run -a -s "-screen 0 1280x1024x24" "$BUILD/ui/views/plushlab-render" out/fields.vtp \
@@ -89,6 +90,10 @@ case "$cmd" in
       render --array ConformalFactor --extreme-points out/extreme_points.vtp -o out/conformal_factor.png
       render --array SeamCost --skeleton out/skeleton.vtp --opacity 0.6 -o out/seam_cost.png
       render --array MeanCurvature -o out/mean_curvature.png
+      xvfb-run -a -s "-screen 0 1280x1024x24" "$BUILD/ui/views/plushlab-render" out/pieces.vtp --array PieceId \
+        --skeleton out/seams.vtp --look -z --up y --width 900 --height 900 -o out/pieces.png
+      xvfb-run -a -s "-screen 0 1600x1200x24" "$BUILD/ui/views/plushlab-render" out/pieces2d.vtp --array PieceId \
+        --look -z --up y --width 1400 --height 1000 -o out/pieces2d.png
     fi
     log "done: $(ls out | tr '\n' ' ')"
     ;;

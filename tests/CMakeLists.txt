@@ -9,6 +9,14 @@ add_library(plushshapes STATIC support/Shapes.cpp)
 target_include_directories(plushshapes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(plushshapes PUBLIC plushcore)
 
+# The independent pattern.json checker (reads only the JSON and the input mesh).
+add_library(plushpatterncheck STATIC support/PatternCheck.cpp support/PatternTopology.cpp
+  support/PatternSeams.cpp support/PatternGeometry.cpp)
+target_include_directories(plushpatterncheck PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(plushpatterncheck PUBLIC plushcore nlohmann_json::nlohmann_json)
+add_executable(check_pattern support/check_pattern_main.cpp)
+target_link_libraries(check_pattern PRIVATE plushpatterncheck)
+
 add_executable(unit_tests
   unit/test_readers.cpp
   unit/test_check.cpp
@@ -19,8 +27,10 @@ add_executable(unit_tests
   unit/test_parameters.cpp
   unit/test_samples.cpp
   unit/test_flatten.cpp
+  unit/test_seams.cpp
+  unit/test_pattern_check.cpp
 )
-target_link_libraries(unit_tests PRIVATE plushshapes plushcore GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE plushshapes plushpatterncheck plushcore GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE
   PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
@@ -31,8 +41,8 @@ target_compile_definitions(filter_tests PRIVATE
   PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}")
 gtest_discover_tests(filter_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(e2e_tests e2e/test_cli.cpp)
-target_link_libraries(e2e_tests PRIVATE plushfilters GTest::gtest_main)
+add_executable(e2e_tests e2e/test_cli.cpp e2e/test_pattern.cpp)
+target_link_libraries(e2e_tests PRIVATE plushfilters plushshapes plushpatterncheck GTest::gtest_main)
 target_compile_definitions(e2e_tests PRIVATE
   PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}"
   PLUSHLAB_EXE="$<TARGET_FILE:plushlab>" PLUSHLAB_RENDER_EXE="$<TARGET_FILE:plushlab-render>")

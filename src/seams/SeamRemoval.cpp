@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numeric>
 #include <set>
+#include <unordered_map>
 
 namespace plush {
 
@@ -149,10 +150,28 @@ int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const s
   return cuts;
 }
 
+namespace {
+
+// A piece is its faces plus the seam edges inside it (darts and slits); the
+// same piece comes up again and again across passes, so verdicts are kept.
+std::uint64_t pieceKey(const MeshTopology& topo, const std::vector<int>& faces, const std::vector<std::uint8_t>& kinds) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](std::uint64_t x) { h = (h ^ (x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2))) * 1099511628211ull; };
+  for (int f : faces) {
+    mix(static_cast<std::uint64_t>(f));
+    for (int e : topo.faceEdges[f])
+      if (kinds[e]) mix(0x100000000ull + static_cast<std::uint64_t>(e));
+  }
+  return h;
+}
+
+}  // namespace
+
 SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                                      const std::vector<int>& nodes, std::vector<std::uint8_t>& kinds,
                                      const SeamRemovalOptions& options) {
   SeamRemovalStats stats;
+  std::unordered_map<std::uint64_t, bool> verdicts;
   stats.cutsAdded = makePiecesDevelopable(mesh, topo, w, kinds, options);
   bool changed = true;
   while (changed) {
@@ -202,8 +221,13 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
         for (int f : topo.edgeFaces[e]) touched.insert(pieces.facePiece[f]);
       bool ok = true;
       for (int p : touched) {
-        ++stats.pieceChecks;
-        if (!checkPiece(mesh, topo, pieces.faces[p], kinds, options.maxAreaChange).ok) {
+        const std::uint64_t key = pieceKey(topo, pieces.faces[p], kinds);
+        auto it = verdicts.find(key);
+        if (it == verdicts.end()) {
+          ++stats.pieceChecks;
+          it = verdicts.emplace(key, checkPiece(mesh, topo, pieces.faces[p], kinds, options.maxAreaChange).ok).first;
+        }
+        if (!it->second) {
           ok = false;
           break;
         }

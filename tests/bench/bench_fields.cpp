@@ -1,5 +1,6 @@
 // Timings of the field stages on the paper's meshes (Google Benchmark).
-// ./run.sh bench   (the bar: bear < 2 s, triceratops < 0.4 s for all fields)
+// ./run.sh bench   (bars: all fields of bear < 2 s, triceratops < 0.4 s; the
+// whole pattern of triceratops < 1 s, bear < 5 s)
 #include "PlushPipeline.h"
 #include "fields/ConformalFactor.h"
 #include "fields/Curvature.h"
@@ -107,6 +108,19 @@ void BM_PipelineAlphaChange(benchmark::State& state, const std::string& name) {
   }
 }
 
+// The whole `plushlab pattern` work: fields, seams, removal, flattening, layout.
+void BM_PipelinePattern(benchmark::State& state, const std::string& name) {
+  if (!available(state, name)) return;
+  for (auto _ : state) {
+    PlushPipeline pipeline;
+    pipeline.setInputFile(std::string(PLUSH_SAMPLES_DIR) + "/" + name);
+    pipeline.update();
+    const PatternResult result = pipeline.makePattern();
+    state.counters["pieces"] = static_cast<double>(result.pattern.pieces.size());
+    state.counters["removal_s"] = result.pattern.seconds.at("seam_removal");
+  }
+}
+
 }  // namespace
 
 #define PLUSH_BENCH(fn)                                                               \
@@ -121,5 +135,7 @@ PLUSH_BENCH(BM_Skeleton)
 PLUSH_BENCH(BM_EdgeWeights)
 PLUSH_BENCH(BM_PipelineAllFields)
 PLUSH_BENCH(BM_PipelineAlphaChange)
+BENCHMARK_CAPTURE(BM_PipelinePattern, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_PipelinePattern, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();

@@ -110,6 +110,31 @@ TriMesh torus(double R, double r, int nu, int nv) {
   return m;
 }
 
+TriMesh uvSphere(int rings, int sectors) {
+  TriMesh m;
+  m.positions.emplace_back(0, 0, 1);
+  for (int i = 1; i < rings; ++i) {
+    const double polar = M_PI * i / rings;
+    for (int j = 0; j < sectors; ++j) {
+      const double a = 2 * M_PI * j / sectors;
+      m.positions.emplace_back(std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar));
+    }
+  }
+  m.positions.emplace_back(0, 0, -1);
+  const int south = m.numVertices() - 1;
+  auto id = [&](int ring, int j) { return 1 + (ring - 1) * sectors + (j % sectors); };
+  for (int j = 0; j < sectors; ++j) {
+    m.triangles.push_back({0, id(1, j), id(1, j + 1)});
+    m.triangles.push_back({south, id(rings - 1, j + 1), id(rings - 1, j)});
+  }
+  for (int i = 1; i + 1 < rings; ++i)
+    for (int j = 0; j < sectors; ++j) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
 double meanEdgeLength(const TriMesh& mesh) {
   double sum = 0;
   for (const auto& t : mesh.triangles)

@@ -31,6 +31,10 @@ TriMesh capsuleStar(double armLength, double radius, double edgeLength);
 /// Torus around the z axis (genus 1): `nu` x `nv` quads split in two.
 TriMesh torus(double majorRadius, double minorRadius, int nu, int nv);
 
+/// Latitude-longitude sphere of radius 1: `rings` (even) bands from pole to
+/// pole, `sectors` around; its equator is a loop of edges on z = 0.
+TriMesh uvSphere(int rings, int sectors);
+
 /// Mean edge length.
 double meanEdgeLength(const TriMesh& mesh);
 

@@ -1,0 +1,102 @@
+// `plushlab pattern` end to end: every pattern.json is verified from the
+// JSON and the input mesh alone by the independent checker (PatternCheck.h).
+#include "PatternCheck.h"
+#include "Shapes.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+int runPattern(const std::string& mesh, const fs::path& out, const std::string& extra = "") {
+  fs::remove_all(out);
+  const std::string command = std::string(PLUSHLAB_EXE) + " pattern " + mesh + " -o " + out.string() +
+                              " -q --no-timings " + extra + " > " + (out.string() + ".log") + " 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void writeOff(const plush::TriMesh& m, const fs::path& p) {
+  std::ofstream out(p);
+  out.precision(17);
+  out << "OFF\n" << m.numVertices() << " " << m.numTriangles() << " 0\n";
+  for (const auto& v : m.positions) out << v.x() << " " << v.y() << " " << v.z() << "\n";
+  for (const auto& t : m.triangles) out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+}
+
+// Runs the CLI on `mesh`, checks the pattern and prints the figures of the note.
+plush::check::PatternReport patternAndCheck(const std::string& mesh, const std::string& name) {
+  const fs::path out = fs::temp_directory_path() / ("plushlab-pattern-" + name);
+  const int code = runPattern(mesh, out);
+  EXPECT_EQ(code, 0) << readFile(out.string() + ".log");
+  if (code != 0) return {};
+  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+  const plush::check::PatternReport r = plush::check::checkPattern(json, mesh);
+  for (std::size_t i = 0; i < r.violations.size() && i < 10; ++i) ADD_FAILURE() << name << ": " << r.violations[i];
+  std::printf("[ figures  ] %s: pieces %d, seam length / sqrt(area) %.2f, max area change %.4f, max seam mismatch %.5f\n",
+              name.c_str(), r.pieces, r.seamLengthMm / std::sqrt(r.surfaceAreaMm2), r.maxAreaChange, r.maxSeamMismatch);
+  return r;
+}
+
+class SamplePattern : public ::testing::TestWithParam<const char*> {};
+
+}  // namespace
+
+TEST_P(SamplePattern, PassesTheIndependentCheck) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/" + GetParam() + ".off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
+  const auto r = patternAndCheck(mesh, GetParam());
+  EXPECT_TRUE(r.ok());
+  EXPECT_LE(r.maxAreaChange, 0.05 + 1e-9);
+  EXPECT_LE(r.maxSeamMismatch, 0.005);
+}
+
+INSTANTIATE_TEST_SUITE_P(Meshes, SamplePattern,
+                         ::testing::Values("triceratops", "bear", "cow", "blobby", "hand"));
+
+TEST(ShapePattern, CapsuleSphereCubeTorus) {
+  const fs::path dir = fs::temp_directory_path() / "plushlab-shapes";
+  fs::create_directories(dir);
+  const std::vector<std::pair<std::string, plush::TriMesh>> shapes = {
+      {"capsule", plush::shapes::capsule(1.2, 0.4, 0.06)},
+      {"sphere", plush::shapes::icosphere(4)},
+      {"cube", plush::shapes::starShaped(
+                   [](const Eigen::Vector3d& p) { return p.cwiseAbs().maxCoeff() - 1.0; }, 2.0, 0.1, 5)},
+      {"torus", plush::shapes::torus(2.0, 0.7, 60, 24)}};
+  for (const auto& [name, mesh] : shapes) {
+    const fs::path file = dir / (name + ".off");
+    writeOff(mesh, file);
+    const auto r = patternAndCheck(file.string(), name);
+    EXPECT_TRUE(r.ok()) << name;
+    if (name == "capsule") {
+      EXPECT_LE(r.pieces, 3);
+    }
+  }
+}
+
+TEST(PatternDeterminism, SameInputSameBytes) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/triceratops.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const fs::path a = fs::temp_directory_path() / "plushlab-det-a", b = fs::temp_directory_path() / "plushlab-det-b";
+  ASSERT_EQ(runPattern(mesh, a), 0);
+  ASSERT_EQ(runPattern(mesh, b), 0);
+  EXPECT_EQ(readFile(a / "pattern.json"), readFile(b / "pattern.json"));
+}

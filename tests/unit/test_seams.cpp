@@ -1,0 +1,144 @@
+// Seam graph, pieces, shortest paths, greedy removal and pattern assembly on
+// shapes whose answers are known.
+#include "Shapes.h"
+#include "fields/ConformalFactor.h"
+#include "fields/Curvature.h"
+#include "fields/EdgeWeights.h"
+#include "fields/ExtremePoints.h"
+#include "fields/Skeleton.h"
+#include "mesh/MeshTopology.h"
+#include "mesh/Prepare.h"
+#include "pattern/AssemblePattern.h"
+#include "pattern/MakePattern.h"
+#include "seams/Pieces.h"
+#include "seams/SeamGraph.h"
+#include "seams/SeamRemoval.h"
+#include "seams/ShortestPaths.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace plush;
+
+namespace {
+
+std::vector<double> edgeLengths(const TriMesh& m, const MeshTopology& topo) {
+  std::vector<double> w(topo.numEdges());
+  for (int e = 0; e < topo.numEdges(); ++e) w[e] = (m.positions[topo.edges[e][0]] - m.positions[topo.edges[e][1]]).norm();
+  return w;
+}
+
+// Seams on the icosphere's equator: the edges whose two ends lie on z = 0.
+std::vector<std::uint8_t> equator(const TriMesh& m, const MeshTopology& topo) {
+  std::vector<std::uint8_t> kinds(topo.numEdges(), 0);
+  for (int e = 0; e < topo.numEdges(); ++e)
+    if (std::abs(m.positions[topo.edges[e][0]].z()) < 1e-9 && std::abs(m.positions[topo.edges[e][1]].z()) < 1e-9)
+      kinds[e] = kStructural;
+  return kinds;
+}
+
+int farthestFrom(const TriMesh& m, int v) {
+  int best = v;
+  for (int u = 0; u < m.numVertices(); ++u)
+    if ((m.positions[u] - m.positions[v]).norm() > (m.positions[best] - m.positions[v]).norm()) best = u;
+  return best;
+}
+
+}  // namespace
+
+TEST(ShortestPaths, AntipodalPathIsAboutHalfAGreatCircle) {
+  const TriMesh sphere = shapes::icosphere(4, 1.0);
+  const MeshTopology topo = buildTopology(sphere);
+  const int a = 0, b = farthestFrom(sphere, 0);
+  const auto paths = allPairsShortestPaths(topo, edgeLengths(sphere, topo), {a, b});
+  ASSERT_EQ(paths.size(), 1u);
+  double length = 0;
+  int at = b;  // paths run from the target back to the source
+  for (int e : paths[0]) {
+    ASSERT_TRUE(topo.edges[e][0] == at || topo.edges[e][1] == at) << "not a chain";
+    at = topo.edges[e][0] == at ? topo.edges[e][1] : topo.edges[e][0];
+    length += (sphere.positions[topo.edges[e][0]] - sphere.positions[topo.edges[e][1]]).norm();
+  }
+  EXPECT_EQ(at, a);
+  EXPECT_GE(length, M_PI * 0.99);
+  EXPECT_LE(length, M_PI * 1.15);
+}
+
+TEST(Pieces, EquatorCutsTheSphereIntoTwoDisks) {
+  const TriMesh sphere = shapes::uvSphere(16, 32);
+  const MeshTopology topo = buildTopology(sphere);
+  const auto kinds = equator(sphere, topo);
+  const PieceSet pieces = findPieces(topo, sphere.numTriangles(), kinds);
+  ASSERT_EQ(pieces.count(), 2);
+  for (const auto& faces : pieces.faces) EXPECT_TRUE(cutPiece(sphere, topo, faces, kinds).isDisk());
+  const auto segments = seamSegments(sphere, topo, kinds, edgeLengths(sphere, topo), {});
+  ASSERT_EQ(segments.size(), 1u);  // one closed loop
+  EXPECT_EQ(segments[0].vertices.front(), segments[0].vertices.back());
+}
+
+TEST(Pieces, ASlitOpensTheSphereIntoOneDisk) {
+  const TriMesh sphere = shapes::icosphere(3);
+  const MeshTopology topo = buildTopology(sphere);
+  const auto path = allPairsShortestPaths(topo, edgeLengths(sphere, topo), {0, farthestFrom(sphere, 0)})[0];
+  std::vector<std::uint8_t> kinds(topo.numEdges(), 0);
+  for (int e : path) kinds[e] = kCut;
+  const PieceSet pieces = findPieces(topo, sphere.numTriangles(), kinds);
+  ASSERT_EQ(pieces.count(), 1);
+  const Patch patch = cutPiece(sphere, topo, pieces.faces[0], kinds);
+  EXPECT_TRUE(patch.isDisk());
+  ASSERT_EQ(patch.boundary.size(), 1u);
+  EXPECT_EQ(patch.boundary[0].size(), 2 * path.size());  // both sides of the slit
+}
+
+TEST(Pattern, HemispheresSewTogetherWithEqualSides) {
+  const TriMesh sphere = shapes::uvSphere(16, 32);
+  const MeshTopology topo = buildTopology(sphere);
+  PatternInput in;
+  in.mesh = &sphere;
+  in.topo = &topo;
+  in.edgeKinds = equator(sphere, topo);
+  in.w = edgeLengths(sphere, topo);
+  in.meshName = "sphere";
+  const Pattern p = assemblePattern(in);
+  ASSERT_EQ(p.pieces.size(), 2u);
+  EXPECT_LT(p.maxSeamMismatch, 1e-9);
+  // The closed equator is split in two seams, each sewn from both hemispheres.
+  ASSERT_EQ(p.seams.size(), 2u);
+  for (const auto& s : p.seams) {
+    ASSERT_EQ(s.sides.size(), 2u);
+    EXPECT_NE(s.sides[0].piece, s.sides[1].piece);
+    EXPECT_NEAR(s.sides[0].length2d, s.sides[1].length2d, 1e-9 * s.length3d);
+    EXPECT_NEAR(s.sides[0].length2d, s.length3d, 0.01 * s.length3d);
+  }
+  // Largest extent 300 mm: the sphere's diameter.
+  EXPECT_NEAR(p.seamLengthMm, M_PI * 300.0, 0.02 * M_PI * 300.0);
+  for (const auto& piece : p.pieces) EXPECT_EQ(piece.flippedTriangles, 0);
+}
+
+TEST(SeamRemoval, CapsuleEndsWithFewDevelopablePieces) {
+  const TriMesh capsule = prepareMesh(shapes::capsule(1.2, 0.4, 0.06), "capsule").mesh;
+  const MeshTopology topo = buildTopology(capsule);
+  const SkeletonField s = computeSkeleton(capsule);
+  std::vector<Eigen::Vector3d> axes;
+  for (const auto& b : s.bones.bones) axes.push_back(b.direction);
+  const EdgeWeightField w = computeEdgeWeights(capsule, topo, computeCurvature(capsule).mean, axes, s.weights);
+  PatternRequest r;
+  r.mesh = &capsule;
+  r.w.assign(w.w.data(), w.w.data() + w.w.size());
+  for (const auto& e : findExtremePoints(topo, computeConformalFactor(capsule))) r.extremePoints.push_back(e.vertex);
+  ASSERT_GE(r.extremePoints.size(), 2u);
+  const PatternResult result = makePattern(r);
+  EXPECT_LE(result.pattern.pieces.size(), 3u);
+  EXPECT_LE(result.pattern.maxAreaChange, 0.05);
+  EXPECT_LT(result.pattern.maxSeamMismatch, 0.005);
+  // A seam runs along the axis: some seam edge is nearly parallel to z.
+  double alongAxis = 0, total = 0;
+  for (int e = 0; e < topo.numEdges(); ++e) {
+    if (!result.finalKinds[e]) continue;
+    const Eigen::Vector3d d = capsule.positions[topo.edges[e][1]] - capsule.positions[topo.edges[e][0]];
+    total += d.norm();
+    if (std::abs(d.normalized().z()) > 0.8) alongAxis += d.norm();
+  }
+  EXPECT_GT(alongAxis, 0.3 * total);
+}
