@@ -2,6 +2,7 @@
 
 #include "flatten/BoundaryFirstFlattening.h"
 #include "flatten/Distortion.h"
+#include "flatten/OverlapCheck.h"
 #include "mesh/Errors.h"
 #include "pattern/JointClosing.h"
 #include "pattern/Layout.h"
@@ -93,14 +94,31 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options) {
     const auto& e = topo.edges[columnEdge[c]];
     rest[c] = (mesh.positions[e[0]] - mesh.positions[e[1]]).norm();
   }
-  const Eigen::VectorXd closed = closeJointly(closing, rest);
+  // Close jointly; a piece that folds (a small one pulled by its
+  // neighbours) gets stiffer edges and the closing is solved again.
+  Eigen::VectorXd stiffness = Eigen::VectorXd::Ones(rest.size());
+  std::vector<Flattening> flats(patches.size());
+  for (int attempt = 0; attempt < 6; ++attempt) {
+    const Eigen::VectorXd closed = closeJointly(closing, rest, stiffness);
+    bool folded = false;
+    for (std::size_t p = 0; p < patches.size(); ++p) {
+      Eigen::VectorXd lengths(closing[p].edge.size());
+      for (std::size_t k = 0; k < closing[p].edge.size(); ++k) lengths[k] = closed[closing[p].edge[k]];
+      flats[p] = problems[p]->extend(lengths);
+      std::vector<Eigen::Vector2d> outline;
+      for (int b : patches[p]->boundary[0]) outline.push_back(flats[p].uv[b]);
+      if (measureFlattening(patches[p]->mesh, flats[p].uv).flippedTriangles > 0 || !isSimplePolygon(outline)) {
+        folded = true;
+        for (int c : closing[p].edge) stiffness[c] *= 30.0;
+      }
+    }
+    if (!folded) break;
+  }
 
   // Pieces in millimetres.
   for (std::size_t p = 0; p < patches.size(); ++p) {
     const Patch& patch = *patches[p];
-    Eigen::VectorXd lengths(closing[p].edge.size());
-    for (std::size_t k = 0; k < closing[p].edge.size(); ++k) lengths[k] = closed[closing[p].edge[k]];
-    const Flattening flat = problems[p]->extend(lengths);
+    const Flattening& flat = flats[p];
     const FlatteningQuality q = measureFlattening(patch.mesh, flat.uv);
     PatternPiece piece;
     piece.id = "P" + std::to_string(p + 1);

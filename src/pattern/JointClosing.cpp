@@ -6,15 +6,17 @@
 
 namespace plush {
 
-Eigen::VectorXd closeJointly(const std::vector<ClosingPiece>& pieces, const Eigen::VectorXd& rest) {
+Eigen::VectorXd closeJointly(const std::vector<ClosingPiece>& pieces, const Eigen::VectorXd& rest,
+                             const Eigen::VectorXd& stiffness) {
   const int p = static_cast<int>(pieces.size());
   const int m = static_cast<int>(rest.size());
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(2 * p, m);
   for (int i = 0; i < p; ++i)
     for (std::size_t k = 0; k < pieces[i].edge.size(); ++k)
       c.block<2, 1>(2 * i, pieces[i].edge[k]) += pieces[i].tangents.col(k);
-  // l = L - D C^T lambda,  (C D C^T) lambda = C L,  D = diag(L).
-  const Eigen::MatrixXd cd = c * rest.asDiagonal();
+  // l = L - D C^T lambda,  (C D C^T) lambda = C L,  D = diag(L / stiffness).
+  const Eigen::VectorXd freedom = stiffness.size() == m ? Eigen::VectorXd(rest.cwiseQuotient(stiffness)) : rest;
+  const Eigen::MatrixXd cd = c * freedom.asDiagonal();
   const Eigen::MatrixXd system = cd * c.transpose();
   const Eigen::VectorXd gap = c * rest;
   Eigen::LDLT<Eigen::MatrixXd> ldlt(system);

@@ -18,8 +18,10 @@ struct ClosingPiece {
   Eigen::MatrixXd tangents;   // 2 x boundary edges
 };
 
-/// `restLength[e]`: 3D length of seam edge e. Returns the closed lengths.
-/// Throws SolverFailure when the system is singular.
-Eigen::VectorXd closeJointly(const std::vector<ClosingPiece>& pieces, const Eigen::VectorXd& restLength);
+/// `restLength[e]`: 3D length of seam edge e; `stiffness[e]` (empty: all 1)
+/// divides the freedom of edge e, so a stiffer edge changes less.
+/// Returns the closed lengths. Throws SolverFailure when the system is singular.
+Eigen::VectorXd closeJointly(const std::vector<ClosingPiece>& pieces, const Eigen::VectorXd& restLength,
+                             const Eigen::VectorXd& stiffness = Eigen::VectorXd());
 
 }  // namespace plush

@@ -81,4 +81,25 @@ std::vector<SeamSegment> seamSegments(const TriMesh& mesh, const MeshTopology& t
   return segments;
 }
 
+int pruneDanglingSeams(const MeshTopology& topo, std::vector<std::uint8_t>& kinds, const std::vector<int>& seeds,
+                       std::vector<std::pair<int, std::uint8_t>>* removed) {
+  std::vector<int> frontier = seeds;
+  if (seeds.empty())
+    for (int v = 0; v < static_cast<int>(topo.vertexEdges.size()); ++v) frontier.push_back(v);
+  int count = 0;
+  while (!frontier.empty()) {
+    const int v = frontier.back();
+    frontier.pop_back();
+    int degree = 0, last = -1;
+    for (int e : topo.vertexEdges[v])
+      if (kinds[e]) { ++degree; last = e; }
+    if (degree != 1 || (kinds[last] & kTexture)) continue;
+    if (removed) removed->push_back({last, kinds[last]});
+    kinds[last] = 0;
+    ++count;
+    for (int u : topo.edges[last]) frontier.push_back(u);
+  }
+  return count;
+}
+
 }  // namespace plush

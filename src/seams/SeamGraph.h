@@ -37,4 +37,12 @@ std::vector<SeamSegment> seamSegments(const TriMesh& mesh, const MeshTopology& t
                                       const std::vector<double>& w,
                                       const std::vector<int>& extraNodes);
 
+/// Removes seam chains with a free end (darts), repeatedly, so every seam
+/// edge lies on a path between two junctions or on a loop. Texture seams stay.
+/// `seeds`: vertices to look at first; empty: all. Appends the removed
+/// (edge, kinds) pairs to `removed` when given. Returns the number removed.
+int pruneDanglingSeams(const MeshTopology& topo, std::vector<std::uint8_t>& edgeKinds,
+                       const std::vector<int>& seeds = {},
+                       std::vector<std::pair<int, std::uint8_t>>* removed = nullptr);
+
 }  // namespace plush

@@ -15,6 +15,9 @@
 #include <unordered_map>
 
 namespace plush {
+namespace {
+constexpr double kMaxClosingChange = 0.01;
+}  // namespace
 
 PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
                         const std::vector<std::uint8_t>& seam, double maxAreaChange) {
@@ -33,6 +36,13 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
   }
   const FlatteningQuality q = measureFlattening(patch.mesh, flat.uv);
   v.areaChange = q.areaChange;
+  // The pattern closes all pieces together (one length per seam edge); a
+  // piece that needs more than a little change to close on its own would
+  // pull its neighbours and may fold then.
+  if (flat.maxBoundaryLengthChange > kMaxClosingChange) {
+    v.reason = "closing change " + std::to_string(flat.maxBoundaryLengthChange);
+    return v;
+  }
   if (q.flippedTriangles > 0) {
     v.reason = "flipped triangles";
     return v;
@@ -78,7 +88,20 @@ std::vector<int> cutFor(const TriMesh& mesh, const MeshTopology& topo, const std
         frontier.swap(next);
       }
     }
-    return shortestPathBetweenSets(topo, w, {start}, {far}, allowed, seam);
+    std::vector<int> cut = shortestPathBetweenSets(topo, w, {start}, {far}, allowed, seam);
+    // A slit would be a dart; a second path, disjoint from the first, closes
+    // it into a loop that cuts the piece in two.
+    std::vector<char> apart = allowed;
+    std::vector<std::uint8_t> used = seam;
+    for (int e : cut) {
+      used[e] = 1;
+      for (int v : topo.edges[e])
+        if (v != start && v != far) apart[v] = 0;
+    }
+    const std::vector<int> back = shortestPathBetweenSets(topo, w, {start}, {far}, apart, used);
+    if (back.empty()) return {};
+    cut.insert(cut.end(), back.begin(), back.end());
+    return cut;
   }
   std::vector<int> loopGlobal0;
   for (int b : patch.boundary[0]) loopGlobal0.push_back(patch.globalVertex[b]);
@@ -119,9 +142,26 @@ std::vector<int> cutFor(const TriMesh& mesh, const MeshTopology& topo, const std
     if (std::abs(2 * M_PI - angles) > worst) { worst = std::abs(2 * M_PI - angles); cone = g; }
   }
   if (cone >= 0) {
+    // Through the cone from boundary to boundary, in two disjoint halves, so
+    // the piece is cut in two rather than slit.
     std::vector<char> through = interior;
     for (int g : loopGlobal0) through[g] = 1;
-    return shortestPathBetweenSets(topo, w, {cone}, loopGlobal0, through, seam);
+    std::vector<int> cut = shortestPathBetweenSets(topo, w, {cone}, loopGlobal0, through, seam);
+    std::vector<std::uint8_t> used = seam;
+    for (int e : cut) {
+      used[e] = 1;
+      for (int v : topo.edges[e])
+        if (v != cone) through[v] = 0;
+    }
+    for (int g : loopGlobal0) {
+      bool onFirst = false;
+      for (int e : cut) onFirst |= topo.edges[e][0] == g || topo.edges[e][1] == g;
+      if (!onFirst) through[g] = 1;
+    }
+    const std::vector<int> other = shortestPathBetweenSets(topo, w, {cone}, loopGlobal0, through, used);
+    if (cut.empty() || other.empty()) return cut;
+    cut.insert(cut.end(), other.begin(), other.end());
+    return cut;
   }
   for (int f : faces)
     for (int e : topo.faceEdges[f])
@@ -172,7 +212,9 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
                                      const SeamRemovalOptions& options) {
   SeamRemovalStats stats;
   std::unordered_map<std::uint64_t, bool> verdicts;
+  if (options.pruneDarts) pruneDanglingSeams(topo, kinds);
   stats.cutsAdded = makePiecesDevelopable(mesh, topo, w, kinds, options);
+  if (options.pruneDarts) pruneDanglingSeams(topo, kinds);
   bool changed = true;
   while (changed) {
     changed = false;
@@ -200,20 +242,10 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
         continue;
       }
       if (options.pruneDarts) {
-        std::vector<int> frontier;
+        std::vector<int> ends;
         for (int e : segment.edges)
-          for (int v : topo.edges[e]) frontier.push_back(v);
-        while (!frontier.empty()) {
-          const int v = frontier.back();
-          frontier.pop_back();
-          int count = 0, last = -1;
-          for (int e : topo.vertexEdges[v])
-            if (kinds[e]) { ++count; last = e; }
-          if (count != 1 || (kinds[last] & kTexture)) continue;
-          saved.push_back({last, kinds[last]});
-          kinds[last] = 0;
-          for (int u : topo.edges[last]) frontier.push_back(u);
-        }
+          for (int v : topo.edges[e]) ends.push_back(v);
+        pruneDanglingSeams(topo, kinds, ends, &saved);
       }
       const PieceSet pieces = findPieces(topo, mesh.numTriangles(), kinds);
       std::set<int> touched;
