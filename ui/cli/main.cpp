@@ -75,7 +75,10 @@ struct ParameterOptions {
   plush::Parameters resolve(CLI::App* cmd) const {
     plush::Parameters p;
     if (!paramsFile.empty()) p = plush::parametersFromJson(readTextFile(paramsFile), paramsFile);
-    auto given = [&](const char* name) { return cmd->count(name) > 0; };
+    auto given = [&](const char* name) {
+      const CLI::Option* option = cmd->get_option_no_throw(name);
+      return option != nullptr && option->count() > 0;
+    };
     if (given("--alpha")) p.alpha = values.alpha;
     if (given("--beta")) p.beta = values.beta;
     if (given("--gamma")) p.gamma = values.gamma;
