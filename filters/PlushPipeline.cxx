@@ -160,6 +160,9 @@ PatternResult PlushPipeline::makePattern() {
   request.inputVertices = checkReport().vertices;
   for (int f : mesh.sourceFace) request.inputFaces = std::max(request.inputFaces, f + 1);
   request.removal.maxAreaChange = parameters_.h;
+  request.segmentation = parameters_.segmentation;
+  request.segmentationClusters = parameters_.segmentationClusters;
+  request.segmentationSmoothing = parameters_.segmentationSmoothing;
   request.layout.targetSizeMm = parameters_.sizeMm;
   request.layout.fabricWidthMm = parameters_.fabricWidthMm;
   if (progress_) progress_("seams");

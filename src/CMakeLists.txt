@@ -1,8 +1,9 @@
-# plushcore: the algorithms. No VTK, no Qt. CGAL only inside the two
+# plushcore: the algorithms. No VTK, no Qt. CGAL only inside the three
 # translation units of plushcore_cgal, behind plain headers.
 add_library(plushcore_cgal STATIC
   mesh/MeshRepair.cpp
   fields/CurveSkeleton.cpp
+  seams/SegmentationParts.cpp
 )
 target_include_directories(plushcore_cgal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(plushcore_cgal PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)

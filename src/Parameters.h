@@ -21,6 +21,11 @@ struct Parameters {
   double alpha = 0.3;
   double beta = 0.3;
   double gamma = 0.8;
+  // Segmentation seams (CGAL shape diameter function). Off by default: on the
+  // sample meshes they added pieces and seconds without shortening the seams.
+  bool segmentation = false;
+  int segmentationClusters = 5;
+  double segmentationSmoothing = 0.26;
   // Seam removal and pattern
   double h = 0.05;                      // largest area change |A2D - A3D| / A3D of a piece
   double sizeMm = 300.0;                // largest extent of the sewn toy

@@ -29,6 +29,7 @@ add_executable(unit_tests
   unit/test_flatten.cpp
   unit/test_seams.cpp
   unit/test_pattern_check.cpp
+  unit/test_segmentation.cpp
 )
 target_link_libraries(unit_tests PRIVATE plushshapes plushpatterncheck plushcore GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE

@@ -1,6 +1,7 @@
 #include "pattern/MakePattern.h"
 
 #include "seams/SeamCandidates.h"
+#include "seams/SegmentationParts.h"
 
 #include <chrono>
 
@@ -17,12 +18,22 @@ PatternResult makePattern(const PatternRequest& r) {
   std::map<std::string, double> timing;
 
   auto t = Clock::now();
+  std::vector<int> facePart;
+  if (r.segmentation) {
+    SegmentationOptions options;
+    options.clusters = r.segmentationClusters;
+    options.smoothing = r.segmentationSmoothing;
+    facePart = segmentParts(mesh, options).facePart;
+  }
+  timing["segmentation"] = seconds(t);
+
+  t = Clock::now();
   SeamCandidateInput candidates;
   candidates.mesh = &mesh;
   candidates.topo = &topo;
   candidates.w = r.w;
   candidates.extremePoints = r.extremePoints;
-  candidates.facePart = r.facePart;
+  candidates.facePart = facePart;
   candidates.threads = r.threads;
   result.candidateKinds = buildSeamCandidates(candidates).edgeKinds;
   timing["seam_candidates"] = seconds(t);

@@ -20,7 +20,9 @@ struct PatternRequest {
   NormalizeTransform transform;
   std::vector<double> w;               // seam cost per buildTopology(*mesh) edge
   std::vector<int> extremePoints;      // vertices
-  std::vector<int> facePart;           // segmentation part per triangle; empty: no segmentation seams
+  bool segmentation = false;           // add part boundaries (CGAL SDF segmentation) as candidates
+  int segmentationClusters = 5;
+  double segmentationSmoothing = 0.26;
   std::string meshName;
   int inputVertices = 0, inputFaces = 0;
   SeamRemovalOptions removal;

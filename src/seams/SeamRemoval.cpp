@@ -106,9 +106,14 @@ std::vector<int> cutFor(const TriMesh& mesh, const MeshTopology& topo, const std
   std::vector<int> loopGlobal0;
   for (int b : patch.boundary[0]) loopGlobal0.push_back(patch.globalVertex[b]);
   if (patch.boundary.size() > 1) {
+    // A mesh vertex can sit on two loops (as two copies); such a vertex is
+    // no way across, so the targets are the other loops' vertices only.
+    std::vector<char> onFirst(mesh.numVertices(), 0);
+    for (int g : loopGlobal0) onFirst[g] = 1;
     std::vector<int> others;
     for (std::size_t l = 1; l < patch.boundary.size(); ++l)
-      for (int b : patch.boundary[l]) others.push_back(patch.globalVertex[b]);
+      for (int b : patch.boundary[l])
+        if (!onFirst[patch.globalVertex[b]]) others.push_back(patch.globalVertex[b]);
     return shortestPathBetweenSets(topo, w, loopGlobal0, others, allowed, seam);
   }
   // Across the piece: from a boundary vertex to the one half-way round the
@@ -179,8 +184,15 @@ int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const s
     bool added = false;
     for (const auto& faces : pieces.faces) {
       if (checkPiece(mesh, topo, faces, kinds, options.maxAreaChange).ok) continue;
-      const std::vector<int> cut = cutFor(mesh, topo, w, faces, kinds);
-      if (cut.empty()) continue;
+      std::vector<int> cut = cutFor(mesh, topo, w, faces, kinds);
+      if (cut.empty()) {
+        // No path does it (a coarse piece, all of its vertices on seams):
+        // cut it into its triangles; the greedy removal joins what it can.
+        for (int f : faces)
+          for (int e : topo.faceEdges[f])
+            if (!kinds[e]) cut.push_back(e);
+        if (cut.empty()) continue;
+      }
       for (int e : cut) kinds[e] |= kCut;
       ++cuts;
       added = true;
@@ -214,7 +226,6 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
   std::unordered_map<std::uint64_t, bool> verdicts;
   if (options.pruneDarts) pruneDanglingSeams(topo, kinds);
   stats.cutsAdded = makePiecesDevelopable(mesh, topo, w, kinds, options);
-  if (options.pruneDarts) pruneDanglingSeams(topo, kinds);
   bool changed = true;
   while (changed) {
     changed = false;

@@ -30,9 +30,11 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
                         const std::vector<std::uint8_t>& seam, double maxAreaChange);
 
 /// Adds cut seams (kCut) until every piece passes checkPiece: closed pieces
-/// get a slit between two far vertices, pieces with several boundary loops a
+/// get a loop through two far vertices, pieces with several boundary loops a
 /// path joining two loops, others a path across them between opposite
-/// boundary vertices. Paths follow the seam cost `w`. Returns the cuts added.
+/// boundary vertices (or through their most curved vertex). Paths follow the
+/// seam cost `w`; a piece no path can cut is cut into its triangles.
+/// Returns the cuts added.
 int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                           std::vector<std::uint8_t>& edgeKinds, const SeamRemovalOptions& options);
 

@@ -5,6 +5,7 @@
 #include <CGAL/mesh_segmentation.h>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -23,10 +24,10 @@ namespace {
 using Face = SurfaceMesh::Face_index;
 using SdfMap = SurfaceMesh::Property_map<Face, double>;
 
-void checkOptions(const TriMesh& mesh, const SegmentationOptions& options) {
-  if (options.clusters < 1 || options.clusters > mesh.numTriangles())
-    throw InvalidInput("segmentation: " + std::to_string(options.clusters) + " clusters for " +
-                       std::to_string(mesh.numTriangles()) + " triangles");
+void checkArguments(const TriMesh& mesh, const SegmentationOptions& options) {
+  if (mesh.numTriangles() == 0) throw InvalidInput("segmentation: the mesh has no triangles");
+  if (options.clusters < 1)
+    throw InvalidInput("segmentation: " + std::to_string(options.clusters) + " clusters, at least 1 needed");
   if (!std::isfinite(options.smoothing) || !std::isfinite(options.minPartArea))
     throw InvalidInput("segmentation: smoothing and minPartArea must be finite");
 }
@@ -110,24 +111,34 @@ int mergeSmallParts(const TriMesh& mesh, const SurfaceMesh& sm, double minFracti
   return count;
 }
 
+// Number of SDF values that differ by more than rounding.
+int distinctValues(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  int count = values.empty() ? 0 : 1;
+  for (std::size_t i = 1; i < values.size(); ++i)
+    if (values[i] - values[i - 1] > 1e-12) ++count;
+  return count;
+}
+
 // Segments `sm` (the conversion of `mesh`) given its SDF values in `sdfMap`.
 SegmentationParts segmentWithSdf(const TriMesh& mesh, SurfaceMesh& sm, SdfMap sdfMap,
                                  const SegmentationOptions& options) {
+  const int nf = mesh.numTriangles();
+  SegmentationParts result;
+  result.sdf.resize(nf);
+  for (int f = 0; f < nf; ++f) result.sdf[f] = sdfMap[Face(f)];
+  // CGAL's k-means++ needs at least k distinct values: it reads out of bounds
+  // and hangs otherwise (seen on a regular octahedron, k = 5).
+  const int clusters = std::min(options.clusters, distinctValues(result.sdf));
   auto segmentMap = sm.add_property_map<Face, std::size_t>("f:segment", 0).first;
   try {
-    CGAL::segmentation_from_sdf_values(sm, sdfMap, segmentMap, static_cast<std::size_t>(options.clusters),
+    CGAL::segmentation_from_sdf_values(sm, sdfMap, segmentMap, static_cast<std::size_t>(clusters),
                                        options.smoothing);
   } catch (const std::exception& e) {
     throw SolverFailure(std::string("SDF segmentation failed: ") + e.what());
   }
-  const int nf = mesh.numTriangles();
-  SegmentationParts result;
-  result.sdf.resize(nf);
   std::vector<int> segment(nf);
-  for (int f = 0; f < nf; ++f) {
-    result.sdf[f] = sdfMap[Face(f)];
-    segment[f] = static_cast<int>(segmentMap[Face(f)]);
-  }
+  for (int f = 0; f < nf; ++f) segment[f] = static_cast<int>(segmentMap[Face(f)]);
   // CGAL's segments are connected already; relabelling makes it a guarantee
   // and numbers the parts by first face.
   const int parts = connectedParts(sm, segment, result.facePart);
@@ -138,14 +149,18 @@ SegmentationParts segmentWithSdf(const TriMesh& mesh, SurfaceMesh& sm, SdfMap sd
 }  // namespace
 
 SegmentationParts segmentParts(const TriMesh& mesh, const SegmentationOptions& options) {
-  checkOptions(mesh, options);
+  checkArguments(mesh, options);
   SurfaceMesh sm = toSurfaceMesh(mesh);
   const SdfMap sdfMap = sm.add_property_map<Face, double>("f:sdf", 0.0).first;
+  std::pair<double, double> range;  // before the normalisation to [0, 1]
   try {
-    CGAL::sdf_values(sm, sdfMap);  // cone 2pi/3, 25 rays, postprocessed
+    range = CGAL::sdf_values(sm, sdfMap);  // cone 2pi/3, 25 rays, postprocessed
   } catch (const std::exception& e) {
     throw SolverFailure(std::string("SDF computation failed: ") + e.what());
   }
+  // A constant SDF is left unnormalised by CGAL; 0 keeps it in [0, 1].
+  if (range.first == range.second)
+    for (auto f : sm.faces()) sdfMap[f] = 0.0;
   for (auto f : sm.faces())
     if (!std::isfinite(sdfMap[f]))
       throw SolverFailure("SDF computation gave a non-finite value on face " + std::to_string(f.idx()));
@@ -154,7 +169,7 @@ SegmentationParts segmentParts(const TriMesh& mesh, const SegmentationOptions& o
 
 SegmentationParts segmentPartsFromSdf(const TriMesh& mesh, const std::vector<double>& sdf,
                                       const SegmentationOptions& options) {
-  checkOptions(mesh, options);
+  checkArguments(mesh, options);
   if (static_cast<int>(sdf.size()) != mesh.numTriangles())
     throw InvalidInput("segmentation: " + std::to_string(sdf.size()) + " SDF values for " +
                        std::to_string(mesh.numTriangles()) + " triangles");

@@ -28,7 +28,8 @@ struct SegmentationParts {
 /// A part below minPartArea is merged into the neighbour with which it shares
 /// the longest boundary; only a part with no neighbour (a whole small
 /// connected component of the mesh) can stay below it.
-/// Throws InvalidInput if clusters < 1 or the mesh has fewer triangles than clusters.
+/// Throws InvalidInput if the mesh is empty or clusters < 1. With fewer distinct SDF values than
+/// clusters (tiny or regular meshes) k is lowered to their number.
 SegmentationParts segmentParts(const TriMesh& mesh, const SegmentationOptions& options = {});
 
 /// Same, reusing SDF values computed before (the SDF takes ~90% of the time; re-segmenting with another k or lambda is then cheap).

@@ -100,3 +100,14 @@ TEST(PatternDeterminism, SameInputSameBytes) {
   ASSERT_EQ(runPattern(mesh, b), 0);
   EXPECT_EQ(readFile(a / "pattern.json"), readFile(b / "pattern.json"));
 }
+
+TEST(SegmentationPattern, TriceratopsWithPartBoundariesPassesTheCheck) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/triceratops.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const fs::path out = fs::temp_directory_path() / "plushlab-pattern-segmentation";
+  ASSERT_EQ(runPattern(mesh, out, "--segmentation"), 0) << readFile(out.string() + ".log");
+  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+  const auto r = plush::check::checkPattern(json, mesh);
+  for (const auto& v : r.violations) ADD_FAILURE() << v;
+  EXPECT_TRUE(json["parameters"].is_object());
+}

@@ -69,6 +69,9 @@ struct ParameterOptions {
         ->default_val(d.sizeMm)->check(CLI::Range(10.0, 10000.0));
     cmd->add_option("--fabric-width", values.fabricWidthMm, "fabric width in mm for placing the pieces")
         ->default_val(d.fabricWidthMm)->check(CLI::Range(100.0, 10000.0));
+    cmd->add_flag("--segmentation", values.segmentation, "add part boundaries (SDF segmentation) to the seam candidates");
+    cmd->add_option("--segmentation-parts", values.segmentationClusters, "clusters of the SDF segmentation")
+        ->default_val(d.segmentationClusters)->check(CLI::Range(1, 50));
   }
 
   // params.json first, then every option the user typed on top of it.
@@ -90,6 +93,8 @@ struct ParameterOptions {
     if (given("--h")) p.h = values.h;
     if (given("--size")) p.sizeMm = values.sizeMm;
     if (given("--fabric-width")) p.fabricWidthMm = values.fabricWidthMm;
+    if (given("--segmentation")) p.segmentation = values.segmentation;
+    if (given("--segmentation-parts")) p.segmentationClusters = values.segmentationClusters;
     return p;
   }
 };
