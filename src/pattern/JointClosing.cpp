@@ -19,11 +19,15 @@ Eigen::VectorXd closeJointly(const std::vector<ClosingPiece>& pieces, const Eige
   const Eigen::MatrixXd cd = c * freedom.asDiagonal();
   const Eigen::MatrixXd system = cd * c.transpose();
   const Eigen::VectorXd gap = c * rest;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt(system);
-  if (ldlt.info() != Eigen::Success) throw SolverFailure("joint closing: singular system");
-  const Eigen::VectorXd lambda = ldlt.solve(gap);
+  // Rank-deficient when a piece's closure rows depend on others (tiny
+  // pieces of a coarse mesh): the least-squares solution of the complete
+  // orthogonal decomposition still closes every curve that can be closed.
+  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(system);
+  const Eigen::VectorXd lambda = cod.solve(gap);
   Eigen::VectorXd closed = rest - cd.transpose() * lambda;
   if (!closed.allFinite()) throw SolverFailure("joint closing: no finite solution");
+  if (gap.norm() > 0 && (c * closed).norm() > 1e-6 * rest.sum())
+    throw SolverFailure("joint closing: the pieces' outlines cannot all be closed");
   return closed;
 }
 

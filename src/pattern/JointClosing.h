@@ -20,7 +20,7 @@ struct ClosingPiece {
 
 /// `restLength[e]`: 3D length of seam edge e; `stiffness[e]` (empty: all 1)
 /// divides the freedom of edge e, so a stiffer edge changes less.
-/// Returns the closed lengths. Throws SolverFailure when the system is singular.
+/// Returns the closed lengths. Throws SolverFailure when the curves cannot be closed.
 Eigen::VectorXd closeJointly(const std::vector<ClosingPiece>& pieces, const Eigen::VectorXd& restLength,
                              const Eigen::VectorXd& stiffness = Eigen::VectorXd());
 

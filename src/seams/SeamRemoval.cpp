@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 #include <set>
@@ -226,8 +227,12 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
   std::unordered_map<std::uint64_t, bool> verdicts;
   if (options.pruneDarts) pruneDanglingSeams(topo, kinds);
   stats.cutsAdded = makePiecesDevelopable(mesh, topo, w, kinds, options);
+  const auto start = std::chrono::steady_clock::now();
+  auto outOfTime = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.timeLimitSeconds;
+  };
   bool changed = true;
-  while (changed) {
+  while (changed && !stats.timedOut) {
     changed = false;
     ++stats.passes;
     std::vector<SeamSegment> segments = seamSegments(mesh, topo, kinds, w, nodes);
@@ -236,6 +241,10 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b) { return segments[a].cost > segments[b].cost; });
     for (int s : order) {
+      if (outOfTime()) {
+        stats.timedOut = true;
+        break;
+      }
       const SeamSegment& segment = segments[s];
       if (segment.kinds & kTexture) continue;
       ++stats.segmentsTried;

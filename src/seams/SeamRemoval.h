@@ -17,6 +17,7 @@ struct SeamRemovalOptions {
   double maxAreaChange = 0.05;   // h
   int maxCuts = 400;             // cuts added to make the starting pieces developable
   bool pruneDarts = true;        // a removal also takes away the seam chains it leaves dangling
+  double timeLimitSeconds = 30;  // the removal stops here (every piece is still developable then)
 };
 
 struct PieceVerdict {
@@ -44,6 +45,7 @@ struct SeamRemovalStats {
   int segmentsRemoved = 0;
   int passes = 0;
   int pieceChecks = 0;
+  bool timedOut = false;         // stopped by timeLimitSeconds before the fixed point
 };
 
 /// Runs makePiecesDevelopable, then the greedy removal to a fixed point.

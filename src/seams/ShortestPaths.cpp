@@ -27,10 +27,14 @@ Tree dijkstra(const MeshTopology& topo, const std::vector<double>& w, const std:
     t.distance[s] = 0.0;
     queue.push({0.0, s});
   }
+  // Settled vertices keep their predecessor: re-parenting one on a tie could
+  // close a cycle of zero-weight edges (W is 0 on an edge along a bone).
+  std::vector<char> settled(n, 0);
   while (!queue.empty()) {
     const auto [d, v] = queue.top();
     queue.pop();
-    if (d > t.distance[v]) continue;
+    if (settled[v] || d > t.distance[v]) continue;
+    settled[v] = 1;
     if (v == stopAt || (stopSet && (*stopSet)[v])) {
       if (reached) *reached = v;
       break;
@@ -38,7 +42,7 @@ Tree dijkstra(const MeshTopology& topo, const std::vector<double>& w, const std:
     for (int e : topo.vertexEdges[v]) {
       if (forbidden && (*forbidden)[e]) continue;
       const int u = topo.edges[e][0] == v ? topo.edges[e][1] : topo.edges[e][0];
-      if (allowed && !(*allowed)[u]) continue;
+      if (settled[u] || (allowed && !(*allowed)[u])) continue;
       const double nd = d + w[e];
       if (nd < t.distance[u] || (nd == t.distance[u] && t.viaEdge[u] >= 0 && e < t.viaEdge[u])) {
         t.distance[u] = nd;

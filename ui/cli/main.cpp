@@ -126,8 +126,8 @@ int runFields(const std::string& mesh, const std::string& outDir, const plush::P
     std::cerr << "plushlab: wrote fields.vtp, edges.vtp, skeleton.vtp, extreme_points.vtp to " << outDir << "\n";
     std::cerr << std::fixed << std::setprecision(3);
     for (const auto& [stage, seconds] : pipeline.stageSeconds())
-      std::cerr << "  " << std::setw(18) << std::left << stage << seconds << " s\n";
-    std::cerr << "  " << std::setw(18) << std::left << "total" << total << " s\n";
+      std::cerr << "  " << std::setw(20) << std::left << stage << seconds << " s\n";
+    std::cerr << "  " << std::setw(20) << std::left << "total" << total << " s\n";
   }
   return kDone;
 }
@@ -153,9 +153,12 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
               << std::fixed << std::setprecision(0) << p.seamLengthMm << " mm, largest area change "
               << std::setprecision(3) << p.maxAreaChange << ", largest seam mismatch " << p.maxSeamMismatch << "\n";
     for (const auto& [stage, seconds] : p.seconds)
-      std::cerr << "  " << std::setw(18) << std::left << stage << seconds << " s\n";
-    std::cerr << "  " << std::setw(18) << std::left << "total" << total << " s\n";
+      std::cerr << "  " << std::setw(20) << std::left << stage << seconds << " s\n";
+    std::cerr << "  " << std::setw(20) << std::left << "total" << total << " s\n";
   }
+  if (result.removal.timedOut)
+    std::cerr << "plushlab: warning: seam removal stopped at its time limit; the pattern is valid but has more "
+                 "seams than it would with more time\n";
   return kDone;
 }
 
