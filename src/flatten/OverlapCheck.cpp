@@ -1,6 +1,7 @@
 #include "flatten/OverlapCheck.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace plush {
@@ -10,17 +11,23 @@ double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Ve
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
-bool onSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
-         std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());
+// p, known to be collinear with ab, lies within `tol` of the segment's box.
+bool onSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double tol) {
+  return std::min(a.x(), b.x()) - tol <= p.x() && p.x() <= std::max(a.x(), b.x()) + tol &&
+         std::min(a.y(), b.y()) - tol <= p.y() && p.y() <= std::max(a.y(), b.y()) + tol;
 }
 
+// Orientations within `eps` of zero count as collinear, so outlines that
+// touch themselves up to rounding are caught (a pattern cannot be cut there).
 bool segmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
-                       const Eigen::Vector2d& d) {
-  const double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
+                       const Eigen::Vector2d& d, double eps) {
+  auto snap = [eps](double x) { return std::abs(x) <= eps ? 0.0 : x; };
+  const double d1 = snap(cross(c, d, a)), d2 = snap(cross(c, d, b)), d3 = snap(cross(a, b, c)),
+               d4 = snap(cross(a, b, d));
   if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
-  return (d1 == 0 && onSegment(a, c, d)) || (d2 == 0 && onSegment(b, c, d)) ||
-         (d3 == 0 && onSegment(c, a, b)) || (d4 == 0 && onSegment(d, a, b));
+  const double tol = std::sqrt(eps);
+  return (d1 == 0 && onSegment(a, c, d, tol)) || (d2 == 0 && onSegment(b, c, d, tol)) ||
+         (d3 == 0 && onSegment(c, a, b, tol)) || (d4 == 0 && onSegment(d, a, b, tol));
 }
 
 }  // namespace
@@ -28,6 +35,12 @@ bool segmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const
 bool isSimplePolygon(const std::vector<Eigen::Vector2d>& p) {
   const int n = static_cast<int>(p.size());
   if (n < 3) return false;
+  Eigen::Vector2d boxLo = p.front(), boxHi = boxLo;
+  for (const auto& q : p) { boxLo = boxLo.cwiseMin(q); boxHi = boxHi.cwiseMax(q); }
+  // About 1e-8 of the size as a distance: pattern.json keeps micrometres, so
+  // two outline points that far apart may coincide in the file.
+  const double eps = 1e-8 * (boxHi - boxLo).squaredNorm();
+  const double tol = std::sqrt(eps);
   // Sweep over x: only edges whose x-ranges overlap can meet.
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
@@ -36,7 +49,7 @@ bool isSimplePolygon(const std::vector<Eigen::Vector2d>& p) {
   std::sort(order.begin(), order.end(), [&](int a, int b) { return lo(a) < lo(b); });
   for (int i = 0; i < n; ++i) {
     const int e = order[i];
-    for (int j = i + 1; j < n && lo(order[j]) <= hi(e); ++j) {
+    for (int j = i + 1; j < n && lo(order[j]) <= hi(e) + tol; ++j) {
       const int f = order[j];
       const bool adjacent = (e + 1) % n == f || (f + 1) % n == e;
       const Eigen::Vector2d &a = p[e], &b = p[(e + 1) % n], &c = p[f], &d = p[(f + 1) % n];
@@ -45,10 +58,10 @@ bool isSimplePolygon(const std::vector<Eigen::Vector2d>& p) {
         const Eigen::Vector2d& shared = (e + 1) % n == f ? b : a;
         const Eigen::Vector2d& u = (e + 1) % n == f ? a : b;
         const Eigen::Vector2d& w = (e + 1) % n == f ? d : c;
-        if (cross(shared, u, w) == 0 && (u - shared).dot(w - shared) > 0) return false;
+        if (std::abs(cross(shared, u, w)) <= eps && (u - shared).dot(w - shared) > 0) return false;
         continue;
       }
-      if (segmentsIntersect(a, b, c, d)) return false;
+      if (segmentsIntersect(a, b, c, d, eps)) return false;
     }
   }
   return true;

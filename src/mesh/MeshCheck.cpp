@@ -4,6 +4,7 @@
 #include "mesh/MeshOrient.h"
 #include "mesh/MeshRepair.h"
 #include "mesh/MeshTopology.h"
+#include "mesh/UnionFind.h"
 
 #include <Eigen/Geometry>
 
@@ -14,15 +15,6 @@
 namespace plush {
 namespace {
 
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) { parent[find(a)] = find(b); }
-};
 
 std::string plural(long long n, const std::string& one, const std::string& many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);

@@ -104,16 +104,25 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options) {
     for (std::size_t p = 0; p < patches.size(); ++p) {
       Eigen::VectorXd lengths(closing[p].edge.size());
       for (std::size_t k = 0; k < closing[p].edge.size(); ++k) lengths[k] = closed[closing[p].edge[k]];
-      flats[p] = problems[p]->extend(lengths);
+      bool ok = true;
+      try {
+        flats[p] = problems[p]->extend(lengths);
+      } catch (const SolverFailure&) {
+        ok = false;  // a length closed to <= 0
+      }
       std::vector<Eigen::Vector2d> outline;
-      for (int b : patches[p]->boundary[0]) outline.push_back(flats[p].uv[b]);
-      if (measureFlattening(patches[p]->mesh, flats[p].uv).flippedTriangles > 0 || !isSimplePolygon(outline)) {
+      if (ok)
+        for (int b : patches[p]->boundary[0]) outline.push_back(flats[p].uv[b]);
+      if (!ok || measureFlattening(patches[p]->mesh, flats[p].uv).flippedTriangles > 0 || !isSimplePolygon(outline)) {
         folded = true;
         for (int c : closing[p].edge) stiffness[c] *= 30.0;
       }
     }
     if (!folded) break;
   }
+  for (std::size_t p = 0; p < patches.size(); ++p)
+    if (flats[p].uv.size() != static_cast<std::size_t>(patches[p]->mesh.numVertices()))
+      throw SolverFailure("piece " + std::to_string(p + 1) + " cannot be closed with its neighbours");
 
   // Pieces in millimetres.
   for (std::size_t p = 0; p < patches.size(); ++p) {

@@ -1,11 +1,16 @@
 #include "pattern/MakePattern.h"
 
+#include "flatten/OverlapCheck.h"
+#include "seams/Pieces.h"
 #include "seams/SeamCandidates.h"
 #include "seams/SegmentationParts.h"
 
 #include <chrono>
 
 namespace plush {
+namespace {
+constexpr int kMaxRecutRounds = 5;
+}  // namespace
 
 PatternResult makePattern(const PatternRequest& r) {
   using Clock = std::chrono::steady_clock;
@@ -54,7 +59,26 @@ PatternResult makePattern(const PatternRequest& r) {
   assembly.meshName = r.meshName;
   assembly.inputVertices = r.inputVertices;
   assembly.inputFaces = r.inputFaces;
-  result.pattern = assemblePattern(assembly, r.layout);
+  // The joint closing moves each piece a little from the flattening the
+  // removal accepted; a piece that comes out folded, self-touching or over h
+  // gets a seam back (a cut through it) and the pattern is assembled again.
+  for (int round = 0;; ++round) {
+    result.pattern = assemblePattern(assembly, r.layout);
+    const PieceSet pieces = findPieces(topo, mesh.numTriangles(), assembly.edgeKinds);
+    bool recut = false;
+    for (std::size_t p = 0; p < result.pattern.pieces.size() && round <= kMaxRecutRounds; ++p) {
+      const PatternPiece& piece = result.pattern.pieces[p];
+      std::vector<Eigen::Vector2d> outline;
+      for (int v : piece.outline) outline.push_back(piece.vertices2d[v]);
+      if (piece.flippedTriangles == 0 && piece.areaChange <= r.removal.maxAreaChange && isSimplePolygon(outline))
+        continue;
+      // The last round leaves no doubt: such a piece falls into its triangles.
+      recut |= addCutThrough(mesh, topo, r.w, pieces.faces[p], assembly.edgeKinds, round == kMaxRecutRounds);
+    }
+    if (!recut) break;
+    ++result.recutRounds;
+  }
+  result.finalKinds = assembly.edgeKinds;
   timing["flatten_and_layout"] = seconds(t);
   result.pattern.seconds = timing;
   return result;

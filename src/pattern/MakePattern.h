@@ -35,6 +35,7 @@ struct PatternResult {
   std::vector<std::uint8_t> candidateKinds;  // per edge, before removal
   std::vector<std::uint8_t> finalKinds;      // per edge, the seams of the pattern
   SeamRemovalStats removal;
+  int recutRounds = 0;                       // assemblies redone after cutting failing pieces
 };
 
 /// Throws SolverFailure when a stage fails.

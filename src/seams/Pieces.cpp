@@ -1,23 +1,11 @@
 #include "seams/Pieces.h"
 
+#include "mesh/UnionFind.h"
+
 #include <numeric>
 #include <unordered_map>
 
 namespace plush {
-namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) { parent[find(a)] = find(b); }
-};
-
-}  // namespace
-
 PieceSet findPieces(const MeshTopology& topo, int numFaces, const std::vector<std::uint8_t>& seam) {
   UnionFind uf(numFaces);
   for (int e = 0; e < topo.numEdges(); ++e)

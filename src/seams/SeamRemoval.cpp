@@ -1,12 +1,11 @@
 #include "seams/SeamRemoval.h"
 
+#include "fields/Laplacian.h"
 #include "flatten/BoundaryFirstFlattening.h"
 #include "flatten/Distortion.h"
 #include "flatten/OverlapCheck.h"
 #include "mesh/Errors.h"
 #include "seams/ShortestPaths.h"
-
-#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <chrono>
@@ -72,9 +71,8 @@ std::vector<int> cutFor(const TriMesh& mesh, const MeshTopology& topo, const std
   std::vector<char> allowed(mesh.numVertices(), 0);
   for (int g : patch.globalVertex) allowed[g] = 1;
   if (patch.boundary.empty()) {
-    // Closed: a slit between two far vertices (double sweep of Dijkstra).
-    // The farthest vertex in hops from the first one: the last one a
-    // breadth-first sweep reaches.
+    // Closed: a loop through two far vertices. The farthest vertex in hops
+    // from the first one is the last one a breadth-first sweep reaches.
     const int start = patch.globalVertex.front();
     int far = start;
     {
@@ -130,22 +128,17 @@ std::vector<int> cutFor(const TriMesh& mesh, const MeshTopology& topo, const std
     const std::vector<int> path = shortestPathBetweenSets(topo, w, {a}, {b}, through, seam);
     if (path.size() >= 2) return path;
   }
-  // Too small to cross: a dart from the boundary to the interior vertex with
-  // the most curvature, or else a chord between two boundary vertices.
+  // Too small to cross between opposite boundary vertices: cut through the
+  // interior vertex with the most curvature instead.
+  const Eigen::VectorXd deficit = angleDeficits(patch.mesh);
   int cone = -1;
   double worst = -1.0;
   for (int local = 0; local < patch.mesh.numVertices(); ++local) {
     const int g = patch.globalVertex[local];
-    if (!interior[g]) continue;
-    double angles = 0.0;
-    for (const auto& t : patch.mesh.triangles)
-      for (int k = 0; k < 3; ++k)
-        if (t[k] == local) {
-          const Eigen::Vector3d u = patch.mesh.positions[t[(k + 1) % 3]] - patch.mesh.positions[local];
-          const Eigen::Vector3d v = patch.mesh.positions[t[(k + 2) % 3]] - patch.mesh.positions[local];
-          angles += std::atan2(u.cross(v).norm(), u.dot(v));
-        }
-    if (std::abs(2 * M_PI - angles) > worst) { worst = std::abs(2 * M_PI - angles); cone = g; }
+    if (interior[g] && std::abs(deficit[local]) > worst) {
+      worst = std::abs(deficit[local]);
+      cone = g;
+    }
   }
   if (cone >= 0) {
     // Through the cone from boundary to boundary, in two disjoint halves, so
@@ -165,41 +158,55 @@ std::vector<int> cutFor(const TriMesh& mesh, const MeshTopology& topo, const std
       if (!onFirst) through[g] = 1;
     }
     const std::vector<int> other = shortestPathBetweenSets(topo, w, {cone}, loopGlobal0, through, used);
-    if (cut.empty() || other.empty()) return cut;
+    if (cut.empty() || other.empty()) return {};
     cut.insert(cut.end(), other.begin(), other.end());
     return cut;
   }
-  for (int f : faces)
-    for (int e : topo.faceEdges[f])
-      if (!seam[e]) return {e};
   return {};
 }
 
 }  // namespace
 
+bool addCutThrough(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                   const std::vector<int>& faces, std::vector<std::uint8_t>& kinds, bool intoTriangles) {
+  std::vector<int> cut = intoTriangles ? std::vector<int>() : cutFor(mesh, topo, w, faces, kinds);
+  if (cut.empty()) {
+    // No path does it (a coarse piece, all of its vertices on seams): cut it
+    // into its triangles; the greedy removal joins what it can.
+    for (int f : faces)
+      for (int e : topo.faceEdges[f])
+        if (!kinds[e]) cut.push_back(e);
+    if (cut.empty()) return false;
+  }
+  for (int e : cut) kinds[e] |= kCut;
+  return true;
+}
+
 int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                           std::vector<std::uint8_t>& kinds, const SeamRemovalOptions& options) {
   int cuts = 0;
-  while (cuts < options.maxCuts) {
+  const auto start = std::chrono::steady_clock::now();
+  auto outOfTime = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.timeLimitSeconds;
+  };
+  while (cuts < options.maxCuts && !outOfTime()) {
     const PieceSet pieces = findPieces(topo, mesh.numTriangles(), kinds);
     bool added = false;
     for (const auto& faces : pieces.faces) {
       if (checkPiece(mesh, topo, faces, kinds, options.maxAreaChange).ok) continue;
-      std::vector<int> cut = cutFor(mesh, topo, w, faces, kinds);
-      if (cut.empty()) {
-        // No path does it (a coarse piece, all of its vertices on seams):
-        // cut it into its triangles; the greedy removal joins what it can.
-        for (int f : faces)
-          for (int e : topo.faceEdges[f])
-            if (!kinds[e]) cut.push_back(e);
-        if (cut.empty()) continue;
-      }
-      for (int e : cut) kinds[e] |= kCut;
+      if (!addCutThrough(mesh, topo, w, faces, kinds)) continue;
       ++cuts;
       added = true;
     }
     if (!added) break;
   }
+  // Out of cuts: what still fails falls into its triangles, so the removal
+  // always starts from developable pieces.
+  const PieceSet pieces = findPieces(topo, mesh.numTriangles(), kinds);
+  for (const auto& faces : pieces.faces)
+    if (!checkPiece(mesh, topo, faces, kinds, options.maxAreaChange).ok &&
+        addCutThrough(mesh, topo, w, faces, kinds, true))
+      ++cuts;
   return cuts;
 }
 

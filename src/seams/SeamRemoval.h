@@ -39,6 +39,13 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
 int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                           std::vector<std::uint8_t>& edgeKinds, const SeamRemovalOptions& options);
 
+/// Adds one cut (kCut) through the piece made of `faces`, as
+/// makePiecesDevelopable does, or with `intoTriangles` cuts it into its
+/// triangles (always developable). Returns false when nothing could be cut.
+bool addCutThrough(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                   const std::vector<int>& faces, std::vector<std::uint8_t>& edgeKinds,
+                   bool intoTriangles = false);
+
 struct SeamRemovalStats {
   int cutsAdded = 0;
   int segmentsTried = 0;

@@ -110,16 +110,23 @@ int runInfo(const std::string& mesh, bool selfIntersections, bool fillHoles) {
   return report.hasFatal() ? kBadInput : kDone;
 }
 
+// Reads the mesh and brings the field stages up to date, reporting progress.
+void runFieldStages(plush::PlushPipeline& pipeline, const std::string& mesh, const plush::Parameters& params,
+                    bool quiet) {
+  pipeline.setParameters(params);
+  if (!quiet) {
+    pipeline.setProgressCallback([](const std::string& stage) { std::cerr << "  " << stage << "...\n"; });
+    std::cerr << "plushlab: reading " << mesh << "\n";
+  }
+  pipeline.setInputFile(mesh);
+  pipeline.update();
+}
+
 int runFields(const std::string& mesh, const std::string& outDir, const plush::Parameters& params,
               bool quiet) {
   const auto start = std::chrono::steady_clock::now();
   plush::PlushPipeline pipeline;
-  pipeline.setParameters(params);
-  if (!quiet)
-    pipeline.setProgressCallback([](const std::string& stage) { std::cerr << "  " << stage << "...\n"; });
-  if (!quiet) std::cerr << "plushlab: reading " << mesh << "\n";
-  pipeline.setInputFile(mesh);
-  pipeline.update();
+  runFieldStages(pipeline, mesh, params, quiet);
   pipeline.writeFields(outDir);
   if (!quiet) {
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -136,12 +143,7 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
                bool quiet, bool timings) {
   const auto start = std::chrono::steady_clock::now();
   plush::PlushPipeline pipeline;
-  pipeline.setParameters(params);
-  if (!quiet)
-    pipeline.setProgressCallback([](const std::string& stage) { std::cerr << "  " << stage << "...\n"; });
-  if (!quiet) std::cerr << "plushlab: reading " << mesh << "\n";
-  pipeline.setInputFile(mesh);
-  pipeline.update();
+  runFieldStages(pipeline, mesh, params, quiet);
   const plush::PatternResult result = pipeline.makePattern();
   pipeline.writePattern(outDir, result, timings);
   if (!quiet) {
