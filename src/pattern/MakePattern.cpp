@@ -5,11 +5,16 @@
 #include "seams/SeamCandidates.h"
 #include "seams/SegmentationParts.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace plush {
 namespace {
 constexpr int kMaxRecutRounds = 5;
+// A seam may come out this much longer or shorter than on the toy before the
+// piece is cut again (the removal allows 1 % when a piece closes alone).
+constexpr double kMaxStretch = 0.03;
 }  // namespace
 
 PatternResult makePattern(const PatternRequest& r) {
@@ -69,8 +74,15 @@ PatternResult makePattern(const PatternRequest& r) {
     for (std::size_t p = 0; p < result.pattern.pieces.size() && round <= kMaxRecutRounds; ++p) {
       const PatternPiece& piece = result.pattern.pieces[p];
       std::vector<Eigen::Vector2d> outline;
-      for (int v : piece.outline) outline.push_back(piece.vertices2d[v]);
-      if (piece.flippedTriangles == 0 && piece.areaChange <= r.removal.maxAreaChange && isSimplePolygon(outline))
+      double stretch = 0.0;  // largest relative change of an outline edge from 3D
+      for (std::size_t k = 0; k < piece.outline.size(); ++k) {
+        const int a = piece.outline[k], b = piece.outline[(k + 1) % piece.outline.size()];
+        outline.push_back(piece.vertices2d[a]);
+        const double l3 = (piece.vertices3d[b] - piece.vertices3d[a]).norm();
+        if (l3 > 0) stretch = std::max(stretch, std::abs((piece.vertices2d[b] - piece.vertices2d[a]).norm() - l3) / l3);
+      }
+      if (piece.flippedTriangles == 0 && piece.areaChange <= r.removal.maxAreaChange && stretch <= kMaxStretch &&
+          isSimplePolygon(outline))
         continue;
       // The last round leaves no doubt: such a piece falls into its triangles.
       recut |= addCutThrough(mesh, topo, r.w, pieces.faces[p], assembly.edgeKinds, round == kMaxRecutRounds);
