@@ -1,38 +1,25 @@
 #include "flatten/Patch.h"
 
-#include "mesh/MeshTopology.h"
-
 #include <unordered_map>
 
 namespace plush {
 
 int Patch::eulerCharacteristic() const {
-  const MeshTopology topo = buildTopology(mesh);
-  return mesh.numVertices() - topo.numEdges() + mesh.numTriangles();
+  // Edge-manifold patch: each interior edge has two triangles, each boundary
+  // edge one, so E = (3F + B) / 2 without building the topology.
+  std::size_t boundaryEdges = 0;
+  for (const auto& loop : boundary) boundaryEdges += loop.size();
+  const int edges = static_cast<int>((3 * mesh.triangles.size() + boundaryEdges) / 2);
+  return mesh.numVertices() - edges + mesh.numTriangles();
 }
 
 bool Patch::isDisk() const {
   return !pinched && boundary.size() == 1 && eulerCharacteristic() == 1;
 }
 
-Patch extractPatch(const TriMesh& source, const std::vector<int>& faces) {
-  Patch patch;
-  std::unordered_map<int, int> local;
-  local.reserve(faces.size() * 2);
-  for (int f : faces) {
-    std::array<int, 3> t{};
-    for (int k = 0; k < 3; ++k) {
-      const int g = source.triangles[f][k];
-      auto [it, inserted] = local.emplace(g, patch.mesh.numVertices());
-      if (inserted) {
-        patch.mesh.positions.push_back(source.positions[g]);
-        patch.globalVertex.push_back(g);
-      }
-      t[k] = it->second;
-    }
-    patch.mesh.triangles.push_back(t);
-    patch.globalFace.push_back(f);
-  }
+void findBoundaryLoops(Patch& patch) {
+  patch.boundary.clear();
+  patch.pinched = false;
   // Boundary halfedges: those whose opposite halfedge is in no triangle of the patch.
   const int n = patch.mesh.numVertices();
   std::unordered_map<long long, int> halfedges;  // (a, b) -> count
@@ -57,6 +44,27 @@ Patch extractPatch(const TriMesh& source, const std::vector<int>& faces) {
     }
     patch.boundary.push_back(std::move(loop));
   }
+}
+
+Patch extractPatch(const TriMesh& source, const std::vector<int>& faces) {
+  Patch patch;
+  std::unordered_map<int, int> local;
+  local.reserve(faces.size() * 2);
+  for (int f : faces) {
+    std::array<int, 3> t{};
+    for (int k = 0; k < 3; ++k) {
+      const int g = source.triangles[f][k];
+      auto [it, inserted] = local.emplace(g, patch.mesh.numVertices());
+      if (inserted) {
+        patch.mesh.positions.push_back(source.positions[g]);
+        patch.globalVertex.push_back(g);
+      }
+      t[k] = it->second;
+    }
+    patch.mesh.triangles.push_back(t);
+    patch.globalFace.push_back(f);
+  }
+  findBoundaryLoops(patch);
   return patch;
 }
 

@@ -19,8 +19,12 @@ struct Patch {
 
   /// One boundary loop, no pinch and Euler characteristic 1.
   bool isDisk() const;
+  /// V - E + F, with E from the triangles and boundary loops (edge-manifold patches).
   int eulerCharacteristic() const;
 };
+
+/// Fills patch.boundary and patch.pinched from patch.mesh's triangles.
+void findBoundaryLoops(Patch& patch);
 
 /// The patch made of `faces` (triangle indices of `mesh`, each once).
 /// Precondition: `mesh` is an oriented manifold.

@@ -2,7 +2,6 @@
 
 #include "mesh/UnionFind.h"
 
-#include <numeric>
 #include <unordered_map>
 
 namespace plush {
@@ -58,12 +57,7 @@ Patch cutPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<
     patch.mesh.triangles.push_back(local);
     patch.globalFace.push_back(faces[i]);
   }
-  // Boundary loops of the cut patch, reusing extractPatch's walk.
-  std::vector<int> all(nf);
-  std::iota(all.begin(), all.end(), 0);
-  const Patch walked = extractPatch(patch.mesh, all);
-  patch.boundary = walked.boundary;
-  patch.pinched = walked.pinched;
+  findBoundaryLoops(patch);
   return patch;
 }
 

@@ -24,7 +24,7 @@
 namespace plush {
 namespace {
 
-using Eigen3Less = std::array<double, 3>;  // plain axis vector; views need no Eigen
+using AxisVector = std::array<double, 3>;
 
 // Robust colour range: a few spikes (curvature at a needle vertex) must not
 // flatten the whole map.
@@ -39,8 +39,8 @@ void percentileRange(vtkDataArray* a, bool clamp, double range[2]) {
   if (range[1] <= range[0]) a->GetRange(range, 0);
 }
 
-Eigen3Less parseAxis(const std::string& text) {
-  Eigen3Less v{0, 0, 0};
+AxisVector parseAxis(const std::string& text) {
+  AxisVector v{0, 0, 0};
   const bool negative = !text.empty() && text[0] == '-';
   const std::string name = negative ? text.substr(1) : text;
   if (name != "x" && name != "y" && name != "z") throw std::invalid_argument("not an axis: " + text);
@@ -53,7 +53,7 @@ Eigen3Less parseAxis(const std::string& text) {
 void setCameraAxes(vtkRenderer* renderer, const CameraAxes& axes) {
   double bounds[6];
   renderer->ComputeVisiblePropBounds(bounds);
-  Eigen3Less look{0, 0, 0}, up{0, 0, 0};
+  AxisVector look{0, 0, 0}, up{0, 0, 0};
   if (axes.look.empty() || axes.up.empty()) {
     // Thinnest extent as the view direction, middle extent up.
     int order[3] = {0, 1, 2};
