@@ -3,6 +3,7 @@
 add_library(plushcore_cgal STATIC
   mesh/MeshRepair.cpp
   fields/CurveSkeleton.cpp
+  fields/DeterministicArena.cpp
   seams/SegmentationParts.cpp
 )
 target_include_directories(plushcore_cgal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

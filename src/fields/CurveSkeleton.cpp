@@ -1,6 +1,41 @@
 #include "fields/CurveSkeleton.h"
 
+#include "fields/DeterministicArena.h"
 #include "mesh/SurfaceMeshConversion.h"
+
+#include <CGAL/HalfedgeDS_list.h>
+
+// The flow's Polyhedron_3 nodes come from a DeterministicArena: CGAL orders
+// them by address (std::set<edge_descriptor> in the edge collapse), and heap
+// addresses would make the skeleton depend on the program's history. Only
+// the flow's own element types (internal items of this TU) are affected.
+namespace std {
+template <class Base>
+class allocator<CGAL::HalfedgeDS_in_place_list_vertex<Base>>
+    : public plush::ArenaAllocator<CGAL::HalfedgeDS_in_place_list_vertex<Base>> {
+ public:
+  allocator() = default;
+  template <class U>
+  allocator(const allocator<U>&) {}
+};
+template <class Base>
+class allocator<CGAL::HalfedgeDS_in_place_list_face<Base>>
+    : public plush::ArenaAllocator<CGAL::HalfedgeDS_in_place_list_face<Base>> {
+ public:
+  allocator() = default;
+  template <class U>
+  allocator(const allocator<U>&) {}
+};
+template <class Base>
+class allocator<std::pair<CGAL::HalfedgeDS_in_place_list_halfedge<Base>, CGAL::HalfedgeDS_in_place_list_halfedge<Base>>>
+    : public plush::ArenaAllocator<
+          std::pair<CGAL::HalfedgeDS_in_place_list_halfedge<Base>, CGAL::HalfedgeDS_in_place_list_halfedge<Base>>> {
+ public:
+  allocator() = default;
+  template <class U>
+  allocator(const allocator<U>&) {}
+};
+}  // namespace std
 
 #include <CGAL/Random.h>
 #include <CGAL/extract_mean_curvature_flow_skeleton.h>
@@ -16,7 +51,11 @@ CurveSkeleton computeCurveSkeleton(const TriMesh& mesh) {
   // CGAL draws from its default random generator inside the flow; a fixed
   // seed makes the skeleton a function of the mesh alone.
   CGAL::get_default_random() = CGAL::Random(0);
+  // Address space for the flow's mesh elements (the teddy's 14k vertices use
+  // 8.5 MB); pages are committed only as they are used.
+  DeterministicArena arena((std::size_t(256) << 20) + std::size_t(8192) * mesh.numVertices());
   try {
+    DeterministicArena::Scope scope(arena);
     CGAL::extract_mean_curvature_flow_skeleton(sm, skeleton);
   } catch (const std::exception& e) {
     throw SolverFailure(std::string("mean curvature flow skeleton failed: ") + e.what());

@@ -1,10 +1,12 @@
 // Skeleton on shapes with a known axis structure.
 #include "Shapes.h"
 #include "fields/Skeleton.h"
+#include "fields/CurveSkeleton.h"
 #include "fields/SkeletonBones.h"
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <numeric>
 
 using namespace plush;
@@ -74,4 +76,22 @@ TEST(SkeletonBones, JunctionSplitsChains) {
   const BoneSet set = splitIntoBones(c, 0.01);
   EXPECT_EQ(set.bones.size(), 3u);
   EXPECT_EQ(set.leaves.size(), 3u);
+}
+
+// CGAL's flow keeps its elements in sets ordered by address; the skeleton
+// must still be a function of the mesh alone, whatever the heap looks like.
+TEST(CurveSkeleton, DoesNotDependOnTheHeapLayout) {
+  const TriMesh star = shapes::capsuleStar(0.8, 0.25, 0.05);
+  const CurveSkeleton first = computeCurveSkeleton(star);
+  // Scatter the free lists: keep every other block of odd sizes alive.
+  std::vector<std::unique_ptr<char[]>> kept;
+  for (int i = 0; i < 20000; ++i) {
+    auto block = std::make_unique<char[]>(24 + (i * 37) % 200);
+    if (i % 2) kept.push_back(std::move(block));
+  }
+  const CurveSkeleton second = computeCurveSkeleton(star);
+  ASSERT_EQ(first.nodes.size(), second.nodes.size());
+  for (std::size_t k = 0; k < first.nodes.size(); ++k) EXPECT_EQ(first.nodes[k], second.nodes[k]) << "node " << k;
+  EXPECT_EQ(first.edges, second.edges);
+  EXPECT_EQ(first.vertexNode, second.vertexNode);
 }
