@@ -160,6 +160,7 @@ PatternResult PlushPipeline::makePattern() {
   request.inputVertices = checkReport().vertices;
   for (int f : mesh.sourceFace) request.inputFaces = std::max(request.inputFaces, f + 1);
   request.removal.maxAreaChange = parameters_.h;
+  request.removal.threads = request.threads;
   request.segmentation = parameters_.segmentation;
   request.segmentationClusters = parameters_.segmentationClusters;
   request.segmentationSmoothing = parameters_.segmentationSmoothing;

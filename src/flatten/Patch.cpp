@@ -20,17 +20,27 @@ bool Patch::isDisk() const {
 void findBoundaryLoops(Patch& patch) {
   patch.boundary.clear();
   patch.pinched = false;
-  // Boundary halfedges: those whose opposite halfedge is in no triangle of the patch.
+  // Boundary halfedges: those whose opposite halfedge is in no triangle of
+  // the patch. Outgoing halfedges per vertex, in flat arrays (no hashing).
   const int n = patch.mesh.numVertices();
-  std::unordered_map<long long, int> halfedges;  // (a, b) -> count
-  auto key = [n](int a, int b) { return static_cast<long long>(a) * n + b; };
+  std::vector<int> offset(n + 1, 0);
   for (const auto& t : patch.mesh.triangles)
-    for (int k = 0; k < 3; ++k) ++halfedges[key(t[k], t[(k + 1) % 3])];
+    for (int k = 0; k < 3; ++k) ++offset[t[k] + 1];
+  for (int v = 0; v < n; ++v) offset[v + 1] += offset[v];
+  std::vector<int> target(offset[n]);
+  std::vector<int> fill(offset.begin(), offset.end() - 1);
+  for (const auto& t : patch.mesh.triangles)
+    for (int k = 0; k < 3; ++k) target[fill[t[k]]++] = t[(k + 1) % 3];
+  auto hasHalfedge = [&](int a, int b) {
+    for (int i = offset[a]; i < offset[a + 1]; ++i)
+      if (target[i] == b) return true;
+    return false;
+  };
   std::vector<int> next(n, -1);
   for (const auto& t : patch.mesh.triangles)
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
-      if (halfedges.count(key(b, a))) continue;
+      if (hasHalfedge(b, a)) continue;
       if (next[a] >= 0) patch.pinched = true;  // two boundary halfedges leave a
       next[a] = b;
     }

@@ -2,6 +2,8 @@
 
 #include "mesh/UnionFind.h"
 
+#include <algorithm>
+#include <numeric>
 #include <unordered_map>
 
 namespace plush {
@@ -24,9 +26,12 @@ PieceSet findPieces(const MeshTopology& topo, int numFaces, const std::vector<st
 Patch cutPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
                const std::vector<std::uint8_t>& seam) {
   const int nf = static_cast<int>(faces.size());
-  std::unordered_map<int, int> localFace;
-  localFace.reserve(nf * 2);
-  for (int i = 0; i < nf; ++i) localFace[faces[i]] = i;
+  // Local index of a mesh face: a per-thread scratch array, cleared after
+  // (this runs for every piece the greedy removal tries, on every thread).
+  thread_local std::vector<int> localOf;
+  if (localOf.size() < static_cast<std::size_t>(mesh.numTriangles())) localOf.assign(mesh.numTriangles(), -1);
+  for (int i = 0; i < nf; ++i) localOf[faces[i]] = i;
+  auto localFace = [&](int g) { return localOf[g]; };
   // Corners (local face, k) are one vertex when joined across non-seam edges.
   UnionFind corners(3 * nf);
   auto cornerOf = [&](int local, int v) {
@@ -37,26 +42,28 @@ Patch cutPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<
     for (int e : topo.faceEdges[faces[i]]) {
       if (seam[e] || topo.edgeFaces[e].size() != 2) continue;
       const int g = topo.edgeFaces[e][0] == faces[i] ? topo.edgeFaces[e][1] : topo.edgeFaces[e][0];
-      auto it = localFace.find(g);
-      if (it == localFace.end() || it->second < i) continue;
-      for (int v : topo.edges[e]) corners.unite(cornerOf(i, v), cornerOf(it->second, v));
+      const int j = localFace(g);
+      if (j < i) continue;
+      for (int v : topo.edges[e]) corners.unite(cornerOf(i, v), cornerOf(j, v));
     }
   Patch patch;
-  std::unordered_map<int, int> vertexOfRoot;
+  std::vector<int> vertexOfRoot(3 * nf, -1);
   for (int i = 0; i < nf; ++i) {
     const auto& t = mesh.triangles[faces[i]];
     std::array<int, 3> local{};
     for (int k = 0; k < 3; ++k) {
-      auto [it, inserted] = vertexOfRoot.emplace(corners.find(3 * i + k), patch.mesh.numVertices());
-      if (inserted) {
+      int& vertex = vertexOfRoot[corners.find(3 * i + k)];
+      if (vertex < 0) {
+        vertex = patch.mesh.numVertices();
         patch.mesh.positions.push_back(mesh.positions[t[k]]);
         patch.globalVertex.push_back(t[k]);
       }
-      local[k] = it->second;
+      local[k] = vertex;
     }
     patch.mesh.triangles.push_back(local);
     patch.globalFace.push_back(faces[i]);
   }
+  for (int f : faces) localOf[f] = -1;
   findBoundaryLoops(patch);
   return patch;
 }

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numeric>
 #include <set>
+#include <thread>
 #include <unordered_map>
 
 namespace plush {
@@ -227,13 +228,153 @@ std::uint64_t pieceKey(const MeshTopology& topo, const std::vector<int>& faces, 
 
 }  // namespace
 
+namespace {
+
+// The pieces during the greedy removal: a removal only ever merges pieces,
+// so they are kept up to date by merging lists instead of flood fills.
+struct PieceTracker {
+  std::vector<int> facePiece;
+  std::vector<std::vector<int>> faces;  // ascending; empty once merged away
+};
+
+// One segment taken away for a trial: the seam edges it took (with their
+// kinds, to put them back) and the one piece around them afterwards.
+struct TrialRemoval {
+  bool valid = false;  // false: part of the segment was already gone
+  std::vector<std::pair<int, std::uint8_t>> saved;
+  std::vector<int> pieceIds;            // the pieces it merges
+  std::vector<std::vector<int>> pieces;  // the merged piece
+};
+
+TrialRemoval removeForTrial(const MeshTopology& topo, const SeamSegment& segment, bool pruneDarts,
+                            const PieceTracker& tracker, std::vector<std::uint8_t>& kinds) {
+  TrialRemoval trial;
+  for (int e : segment.edges) {
+    if (!kinds[e]) {  // already gone with an earlier dangling chain
+      for (auto [g, k] : trial.saved) kinds[g] = k;
+      trial.saved.clear();
+      return trial;
+    }
+    trial.saved.push_back({e, kinds[e]});
+    kinds[e] = 0;
+  }
+  trial.valid = true;
+  // Every seam chain left dangling goes too: a removal merges pieces and
+  // leaves no dart behind.
+  if (pruneDarts) {
+    std::vector<int> ends;
+    for (int e : segment.edges)
+      for (int v : topo.edges[e]) ends.push_back(v);
+    pruneDanglingSeams(topo, kinds, ends, &trial.saved);
+  }
+  // The removed edges join the pieces on their sides into one (the sides
+  // of a segment are seam-free fans, and a pruned chain lay inside them).
+  for (auto [e, k] : trial.saved)
+    for (int f : topo.edgeFaces[e]) trial.pieceIds.push_back(tracker.facePiece[f]);
+  std::sort(trial.pieceIds.begin(), trial.pieceIds.end());
+  trial.pieceIds.erase(std::unique(trial.pieceIds.begin(), trial.pieceIds.end()), trial.pieceIds.end());
+  std::vector<int> merged;
+  for (int id : trial.pieceIds) {
+    std::vector<int> next;
+    next.reserve(merged.size() + tracker.faces[id].size());
+    std::merge(merged.begin(), merged.end(), tracker.faces[id].begin(), tracker.faces[id].end(),
+               std::back_inserter(next));
+    merged.swap(next);
+  }
+  trial.pieces.push_back(std::move(merged));
+  return trial;
+}
+
+void accept(TrialRemoval& trial, PieceTracker& tracker) {
+  const int into = trial.pieceIds.front();
+  for (int id : trial.pieceIds)
+    if (id != into)
+      for (int f : tracker.faces[id]) tracker.facePiece[f] = into;
+  for (int id : trial.pieceIds) tracker.faces[id].clear();
+  tracker.faces[into] = std::move(trial.pieces.front());
+}
+
+void putBack(const TrialRemoval& trial, std::vector<std::uint8_t>& kinds) {
+  for (auto [e, k] : trial.saved) kinds[e] = k;
+}
+
+// Verdicts are a pure function of a piece (its faces and inner seam edges),
+// so they can be computed ahead, in parallel, and kept by key.
+class VerdictCache {
+ public:
+  VerdictCache(const TriMesh& mesh, const MeshTopology& topo, double maxAreaChange, int threads)
+      : mesh_(mesh), topo_(topo), maxAreaChange_(maxAreaChange), threads_(std::max(1, threads)) {}
+
+  /// Queues the pieces of `trial` whose verdict is not known yet, as seen
+  /// with the seams `kinds`.
+  void request(const TrialRemoval& trial, const std::vector<std::uint8_t>& kinds) {
+    for (const auto& piece : trial.pieces) {
+      const std::uint64_t key = pieceKey(topo_, piece, kinds);
+      if (verdicts_.count(key)) continue;
+      bool queued = false;
+      for (const auto& task : pending_) queued |= task.key == key;
+      if (!queued) pending_.push_back({key, piece, kinds});
+    }
+  }
+
+  /// Computes the queued verdicts, spread over the threads.
+  void compute(int& checks) {
+    std::vector<char> ok(pending_.size(), 0);
+    auto work = [&](std::size_t first) {
+      for (std::size_t i = first; i < pending_.size(); i += threads_)
+        ok[i] = checkPiece(mesh_, topo_, pending_[i].faces, pending_[i].kinds, maxAreaChange_).ok;
+    };
+    std::vector<std::thread> helpers;
+    for (int t = 1; t < threads_ && t < static_cast<int>(pending_.size()); ++t) helpers.emplace_back(work, t);
+    work(0);
+    for (auto& h : helpers) h.join();
+    for (std::size_t i = 0; i < pending_.size(); ++i) verdicts_[pending_[i].key] = ok[i];
+    checks += static_cast<int>(pending_.size());
+    pending_.clear();
+  }
+
+  bool known(const TrialRemoval& trial, const std::vector<std::uint8_t>& kinds) const {
+    for (const auto& piece : trial.pieces)
+      if (!verdicts_.count(pieceKey(topo_, piece, kinds))) return false;
+    return true;
+  }
+
+  /// Every piece of `trial` passes (all must have been computed).
+  bool allPass(const TrialRemoval& trial, const std::vector<std::uint8_t>& kinds) const {
+    for (const auto& piece : trial.pieces)
+      if (!verdicts_.at(pieceKey(topo_, piece, kinds))) return false;
+    return true;
+  }
+
+ private:
+  struct Task {
+    std::uint64_t key;
+    std::vector<int> faces;
+    std::vector<std::uint8_t> kinds;  // the seams as the trial saw them
+  };
+  const TriMesh& mesh_;
+  const MeshTopology& topo_;
+  double maxAreaChange_;
+  int threads_;
+  std::unordered_map<std::uint64_t, bool> verdicts_;
+  std::vector<Task> pending_;
+};
+
+}  // namespace
+
 SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                                      const std::vector<int>& nodes, std::vector<std::uint8_t>& kinds,
                                      const SeamRemovalOptions& options) {
   SeamRemovalStats stats;
-  std::unordered_map<std::uint64_t, bool> verdicts;
+  VerdictCache verdicts(mesh, topo, options.maxAreaChange, options.threads);
   if (options.pruneDarts) pruneDanglingSeams(topo, kinds);
   stats.cutsAdded = makePiecesDevelopable(mesh, topo, w, kinds, options);
+  PieceTracker tracker;
+  {
+    PieceSet start = findPieces(topo, mesh.numTriangles(), kinds);
+    tracker.facePiece = std::move(start.facePiece);
+    tracker.faces = std::move(start.faces);
+  }
   const auto start = std::chrono::steady_clock::now();
   auto outOfTime = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.timeLimitSeconds;
@@ -243,59 +384,38 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
     changed = false;
     ++stats.passes;
     std::vector<SeamSegment> segments = seamSegments(mesh, topo, kinds, w, nodes);
-    std::vector<int> order(segments.size());
-    std::iota(order.begin(), order.end(), 0);
+    std::vector<int> order;
+    for (int s = 0; s < static_cast<int>(segments.size()); ++s)
+      if (!(segments[s].kinds & kTexture)) order.push_back(s);
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b) { return segments[a].cost > segments[b].cost; });
-    for (int s : order) {
+    for (std::size_t i = 0; i < order.size(); ++i) {
       if (outOfTime()) {
         stats.timedOut = true;
         break;
       }
-      const SeamSegment& segment = segments[s];
-      if (segment.kinds & kTexture) continue;
       ++stats.segmentsTried;
-      // Remove the segment, then every seam chain left dangling by it: a
-      // removal merges pieces and leaves no dart behind.
-      std::vector<std::pair<int, std::uint8_t>> saved;
-      bool skip = false;
-      for (int e : segment.edges) {
-        if (!kinds[e]) { skip = true; break; }  // already gone with an earlier dangling chain
-        saved.push_back({e, kinds[e]});
-        kinds[e] = 0;
-      }
-      if (skip) {
-        for (auto [e, k] : saved) kinds[e] = k;
-        continue;
-      }
-      if (options.pruneDarts) {
-        std::vector<int> ends;
-        for (int e : segment.edges)
-          for (int v : topo.edges[e]) ends.push_back(v);
-        pruneDanglingSeams(topo, kinds, ends, &saved);
-      }
-      const PieceSet pieces = findPieces(topo, mesh.numTriangles(), kinds);
-      std::set<int> touched;
-      for (auto [e, k] : saved)
-        for (int f : topo.edgeFaces[e]) touched.insert(pieces.facePiece[f]);
-      bool ok = true;
-      for (int p : touched) {
-        const std::uint64_t key = pieceKey(topo, pieces.faces[p], kinds);
-        auto it = verdicts.find(key);
-        if (it == verdicts.end()) {
-          ++stats.pieceChecks;
-          it = verdicts.emplace(key, checkPiece(mesh, topo, pieces.faces[p], kinds, options.maxAreaChange).ok).first;
+      TrialRemoval trial = removeForTrial(topo, segments[order[i]], options.pruneDarts, tracker, kinds);
+      if (!trial.valid) continue;
+      if (!verdicts.known(trial, kinds)) {
+        // Most trials are refused, so the next segments' pieces are judged
+        // alongside on the other threads, as if this one stays.
+        putBack(trial, kinds);
+        for (std::size_t ahead = i + 1; ahead < std::min(order.size(), i + static_cast<std::size_t>(std::max(1, options.threads))); ++ahead) {
+          const TrialRemoval next = removeForTrial(topo, segments[order[ahead]], options.pruneDarts, tracker, kinds);
+          if (next.valid) verdicts.request(next, kinds);
+          putBack(next, kinds);
         }
-        if (!it->second) {
-          ok = false;
-          break;
-        }
+        trial = removeForTrial(topo, segments[order[i]], options.pruneDarts, tracker, kinds);
+        verdicts.request(trial, kinds);
+        verdicts.compute(stats.pieceChecks);
       }
-      if (ok) {
+      if (verdicts.allPass(trial, kinds)) {
+        accept(trial, tracker);
         ++stats.segmentsRemoved;
         changed = true;
       } else {
-        for (auto [e, k] : saved) kinds[e] = k;
+        putBack(trial, kinds);
       }
     }
   }

@@ -18,6 +18,7 @@ struct SeamRemovalOptions {
   int maxCuts = 400;             // cuts added to make the starting pieces developable
   bool pruneDarts = true;        // a removal also takes away the seam chains it leaves dangling
   double timeLimitSeconds = 30;  // the removal stops here (every piece is still developable then)
+  int threads = 2;               // piece checks run ahead on this many threads (same result for any count)
 };
 
 struct PieceVerdict {

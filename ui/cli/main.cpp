@@ -154,6 +154,10 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
     std::cerr << "  pieces " << p.pieces.size() << ", seams " << p.seams.size() << ", seam length "
               << std::fixed << std::setprecision(0) << p.seamLengthMm << " mm, largest area change "
               << std::setprecision(3) << p.maxAreaChange << ", largest seam mismatch " << p.maxSeamMismatch << "\n";
+    const plush::SeamRemovalStats& r = result.removal;
+    std::cerr << "  removal: " << r.cutsAdded << " starting cuts, " << r.segmentsRemoved << " of "
+              << r.segmentsTried << " segments removed in " << r.passes << " passes, " << r.pieceChecks
+              << " piece flattenings, " << result.recutRounds << " recut rounds\n";
     for (const auto& [stage, seconds] : p.seconds)
       std::cerr << "  " << std::setw(20) << std::left << stage << seconds << " s\n";
     std::cerr << "  " << std::setw(20) << std::left << "total" << total << " s\n";
