@@ -132,8 +132,10 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options) {
     PatternPiece piece;
     piece.id = "P" + std::to_string(p + 1);
     piece.name = piece.id;
-    // Input faces, once each: a polygon's triangles share its id.
-    for (int f : patch.globalFace) piece.faces.push_back(mesh.sourceFace.empty() ? f : mesh.sourceFace[f]);
+    // Input faces, once each: a polygon's triangles share its id, and a face
+    // split by a straightened seam is in each piece that has a part of it.
+    for (int f : patch.globalFace) piece.triangleFaces.push_back(mesh.sourceFace.empty() ? f : mesh.sourceFace[f]);
+    piece.faces = piece.triangleFaces;
     std::sort(piece.faces.begin(), piece.faces.end());
     piece.faces.erase(std::unique(piece.faces.begin(), piece.faces.end()), piece.faces.end());
     for (int v = 0; v < patch.mesh.numVertices(); ++v) {

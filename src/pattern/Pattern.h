@@ -26,6 +26,7 @@ struct PatternPiece {
   std::vector<int> vertexSource;              // input vertex id, -1 for added vertices
   std::vector<Eigen::Vector3d> vertices3d;    // input position * mm_per_unit
   std::vector<std::array<int, 3>> triangles;  // counter-clockwise in 2D
+  std::vector<int> triangleFaces;             // per triangle: the input face it lies in
   std::vector<int> outline;                   // piece vertex indices, counter-clockwise
   std::vector<Eigen::Vector2d> cutOutline;    // sew line offset by the allowance; empty: none yet
   PatternPlacement placement;

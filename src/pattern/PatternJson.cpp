@@ -48,6 +48,7 @@ std::string patternToJson(const Pattern& pattern) {
     piece["vertex_source"] = p.vertexSource;
     piece["vertices_3d"] = v3;
     piece["triangles"] = tris;
+    piece["triangle_faces"] = p.triangleFaces;
     piece["outline"] = p.outline;
     piece["cut_outline"] = cut;
     piece["placement"] = {{"sheet", p.placement.sheet},

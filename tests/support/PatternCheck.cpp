@@ -130,6 +130,8 @@ struct InputMesh {
   TriMesh mesh;
   int faces = 0;                     // input faces (polygons): ids 0..faces-1
   std::vector<int> trianglesOfFace;  // how many triangles each input face became
+  std::vector<std::vector<int>> trianglesOf;  // the triangles of each input face
+  std::vector<double> faceArea;      // mm^2 once scaled: input units^2 here
   double area = 0, diagonal = 0;     // in input units
 };
 
@@ -144,11 +146,19 @@ InputMesh loadInput(const std::string& path, Context& ctx) {
   ensureFaceArrays(in.mesh);
   for (int f : in.mesh.sourceFace) in.faces = std::max(in.faces, f + 1);
   in.trianglesOfFace.assign(in.faces, 0);
-  for (int f : in.mesh.sourceFace)
-    if (f >= 0) ++in.trianglesOfFace[f];
+  in.trianglesOf.assign(in.faces, {});
+  in.faceArea.assign(in.faces, 0.0);
   const auto& p = in.mesh.positions;
-  for (const auto& t : in.mesh.triangles)
-    in.area += 0.5 * (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]).norm();
+  for (int k = 0; k < in.mesh.numTriangles(); ++k) {
+    const auto& t = in.mesh.triangles[k];
+    const double a = 0.5 * (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]).norm();
+    in.area += a;
+    const int f = in.mesh.sourceFace[k];
+    if (f < 0) continue;
+    ++in.trianglesOfFace[f];
+    in.trianglesOf[f].push_back(k);
+    in.faceArea[f] += a;
+  }
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d hi = -lo;
   for (const auto& q : p) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
@@ -199,7 +209,75 @@ bool readPlacement(const json& object, Piece& piece, Context& ctx) {
 struct Coverage {
   std::vector<int> listedBy;  // per input face: pieces listing it
   double area3d = 0;          // of all pieces' triangles, mm^2
+  // With "triangle_faces" (faces split by straightened seams may be in
+  // several pieces): the piece triangles' 3D area per input face, mm^2.
+  bool perTriangle = true;    // every piece gave triangle_faces
+  std::vector<double> areaOfFace;
 };
+
+// Distance from p to the triangle abc (3D).
+double pointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                             const Eigen::Vector3d& c) {
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  const double nn = n.squaredNorm();
+  if (nn > 0) {
+    // Inside the prism over the triangle: the distance to its plane.
+    const Eigen::Vector3d q = p - n * (n.dot(p - a) / nn);
+    const double u = n.dot((b - q).cross(c - q)), v = n.dot((c - q).cross(a - q)), w = n.dot((a - q).cross(b - q));
+    if (u >= 0 && v >= 0 && w >= 0) return (p - q).norm();
+  }
+  auto toSegment = [&p](const Eigen::Vector3d& s, const Eigen::Vector3d& t) {
+    const Eigen::Vector3d d = t - s;
+    const double len2 = d.squaredNorm();
+    const double k = len2 > 0 ? std::clamp(d.dot(p - s) / len2, 0.0, 1.0) : 0.0;
+    return (p - (s + k * d)).norm();
+  };
+  return std::min({toSegment(a, b), toSegment(b, c), toSegment(c, a)});
+}
+
+/// "triangle_faces": each triangle lies in the input face it names (its
+/// vertices on that face), and its area counts toward that face's coverage.
+void checkTriangleFaces(const json& object, const std::string& who, const std::vector<std::array<int, 3>>& tris,
+                        const Piece& piece, const InputMesh& in, double mmPerUnit, Coverage& coverage,
+                        Context& ctx) {
+  std::vector<int> faceOf;
+  if (!member(object, "triangle_faces")) {
+    coverage.perTriangle = false;
+    return;
+  }
+  if (!readInts(object, "triangle_faces", who, 0, in.usable ? in.faces : INT32_MAX, faceOf, ctx)) {
+    coverage.perTriangle = false;
+    return;
+  }
+  if (faceOf.size() != tris.size()) {
+    ctx.fail(who + ": " + std::to_string(faceOf.size()) + " triangle_faces entries for " +
+             std::to_string(tris.size()) + " triangles");
+    coverage.perTriangle = false;
+    return;
+  }
+  if (!in.usable || !(mmPerUnit > 0)) return;
+  int off = 0, example = -1;
+  double worst = 0;
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    const int f = faceOf[t];
+    coverage.areaOfFace[f] +=
+        0.5 * (piece.v3[tris[t][1]] - piece.v3[tris[t][0]]).cross(piece.v3[tris[t][2]] - piece.v3[tris[t][0]]).norm();
+    for (int corner : tris[t]) {
+      double d = std::numeric_limits<double>::infinity();
+      for (int k : in.trianglesOf[f]) {
+        const auto& tri = in.mesh.triangles[k];
+        d = std::min(d, pointTriangleDistance(piece.v3[corner], in.mesh.positions[tri[0]] * mmPerUnit,
+                                              in.mesh.positions[tri[1]] * mmPerUnit,
+                                              in.mesh.positions[tri[2]] * mmPerUnit));
+      }
+      if (!(d <= 1e-5 * ctx.lengthScale) && off++ == 0) example = static_cast<int>(t);
+      worst = std::max(worst, d);
+    }
+  }
+  if (off > 0)
+    ctx.fail(who + ": " + std::to_string(off) + " triangle corner(s) off the input face named by triangle_faces, e.g. triangle " +
+             std::to_string(example) + " (up to " + num(worst) + " mm)");
+}
 
 /// One piece: parse what later checks need, then the per-piece checks.
 Piece checkPiece(const json& object, size_t index, const InputMesh& in, double mmPerUnit,
@@ -289,6 +367,7 @@ Piece checkPiece(const json& object, size_t index, const InputMesh& in, double m
              " triangle(s) not counter-clockwise in 2D, e.g. triangle " +
              std::to_string(exampleFlipped) + " (signed area " + num(exampleArea) + " mm^2)");
   coverage.area3d += area3d;
+  checkTriangleFaces(object, who, tris, piece, in, mmPerUnit, coverage, ctx);
   const double change = area3d > 0 ? std::fabs(area2d - area3d) / area3d
                                    : std::numeric_limits<double>::infinity();
   ctx.report.maxAreaChange = std::max(ctx.report.maxAreaChange, change);
@@ -306,9 +385,26 @@ void checkCoverage(const Coverage& coverage, const InputMesh& in, double mmPerUn
   int missing = 0, exampleMissing = -1, extra = 0, exampleExtra = -1;
   for (int f = 0; f < in.faces; ++f) {
     if (coverage.listedBy[f] == 0 && missing++ == 0) exampleMissing = f;
-    // A polygon of k triangles may be split by seams along its diagonals.
-    if (coverage.listedBy[f] > std::max(1, in.trianglesOfFace[f]) && extra++ == 0)
+    // A polygon of k triangles may be split by seams along its diagonals;
+    // with triangle_faces, a face split by a straightened seam is in each
+    // piece that has a part of it, and its area tells whether it is whole.
+    if (!coverage.perTriangle && coverage.listedBy[f] > std::max(1, in.trianglesOfFace[f]) && extra++ == 0)
       exampleExtra = f;
+  }
+  if (coverage.perTriangle && mmPerUnit > 0) {
+    int wrong = 0, example = -1;
+    double worst = 0;
+    for (int f = 0; f < in.faces; ++f) {
+      const double want = in.faceArea[f] * mmPerUnit * mmPerUnit;
+      const double rel = std::fabs(coverage.areaOfFace[f] - want) / std::max(want, 1e-12);
+      // JSON rounds coordinates to 1e-6 mm.
+      if (!(std::fabs(coverage.areaOfFace[f] - want) <= 1e-4 * want + 1e-8 * ctx.lengthScale * ctx.lengthScale) &&
+          wrong++ == 0)
+        example = f, worst = rel;
+    }
+    if (wrong > 0)
+      ctx.fail("coverage: " + std::to_string(wrong) + " input face(s) not covered exactly once by the pieces' triangles, e.g. face " +
+               std::to_string(example) + " (area off by " + num(100 * worst) + " %)");
   }
   if (missing > 0)
     ctx.fail("coverage: " + std::to_string(missing) + " of " + std::to_string(in.faces) +
@@ -365,6 +461,7 @@ PatternReport checkPattern(const nlohmann::json& pattern, const std::string& inp
   } else {
     Coverage coverage;
     coverage.listedBy.assign(in.faces, 0);
+    coverage.areaOfFace.assign(in.faces, 0.0);
     for (size_t i = 0; i < piecesJson->size(); ++i)
       pieces.push_back(checkPiece((*piecesJson)[i], i, in, mmPerUnit, h, coverage, ctx));
     report.pieces = static_cast<int>(pieces.size());

@@ -134,6 +134,47 @@ TEST(PatternCheck, FaceInTwoPieces) {
   EXPECT_TRUE(hasViolation(checkPattern(p, kCube), {"coverage", "face 1", "in 3 pieces"}));
 }
 
+// Face 0 refined as a straightened seam would leave it: a vertex added in
+// its middle (vertex_source -1), four triangles around it.
+json cubeWithRefinedFace() {
+  json p = cubePattern();
+  for (auto& piece : p["pieces"]) piece["triangle_faces"] = {piece["faces"][0], piece["faces"][0]};
+  json& piece = p["pieces"][0];
+  Eigen::Vector3d mid3 = Eigen::Vector3d::Zero();
+  std::array<double, 2> mid2{0, 0};
+  for (int k = 0; k < 4; ++k) {
+    for (int d = 0; d < 3; ++d) mid3[d] += piece["vertices_3d"][k][d].get<double>() / 4;
+    for (int d = 0; d < 2; ++d) mid2[d] += piece["vertices_2d"][k][d].get<double>() / 4;
+  }
+  piece["vertices_3d"].push_back({mid3.x(), mid3.y(), mid3.z()});
+  piece["vertices_2d"].push_back({mid2[0], mid2[1]});
+  piece["vertex_source"].push_back(-1);
+  piece["triangles"] = {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+  piece["triangle_faces"] = {0, 0, 0, 0};
+  return p;
+}
+
+TEST(PatternCheck, RefinedFacePasses) {
+  const PatternReport r = checkPattern(cubeWithRefinedFace(), kCube);
+  EXPECT_TRUE(r.ok()) << all(r);
+}
+
+TEST(PatternCheck, AddedVertexOffItsFace) {
+  json p = cubeWithRefinedFace();
+  p["pieces"][0]["vertices_3d"][4][0] = p["pieces"][0]["vertices_3d"][4][0].get<double>() + 5;
+  p["pieces"][0]["vertices_3d"][4][1] = p["pieces"][0]["vertices_3d"][4][1].get<double>() + 5;
+  p["pieces"][0]["vertices_3d"][4][2] = p["pieces"][0]["vertices_3d"][4][2].get<double>() + 5;
+  EXPECT_TRUE(hasViolation(checkPattern(p, kCube), {"P1", "off the input face", "triangle 0"}));
+}
+
+TEST(PatternCheck, TriangleNamesTheWrongFace) {
+  json p = cubeWithRefinedFace();
+  p["pieces"][0]["triangle_faces"][3] = 1;
+  const PatternReport r = checkPattern(p, kCube);
+  EXPECT_TRUE(hasViolation(r, {"P1", "off the input face", "triangle 3"}));
+  EXPECT_TRUE(hasViolation(r, {"coverage", "not covered exactly once", "face 0"}));
+}
+
 TEST(PatternCheck, ClockwiseTriangle) {
   json p = cubePattern();
   p["pieces"][0]["triangles"][1] = {0, 3, 2};
