@@ -12,7 +12,6 @@
 #include <vtkPolyData.h>
 
 #include <cmath>
-#include <unordered_map>
 
 namespace plush {
 
@@ -34,22 +33,13 @@ vtkSmartPointer<vtkPolyData> seamLines(vtkPolyData* mesh, const std::vector<std:
   return out;
 }
 
-vtkSmartPointer<vtkPolyData> piecesOnMesh(vtkPolyData* mesh, const Pattern& pattern) {
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->ShallowCopy(mesh);
-  // Pieces list input face ids; the prepared mesh's SourceFace maps back.
-  std::unordered_map<int, int> pieceOfSourceFace;
-  for (std::size_t p = 0; p < pattern.pieces.size(); ++p)
-    for (int f : pattern.pieces[p].faces) pieceOfSourceFace[f] = static_cast<int>(p);
-  vtkDataArray* source = mesh->GetCellData()->GetArray("SourceFace");
+vtkSmartPointer<vtkPolyData> piecesOnMesh(const TriMesh& mesh, const std::vector<int>& facePiece) {
+  vtkSmartPointer<vtkPolyData> out = toPolyData(mesh);
   vtkNew<vtkIntArray> piece;
   piece->SetName("PieceId");
-  piece->SetNumberOfValues(mesh->GetNumberOfCells());
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c) {
-    const int f = source ? static_cast<int>(source->GetTuple1(c)) : static_cast<int>(c);
-    auto it = pieceOfSourceFace.find(f);
-    piece->SetValue(c, it == pieceOfSourceFace.end() ? -1 : it->second);
-  }
+  piece->SetNumberOfValues(mesh.numTriangles());
+  for (int f = 0; f < mesh.numTriangles(); ++f)
+    piece->SetValue(f, f < static_cast<int>(facePiece.size()) ? facePiece[f] : -1);
   out->GetCellData()->AddArray(piece);
   return out;
 }

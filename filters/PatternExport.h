@@ -14,8 +14,8 @@ namespace plush {
 /// (SeamKind bits). Points are the mesh's.
 vtkSmartPointer<vtkPolyData> seamLines(vtkPolyData* mesh, const std::vector<std::uint8_t>& kinds);
 
-/// The mesh with cell data PieceId (index into pattern.pieces).
-vtkSmartPointer<vtkPolyData> piecesOnMesh(vtkPolyData* mesh, const Pattern& pattern);
+/// `mesh` (PatternResult::seamMesh) with cell data PieceId (index into pattern.pieces).
+vtkSmartPointer<vtkPolyData> piecesOnMesh(const TriMesh& mesh, const std::vector<int>& facePiece);
 
 /// Every piece's triangles in 2D as placed (z = 0, mm), with cell data
 /// PieceId and AreaDistortion (A2D / A3D per triangle) and point data SourceVertex.

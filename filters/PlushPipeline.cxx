@@ -160,6 +160,7 @@ PatternResult PlushPipeline::makePattern() {
   request.inputVertices = checkReport().vertices;
   for (int f : mesh.sourceFace) request.inputFaces = std::max(request.inputFaces, f + 1);
   request.removal.maxAreaChange = parameters_.h;
+  request.smoothSeams = parameters_.smoothSeams;
   request.removal.threads = request.threads;
   request.segmentation = parameters_.segmentation;
   request.segmentationClusters = parameters_.segmentationClusters;
@@ -177,9 +178,11 @@ PatternResult PlushPipeline::makePattern() {
 void PlushPipeline::writePattern(const std::string& directory, const PatternResult& result, bool timings) {
   Pattern pattern = result.pattern;
   if (!timings) pattern.seconds.clear();
-  const auto seams = seamLines(preparedMesh(), result.finalKinds);
+  // Final seams and pieces on the mesh refined along the smoothed seams;
+  // the candidates on the prepared mesh they were found on.
+  const auto pieces = piecesOnMesh(result.seamMesh, result.seamMeshPiece);
+  const auto seams = seamLines(pieces, result.seamMeshKinds);
   const auto candidates = seamLines(preparedMesh(), result.candidateKinds);
-  const auto pieces = piecesOnMesh(fields(), pattern);
   const auto flat = placedPieces(pattern);
   writePolyDataFiles(directory,
                      {{"seams.vtp", seams}, {"seam_candidates.vtp", candidates}, {"pieces.vtp", pieces},

@@ -24,6 +24,7 @@ void forEachParameter(Parameters& p, F&& f) {
   f("alpha", p.alpha);
   f("beta", p.beta);
   f("gamma", p.gamma);
+  f("smooth_seams", p.smoothSeams);
   f("segmentation", p.segmentation);
   f("segmentation_clusters", p.segmentationClusters);
   f("segmentation_smoothing", p.segmentationSmoothing);

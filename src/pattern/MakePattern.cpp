@@ -53,13 +53,29 @@ PatternResult makePattern(const PatternRequest& r) {
   result.removal = removeSeamsGreedily(mesh, topo, r.w, r.extremePoints, result.finalKinds, r.removal);
   timing["seam_removal"] = seconds(t);
 
+  // The seams leave the mesh edges: straightened, with the mesh refined
+  // along them, before the pattern is flattened.
+  t = Clock::now();
+  SmoothedSeamMesh smoothed;
+  if (r.smoothSeams) {
+    smoothed = smoothSeams(mesh, topo, result.finalKinds, r.w, r.extremePoints);
+  } else {
+    smoothed.mesh = mesh;
+    smoothed.topo = topo;
+    smoothed.kinds = result.finalKinds;
+    smoothed.w = r.w;
+  }
+  const TriMesh& seamMesh = smoothed.mesh;
+  const MeshTopology& seamTopo = smoothed.topo;
+  timing["seam_smoothing"] = seconds(t);
+
   t = Clock::now();
   PatternInput assembly;
-  assembly.mesh = &mesh;
-  assembly.topo = &topo;
+  assembly.mesh = &seamMesh;
+  assembly.topo = &seamTopo;
   assembly.transform = r.transform;
-  assembly.edgeKinds = result.finalKinds;
-  assembly.w = r.w;
+  assembly.edgeKinds = smoothed.kinds;
+  assembly.w = smoothed.w;
   assembly.nodes = r.extremePoints;
   assembly.meshName = r.meshName;
   assembly.inputVertices = r.inputVertices;
@@ -69,7 +85,7 @@ PatternResult makePattern(const PatternRequest& r) {
   // gets a seam back (a cut through it) and the pattern is assembled again.
   for (int round = 0;; ++round) {
     result.pattern = assemblePattern(assembly, r.layout);
-    const PieceSet pieces = findPieces(topo, mesh.numTriangles(), assembly.edgeKinds);
+    PieceSet pieces = findPieces(seamTopo, seamMesh.numTriangles(), assembly.edgeKinds);
     bool recut = false;
     for (std::size_t p = 0; p < result.pattern.pieces.size() && round <= kMaxRecutRounds; ++p) {
       const PatternPiece& piece = result.pattern.pieces[p];
@@ -85,12 +101,19 @@ PatternResult makePattern(const PatternRequest& r) {
           isSimplePolygon(outline))
         continue;
       // The last round leaves no doubt: such a piece falls into its triangles.
-      recut |= addCutThrough(mesh, topo, r.w, pieces.faces[p], assembly.edgeKinds, round == kMaxRecutRounds);
+      recut |= addCutThrough(seamMesh, seamTopo, smoothed.w, pieces.faces[p], assembly.edgeKinds, round == kMaxRecutRounds);
     }
-    if (!recut) break;
+    if (!recut) {
+      result.seamMeshPiece = std::move(pieces.facePiece);
+      break;
+    }
     ++result.recutRounds;
   }
-  result.finalKinds = assembly.edgeKinds;
+  result.seamMeshKinds = assembly.edgeKinds;
+  result.seamLengthOnEdges = smoothed.lengthOnEdges;
+  result.seamLengthSmoothed = smoothed.lengthSmoothed;
+  result.pattern.zigZagRatio = smoothed.zigZagRatio();
+  result.seamMesh = std::move(smoothed.mesh);
   timing["flatten_and_layout"] = seconds(t);
   result.pattern.seconds = timing;
   return result;

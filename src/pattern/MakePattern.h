@@ -8,6 +8,7 @@
 #include "pattern/AssemblePattern.h"
 #include "pattern/Pattern.h"
 #include "seams/SeamRemoval.h"
+#include "seams/SmoothSeams.h"
 
 #include <cstdint>
 #include <string>
@@ -25,6 +26,7 @@ struct PatternRequest {
   double segmentationSmoothing = 0.26;
   std::string meshName;
   int inputVertices = 0, inputFaces = 0;
+  bool smoothSeams = true;             // straighten the final seams, refine the mesh along them
   SeamRemovalOptions removal;
   PatternOptions layout;
   int threads = 2;
@@ -33,7 +35,14 @@ struct PatternRequest {
 struct PatternResult {
   Pattern pattern;
   std::vector<std::uint8_t> candidateKinds;  // per edge, before removal
-  std::vector<std::uint8_t> finalKinds;      // per edge, the seams of the pattern
+  std::vector<std::uint8_t> finalKinds;      // per edge, the seams the removal kept (on the input edges)
+  // The mesh the pattern was cut from: the input refined along the smoothed
+  // seams (or the input itself without smoothing), its seam edges (the
+  // final ones, recuts included) and the piece of each of its triangles.
+  TriMesh seamMesh;
+  std::vector<std::uint8_t> seamMeshKinds;
+  std::vector<int> seamMeshPiece;
+  double seamLengthOnEdges = 0.0, seamLengthSmoothed = 0.0;  // mesh units, before and after smoothing
   SeamRemovalStats removal;
   int recutRounds = 0;                       // assemblies redone after cutting failing pieces
 };

@@ -56,6 +56,7 @@ struct Pattern {
   std::vector<PatternPiece> pieces;
   std::vector<PatternSeam> seams;
   double maxAreaChange = 0.0, maxSeamMismatch = 0.0, seamLengthMm = 0.0;
+  double zigZagRatio = 1.0;                   // seam length on the mesh edges / after smoothing
   std::map<std::string, double> seconds;      // per stage; empty: left out of the JSON
 };
 

@@ -36,6 +36,7 @@ std::string readTextFile(const std::string& path) {
 struct ParameterOptions {
   std::string paramsFile;
   plush::Parameters values;
+  bool noSmoothSeams = false;
 
   void addTo(CLI::App* cmd) {
     const plush::Parameters d;
@@ -70,6 +71,8 @@ struct ParameterOptions {
     cmd->add_option("--fabric-width", values.fabricWidthMm, "fabric width in mm for placing the pieces")
         ->default_val(d.fabricWidthMm)->check(CLI::Range(100.0, 10000.0));
     cmd->add_flag("--segmentation", values.segmentation, "add part boundaries (SDF segmentation) to the seam candidates");
+    cmd->add_flag("--no-smooth-seams", noSmoothSeams,
+                  "leave the final seams on the mesh edges (no straightening, no refinement)");
     cmd->add_option("--segmentation-parts", values.segmentationClusters, "clusters of the SDF segmentation")
         ->default_val(d.segmentationClusters)->check(CLI::Range(1, 50));
   }
@@ -94,6 +97,7 @@ struct ParameterOptions {
     if (given("--size")) p.sizeMm = values.sizeMm;
     if (given("--fabric-width")) p.fabricWidthMm = values.fabricWidthMm;
     if (given("--segmentation")) p.segmentation = values.segmentation;
+    if (given("--no-smooth-seams")) p.smoothSeams = false;
     if (given("--segmentation-parts")) p.segmentationClusters = values.segmentationClusters;
     return p;
   }
