@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(PLUSH_SAMPLES_DIR "${PROJECT_SOURCE_DIR}/data/samples")
+set(PLUSH_SAMPLES_DIR "${PROJECT_SOURCE_DIR}/data/samples" CACHE PATH "Directory of the sample meshes (run.sh unpacks them here)")
 set(PLUSH_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Shapes made in code (icosphere, ellipsoid, capsule, star, torus).
