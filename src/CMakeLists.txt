@@ -22,6 +22,7 @@ add_library(plushcore STATIC
   mesh/MeshOrient.cpp
   mesh/Normalize.cpp
   mesh/Prepare.cpp
+  mesh/RefineAlongCurves.cpp
   fields/Laplacian.cpp
   fields/Curvature.cpp
   fields/ConformalFactor.cpp
@@ -41,6 +42,7 @@ add_library(plushcore STATIC
   seams/ShortestPaths.cpp
   seams/SeamCandidates.cpp
   seams/SeamRemoval.cpp
+  seams/SeamStraightening.cpp
   pattern/JointClosing.cpp
   pattern/AssemblePattern.cpp
   pattern/Layout.cpp
