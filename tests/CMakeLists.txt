@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(PLUSH_SAMPLES_DIR "${PROJECT_SOURCE_DIR}/data/samples")
+set(PLUSH_SAMPLES_DIR "${PROJECT_SOURCE_DIR}/data/samples" CACHE PATH "Directory of the sample meshes (run.sh unpacks them here)")
 set(PLUSH_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Shapes made in code (icosphere, ellipsoid, capsule, star, torus).
@@ -30,6 +30,7 @@ add_executable(unit_tests
   unit/test_seams.cpp
   unit/test_pattern_check.cpp
   unit/test_segmentation.cpp
+  unit/test_straighten.cpp
 )
 target_link_libraries(unit_tests PRIVATE plushshapes plushpatterncheck plushcore GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE
