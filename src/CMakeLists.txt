@@ -44,6 +44,7 @@ add_library(plushcore STATIC
   seams/SeamCandidates.cpp
   seams/SeamRemoval.cpp
   seams/SeamStraightening.cpp
+  seams/SmoothSeams.cpp
   pattern/JointClosing.cpp
   pattern/AssemblePattern.cpp
   pattern/Layout.cpp

@@ -48,26 +48,35 @@ PatternResult makePattern(const PatternRequest& r) {
   result.candidateKinds = buildSeamCandidates(candidates).edgeKinds;
   timing["seam_candidates"] = seconds(t);
 
+  // Shortest paths zig-zag along the mesh edges. The candidates are pulled
+  // taut on the surface and the mesh refined along them before the removal,
+  // so the removal judges the pieces as they will be cut (a jagged outline
+  // flattens more easily than a smooth one).
   t = Clock::now();
-  result.finalKinds = result.candidateKinds;
-  result.removal = removeSeamsGreedily(mesh, topo, r.w, r.extremePoints, result.finalKinds, r.removal);
+  const SmoothedSeamMesh candidateMesh = r.smoothSeams ? smoothSeams(mesh, topo, result.candidateKinds, r.w, r.extremePoints)
+                                                       : seamsOnEdges(mesh, topo, result.candidateKinds, r.w);
+  timing["seam_smoothing"] = seconds(t);
+
+  t = Clock::now();
+  std::vector<std::uint8_t> kept = candidateMesh.kinds;
+  result.removal = removeSeamsGreedily(candidateMesh.mesh, candidateMesh.topo, candidateMesh.w, r.extremePoints, kept,
+                                       r.removal);
   timing["seam_removal"] = seconds(t);
 
-  // The seams leave the mesh edges: straightened, with the mesh refined
-  // along them, before the pattern is flattened.
+  // What the removal kept (and the cuts it added) is pulled taut once more:
+  // the segments are longer now, joined where removed seams met them.
+  // Pieces that no longer pass keep their seams on the edges.
   t = Clock::now();
-  SmoothedSeamMesh smoothed;
-  if (r.smoothSeams) {
-    smoothed = smoothSeams(mesh, topo, result.finalKinds, r.w, r.extremePoints);
-  } else {
-    smoothed.mesh = mesh;
-    smoothed.topo = topo;
-    smoothed.kinds = result.finalKinds;
-    smoothed.w = r.w;
-  }
+  SmoothSeamsOptions finalSmoothing;
+  finalSmoothing.verifyPieces = true;
+  finalSmoothing.maxAreaChange = r.removal.maxAreaChange;
+  finalSmoothing.threads = r.threads;
+  SmoothedSeamMesh smoothed =
+      r.smoothSeams ? smoothSeams(candidateMesh.mesh, candidateMesh.topo, kept, candidateMesh.w, r.extremePoints, finalSmoothing)
+                    : seamsOnEdges(candidateMesh.mesh, candidateMesh.topo, kept, candidateMesh.w);
   const TriMesh& seamMesh = smoothed.mesh;
   const MeshTopology& seamTopo = smoothed.topo;
-  timing["seam_smoothing"] = seconds(t);
+  timing["seam_smoothing"] += seconds(t);
 
   t = Clock::now();
   PatternInput assembly;
@@ -110,9 +119,9 @@ PatternResult makePattern(const PatternRequest& r) {
     ++result.recutRounds;
   }
   result.seamMeshKinds = assembly.edgeKinds;
-  result.seamLengthOnEdges = smoothed.lengthOnEdges;
-  result.seamLengthSmoothed = smoothed.lengthSmoothed;
-  result.pattern.zigZagRatio = smoothed.zigZagRatio();
+  result.pattern.candidateZigZagRatio =
+      candidateMesh.lengthTaut > 0 ? candidateMesh.lengthOnEdges / candidateMesh.lengthTaut : 1.0;
+  result.pattern.zigZagRatio = smoothed.lengthTaut > 0 ? smoothed.lengthShipped / smoothed.lengthTaut : 1.0;
   result.seamMesh = std::move(smoothed.mesh);
   timing["flatten_and_layout"] = seconds(t);
   result.pattern.seconds = timing;

@@ -35,14 +35,12 @@ struct PatternRequest {
 struct PatternResult {
   Pattern pattern;
   std::vector<std::uint8_t> candidateKinds;  // per edge, before removal
-  std::vector<std::uint8_t> finalKinds;      // per edge, the seams the removal kept (on the input edges)
   // The mesh the pattern was cut from: the input refined along the smoothed
   // seams (or the input itself without smoothing), its seam edges (the
   // final ones, recuts included) and the piece of each of its triangles.
   TriMesh seamMesh;
   std::vector<std::uint8_t> seamMeshKinds;
   std::vector<int> seamMeshPiece;
-  double seamLengthOnEdges = 0.0, seamLengthSmoothed = 0.0;  // mesh units, before and after smoothing
   SeamRemovalStats removal;
   int recutRounds = 0;                       // assemblies redone after cutting failing pieces
 };

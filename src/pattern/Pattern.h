@@ -56,7 +56,10 @@ struct Pattern {
   std::vector<PatternPiece> pieces;
   std::vector<PatternSeam> seams;
   double maxAreaChange = 0.0, maxSeamMismatch = 0.0, seamLengthMm = 0.0;
-  double zigZagRatio = 1.0;                   // seam length on the mesh edges / after smoothing
+  // Zig-zag: seam length over the length of the same seams pulled taut on
+  // the surface, for the candidates as found on the mesh edges (before
+  // smoothing) and for the seams shipped (after).
+  double candidateZigZagRatio = 1.0, zigZagRatio = 1.0;
   std::map<std::string, double> seconds;      // per stage; empty: left out of the JSON
 };
 

@@ -78,7 +78,8 @@ std::string patternToJson(const Pattern& pattern) {
                   {"max_area_change", round6(pattern.maxAreaChange)},
                   {"max_seam_mismatch", round6(pattern.maxSeamMismatch)},
                   {"seam_length_mm", round6(pattern.seamLengthMm)},
-                  {"seam_zigzag_ratio", round6(pattern.zigZagRatio)}};
+                  {"seam_zigzag_ratio", round6(pattern.zigZagRatio)},
+                  {"candidate_zigzag_ratio", round6(pattern.candidateZigZagRatio)}};
   if (!pattern.seconds.empty()) {
     json seconds = json::object();
     for (const auto& [stage, t] : pattern.seconds) seconds[stage] = std::round(t * 1e3) / 1e3;

@@ -339,6 +339,7 @@ StraightenedSeams straightenSeams(const TriMesh& mesh, const MeshTopology& topo,
     result.segmentLengthBefore[s] = surfaceCurveLength(mesh, topo, original[s]);
     result.segmentLengthAfter[s] = result.segmentLengthBefore[s];
     if (path.size() < 3 || ((segments[s].kinds & kTexture) && options.keepTexture)) continue;
+    if (s < static_cast<int>(options.keepOnEdges.size()) && options.keepOnEdges[s]) continue;
     SurfaceCurve curve = straightenSegment(mesh, topo, path, owner, s, options.snap);
     if (curve.points.empty()) continue;
     const double length = surfaceCurveLength(mesh, topo, curve);

@@ -23,7 +23,8 @@ struct StraightenOptions {
   // Crossings within this fraction of an edge's length from one of its ends
   // go through that vertex instead, so refinement makes no slivers.
   double snap = 0.15;
-  bool keepTexture = true;  // texture seams (kinds & kTexture) follow the texture: not moved
+  bool keepTexture = true;
+  std::vector<char> keepOnEdges;  // per segment (may be empty): nonzero keeps it on its edges  // texture seams (kinds & kTexture) follow the texture: not moved
 };
 
 struct StraightenedSeams {

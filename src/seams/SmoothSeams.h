@@ -18,13 +18,27 @@ struct SmoothedSeamMesh {
   std::vector<std::uint8_t> kinds;   // per refined edge: the seams
   std::vector<double> w;             // per refined edge: W of the input edge or face it lies in
   int segments = 0, straightened = 0;
-  double lengthOnEdges = 0.0;        // the seams before, mesh units
-  double lengthSmoothed = 0.0;       // and after
-  double zigZagRatio() const { return lengthSmoothed > 0 ? lengthOnEdges / lengthSmoothed : 1.0; }
+  // Seam lengths in mesh units: on the input's edges, all pulled taut, and
+  // as shipped (taut except where a piece check kept a segment on its edges).
+  double lengthOnEdges = 0.0, lengthTaut = 0.0, lengthShipped = 0.0;
+};
+
+struct SmoothSeamsOptions {
+  // Check every piece after straightening and give a failing piece its
+  // seams back on the edges (the candidates need no check: the removal
+  // checks what it keeps).
+  bool verifyPieces = false;
+  double maxAreaChange = 0.05;  // h, for the check
+  int threads = 2;
 };
 
 /// `kinds` and `w`: per edge of `topo`; `nodes`: vertices that end segments.
 SmoothedSeamMesh smoothSeams(const TriMesh& mesh, const MeshTopology& topo, const std::vector<std::uint8_t>& kinds,
-                             const std::vector<double>& w, const std::vector<int>& nodes);
+                             const std::vector<double>& w, const std::vector<int>& nodes,
+                             const SmoothSeamsOptions& options = {});
+
+/// The seams unchanged on `mesh` itself, in the same form (smoothing off).
+SmoothedSeamMesh seamsOnEdges(const TriMesh& mesh, const MeshTopology& topo, const std::vector<std::uint8_t>& kinds,
+                              const std::vector<double>& w);
 
 }  // namespace plush

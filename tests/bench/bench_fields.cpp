@@ -9,7 +9,14 @@
 #include "fields/Skeleton.h"
 #include "mesh/MeshReader.h"
 #include "mesh/MeshTopology.h"
+#include "mesh/MeshRepair.h"
 #include "mesh/Prepare.h"
+#include "PolyDataConversion.h"
+
+#include <vtkPolyData.h>
+
+#include <Eigen/Geometry>
+#include <sys/resource.h>
 
 #include <benchmark/benchmark.h>
 
@@ -121,6 +128,32 @@ void BM_PipelinePattern(benchmark::State& state, const std::string& name) {
   }
 }
 
+// How the whole pattern scales: the teddy remeshed isotropically to about
+// state.range(0) vertices (closed mesh: F = 2V, equilateral triangles).
+void BM_PatternBySize(benchmark::State& state) {
+  if (!available(state, "bear.off")) return;
+  TriMesh mesh = preparedSample("bear.off");
+  double area = 0;
+  for (const auto& t : mesh.triangles)
+    area += 0.5 * (mesh.positions[t[1]] - mesh.positions[t[0]]).cross(mesh.positions[t[2]] - mesh.positions[t[0]]).norm();
+  const double triangleArea = area / (2.0 * static_cast<double>(state.range(0)));
+  remeshIsotropic(mesh, std::sqrt(4.0 * triangleArea / std::sqrt(3.0)));
+  ensureFaceArrays(mesh);
+  for (auto _ : state) {
+    PlushPipeline pipeline;
+    pipeline.setInputMesh(toPolyData(mesh), "bear-remeshed");
+    pipeline.update();
+    const PatternResult result = pipeline.makePattern();
+    state.counters["vertices"] = mesh.numVertices();
+    state.counters["pieces"] = static_cast<double>(result.pattern.pieces.size());
+    for (const char* stage : {"skeleton", "seam_removal", "flatten_and_layout"})
+      state.counters[std::string(stage) + "_s"] = result.pattern.seconds.at(stage);
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["peak_rss_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;  // process peak so far
+}
+
 }  // namespace
 
 #define PLUSH_BENCH(fn)                                                               \
@@ -137,5 +170,8 @@ PLUSH_BENCH(BM_PipelineAllFields)
 PLUSH_BENCH(BM_PipelineAlphaChange)
 BENCHMARK_CAPTURE(BM_PipelinePattern, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_PipelinePattern, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// Ascending sizes, so the process peak memory is that of the run just made.
+BENCHMARK(BM_PatternBySize)->Arg(5000)->Arg(20000)->Arg(50000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();

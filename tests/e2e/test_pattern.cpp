@@ -95,7 +95,10 @@ TEST(ShapePattern, CapsuleSphereCubeTorus) {
 TEST(PatternDeterminism, SameInputSameBytes) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/triceratops.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
-  const fs::path a = fs::temp_directory_path() / "plushlab-det-a", b = fs::temp_directory_path() / "plushlab-det-b";
+  // Different output paths change the program's heap history, which once
+  // changed CGAL's skeleton (see DeterministicArena).
+  const fs::path a = fs::temp_directory_path() / "plushlab-det-a";
+  const fs::path b = fs::temp_directory_path() / "plushlab-det-b-with-a-much-longer-output-directory-name";
   ASSERT_EQ(runPattern(mesh, a), 0);
   ASSERT_EQ(runPattern(mesh, b), 0);
   EXPECT_EQ(readFile(a / "pattern.json"), readFile(b / "pattern.json"));
@@ -110,4 +113,39 @@ TEST(SegmentationPattern, TriceratopsWithPartBoundariesPassesTheCheck) {
   const auto r = plush::check::checkPattern(json, mesh);
   for (const auto& v : r.violations) ADD_FAILURE() << v;
   EXPECT_TRUE(json["parameters"].is_object());
+}
+
+// Smoothing: on the teddy, the seams pulled taut on the surface are shorter
+// than the edge paths they came from, the pattern cut along them passes the
+// same check, and pieces.vtp / the JSON say how much zig-zag was taken out.
+TEST(SmoothSeams, TeddySeamsAreShorterAndTheRefinedPatternPasses) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/bear.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const fs::path smooth = fs::temp_directory_path() / "plushlab-smooth-on";
+  const fs::path edges = fs::temp_directory_path() / "plushlab-smooth-off";
+  ASSERT_EQ(runPattern(mesh, smooth), 0) << readFile(smooth.string() + ".log");
+  ASSERT_EQ(runPattern(mesh, edges, "--no-smooth-seams"), 0) << readFile(edges.string() + ".log");
+  const auto on = nlohmann::json::parse(readFile(smooth / "pattern.json"));
+  const auto off = nlohmann::json::parse(readFile(edges / "pattern.json"));
+  const auto checkOn = plush::check::checkPattern(on, mesh);
+  const auto checkOff = plush::check::checkPattern(off, mesh);
+  EXPECT_TRUE(checkOn.ok()) << (checkOn.violations.empty() ? "" : checkOn.violations.front());
+  EXPECT_TRUE(checkOff.ok()) << (checkOff.violations.empty() ? "" : checkOff.violations.front());
+  // Straightened seams cross faces: some vertices are new (vertex_source -1).
+  int added = 0;
+  for (const auto& piece : on["pieces"])
+    for (int s : piece["vertex_source"]) added += s < 0 ? 1 : 0;
+  EXPECT_GT(added, 100);
+  for (const auto& piece : off["pieces"])
+    for (int s : piece["vertex_source"]) EXPECT_GE(s, 0);
+  const double candidateZigZag = on["metrics"]["candidate_zigzag_ratio"];
+  EXPECT_GT(candidateZigZag, 1.02);  // shortest edge paths zig-zag
+  EXPECT_DOUBLE_EQ(off["metrics"]["seam_zigzag_ratio"].get<double>(), 1.0);
+  const double perAreaOn = checkOn.seamLengthMm / std::sqrt(checkOn.surfaceAreaMm2);
+  const double perAreaOff = checkOff.seamLengthMm / std::sqrt(checkOff.surfaceAreaMm2);
+  std::printf("[ figures  ] bear: seam length / sqrt(area) %.2f on edges, %.2f smoothed; candidates zig-zag %.3f, "
+              "shipped %.3f; pieces %d and %d\n",
+              perAreaOff, perAreaOn, candidateZigZag, on["metrics"]["seam_zigzag_ratio"].get<double>(),
+              checkOff.pieces, checkOn.pieces);
+  EXPECT_LT(perAreaOn, perAreaOff);
 }

@@ -134,9 +134,10 @@ TEST(SeamRemoval, CapsuleEndsWithFewDevelopablePieces) {
   EXPECT_LT(result.pattern.maxSeamMismatch, 0.005);
   // A seam runs along the axis: some seam edge is nearly parallel to z.
   double alongAxis = 0, total = 0;
-  for (int e = 0; e < topo.numEdges(); ++e) {
-    if (!result.finalKinds[e]) continue;
-    const Eigen::Vector3d d = capsule.positions[topo.edges[e][1]] - capsule.positions[topo.edges[e][0]];
+  const MeshTopology seamTopo = buildTopology(result.seamMesh);
+  for (int e = 0; e < seamTopo.numEdges(); ++e) {
+    if (!result.seamMeshKinds[e]) continue;
+    const Eigen::Vector3d d = result.seamMesh.positions[seamTopo.edges[e][1]] - result.seamMesh.positions[seamTopo.edges[e][0]];
     total += d.norm();
     if (std::abs(d.normalized().z()) > 0.8) alongAxis += d.norm();
   }
