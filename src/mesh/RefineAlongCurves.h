@@ -35,7 +35,9 @@ struct SurfaceCurve {
 };
 
 struct RefinedMesh {
-  TriMesh mesh;  // faceLabel/sourceFace of the parent, sourceVertex -1 for new vertices
+  // faceLabel and sourceFace of the parent (0 and the parent's index where the
+  // input has none); sourceVertex: the input's (identity where it has none), -1 for new vertices.
+  TriMesh mesh;
   std::vector<int> parentTriangle;                // per refined triangle
   std::vector<std::array<int, 2>> newVertexEdge;  // per new vertex V + i: the input edge (a < b) it lies on
   std::vector<double> newVertexT;                 // its parameter from newVertexEdge[i][0]

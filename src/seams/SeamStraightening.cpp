@@ -60,9 +60,11 @@ struct Sleeve {
 };
 
 // The corridor of a path: for each inner vertex, the fan on the inside of the
-// turn (the smaller angle sum), fans joined in order. False when a fan cannot
-// be walked (open or non-manifold star, path not along edges).
-bool buildCorridor(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& path, std::vector<int>& strip) {
+// turn (the smaller angle sum; the other one where otherSide[i]), fans joined
+// in order. False when a fan cannot be walked (open or non-manifold star,
+// path not along edges).
+bool buildCorridor(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& path,
+                   const std::vector<char>& otherSide, std::vector<int>& strip) {
   strip.clear();
   std::vector<int> forward, backward;
   for (size_t i = 1; i + 1 < path.size(); ++i) {
@@ -72,7 +74,7 @@ bool buildCorridor(const TriMesh& mesh, const MeshTopology& topo, const std::vec
     if (!fanBetween(mesh, topo, v, a, b, forward, angleForward) ||
         !fanBetween(mesh, topo, v, b, a, backward, angleBackward))
       return false;
-    if (angleBackward < angleForward) forward.assign(backward.rbegin(), backward.rend());
+    if ((angleBackward < angleForward) != (otherSide[i] != 0)) forward.assign(backward.rbegin(), backward.rend());
     for (int f : forward)
       if (strip.empty() || strip.back() != f) strip.push_back(f);
   }
@@ -142,6 +144,7 @@ bool unfold(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int
 struct PortalCrossing {
   int point = -1;
   double s = 0.0;
+  bool bend = false;  // the point is where the string bends (not a vertex it was pinned to)
 };
 
 // The funnel algorithm (string pulling): the taut string from `from` to `to`
@@ -195,7 +198,7 @@ std::vector<int> pullString(const Sleeve& sl, int from, int to, int a, int b) {
 }
 
 struct SegmentContext {
-  const Sleeve* sleeve;
+  const Sleeve* sleeve;           // set per corridor
   const std::vector<int>* owner;  // per mesh vertex: the segment it is on, -1 none, -2 several
   int segment, first, last;       // this segment and its end nodes
   double snap;
@@ -221,8 +224,10 @@ void solveInterval(const SegmentContext& c, int from, int to, int a, int b, std:
     PortalCrossing x;
     if (bends[j] == l || bends[j] == r) {
       x.point = bends[j];
+      x.bend = true;
     } else if (j + 1 < bends.size() && (bends[j + 1] == l || bends[j + 1] == r)) {
       x.point = bends[++j];
+      x.bend = true;
     } else {
       const Eigen::Vector2d p = sl.points[bends[j]], d = sl.points[bends[std::min(j + 1, bends.size() - 1)]] - p;
       const Eigen::Vector2d R = sl.points[r], portal = sl.points[l] - R;
@@ -271,20 +276,29 @@ void solveInterval(const SegmentContext& c, int from, int to, int a, int b, std:
   solveInterval(c, pinPoint, to, last + 1, b, out);
 }
 
-// The straightened curve of one segment on the input mesh, or an empty curve
-// when the corridor cannot be built.
-SurfaceCurve straightenSegment(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& path,
-                               const std::vector<int>& owner, int segment, double snap) {
+struct CorridorPath {
+  SurfaceCurve curve;      // empty when the corridor cannot be built
+  double length = INFINITY;
+  std::vector<int> bends;  // path indices of the segment's own vertices where the string bends
+};
+
+// The straightened curve of one segment on the input mesh, in the corridor
+// with the fans of `otherSide` on the other side of the path.
+CorridorPath shortestPathInCorridor(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& path,
+                                    const std::vector<char>& otherSide, const SegmentContext& context0) {
+  CorridorPath result;
   std::vector<int> strip;
   Sleeve sleeve;
-  if (!buildCorridor(mesh, topo, path, strip) || !unfold(mesh, topo, strip, path.front(), path.back(), sleeve))
-    return {};
+  if (!buildCorridor(mesh, topo, path, otherSide, strip) ||
+      !unfold(mesh, topo, strip, path.front(), path.back(), sleeve))
+    return result;
   const int m = static_cast<int>(strip.size()) - 1;
   std::vector<PortalCrossing> crossings(m + 1);
-  const SegmentContext context{&sleeve, &owner, segment, path.front(), path.back(), snap};
+  SegmentContext context = context0;
+  context.sleeve = &sleeve;
   solveInterval(context, sleeve.start, sleeve.end, 1, m, crossings);
 
-  SurfaceCurve curve;
+  SurfaceCurve& curve = result.curve;
   auto add = [&](const SurfaceCurvePoint& p, int face) {
     if (p.isVertex() && !curve.points.empty() && curve.points.back().vertex == p.vertex) return;
     if (!curve.points.empty()) curve.faces.push_back(face);
@@ -294,7 +308,11 @@ SurfaceCurve straightenSegment(const TriMesh& mesh, const MeshTopology& topo, co
   for (int k = 1; k <= m; ++k) {
     const PortalCrossing& x = crossings[k];
     if (x.point >= 0) {
-      add({sleeve.pointVertex[x.point], -1, 0.0}, strip[k - 1]);
+      const int v = sleeve.pointVertex[x.point];
+      if (x.bend && context.ownInner(v) && (curve.points.back().vertex != v))
+        for (size_t i = 1; i + 1 < path.size(); ++i)
+          if (path[i] == v) result.bends.push_back(static_cast<int>(i));
+      add({v, -1, 0.0}, strip[k - 1]);
     } else {
       const int e = sleeve.edge[k];
       const bool rightIsFirst = sleeve.pointVertex[sleeve.right[k]] == topo.edges[e][0];
@@ -304,7 +322,41 @@ SurfaceCurve straightenSegment(const TriMesh& mesh, const MeshTopology& topo, co
   add({path.back(), -1, 0.0}, strip[m]);
   for (size_t k = 0; k < curve.faces.size(); ++k)
     if (curve.points[k].isVertex() && curve.points[k + 1].isVertex()) curve.faces[k] = -1;
-  return curve;
+  result.length = surfaceCurveLength(mesh, topo, curve);
+  return result;
+}
+
+// The shortest path in the segment's corridor; with `flipAtBends`, fans where
+// it bends at the segment's own vertices are tried on the other side of the
+// path, all at once, else one by one, while the curve gets shorter.
+SurfaceCurve straightenSegment(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& path,
+                               const SegmentContext& context, bool flipAtBends) {
+  std::vector<char> otherSide(path.size(), 0);
+  CorridorPath best = shortestPathInCorridor(mesh, topo, path, otherSide, context);
+  constexpr int kMaxRounds = 8;
+  for (int round = 0; flipAtBends && !best.bends.empty() && round < kMaxRounds; ++round) {
+    std::vector<char> all = otherSide;
+    for (int i : best.bends) all[i] ^= 1;
+    CorridorPath trial = shortestPathInCorridor(mesh, topo, path, all, context);
+    if (trial.length < best.length * (1.0 - 1e-12)) {
+      best = std::move(trial);
+      otherSide = std::move(all);
+      continue;
+    }
+    bool improved = false;
+    for (int i : std::vector<int>(best.bends)) {
+      otherSide[i] ^= 1;
+      trial = shortestPathInCorridor(mesh, topo, path, otherSide, context);
+      if (trial.length < best.length * (1.0 - 1e-12)) {
+        best = std::move(trial);
+        improved = true;
+      } else {
+        otherSide[i] ^= 1;
+      }
+    }
+    if (!improved) break;
+  }
+  return best.curve;
 }
 
 SurfaceCurve edgePathCurve(const std::vector<int>& path) {
@@ -339,7 +391,8 @@ StraightenedSeams straightenSeams(const TriMesh& mesh, const MeshTopology& topo,
     result.segmentLengthBefore[s] = surfaceCurveLength(mesh, topo, original[s]);
     result.segmentLengthAfter[s] = result.segmentLengthBefore[s];
     if (path.size() < 3 || ((segments[s].kinds & kTexture) && options.keepTexture)) continue;
-    SurfaceCurve curve = straightenSegment(mesh, topo, path, owner, s, options.snap);
+    const SegmentContext context{nullptr, &owner, s, path.front(), path.back(), options.snap};
+    SurfaceCurve curve = straightenSegment(mesh, topo, path, context, options.flipAtBends);
     if (curve.points.empty()) continue;
     const double length = surfaceCurveLength(mesh, topo, curve);
     if (!(length < result.segmentLengthBefore[s] * (1.0 - 1e-12))) continue;  // nothing to gain

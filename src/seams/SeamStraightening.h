@@ -24,10 +24,18 @@ struct StraightenOptions {
   // go through that vertex instead, so refinement makes no slivers.
   double snap = 0.15;
   bool keepTexture = true;  // texture seams (kinds & kTexture) follow the texture: not moved
+  // Beyond the inside-of-the-turn corridor: where the taut string bends at
+  // one of the path's own vertices, try that vertex's fan on the other side of
+  // the path and keep it when the string gets shorter (bear: zig-zag 1.09 ->
+  // 1.11, about 3x the time).
+  bool flipAtBends = false;
 };
 
 struct StraightenedSeams {
-  TriMesh mesh;  // refined: vertices 0..V-1 are the input's (same place, same index), new ones appended, each on an input edge
+  // Refined: vertices 0..V-1 are the input's (same place, same index), new
+  // ones appended, each on an input edge; triangles keep their parent's
+  // orientation, faceLabel and sourceFace; sourceVertex -1 for new vertices.
+  TriMesh mesh;
   std::vector<int> parentTriangle;                // per refined triangle: the input triangle it lies in
   std::vector<std::array<int, 2>> newVertexEdge;  // per new vertex V + i: the input edge (a < b) it lies on
   std::vector<double> newVertexT;                 // and its parameter from newVertexEdge[i][0]
@@ -38,8 +46,10 @@ struct StraightenedSeams {
   double lengthBefore = 0, lengthAfter = 0;                     // their sums
 };
 
-/// Straightens `segments` (from seamSegments) on `mesh` (closed, manifold)
-/// and refines the mesh along them. Deterministic.
+/// Straightens `segments` (from seamSegments: they meet only at their end
+/// nodes) on `mesh` (closed, consistently oriented, manifold) and refines the
+/// mesh along them. Segments whose corridor cannot be walked (open or
+/// non-manifold star) stay on their edges. Deterministic.
 StraightenedSeams straightenSeams(const TriMesh& mesh, const MeshTopology& topo,
                                   const std::vector<SeamSegment>& segments, const StraightenOptions& options = {});
 

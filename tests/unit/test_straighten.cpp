@@ -199,6 +199,15 @@ TriMesh planarGrid(int nx, int ny, double w, double h) {
   return m;
 }
 
+// Deterministic jitter in [-amount, amount] for vertex i (a small LCG).
+double jitter(int i, double amount) {
+  std::uint32_t x = 2654435761u * static_cast<std::uint32_t>(i + 1);
+  x ^= x >> 13;
+  x *= 1274126177u;
+  x ^= x >> 16;
+  return amount * (2.0 * (x & 0xffff) / 65535.0 - 1.0);
+}
+
 // The staircase (a, a) -> (a+1, a) -> (a+1, a+1) -> ... -> (b, b) in grid
 // coordinates. Its turn vertices are pushed to the outside of their turns
 // (the diagonal ones up-left, the others down-right, by delta cells), so the
@@ -307,6 +316,29 @@ std::vector<SeamSegment> dijkstraSeams(const TriMesh& m, const MeshTopology& top
   std::vector<std::uint8_t> kinds(topo.numEdges(), 0);
   for (const auto& path : allPairsShortestPaths(topo, w, sources))
     for (int e : path) kinds[e] = kStructural;
+  return seamSegments(m, topo, kinds, w, sources);
+}
+
+// Seams as a tree: each source joins the seams so far by its shortest edge
+// path to them, so segments are long, as on a real pattern.
+std::vector<SeamSegment> treeSeams(const TriMesh& m, const MeshTopology& topo, const std::vector<int>& sources) {
+  const auto w = edgeLengths(m, topo);
+  std::vector<std::uint8_t> kinds(topo.numEdges(), 0);
+  const std::vector<char> allowed(m.numVertices(), 1);
+  std::vector<int> tree{sources[0]};
+  std::vector<char> inTree(m.numVertices(), 0);
+  inTree[sources[0]] = 1;
+  for (size_t i = 1; i < sources.size(); ++i) {
+    if (inTree[sources[i]]) continue;
+    for (int e : shortestPathBetweenSets(topo, w, {sources[i]}, tree, allowed, kinds)) {
+      kinds[e] = kStructural;
+      for (int v : topo.edges[e])
+        if (!inTree[v]) {
+          inTree[v] = 1;
+          tree.push_back(v);
+        }
+    }
+  }
   return seamSegments(m, topo, kinds, w, sources);
 }
 
@@ -431,6 +463,12 @@ TEST(Straighten, DijkstraPathOnACapsuleSideBecomesAHelix) {
   EXPECT_NEAR(r.lengthAfter, helix, 0.01 * helix);
   EXPECT_LT(r.lengthAfter, r.lengthBefore);
   report("capsule side", r, expectValidRefinement(capsule, segments, r));
+  StraightenOptions flip;
+  flip.flipAtBends = true;
+  const StraightenedSeams f = straightenSeams(capsule, topo, segments, flip);
+  EXPECT_LE(f.lengthAfter, r.lengthAfter + 1e-12);
+  EXPECT_NEAR(f.lengthAfter, helix, 0.01 * helix);
+  report("capsule side, flipAtBends", f, expectValidRefinement(capsule, segments, f));
 }
 
 TEST(Straighten, IcosphereDijkstraSeamsGiveAValidRefinement) {
@@ -449,42 +487,68 @@ TEST(Straighten, BearDijkstraSeamsGiveAValidRefinementQuickly) {
   if (!sampleExists("bear.off")) GTEST_SKIP() << "bear.off missing: run ./run.sh samples";
   const TriMesh bear = loadSample("bear.off").mesh;
   const MeshTopology topo = buildTopology(bear);
-  const auto segments = dijkstraSeams(bear, topo, spreadVertices(bear, 12));
+  const auto sources = spreadVertices(bear, 40);
+  const auto segments = treeSeams(bear, topo, sources);
   size_t edges = 0;
   for (const auto& s : segments) edges += s.edges.size();
-  std::cout << "[ straighten ] bear: " << bear.numVertices() << " vertices, " << segments.size() << " segments, "
-            << edges << " seam edges\n";
-  ASSERT_GE(segments.size(), 30u);
+  std::cout << "[ straighten ] bear: " << bear.numVertices() << " vertices, seam tree of " << segments.size()
+            << " segments, " << edges << " edges\n";
+  ASSERT_GE(segments.size(), 40u);
 
-  const auto start = std::chrono::steady_clock::now();
-  const StraightenedSeams r = straightenSeams(bear, topo, segments);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "[ straighten ] bear: straightenSeams took " << ms << " ms\n";
-  EXPECT_LT(ms, 1000.0);  // about 100x the measured time: a loaded machine must not fail this
+  for (bool flip : {false, true}) {
+    StraightenOptions options;
+    options.flipAtBends = flip;
+    const auto start = std::chrono::steady_clock::now();
+    const StraightenedSeams r = straightenSeams(bear, topo, segments, options);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const std::string what = flip ? "bear, flipAtBends" : "bear";
+    std::cout << "[ straighten ] " << what << ": straightenSeams took " << ms << " ms\n";
+    EXPECT_LT(ms, 1000.0);  // measured well under 100 ms: a loaded machine must not fail this
+    EXPECT_LT(r.lengthAfter, r.lengthBefore);
+    EXPECT_GT(zigZagRatio(r), 1.03);
+    const RefinementQuality q = expectValidRefinement(bear, segments, r);
+    report(what, r, q);
+    ::testing::Test::RecordProperty(flip ? "zigzag_flip" : "zigzag", std::to_string(zigZagRatio(r)));
+    ::testing::Test::RecordProperty(flip ? "min_angle_degrees_flip" : "min_angle_degrees", std::to_string(q.minAngleDegrees));
+    ::testing::Test::RecordProperty(flip ? "milliseconds_flip" : "milliseconds", std::to_string(ms));
 
-  EXPECT_LT(r.lengthAfter, r.lengthBefore);
-  EXPECT_GT(zigZagRatio(r), 1.02);
-  const RefinementQuality q = expectValidRefinement(bear, segments, r);
-  report("bear", r, q);
-  ::testing::Test::RecordProperty("zigzag", std::to_string(zigZagRatio(r)));
-  ::testing::Test::RecordProperty("min_angle_degrees", std::to_string(q.minAngleDegrees));
-  ::testing::Test::RecordProperty("milliseconds", std::to_string(ms));
+    // Same input, same output.
+    const StraightenedSeams again = straightenSeams(bear, topo, segments, options);
+    EXPECT_EQ(again.mesh.triangles, r.mesh.triangles);
+    EXPECT_EQ(again.mesh.positions, r.mesh.positions);
+    EXPECT_EQ(again.paths, r.paths);
+  }
+}
 
-  // Same input, same output.
-  const StraightenedSeams again = straightenSeams(bear, topo, segments);
-  EXPECT_EQ(again.mesh.triangles, r.mesh.triangles);
-  EXPECT_EQ(again.paths, r.paths);
+TEST(Straighten, BearDenseSeamNetworkStaysValid) {
+  // All shortest paths between 12 spread vertices: hundreds of short segments
+  // crowding each other near the sources, many conflicts to resolve.
+  if (!sampleExists("bear.off")) GTEST_SKIP() << "bear.off missing: run ./run.sh samples";
+  const TriMesh bear = loadSample("bear.off").mesh;
+  const MeshTopology topo = buildTopology(bear);
+  const auto segments = dijkstraSeams(bear, topo, spreadVertices(bear, 12));
+  ASSERT_GE(segments.size(), 100u);
+  for (bool flip : {false, true}) {
+    StraightenOptions options;
+    options.flipAtBends = flip;
+    const StraightenedSeams r = straightenSeams(bear, topo, segments, options);
+    EXPECT_LT(r.lengthAfter, r.lengthBefore);
+    report(flip ? "bear network, flipAtBends" : "bear network", r, expectValidRefinement(bear, segments, r));
+  }
 }
 
 TEST(Straighten, SegmentsLeavingANodeAtANarrowAngle) {
+  // A jittered grid, so shortest edge paths zig-zag around the straight line.
   const int n = 40;
   TriMesh grid = planarGrid(n, n, 1.0, 1.0);
-  const MeshTopology topo = buildTopology(grid);
   auto id = [&](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 1; j < n; ++j)
+    for (int i = 1; i < n; ++i) grid.positions[id(i, j)] += Eigen::Vector3d(jitter(2 * id(i, j), 0.3), jitter(2 * id(i, j) + 1, 0.3), 0);
+  const MeshTopology topo = buildTopology(grid);
   const auto w = edgeLengths(grid, topo);
-  const int node = id(2, 2);
-  // Two targets about 8 degrees apart seen from the node; the second path avoids the first.
-  const int t1 = id(37, 30), t2 = id(37, 35);
+  const int node = id(3, 3);
+  // Two targets 5 degrees apart seen from the node; the second path avoids the first.
+  const int t1 = id(37, 30), t2 = id(36, 33);
   std::vector<char> allowed(grid.numVertices(), 1);
   const std::vector<std::uint8_t> none(topo.numEdges(), 0);
   const auto p1 = chainVertices(topo, shortestPathBetweenSets(topo, w, {t1}, {node}, allowed, none), node);
@@ -493,11 +557,15 @@ TEST(Straighten, SegmentsLeavingANodeAtANarrowAngle) {
   const auto p2 = chainVertices(topo, shortestPathBetweenSets(topo, w, {t2}, {node}, allowed, none), node);
   ASSERT_EQ(p2.back(), t2);
   const std::vector<SeamSegment> segments{segmentAlong(grid, topo, p1), segmentAlong(grid, topo, p2)};
+  const double straight = (grid.positions[t1] - grid.positions[node]).norm() + (grid.positions[t2] - grid.positions[node]).norm();
   for (double snap : {0.0, 0.15}) {
     StraightenOptions options;
     options.snap = snap;
     const StraightenedSeams r = straightenSeams(grid, topo, segments, options);
+    EXPECT_TRUE(r.straightened[0] || r.straightened[1]);
     EXPECT_LT(r.lengthAfter, r.lengthBefore);
+    EXPECT_LT(r.lengthAfter, 1.06 * straight);  // the second path is pushed around the first
+    std::cout << "[ straighten ] narrow angle: straight lines " << straight << "\n";
     report("narrow angle, snap " + std::to_string(snap), r, expectValidRefinement(grid, segments, r, false));
   }
 }
