@@ -8,6 +8,7 @@ add_library(plushfilters STATIC
   vtkPlushConformalFactor.cxx
   vtkPlushSkeleton.cxx
   vtkPlushEdgeWeights.cxx
+  vtkPlushPattern.cxx
   PatternExport.cxx
   PlushPipeline.cxx
 )

@@ -8,6 +8,7 @@
 #include "vtkPlushConformalFactor.h"
 #include "vtkPlushCurvature.h"
 #include "vtkPlushEdgeWeights.h"
+#include "vtkPlushPattern.h"
 #include "vtkPlushPrepare.h"
 #include "vtkPlushSkeleton.h"
 
@@ -35,6 +36,9 @@ PlushPipeline::PlushPipeline() {
   skeleton_->SetInputConnection(prepare_->GetOutputPort());
   edgeWeights_->SetInputConnection(0, conformal_->GetOutputPort(0));
   edgeWeights_->SetInputConnection(1, skeleton_->GetOutputPort(0));
+  pattern_->SetInputConnection(0, edgeWeights_->GetOutputPort(0));
+  pattern_->SetInputConnection(1, edgeWeights_->GetOutputPort(1));
+  pattern_->SetInputConnection(2, conformal_->GetOutputPort(1));
   applyParameters();
   for (vtkPlushAlgorithm* stage : stages()) {
     vtkNew<vtkCallbackCommand> onStart;
@@ -87,6 +91,13 @@ void PlushPipeline::applyParameters() {
   edgeWeights_->SetAlpha(p.alpha);
   edgeWeights_->SetBeta(p.beta);
   edgeWeights_->SetGamma(p.gamma);
+  pattern_->SetH(p.h);
+  pattern_->SetSizeMm(p.sizeMm);
+  pattern_->SetFabricWidthMm(p.fabricWidthMm);
+  pattern_->SetSmoothSeams(p.smoothSeams);
+  pattern_->SetSegmentation(p.segmentation);
+  pattern_->SetSegmentationClusters(p.segmentationClusters);
+  pattern_->SetSegmentationSmoothing(p.segmentationSmoothing);
 }
 
 #define PLUSH_SETTER(Name, field, Type)   \
@@ -139,36 +150,14 @@ std::vector<std::pair<std::string, double>> PlushPipeline::stageSeconds() const 
 }
 
 PatternResult PlushPipeline::makePattern() {
-  vtkPolyData* prepared = preparedMesh();
-  if (prepared->GetNumberOfPoints() == 0) throw SolverFailure("makePattern: run update() first");
-  const TriMesh mesh = toTriMesh(prepared);
-  PatternRequest request;
-  request.mesh = &mesh;
-  vtkDataArray* center = prepared->GetFieldData()->GetArray("NormalizeCenter");
-  vtkDataArray* scale = prepared->GetFieldData()->GetArray("NormalizeScale");
-  if (center && scale) {
-    request.transform.center = Eigen::Vector3d(center->GetComponent(0, 0), center->GetComponent(0, 1), center->GetComponent(0, 2));
-    request.transform.scale = scale->GetTuple1(0);
-  }
-  vtkDataArray* w = edges()->GetCellData()->GetArray("W");
-  request.w.resize(w->GetNumberOfTuples());
-  for (vtkIdType e = 0; e < w->GetNumberOfTuples(); ++e) request.w[e] = w->GetTuple1(e);
-  vtkDataArray* extreme = extremePoints()->GetPointData()->GetArray("MeshVertex");
-  for (vtkIdType i = 0; extreme && i < extreme->GetNumberOfTuples(); ++i)
-    request.extremePoints.push_back(static_cast<int>(extreme->GetTuple1(i)));
-  request.meshName = inputName_;
-  request.inputVertices = checkReport().vertices;
-  for (int f : mesh.sourceFace) request.inputFaces = std::max(request.inputFaces, f + 1);
-  request.removal.maxAreaChange = parameters_.h;
-  request.smoothSeams = parameters_.smoothSeams;
-  request.removal.threads = request.threads;
-  request.segmentation = parameters_.segmentation;
-  request.segmentationClusters = parameters_.segmentationClusters;
-  request.segmentationSmoothing = parameters_.segmentationSmoothing;
-  request.layout.targetSizeMm = parameters_.sizeMm;
-  request.layout.fabricWidthMm = parameters_.fabricWidthMm;
+  if (preparedMesh()->GetNumberOfPoints() == 0) throw SolverFailure("makePattern: run update() first");
+  pattern_->SetMeshName(inputName_);
+  pattern_->SetInputVertices(checkReport().vertices);
   if (progress_) progress_("seams");
-  PatternResult result = plush::makePattern(request);
+  pattern_->Update();
+  if (pattern_->GetErrorKind() == vtkPlushAlgorithm::InvalidInputError) throw InvalidInput(pattern_->GetErrorMessage());
+  if (pattern_->GetErrorKind() != vtkPlushAlgorithm::NoError) throw SolverFailure(pattern_->GetErrorMessage());
+  PatternResult result = pattern_->GetResult();
   result.pattern.parameters = {{"alpha", parameters_.alpha}, {"beta", parameters_.beta}, {"gamma", parameters_.gamma},
                                {"h", parameters_.h},         {"size_mm", parameters_.sizeMm}};
   for (const auto& [stage, t] : stageSeconds()) result.pattern.seconds[stage] = t;

@@ -1,12 +1,13 @@
 // PlushPipeline: the one place where the filters are wired (DESIGN.md section 1).
 // The CLI and the workbench build the pipeline through this class only.
 //
-//   input ─ Prepare ─┬─ Curvature ─ ConformalFactor ─┬─ EdgeWeights
-//                    └─ Skeleton ────────────────────┘
+//   input ─ Prepare ─┬─ Curvature ─ ConformalFactor ─┬─ EdgeWeights ─ Pattern
+//                    └─ Skeleton ────────────────────┘    (extreme points ┘)
 //
 // A parameter setter calls Modified() on the one filter that uses it, so an
 // update re-runs only that filter and what is downstream of it (alpha, beta,
-// gamma: EdgeWeights only).
+// gamma: EdgeWeights and Pattern; h, size, smoothing: Pattern only). The
+// Pattern stage runs on demand (makePattern), not in update().
 #pragma once
 
 #include "Parameters.h"
@@ -28,6 +29,7 @@ class vtkPlushCurvature;
 class vtkPlushConformalFactor;
 class vtkPlushSkeleton;
 class vtkPlushEdgeWeights;
+class vtkPlushPattern;
 
 namespace plush {
 
@@ -77,7 +79,8 @@ class PlushPipeline {
 
   /// Seams, pieces and the flat pattern from the current fields (call
   /// update() first): seam candidates, greedy removal, flattening, layout.
-  /// Throws SolverFailure. (Not yet VTK filters: one core call for now.)
+  /// Throws SolverFailure. Runs only when something upstream or a pattern
+  /// parameter changed since the last call (the vtkPlushPattern filter).
   PatternResult makePattern();
 
   /// Writes pattern.json, seams.vtp, seam_candidates.vtp, pieces.vtp and
@@ -94,6 +97,7 @@ class PlushPipeline {
   vtkPlushConformalFactor* conformalFactorFilter() { return conformal_; }
   vtkPlushSkeleton* skeletonFilter() { return skeleton_; }
   vtkPlushEdgeWeights* edgeWeightsFilter() { return edgeWeights_; }
+  vtkPlushPattern* patternFilter() { return pattern_; }
 
  private:
   std::vector<vtkPlushAlgorithm*> stages();
@@ -109,6 +113,7 @@ class PlushPipeline {
   vtkNew<vtkPlushConformalFactor> conformal_;
   vtkNew<vtkPlushSkeleton> skeleton_;
   vtkNew<vtkPlushEdgeWeights> edgeWeights_;
+  vtkNew<vtkPlushPattern> pattern_;
 };
 
 }  // namespace plush

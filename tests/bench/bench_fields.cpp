@@ -128,6 +128,24 @@ void BM_PipelinePattern(benchmark::State& state, const std::string& name) {
   }
 }
 
+// New seams and pieces after alpha changes in a running pipeline (bar: bear
+// < 2 s): EdgeWeights and the pattern stage re-run, nothing upstream.
+void BM_PatternAfterAlphaChange(benchmark::State& state, const std::string& name) {
+  if (!available(state, name)) return;
+  PlushPipeline pipeline;
+  pipeline.setInputFile(std::string(PLUSH_SAMPLES_DIR) + "/" + name);
+  pipeline.update();
+  pipeline.makePattern();
+  double alpha = 0.3;
+  for (auto _ : state) {
+    alpha = alpha == 0.3 ? 0.4 : 0.3;
+    pipeline.setAlpha(alpha);
+    pipeline.update();
+    const PatternResult result = pipeline.makePattern();
+    state.counters["pieces"] = static_cast<double>(result.pattern.pieces.size());
+  }
+}
+
 // How the whole pattern scales: the teddy remeshed isotropically to about
 // state.range(0) vertices (closed mesh: F = 2V, equilateral triangles).
 void BM_PatternBySize(benchmark::State& state) {
@@ -170,6 +188,8 @@ PLUSH_BENCH(BM_PipelineAllFields)
 PLUSH_BENCH(BM_PipelineAlphaChange)
 BENCHMARK_CAPTURE(BM_PipelinePattern, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_PipelinePattern, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_PatternAfterAlphaChange, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_PatternAfterAlphaChange, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 
 // Ascending sizes, so the process peak memory is that of the run just made.
 BENCHMARK(BM_PatternBySize)->Arg(5000)->Arg(20000)->Arg(50000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -6,6 +6,7 @@
 #include "vtkPlushConformalFactor.h"
 #include "vtkPlushCurvature.h"
 #include "vtkPlushEdgeWeights.h"
+#include "vtkPlushPattern.h"
 #include "vtkPlushPrepare.h"
 #include "vtkPlushSkeleton.h"
 
@@ -134,4 +135,31 @@ TEST(PipelineErrors, RefusedMeshThrowsInvalidInputWithTheName) {
 TEST(PipelineErrors, NoInputIsAClearError) {
   PlushPipeline pipeline;
   EXPECT_THROW(pipeline.update(), InvalidInput);
+}
+
+// The pattern stage is a filter too: it runs again only when W, the extreme
+// points or one of its own parameters changed.
+TEST_F(Pipeline, PatternRerunsOnlyWhenItsInputsOrParametersChange) {
+  vtkPlushPattern* pattern = pipeline.patternFilter();
+  const PatternResult first = pipeline.makePattern();
+  EXPECT_EQ(pattern->GetExecutionCount(), 1);
+  EXPECT_GE(first.pattern.pieces.size(), 1u);
+  EXPECT_GT(pattern->GetOutput(0)->GetNumberOfCells(), 0);  // seam lines
+  EXPECT_NE(pattern->GetOutput(1)->GetCellData()->GetArray("PieceId"), nullptr);
+  pipeline.makePattern();
+  EXPECT_EQ(pattern->GetExecutionCount(), 1);
+  pipeline.setParameters([&] {
+    Parameters p = pipeline.parameters();
+    p.h = 0.04;
+    return p;
+  }());
+  pipeline.update();
+  pipeline.makePattern();
+  EXPECT_EQ(pattern->GetExecutionCount(), 2);
+  EXPECT_EQ(counts(pipeline), (Counts{1, 1, 1, 1, 1}));  // h is the pattern's alone
+  pipeline.setAlpha(0.6);
+  pipeline.update();
+  pipeline.makePattern();
+  EXPECT_EQ(pattern->GetExecutionCount(), 3);
+  EXPECT_EQ(counts(pipeline), (Counts{1, 1, 1, 1, 2}));
 }
