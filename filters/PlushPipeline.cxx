@@ -92,6 +92,7 @@ void PlushPipeline::applyParameters() {
   edgeWeights_->SetBeta(p.beta);
   edgeWeights_->SetGamma(p.gamma);
   pattern_->SetH(p.h);
+  pattern_->SetMaxDistortion(p.maxDistortion);
   pattern_->SetSizeMm(p.sizeMm);
   pattern_->SetFabricWidthMm(p.fabricWidthMm);
   pattern_->SetSmoothSeams(p.smoothSeams);
@@ -157,9 +158,12 @@ PatternResult PlushPipeline::makePattern() {
   pattern_->Update();
   if (pattern_->GetErrorKind() == vtkPlushAlgorithm::InvalidInputError) throw InvalidInput(pattern_->GetErrorMessage());
   if (pattern_->GetErrorKind() != vtkPlushAlgorithm::NoError) throw SolverFailure(pattern_->GetErrorMessage());
+  if (pattern_->GetResult().pattern.pieces.empty())
+    throw SolverFailure("makePattern: the pattern stage produced nothing (an earlier stage gave it an empty mesh)");
   PatternResult result = pattern_->GetResult();
   result.pattern.parameters = {{"alpha", parameters_.alpha}, {"beta", parameters_.beta}, {"gamma", parameters_.gamma},
-                               {"h", parameters_.h},         {"size_mm", parameters_.sizeMm}};
+                               {"h", parameters_.h},         {"max_distortion", parameters_.maxDistortion},
+                               {"size_mm", parameters_.sizeMm}};
   for (const auto& [stage, t] : stageSeconds()) result.pattern.seconds[stage] = t;
   return result;
 }

@@ -27,7 +27,7 @@ int vtkPlushAlgorithm::RequestData(vtkInformation*, vtkInformationVector** input
   bool emptyInput = false;
   for (int port = 0; port < this->GetNumberOfInputPorts(); ++port) {
     vtkPolyData* in = this->GetInputPolyData(port);
-    if (in && in->GetNumberOfPoints() == 0) emptyInput = true;
+    if (in && in->GetNumberOfPoints() == 0 && this->NeedsPoints(port)) emptyInput = true;
   }
   if (emptyInput && this->SkipsEmptyInput()) {
     for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)

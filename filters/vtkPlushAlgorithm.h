@@ -43,6 +43,9 @@ class vtkPlushAlgorithm : public vtkPolyDataAlgorithm {
 
   /// Whether an empty input should be passed on (true) or fed to Execute (false).
   virtual bool SkipsEmptyInput() const { return true; }
+  /// Whether input `port` empty means an upstream stage failed (true), or
+  /// may be empty by nature (e.g. a mesh without extreme points).
+  virtual bool NeedsPoints(int /*port*/) const { return true; }
 
   /// Input on `port` during Execute (connection 0), or nullptr.
   vtkPolyData* GetInputPolyData(int port);

@@ -23,6 +23,7 @@ vtkPlushPattern::vtkPlushPattern() {
 void vtkPlushPattern::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "H: " << this->H << "\n";
+  os << indent << "MaxDistortion: " << this->MaxDistortion << "\n";
   os << indent << "SizeMm: " << this->SizeMm << "\n";
   os << indent << "FabricWidthMm: " << this->FabricWidthMm << "\n";
   os << indent << "SmoothSeams: " << this->SmoothSeams << "\n";
@@ -59,6 +60,7 @@ void vtkPlushPattern::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   request.threads = this->Threads;
   request.removal.threads = this->Threads;
   request.removal.maxAreaChange = this->H;
+  request.removal.maxMeanDistortion = this->MaxDistortion;
   request.smoothSeams = this->SmoothSeams;
   request.segmentation = this->Segmentation;
   request.segmentationClusters = this->SegmentationClusters;

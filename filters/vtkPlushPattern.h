@@ -31,6 +31,9 @@ class vtkPlushPattern : public vtkPlushAlgorithm {
   /// Largest area change of a flattened piece. Default 0.05.
   vtkSetClampMacro(H, double, 1e-3, 0.5);
   vtkGetMacro(H, double);
+  /// Largest mean local area distortion of a piece. Default 0.10.
+  vtkSetClampMacro(MaxDistortion, double, 1e-3, 0.5);
+  vtkGetMacro(MaxDistortion, double);
   /// Largest extent of the sewn toy, mm. Default 300.
   vtkSetClampMacro(SizeMm, double, 10.0, 10000.0);
   vtkGetMacro(SizeMm, double);
@@ -69,9 +72,11 @@ class vtkPlushPattern : public vtkPlushAlgorithm {
   vtkPlushPattern();
   ~vtkPlushPattern() override = default;
   void Execute(vtkPolyData* input, vtkInformationVector* outputVector) override;
+  bool NeedsPoints(int port) const override { return port != 2; }  // a sphere has no extreme points
 
  private:
   double H = 0.05;
+  double MaxDistortion = 0.10;
   double SizeMm = 300.0;
   double FabricWidthMm = 1100.0;
   bool SmoothSeams = true;

@@ -24,6 +24,7 @@ void forEachParameter(Parameters& p, F&& f) {
   f("alpha", p.alpha);
   f("beta", p.beta);
   f("gamma", p.gamma);
+  f("max_distortion", p.maxDistortion);
   f("smooth_seams", p.smoothSeams);
   f("segmentation", p.segmentation);
   f("segmentation_clusters", p.segmentationClusters);
@@ -78,6 +79,7 @@ void validateParameters(const Parameters& p, const std::string& sourceName) {
   require(p.boneTolerance > 0 && p.boneTolerance < 1, "bone_tolerance must be in (0, 1)");
   require(p.boneSmoothing > 0 && p.boneSmoothing < 1, "bone_smoothing must be in (0, 1)");
   require(p.h > 0 && p.h < 1, "h must be in (0, 1)");
+  require(p.maxDistortion > 0 && p.maxDistortion < 1, "max_distortion must be in (0, 1)");
   require(p.segmentationClusters >= 1 && p.segmentationClusters <= 50, "segmentation_clusters must be in [1, 50]");
   require(p.segmentationSmoothing >= 0 && p.segmentationSmoothing <= 1, "segmentation_smoothing must be in [0, 1]");
   require(p.sizeMm >= 10 && p.sizeMm <= 10000, "size_mm must be in [10, 10000]");

@@ -28,6 +28,7 @@ struct Parameters {
   double segmentationSmoothing = 0.26;
   // Seam removal and pattern
   double h = 0.05;                      // largest area change |A2D - A3D| / A3D of a piece
+  double maxDistortion = 0.10;          // largest mean local area distortion of a piece (area-weighted mean |a2D/a3D - 1|)
   bool smoothSeams = true;              // straighten the final seams on the surface, refine the mesh along them
   double sizeMm = 300.0;                // largest extent of the sewn toy
   double fabricWidthMm = 1100.0;

@@ -70,7 +70,9 @@ PatternResult makePattern(const PatternRequest& r) {
   SmoothSeamsOptions finalSmoothing;
   finalSmoothing.verifyPieces = true;
   finalSmoothing.maxAreaChange = r.removal.maxAreaChange;
+  finalSmoothing.maxMeanDistortion = r.removal.maxMeanDistortion;
   finalSmoothing.threads = r.threads;
+  finalSmoothing.passes = 4;
   SmoothedSeamMesh smoothed =
       r.smoothSeams ? smoothSeams(candidateMesh.mesh, candidateMesh.topo, kept, candidateMesh.w, r.extremePoints, finalSmoothing)
                     : seamsOnEdges(candidateMesh.mesh, candidateMesh.topo, kept, candidateMesh.w);

@@ -21,7 +21,7 @@ constexpr double kMaxClosingChange = 0.01;
 }  // namespace
 
 PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
-                        const std::vector<std::uint8_t>& seam, double maxAreaChange) {
+                        const std::vector<std::uint8_t>& seam, double maxAreaChange, double maxMeanDistortion) {
   PieceVerdict v;
   const Patch patch = cutPiece(mesh, topo, faces, seam);
   if (!patch.isDisk()) {
@@ -48,7 +48,7 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
     v.reason = "flipped triangles";
     return v;
   }
-  if (q.areaChange > maxAreaChange || q.meanAreaDistortion > maxAreaChange) {
+  if (q.areaChange > maxAreaChange || q.meanAreaDistortion > maxMeanDistortion) {
     v.reason = "area change " + std::to_string(q.areaChange) + ", mean distortion " +
                std::to_string(q.meanAreaDistortion);
     return v;
@@ -194,7 +194,7 @@ int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const s
     const PieceSet pieces = findPieces(topo, mesh.numTriangles(), kinds);
     bool added = false;
     for (const auto& faces : pieces.faces) {
-      if (checkPiece(mesh, topo, faces, kinds, options.maxAreaChange).ok) continue;
+      if (checkPiece(mesh, topo, faces, kinds, options.maxAreaChange, options.maxMeanDistortion).ok) continue;
       if (!addCutThrough(mesh, topo, w, faces, kinds)) continue;
       ++cuts;
       added = true;
@@ -205,7 +205,7 @@ int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const s
   // always starts from developable pieces.
   const PieceSet pieces = findPieces(topo, mesh.numTriangles(), kinds);
   for (const auto& faces : pieces.faces)
-    if (!checkPiece(mesh, topo, faces, kinds, options.maxAreaChange).ok &&
+    if (!checkPiece(mesh, topo, faces, kinds, options.maxAreaChange, options.maxMeanDistortion).ok &&
         addCutThrough(mesh, topo, w, faces, kinds, true))
       ++cuts;
   return cuts;
@@ -302,8 +302,13 @@ void putBack(const TrialRemoval& trial, std::vector<std::uint8_t>& kinds) {
 // so they can be computed ahead, in parallel, and kept by key.
 class VerdictCache {
  public:
-  VerdictCache(const TriMesh& mesh, const MeshTopology& topo, double maxAreaChange, int threads)
-      : mesh_(mesh), topo_(topo), maxAreaChange_(maxAreaChange), threads_(std::max(1, threads)) {}
+  VerdictCache(const TriMesh& mesh, const MeshTopology& topo, double maxAreaChange, double maxMeanDistortion,
+               int threads)
+      : mesh_(mesh),
+        topo_(topo),
+        maxAreaChange_(maxAreaChange),
+        maxMeanDistortion_(maxMeanDistortion),
+        threads_(std::max(1, threads)) {}
 
   /// Queues the pieces of `trial` whose verdict is not known yet, as seen
   /// with the seams `kinds`.
@@ -322,7 +327,7 @@ class VerdictCache {
     std::vector<char> ok(pending_.size(), 0);
     auto work = [&](std::size_t first) {
       for (std::size_t i = first; i < pending_.size(); i += threads_)
-        ok[i] = checkPiece(mesh_, topo_, pending_[i].faces, pending_[i].kinds, maxAreaChange_).ok;
+        ok[i] = checkPiece(mesh_, topo_, pending_[i].faces, pending_[i].kinds, maxAreaChange_, maxMeanDistortion_).ok;
     };
     std::vector<std::thread> helpers;
     for (int t = 1; t < threads_ && t < static_cast<int>(pending_.size()); ++t) helpers.emplace_back(work, t);
@@ -355,6 +360,7 @@ class VerdictCache {
   const TriMesh& mesh_;
   const MeshTopology& topo_;
   double maxAreaChange_;
+  double maxMeanDistortion_;
   int threads_;
   std::unordered_map<std::uint64_t, bool> verdicts_;
   std::vector<Task> pending_;
@@ -366,7 +372,7 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
                                      const std::vector<int>& nodes, std::vector<std::uint8_t>& kinds,
                                      const SeamRemovalOptions& options) {
   SeamRemovalStats stats;
-  VerdictCache verdicts(mesh, topo, options.maxAreaChange, options.threads);
+  VerdictCache verdicts(mesh, topo, options.maxAreaChange, options.maxMeanDistortion, options.threads);
   if (options.pruneDarts) pruneDanglingSeams(topo, kinds);
   stats.cutsAdded = makePiecesDevelopable(mesh, topo, w, kinds, options);
   PieceTracker tracker;

@@ -14,7 +14,8 @@
 namespace plush {
 
 struct SeamRemovalOptions {
-  double maxAreaChange = 0.05;   // h
+  double maxAreaChange = 0.05;   // h: |A2D - A3D| / A3D of the whole piece (the seed's test)
+  double maxMeanDistortion = 0.10;  // area-weighted mean |a2D / a3D - 1| over the piece's triangles
   int maxCuts = 400;             // cuts added to make the starting pieces developable
   bool pruneDarts = true;        // a removal also takes away the seam chains it leaves dangling
   double timeLimitSeconds = 30;  // the removal stops here (every piece is still developable then)
@@ -27,9 +28,12 @@ struct PieceVerdict {
   double areaChange = 0.0;
 };
 
-/// The developability test of one piece.
+/// The developability test of one piece: a disk whose length-preserving
+/// flattening closes with at most 1 % change of a boundary edge, flips no
+/// triangle, changes the area by at most `maxAreaChange`, stretches its
+/// triangles by at most `maxMeanDistortion` on average and has a simple outline.
 PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
-                        const std::vector<std::uint8_t>& seam, double maxAreaChange);
+                        const std::vector<std::uint8_t>& seam, double maxAreaChange, double maxMeanDistortion);
 
 /// Adds cut seams (kCut) until every piece passes checkPiece: closed pieces
 /// get a loop through two far vertices, pieces with several boundary loops a

@@ -1,8 +1,8 @@
 #include "seams/SmoothSeams.h"
 
 #include "mesh/Errors.h"
-#include "seams/SeamGraph.h"
 #include "seams/Pieces.h"
+#include "seams/SeamGraph.h"
 #include "seams/SeamRemoval.h"
 #include "seams/SeamStraightening.h"
 
@@ -14,14 +14,17 @@ namespace {
 // Rounds of giving failing pieces their edge seams back; after the last,
 // whatever still fails is left to the pattern's recut.
 constexpr int kMaxRounds = 3;
+// A pass that shortens the seams by less than this stops the passes.
+constexpr double kMinPassGain = 2e-3;
 
 // checkPiece on every piece, spread over `threads`.
 std::vector<char> checkPieces(const TriMesh& mesh, const MeshTopology& topo, const PieceSet& pieces,
-                              const std::vector<std::uint8_t>& kinds, double maxAreaChange, int threads) {
+                              const std::vector<std::uint8_t>& kinds, double maxAreaChange, double maxMeanDistortion,
+                              int threads) {
   std::vector<char> pass(pieces.count(), 0);
   auto work = [&](int first) {
     for (int p = first; p < pieces.count(); p += threads)
-      pass[p] = checkPiece(mesh, topo, pieces.faces[p], kinds, maxAreaChange).ok;
+      pass[p] = checkPiece(mesh, topo, pieces.faces[p], kinds, maxAreaChange, maxMeanDistortion).ok;
   };
   std::vector<std::thread> helpers;
   for (int t = 1; t < threads; ++t) helpers.emplace_back(work, t);
@@ -36,76 +39,124 @@ int edgeBetween(const MeshTopology& topo, int a, int b) {
   return -1;
 }
 
+// The seams on one mesh: the mesh, its seam cost and the segments as paths.
+struct SeamState {
+  TriMesh mesh;
+  MeshTopology topo;
+  std::vector<double> w;
+  std::vector<SeamSegment> segments;  // same order and kinds as the segments smoothed
+  double length = 0.0;
+  std::vector<bool> moved;            // per segment: straightened in some pass
+};
+
+// One straightening pass: `from`'s segments pulled taut, the mesh refined,
+// W carried over (that of the edge a refined edge is part of, else the mean
+// over the edges of the triangle it crosses).
+SeamState straightenOnce(const SeamState& from, const StraightenOptions& options) {
+  StraightenedSeams straight = straightenSeams(from.mesh, from.topo, from.segments, options);
+  SeamState to;
+  to.mesh = std::move(straight.mesh);
+  to.topo = buildTopology(to.mesh);
+  to.length = straight.lengthAfter;
+  to.moved = from.moved;
+  to.segments.resize(from.segments.size());
+  for (std::size_t s = 0; s < from.segments.size(); ++s) {
+    if (straight.straightened[s]) to.moved[s] = true;
+    SeamSegment& segment = to.segments[s];
+    segment.kinds = from.segments[s].kinds;
+    segment.vertices = straight.paths[s];
+    segment.length = straight.segmentLengthAfter[s];
+    for (std::size_t k = 0; k + 1 < segment.vertices.size(); ++k) {
+      const int e = edgeBetween(to.topo, segment.vertices[k], segment.vertices[k + 1]);
+      if (e < 0) throw SolverFailure("seam smoothing: a straightened seam is not an edge path of the refined mesh");
+      segment.edges.push_back(e);
+    }
+  }
+  const int oldVertices = from.mesh.numVertices();
+  // The edge of `from` two refined vertices both lie on, or -1.
+  auto commonEdge = [&](int a, int b) {
+    if (a > b) std::swap(a, b);
+    if (b < oldVertices) return edgeBetween(from.topo, a, b);
+    const auto& eb = straight.newVertexEdge[b - oldVertices];
+    if (a < oldVertices) return (eb[0] == a || eb[1] == a) ? edgeBetween(from.topo, eb[0], eb[1]) : -1;
+    return straight.newVertexEdge[a - oldVertices] == eb ? edgeBetween(from.topo, eb[0], eb[1]) : -1;
+  };
+  to.w.assign(to.topo.numEdges(), 0.0);
+  for (int e = 0; e < to.topo.numEdges(); ++e) {
+    const int old = commonEdge(to.topo.edges[e][0], to.topo.edges[e][1]);
+    if (old >= 0) {
+      to.w[e] = from.w[old];
+      continue;
+    }
+    const int parent = straight.parentTriangle[to.topo.edgeFaces[e].front()];
+    double sum = 0;
+    for (int g : from.topo.faceEdges[parent]) sum += from.w[g];
+    to.w[e] = sum / 3.0;
+  }
+  return to;
+}
+
+std::vector<std::uint8_t> seamKinds(const SeamState& state) {
+  std::vector<std::uint8_t> kinds(state.topo.numEdges(), 0);
+  for (const auto& segment : state.segments)
+    for (int e : segment.edges) kinds[e] |= segment.kinds;
+  return kinds;
+}
+
 }  // namespace
 
 SmoothedSeamMesh smoothSeams(const TriMesh& mesh, const MeshTopology& topo, const std::vector<std::uint8_t>& kinds,
                              const std::vector<double>& w, const std::vector<int>& nodes,
                              const SmoothSeamsOptions& smoothing) {
-  const std::vector<SeamSegment> segments = seamSegments(mesh, topo, kinds, w, nodes);
+  SeamState input;
+  input.mesh = mesh;
+  input.topo = topo;
+  input.w = w;
+  input.segments = seamSegments(mesh, topo, kinds, w, nodes);
+  input.moved.assign(input.segments.size(), false);
+  for (const auto& segment : input.segments) input.length += segment.length;
+
   StraightenOptions options;
-  options.keepOnEdges.assign(segments.size(), 0);
-  StraightenedSeams straight;
+  options.keepOnEdges.assign(input.segments.size(), 0);
   SmoothedSeamMesh out;
+  out.segments = static_cast<int>(input.segments.size());
+  out.lengthOnEdges = input.length;
   // Straightening moves piece outlines a little, and the removal accepted
   // some pieces close to h: a piece that no longer passes the piece check
   // gets its own seams back on the edges (where it passed), until all pass.
   for (int round = 0;; ++round) {
-    straight = straightenSeams(mesh, topo, segments, options);
-    out.mesh = straight.mesh;
-    out.topo = buildTopology(out.mesh);
-    out.kinds.assign(out.topo.numEdges(), 0);
-    std::vector<std::vector<int>> segmentEdges(segments.size());
-    for (std::size_t s = 0; s < segments.size(); ++s) {
-      const std::vector<int>& path = straight.paths[s];
-      for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-        const int e = edgeBetween(out.topo, path[k], path[k + 1]);
-        if (e < 0) throw SolverFailure("seam smoothing: a straightened seam is not an edge path of the refined mesh");
-        out.kinds[e] |= segments[s].kinds;
-        segmentEdges[s].push_back(e);
+    SeamState state = straightenOnce(input, options);
+    for (int pass = 1; pass < smoothing.passes; ++pass) {
+      SeamState next = straightenOnce(state, options);
+      const bool gained = next.length < state.length * (1.0 - kMinPassGain);
+      state = std::move(next);
+      if (!gained) break;
+    }
+    out.kinds = seamKinds(state);
+    if (round == 0) out.lengthTaut = state.length;
+    out.lengthShipped = state.length;
+    out.straightened = 0;
+    for (bool moved : state.moved) out.straightened += moved ? 1 : 0;
+    bool reverted = false;
+    if (smoothing.verifyPieces && round < kMaxRounds) {
+      const PieceSet pieces = findPieces(state.topo, state.mesh.numTriangles(), out.kinds);
+      const std::vector<char> pass =
+          checkPieces(state.mesh, state.topo, pieces, out.kinds, smoothing.maxAreaChange, smoothing.maxMeanDistortion,
+                      std::max(1, smoothing.threads));
+      for (std::size_t s = 0; s < state.segments.size(); ++s) {
+        if (!state.moved[s] || options.keepOnEdges[s]) continue;
+        bool bordersFailing = false;
+        for (int e : state.segments[s].edges)
+          for (int f : state.topo.edgeFaces[e]) bordersFailing |= !pass[pieces.facePiece[f]];
+        if (bordersFailing) options.keepOnEdges[s] = 1, reverted = true;
       }
     }
-    if (round == 0) out.lengthTaut = straight.lengthAfter;
-    if (!smoothing.verifyPieces || round == kMaxRounds) break;
-    const PieceSet pieces = findPieces(out.topo, out.mesh.numTriangles(), out.kinds);
-    const std::vector<char> pass =
-        checkPieces(out.mesh, out.topo, pieces, out.kinds, smoothing.maxAreaChange, std::max(1, smoothing.threads));
-    bool reverted = false;
-    for (std::size_t s = 0; s < segments.size(); ++s) {
-      if (!straight.straightened[s]) continue;
-      bool bordersFailing = false;
-      for (int e : segmentEdges[s])
-        for (int f : out.topo.edgeFaces[e]) bordersFailing |= !pass[pieces.facePiece[f]];
-      if (bordersFailing) options.keepOnEdges[s] = 1, reverted = true;
+    if (!reverted) {
+      out.mesh = std::move(state.mesh);
+      out.topo = std::move(state.topo);
+      out.w = std::move(state.w);
+      break;
     }
-    if (!reverted) break;
-  }
-  out.segments = static_cast<int>(segments.size());
-  for (bool s : straight.straightened) out.straightened += s ? 1 : 0;
-  out.lengthOnEdges = straight.lengthBefore;
-  out.lengthShipped = straight.lengthAfter;
-
-  // W of a refined edge: that of the input edge it is a part of, else the
-  // mean over the edges of the input triangle it crosses.
-  const int oldVertices = mesh.numVertices();
-  // The input edge two refined vertices both lie on, or -1.
-  auto commonInputEdge = [&](int a, int b) {
-    if (a > b) std::swap(a, b);
-    if (b < oldVertices) return edgeBetween(topo, a, b);
-    const auto& eb = straight.newVertexEdge[b - oldVertices];
-    if (a < oldVertices) return (eb[0] == a || eb[1] == a) ? edgeBetween(topo, eb[0], eb[1]) : -1;
-    return straight.newVertexEdge[a - oldVertices] == eb ? edgeBetween(topo, eb[0], eb[1]) : -1;
-  };
-  out.w.assign(out.topo.numEdges(), 0.0);
-  for (int e = 0; e < out.topo.numEdges(); ++e) {
-    const int input = commonInputEdge(out.topo.edges[e][0], out.topo.edges[e][1]);
-    if (input >= 0) {
-      out.w[e] = w[input];
-      continue;
-    }
-    const int parent = straight.parentTriangle[out.topo.edgeFaces[e].front()];
-    double sum = 0;
-    for (int g : topo.faceEdges[parent]) sum += w[g];
-    out.w[e] = sum / 3.0;
   }
   return out;
 }

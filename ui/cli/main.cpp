@@ -66,6 +66,9 @@ struct ParameterOptions {
     const plush::Parameters d;
     cmd->add_option("--h", values.h, "largest area change of a flattened piece, |A2D - A3D| / A3D")
         ->default_val(d.h)->check(CLI::Range(1e-3, 0.5));
+    cmd->add_option("--max-distortion", values.maxDistortion,
+                    "largest mean local area distortion of a piece (area-weighted mean |a2D/a3D - 1|)")
+        ->default_val(d.maxDistortion)->check(CLI::Range(1e-3, 0.5));
     cmd->add_option("--size", values.sizeMm, "largest extent of the sewn toy in mm")
         ->default_val(d.sizeMm)->check(CLI::Range(10.0, 10000.0));
     cmd->add_option("--fabric-width", values.fabricWidthMm, "fabric width in mm for placing the pieces")
@@ -94,6 +97,7 @@ struct ParameterOptions {
     if (given("--bone-tolerance")) p.boneTolerance = values.boneTolerance;
     if (given("--bone-smoothing")) p.boneSmoothing = values.boneSmoothing;
     if (given("--h")) p.h = values.h;
+    if (given("--max-distortion")) p.maxDistortion = values.maxDistortion;
     if (given("--size")) p.sizeMm = values.sizeMm;
     if (given("--fabric-width")) p.fabricWidthMm = values.fabricWidthMm;
     if (given("--segmentation")) p.segmentation = values.segmentation;
