@@ -8,7 +8,10 @@ add_library(plushfilters STATIC
   vtkPlushConformalFactor.cxx
   vtkPlushSkeleton.cxx
   vtkPlushEdgeWeights.cxx
-  vtkPlushPattern.cxx
+  vtkPlushSeamCandidates.cxx
+  vtkPlushSeamRemoval.cxx
+  vtkPlushFlatten.cxx
+  SeamMeshData.cxx
   PatternExport.cxx
   PlushPipeline.cxx
 )

@@ -8,7 +8,9 @@
 #include "vtkPlushConformalFactor.h"
 #include "vtkPlushCurvature.h"
 #include "vtkPlushEdgeWeights.h"
-#include "vtkPlushPattern.h"
+#include "vtkPlushFlatten.h"
+#include "vtkPlushSeamCandidates.h"
+#include "vtkPlushSeamRemoval.h"
 #include "vtkPlushPrepare.h"
 #include "vtkPlushSkeleton.h"
 
@@ -36,9 +38,15 @@ PlushPipeline::PlushPipeline() {
   skeleton_->SetInputConnection(prepare_->GetOutputPort());
   edgeWeights_->SetInputConnection(0, conformal_->GetOutputPort(0));
   edgeWeights_->SetInputConnection(1, skeleton_->GetOutputPort(0));
-  pattern_->SetInputConnection(0, edgeWeights_->GetOutputPort(0));
-  pattern_->SetInputConnection(1, edgeWeights_->GetOutputPort(1));
-  pattern_->SetInputConnection(2, conformal_->GetOutputPort(1));
+  candidates_->SetInputConnection(0, edgeWeights_->GetOutputPort(0));
+  candidates_->SetInputConnection(1, edgeWeights_->GetOutputPort(1));
+  candidates_->SetInputConnection(2, conformal_->GetOutputPort(1));
+  removal_->SetInputConnection(0, candidates_->GetOutputPort(0));
+  removal_->SetInputConnection(1, candidates_->GetOutputPort(1));
+  removal_->SetInputConnection(2, conformal_->GetOutputPort(1));
+  flatten_->SetInputConnection(0, removal_->GetOutputPort(0));
+  flatten_->SetInputConnection(1, removal_->GetOutputPort(1));
+  flatten_->SetInputConnection(2, conformal_->GetOutputPort(1));
   applyParameters();
   for (vtkPlushAlgorithm* stage : stages()) {
     vtkNew<vtkCallbackCommand> onStart;
@@ -91,14 +99,16 @@ void PlushPipeline::applyParameters() {
   edgeWeights_->SetAlpha(p.alpha);
   edgeWeights_->SetBeta(p.beta);
   edgeWeights_->SetGamma(p.gamma);
-  pattern_->SetH(p.h);
-  pattern_->SetMaxDistortion(p.maxDistortion);
-  pattern_->SetSizeMm(p.sizeMm);
-  pattern_->SetFabricWidthMm(p.fabricWidthMm);
-  pattern_->SetSmoothSeams(p.smoothSeams);
-  pattern_->SetSegmentation(p.segmentation);
-  pattern_->SetSegmentationClusters(p.segmentationClusters);
-  pattern_->SetSegmentationSmoothing(p.segmentationSmoothing);
+  candidates_->SetSmoothSeams(p.smoothSeams);
+  candidates_->SetSegmentation(p.segmentation);
+  candidates_->SetSegmentationClusters(p.segmentationClusters);
+  candidates_->SetSegmentationSmoothing(p.segmentationSmoothing);
+  removal_->SetH(p.h);
+  removal_->SetMaxDistortion(p.maxDistortion);
+  removal_->SetSmoothSeams(p.smoothSeams);
+  flatten_->SetH(p.h);
+  flatten_->SetSizeMm(p.sizeMm);
+  flatten_->SetFabricWidthMm(p.fabricWidthMm);
 }
 
 #define PLUSH_SETTER(Name, field, Type)   \
@@ -152,15 +162,17 @@ std::vector<std::pair<std::string, double>> PlushPipeline::stageSeconds() const 
 
 PatternResult PlushPipeline::makePattern() {
   if (preparedMesh()->GetNumberOfPoints() == 0) throw SolverFailure("makePattern: run update() first");
-  pattern_->SetMeshName(inputName_);
-  pattern_->SetInputVertices(checkReport().vertices);
+  flatten_->SetMeshName(inputName_);
+  flatten_->SetInputVertices(checkReport().vertices);
   if (progress_) progress_("seams");
-  pattern_->Update();
-  if (pattern_->GetErrorKind() == vtkPlushAlgorithm::InvalidInputError) throw InvalidInput(pattern_->GetErrorMessage());
-  if (pattern_->GetErrorKind() != vtkPlushAlgorithm::NoError) throw SolverFailure(pattern_->GetErrorMessage());
-  if (pattern_->GetResult().pattern.pieces.empty())
-    throw SolverFailure("makePattern: the pattern stage produced nothing (an earlier stage gave it an empty mesh)");
-  PatternResult result = pattern_->GetResult();
+  flatten_->Update();
+  for (vtkPlushAlgorithm* stage : std::initializer_list<vtkPlushAlgorithm*>{candidates_, removal_, flatten_}) {
+    if (stage->GetErrorKind() == vtkPlushAlgorithm::InvalidInputError) throw InvalidInput(stage->GetErrorMessage());
+    if (stage->GetErrorKind() != vtkPlushAlgorithm::NoError) throw SolverFailure(stage->GetErrorMessage());
+  }
+  if (flatten_->GetStage().pattern.pieces.empty())
+    throw SolverFailure("makePattern: the pattern stages produced nothing (an earlier stage gave them an empty mesh)");
+  PatternResult result = combineStages(candidates_->GetStage(), removal_->GetStage(), flatten_->GetStage());
   result.pattern.parameters = {{"alpha", parameters_.alpha}, {"beta", parameters_.beta}, {"gamma", parameters_.gamma},
                                {"h", parameters_.h},         {"max_distortion", parameters_.maxDistortion},
                                {"size_mm", parameters_.sizeMm}};
@@ -175,7 +187,9 @@ void PlushPipeline::writePattern(const std::string& directory, const PatternResu
   // the candidates on the prepared mesh they were found on.
   const auto pieces = piecesOnMesh(result.seamMesh, result.seamMeshPiece);
   const auto seams = seamLines(pieces, result.seamMeshKinds);
-  const auto candidates = seamLines(preparedMesh(), result.candidateKinds);
+  // The candidates as the candidate stage left them: pulled taut, with
+  // SegmentId and SegmentCost.
+  const auto candidates = candidates_->GetOutput(2);
   const auto flat = placedPieces(pattern);
   writePolyDataFiles(directory,
                      {{"seams.vtp", seams}, {"seam_candidates.vtp", candidates}, {"pieces.vtp", pieces},

@@ -1,13 +1,13 @@
 // PlushPipeline: the one place where the filters are wired (DESIGN.md section 1).
 // The CLI and the workbench build the pipeline through this class only.
 //
-//   input ─ Prepare ─┬─ Curvature ─ ConformalFactor ─┬─ EdgeWeights ─ Pattern
-//                    └─ Skeleton ────────────────────┘    (extreme points ┘)
+//   input ─ Prepare ─┬─ Curvature ─ ConformalFactor ─┬─ EdgeWeights ─ SeamCandidates ─ SeamRemoval ─ Flatten
+//                    └─ Skeleton ────────────────────┘   (the extreme points feed all three seam stages)
 //
 // A parameter setter calls Modified() on the one filter that uses it, so an
 // update re-runs only that filter and what is downstream of it (alpha, beta,
-// gamma: EdgeWeights and Pattern; h, size, smoothing: Pattern only). The
-// Pattern stage runs on demand (makePattern), not in update().
+// gamma: EdgeWeights and the seam stages; h: SeamRemoval and Flatten; size:
+// Flatten only). The seam stages run on demand (makePattern), not in update().
 #pragma once
 
 #include "Parameters.h"
@@ -29,7 +29,9 @@ class vtkPlushCurvature;
 class vtkPlushConformalFactor;
 class vtkPlushSkeleton;
 class vtkPlushEdgeWeights;
-class vtkPlushPattern;
+class vtkPlushSeamCandidates;
+class vtkPlushSeamRemoval;
+class vtkPlushFlatten;
 
 namespace plush {
 
@@ -79,12 +81,13 @@ class PlushPipeline {
 
   /// Seams, pieces and the flat pattern from the current fields (call
   /// update() first): seam candidates, greedy removal, flattening, layout.
-  /// Throws SolverFailure. Runs only when something upstream or a pattern
-  /// parameter changed since the last call (the vtkPlushPattern filter).
+  /// Throws SolverFailure. Each seam stage runs only when something upstream
+  /// or one of its parameters changed since the last call.
   PatternResult makePattern();
 
   /// Writes pattern.json, seams.vtp, seam_candidates.vtp, pieces.vtp and
-  /// pieces2d.vtp into `directory`, all or none. `timings`: keep the per-stage
+  /// pieces2d.vtp into `directory`, all or none; `result` is this pipeline's
+  /// last makePattern(). `timings`: keep the per-stage
   /// seconds in pattern.json (they make two runs differ byte for byte).
   void writePattern(const std::string& directory, const PatternResult& result, bool timings);
 
@@ -97,7 +100,9 @@ class PlushPipeline {
   vtkPlushConformalFactor* conformalFactorFilter() { return conformal_; }
   vtkPlushSkeleton* skeletonFilter() { return skeleton_; }
   vtkPlushEdgeWeights* edgeWeightsFilter() { return edgeWeights_; }
-  vtkPlushPattern* patternFilter() { return pattern_; }
+  vtkPlushSeamCandidates* seamCandidatesFilter() { return candidates_; }
+  vtkPlushSeamRemoval* seamRemovalFilter() { return removal_; }
+  vtkPlushFlatten* flattenFilter() { return flatten_; }
 
  private:
   std::vector<vtkPlushAlgorithm*> stages();
@@ -113,7 +118,9 @@ class PlushPipeline {
   vtkNew<vtkPlushConformalFactor> conformal_;
   vtkNew<vtkPlushSkeleton> skeleton_;
   vtkNew<vtkPlushEdgeWeights> edgeWeights_;
-  vtkNew<vtkPlushPattern> pattern_;
+  vtkNew<vtkPlushSeamCandidates> candidates_;
+  vtkNew<vtkPlushSeamRemoval> removal_;
+  vtkNew<vtkPlushFlatten> flatten_;
 };
 
 }  // namespace plush

@@ -15,18 +15,16 @@ constexpr int kMaxRecutRounds = 5;
 // A seam may come out this much longer or shorter than on the toy before the
 // piece is cut again (the removal allows 1 % when a piece closes alone).
 constexpr double kMaxStretch = 0.03;
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
 }  // namespace
 
-PatternResult makePattern(const PatternRequest& r) {
-  using Clock = std::chrono::steady_clock;
-  auto seconds = [](Clock::time_point since) {
-    return std::chrono::duration<double>(Clock::now() - since).count();
-  };
+CandidateStage findSeamCandidates(const PatternRequest& r) {
   const TriMesh& mesh = *r.mesh;
   const MeshTopology topo = buildTopology(mesh);
-  PatternResult result;
-  std::map<std::string, double> timing;
-
+  CandidateStage out;
   auto t = Clock::now();
   std::vector<int> facePart;
   if (r.segmentation) {
@@ -35,7 +33,7 @@ PatternResult makePattern(const PatternRequest& r) {
     options.smoothing = r.segmentationSmoothing;
     facePart = segmentParts(mesh, options).facePart;
   }
-  timing["segmentation"] = seconds(t);
+  out.seconds["segmentation"] = secondsSince(t);
 
   t = Clock::now();
   SeamCandidateInput candidates;
@@ -45,48 +43,54 @@ PatternResult makePattern(const PatternRequest& r) {
   candidates.extremePoints = r.extremePoints;
   candidates.facePart = facePart;
   candidates.threads = r.threads;
-  result.candidateKinds = buildSeamCandidates(candidates).edgeKinds;
-  timing["seam_candidates"] = seconds(t);
+  out.kindsOnInput = buildSeamCandidates(candidates).edgeKinds;
+  out.seconds["seam_candidates"] = secondsSince(t);
 
   // Shortest paths zig-zag along the mesh edges. The candidates are pulled
   // taut on the surface and the mesh refined along them before the removal,
   // so the removal judges the pieces as they will be cut (a jagged outline
   // flattens more easily than a smooth one).
   t = Clock::now();
-  const SmoothedSeamMesh candidateMesh = r.smoothSeams ? smoothSeams(mesh, topo, result.candidateKinds, r.w, r.extremePoints)
-                                                       : seamsOnEdges(mesh, topo, result.candidateKinds, r.w);
-  timing["seam_smoothing"] = seconds(t);
+  out.seams = r.smoothSeams ? smoothSeams(mesh, topo, out.kindsOnInput, r.w, r.extremePoints)
+                            : seamsOnEdges(mesh, topo, out.kindsOnInput, r.w);
+  out.zigZagRatio = out.seams.lengthTaut > 0 ? out.seams.lengthOnEdges / out.seams.lengthTaut : 1.0;
+  out.seconds["seam_smoothing"] = secondsSince(t);
+  return out;
+}
 
-  t = Clock::now();
-  std::vector<std::uint8_t> kept = candidateMesh.kinds;
-  result.removal = removeSeamsGreedily(candidateMesh.mesh, candidateMesh.topo, candidateMesh.w, r.extremePoints, kept,
-                                       r.removal);
-  timing["seam_removal"] = seconds(t);
+RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternRequest& r) {
+  RemovalStage out;
+  auto t = Clock::now();
+  std::vector<std::uint8_t> kept = candidates.kinds;
+  out.stats = removeSeamsGreedily(candidates.mesh, candidates.topo, candidates.w, r.extremePoints, kept, r.removal);
+  out.seconds["seam_removal"] = secondsSince(t);
 
   // What the removal kept (and the cuts it added) is pulled taut once more:
   // the segments are longer now, joined where removed seams met them.
   // Pieces that no longer pass keep their seams on the edges.
   t = Clock::now();
-  SmoothSeamsOptions finalSmoothing;
-  finalSmoothing.verifyPieces = true;
-  finalSmoothing.maxAreaChange = r.removal.maxAreaChange;
-  finalSmoothing.maxMeanDistortion = r.removal.maxMeanDistortion;
-  finalSmoothing.threads = r.threads;
-  finalSmoothing.passes = 4;
-  SmoothedSeamMesh smoothed =
-      r.smoothSeams ? smoothSeams(candidateMesh.mesh, candidateMesh.topo, kept, candidateMesh.w, r.extremePoints, finalSmoothing)
-                    : seamsOnEdges(candidateMesh.mesh, candidateMesh.topo, kept, candidateMesh.w);
-  const TriMesh& seamMesh = smoothed.mesh;
-  const MeshTopology& seamTopo = smoothed.topo;
-  timing["seam_smoothing"] += seconds(t);
+  SmoothSeamsOptions smoothing;
+  smoothing.verifyPieces = true;
+  smoothing.maxAreaChange = r.removal.maxAreaChange;
+  smoothing.maxMeanDistortion = r.removal.maxMeanDistortion;
+  smoothing.threads = r.threads;
+  smoothing.passes = 4;
+  out.seams = r.smoothSeams ? smoothSeams(candidates.mesh, candidates.topo, kept, candidates.w, r.extremePoints, smoothing)
+                            : seamsOnEdges(candidates.mesh, candidates.topo, kept, candidates.w);
+  out.zigZagRatio = out.seams.lengthTaut > 0 ? out.seams.lengthShipped / out.seams.lengthTaut : 1.0;
+  out.seconds["final_seam_smoothing"] = secondsSince(t);
+  return out;
+}
 
-  t = Clock::now();
+FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& r) {
+  const auto t = Clock::now();
+  FlattenStage out;
   PatternInput assembly;
-  assembly.mesh = &seamMesh;
-  assembly.topo = &seamTopo;
+  assembly.mesh = &seams.mesh;
+  assembly.topo = &seams.topo;
   assembly.transform = r.transform;
-  assembly.edgeKinds = smoothed.kinds;
-  assembly.w = smoothed.w;
+  assembly.edgeKinds = seams.kinds;
+  assembly.w = seams.w;
   assembly.nodes = r.extremePoints;
   assembly.meshName = r.meshName;
   assembly.inputVertices = r.inputVertices;
@@ -95,11 +99,11 @@ PatternResult makePattern(const PatternRequest& r) {
   // removal accepted; a piece that comes out folded, self-touching or over h
   // gets a seam back (a cut through it) and the pattern is assembled again.
   for (int round = 0;; ++round) {
-    result.pattern = assemblePattern(assembly, r.layout);
-    PieceSet pieces = findPieces(seamTopo, seamMesh.numTriangles(), assembly.edgeKinds);
+    out.pattern = assemblePattern(assembly, r.layout);
+    PieceSet pieces = findPieces(seams.topo, seams.mesh.numTriangles(), assembly.edgeKinds);
     bool recut = false;
-    for (std::size_t p = 0; p < result.pattern.pieces.size() && round <= kMaxRecutRounds; ++p) {
-      const PatternPiece& piece = result.pattern.pieces[p];
+    for (std::size_t p = 0; p < out.pattern.pieces.size() && round <= kMaxRecutRounds; ++p) {
+      const PatternPiece& piece = out.pattern.pieces[p];
       std::vector<Eigen::Vector2d> outline;
       double stretch = 0.0;  // largest relative change of an outline edge from 3D
       for (std::size_t k = 0; k < piece.outline.size(); ++k) {
@@ -112,22 +116,40 @@ PatternResult makePattern(const PatternRequest& r) {
           isSimplePolygon(outline))
         continue;
       // The last round leaves no doubt: such a piece falls into its triangles.
-      recut |= addCutThrough(seamMesh, seamTopo, smoothed.w, pieces.faces[p], assembly.edgeKinds, round == kMaxRecutRounds);
+      recut |= addCutThrough(seams.mesh, seams.topo, seams.w, pieces.faces[p], assembly.edgeKinds,
+                             round == kMaxRecutRounds);
     }
     if (!recut) {
-      result.seamMeshPiece = std::move(pieces.facePiece);
+      out.facePiece = std::move(pieces.facePiece);
       break;
     }
-    ++result.recutRounds;
+    ++out.recutRounds;
   }
-  result.seamMeshKinds = assembly.edgeKinds;
-  result.pattern.candidateZigZagRatio =
-      candidateMesh.lengthTaut > 0 ? candidateMesh.lengthOnEdges / candidateMesh.lengthTaut : 1.0;
-  result.pattern.zigZagRatio = smoothed.lengthTaut > 0 ? smoothed.lengthShipped / smoothed.lengthTaut : 1.0;
-  result.seamMesh = std::move(smoothed.mesh);
-  timing["flatten_and_layout"] = seconds(t);
-  result.pattern.seconds = timing;
+  out.kinds = std::move(assembly.edgeKinds);
+  out.seconds["flatten_and_layout"] = secondsSince(t);
+  return out;
+}
+
+PatternResult combineStages(const CandidateStage& candidates, const RemovalStage& removal, const FlattenStage& flat) {
+  PatternResult result;
+  result.pattern = flat.pattern;
+  result.candidateKinds = candidates.kindsOnInput;
+  result.removal = removal.stats;
+  result.recutRounds = flat.recutRounds;
+  result.seamMesh = removal.seams.mesh;
+  result.seamMeshKinds = flat.kinds;
+  result.seamMeshPiece = flat.facePiece;
+  result.pattern.candidateZigZagRatio = candidates.zigZagRatio;
+  result.pattern.zigZagRatio = removal.zigZagRatio;
+  for (const auto& seconds : {candidates.seconds, removal.seconds, flat.seconds})
+    for (const auto& [stage, s] : seconds) result.pattern.seconds[stage] = s;
   return result;
+}
+
+PatternResult makePattern(const PatternRequest& r) {
+  const CandidateStage candidates = findSeamCandidates(r);
+  const RemovalStage removal = removeSeams(candidates.seams, r);
+  return combineStages(candidates, removal, flattenPieces(removal.seams, r));
 }
 
 }  // namespace plush

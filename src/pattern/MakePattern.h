@@ -11,6 +11,7 @@
 #include "seams/SmoothSeams.h"
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -45,7 +46,42 @@ struct PatternResult {
   int recutRounds = 0;                       // assemblies redone after cutting failing pieces
 };
 
-/// Throws SolverFailure when a stage fails.
+/// Stage 1: the seam candidates (and part boundaries with segmentation),
+/// pulled taut with the mesh refined along them.
+struct CandidateStage {
+  std::vector<std::uint8_t> kindsOnInput;  // per edge of the request's mesh, before smoothing
+  SmoothedSeamMesh seams;                  // on the refined mesh
+  double zigZagRatio = 1.0;                // edge paths' length / pulled taut
+  std::map<std::string, double> seconds;
+};
+CandidateStage findSeamCandidates(const PatternRequest& request);
+
+/// Stage 2: the greedy removal on the candidates' mesh, then what it kept
+/// pulled taut again (pieces re-checked).
+struct RemovalStage {
+  SmoothedSeamMesh seams;
+  SeamRemovalStats stats;
+  double zigZagRatio = 1.0;  // shipped length / pulled taut
+  std::map<std::string, double> seconds;
+};
+RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternRequest& request);
+
+/// Stage 3: every piece flattened, closed jointly, laid out; pieces that fail
+/// after the joint closing are cut again. Uses the request's transform,
+/// names, layout and h, not its mesh.
+struct FlattenStage {
+  Pattern pattern;
+  std::vector<std::uint8_t> kinds;  // per edge of seams.mesh: the final seams, recuts included
+  std::vector<int> facePiece;       // per triangle of seams.mesh
+  int recutRounds = 0;
+  std::map<std::string, double> seconds;
+};
+FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& request);
+
+/// The pattern with everything its outputs need, from the three stages.
+PatternResult combineStages(const CandidateStage& candidates, const RemovalStage& removal, const FlattenStage& flat);
+
+/// The three stages in a row. Throws SolverFailure when a stage fails.
 PatternResult makePattern(const PatternRequest& request);
 
 }  // namespace plush

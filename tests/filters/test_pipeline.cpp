@@ -6,11 +6,15 @@
 #include "vtkPlushConformalFactor.h"
 #include "vtkPlushCurvature.h"
 #include "vtkPlushEdgeWeights.h"
-#include "vtkPlushPattern.h"
+#include "vtkPlushFlatten.h"
+#include "vtkPlushSeamCandidates.h"
+#include "vtkPlushSeamRemoval.h"
 #include "vtkPlushPrepare.h"
 #include "vtkPlushSkeleton.h"
 
 #include <gtest/gtest.h>
+
+#include <array>
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
 #include <vtkPointData.h>
@@ -137,29 +141,38 @@ TEST(PipelineErrors, NoInputIsAClearError) {
   EXPECT_THROW(pipeline.update(), InvalidInput);
 }
 
-// The pattern stage is a filter too: it runs again only when W, the extreme
-// points or one of its own parameters changed.
-TEST_F(Pipeline, PatternRerunsOnlyWhenItsInputsOrParametersChange) {
-  vtkPlushPattern* pattern = pipeline.patternFilter();
-  const PatternResult first = pipeline.makePattern();
-  EXPECT_EQ(pattern->GetExecutionCount(), 1);
-  EXPECT_GE(first.pattern.pieces.size(), 1u);
-  EXPECT_GT(pattern->GetOutput(0)->GetNumberOfCells(), 0);  // seam lines
-  EXPECT_NE(pattern->GetOutput(1)->GetCellData()->GetArray("PieceId"), nullptr);
-  pipeline.makePattern();
-  EXPECT_EQ(pattern->GetExecutionCount(), 1);
-  pipeline.setParameters([&] {
+// The seam stages are filters too: each runs again only when its inputs or
+// one of its own parameters changed.
+TEST_F(Pipeline, SeamStagesRerunOnlyWhatDependsOnAChange) {
+  auto runs = [&] {
+    return std::array<int, 3>{pipeline.seamCandidatesFilter()->GetExecutionCount(),
+                              pipeline.seamRemovalFilter()->GetExecutionCount(),
+                              pipeline.flattenFilter()->GetExecutionCount()};
+  };
+  auto change = [&](auto edit) {
     Parameters p = pipeline.parameters();
-    p.h = 0.04;
-    return p;
-  }());
-  pipeline.update();
+    edit(p);
+    pipeline.setParameters(p);
+    pipeline.update();
+    return pipeline.makePattern();
+  };
+  const PatternResult first = pipeline.makePattern();
+  EXPECT_EQ(runs(), (std::array<int, 3>{1, 1, 1}));
+  EXPECT_GE(first.pattern.pieces.size(), 1u);
+  // The stages' outputs: candidates with their segment arrays, pieces.
+  vtkPolyData* candidates = pipeline.seamCandidatesFilter()->GetOutput(2);
+  EXPECT_GT(candidates->GetNumberOfCells(), 0);
+  for (const char* name : {"SeamType", "SegmentId", "SegmentCost"})
+    EXPECT_NE(candidates->GetCellData()->GetArray(name), nullptr) << name;
+  EXPECT_NE(pipeline.flattenFilter()->GetOutput(0)->GetCellData()->GetArray("PieceId"), nullptr);
   pipeline.makePattern();
-  EXPECT_EQ(pattern->GetExecutionCount(), 2);
-  EXPECT_EQ(counts(pipeline), (Counts{1, 1, 1, 1, 1}));  // h is the pattern's alone
-  pipeline.setAlpha(0.6);
-  pipeline.update();
-  pipeline.makePattern();
-  EXPECT_EQ(pattern->GetExecutionCount(), 3);
+  EXPECT_EQ(runs(), (std::array<int, 3>{1, 1, 1}));
+  change([](Parameters& p) { p.sizeMm = 200; });
+  EXPECT_EQ(runs(), (std::array<int, 3>{1, 1, 2}));
+  change([](Parameters& p) { p.h = 0.04; });
+  EXPECT_EQ(runs(), (std::array<int, 3>{1, 2, 3}));
+  EXPECT_EQ(counts(pipeline), (Counts{1, 1, 1, 1, 1}));  // no field stage ran
+  change([](Parameters& p) { p.alpha = 0.6; });
+  EXPECT_EQ(runs(), (std::array<int, 3>{2, 3, 4}));
   EXPECT_EQ(counts(pipeline), (Counts{1, 1, 1, 1, 2}));
 }

@@ -1,0 +1,125 @@
+#include "SeamMeshData.h"
+
+#include "PolyDataConversion.h"
+#include "mesh/Errors.h"
+#include "seams/SeamGraph.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+namespace plush {
+namespace {
+
+void addFieldValue(vtkPolyData* data, const char* name, double value) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  data->GetFieldData()->AddArray(a);
+}
+
+double fieldValue(vtkPolyData* data, const char* name) {
+  vtkDataArray* a = data->GetFieldData()->GetArray(name);
+  return a && a->GetNumberOfTuples() > 0 ? a->GetTuple1(0) : 0.0;
+}
+
+}  // namespace
+
+vtkSmartPointer<vtkPolyData> seamMeshPolyData(const SmoothedSeamMesh& seams, vtkPolyData* like) {
+  vtkSmartPointer<vtkPolyData> out = toPolyData(seams.mesh);
+  if (like)
+    for (const char* name : {"NormalizeCenter", "NormalizeScale"})
+      if (vtkDataArray* a = like->GetFieldData()->GetArray(name)) out->GetFieldData()->AddArray(a);
+  return out;
+}
+
+vtkSmartPointer<vtkPolyData> seamEdgesPolyData(const SmoothedSeamMesh& seams, const std::vector<std::uint8_t>& kinds) {
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const auto& p : seams.mesh.positions) points->InsertNextPoint(p.x(), p.y(), p.z());
+  out->SetPoints(points);
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkDoubleArray> w;
+  w->SetName("W");
+  vtkNew<vtkUnsignedCharArray> type;
+  type->SetName("SeamType");
+  for (int e = 0; e < seams.topo.numEdges(); ++e) {
+    const vtkIdType ids[2] = {seams.topo.edges[e][0], seams.topo.edges[e][1]};
+    lines->InsertNextCell(2, ids);
+    w->InsertNextValue(seams.w[e]);
+    type->InsertNextValue(kinds[e]);
+  }
+  out->SetLines(lines);
+  out->GetCellData()->AddArray(w);
+  out->GetCellData()->AddArray(type);
+  addFieldValue(out, "SeamLengthOnEdges", seams.lengthOnEdges);
+  addFieldValue(out, "SeamLengthTaut", seams.lengthTaut);
+  addFieldValue(out, "SeamLengthShipped", seams.lengthShipped);
+  return out;
+}
+
+SmoothedSeamMesh seamMeshFromPolyData(vtkPolyData* mesh, vtkPolyData* edges, const char* stage) {
+  SmoothedSeamMesh seams;
+  seams.mesh = toTriMesh(mesh);
+  seams.topo = buildTopology(seams.mesh);
+  vtkDataArray* w = edges ? edges->GetCellData()->GetArray("W") : nullptr;
+  vtkDataArray* type = edges ? edges->GetCellData()->GetArray("SeamType") : nullptr;
+  if (!w || !type || w->GetNumberOfTuples() != seams.topo.numEdges() || type->GetNumberOfTuples() != seams.topo.numEdges())
+    throw SolverFailure(std::string(stage) + ": the edges input does not match the mesh (" +
+                        std::to_string(w ? w->GetNumberOfTuples() : 0) + " edges with W for " +
+                        std::to_string(seams.topo.numEdges()) + " mesh edges)");
+  seams.w.resize(seams.topo.numEdges());
+  seams.kinds.resize(seams.topo.numEdges());
+  for (int e = 0; e < seams.topo.numEdges(); ++e) {
+    seams.w[e] = w->GetTuple1(e);
+    seams.kinds[e] = static_cast<std::uint8_t>(type->GetTuple1(e));
+  }
+  seams.lengthOnEdges = fieldValue(edges, "SeamLengthOnEdges");
+  seams.lengthTaut = fieldValue(edges, "SeamLengthTaut");
+  seams.lengthShipped = fieldValue(edges, "SeamLengthShipped");
+  return seams;
+}
+
+vtkSmartPointer<vtkPolyData> seamSegmentLines(const SmoothedSeamMesh& seams, const std::vector<std::uint8_t>& kinds,
+                                              const std::vector<int>& nodes) {
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const auto& p : seams.mesh.positions) points->InsertNextPoint(p.x(), p.y(), p.z());
+  out->SetPoints(points);
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> type, segmentId;
+  type->SetName("SeamType");
+  segmentId->SetName("SegmentId");
+  vtkNew<vtkDoubleArray> cost;
+  cost->SetName("SegmentCost");
+  const std::vector<SeamSegment> segments = seamSegments(seams.mesh, seams.topo, kinds, seams.w, nodes);
+  for (std::size_t s = 0; s < segments.size(); ++s)
+    for (int e : segments[s].edges) {
+      const vtkIdType ids[2] = {seams.topo.edges[e][0], seams.topo.edges[e][1]};
+      lines->InsertNextCell(2, ids);
+      type->InsertNextValue(kinds[e]);
+      segmentId->InsertNextValue(static_cast<int>(s));
+      cost->InsertNextValue(segments[s].cost);
+    }
+  out->SetLines(lines);
+  out->GetCellData()->AddArray(type);
+  out->GetCellData()->AddArray(segmentId);
+  out->GetCellData()->AddArray(cost);
+  return out;
+}
+
+std::vector<int> extremePointVertices(vtkPolyData* extremePoints) {
+  std::vector<int> vertices;
+  vtkDataArray* a = extremePoints ? extremePoints->GetPointData()->GetArray("MeshVertex") : nullptr;
+  for (vtkIdType i = 0; a && i < a->GetNumberOfTuples(); ++i) vertices.push_back(static_cast<int>(a->GetTuple1(i)));
+  return vertices;
+}
+
+}  // namespace plush

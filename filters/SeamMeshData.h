@@ -1,0 +1,34 @@
+// How the seam stages hand a mesh with seams to the next stage: the mesh as
+// polydata (port "mesh") and one line per topology edge with cell data W and
+// SeamType (port "edges"; SeamKind bits, 0 for no seam), plus the seam
+// lengths before and after smoothing as field data of the edges.
+#pragma once
+
+#include "seams/SmoothSeams.h"
+
+#include <vtkSmartPointer.h>
+
+class vtkPolyData;
+
+namespace plush {
+
+/// The mesh, with `like`'s field data (NormalizeCenter, NormalizeScale) when given.
+vtkSmartPointer<vtkPolyData> seamMeshPolyData(const SmoothedSeamMesh& seams, vtkPolyData* like = nullptr);
+
+/// One line per edge of seams.topo, cell data W and SeamType (`kinds`, per edge).
+vtkSmartPointer<vtkPolyData> seamEdgesPolyData(const SmoothedSeamMesh& seams, const std::vector<std::uint8_t>& kinds);
+
+/// Back from the two: the mesh, its topology, kinds and W. Throws
+/// SolverFailure naming `stage` when the edges do not match the mesh.
+SmoothedSeamMesh seamMeshFromPolyData(vtkPolyData* mesh, vtkPolyData* edges, const char* stage);
+
+/// The seams as lines on `seams.mesh`, one cell per seam edge, with cell
+/// data SeamType, SegmentId (the chain between nodes it is on) and
+/// SegmentCost (that chain's length-weighted mean W).
+vtkSmartPointer<vtkPolyData> seamSegmentLines(const SmoothedSeamMesh& seams, const std::vector<std::uint8_t>& kinds,
+                                              const std::vector<int>& nodes);
+
+/// The extreme points' mesh vertices (point data MeshVertex), or empty.
+std::vector<int> extremePointVertices(vtkPolyData* extremePoints);
+
+}  // namespace plush

@@ -1,0 +1,50 @@
+#include "vtkPlushFlatten.h"
+
+#include "PatternExport.h"
+#include "SeamMeshData.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkPlushFlatten);
+
+vtkPlushFlatten::vtkPlushFlatten() {
+  this->SetNumberOfInputPorts(3);
+  this->SetNumberOfOutputPorts(3);
+}
+
+void vtkPlushFlatten::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "H: " << this->H << "\n";
+  os << indent << "SizeMm: " << this->SizeMm << "\n";
+  os << indent << "FabricWidthMm: " << this->FabricWidthMm << "\n";
+  os << indent << "MeshName: " << this->MeshName << "\n";
+  os << indent << "InputVertices: " << this->InputVertices << "\n";
+}
+
+void vtkPlushFlatten::Execute(vtkPolyData* input, vtkInformationVector* outputVector) {
+  const plush::SmoothedSeamMesh seams = plush::seamMeshFromPolyData(input, this->GetInputPolyData(1), "vtkPlushFlatten");
+  plush::PatternRequest request;
+  vtkDataArray* center = input->GetFieldData()->GetArray("NormalizeCenter");
+  vtkDataArray* scale = input->GetFieldData()->GetArray("NormalizeScale");
+  if (center && scale) {
+    request.transform.center = Eigen::Vector3d(center->GetComponent(0, 0), center->GetComponent(0, 1), center->GetComponent(0, 2));
+    request.transform.scale = scale->GetTuple1(0);
+  }
+  request.extremePoints = plush::extremePointVertices(this->GetInputPolyData(2));
+  request.meshName = this->MeshName;
+  request.inputVertices = this->InputVertices;
+  for (int f : seams.mesh.sourceFace) request.inputFaces = std::max(request.inputFaces, f + 1);
+  request.removal.maxAreaChange = this->H;
+  request.layout.targetSizeMm = this->SizeMm;
+  request.layout.fabricWidthMm = this->FabricWidthMm;
+  this->Stage = plush::flattenPieces(seams, request);
+  const auto pieces = plush::piecesOnMesh(seams.mesh, this->Stage.facePiece);
+  vtkPolyData::GetData(outputVector, 0)->ShallowCopy(pieces);
+  vtkPolyData::GetData(outputVector, 1)->ShallowCopy(plush::placedPieces(this->Stage.pattern));
+  vtkPolyData::GetData(outputVector, 2)->ShallowCopy(plush::seamSegmentLines(seams, this->Stage.kinds, request.extremePoints));
+}

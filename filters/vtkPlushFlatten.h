@@ -1,0 +1,63 @@
+// vtkPlushFlatten: every piece flattened with length-preserving BFF, closed
+// jointly across seams, scaled to size and laid out; a piece that fails
+// after the joint closing is cut again (core: pattern/MakePattern.h
+// flattenPieces).
+//
+// Input ports 0 and 1: a mesh with its final seams and its edges
+// (vtkPlushSeamRemoval's ports 0 and 1; port 0 carries NormalizeCenter /
+// NormalizeScale to go back to input units). Input port 2: the extreme points.
+// Output port 0: the mesh with cell data PieceId. Output port 1: the flat
+// pieces as placed, in mm (PieceId, AreaDistortion). Output port 2: the final
+// seams as lines (recuts included). GetStage() holds the pattern document.
+#pragma once
+
+#include "vtkPlushAlgorithm.h"
+
+#include "pattern/MakePattern.h"
+
+#include <string>
+
+class vtkPlushFlatten : public vtkPlushAlgorithm {
+ public:
+  static vtkPlushFlatten* New();
+  vtkTypeMacro(vtkPlushFlatten, vtkPlushAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// A piece whose area changes more than this after the joint closing is cut again. Default 0.05.
+  vtkSetClampMacro(H, double, 1e-3, 0.5);
+  vtkGetMacro(H, double);
+  /// Largest extent of the sewn toy, mm. Default 300.
+  vtkSetClampMacro(SizeMm, double, 10.0, 10000.0);
+  vtkGetMacro(SizeMm, double);
+  /// Fabric width for placing the pieces, mm. Default 1100.
+  vtkSetClampMacro(FabricWidthMm, double, 100.0, 10000.0);
+  vtkGetMacro(FabricWidthMm, double);
+  /// What pattern.json calls the input, and its vertex count.
+  /// (VTK's string macro would mark the filter modified on every call.)
+  void SetMeshName(const std::string& name) {
+    if (name != this->MeshName) this->MeshName = name, this->Modified();
+  }
+  const std::string& GetMeshName() const { return this->MeshName; }
+  vtkSetMacro(InputVertices, int);
+  vtkGetMacro(InputVertices, int);
+
+  /// The last successful execution: the pattern, final seams, pieces.
+  const plush::FlattenStage& GetStage() const { return this->Stage; }
+
+  vtkPlushFlatten(const vtkPlushFlatten&) = delete;
+  void operator=(const vtkPlushFlatten&) = delete;
+
+ protected:
+  vtkPlushFlatten();
+  ~vtkPlushFlatten() override = default;
+  void Execute(vtkPolyData* input, vtkInformationVector* outputVector) override;
+  bool NeedsPoints(int port) const override { return port != 2; }
+
+ private:
+  double H = 0.05;
+  double SizeMm = 300.0;
+  double FabricWidthMm = 1100.0;
+  std::string MeshName = "mesh";
+  int InputVertices = 0;
+  plush::FlattenStage Stage;
+};

@@ -1,0 +1,59 @@
+// vtkPlushSeamCandidates: shortest paths under W between the extreme points
+// (and part boundaries with segmentation), pulled taut on the surface with
+// the mesh refined along them (core: pattern/MakePattern.h findSeamCandidates).
+//
+// Input port 0: the mesh with every field (vtkPlushEdgeWeights' port 0).
+// Input port 1: one line per mesh edge with cell data W (its port 1).
+// Input port 2: the extreme points, point data MeshVertex (may be empty).
+// Output port 0: the mesh refined along the candidates (SourceFace,
+// FaceLabel, SourceVertex; the input's NormalizeCenter/Scale field data).
+// Output port 1: one line per edge of output 0 with cell data W and SeamType
+// (see SeamMeshData.h). Output port 2: the candidate seams as lines with
+// SeamType, SegmentId and SegmentCost.
+#pragma once
+
+#include "vtkPlushAlgorithm.h"
+
+#include "pattern/MakePattern.h"
+
+class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
+ public:
+  static vtkPlushSeamCandidates* New();
+  vtkTypeMacro(vtkPlushSeamCandidates, vtkPlushAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Pull the candidates taut and refine the mesh along them. Default on.
+  vtkSetMacro(SmoothSeams, bool);
+  vtkGetMacro(SmoothSeams, bool);
+  /// Part boundaries (SDF segmentation) as candidates. Default off.
+  vtkSetMacro(Segmentation, bool);
+  vtkGetMacro(Segmentation, bool);
+  vtkSetClampMacro(SegmentationClusters, int, 1, 50);
+  vtkGetMacro(SegmentationClusters, int);
+  vtkSetClampMacro(SegmentationSmoothing, double, 0.0, 1.0);
+  vtkGetMacro(SegmentationSmoothing, double);
+  /// Threads of the shortest paths (the result does not depend on it). Default 2.
+  vtkSetClampMacro(Threads, int, 1, 64);
+  vtkGetMacro(Threads, int);
+
+  /// The last successful execution: candidate kinds on the input's edges,
+  /// zig-zag ratio, seconds per step.
+  const plush::CandidateStage& GetStage() const { return this->Stage; }
+
+  vtkPlushSeamCandidates(const vtkPlushSeamCandidates&) = delete;
+  void operator=(const vtkPlushSeamCandidates&) = delete;
+
+ protected:
+  vtkPlushSeamCandidates();
+  ~vtkPlushSeamCandidates() override = default;
+  void Execute(vtkPolyData* input, vtkInformationVector* outputVector) override;
+  bool NeedsPoints(int port) const override { return port != 2; }  // a sphere has no extreme points
+
+ private:
+  bool SmoothSeams = true;
+  bool Segmentation = false;
+  int SegmentationClusters = 5;
+  double SegmentationSmoothing = 0.26;
+  int Threads = 2;
+  plush::CandidateStage Stage;
+};

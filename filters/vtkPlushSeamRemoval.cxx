@@ -1,0 +1,38 @@
+#include "vtkPlushSeamRemoval.h"
+
+#include "SeamMeshData.h"
+
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkPlushSeamRemoval);
+
+vtkPlushSeamRemoval::vtkPlushSeamRemoval() {
+  this->SetNumberOfInputPorts(3);
+  this->SetNumberOfOutputPorts(3);
+}
+
+void vtkPlushSeamRemoval::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "H: " << this->H << "\n";
+  os << indent << "MaxDistortion: " << this->MaxDistortion << "\n";
+  os << indent << "SmoothSeams: " << this->SmoothSeams << "\n";
+  os << indent << "Threads: " << this->Threads << "\n";
+}
+
+void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outputVector) {
+  const plush::SmoothedSeamMesh candidates =
+      plush::seamMeshFromPolyData(input, this->GetInputPolyData(1), "vtkPlushSeamRemoval");
+  plush::PatternRequest request;
+  request.extremePoints = plush::extremePointVertices(this->GetInputPolyData(2));
+  request.smoothSeams = this->SmoothSeams;
+  request.threads = this->Threads;
+  request.removal.threads = this->Threads;
+  request.removal.maxAreaChange = this->H;
+  request.removal.maxMeanDistortion = this->MaxDistortion;
+  this->Stage = plush::removeSeams(candidates, request);
+  const plush::SmoothedSeamMesh& seams = this->Stage.seams;
+  vtkPolyData::GetData(outputVector, 0)->ShallowCopy(plush::seamMeshPolyData(seams, input));
+  vtkPolyData::GetData(outputVector, 1)->ShallowCopy(plush::seamEdgesPolyData(seams, seams.kinds));
+  vtkPolyData::GetData(outputVector, 2)->ShallowCopy(plush::seamSegmentLines(seams, seams.kinds, request.extremePoints));
+}

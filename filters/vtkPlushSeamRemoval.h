@@ -1,0 +1,53 @@
+// vtkPlushSeamRemoval: the greedy removal under the developability bound,
+// worst segment first, then the kept seams pulled taut again with every
+// piece re-checked (core: pattern/MakePattern.h removeSeams).
+//
+// Input ports 0 and 1: a mesh with seams and its edges (vtkPlushSeamCandidates'
+// ports 0 and 1). Input port 2: the extreme points (MeshVertex; they end
+// segments). Output ports 0 and 1: the mesh refined along the final seams
+// and its edges with W and SeamType. Output port 2: the final seams as lines
+// with SeamType, SegmentId, SegmentCost.
+#pragma once
+
+#include "vtkPlushAlgorithm.h"
+
+#include "pattern/MakePattern.h"
+
+class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
+ public:
+  static vtkPlushSeamRemoval* New();
+  vtkTypeMacro(vtkPlushSeamRemoval, vtkPlushAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Largest area change |A2D - A3D| / A3D of a piece. Default 0.05.
+  vtkSetClampMacro(H, double, 1e-3, 0.5);
+  vtkGetMacro(H, double);
+  /// Largest mean local area distortion of a piece. Default 0.10.
+  vtkSetClampMacro(MaxDistortion, double, 1e-3, 0.5);
+  vtkGetMacro(MaxDistortion, double);
+  /// Pull the kept seams taut again. Default on.
+  vtkSetMacro(SmoothSeams, bool);
+  vtkGetMacro(SmoothSeams, bool);
+  /// Threads of the piece checks (the result does not depend on it). Default 2.
+  vtkSetClampMacro(Threads, int, 1, 64);
+  vtkGetMacro(Threads, int);
+
+  /// The last successful execution: statistics, zig-zag, seconds.
+  const plush::RemovalStage& GetStage() const { return this->Stage; }
+
+  vtkPlushSeamRemoval(const vtkPlushSeamRemoval&) = delete;
+  void operator=(const vtkPlushSeamRemoval&) = delete;
+
+ protected:
+  vtkPlushSeamRemoval();
+  ~vtkPlushSeamRemoval() override = default;
+  void Execute(vtkPolyData* input, vtkInformationVector* outputVector) override;
+  bool NeedsPoints(int port) const override { return port != 2; }
+
+ private:
+  double H = 0.05;
+  double MaxDistortion = 0.10;
+  bool SmoothSeams = true;
+  int Threads = 2;
+  plush::RemovalStage Stage;
+};
