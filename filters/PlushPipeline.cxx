@@ -100,6 +100,7 @@ void PlushPipeline::applyParameters() {
   edgeWeights_->SetBeta(p.beta);
   edgeWeights_->SetGamma(p.gamma);
   candidates_->SetSmoothSeams(p.smoothSeams);
+  candidates_->SetStructuralSeams(p.structuralSeams);
   candidates_->SetSegmentation(p.segmentation);
   candidates_->SetSegmentationClusters(p.segmentationClusters);
   candidates_->SetSegmentationSmoothing(p.segmentationSmoothing);

@@ -19,6 +19,7 @@ vtkPlushSeamCandidates::vtkPlushSeamCandidates() {
 void vtkPlushSeamCandidates::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SmoothSeams: " << this->SmoothSeams << "\n";
+  os << indent << "StructuralSeams: " << this->StructuralSeams << "\n";
   os << indent << "Segmentation: " << this->Segmentation << " (" << this->SegmentationClusters << " clusters, smoothing "
      << this->SegmentationSmoothing << ")\n";
   os << indent << "Threads: " << this->Threads << "\n";
@@ -36,6 +37,7 @@ void vtkPlushSeamCandidates::Execute(vtkPolyData* input, vtkInformationVector* o
   for (vtkIdType e = 0; e < w->GetNumberOfTuples(); ++e) request.w[e] = w->GetTuple1(e);
   request.extremePoints = plush::extremePointVertices(this->GetInputPolyData(2));
   request.smoothSeams = this->SmoothSeams;
+  request.structuralSeams = this->StructuralSeams;
   request.segmentation = this->Segmentation;
   request.segmentationClusters = this->SegmentationClusters;
   request.segmentationSmoothing = this->SegmentationSmoothing;

@@ -25,6 +25,9 @@ class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
   /// Pull the candidates taut and refine the mesh along them. Default on.
   vtkSetMacro(SmoothSeams, bool);
   vtkGetMacro(SmoothSeams, bool);
+  /// Shortest paths between the extreme points as candidates. Default on.
+  vtkSetMacro(StructuralSeams, bool);
+  vtkGetMacro(StructuralSeams, bool);
   /// Part boundaries (SDF segmentation) as candidates. Default off.
   vtkSetMacro(Segmentation, bool);
   vtkGetMacro(Segmentation, bool);
@@ -51,6 +54,7 @@ class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
 
  private:
   bool SmoothSeams = true;
+  bool StructuralSeams = true;
   bool Segmentation = false;
   int SegmentationClusters = 5;
   double SegmentationSmoothing = 0.26;

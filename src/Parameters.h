@@ -23,6 +23,7 @@ struct Parameters {
   double gamma = 0.8;
   // Segmentation seams (CGAL shape diameter function). Off by default: on the
   // sample meshes they added pieces and seconds without shortening the seams.
+  bool structuralSeams = true;          // shortest paths between the extreme points as candidates
   bool segmentation = false;
   int segmentationClusters = 5;
   double segmentationSmoothing = 0.26;

@@ -40,7 +40,7 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
   candidates.mesh = &mesh;
   candidates.topo = &topo;
   candidates.w = r.w;
-  candidates.extremePoints = r.extremePoints;
+  if (r.structuralSeams) candidates.extremePoints = r.extremePoints;
   candidates.facePart = facePart;
   candidates.threads = r.threads;
   out.kindsOnInput = buildSeamCandidates(candidates).edgeKinds;
@@ -74,7 +74,6 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
   smoothing.maxAreaChange = r.removal.maxAreaChange;
   smoothing.maxMeanDistortion = r.removal.maxMeanDistortion;
   smoothing.threads = r.threads;
-  smoothing.passes = 4;
   out.seams = r.smoothSeams ? smoothSeams(candidates.mesh, candidates.topo, kept, candidates.w, r.extremePoints, smoothing)
                             : seamsOnEdges(candidates.mesh, candidates.topo, kept, candidates.w);
   out.zigZagRatio = out.seams.lengthTaut > 0 ? out.seams.lengthShipped / out.seams.lengthTaut : 1.0;
@@ -139,6 +138,16 @@ PatternResult combineStages(const CandidateStage& candidates, const RemovalStage
   result.seamMesh = removal.seams.mesh;
   result.seamMeshKinds = flat.kinds;
   result.seamMeshPiece = flat.facePiece;
+  // Mean W along the final seams, weighted by length (lower: better placed).
+  double weighted = 0, length = 0;
+  const SmoothedSeamMesh& seams = removal.seams;
+  for (int e = 0; e < seams.topo.numEdges(); ++e) {
+    if (!flat.kinds[e]) continue;
+    const double l = (seams.mesh.positions[seams.topo.edges[e][0]] - seams.mesh.positions[seams.topo.edges[e][1]]).norm();
+    weighted += l * seams.w[e];
+    length += l;
+  }
+  result.pattern.meanSeamCost = length > 0 ? weighted / length : 0.0;
   result.pattern.candidateZigZagRatio = candidates.zigZagRatio;
   result.pattern.zigZagRatio = removal.zigZagRatio;
   for (const auto& seconds : {candidates.seconds, removal.seconds, flat.seconds})

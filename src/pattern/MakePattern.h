@@ -22,6 +22,7 @@ struct PatternRequest {
   NormalizeTransform transform;
   std::vector<double> w;               // seam cost per buildTopology(*mesh) edge
   std::vector<int> extremePoints;      // vertices
+  bool structuralSeams = true;         // shortest paths under W between the extreme points as candidates
   bool segmentation = false;           // add part boundaries (CGAL SDF segmentation) as candidates
   int segmentationClusters = 5;
   double segmentationSmoothing = 0.26;

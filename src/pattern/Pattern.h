@@ -56,6 +56,7 @@ struct Pattern {
   std::vector<PatternPiece> pieces;
   std::vector<PatternSeam> seams;
   double maxAreaChange = 0.0, maxSeamMismatch = 0.0, seamLengthMm = 0.0;
+  double meanSeamCost = 0.0;                  // length-weighted mean W along the seams
   // Zig-zag: seam length over the length of the same seams pulled taut on
   // the surface, for the candidates as found on the mesh edges (before
   // smoothing) and for the seams shipped (after).

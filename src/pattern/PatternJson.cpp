@@ -78,6 +78,7 @@ std::string patternToJson(const Pattern& pattern) {
                   {"max_area_change", round6(pattern.maxAreaChange)},
                   {"max_seam_mismatch", round6(pattern.maxSeamMismatch)},
                   {"seam_length_mm", round6(pattern.seamLengthMm)},
+                  {"mean_seam_w", round6(pattern.meanSeamCost)},
                   {"seam_zigzag_ratio", round6(pattern.zigZagRatio)},
                   {"candidate_zigzag_ratio", round6(pattern.candidateZigZagRatio)}};
   if (!pattern.seconds.empty()) {

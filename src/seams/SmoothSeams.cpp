@@ -6,16 +6,16 @@
 #include "seams/SeamRemoval.h"
 #include "seams/SeamStraightening.h"
 
+#include <algorithm>
 #include <thread>
 
 namespace plush {
 namespace {
 
-// Rounds of giving failing pieces their edge seams back; after the last,
-// whatever still fails is left to the pattern's recut.
-constexpr int kMaxRounds = 3;
-// A pass that shortens the seams by less than this stops the passes.
-constexpr double kMinPassGain = 2e-3;
+// Rounds of giving failing pieces their edge seams back: in the first ones
+// half of a failing piece's straightened seams (those that moved most), in
+// the last all of them; whatever still fails is left to the pattern's recut.
+constexpr int kMaxRounds = 5;
 
 // checkPiece on every piece, spread over `threads`.
 std::vector<char> checkPieces(const TriMesh& mesh, const MeshTopology& topo, const PieceSet& pieces,
@@ -125,13 +125,11 @@ SmoothedSeamMesh smoothSeams(const TriMesh& mesh, const MeshTopology& topo, cons
   // some pieces close to h: a piece that no longer passes the piece check
   // gets its own seams back on the edges (where it passed), until all pass.
   for (int round = 0;; ++round) {
+    // One pass: the corridor is one fan wide, so a staircase whose steps are
+    // several edges long keeps some of its corners. Further passes on the
+    // refined mesh were tried (up to 4): they did not shorten the shipped
+    // seams, because the piece check then gave more of them back.
     SeamState state = straightenOnce(input, options);
-    for (int pass = 1; pass < smoothing.passes; ++pass) {
-      SeamState next = straightenOnce(state, options);
-      const bool gained = next.length < state.length * (1.0 - kMinPassGain);
-      state = std::move(next);
-      if (!gained) break;
-    }
     out.kinds = seamKinds(state);
     if (round == 0) out.lengthTaut = state.length;
     out.lengthShipped = state.length;
@@ -143,12 +141,24 @@ SmoothedSeamMesh smoothSeams(const TriMesh& mesh, const MeshTopology& topo, cons
       const std::vector<char> pass =
           checkPieces(state.mesh, state.topo, pieces, out.kinds, smoothing.maxAreaChange, smoothing.maxMeanDistortion,
                       std::max(1, smoothing.threads));
+      // Per failing piece, its straightened seams, most shortened first.
+      std::vector<std::vector<std::pair<double, int>>> moved(pieces.count());
       for (std::size_t s = 0; s < state.segments.size(); ++s) {
         if (!state.moved[s] || options.keepOnEdges[s]) continue;
-        bool bordersFailing = false;
+        std::vector<int> beside;
         for (int e : state.segments[s].edges)
-          for (int f : state.topo.edgeFaces[e]) bordersFailing |= !pass[pieces.facePiece[f]];
-        if (bordersFailing) options.keepOnEdges[s] = 1, reverted = true;
+          for (int f : state.topo.edgeFaces[e])
+            if (!pass[pieces.facePiece[f]]) beside.push_back(pieces.facePiece[f]);
+        std::sort(beside.begin(), beside.end());
+        beside.erase(std::unique(beside.begin(), beside.end()), beside.end());
+        const double gain = input.segments[s].length - state.segments[s].length;
+        for (int p : beside) moved[p].push_back({-gain, static_cast<int>(s)});
+      }
+      const bool lastCheck = round + 1 == kMaxRounds;
+      for (auto& list : moved) {
+        std::sort(list.begin(), list.end());
+        const std::size_t count = lastCheck ? list.size() : (list.size() + 1) / 2;
+        for (std::size_t k = 0; k < count; ++k) options.keepOnEdges[list[k].second] = 1, reverted = true;
       }
     }
     if (!reverted) {

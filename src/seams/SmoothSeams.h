@@ -31,11 +31,6 @@ struct SmoothSeamsOptions {
   double maxAreaChange = 0.05;  // h, for the check
   double maxMeanDistortion = 0.10;
   int threads = 2;
-  // A corridor is one fan wide, so one pass only shaves the corners of a
-  // staircase whose steps are several edges long; each further pass, on the
-  // refined mesh, moves the seams about one ring further (until one gains
-  // less than 0.2 %).
-  int passes = 1;
 };
 
 /// `kinds` and `w`: per edge of `topo`; `nodes`: vertices that end segments.

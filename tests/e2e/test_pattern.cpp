@@ -51,8 +51,11 @@ plush::check::PatternReport patternAndCheck(const std::string& mesh, const std::
   const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
   const plush::check::PatternReport r = plush::check::checkPattern(json, mesh);
   for (std::size_t i = 0; i < r.violations.size() && i < 10; ++i) ADD_FAILURE() << name << ": " << r.violations[i];
-  std::printf("[ figures  ] %s: pieces %d, seam length / sqrt(area) %.2f, max area change %.4f, max seam mismatch %.5f\n",
-              name.c_str(), r.pieces, r.seamLengthMm / std::sqrt(r.surfaceAreaMm2), r.maxAreaChange, r.maxSeamMismatch);
+  const double meanW = json["metrics"].value("mean_seam_w", 0.0);
+  std::printf("[ figures  ] %s: pieces %d, seam length / sqrt(area) %.2f, mean W %.3f, max area change %.4f, "
+              "max seam mismatch %.5f\n",
+              name.c_str(), r.pieces, r.seamLengthMm / std::sqrt(r.surfaceAreaMm2), meanW, r.maxAreaChange,
+              r.maxSeamMismatch);
   return r;
 }
 

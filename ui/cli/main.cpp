@@ -37,6 +37,7 @@ struct ParameterOptions {
   std::string paramsFile;
   plush::Parameters values;
   bool noSmoothSeams = false;
+  bool noStructuralSeams = false;
 
   void addTo(CLI::App* cmd) {
     const plush::Parameters d;
@@ -74,6 +75,8 @@ struct ParameterOptions {
     cmd->add_option("--fabric-width", values.fabricWidthMm, "fabric width in mm for placing the pieces")
         ->default_val(d.fabricWidthMm)->check(CLI::Range(100.0, 10000.0));
     cmd->add_flag("--segmentation", values.segmentation, "add part boundaries (SDF segmentation) to the seam candidates");
+    cmd->add_flag("--no-structural-seams", noStructuralSeams,
+                  "no shortest paths between extreme points as candidates (with --segmentation: part boundaries alone)");
     cmd->add_flag("--no-smooth-seams", noSmoothSeams,
                   "leave the final seams on the mesh edges (no straightening, no refinement)");
     cmd->add_option("--segmentation-parts", values.segmentationClusters, "clusters of the SDF segmentation")
@@ -102,6 +105,7 @@ struct ParameterOptions {
     if (given("--fabric-width")) p.fabricWidthMm = values.fabricWidthMm;
     if (given("--segmentation")) p.segmentation = values.segmentation;
     if (given("--no-smooth-seams")) p.smoothSeams = false;
+    if (given("--no-structural-seams")) p.structuralSeams = false;
     if (given("--segmentation-parts")) p.segmentationClusters = values.segmentationClusters;
     return p;
   }
