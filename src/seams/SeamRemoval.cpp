@@ -7,6 +7,8 @@
 #include "mesh/Errors.h"
 #include "seams/ShortestPaths.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -368,6 +370,63 @@ class VerdictCache {
 
 }  // namespace
 
+namespace {
+
+// Pieces this small (of the whole surface) are crumbs no one wants to cut
+// out: typically triangles left where a piece had to fall into its triangles.
+constexpr double kCrumbArea = 0.01;
+
+// Crumbs get a second chance: a segment around one is removed without taking
+// the seam chains it leaves dangling (they stay as darts). The greedy pass
+// takes those chains too, and the big neighbour then loses the darts its
+// flattening needed.
+void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                  const std::vector<int>& nodes, std::vector<std::uint8_t>& kinds, const SeamRemovalOptions& options,
+                  PieceTracker& tracker, VerdictCache& verdicts, SeamRemovalStats& stats) {
+  std::vector<double> faceArea(mesh.numTriangles());
+  double total = 0;
+  for (int f = 0; f < mesh.numTriangles(); ++f) {
+    const auto& t = mesh.triangles[f];
+    faceArea[f] = 0.5 * (mesh.positions[t[1]] - mesh.positions[t[0]]).cross(mesh.positions[t[2]] - mesh.positions[t[0]]).norm();
+    total += faceArea[f];
+  }
+  auto area = [&](int piece) {
+    double a = 0;
+    for (int f : tracker.faces[piece]) a += faceArea[f];
+    return a;
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    const std::vector<SeamSegment> segments = seamSegments(mesh, topo, kinds, w, nodes);
+    for (const SeamSegment& segment : segments) {
+      if (segment.kinds & kTexture) continue;
+      bool crumb = false;
+      for (int e : segment.edges)
+        for (int f : topo.edgeFaces[e]) crumb |= area(tracker.facePiece[f]) < kCrumbArea * total;
+      if (!crumb) continue;
+      TrialRemoval trial = removeForTrial(topo, segment, false, tracker, kinds);
+      if (!trial.valid) continue;
+      ++stats.segmentsTried;
+      if (trial.pieceIds.size() < 2) {  // a slit inside one piece: nothing merges
+        putBack(trial, kinds);
+        continue;
+      }
+      verdicts.request(trial, kinds);
+      verdicts.compute(stats.pieceChecks);
+      if (verdicts.allPass(trial, kinds)) {
+        accept(trial, tracker);
+        ++stats.segmentsRemoved;
+        ++stats.crumbsAbsorbed;
+        changed = true;
+        break;  // the segments changed
+      }
+      putBack(trial, kinds);
+    }
+  }
+}
+
+}  // namespace
+
 SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                                      const std::vector<int>& nodes, std::vector<std::uint8_t>& kinds,
                                      const SeamRemovalOptions& options) {
@@ -425,6 +484,7 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
       }
     }
   }
+  absorbCrumbs(mesh, topo, w, nodes, kinds, options, tracker, verdicts, stats);
   return stats;
 }
 

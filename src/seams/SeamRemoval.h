@@ -57,6 +57,7 @@ struct SeamRemovalStats {
   int segmentsRemoved = 0;
   int passes = 0;
   int pieceChecks = 0;
+  int crumbsAbsorbed = 0;        // tiny pieces merged into a neighbour at the end, leaving darts
   bool timedOut = false;         // stopped by timeLimitSeconds before the fixed point
 };
 

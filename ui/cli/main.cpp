@@ -171,7 +171,8 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
     const plush::SeamRemovalStats& r = result.removal;
     std::cerr << "  removal: " << r.cutsAdded << " starting cuts, " << r.segmentsRemoved << " of "
               << r.segmentsTried << " segments removed in " << r.passes << " passes, " << r.pieceChecks
-              << " piece flattenings, " << result.recutRounds << " recut rounds\n";
+              << " piece flattenings, " << r.crumbsAbsorbed << " crumbs absorbed, " << result.recutRounds
+              << " recut rounds\n";
     for (const auto& [stage, seconds] : p.seconds)
       std::cerr << "  " << std::setw(20) << std::left << stage << seconds << " s\n";
     std::cerr << "  " << std::setw(20) << std::left << "total" << total << " s\n";
