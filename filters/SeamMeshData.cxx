@@ -10,6 +10,7 @@
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -21,6 +22,16 @@ void addFieldValue(vtkPolyData* data, const char* name, double value) {
   a->SetName(name);
   a->InsertNextValue(value);
   data->GetFieldData()->AddArray(a);
+}
+
+// The mesh's vertices as the points of a line set.
+vtkSmartPointer<vtkPolyData> onMeshPoints(const TriMesh& mesh) {
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const auto& p : mesh.positions) points->InsertNextPoint(p.x(), p.y(), p.z());
+  out->SetPoints(points);
+  return out;
 }
 
 double fieldValue(vtkPolyData* data, const char* name) {
@@ -39,11 +50,7 @@ vtkSmartPointer<vtkPolyData> seamMeshPolyData(const SmoothedSeamMesh& seams, vtk
 }
 
 vtkSmartPointer<vtkPolyData> seamEdgesPolyData(const SmoothedSeamMesh& seams, const std::vector<std::uint8_t>& kinds) {
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (const auto& p : seams.mesh.positions) points->InsertNextPoint(p.x(), p.y(), p.z());
-  out->SetPoints(points);
+  vtkSmartPointer<vtkPolyData> out = onMeshPoints(seams.mesh);
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkDoubleArray> w;
   w->SetName("W");
@@ -88,11 +95,7 @@ SmoothedSeamMesh seamMeshFromPolyData(vtkPolyData* mesh, vtkPolyData* edges, con
 
 vtkSmartPointer<vtkPolyData> seamSegmentLines(const SmoothedSeamMesh& seams, const std::vector<std::uint8_t>& kinds,
                                               const std::vector<int>& nodes) {
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (const auto& p : seams.mesh.positions) points->InsertNextPoint(p.x(), p.y(), p.z());
-  out->SetPoints(points);
+  vtkSmartPointer<vtkPolyData> out = onMeshPoints(seams.mesh);
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkIntArray> type, segmentId;
   type->SetName("SeamType");

@@ -88,4 +88,11 @@ int faceComponents(const MeshTopology& topo, int numFaces, std::vector<int>& com
   return count;
 }
 
+std::vector<double> edgeLengths(const TriMesh& mesh, const MeshTopology& topo) {
+  std::vector<double> lengths(topo.numEdges());
+  for (int e = 0; e < topo.numEdges(); ++e)
+    lengths[e] = (mesh.positions[topo.edges[e][0]] - mesh.positions[topo.edges[e][1]]).norm();
+  return lengths;
+}
+
 }  // namespace plush

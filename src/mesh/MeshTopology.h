@@ -27,6 +27,9 @@ MeshTopology buildTopology(const TriMesh& mesh);
 std::vector<int> ringNeighbourhood(const MeshTopology& topo, int v, int rings,
                                    std::vector<int>& scratchMark);
 
+/// 3D length of every topology edge.
+std::vector<double> edgeLengths(const TriMesh& mesh, const MeshTopology& topo);
+
 /// Connected components over shared edges: component id per face, returns the count.
 int faceComponents(const MeshTopology& topo, int numFaces, std::vector<int>& componentOfFace);
 

@@ -178,8 +178,9 @@ SmoothedSeamMesh seamsOnEdges(const TriMesh& mesh, const MeshTopology& topo, con
   out.topo = topo;
   out.kinds = kinds;
   out.w = w;
+  const std::vector<double> lengths = edgeLengths(mesh, topo);
   for (int e = 0; e < topo.numEdges(); ++e)
-    if (kinds[e]) out.lengthOnEdges += (mesh.positions[topo.edges[e][0]] - mesh.positions[topo.edges[e][1]]).norm();
+    if (kinds[e]) out.lengthOnEdges += lengths[e];
   out.lengthTaut = out.lengthShipped = out.lengthOnEdges;
   return out;
 }

@@ -23,11 +23,6 @@ using namespace plush;
 
 namespace {
 
-std::vector<double> edgeLengths(const TriMesh& m, const MeshTopology& topo) {
-  std::vector<double> w(topo.numEdges());
-  for (int e = 0; e < topo.numEdges(); ++e) w[e] = (m.positions[topo.edges[e][0]] - m.positions[topo.edges[e][1]]).norm();
-  return w;
-}
 
 // Seams on the icosphere's equator: the edges whose two ends lie on z = 0.
 std::vector<std::uint8_t> equator(const TriMesh& m, const MeshTopology& topo) {

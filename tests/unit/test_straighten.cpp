@@ -24,11 +24,6 @@ using namespace plush;
 
 namespace {
 
-std::vector<double> edgeLengths(const TriMesh& m, const MeshTopology& topo) {
-  std::vector<double> w(topo.numEdges());
-  for (int e = 0; e < topo.numEdges(); ++e) w[e] = (m.positions[topo.edges[e][0]] - m.positions[topo.edges[e][1]]).norm();
-  return w;
-}
 
 int edgeBetween(const MeshTopology& topo, int a, int b) {
   for (int e : topo.vertexEdges[a])
