@@ -368,10 +368,6 @@ class VerdictCache {
   std::vector<Task> pending_;
 };
 
-}  // namespace
-
-namespace {
-
 // Pieces this small (of the whole surface) are crumbs no one wants to cut
 // out: typically triangles left where a piece had to fall into its triangles.
 constexpr double kCrumbArea = 0.01;
@@ -390,19 +386,17 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
     faceArea[f] = 0.5 * (mesh.positions[t[1]] - mesh.positions[t[0]]).cross(mesh.positions[t[2]] - mesh.positions[t[0]]).norm();
     total += faceArea[f];
   }
-  auto area = [&](int piece) {
-    double a = 0;
-    for (int f : tracker.faces[piece]) a += faceArea[f];
-    return a;
-  };
   for (bool changed = true; changed;) {
     changed = false;
+    std::vector<double> pieceArea(tracker.faces.size(), 0.0);
+    for (std::size_t p = 0; p < tracker.faces.size(); ++p)
+      for (int f : tracker.faces[p]) pieceArea[p] += faceArea[f];
     const std::vector<SeamSegment> segments = seamSegments(mesh, topo, kinds, w, nodes);
     for (const SeamSegment& segment : segments) {
       if (segment.kinds & kTexture) continue;
       bool crumb = false;
       for (int e : segment.edges)
-        for (int f : topo.edgeFaces[e]) crumb |= area(tracker.facePiece[f]) < kCrumbArea * total;
+        for (int f : topo.edgeFaces[e]) crumb |= pieceArea[tracker.facePiece[f]] < kCrumbArea * total;
       if (!crumb) continue;
       TrialRemoval trial = removeForTrial(topo, segment, false, tracker, kinds);
       if (!trial.valid) continue;
