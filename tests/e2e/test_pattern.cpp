@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -151,4 +152,39 @@ TEST(SmoothSeams, TeddySeamsAreShorterAndTheRefinedPatternPasses) {
               perAreaOff, perAreaOn, candidateZigZag, on["metrics"]["seam_zigzag_ratio"].get<double>(),
               checkOff.pieces, checkOn.pieces);
   EXPECT_LT(perAreaOn, perAreaOff);
+}
+
+// Texture seams are hard constraints: a sphere in two materials (OBJ
+// usemtl) is cut along the material boundary, and no piece mixes them.
+TEST(TexturePattern, MaterialBoundaryIsASeamAndNoPieceMixesMaterials) {
+  const plush::TriMesh sphere = plush::shapes::icosphere(4);
+  const fs::path file = fs::temp_directory_path() / "plushlab-two-materials.obj";
+  std::vector<int> label;  // per face, in file order
+  {
+    std::ofstream out(file);
+    out.precision(17);
+    for (const auto& v : sphere.positions) out << "v " << v.x() << " " << v.y() << " " << v.z() << "\n";
+    for (int material = 0; material < 2; ++material) {
+      out << "usemtl " << (material == 0 ? "top" : "bottom") << "\n";
+      for (const auto& t : sphere.triangles) {
+        const double z = sphere.positions[t[0]].z() + sphere.positions[t[1]].z() + sphere.positions[t[2]].z();
+        if ((z > 0.15) != (material == 0)) continue;  // off the equator, so the boundary zig-zags
+        out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+        label.push_back(material);
+      }
+    }
+  }
+  const fs::path out = fs::temp_directory_path() / "plushlab-two-materials";
+  ASSERT_EQ(runPattern(file.string(), out), 0) << readFile(out.string() + ".log");
+  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+  const auto r = plush::check::checkPattern(json, file.string());
+  for (const auto& v : r.violations) ADD_FAILURE() << v;
+  for (const auto& piece : json["pieces"]) {
+    std::set<int> materials;
+    for (int f : piece["triangle_faces"]) materials.insert(label.at(f));
+    EXPECT_EQ(materials.size(), 1u) << piece["id"] << " mixes the two materials";
+  }
+  bool texture = false;
+  for (const auto& seam : json["seams"]) texture |= seam["type"] == "texture";
+  EXPECT_TRUE(texture);
 }
