@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <set>
 #include <thread>
@@ -378,7 +379,8 @@ constexpr double kCrumbArea = 0.01;
 // flattening needed.
 void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                   const std::vector<int>& nodes, std::vector<std::uint8_t>& kinds, const SeamRemovalOptions& options,
-                  PieceTracker& tracker, VerdictCache& verdicts, SeamRemovalStats& stats) {
+                  const std::function<bool()>& outOfTime, PieceTracker& tracker, VerdictCache& verdicts,
+                  SeamRemovalStats& stats) {
   std::vector<double> faceArea(mesh.numTriangles());
   double total = 0;
   for (int f = 0; f < mesh.numTriangles(); ++f) {
@@ -386,13 +388,19 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
     faceArea[f] = 0.5 * (mesh.positions[t[1]] - mesh.positions[t[0]]).cross(mesh.positions[t[2]] - mesh.positions[t[0]]).norm();
     total += faceArea[f];
   }
-  for (bool changed = true; changed;) {
+  std::vector<double> pieceArea(tracker.faces.size(), 0.0);
+  for (std::size_t p = 0; p < tracker.faces.size(); ++p)
+    for (int f : tracker.faces[p]) pieceArea[p] += faceArea[f];
+  // Segments stay valid while others go (no chain is pruned here), so one
+  // list serves a pass; passes repeat while crumbs merge.
+  for (bool changed = true; changed && !stats.timedOut;) {
     changed = false;
-    std::vector<double> pieceArea(tracker.faces.size(), 0.0);
-    for (std::size_t p = 0; p < tracker.faces.size(); ++p)
-      for (int f : tracker.faces[p]) pieceArea[p] += faceArea[f];
     const std::vector<SeamSegment> segments = seamSegments(mesh, topo, kinds, w, nodes);
     for (const SeamSegment& segment : segments) {
+      if (outOfTime()) {
+        stats.timedOut = true;
+        break;
+      }
       if (segment.kinds & kTexture) continue;
       bool crumb = false;
       for (int e : segment.edges)
@@ -408,11 +416,14 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
       verdicts.request(trial, kinds);
       verdicts.compute(stats.pieceChecks);
       if (verdicts.allPass(trial, kinds)) {
+        double merged = 0;
+        for (int id : trial.pieceIds) merged += pieceArea[id], pieceArea[id] = 0;
+        pieceArea[trial.pieceIds.front()] = merged;
         accept(trial, tracker);
         ++stats.segmentsRemoved;
         ++stats.crumbsAbsorbed;
         changed = true;
-        break;  // the segments changed
+        continue;
       }
       putBack(trial, kinds);
     }
@@ -478,7 +489,7 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
       }
     }
   }
-  absorbCrumbs(mesh, topo, w, nodes, kinds, options, tracker, verdicts, stats);
+  if (!stats.timedOut) absorbCrumbs(mesh, topo, w, nodes, kinds, options, outOfTime, tracker, verdicts, stats);
   return stats;
 }
 
