@@ -17,7 +17,7 @@ class vtkPlushConformalFactor : public vtkPlushAlgorithm {
   vtkTypeMacro(vtkPlushConformalFactor, vtkPlushAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// At most this many extreme points, strongest first; 0 means sqrt(|V|). Default 0.
+  /// At most this many extreme points, strongest first; 0 means sqrt(|V|), at most 48. Default 0.
   vtkSetClampMacro(MaxExtremePoints, int, 0, VTK_INT_MAX);
   vtkGetMacro(MaxExtremePoints, int);
 

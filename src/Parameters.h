@@ -12,7 +12,7 @@ struct Parameters {
   bool fillHoles = false;               // close open boundaries instead of refusing the mesh
   bool checkSelfIntersections = true;
   // Extreme points
-  int maxExtremePoints = 0;             // 0: sqrt(|V|)
+  int maxExtremePoints = 0;             // 0: sqrt(|V|), at most 48
   double extremeMinMagnitude = 0.05;    // |u| below this is not an extremum worth a seam
   // Skeleton
   double boneTolerance = 0.02;          // fraction of the bounding-box diagonal

@@ -26,8 +26,9 @@ std::vector<ExtremePoint> findExtremePoints(const MeshTopology& topo, const Eige
   std::sort(found.begin(), found.end(), [](const ExtremePoint& a, const ExtremePoint& b) {
     return std::abs(a.value) > std::abs(b.value);
   });
-  const int limit = options.maxCount > 0 ? options.maxCount
-                                         : static_cast<int>(std::floor(std::sqrt(double(n))));
+  const int limit = options.maxCount > 0
+                        ? options.maxCount
+                        : std::min(kDefaultMaxExtremePoints, static_cast<int>(std::floor(std::sqrt(double(n)))));
   if (static_cast<int>(found.size()) > limit) found.resize(limit);
   return found;
 }

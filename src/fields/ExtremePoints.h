@@ -12,6 +12,12 @@
 
 namespace plush {
 
+// A toy has a few dozen tips worth a seam (limbs, fingers, ears, horns,
+// tail); a bumpy 26k-vertex armadillo has 161 strict extrema, and all pairs
+// of them make a candidate graph the removal cannot thin out in time
+// (armadillo 103 pieces at the 30 s limit; with 48: 23 pieces in 13 s).
+constexpr int kDefaultMaxExtremePoints = 48;
+
 struct ExtremePoint {
   int vertex = -1;
   double value = 0.0;      // u at the vertex
@@ -19,7 +25,8 @@ struct ExtremePoint {
 };
 
 struct ExtremePointOptions {
-  /// Keep at most this many, strongest (largest |u|) first; 0: sqrt(|V|).
+  /// Keep at most this many, strongest (largest |u|) first; 0: sqrt(|V|),
+  /// but no more than kDefaultMaxExtremePoints.
   int maxCount = 0;
   /// Ignore extrema with |u| below this: on a sphere u is discretisation
   /// noise of order 1e-3, a real tip has |u| well above 0.1 (u is dimensionless).

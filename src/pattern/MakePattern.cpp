@@ -101,7 +101,7 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
     out.pattern = assemblePattern(assembly, r.layout);
     PieceSet pieces = findPieces(seams.topo, seams.mesh.numTriangles(), assembly.edgeKinds);
     bool recut = false;
-    for (std::size_t p = 0; p < out.pattern.pieces.size() && round <= kMaxRecutRounds; ++p) {
+    for (std::size_t p = 0; p < out.pattern.pieces.size(); ++p) {
       const PatternPiece& piece = out.pattern.pieces[p];
       std::vector<Eigen::Vector2d> outline;
       double stretch = 0.0;  // largest relative change of an outline edge from 3D
@@ -114,9 +114,11 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
       if (piece.flippedTriangles == 0 && piece.areaChange <= r.removal.maxAreaChange && stretch <= kMaxStretch &&
           isSimplePolygon(outline))
         continue;
-      // The last round leaves no doubt: such a piece falls into its triangles.
+      // From the last round on there is no doubt left: such a piece falls
+      // into its triangles (which always pass), until no piece fails; a
+      // piece's neighbours can change after the closing is solved again.
       recut |= addCutThrough(seams.mesh, seams.topo, seams.w, pieces.faces[p], assembly.edgeKinds,
-                             round == kMaxRecutRounds);
+                             round >= kMaxRecutRounds);
     }
     if (!recut) {
       out.facePiece = std::move(pieces.facePiece);

@@ -16,6 +16,7 @@
 #include <vtkPolyData.h>
 
 #include <Eigen/Geometry>
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <benchmark/benchmark.h>
@@ -194,4 +195,13 @@ BENCHMARK_CAPTURE(BM_PatternAfterAlphaChange, bear, std::string("bear.off"))->Un
 // Ascending sizes, so the process peak memory is that of the run just made.
 BENCHMARK(BM_PatternBySize)->Arg(5000)->Arg(20000)->Arg(50000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-BENCHMARK_MAIN();
+// As the plushlab program does (ui/cli/main.cpp): large buffers stay in the heap.
+int main(int argc, char** argv) {
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

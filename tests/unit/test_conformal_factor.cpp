@@ -90,3 +90,23 @@ TEST(ExtremePoints, KeepsAtMostTheRequestedNumberStrongestFirst) {
   const auto all = findExtremePoints(buildTopology(ellipsoid), u);
   for (const auto& e : all) EXPECT_LE(std::abs(e.value), std::abs(one[0].value) + 1e-12);
 }
+
+// A sphere covered in bumps has more strict extrema than a toy has tips
+// worth a seam: by default at most 48 are kept, the strongest.
+TEST(ExtremePoints, DefaultKeepsAtMost48OnABumpyShape) {
+  const TriMesh bumpy = shapes::starShaped(
+      [](const Eigen::Vector3d& p) {
+        const Eigen::Vector3d d = p.normalized();
+        return p.norm() - (1.0 + 0.12 * std::sin(9 * d.x()) * std::sin(9 * d.y()) * std::sin(9 * d.z()));
+      },
+      1.5, 0.03, 6);
+  const MeshTopology topo = buildTopology(bumpy);
+  const Eigen::VectorXd u = computeConformalFactor(bumpy);
+  ExtremePointOptions many;
+  many.maxCount = 100000;
+  const auto all = findExtremePoints(topo, u, many);
+  ASSERT_GT(all.size(), 48u) << "the shape should have more extrema than the default keeps";
+  const auto kept = findExtremePoints(topo, u);
+  ASSERT_EQ(kept.size(), 48u);
+  for (std::size_t k = 0; k < kept.size(); ++k) EXPECT_EQ(kept[k].vertex, all[k].vertex);  // the strongest
+}
