@@ -52,7 +52,7 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
   // flattens more easily than a smooth one).
   t = Clock::now();
   out.seams = r.smoothSeams ? smoothSeams(mesh, topo, out.kindsOnInput, r.w, r.extremePoints)
-                            : seamsOnEdges(mesh, topo, out.kindsOnInput, r.w);
+                            : seamsOnEdges(mesh, topo, out.kindsOnInput, r.w, r.extremePoints);
   out.zigZagRatio = out.seams.lengthTaut > 0 ? out.seams.lengthOnEdges / out.seams.lengthTaut : 1.0;
   out.seconds["seam_smoothing"] = secondsSince(t);
   return out;
@@ -75,7 +75,7 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
   smoothing.maxMeanDistortion = r.removal.maxMeanDistortion;
   smoothing.threads = r.threads;
   out.seams = r.smoothSeams ? smoothSeams(candidates.mesh, candidates.topo, kept, candidates.w, r.extremePoints, smoothing)
-                            : seamsOnEdges(candidates.mesh, candidates.topo, kept, candidates.w);
+                            : seamsOnEdges(candidates.mesh, candidates.topo, kept, candidates.w, r.extremePoints);
   out.zigZagRatio = out.seams.lengthTaut > 0 ? out.seams.lengthShipped / out.seams.lengthTaut : 1.0;
   out.seconds["final_seam_smoothing"] = secondsSince(t);
   return out;

@@ -172,7 +172,7 @@ SmoothedSeamMesh smoothSeams(const TriMesh& mesh, const MeshTopology& topo, cons
 }
 
 SmoothedSeamMesh seamsOnEdges(const TriMesh& mesh, const MeshTopology& topo, const std::vector<std::uint8_t>& kinds,
-                              const std::vector<double>& w) {
+                              const std::vector<double>& w, const std::vector<int>& nodes) {
   SmoothedSeamMesh out;
   out.mesh = mesh;
   out.topo = topo;
@@ -181,7 +181,8 @@ SmoothedSeamMesh seamsOnEdges(const TriMesh& mesh, const MeshTopology& topo, con
   const std::vector<double> lengths = edgeLengths(mesh, topo);
   for (int e = 0; e < topo.numEdges(); ++e)
     if (kinds[e]) out.lengthOnEdges += lengths[e];
-  out.lengthTaut = out.lengthShipped = out.lengthOnEdges;
+  out.lengthShipped = out.lengthOnEdges;
+  out.lengthTaut = straightenSeams(mesh, topo, seamSegments(mesh, topo, kinds, w, nodes)).lengthAfter;
   return out;
 }
 

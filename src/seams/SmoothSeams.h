@@ -38,8 +38,9 @@ SmoothedSeamMesh smoothSeams(const TriMesh& mesh, const MeshTopology& topo, cons
                              const std::vector<double>& w, const std::vector<int>& nodes,
                              const SmoothSeamsOptions& options = {});
 
-/// The seams unchanged on `mesh` itself, in the same form (smoothing off).
+/// The seams unchanged on `mesh` itself, in the same form (smoothing off);
+/// lengthTaut still says how long they would be pulled taut.
 SmoothedSeamMesh seamsOnEdges(const TriMesh& mesh, const MeshTopology& topo, const std::vector<std::uint8_t>& kinds,
-                              const std::vector<double>& w);
+                              const std::vector<double>& w, const std::vector<int>& nodes);
 
 }  // namespace plush

@@ -144,13 +144,14 @@ TEST(SmoothSeams, TeddySeamsAreShorterAndTheRefinedPatternPasses) {
     for (int s : piece["vertex_source"]) EXPECT_GE(s, 0);
   const double candidateZigZag = on["metrics"]["candidate_zigzag_ratio"];
   EXPECT_GT(candidateZigZag, 1.02);  // shortest edge paths zig-zag
-  EXPECT_DOUBLE_EQ(off["metrics"]["seam_zigzag_ratio"].get<double>(), 1.0);
+  // The seams shipped zig-zag less when smoothed than when left on the edges.
+  EXPECT_LT(on["metrics"]["seam_zigzag_ratio"].get<double>(), off["metrics"]["seam_zigzag_ratio"].get<double>());
   const double perAreaOn = checkOn.seamLengthMm / std::sqrt(checkOn.surfaceAreaMm2);
   const double perAreaOff = checkOff.seamLengthMm / std::sqrt(checkOff.surfaceAreaMm2);
-  std::printf("[ figures  ] bear: seam length / sqrt(area) %.2f on edges, %.2f smoothed; candidates zig-zag %.3f, "
-              "shipped %.3f; pieces %d and %d\n",
-              perAreaOff, perAreaOn, candidateZigZag, on["metrics"]["seam_zigzag_ratio"].get<double>(),
-              checkOff.pieces, checkOn.pieces);
+  std::printf("[ figures  ] bear: seam length / sqrt(area) %.2f on edges, %.2f smoothed; candidates zig-zag %.3f; "
+              "shipped zig-zag %.3f on edges, %.3f smoothed; pieces %d and %d\n",
+              perAreaOff, perAreaOn, candidateZigZag, off["metrics"]["seam_zigzag_ratio"].get<double>(),
+              on["metrics"]["seam_zigzag_ratio"].get<double>(), checkOff.pieces, checkOn.pieces);
   EXPECT_LT(perAreaOn, perAreaOff);
 }
 
