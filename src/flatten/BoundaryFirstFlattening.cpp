@@ -87,10 +87,12 @@ Flattening FlatteningProblem::extend(const Eigen::VectorXd& lengths) const {
 }
 
 Eigen::VectorXd closeCurve(const Eigen::VectorXd& lengths, const Eigen::MatrixXd& tangents) {
-  const Eigen::MatrixXd nInv = lengths.asDiagonal();
-  const Eigen::Matrix2d gram = tangents * nInv * tangents.transpose();
+  // N = diag(lengths) stays a diagonal: as a dense matrix it made every
+  // piece check O(boundary^2).
+  const auto n = lengths.asDiagonal();
+  const Eigen::Matrix2d gram = tangents * n * tangents.transpose();
   const Eigen::Vector2d gap = tangents * lengths;
-  return lengths - nInv * tangents.transpose() * gram.ldlt().solve(gap);
+  return lengths - n * (tangents.transpose() * gram.ldlt().solve(gap));
 }
 
 Flattening flattenLengthPreserving(const TriMesh& disk, const std::vector<int>& loop) {

@@ -396,16 +396,29 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
   for (bool changed = true; changed && !stats.timedOut;) {
     changed = false;
     const std::vector<SeamSegment> segments = seamSegments(mesh, topo, kinds, w, nodes);
+    auto bordersCrumb = [&](const SeamSegment& segment) {
+      if (segment.kinds & kTexture) return false;
+      for (int e : segment.edges)
+        for (int f : topo.edgeFaces[e])
+          if (pieceArea[tracker.facePiece[f]] < kCrumbArea * total) return true;
+      return false;
+    };
+    // All of this pass's trials are judged at once, on all threads, as if
+    // none were taken; a trial that comes after a merge nearby is judged
+    // again below when its piece has changed.
+    for (const SeamSegment& segment : segments) {
+      if (!bordersCrumb(segment)) continue;
+      const TrialRemoval trial = removeForTrial(topo, segment, false, tracker, kinds);
+      if (trial.valid && trial.pieceIds.size() >= 2) verdicts.request(trial, kinds);
+      putBack(trial, kinds);
+    }
+    verdicts.compute(stats.pieceChecks);
     for (const SeamSegment& segment : segments) {
       if (outOfTime()) {
         stats.timedOut = true;
         break;
       }
-      if (segment.kinds & kTexture) continue;
-      bool crumb = false;
-      for (int e : segment.edges)
-        for (int f : topo.edgeFaces[e]) crumb |= pieceArea[tracker.facePiece[f]] < kCrumbArea * total;
-      if (!crumb) continue;
+      if (!bordersCrumb(segment)) continue;
       TrialRemoval trial = removeForTrial(topo, segment, false, tracker, kinds);
       if (!trial.valid) continue;
       ++stats.segmentsTried;

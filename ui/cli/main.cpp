@@ -146,8 +146,8 @@ int runFields(const std::string& mesh, const std::string& outDir, const plush::P
     std::cerr << "plushlab: wrote fields.vtp, edges.vtp, skeleton.vtp, extreme_points.vtp to " << outDir << "\n";
     std::cerr << std::fixed << std::setprecision(3);
     for (const auto& [stage, seconds] : pipeline.stageSeconds())
-      std::cerr << "  " << std::setw(20) << std::left << stage << seconds << " s\n";
-    std::cerr << "  " << std::setw(20) << std::left << "total" << total << " s\n";
+      std::cerr << "  " << std::setw(22) << std::left << stage << seconds << " s\n";
+    std::cerr << "  " << std::setw(22) << std::left << "total" << total << " s\n";
   }
   return kDone;
 }
@@ -175,8 +175,8 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
               << " piece flattenings, " << r.crumbsAbsorbed << " crumbs absorbed, " << result.recutRounds
               << " recut rounds\n";
     for (const auto& [stage, seconds] : p.seconds)
-      std::cerr << "  " << std::setw(20) << std::left << stage << seconds << " s\n";
-    std::cerr << "  " << std::setw(20) << std::left << "total" << total << " s\n";
+      std::cerr << "  " << std::setw(22) << std::left << stage << seconds << " s\n";
+    std::cerr << "  " << std::setw(22) << std::left << "total" << total << " s\n";
   }
   if (result.removal.timedOut)
     std::cerr << "plushlab: warning: seam removal stopped at its time limit; the pattern is valid but has more "
