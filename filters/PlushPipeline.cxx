@@ -184,14 +184,13 @@ PatternResult PlushPipeline::makePattern() {
 void PlushPipeline::writePattern(const std::string& directory, const PatternResult& result, bool timings) {
   Pattern pattern = result.pattern;
   if (!timings) pattern.seconds.clear();
-  // Final seams and pieces on the mesh refined along the smoothed seams;
-  // the candidates on the prepared mesh they were found on.
-  const auto pieces = piecesOnMesh(result.seamMesh, result.seamMeshPiece);
-  const auto seams = seamLines(pieces, result.seamMeshKinds);
-  // The candidates as the candidate stage left them: pulled taut, with
-  // SegmentId and SegmentCost.
-  const auto candidates = candidates_->GetOutput(2);
-  const auto flat = placedPieces(pattern);
+  // The seam stages' own outputs: pieces on the mesh refined along the
+  // smoothed seams, final seams (recuts included) and candidates (pulled
+  // taut) as lines with SeamType, SegmentId and SegmentCost.
+  vtkPolyData* pieces = flatten_->GetOutput(0);
+  vtkPolyData* seams = flatten_->GetOutput(2);
+  vtkPolyData* candidates = candidates_->GetOutput(2);
+  const auto flat = placedPieces(pattern);  // from `result`: the same as flatten_'s output 1
   writePolyDataFiles(directory,
                      {{"seams.vtp", seams}, {"seam_candidates.vtp", candidates}, {"pieces.vtp", pieces},
                       {"pieces2d.vtp", flat}},
