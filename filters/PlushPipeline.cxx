@@ -106,6 +106,7 @@ void PlushPipeline::applyParameters() {
   candidates_->SetSegmentationSmoothing(p.segmentationSmoothing);
   removal_->SetH(p.h);
   removal_->SetMaxDistortion(p.maxDistortion);
+  removal_->SetKeepPartBoundaries(p.keepPartBoundaries);
   removal_->SetSmoothSeams(p.smoothSeams);
   flatten_->SetH(p.h);
   flatten_->SetSizeMm(p.sizeMm);

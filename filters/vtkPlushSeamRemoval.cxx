@@ -16,6 +16,7 @@ void vtkPlushSeamRemoval::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "H: " << this->H << "\n";
   os << indent << "MaxDistortion: " << this->MaxDistortion << "\n";
+  os << indent << "KeepPartBoundaries: " << this->KeepPartBoundaries << "\n";
   os << indent << "SmoothSeams: " << this->SmoothSeams << "\n";
   os << indent << "Threads: " << this->Threads << "\n";
 }
@@ -30,6 +31,7 @@ void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outp
   request.removal.threads = this->Threads;
   request.removal.maxAreaChange = this->H;
   request.removal.maxMeanDistortion = this->MaxDistortion;
+  if (this->KeepPartBoundaries) request.removal.keptKinds |= plush::kSegmentation;
   this->Stage = plush::removeSeams(candidates, request);
   const plush::SmoothedSeamMesh& seams = this->Stage.seams;
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(plush::seamMeshPolyData(seams, input));

@@ -25,6 +25,9 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   /// Largest mean local area distortion of a piece. Default 0.10.
   vtkSetClampMacro(MaxDistortion, double, 1e-3, 0.5);
   vtkGetMacro(MaxDistortion, double);
+  /// Part boundaries (SeamType bit 2) are never removed. Default off.
+  vtkSetMacro(KeepPartBoundaries, bool);
+  vtkGetMacro(KeepPartBoundaries, bool);
   /// Pull the kept seams taut again. Default on.
   vtkSetMacro(SmoothSeams, bool);
   vtkGetMacro(SmoothSeams, bool);
@@ -47,6 +50,7 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
  private:
   double H = 0.05;
   double MaxDistortion = 0.10;
+  bool KeepPartBoundaries = false;
   bool SmoothSeams = true;
   int Threads = 2;
   plush::RemovalStage Stage;

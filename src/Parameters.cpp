@@ -29,6 +29,7 @@ void forEachParameter(Parameters& p, F&& f) {
   f("structural_seams", p.structuralSeams);
   f("segmentation", p.segmentation);
   f("segmentation_clusters", p.segmentationClusters);
+  f("keep_part_boundaries", p.keepPartBoundaries);
   f("segmentation_smoothing", p.segmentationSmoothing);
   f("h", p.h);
   f("size_mm", p.sizeMm);

@@ -26,6 +26,7 @@ struct Parameters {
   bool structuralSeams = true;          // shortest paths between the extreme points as candidates
   bool segmentation = false;
   int segmentationClusters = 5;
+  bool keepPartBoundaries = false;      // part boundaries are never removed (each part its own pieces)
   double segmentationSmoothing = 0.26;
   // Seam removal and pattern
   double h = 0.05;                      // largest area change |A2D - A3D| / A3D of a piece

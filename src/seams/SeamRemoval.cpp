@@ -397,7 +397,7 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
     changed = false;
     const std::vector<SeamSegment> segments = seamSegments(mesh, topo, kinds, w, nodes);
     auto bordersCrumb = [&](const SeamSegment& segment) {
-      if (segment.kinds & kTexture) return false;
+      if (segment.kinds & options.keptKinds) return false;
       for (int e : segment.edges)
         for (int f : topo.edgeFaces[e])
           if (pieceArea[tracker.facePiece[f]] < kCrumbArea * total) return true;
@@ -469,7 +469,7 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
     std::vector<SeamSegment> segments = seamSegments(mesh, topo, kinds, w, nodes);
     std::vector<int> order;
     for (int s = 0; s < static_cast<int>(segments.size()); ++s)
-      if (!(segments[s].kinds & kTexture)) order.push_back(s);
+      if (!(segments[s].kinds & options.keptKinds)) order.push_back(s);
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b) { return segments[a].cost > segments[b].cost; });
     for (std::size_t i = 0; i < order.size(); ++i) {

@@ -20,6 +20,9 @@ struct SeamRemovalOptions {
   bool pruneDarts = true;        // a removal also takes away the seam chains it leaves dangling
   double timeLimitSeconds = 30;  // the removal stops here (every piece is still developable then)
   int threads = 2;               // piece checks run ahead on this many threads (same result for any count)
+  // Segments with any of these kinds are never removed: texture seams always;
+  // part boundaries too when the user wants the parts kept as pieces.
+  std::uint8_t keptKinds = kTexture;
 };
 
 struct PieceVerdict {
@@ -62,7 +65,8 @@ struct SeamRemovalStats {
 };
 
 /// Runs makePiecesDevelopable, then the greedy removal to a fixed point.
-/// Texture seams are never removed. `nodes`: vertices that always end
+/// Segments with kinds in options.keptKinds (texture seams) are never
+/// removed. `nodes`: vertices that always end
 /// segments (the extreme points). Deterministic.
 SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                                      const std::vector<int>& nodes, std::vector<std::uint8_t>& edgeKinds,

@@ -189,3 +189,29 @@ TEST(TexturePattern, MaterialBoundaryIsASeamAndNoPieceMixesMaterials) {
   for (const auto& seam : json["seams"]) texture |= seam["type"] == "texture";
   EXPECT_TRUE(texture);
 }
+
+// --keep-part-boundaries: the segmentation's part boundaries stay seams, so
+// the teddy's parts come out as pieces of their own (more pieces than when
+// the boundaries may go), and the pattern still passes.
+TEST(SegmentationPattern, KeptPartBoundariesStaySeams) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/bear.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const fs::path kept = fs::temp_directory_path() / "plushlab-parts-kept";
+  const fs::path free = fs::temp_directory_path() / "plushlab-parts-free";
+  ASSERT_EQ(runPattern(mesh, kept, "--segmentation --keep-part-boundaries"), 0) << readFile(kept.string() + ".log");
+  ASSERT_EQ(runPattern(mesh, free, "--segmentation"), 0) << readFile(free.string() + ".log");
+  const auto withParts = nlohmann::json::parse(readFile(kept / "pattern.json"));
+  const auto without = nlohmann::json::parse(readFile(free / "pattern.json"));
+  const auto r = plush::check::checkPattern(withParts, mesh);
+  for (const auto& v : r.violations) ADD_FAILURE() << v;
+  auto partSeamLength = [](const nlohmann::json& p) {
+    double length = 0;
+    for (const auto& seam : p["seams"])
+      if (seam["type"] == "segmentation") length += seam["length_3d"].get<double>();
+    return length;
+  };
+  EXPECT_GT(partSeamLength(withParts), partSeamLength(without));
+  EXPECT_GT(withParts["pieces"].size(), without["pieces"].size());
+  std::printf("[ figures  ] bear --segmentation: %zu pieces, part seams %.0f mm; with --keep-part-boundaries: %zu pieces, part seams %.0f mm\n",
+              without["pieces"].size(), partSeamLength(without), withParts["pieces"].size(), partSeamLength(withParts));
+}

@@ -76,6 +76,8 @@ struct ParameterOptions {
     cmd->add_option("--fabric-width", values.fabricWidthMm, "fabric width in mm for placing the pieces")
         ->default_val(d.fabricWidthMm)->check(CLI::Range(100.0, 10000.0));
     cmd->add_flag("--segmentation", values.segmentation, "add part boundaries (SDF segmentation) to the seam candidates");
+    cmd->add_flag("--keep-part-boundaries", values.keepPartBoundaries,
+                  "with --segmentation: part boundaries are never removed, so every part gets pieces of its own");
     cmd->add_flag("--no-structural-seams", noStructuralSeams,
                   "no shortest paths between extreme points as candidates (with --segmentation: part boundaries alone)");
     cmd->add_flag("--no-smooth-seams", noSmoothSeams,
@@ -107,6 +109,7 @@ struct ParameterOptions {
     if (given("--segmentation")) p.segmentation = values.segmentation;
     if (given("--no-smooth-seams")) p.smoothSeams = false;
     if (given("--no-structural-seams")) p.structuralSeams = false;
+    if (given("--keep-part-boundaries")) p.keepPartBoundaries = values.keepPartBoundaries;
     if (given("--segmentation-parts")) p.segmentationClusters = values.segmentationClusters;
     return p;
   }
