@@ -90,8 +90,11 @@ case "$cmd" in
       render --array ConformalFactor --extreme-points out/extreme_points.vtp -o out/conformal_factor.png
       render --array SeamCost --skeleton out/skeleton.vtp --opacity 0.6 -o out/seam_cost.png
       render --array MeanCurvature -o out/mean_curvature.png
-      xvfb-run -a -s "-screen 0 1280x1024x24" "$BUILD/ui/views/plushlab-render" out/pieces.vtp --array PieceId \
-        --skeleton out/seams.vtp --look -z --up y --width 900 --height 900 -o out/pieces.png
+      for view in "front -z" "back z" "side x"; do
+        read -r side axis <<< "$view"
+        xvfb-run -a -s "-screen 0 1280x1024x24" "$BUILD/ui/views/plushlab-render" out/pieces.vtp --array PieceId \
+          --skeleton out/seams.vtp --look "$axis" --up y --width 900 --height 900 -o "out/pieces_$side.png"
+      done
       xvfb-run -a -s "-screen 0 1600x1200x24" "$BUILD/ui/views/plushlab-render" out/pieces2d.vtp --array PieceId \
         --look -z --up y --width 1400 --height 1000 -o out/pieces2d.png
     fi
