@@ -3,6 +3,7 @@
 #include "MeshFileIO.h"
 #include "PatternExport.h"
 #include "pattern/PatternJson.h"
+#include "pattern/PatternSvg.h"
 #include "PolyDataConversion.h"
 #include "mesh/Errors.h"
 #include "vtkPlushConformalFactor.h"
@@ -195,7 +196,7 @@ void PlushPipeline::writePattern(const std::string& directory, const PatternResu
   writePolyDataFiles(directory,
                      {{"seams.vtp", seams}, {"seam_candidates.vtp", candidates}, {"pieces.vtp", pieces},
                       {"pieces2d.vtp", flat}},
-                     {{"pattern.json", patternToJson(pattern)}});
+                     {{"pattern.json", patternToJson(pattern)}, {"pattern.svg", patternToSvg(pattern)}});
 }
 
 void PlushPipeline::setProgressCallback(std::function<void(const std::string&)> callback) {

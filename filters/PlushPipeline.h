@@ -85,7 +85,7 @@ class PlushPipeline {
   /// or one of its parameters changed since the last call.
   PatternResult makePattern();
 
-  /// Writes pattern.json, seams.vtp, seam_candidates.vtp, pieces.vtp and
+  /// Writes pattern.json, pattern.svg, seams.vtp, seam_candidates.vtp, pieces.vtp and
   /// pieces2d.vtp into `directory`, all or none; `result` is this pipeline's
   /// last makePattern(). `timings`: keep the per-stage
   /// seconds in pattern.json (they make two runs differ byte for byte).

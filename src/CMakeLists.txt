@@ -49,6 +49,7 @@ add_library(plushcore STATIC
   pattern/AssemblePattern.cpp
   pattern/Layout.cpp
   pattern/PatternJson.cpp
+  pattern/PatternSvg.cpp
   pattern/MakePattern.cpp
 )
 target_include_directories(plushcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

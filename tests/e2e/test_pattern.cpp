@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <sys/wait.h>
@@ -214,4 +216,50 @@ TEST(SegmentationPattern, KeptPartBoundariesStaySeams) {
   EXPECT_GT(withParts["pieces"].size(), without["pieces"].size());
   std::printf("[ figures  ] bear --segmentation: %zu pieces, part seams %.0f mm; with --keep-part-boundaries: %zu pieces, part seams %.0f mm\n",
               without["pieces"].size(), partSeamLength(without), withParts["pieces"].size(), partSeamLength(withParts));
+}
+
+// pattern.svg is the pattern at 1:1: one polygon per piece whose area is
+// the piece's flat area in mm^2, and each seam's id on both of its sides.
+TEST(PatternSvg, PiecesAtFullSizeWithSeamLabels) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/triceratops.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const fs::path out = fs::temp_directory_path() / "plushlab-svg";
+  ASSERT_EQ(runPattern(mesh, out), 0) << readFile(out.string() + ".log");
+  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+  const std::string svg = readFile(out / "pattern.svg");
+  ASSERT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("<g id=\"sew\""), std::string::npos);
+  EXPECT_NE(svg.find("<g id=\"labels\""), std::string::npos);
+  std::map<std::string, double> polygonArea;
+  const std::regex polygon("<polygon id=\"([^\"]+)\" points=\"([^\"]*)\"");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), polygon); it != std::sregex_iterator(); ++it) {
+    std::vector<std::array<double, 2>> p;
+    std::istringstream points((*it)[2].str());
+    double px, py;
+    char comma;
+    while (points >> px >> comma >> py) p.push_back({px, py});
+    double area = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const auto& a = p[k];
+      const auto& b = p[(k + 1) % p.size()];
+      area += 0.5 * (a[0] * b[1] - a[1] * b[0]);
+    }
+    polygonArea[(*it)[1].str()] = std::abs(area);
+  }
+  ASSERT_EQ(polygonArea.size(), json["pieces"].size());
+  for (const auto& piece : json["pieces"]) {
+    std::vector<std::array<double, 2>> outline;
+    for (int v : piece["outline"]) outline.push_back({piece["vertices_2d"][v][0], piece["vertices_2d"][v][1]});
+    double area = 0;
+    for (std::size_t k = 0; k < outline.size(); ++k)
+      area += 0.5 * (outline[k][0] * outline[(k + 1) % outline.size()][1] -
+                     outline[k][1] * outline[(k + 1) % outline.size()][0]);
+    const std::string id = piece["id"];
+    ASSERT_TRUE(polygonArea.count(id)) << id;
+    EXPECT_NEAR(polygonArea[id], area, 1e-3 * area + 0.05) << id << ": the drawing is not 1:1";
+  }
+  std::size_t sides = 0, labels = 0;
+  for (const auto& seam : json["seams"]) sides += seam["sides"].size();
+  for (std::size_t at = svg.find("class=\"seam\""); at != std::string::npos; at = svg.find("class=\"seam\"", at + 1)) ++labels;
+  EXPECT_EQ(labels, sides);
 }

@@ -165,7 +165,7 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
   if (!quiet) {
     const plush::Pattern& p = result.pattern;
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cerr << "plushlab: wrote pattern.json, seams.vtp, seam_candidates.vtp, pieces.vtp, pieces2d.vtp to "
+    std::cerr << "plushlab: wrote pattern.json, pattern.svg, seams.vtp, seam_candidates.vtp, pieces.vtp, pieces2d.vtp to "
               << outDir << "\n";
     std::cerr << "  pieces " << p.pieces.size() << ", seams " << p.seams.size() << ", seam length "
               << std::fixed << std::setprecision(0) << p.seamLengthMm << " mm, largest area change "
