@@ -112,6 +112,7 @@ void PlushPipeline::applyParameters() {
   flatten_->SetH(p.h);
   flatten_->SetSizeMm(p.sizeMm);
   flatten_->SetFabricWidthMm(p.fabricWidthMm);
+  flatten_->SetAllowanceMm(p.allowanceMm);
 }
 
 #define PLUSH_SETTER(Name, field, Type)   \
@@ -178,7 +179,7 @@ PatternResult PlushPipeline::makePattern() {
   PatternResult result = combineStages(candidates_->GetStage(), removal_->GetStage(), flatten_->GetStage());
   result.pattern.parameters = {{"alpha", parameters_.alpha}, {"beta", parameters_.beta}, {"gamma", parameters_.gamma},
                                {"h", parameters_.h},         {"max_distortion", parameters_.maxDistortion},
-                               {"size_mm", parameters_.sizeMm}};
+                               {"size_mm", parameters_.sizeMm}, {"allowance_mm", parameters_.allowanceMm}};
   for (const auto& [stage, t] : stageSeconds()) result.pattern.seconds[stage] = t;
   return result;
 }

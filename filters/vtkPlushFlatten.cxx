@@ -22,6 +22,7 @@ void vtkPlushFlatten::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "H: " << this->H << "\n";
   os << indent << "SizeMm: " << this->SizeMm << "\n";
   os << indent << "FabricWidthMm: " << this->FabricWidthMm << "\n";
+  os << indent << "AllowanceMm: " << this->AllowanceMm << "\n";
   os << indent << "MeshName: " << this->MeshName << "\n";
   os << indent << "InputVertices: " << this->InputVertices << "\n";
 }
@@ -42,6 +43,7 @@ void vtkPlushFlatten::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   request.removal.maxAreaChange = this->H;
   request.layout.targetSizeMm = this->SizeMm;
   request.layout.fabricWidthMm = this->FabricWidthMm;
+  request.layout.allowanceMm = this->AllowanceMm;
   this->Stage = plush::flattenPieces(seams, request);
   const auto pieces = plush::piecesOnMesh(seams.mesh, this->Stage.facePiece);
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(pieces);

@@ -29,6 +29,9 @@ class vtkPlushFlatten : public vtkPlushAlgorithm {
   /// Largest extent of the sewn toy, mm. Default 300.
   vtkSetClampMacro(SizeMm, double, 10.0, 10000.0);
   vtkGetMacro(SizeMm, double);
+  /// Seam allowance around every piece, mm (0: none). Default 6.
+  vtkSetClampMacro(AllowanceMm, double, 0.0, 50.0);
+  vtkGetMacro(AllowanceMm, double);
   /// Fabric width for placing the pieces, mm. Default 1100.
   vtkSetClampMacro(FabricWidthMm, double, 100.0, 10000.0);
   vtkGetMacro(FabricWidthMm, double);
@@ -57,6 +60,7 @@ class vtkPlushFlatten : public vtkPlushAlgorithm {
   double H = 0.05;
   double SizeMm = 300.0;
   double FabricWidthMm = 1100.0;
+  double AllowanceMm = 6.0;
   std::string MeshName = "mesh";
   int InputVertices = 0;
   plush::FlattenStage Stage;

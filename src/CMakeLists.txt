@@ -50,9 +50,13 @@ add_library(plushcore STATIC
   pattern/Layout.cpp
   pattern/PatternJson.cpp
   pattern/PatternSvg.cpp
+  pattern/SeamAllowance.cpp
   pattern/MakePattern.cpp
 )
 target_include_directories(plushcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(plushcore PUBLIC Eigen3::Eigen plushcore_cgal Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+target_link_libraries(plushcore PUBLIC Eigen3::Eigen plushcore_cgal Threads::Threads
+                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::POLYCLIPPING)
 set_target_properties(plushcore plushcore_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)

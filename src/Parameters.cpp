@@ -32,6 +32,7 @@ void forEachParameter(Parameters& p, F&& f) {
   f("keep_part_boundaries", p.keepPartBoundaries);
   f("segmentation_smoothing", p.segmentationSmoothing);
   f("h", p.h);
+  f("allowance_mm", p.allowanceMm);
   f("size_mm", p.sizeMm);
   f("fabric_width_mm", p.fabricWidthMm);
 }
@@ -81,6 +82,7 @@ void validateParameters(const Parameters& p, const std::string& sourceName) {
   require(p.boneTolerance > 0 && p.boneTolerance < 1, "bone_tolerance must be in (0, 1)");
   require(p.boneSmoothing > 0 && p.boneSmoothing < 1, "bone_smoothing must be in (0, 1)");
   require(p.h > 0 && p.h < 1, "h must be in (0, 1)");
+  require(p.allowanceMm >= 0 && p.allowanceMm <= 50, "allowance_mm must be in [0, 50]");
   require(p.maxDistortion > 0 && p.maxDistortion < 1, "max_distortion must be in (0, 1)");
   require(p.segmentationClusters >= 1 && p.segmentationClusters <= 50, "segmentation_clusters must be in [1, 50]");
   require(p.segmentationSmoothing >= 0 && p.segmentationSmoothing <= 1, "segmentation_smoothing must be in [0, 1]");

@@ -33,6 +33,7 @@ struct Parameters {
   double maxDistortion = 0.10;          // largest mean local area distortion of a piece (area-weighted mean |a2D/a3D - 1|)
   bool smoothSeams = true;              // straighten the final seams on the surface, refine the mesh along them
   double sizeMm = 300.0;                // largest extent of the sewn toy
+  double allowanceMm = 6.0;             // seam allowance around every piece; 0: none
   double fabricWidthMm = 1100.0;
 };
 

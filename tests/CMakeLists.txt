@@ -30,6 +30,7 @@ add_executable(unit_tests
   unit/test_seams.cpp
   unit/test_pattern_check.cpp
   unit/test_segmentation.cpp
+  unit/test_allowance.cpp
   unit/test_straighten.cpp
 )
 target_link_libraries(unit_tests PRIVATE plushshapes plushpatterncheck plushcore GTest::gtest_main)

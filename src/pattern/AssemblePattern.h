@@ -16,7 +16,8 @@ namespace plush {
 struct PatternOptions {
   double targetSizeMm = 300.0;   // largest extent of the sewn toy
   double fabricWidthMm = 1100.0; // pieces are placed in rows this wide
-  double gapMm = 10.0;           // between placed pieces
+  double gapMm = 10.0;           // between placed pieces (their cut lines)
+  double allowanceMm = 6.0;      // seam allowance: cut line this far outside the sew line; 0: none
 };
 
 struct PatternInput {

@@ -8,7 +8,8 @@
 namespace plush {
 
 /// Sets every piece's placement: rotation 0, rows of at most `widthMm`
-/// (a wider piece gets a row of its own), `gapMm` between boxes, sheet 0.
+/// (a wider piece gets a row of its own), `gapMm` between the boxes of the
+/// cut lines (of the outlines when there is no allowance), sheet 0.
 void placeInRows(Pattern& pattern, double widthMm, double gapMm);
 
 }  // namespace plush

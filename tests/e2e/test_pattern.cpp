@@ -246,6 +246,7 @@ TEST(PatternSvg, PiecesAtFullSizeWithSeamLabels) {
     }
     polygonArea[(*it)[1].str()] = std::abs(area);
   }
+  // Sew polygons come second (after the cut group); ids repeat, the map keeps the last.
   ASSERT_EQ(polygonArea.size(), json["pieces"].size());
   for (const auto& piece : json["pieces"]) {
     std::vector<std::array<double, 2>> outline;
@@ -258,6 +259,9 @@ TEST(PatternSvg, PiecesAtFullSizeWithSeamLabels) {
     ASSERT_TRUE(polygonArea.count(id)) << id;
     EXPECT_NEAR(polygonArea[id], area, 1e-3 * area + 0.05) << id << ": the drawing is not 1:1";
   }
+  // The cut line (default allowance 6 mm) is drawn around every piece.
+  EXPECT_NE(svg.find("<g id=\"cut\""), std::string::npos);
+  for (const auto& piece : json["pieces"]) EXPECT_GT(piece["cut_outline"].size(), 2u) << piece["id"];
   std::size_t sides = 0, labels = 0;
   for (const auto& seam : json["seams"]) sides += seam["sides"].size();
   for (std::size_t at = svg.find("class=\"seam\""); at != std::string::npos; at = svg.find("class=\"seam\"", at + 1)) ++labels;

@@ -71,6 +71,8 @@ struct ParameterOptions {
     cmd->add_option("--max-distortion", values.maxDistortion,
                     "largest mean local area distortion of a piece (area-weighted mean |a2D/a3D - 1|)")
         ->default_val(d.maxDistortion)->check(CLI::Range(1e-3, 0.5));
+    cmd->add_option("--allowance", values.allowanceMm, "seam allowance in mm (0: none)")
+        ->default_val(d.allowanceMm)->check(CLI::Range(0.0, 50.0));
     cmd->add_option("--size", values.sizeMm, "largest extent of the sewn toy in mm")
         ->default_val(d.sizeMm)->check(CLI::Range(10.0, 10000.0));
     cmd->add_option("--fabric-width", values.fabricWidthMm, "fabric width in mm for placing the pieces")
@@ -105,6 +107,7 @@ struct ParameterOptions {
     if (given("--h")) p.h = values.h;
     if (given("--max-distortion")) p.maxDistortion = values.maxDistortion;
     if (given("--size")) p.sizeMm = values.sizeMm;
+    if (given("--allowance")) p.allowanceMm = values.allowanceMm;
     if (given("--fabric-width")) p.fabricWidthMm = values.fabricWidthMm;
     if (given("--segmentation")) p.segmentation = values.segmentation;
     if (given("--no-smooth-seams")) p.smoothSeams = false;

@@ -1,0 +1,35 @@
+#include "pattern/SeamAllowance.h"
+
+#include <clipper.hpp>
+
+#include <cmath>
+
+namespace plush {
+namespace {
+// Clipper works on integers: 1 unit = 1 micrometre.
+constexpr double kScale = 1000.0;
+}  // namespace
+
+std::vector<Eigen::Vector2d> offsetOutline(const std::vector<Eigen::Vector2d>& outline, double allowanceMm) {
+  ClipperLib::Path path;
+  for (const auto& p : outline)
+    path.push_back({static_cast<ClipperLib::cInt>(std::llround(p.x() * kScale)),
+                    static_cast<ClipperLib::cInt>(std::llround(p.y() * kScale))});
+  ClipperLib::ClipperOffset offset(2.0, 0.05 * kScale);
+  offset.AddPath(path, ClipperLib::jtRound, ClipperLib::etClosedPolygon);
+  ClipperLib::Paths result;
+  offset.Execute(result, allowanceMm * kScale);
+  // The outer boundary is the path of largest area (holes are negative).
+  const ClipperLib::Path* outer = nullptr;
+  double best = 0;
+  for (const auto& p : result) {
+    const double area = ClipperLib::Area(p);
+    if (area > best) best = area, outer = &p;
+  }
+  std::vector<Eigen::Vector2d> cut;
+  if (!outer) return cut;
+  for (const auto& q : *outer) cut.emplace_back(static_cast<double>(q.X) / kScale, static_cast<double>(q.Y) / kScale);
+  return cut;
+}
+
+}  // namespace plush
