@@ -95,4 +95,10 @@ std::vector<double> edgeLengths(const TriMesh& mesh, const MeshTopology& topo) {
   return lengths;
 }
 
+int edgeBetween(const MeshTopology& topo, int a, int b) {
+  for (int e : topo.vertexEdges[a])
+    if (topo.edges[e][0] == b || topo.edges[e][1] == b) return e;
+  return -1;
+}
+
 }  // namespace plush

@@ -27,6 +27,9 @@ MeshTopology buildTopology(const TriMesh& mesh);
 std::vector<int> ringNeighbourhood(const MeshTopology& topo, int v, int rings,
                                    std::vector<int>& scratchMark);
 
+/// The topology edge joining vertices a and b, or -1 when they are not neighbours.
+int edgeBetween(const MeshTopology& topo, int a, int b);
+
 /// 3D length of every topology edge.
 std::vector<double> edgeLengths(const TriMesh& mesh, const MeshTopology& topo);
 

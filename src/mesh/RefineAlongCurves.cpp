@@ -16,12 +16,6 @@ namespace {
 // Two crossings of one edge closer than this (in t) count as the same point.
 constexpr double kSamePoint = 1e-9;
 
-int edgeBetween(const MeshTopology& topo, int a, int b) {
-  for (int e : topo.vertexEdges[a])
-    if (topo.edges[e][0] == b || topo.edges[e][1] == b) return e;
-  return -1;
-}
-
 bool isClosed(const SurfaceCurve& c) {
   return c.points.size() >= 2 && c.points.front().isVertex() && c.points.front().vertex == c.points.back().vertex;
 }

@@ -19,12 +19,6 @@
 namespace plush {
 namespace {
 
-int edgeBetween(const MeshTopology& topo, int a, int b) {
-  for (int e : topo.vertexEdges[a])
-    if (topo.edges[e][0] == b || topo.edges[e][1] == b) return e;
-  return -1;
-}
-
 std::string seamType(std::uint8_t kinds, bool dart) {
   if (kinds & kTexture) return "texture";
   if (dart) return "dart";

@@ -33,12 +33,6 @@ std::vector<char> checkPieces(const TriMesh& mesh, const MeshTopology& topo, con
   return pass;
 }
 
-int edgeBetween(const MeshTopology& topo, int a, int b) {
-  for (int e : topo.vertexEdges[a])
-    if (topo.edges[e][0] == b || topo.edges[e][1] == b) return e;
-  return -1;
-}
-
 // The seams on one mesh: the mesh, its seam cost and the segments as paths.
 struct SeamState {
   TriMesh mesh;

@@ -24,13 +24,6 @@ using namespace plush;
 
 namespace {
 
-
-int edgeBetween(const MeshTopology& topo, int a, int b) {
-  for (int e : topo.vertexEdges[a])
-    if (topo.edges[e][0] == b || topo.edges[e][1] == b) return e;
-  return -1;
-}
-
 // A segment along a vertex path (all of one kind).
 SeamSegment segmentAlong(const TriMesh& m, const MeshTopology& topo, const std::vector<int>& path,
                          std::uint8_t kinds = kStructural) {
