@@ -6,6 +6,7 @@
 #include "flatten/OverlapCheck.h"
 #include "mesh/Errors.h"
 #include "seams/ShortestPaths.h"
+#include "util/ParallelFor.h"
 
 #include <Eigen/Geometry>
 
@@ -15,7 +16,6 @@
 #include <functional>
 #include <numeric>
 #include <set>
-#include <thread>
 #include <unordered_map>
 
 namespace plush {
@@ -328,14 +328,9 @@ class VerdictCache {
   /// Computes the queued verdicts, spread over the threads.
   void compute(int& checks) {
     std::vector<char> ok(pending_.size(), 0);
-    auto work = [&](std::size_t first) {
-      for (std::size_t i = first; i < pending_.size(); i += threads_)
-        ok[i] = checkPiece(mesh_, topo_, pending_[i].faces, pending_[i].kinds, maxAreaChange_, maxMeanDistortion_).ok;
-    };
-    std::vector<std::thread> helpers;
-    for (int t = 1; t < threads_ && t < static_cast<int>(pending_.size()); ++t) helpers.emplace_back(work, t);
-    work(0);
-    for (auto& h : helpers) h.join();
+    parallelFor(static_cast<int>(pending_.size()), threads_, [&](int i) {
+      ok[i] = checkPiece(mesh_, topo_, pending_[i].faces, pending_[i].kinds, maxAreaChange_, maxMeanDistortion_).ok;
+    });
     for (std::size_t i = 0; i < pending_.size(); ++i) verdicts_[pending_[i].key] = ok[i];
     checks += static_cast<int>(pending_.size());
     pending_.clear();

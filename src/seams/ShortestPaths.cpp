@@ -1,9 +1,10 @@
 #include "seams/ShortestPaths.h"
 
+#include "util/ParallelFor.h"
+
 #include <cstdint>
 #include <limits>
 #include <queue>
-#include <thread>
 
 namespace plush {
 namespace {
@@ -71,16 +72,10 @@ std::vector<std::vector<int>> allPairsShortestPaths(const MeshTopology& topo, co
                                                     const std::vector<int>& sources, int threads) {
   const int k = static_cast<int>(sources.size());
   std::vector<std::vector<std::vector<int>>> fromSource(k);
-  auto work = [&](int first) {
-    for (int i = first; i < k; i += threads) {
-      const Tree tree = dijkstra(topo, w, {sources[i]}, nullptr, nullptr);
-      for (int j = i + 1; j < k; ++j) fromSource[i].push_back(pathTo(topo, tree, sources[j]));
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& t : pool) t.join();
+  parallelFor(k, threads, [&](int i) {
+    const Tree tree = dijkstra(topo, w, {sources[i]}, nullptr, nullptr);
+    for (int j = i + 1; j < k; ++j) fromSource[i].push_back(pathTo(topo, tree, sources[j]));
+  });
   std::vector<std::vector<int>> paths;
   for (auto& list : fromSource)
     for (auto& p : list) paths.push_back(std::move(p));

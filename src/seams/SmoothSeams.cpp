@@ -5,9 +5,9 @@
 #include "seams/SeamGraph.h"
 #include "seams/SeamRemoval.h"
 #include "seams/SeamStraightening.h"
+#include "util/ParallelFor.h"
 
 #include <algorithm>
-#include <thread>
 
 namespace plush {
 namespace {
@@ -22,14 +22,9 @@ std::vector<char> checkPieces(const TriMesh& mesh, const MeshTopology& topo, con
                               const std::vector<std::uint8_t>& kinds, double maxAreaChange, double maxMeanDistortion,
                               int threads) {
   std::vector<char> pass(pieces.count(), 0);
-  auto work = [&](int first) {
-    for (int p = first; p < pieces.count(); p += threads)
-      pass[p] = checkPiece(mesh, topo, pieces.faces[p], kinds, maxAreaChange, maxMeanDistortion).ok;
-  };
-  std::vector<std::thread> helpers;
-  for (int t = 1; t < threads; ++t) helpers.emplace_back(work, t);
-  work(0);
-  for (auto& h : helpers) h.join();
+  parallelFor(pieces.count(), threads, [&](int p) {
+    pass[p] = checkPiece(mesh, topo, pieces.faces[p], kinds, maxAreaChange, maxMeanDistortion).ok;
+  });
   return pass;
 }
 
