@@ -5,6 +5,8 @@
 #include "mesh/MeshReader.h"
 #include "mesh/MeshTopology.h"
 #include "mesh/Prepare.h"
+#include "seams/Pieces.h"
+#include "seams/SeamCandidates.h"
 #include "seams/SegmentationParts.h"
 
 #include <Eigen/Geometry>
@@ -42,26 +44,11 @@ void expectValidParts(const TriMesh& mesh, const SegmentationParts& s) {
       seen[p] = 1;
     }
   EXPECT_EQ(next, s.parts);
-  // Connected: flood fill within each part from its first face reaches all its faces.
-  std::vector<int> reached(mesh.numTriangles(), 0), stack;
-  int components = 0;
-  for (int seed = 0; seed < mesh.numTriangles(); ++seed) {
-    if (reached[seed]) continue;
-    ++components;
-    reached[seed] = 1;
-    stack.push_back(seed);
-    while (!stack.empty()) {
-      const int f = stack.back();
-      stack.pop_back();
-      for (int e : topo.faceEdges[f])
-        for (int g : topo.edgeFaces[e])
-          if (!reached[g] && s.facePart[g] == s.facePart[f]) {
-            reached[g] = 1;
-            stack.push_back(g);
-          }
-    }
-  }
-  EXPECT_EQ(components, s.parts) << "some part is not edge-connected";
+  // Connected: cut along the part boundaries, the surface falls into as
+  // many face components as there are parts.
+  std::vector<std::uint8_t> boundary(topo.numEdges(), 0);
+  for (int e : boundaryEdgesBetween(topo, s.facePart)) boundary[e] = 1;
+  EXPECT_EQ(findPieces(topo, mesh.numTriangles(), boundary).count(), s.parts) << "some part is not edge-connected";
   for (double v : s.sdf) {
     EXPECT_GE(v, 0.0);
     EXPECT_LE(v, 1.0);
