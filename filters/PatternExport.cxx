@@ -15,24 +15,6 @@
 
 namespace plush {
 
-vtkSmartPointer<vtkPolyData> seamLines(vtkPolyData* mesh, const std::vector<std::uint8_t>& kinds) {
-  const MeshTopology topo = buildTopology(toTriMesh(mesh));
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->SetPoints(mesh->GetPoints());
-  vtkNew<vtkCellArray> lines;
-  vtkNew<vtkIntArray> type;
-  type->SetName("SeamType");
-  for (int e = 0; e < topo.numEdges(); ++e) {
-    if (!kinds[e]) continue;
-    const vtkIdType ids[2] = {topo.edges[e][0], topo.edges[e][1]};
-    lines->InsertNextCell(2, ids);
-    type->InsertNextValue(kinds[e]);
-  }
-  out->SetLines(lines);
-  out->GetCellData()->AddArray(type);
-  return out;
-}
-
 vtkSmartPointer<vtkPolyData> piecesOnMesh(const TriMesh& mesh, const std::vector<int>& facePiece) {
   vtkSmartPointer<vtkPolyData> out = toPolyData(mesh);
   vtkNew<vtkIntArray> piece;

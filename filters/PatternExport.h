@@ -1,5 +1,5 @@
-// The pattern's VTK views: final seams as lines, the 3D pieces, the flat
-// pieces as placed on the fabric.
+// The pattern's VTK views: the 3D pieces and the flat pieces as placed on
+// the fabric (seam lines: SeamMeshData.h).
 #pragma once
 
 #include "pattern/MakePattern.h"
@@ -9,10 +9,6 @@
 class vtkPolyData;
 
 namespace plush {
-
-/// Lines on `mesh` for every edge with kinds[e] != 0, cell data SeamType
-/// (SeamKind bits). Points are the mesh's.
-vtkSmartPointer<vtkPolyData> seamLines(vtkPolyData* mesh, const std::vector<std::uint8_t>& kinds);
 
 /// `mesh` (PatternResult::seamMesh) with cell data PieceId (index into pattern.pieces).
 vtkSmartPointer<vtkPolyData> piecesOnMesh(const TriMesh& mesh, const std::vector<int>& facePiece);

@@ -1,7 +1,6 @@
 #include "PlushPipeline.h"
 
 #include "MeshFileIO.h"
-#include "PatternExport.h"
 #include "pattern/PatternJson.h"
 #include "pattern/PatternSvg.h"
 #include "PolyDataConversion.h"
@@ -188,12 +187,13 @@ void PlushPipeline::writePattern(const std::string& directory, const PatternResu
   Pattern pattern = result.pattern;
   if (!timings) pattern.seconds.clear();
   // The seam stages' own outputs: pieces on the mesh refined along the
-  // smoothed seams, final seams (recuts included) and candidates (pulled
-  // taut) as lines with SeamType, SegmentId and SegmentCost.
+  // smoothed seams, the flat pieces as placed, final seams (recuts
+  // included) and candidates (pulled taut) as lines with SeamType,
+  // SegmentId and SegmentCost.
   vtkPolyData* pieces = flatten_->GetOutput(0);
+  vtkPolyData* flat = flatten_->GetOutput(1);
   vtkPolyData* seams = flatten_->GetOutput(2);
   vtkPolyData* candidates = candidates_->GetOutput(2);
-  const auto flat = placedPieces(pattern);  // from `result`: the same as flatten_'s output 1
   writePolyDataFiles(directory,
                      {{"seams.vtp", seams}, {"seam_candidates.vtp", candidates}, {"pieces.vtp", pieces},
                       {"pieces2d.vtp", flat}},

@@ -39,7 +39,7 @@ class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
   vtkSetClampMacro(Threads, int, 1, 64);
   vtkGetMacro(Threads, int);
 
-  /// The last successful execution: candidate kinds on the input's edges,
+  /// The last successful execution: the candidates on the refined mesh,
   /// zig-zag ratio, seconds per step.
   const plush::CandidateStage& GetStage() const { return this->Stage; }
 

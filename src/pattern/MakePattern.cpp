@@ -43,7 +43,7 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
   if (r.structuralSeams) candidates.extremePoints = r.extremePoints;
   candidates.facePart = facePart;
   candidates.threads = r.threads;
-  out.kindsOnInput = buildSeamCandidates(candidates).edgeKinds;
+  const std::vector<std::uint8_t> kinds = buildSeamCandidates(candidates).edgeKinds;
   out.seconds["seam_candidates"] = secondsSince(t);
 
   // Shortest paths zig-zag along the mesh edges. The candidates are pulled
@@ -51,8 +51,8 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
   // so the removal judges the pieces as they will be cut (a jagged outline
   // flattens more easily than a smooth one).
   t = Clock::now();
-  out.seams = r.smoothSeams ? smoothSeams(mesh, topo, out.kindsOnInput, r.w, r.extremePoints)
-                            : seamsOnEdges(mesh, topo, out.kindsOnInput, r.w, r.extremePoints);
+  out.seams = r.smoothSeams ? smoothSeams(mesh, topo, kinds, r.w, r.extremePoints)
+                            : seamsOnEdges(mesh, topo, kinds, r.w, r.extremePoints);
   out.zigZagRatio = out.seams.lengthTaut > 0 ? out.seams.lengthOnEdges / out.seams.lengthTaut : 1.0;
   out.seconds["seam_smoothing"] = secondsSince(t);
   return out;
@@ -134,12 +134,10 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
 PatternResult combineStages(const CandidateStage& candidates, const RemovalStage& removal, const FlattenStage& flat) {
   PatternResult result;
   result.pattern = flat.pattern;
-  result.candidateKinds = candidates.kindsOnInput;
   result.removal = removal.stats;
   result.recutRounds = flat.recutRounds;
   result.seamMesh = removal.seams.mesh;
   result.seamMeshKinds = flat.kinds;
-  result.seamMeshPiece = flat.facePiece;
   // Mean W along the final seams, weighted by length (lower: better placed).
   double weighted = 0, length = 0;
   const SmoothedSeamMesh& seams = removal.seams;

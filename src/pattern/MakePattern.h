@@ -36,13 +36,11 @@ struct PatternRequest {
 
 struct PatternResult {
   Pattern pattern;
-  std::vector<std::uint8_t> candidateKinds;  // per edge, before removal
   // The mesh the pattern was cut from: the input refined along the smoothed
-  // seams (or the input itself without smoothing), its seam edges (the
-  // final ones, recuts included) and the piece of each of its triangles.
+  // seams (or the input itself without smoothing), and its seam edges (the
+  // final ones, recuts included).
   TriMesh seamMesh;
   std::vector<std::uint8_t> seamMeshKinds;
-  std::vector<int> seamMeshPiece;
   SeamRemovalStats removal;
   int recutRounds = 0;                       // assemblies redone after cutting failing pieces
 };
@@ -50,8 +48,7 @@ struct PatternResult {
 /// Stage 1: the seam candidates (and part boundaries with segmentation),
 /// pulled taut with the mesh refined along them.
 struct CandidateStage {
-  std::vector<std::uint8_t> kindsOnInput;  // per edge of the request's mesh, before smoothing
-  SmoothedSeamMesh seams;                  // on the refined mesh
+  SmoothedSeamMesh seams;                  // on the mesh refined along them
   double zigZagRatio = 1.0;                // edge paths' length / pulled taut
   std::map<std::string, double> seconds;
 };
