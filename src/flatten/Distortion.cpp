@@ -1,7 +1,5 @@
 #include "flatten/Distortion.h"
 
-#include <Eigen/Geometry>
-
 #include <cmath>
 
 namespace plush {
@@ -11,9 +9,7 @@ FlatteningQuality measureFlattening(const TriMesh& mesh, const std::vector<Eigen
   q.triangleAreaRatio.resize(mesh.numTriangles());
   for (int f = 0; f < mesh.numTriangles(); ++f) {
     const auto& t = mesh.triangles[f];
-    const double a3 = 0.5 * (mesh.positions[t[1]] - mesh.positions[t[0]])
-                                .cross(mesh.positions[t[2]] - mesh.positions[t[0]])
-                                .norm();
+    const double a3 = triangleArea(mesh, f);
     const Eigen::Vector2d e1 = uv[t[1]] - uv[t[0]], e2 = uv[t[2]] - uv[t[0]];
     const double a2 = 0.5 * (e1.x() * e2.y() - e1.y() * e2.x());
     if (!(a2 > 0)) ++q.flippedTriangles;

@@ -1,5 +1,7 @@
 #include "mesh/TriMesh.h"
 
+#include <Eigen/Geometry>
+
 #include <numeric>
 
 namespace plush {
@@ -11,6 +13,12 @@ void ensureFaceArrays(TriMesh& mesh) {
     std::iota(mesh.sourceFace.begin(), mesh.sourceFace.end(), 0);
   }
   if (mesh.faceLabel.empty()) mesh.faceLabel.assign(n, 0);
+}
+
+double triangleArea(const TriMesh& mesh, int f) {
+  const auto& t = mesh.triangles[f];
+  const auto& p = mesh.positions;
+  return 0.5 * (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]).norm();
 }
 
 }  // namespace plush

@@ -30,4 +30,7 @@ struct TriMesh {
 /// Fills sourceFace with 0..n-1 and faceLabel with 0 where they are empty.
 void ensureFaceArrays(TriMesh& mesh);
 
+/// Area of triangle f.
+double triangleArea(const TriMesh& mesh, int f);
+
 }  // namespace plush

@@ -8,8 +8,6 @@
 #include "seams/ShortestPaths.h"
 #include "util/ParallelFor.h"
 
-#include <Eigen/Geometry>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -378,11 +376,7 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
                   SeamRemovalStats& stats) {
   std::vector<double> faceArea(mesh.numTriangles());
   double total = 0;
-  for (int f = 0; f < mesh.numTriangles(); ++f) {
-    const auto& t = mesh.triangles[f];
-    faceArea[f] = 0.5 * (mesh.positions[t[1]] - mesh.positions[t[0]]).cross(mesh.positions[t[2]] - mesh.positions[t[0]]).norm();
-    total += faceArea[f];
-  }
+  for (int f = 0; f < mesh.numTriangles(); ++f) total += faceArea[f] = triangleArea(mesh, f);
   std::vector<double> pieceArea(tracker.faces.size(), 0.0);
   for (std::size_t p = 0; p < tracker.faces.size(); ++p)
     for (int f : tracker.faces[p]) pieceArea[p] += faceArea[f];

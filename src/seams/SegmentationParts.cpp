@@ -3,7 +3,6 @@
 #include "mesh/SurfaceMeshConversion.h"
 
 #include <CGAL/mesh_segmentation.h>
-#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -62,11 +61,7 @@ int connectedParts(const SurfaceMesh& sm, const std::vector<int>& label, std::ve
 int mergeSmallParts(const TriMesh& mesh, const SurfaceMesh& sm, double minFraction, int parts,
                     std::vector<int>& part) {
   std::vector<double> area(parts, 0.0);
-  for (int f = 0; f < mesh.numTriangles(); ++f) {
-    const auto& t = mesh.triangles[f];
-    const auto& p = mesh.positions;
-    area[part[f]] += 0.5 * (p[t[1]] - p[t[0]]).cross(p[t[2]] - p[t[0]]).norm();
-  }
+  for (int f = 0; f < mesh.numTriangles(); ++f) area[part[f]] += triangleArea(mesh, f);
   const double minArea = minFraction * std::accumulate(area.begin(), area.end(), 0.0);
   // Shared boundary length per pair of adjacent parts; std::map keeps the
   // iteration order, hence the tie breaking, independent of insertion.

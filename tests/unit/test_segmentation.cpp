@@ -9,7 +9,6 @@
 #include "seams/SeamCandidates.h"
 #include "seams/SegmentationParts.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,11 +18,6 @@
 using namespace plush;
 
 namespace {
-
-double triangleArea(const TriMesh& m, int f) {
-  const auto& t = m.triangles[f];
-  return 0.5 * (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).norm();
-}
 
 // Every part id is in range, and each part is one edge-connected set of faces.
 void expectValidParts(const TriMesh& mesh, const SegmentationParts& s) {
