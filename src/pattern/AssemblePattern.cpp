@@ -28,7 +28,7 @@ std::string seamType(std::uint8_t kinds, bool dart) {
 
 }  // namespace
 
-Pattern assemblePattern(const PatternInput& in, const PatternOptions& options) {
+Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, PieceSet* piecesOut) {
   const TriMesh& mesh = *in.mesh;
   const MeshTopology& topo = *in.topo;
   Pattern pattern;
@@ -59,7 +59,7 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options) {
   }
 
   // Pieces cut open and their flat boundary directions.
-  const PieceSet pieces = findPieces(topo, mesh.numTriangles(), in.edgeKinds);
+  PieceSet pieces = findPieces(topo, mesh.numTriangles(), in.edgeKinds);
   std::vector<std::unique_ptr<Patch>> patches;
   std::vector<std::unique_ptr<FlatteningProblem>> problems;
   std::vector<ClosingPiece> closing;
@@ -201,6 +201,7 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options) {
       piece.cutOutline = offsetOutline(sew, options.allowanceMm);
     }
   placeInRows(pattern, options.fabricWidthMm, options.gapMm);
+  if (piecesOut) *piecesOut = std::move(pieces);
   return pattern;
 }
 

@@ -6,6 +6,7 @@
 #include "mesh/MeshTopology.h"
 #include "mesh/Normalize.h"
 #include "pattern/Pattern.h"
+#include "seams/Pieces.h"
 
 #include <cstdint>
 #include <string>
@@ -32,6 +33,9 @@ struct PatternInput {
 };
 
 /// Throws SolverFailure when a piece is not a disk or cannot be flattened.
-Pattern assemblePattern(const PatternInput& input, const PatternOptions& options = {});
+/// `pieces`, when given, receives the face components the pattern's pieces
+/// are made of (same order).
+Pattern assemblePattern(const PatternInput& input, const PatternOptions& options = {},
+                        PieceSet* pieces = nullptr);
 
 }  // namespace plush

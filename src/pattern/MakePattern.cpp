@@ -98,8 +98,8 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
   // removal accepted; a piece that comes out folded, self-touching or over h
   // gets a seam back (a cut through it) and the pattern is assembled again.
   for (int round = 0;; ++round) {
-    out.pattern = assemblePattern(assembly, r.layout);
-    PieceSet pieces = findPieces(seams.topo, seams.mesh.numTriangles(), assembly.edgeKinds);
+    PieceSet pieces;
+    out.pattern = assemblePattern(assembly, r.layout, &pieces);
     bool recut = false;
     for (std::size_t p = 0; p < out.pattern.pieces.size(); ++p) {
       const PatternPiece& piece = out.pattern.pieces[p];
