@@ -17,7 +17,7 @@ PACKAGES=(
   libvtk9-dev libvtk9-qt-dev qtbase5-dev libqt5svg5-dev
   libcgal-dev libeigen3-dev libsuitesparse-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  nlohmann-json3-dev libcli11-dev libpolyclipping-dev libnest2d-dev
+  nlohmann-json3-dev libcli11-dev libpolyclipping-dev libnest2d-dev libnlopt-cxx-dev libboost-dev
   xvfb xauth clang libclang-rt-dev poppler-utils
 )
 

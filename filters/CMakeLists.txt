@@ -11,6 +11,7 @@ add_library(plushfilters STATIC
   vtkPlushSeamCandidates.cxx
   vtkPlushSeamRemoval.cxx
   vtkPlushFlatten.cxx
+  vtkPlushLayout.cxx
   SeamMeshData.cxx
   PatternExport.cxx
   PlushPipeline.cxx

@@ -1,14 +1,19 @@
 #include "PlushPipeline.h"
 
 #include "MeshFileIO.h"
+#include "pattern/PatternDrawing.h"
+#include "pattern/PatternDxf.h"
 #include "pattern/PatternJson.h"
+#include "pattern/PatternPdf.h"
 #include "pattern/PatternSvg.h"
+#include "pattern/SewingOrder.h"
 #include "PolyDataConversion.h"
 #include "mesh/Errors.h"
 #include "vtkPlushConformalFactor.h"
 #include "vtkPlushCurvature.h"
 #include "vtkPlushEdgeWeights.h"
 #include "vtkPlushFlatten.h"
+#include "vtkPlushLayout.h"
 #include "vtkPlushSeamCandidates.h"
 #include "vtkPlushSeamRemoval.h"
 #include "vtkPlushPrepare.h"
@@ -47,6 +52,7 @@ PlushPipeline::PlushPipeline() {
   flatten_->SetInputConnection(0, removal_->GetOutputPort(0));
   flatten_->SetInputConnection(1, removal_->GetOutputPort(1));
   flatten_->SetInputConnection(2, conformal_->GetOutputPort(1));
+  layout_->SetInputConnection(0, flatten_->GetOutputPort(1));
   applyParameters();
   for (vtkPlushAlgorithm* stage : stages()) {
     vtkNew<vtkCallbackCommand> onStart;
@@ -109,9 +115,20 @@ void PlushPipeline::applyParameters() {
   removal_->SetKeepPartBoundaries(p.keepPartBoundaries);
   removal_->SetSmoothSeams(p.smoothSeams);
   flatten_->SetH(p.h);
-  flatten_->SetSizeMm(p.sizeMm);
-  flatten_->SetFabricWidthMm(p.fabricWidthMm);
-  flatten_->SetAllowanceMm(p.allowanceMm);
+  layout_->SetSizeMm(p.sizeMm);
+  layout_->SetHeightMm(p.heightMm);
+  const std::array<double, 3> up = axisDirection(p.upAxis, "parameter up_axis");
+  std::array<double, 3> grain = {-up[0], -up[1], -up[2]};
+  if (p.grainAxis != "down") grain = axisDirection(p.grainAxis, "parameter grain_axis");
+  layout_->SetUp(up[0], up[1], up[2]);
+  layout_->SetGrainAxis(grain[0], grain[1], grain[2]);
+  layout_->SetAllowanceMm(p.allowanceMm);
+  layout_->SetNotchSpacingMm(p.notchSpacingMm);
+  layout_->SetFabricWidthMm(p.fabricWidthMm);
+  layout_->SetFreeRotation(p.rotations == "free");
+  PdfOptions paper;
+  paper.paper = p.paper;
+  layout_->SetPageWidthMm(printableWidthMm(paper));
 }
 
 #define PLUSH_SETTER(Name, field, Type)   \
@@ -169,35 +186,48 @@ PatternResult PlushPipeline::makePattern() {
   flatten_->SetInputVertices(checkReport().vertices);
   if (progress_) progress_("seams");
   flatten_->Update();
-  for (vtkPlushAlgorithm* stage : std::initializer_list<vtkPlushAlgorithm*>{candidates_, removal_, flatten_}) {
+  if (progress_) progress_("layout");
+  layout_->Update();
+  for (vtkPlushAlgorithm* stage : std::initializer_list<vtkPlushAlgorithm*>{candidates_, removal_, flatten_, layout_}) {
     if (stage->GetErrorKind() == vtkPlushAlgorithm::InvalidInputError) throw InvalidInput(stage->GetErrorMessage());
     if (stage->GetErrorKind() != vtkPlushAlgorithm::NoError) throw SolverFailure(stage->GetErrorMessage());
   }
   if (flatten_->GetStage().pattern.pieces.empty())
     throw SolverFailure("makePattern: the pattern stages produced nothing (an earlier stage gave them an empty mesh)");
-  PatternResult result = combineStages(candidates_->GetStage(), removal_->GetStage(), flatten_->GetStage());
+  FlattenStage laidOut = flatten_->GetStage();
+  laidOut.pattern = layout_->GetPattern();
+  laidOut.seconds["layout"] = layout_->GetLastExecutionSeconds();
+  PatternResult result = combineStages(candidates_->GetStage(), removal_->GetStage(), laidOut);
   result.pattern.parameters = {{"alpha", parameters_.alpha}, {"beta", parameters_.beta}, {"gamma", parameters_.gamma},
                                {"h", parameters_.h},         {"max_distortion", parameters_.maxDistortion},
-                               {"size_mm", parameters_.sizeMm}, {"allowance_mm", parameters_.allowanceMm}};
+                               {"size_mm", parameters_.sizeMm}, {"height_mm", parameters_.heightMm},
+                               {"allowance_mm", parameters_.allowanceMm}, {"notch_spacing_mm", parameters_.notchSpacingMm},
+                               {"fabric_width_mm", parameters_.fabricWidthMm}};
   for (const auto& [stage, t] : stageSeconds()) result.pattern.seconds[stage] = t;
   return result;
 }
 
 void PlushPipeline::writePattern(const std::string& directory, const PatternResult& result, bool timings) {
   Pattern pattern = result.pattern;
+  PdfOptions paper;
+  paper.paper = parameters_.paper;
   if (!timings) pattern.seconds.clear();
   // The seam stages' own outputs: pieces on the mesh refined along the
   // smoothed seams, the flat pieces as placed, final seams (recuts
   // included) and candidates (pulled taut) as lines with SeamType,
   // SegmentId and SegmentCost.
   vtkPolyData* pieces = flatten_->GetOutput(0);
-  vtkPolyData* flat = flatten_->GetOutput(1);
+  vtkPolyData* flat = layout_->GetOutput(0);
+  vtkPolyData* lines = layout_->GetOutput(1);
   vtkPolyData* seams = flatten_->GetOutput(2);
   vtkPolyData* candidates = candidates_->GetOutput(2);
   writePolyDataFiles(directory,
                      {{"seams.vtp", seams}, {"seam_candidates.vtp", candidates}, {"pieces.vtp", pieces},
-                      {"pieces2d.vtp", flat}},
-                     {{"pattern.json", patternToJson(pattern)}, {"pattern.svg", patternToSvg(pattern)}});
+                      {"pieces2d.vtp", flat}, {"pattern_lines.vtp", lines}},
+                     {{"pattern.json", patternToJson(pattern)},
+                      {"pattern.svg", patternToSvg(pattern)},
+                      {"pattern.dxf", drawingToDxf(fabricDrawing(pattern))},
+                      {"pattern.pdf", drawingToPdf(printDrawing(pattern), sewingSheet(pattern), paper, &pdfLayout_)}});
 }
 
 void PlushPipeline::setProgressCallback(std::function<void(const std::string&)> callback) {

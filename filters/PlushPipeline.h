@@ -13,6 +13,7 @@
 #include "Parameters.h"
 #include "mesh/MeshCheck.h"
 #include "pattern/MakePattern.h"
+#include "pattern/PatternPdf.h"
 
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
@@ -32,6 +33,7 @@ class vtkPlushEdgeWeights;
 class vtkPlushSeamCandidates;
 class vtkPlushSeamRemoval;
 class vtkPlushFlatten;
+class vtkPlushLayout;
 
 namespace plush {
 
@@ -94,6 +96,9 @@ class PlushPipeline {
   /// Seconds of each stage's last execution, in pipeline order ("read" first).
   std::vector<std::pair<std::string, double>> stageSeconds() const;
 
+  /// The tiles and pages of the last pattern.pdf written.
+  const PdfLayout& pdfLayout() const { return pdfLayout_; }
+
   /// The filters, for views and tests (execution counts).
   vtkPlushPrepare* prepareFilter() { return prepare_; }
   vtkPlushCurvature* curvatureFilter() { return curvature_; }
@@ -103,6 +108,7 @@ class PlushPipeline {
   vtkPlushSeamCandidates* seamCandidatesFilter() { return candidates_; }
   vtkPlushSeamRemoval* seamRemovalFilter() { return removal_; }
   vtkPlushFlatten* flattenFilter() { return flatten_; }
+  vtkPlushLayout* layoutFilter() { return layout_; }
 
  private:
   std::vector<vtkPlushAlgorithm*> stages();
@@ -112,6 +118,7 @@ class PlushPipeline {
   Parameters parameters_;
   std::string inputName_ = "mesh";
   double readSeconds_ = 0.0;
+  PdfLayout pdfLayout_;
   vtkSmartPointer<vtkPolyData> input_;
   vtkNew<vtkPlushPrepare> prepare_;
   vtkNew<vtkPlushCurvature> curvature_;
@@ -121,6 +128,7 @@ class PlushPipeline {
   vtkNew<vtkPlushSeamCandidates> candidates_;
   vtkNew<vtkPlushSeamRemoval> removal_;
   vtkNew<vtkPlushFlatten> flatten_;
+  vtkNew<vtkPlushLayout> layout_;
 };
 
 }  // namespace plush

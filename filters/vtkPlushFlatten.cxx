@@ -20,9 +20,6 @@ vtkPlushFlatten::vtkPlushFlatten() {
 void vtkPlushFlatten::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "H: " << this->H << "\n";
-  os << indent << "SizeMm: " << this->SizeMm << "\n";
-  os << indent << "FabricWidthMm: " << this->FabricWidthMm << "\n";
-  os << indent << "AllowanceMm: " << this->AllowanceMm << "\n";
   os << indent << "MeshName: " << this->MeshName << "\n";
   os << indent << "InputVertices: " << this->InputVertices << "\n";
 }
@@ -41,9 +38,6 @@ void vtkPlushFlatten::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   request.inputVertices = this->InputVertices;
   for (int f : seams.mesh.sourceFace) request.inputFaces = std::max(request.inputFaces, f + 1);
   request.removal.maxAreaChange = this->H;
-  request.layout.targetSizeMm = this->SizeMm;
-  request.layout.fabricWidthMm = this->FabricWidthMm;
-  request.layout.allowanceMm = this->AllowanceMm;
   this->Stage = plush::flattenPieces(seams, request);
   const auto pieces = plush::piecesOnMesh(seams.mesh, this->Stage.facePiece);
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(pieces);

@@ -1,13 +1,13 @@
 // vtkPlushFlatten: every piece flattened with length-preserving BFF, closed
-// jointly across seams, scaled to size and laid out; a piece that fails
-// after the joint closing is cut again (core: pattern/MakePattern.h
-// flattenPieces).
+// jointly across seams, at a largest extent of 300 mm (vtkPlushLayout
+// scales and lays them out); a piece that fails
+// after the joint closing is cut again (core: pattern/MakePattern.h flattenPieces).
 //
 // Input ports 0 and 1: a mesh with its final seams and its edges
 // (vtkPlushSeamRemoval's ports 0 and 1; port 0 carries NormalizeCenter /
 // NormalizeScale to go back to input units). Input port 2: the extreme points.
 // Output port 0: the mesh with cell data PieceId. Output port 1: the flat
-// pieces as placed, in mm (PieceId, AreaDistortion). Output port 2: the final
+// pieces, each in its own coordinates, mm (PieceId, AreaDistortion). Output port 2: the final
 // seams as lines (recuts included). GetStage() holds the pattern document.
 #pragma once
 
@@ -26,15 +26,6 @@ class vtkPlushFlatten : public vtkPlushAlgorithm {
   /// A piece whose area changes more than this after the joint closing is cut again. Default 0.05.
   vtkSetClampMacro(H, double, 1e-3, 0.5);
   vtkGetMacro(H, double);
-  /// Largest extent of the sewn toy, mm. Default 300.
-  vtkSetClampMacro(SizeMm, double, 10.0, 10000.0);
-  vtkGetMacro(SizeMm, double);
-  /// Seam allowance around every piece, mm (0: none). Default 6.
-  vtkSetClampMacro(AllowanceMm, double, 0.0, 50.0);
-  vtkGetMacro(AllowanceMm, double);
-  /// Fabric width for placing the pieces, mm. Default 1100.
-  vtkSetClampMacro(FabricWidthMm, double, 100.0, 10000.0);
-  vtkGetMacro(FabricWidthMm, double);
   /// What pattern.json calls the input, and its vertex count.
   /// (VTK's string macro would mark the filter modified on every call.)
   void SetMeshName(const std::string& name) {
@@ -58,9 +49,6 @@ class vtkPlushFlatten : public vtkPlushAlgorithm {
 
  private:
   double H = 0.05;
-  double SizeMm = 300.0;
-  double FabricWidthMm = 1100.0;
-  double AllowanceMm = 6.0;
   std::string MeshName = "mesh";
   int InputVertices = 0;
   plush::FlattenStage Stage;

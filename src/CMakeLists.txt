@@ -51,12 +51,25 @@ add_library(plushcore STATIC
   pattern/PatternJson.cpp
   pattern/PatternSvg.cpp
   pattern/SeamAllowance.cpp
+  pattern/MergeSeams.cpp
+  pattern/Notches.cpp
+  pattern/MirrorPairs.cpp
+  pattern/GrainLine.cpp
+  pattern/PieceShape.cpp
+  pattern/Nesting.cpp
+  pattern/SewingOrder.cpp
+  pattern/PatternDrawing.cpp
+  pattern/PatternPdf.cpp
+  pattern/PatternDxf.cpp
   pattern/MakePattern.cpp
 )
 target_include_directories(plushcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+# libnest2d (header-only) uses NLopt for its placement search and Boost.Geometry.
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
+find_package(Boost REQUIRED)
 target_link_libraries(plushcore PUBLIC Eigen3::Eigen plushcore_cgal Threads::Threads
-                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::POLYCLIPPING)
+                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::POLYCLIPPING PkgConfig::NLOPT Boost::boost)
 set_target_properties(plushcore plushcore_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)

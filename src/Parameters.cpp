@@ -35,6 +35,12 @@ void forEachParameter(Parameters& p, F&& f) {
   f("allowance_mm", p.allowanceMm);
   f("size_mm", p.sizeMm);
   f("fabric_width_mm", p.fabricWidthMm);
+  f("height_mm", p.heightMm);
+  f("up_axis", p.upAxis);
+  f("grain_axis", p.grainAxis);
+  f("notch_spacing_mm", p.notchSpacingMm);
+  f("rotations", p.rotations);
+  f("paper", p.paper);
 }
 
 }  // namespace
@@ -57,7 +63,8 @@ Parameters parametersFromJson(const std::string& text, const std::string& source
     if (!j.contains(key)) return;
     using T = std::decay_t<decltype(value)>;
     const json& v = j[key];
-    const bool ok = std::is_same_v<T, bool> ? v.is_boolean()
+    const bool ok = std::is_same_v<T, std::string> ? v.is_string()
+                    : std::is_same_v<T, bool> ? v.is_boolean()
                     : std::is_integral_v<T> ? v.is_number_integer()
                                             : v.is_number();
     if (!ok) throw InvalidInput(sourceName + ": parameter \"" + key + "\" has the wrong type");
@@ -88,6 +95,24 @@ void validateParameters(const Parameters& p, const std::string& sourceName) {
   require(p.segmentationSmoothing >= 0 && p.segmentationSmoothing <= 1, "segmentation_smoothing must be in [0, 1]");
   require(p.sizeMm >= 10 && p.sizeMm <= 10000, "size_mm must be in [10, 10000]");
   require(p.fabricWidthMm >= 100 && p.fabricWidthMm <= 10000, "fabric_width_mm must be in [100, 10000]");
+  require(p.heightMm == 0 || (p.heightMm >= 10 && p.heightMm <= 10000), "height_mm must be 0 or in [10, 10000]");
+  require(p.notchSpacingMm >= 0 && p.notchSpacingMm <= 1000, "notch_spacing_mm must be in [0, 1000]");
+  require(p.rotations == "90" || p.rotations == "free", "rotations must be \"90\" or \"free\"");
+  require(p.paper == "A4" || p.paper == "letter", "paper must be \"A4\" or \"letter\"");
+  axisDirection(p.upAxis, sourceName + ": parameter up_axis");
+  if (p.grainAxis != "down") axisDirection(p.grainAxis, sourceName + ": parameter grain_axis");
+}
+
+std::array<double, 3> axisDirection(const std::string& name, const std::string& what) {
+  std::string axis = name;
+  double sign = 1.0;
+  if (!axis.empty() && (axis[0] == '+' || axis[0] == '-')) sign = axis[0] == '-' ? -1.0 : 1.0, axis.erase(0, 1);
+  std::array<double, 3> out{0.0, 0.0, 0.0};
+  if (axis == "x" || axis == "y" || axis == "z") {
+    out[axis[0] - 'x'] = sign;
+    return out;
+  }
+  throw InvalidInput(what + " must be one of +x, -x, +y, -y, +z, -z (got \"" + name + "\")");
 }
 
 }  // namespace plush

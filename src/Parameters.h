@@ -3,6 +3,7 @@
 // all start from `Parameters{}`.
 #pragma once
 
+#include <array>
 #include <string>
 
 namespace plush {
@@ -33,12 +34,21 @@ struct Parameters {
   double maxDistortion = 0.10;          // largest mean local area distortion of a piece (area-weighted mean |a2D/a3D - 1|)
   bool smoothSeams = true;              // straighten the final seams on the surface, refine the mesh along them
   double sizeMm = 300.0;                // largest extent of the sewn toy
+  double heightMm = 0.0;                // > 0: the sewn toy's height along up_axis instead of size_mm
+  std::string upAxis = "+y";            // the model's up: +x, -x, +y, -y, +z, -z
+  std::string grainAxis = "down";       // grain arrows follow this model direction: down (-up) or an axis
+  double notchSpacingMm = 40.0;         // arc length between notches
+  std::string rotations = "90";         // nesting rotations: "90" (steps of 90 degrees) or "free" (15)
+  std::string paper = "A4";             // pattern.pdf pages: A4 or letter
   double allowanceMm = 6.0;             // seam allowance around every piece; 0: none
   double fabricWidthMm = 1100.0;
 };
 
 /// Parameters as a JSON object text (keys as in params.json: "alpha", "fill_holes", ...).
 std::string parametersToJson(const Parameters& p);
+
+/// "+x", "-y", "z" (= "+z") ... as a unit vector; throws InvalidInput naming `what` otherwise.
+std::array<double, 3> axisDirection(const std::string& name, const std::string& what);
 
 /// Reads a params.json text over `base`: keys present replace values, unknown
 /// keys or values out of range throw InvalidInput naming `sourceName` and the key.

@@ -10,7 +10,7 @@ target_include_directories(plushshapes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/suppor
 target_link_libraries(plushshapes PUBLIC plushcore)
 
 # The independent pattern.json checker (reads only the JSON and the input mesh).
-add_library(plushpatterncheck STATIC support/PatternCheck.cpp support/PatternTopology.cpp
+add_library(plushpatterncheck STATIC support/PatternCheck.cpp support/PatternTopology.cpp support/PatternSheets.cpp
   support/PatternSeams.cpp support/PatternGeometry.cpp)
 target_include_directories(plushpatterncheck PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(plushpatterncheck PUBLIC plushcore nlohmann_json::nlohmann_json)
@@ -32,6 +32,7 @@ add_executable(unit_tests
   unit/test_segmentation.cpp
   unit/test_allowance.cpp
   unit/test_straighten.cpp
+  unit/test_pattern_writers.cpp
 )
 target_link_libraries(unit_tests PRIVATE plushshapes plushpatterncheck plushcore GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE

@@ -5,8 +5,6 @@
 #include "flatten/OverlapCheck.h"
 #include "mesh/Errors.h"
 #include "pattern/JointClosing.h"
-#include "pattern/Layout.h"
-#include "pattern/SeamAllowance.h"
 #include "seams/Pieces.h"
 #include "seams/SeamGraph.h"
 
@@ -194,13 +192,6 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
     seam.sides = std::move(sides);
     pattern.seams.push_back(std::move(seam));
   }
-  if (options.allowanceMm > 0)
-    for (auto& piece : pattern.pieces) {
-      std::vector<Eigen::Vector2d> sew;
-      for (int v : piece.outline) sew.push_back(piece.vertices2d[v]);
-      piece.cutOutline = offsetOutline(sew, options.allowanceMm);
-    }
-  placeInRows(pattern, options.fabricWidthMm, options.gapMm);
   if (piecesOut) *piecesOut = std::move(pieces);
   return pattern;
 }

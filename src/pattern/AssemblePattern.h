@@ -1,6 +1,6 @@
 // From the final seams to the pattern: pieces cut open, flattened with one
 // shared length per seam edge, seam sides found along the outlines, scaled
-// to millimetres and placed side by side.
+// to millimetres (Layout makes them into sheets).
 #pragma once
 
 #include "mesh/MeshTopology.h"
@@ -16,9 +16,6 @@ namespace plush {
 
 struct PatternOptions {
   double targetSizeMm = 300.0;   // largest extent of the sewn toy
-  double fabricWidthMm = 1100.0; // pieces are placed in rows this wide
-  double gapMm = 10.0;           // between placed pieces (their cut lines)
-  double allowanceMm = 6.0;      // seam allowance: cut line this far outside the sew line; 0: none
 };
 
 struct PatternInput {

@@ -1,26 +1,130 @@
 #include "pattern/Layout.h"
 
+#include "mesh/Errors.h"
+#include "pattern/GrainLine.h"
+#include "pattern/MergeSeams.h"
+#include "pattern/MirrorPairs.h"
+#include "pattern/Nesting.h"
+#include "pattern/Notches.h"
+#include "pattern/PieceShape.h"
+#include "pattern/SeamAllowance.h"
+#include "pattern/SewingOrder.h"
+
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace plush {
 
-void placeInRows(Pattern& pattern, double widthMm, double gapMm) {
-  double x = 0.0, y = 0.0, rowHeight = 0.0;
+void scalePattern(Pattern& pattern, double factor) {
+  pattern.mmPerUnit *= factor;
+  pattern.seamLengthMm *= factor;
   for (auto& piece : pattern.pieces) {
-    // The cut line is what must not overlap on the fabric.
-    const auto& extent = piece.cutOutline.empty() ? piece.vertices2d : piece.cutOutline;
-    Eigen::Vector2d lo = extent.front(), hi = lo;
-    for (const auto& p : extent) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
-    const Eigen::Vector2d size = hi - lo;
-    if (x > 0.0 && x + size.x() > widthMm) {
-      x = 0.0;
-      y += rowHeight + gapMm;
-      rowHeight = 0.0;
-    }
-    piece.placement = {0, x - lo.x(), y - lo.y(), 0.0};
-    x += size.x() + gapMm;
-    rowHeight = std::max(rowHeight, size.y());
+    for (auto& p : piece.vertices2d) p *= factor;
+    for (auto& p : piece.vertices3d) p *= factor;
+    for (auto& p : piece.cutOutline) p *= factor;
   }
+  for (auto& seam : pattern.seams) {
+    seam.length3d *= factor;
+    for (auto& side : seam.sides) side.length2d *= factor;
+  }
+}
+
+namespace {
+
+double extentAlong(const Pattern& pattern, const Eigen::Vector3d& axis) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& piece : pattern.pieces)
+    for (const auto& p : piece.vertices3d) lo = std::min(lo, p.dot(axis)), hi = std::max(hi, p.dot(axis));
+  return hi > lo ? hi - lo : 0.0;
+}
+
+const std::vector<Eigen::Vector2d>& cutOrSew(const PatternPiece& piece, std::vector<Eigen::Vector2d>& sew) {
+  if (!piece.cutOutline.empty()) return piece.cutOutline;
+  sew = outlinePoints(piece);
+  return sew;
+}
+
+}  // namespace
+
+void layoutPattern(Pattern& pattern, const LayoutOptions& options) {
+  // Size: the largest extent of the model (its bounding box is axis-aligned
+  // in input coordinates), or its height along up.
+  double extent = 0.0;
+  if (options.heightMm > 0) {
+    extent = extentAlong(pattern, options.up.normalized());
+  } else {
+    for (int axis = 0; axis < 3; ++axis) extent = std::max(extent, extentAlong(pattern, Eigen::Vector3d::Unit(axis)));
+  }
+  if (extent > 0) scalePattern(pattern, (options.heightMm > 0 ? options.heightMm : options.sizeMm) / extent);
+
+  pattern.layout.heightMm = extentAlong(pattern, options.up.normalized());
+  pattern.layout.sizeMm = 0.0;
+  for (int axis = 0; axis < 3; ++axis)
+    pattern.layout.sizeMm = std::max(pattern.layout.sizeMm, extentAlong(pattern, Eigen::Vector3d::Unit(axis)));
+  pattern.layout.allowanceMm = options.allowanceMm;
+  pattern.layout.notchSpacingMm = options.notchSpacingMm;
+  pattern.layout.grainAxis = options.grainAxis.normalized();
+  for (auto& piece : pattern.pieces) {
+    const std::vector<Eigen::Vector2d> sew = outlinePoints(piece);
+    piece.areaMm2 = polygonArea(sew);
+    piece.labelAt = deepestPoint(piece);
+    piece.grain = grainDirection(piece, options.grainAxis);
+    piece.cutOutline = options.allowanceMm > 0 ? offsetOutline(sew, options.allowanceMm) : std::vector<Eigen::Vector2d>{};
+    piece.mirrorOf.clear();
+  }
+  mergeConsecutiveSeams(pattern);
+  placeNotches(pattern, options.notchSpacingMm);
+  findMirrorPairs(pattern, options.mirrorToleranceMm);
+  planSewing(pattern, options.up.normalized());
+
+  // The fabric: every piece, a mirror pair twice.
+  NestOptions nest;
+  nest.widthMm = options.fabricWidthMm;
+  nest.gapMm = options.gapMm;
+  nest.freeRotation = options.freeRotation;
+  std::vector<std::vector<Eigen::Vector2d>> shapes;
+  std::vector<Eigen::Vector2d> scratch;
+  for (const auto& piece : pattern.pieces) shapes.push_back(cutOrSew(piece, scratch));
+  NestResult fabric;
+  try {
+    fabric = nestShapes(shapes, nest);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(std::string(e.what()) + " (choose a wider --fabric-width or a smaller --size)");
+  }
+  for (std::size_t i = 0; i < pattern.pieces.size(); ++i) {
+    const NestPlacement& p = fabric.placements[i];
+    pattern.pieces[i].placement = {0, p.x, p.y, p.rotationDeg};
+  }
+  pattern.layout.fabricWidthMm = options.fabricWidthMm;
+  pattern.layout.fabricLengthMm = fabric.lengthMm;
+  pattern.layout.fabricUse = fabric.use;
+  pattern.layout.rotations = options.freeRotation ? "free" : "90";
+
+  // The paper: one of each mirror pair, on a canvas a whole number of pages
+  // wide, about as wide as tall so few pages print empty.
+  std::vector<int> printed;
+  double area = 0.0, widest = 0.0;
+  shapes.clear();
+  for (std::size_t i = 0; i < pattern.pieces.size(); ++i) {
+    if (!pattern.pieces[i].mirrorOf.empty()) continue;
+    printed.push_back(static_cast<int>(i));
+    shapes.push_back(cutOrSew(pattern.pieces[i], scratch));
+    area += std::abs(polygonArea(shapes.back()));
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo, ylo = lo, yhi = -lo;
+    for (const auto& q : shapes.back()) lo = std::min(lo, q.x()), hi = std::max(hi, q.x()), ylo = std::min(ylo, q.y()), yhi = std::max(yhi, q.y());
+    widest = std::max(widest, std::min(hi - lo, yhi - ylo));
+  }
+  const double pages = std::max(std::ceil((widest + options.gapMm) / options.pageWidthMm),
+                                std::round(std::sqrt(1.6 * area) / options.pageWidthMm));
+  nest.widthMm = std::max(1.0, pages) * options.pageWidthMm;
+  const NestResult paper = nestShapes(shapes, nest);
+  for (std::size_t k = 0; k < printed.size(); ++k) {
+    const NestPlacement& p = paper.placements[k];
+    pattern.pieces[printed[k]].printPlacement = {0, p.x, p.y, p.rotationDeg};
+  }
+  pattern.layout.printWidthMm = nest.widthMm;
+  pattern.layout.printHeightMm = paper.lengthMm;
 }
 
 }  // namespace plush

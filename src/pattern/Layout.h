@@ -1,15 +1,33 @@
-// Placing pieces on the fabric without overlap. For now rows ("shelves") of
-// bounding boxes; nesting (libnest2d) and printer tiling come with the
-// pattern-sheet issue.
+// Layout: the flat pieces made into a pattern a person sews (DESIGN.md
+// section 4, "Layout"): scaled to the toy's size, seam allowance, notches,
+// grain lines, label points, mirror pairs, the sewing order, and nesting on
+// the fabric and on the paper canvas.
 #pragma once
 
 #include "pattern/Pattern.h"
 
 namespace plush {
 
-/// Sets every piece's placement: rotation 0, rows of at most `widthMm`
-/// (a wider piece gets a row of its own), `gapMm` between the boxes of the
-/// cut lines (of the outlines when there is no allowance), sheet 0.
-void placeInRows(Pattern& pattern, double widthMm, double gapMm);
+struct LayoutOptions {
+  double sizeMm = 300.0;                              // largest extent of the sewn toy
+  double heightMm = 0.0;                              // > 0: the toy's height along `up` instead
+  Eigen::Vector3d up = Eigen::Vector3d::UnitY();      // model up (input coordinates)
+  Eigen::Vector3d grainAxis = -Eigen::Vector3d::UnitY();  // grain arrows follow this model direction
+  double allowanceMm = 6.0;                           // 0: no cut line
+  double notchSpacingMm = 40.0;
+  double fabricWidthMm = 1100.0;
+  double gapMm = 3.0;                                 // between cut lines on the fabric and the paper
+  bool freeRotation = false;                          // nesting in steps of 15 degrees instead of 90
+  double pageWidthMm = 190.0;                         // printable width of a page (A4 minus margins)
+  double mirrorToleranceMm = 1.5;                     // largest outline deviation of a mirror pair
+};
+
+/// `pattern` as assembled (pieces at any scale); throws InvalidInput when a
+/// piece does not fit across the fabric.
+void layoutPattern(Pattern& pattern, const LayoutOptions& options);
+
+/// Multiplies every length of the pattern by `factor` (outlines, 3D
+/// positions, seam lengths, mm_per_unit).
+void scalePattern(Pattern& pattern, double factor);
 
 }  // namespace plush

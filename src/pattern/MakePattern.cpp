@@ -158,7 +158,11 @@ PatternResult combineStages(const CandidateStage& candidates, const RemovalStage
 PatternResult makePattern(const PatternRequest& r) {
   const CandidateStage candidates = findSeamCandidates(r);
   const RemovalStage removal = removeSeams(candidates.seams, r);
-  return combineStages(candidates, removal, flattenPieces(removal.seams, r));
+  FlattenStage flat = flattenPieces(removal.seams, r);
+  const auto t = std::chrono::steady_clock::now();
+  layoutPattern(flat.pattern, r.sheets);
+  flat.seconds["layout"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  return combineStages(candidates, removal, flat);
 }
 
 }  // namespace plush

@@ -6,6 +6,7 @@
 #include "mesh/MeshTopology.h"
 #include "mesh/Normalize.h"
 #include "pattern/AssemblePattern.h"
+#include "pattern/Layout.h"
 #include "pattern/Pattern.h"
 #include "seams/SeamRemoval.h"
 #include "seams/SmoothSeams.h"
@@ -31,6 +32,7 @@ struct PatternRequest {
   bool smoothSeams = true;             // straighten the final seams, refine the mesh along them
   SeamRemovalOptions removal;
   PatternOptions layout;
+  LayoutOptions sheets;                // makePattern: the layout of the sheets
   int threads = 2;
 };
 
@@ -79,7 +81,9 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
 /// The pattern with everything its outputs need, from the three stages.
 PatternResult combineStages(const CandidateStage& candidates, const RemovalStage& removal, const FlattenStage& flat);
 
-/// The three stages in a row. Throws SolverFailure when a stage fails.
+/// The three stages in a row and the layout of the sheets. Throws
+/// SolverFailure when a stage fails, InvalidInput when a piece does not fit
+/// across the fabric.
 PatternResult makePattern(const PatternRequest& request);
 
 }  // namespace plush

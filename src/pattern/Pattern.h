@@ -20,7 +20,7 @@ struct PatternPlacement {
 
 struct PatternPiece {
   std::string id, name;
-  std::string mirrorOf;                       // empty: none
+  std::string mirrorOf;                       // id of the piece this one is the mirror image of; empty: none
   std::vector<int> faces;                     // input face ids
   std::vector<Eigen::Vector2d> vertices2d;    // mm
   std::vector<int> vertexSource;              // input vertex id, -1 for added vertices
@@ -29,9 +29,22 @@ struct PatternPiece {
   std::vector<int> triangleFaces;             // per triangle: the input face it lies in
   std::vector<int> outline;                   // piece vertex indices, counter-clockwise
   std::vector<Eigen::Vector2d> cutOutline;    // sew line offset by the allowance; empty: none yet
-  PatternPlacement placement;
+  PatternPlacement placement;                 // on the fabric
+  PatternPlacement printPlacement;            // on the paper canvas; unused for a mirror image (not printed)
+  Eigen::Vector2d grain = Eigen::Vector2d::UnitY();  // unit grain (pile) direction, piece coordinates
+  Eigen::Vector2d labelAt = Eigen::Vector2d::Zero(); // where the name and grain arrow go, inside the piece
+  double areaMm2 = 0.0;                       // of the sew outline
   double areaChange = 0.0;                    // |A2D - A3D| / A3D
   int flippedTriangles = 0;
+};
+
+/// A notch on a seam side: matching notches of the two sides of a seam have
+/// the same `seamArc` and meet when the seam is sewn.
+struct PatternNotch {
+  double seamArc = 0.0;       // mm from the seam's start (the start of its first side, in 3D)
+  double sideArc = 0.0;       // mm from this side's start along its outline
+  Eigen::Vector2d at = Eigen::Vector2d::Zero();       // on the sew line, piece coordinates
+  Eigen::Vector2d outward = Eigen::Vector2d::UnitX(); // unit, pointing out of the piece (into the allowance)
 };
 
 struct PatternSeamSide {
@@ -39,6 +52,9 @@ struct PatternSeamSide {
   int outlineFrom = 0;        // outline index of the side's first vertex
   int outlineTo = 0;          // outline index of its last vertex (the side runs forward, wrapping)
   double length2d = 0.0;      // mm
+  bool reversed = false;      // runs against the seam's direction (seamArc = length - sideArc)
+  std::vector<PatternNotch> notches;  // by sideArc
+  Eigen::Vector2d labelAt = Eigen::Vector2d::Zero();  // the seam's name, inside the piece at the side's middle
 };
 
 struct PatternSeam {
@@ -46,6 +62,23 @@ struct PatternSeam {
   std::string type;           // structural, segmentation, texture, dart
   double length3d = 0.0;      // mm
   std::vector<PatternSeamSide> sides;
+};
+
+/// One step of the sewing order: sew `seam` (index into Pattern::seams).
+struct SewingStep {
+  int seam = 0;
+  std::string note;           // "dart", "joins P2 to P5", "leave the opening for stuffing ..."
+};
+
+/// Where the pieces went: the fabric and the paper canvas.
+struct PatternLayoutInfo {
+  double sizeMm = 0.0, heightMm = 0.0;               // largest extent and height along up of the sewn toy
+  double fabricWidthMm = 0.0, fabricLengthMm = 0.0;  // length: yardage needed
+  double fabricUse = 0.0;                            // area of the cut pieces / width * length
+  std::string rotations = "90";                      // "90" (steps of 90 degrees) or "free"
+  double printWidthMm = 0.0, printHeightMm = 0.0;    // the canvas of printDrawing
+  double allowanceMm = 0.0, notchSpacingMm = 0.0;
+  Eigen::Vector3d grainAxis = -Eigen::Vector3d::UnitY();  // model direction the grain arrows follow
 };
 
 struct Pattern {
@@ -61,6 +94,11 @@ struct Pattern {
   // the surface, for the candidates as found on the mesh edges (before
   // smoothing) and for the seams shipped (after).
   double candidateZigZagRatio = 1.0, zigZagRatio = 1.0;
+  PatternLayoutInfo layout;
+  std::vector<SewingStep> sewingOrder;
+  int openingSeam = -1;                       // seam left partly open for stuffing; -1: none
+  double openingFromMm = 0.0, openingToMm = 0.0;  // seamArc range of the opening
+  double sewingMinutes = 0.0;                 // estimate from the seam length and the seam count
   std::map<std::string, double> seconds;      // per stage; empty: left out of the JSON
 };
 

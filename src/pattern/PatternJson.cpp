@@ -18,6 +18,10 @@ double round6(double v) {
 json point(const Eigen::Vector2d& p) { return json::array({round6(p.x()), round6(p.y())}); }
 json point(const Eigen::Vector3d& p) { return json::array({round6(p.x()), round6(p.y()), round6(p.z())}); }
 
+json placement(const PatternPlacement& p) {
+  return {{"sheet", p.sheet}, {"x", round6(p.x)}, {"y", round6(p.y)}, {"rotation_deg", round6(p.rotationDeg)}};
+}
+
 }  // namespace
 
 std::string patternToJson(const Pattern& pattern) {
@@ -51,10 +55,11 @@ std::string patternToJson(const Pattern& pattern) {
     piece["triangle_faces"] = p.triangleFaces;
     piece["outline"] = p.outline;
     piece["cut_outline"] = cut;
-    piece["placement"] = {{"sheet", p.placement.sheet},
-                          {"x", round6(p.placement.x)},
-                          {"y", round6(p.placement.y)},
-                          {"rotation_deg", round6(p.placement.rotationDeg)}};
+    piece["placement"] = placement(p.placement);
+    piece["print_placement"] = p.mirrorOf.empty() ? placement(p.printPlacement) : json(nullptr);
+    piece["area_mm2"] = round6(p.areaMm2);
+    piece["grain"] = point(p.grain);
+    piece["label_at"] = point(p.labelAt);
     pieces.push_back(piece);
   }
   j["pieces"] = pieces;
@@ -65,15 +70,38 @@ std::string patternToJson(const Pattern& pattern) {
     seam["type"] = s.type;
     seam["length_3d"] = round6(s.length3d);
     json sides = json::array();
-    for (const auto& side : s.sides)
+    for (const auto& side : s.sides) {
+      json notches = json::array();
+      for (const auto& n : side.notches)
+        notches.push_back({{"seam_arc", round6(n.seamArc)}, {"side_arc", round6(n.sideArc)},
+                           {"at", point(n.at)}, {"outward", point(n.outward)}});
       sides.push_back({{"piece", pattern.pieces[side.piece].id},
                        {"outline_from", side.outlineFrom},
                        {"outline_to", side.outlineTo},
-                       {"length_2d", round6(side.length2d)}});
+                       {"length_2d", round6(side.length2d)},
+                       {"reversed", side.reversed},
+                       {"label_at", point(side.labelAt)},
+                       {"notches", notches}});
+    }
     seam["sides"] = sides;
     seams.push_back(seam);
   }
   j["seams"] = seams;
+  const PatternLayoutInfo& l = pattern.layout;
+  j["layout"] = {{"size_mm", round6(l.sizeMm)}, {"height_mm", round6(l.heightMm)},
+                 {"allowance_mm", round6(l.allowanceMm)}, {"notch_spacing_mm", round6(l.notchSpacingMm)},
+                 {"grain_axis", point(l.grainAxis)},
+                 {"fabric_width_mm", round6(l.fabricWidthMm)}, {"fabric_length_mm", round6(l.fabricLengthMm)},
+                 {"fabric_use", round6(l.fabricUse)}, {"rotations", l.rotations},
+                 {"print_width_mm", round6(l.printWidthMm)}, {"print_height_mm", round6(l.printHeightMm)}};
+  json order = json::array();
+  for (const auto& step : pattern.sewingOrder) order.push_back({{"seam", pattern.seams[step.seam].id}, {"note", step.note}});
+  json opening = nullptr;
+  if (pattern.openingSeam >= 0)
+    opening = {{"seam", pattern.seams[pattern.openingSeam].id},
+               {"from_mm", round6(pattern.openingFromMm)},
+               {"to_mm", round6(pattern.openingToMm)}};
+  j["sewing"] = {{"order", order}, {"opening", opening}, {"estimated_minutes", std::round(pattern.sewingMinutes)}};
   json metrics = {{"pieces", static_cast<int>(pattern.pieces.size())},
                   {"max_area_change", round6(pattern.maxAreaChange)},
                   {"max_seam_mismatch", round6(pattern.maxSeamMismatch)},

@@ -1,11 +1,9 @@
 #include "pattern/PatternSvg.h"
 
-#include <Eigen/Geometry>
+#include "pattern/PatternDrawing.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <sstream>
 
 namespace plush {
@@ -13,89 +11,80 @@ namespace {
 
 constexpr double kMarginMm = 10.0;
 
-// A point of a piece where the placement puts it (mm, y up as in pattern.json).
-Eigen::Vector2d placed(const PatternPiece& piece, const Eigen::Vector2d& q) {
-  const double a = piece.placement.rotationDeg * M_PI / 180.0;
-  return {std::cos(a) * q.x() - std::sin(a) * q.y() + piece.placement.x,
-          std::sin(a) * q.x() + std::cos(a) * q.y() + piece.placement.y};
-}
-
-Eigen::Vector2d placed(const PatternPiece& piece, int v) { return placed(piece, piece.vertices2d[v]); }
-
 std::string number(double x) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.3f", std::abs(x) < 5e-4 ? 0.0 : x);
   return buffer;
 }
 
+std::string escaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else if (c == '"') out += "&quot;";
+    else out += c;
+  }
+  return out;
+}
+
+struct Group {
+  DrawLayer layer;
+  const char* id;
+  const char* style;
+};
+
 }  // namespace
 
 std::string patternToSvg(const Pattern& pattern) {
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector2d hi = -lo;
-  for (const auto& piece : pattern.pieces) {
-    for (int v : piece.outline) lo = lo.cwiseMin(placed(piece, v)), hi = hi.cwiseMax(placed(piece, v));
-    for (const auto& q : piece.cutOutline) lo = lo.cwiseMin(placed(piece, q)), hi = hi.cwiseMax(placed(piece, q));
-  }
-  if (pattern.pieces.empty()) lo = hi = Eigen::Vector2d::Zero();
-  lo -= Eigen::Vector2d::Constant(kMarginMm);
-  hi += Eigen::Vector2d::Constant(kMarginMm);
-  const Eigen::Vector2d size = hi - lo;
+  const PatternDrawing drawing = fabricDrawing(pattern);
+  const double width = drawing.widthMm + 2 * kMarginMm, height = drawing.heightMm + 2 * kMarginMm;
   // SVG's y axis points down: flip so the drawing is not mirrored.
-  auto x = [&](const Eigen::Vector2d& p) { return number(p.x() - lo.x()); };
-  auto y = [&](const Eigen::Vector2d& p) { return number(hi.y() - p.y()); };
+  auto x = [&](const Eigen::Vector2d& p) { return number(p.x() + kMarginMm); };
+  auto y = [&](const Eigen::Vector2d& p) { return number(drawing.heightMm + kMarginMm - p.y()); };
 
   std::ostringstream svg;
   svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << number(size.x()) << "mm\" height=\""
-      << number(size.y()) << "mm\" viewBox=\"0 0 " << number(size.x()) << " " << number(size.y()) << "\">\n"
-      << "<title>" << pattern.meshName << ": " << pattern.pieces.size() << " pieces, 1 unit = 1 mm</title>\n";
-  auto polygon = [&](const PatternPiece& piece, const std::vector<Eigen::Vector2d>& points) {
-    svg << "<polygon id=\"" << piece.id << "\" points=\"";
-    for (std::size_t k = 0; k < points.size(); ++k) {
-      const Eigen::Vector2d p = placed(piece, points[k]);
-      svg << (k ? " " : "") << x(p) << "," << y(p);
-    }
-    svg << "\"/>\n";
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << number(width) << "mm\" height=\"" << number(height)
+      << "mm\" viewBox=\"0 0 " << number(width) << " " << number(height) << "\">\n"
+      << "<title>" << escaped(drawing.title) << "</title>\n"
+      << "<rect id=\"fabric\" x=\"" << number(kMarginMm) << "\" y=\"" << number(kMarginMm) << "\" width=\""
+      << number(drawing.widthMm) << "\" height=\"" << number(drawing.heightMm)
+      << "\" fill=\"none\" stroke=\"#bbbbbb\" stroke-width=\"0.3\"/>\n";
+  const bool hasCut = pattern.layout.allowanceMm > 0;
+  const Group groups[] = {
+      {DrawLayer::Cut, "cut", "fill=\"none\" stroke=\"black\" stroke-width=\"0.4\""},
+      {DrawLayer::Sew, "sew",
+       hasCut ? "fill=\"none\" stroke=\"black\" stroke-width=\"0.3\" stroke-dasharray=\"2,1\""
+              : "fill=\"none\" stroke=\"black\" stroke-width=\"0.4\""},
+      {DrawLayer::Notch, "notches", "fill=\"none\" stroke=\"black\" stroke-width=\"0.3\""},
+      {DrawLayer::Grain, "grain", "fill=\"none\" stroke=\"black\" stroke-width=\"0.3\""},
+      {DrawLayer::Internal, "internal", "fill=\"none\" stroke=\"#555555\" stroke-width=\"0.3\" stroke-dasharray=\"1,1\""},
   };
-  svg << "<g id=\"cut\" fill=\"none\" stroke=\"black\" stroke-width=\"0.4\">\n";
-  for (const auto& piece : pattern.pieces)
-    if (!piece.cutOutline.empty()) polygon(piece, piece.cutOutline);
-  svg << "</g>\n";
-  // With an allowance the sew line is dashed inside the solid cut line.
-  const bool dashed = std::any_of(pattern.pieces.begin(), pattern.pieces.end(),
-                                  [](const PatternPiece& p) { return !p.cutOutline.empty(); });
-  svg << "<g id=\"sew\" fill=\"none\" stroke=\"black\" stroke-width=\"0.3\""
-      << (dashed ? " stroke-dasharray=\"2,1\"" : "") << ">\n";
-  for (const auto& piece : pattern.pieces) {
-    std::vector<Eigen::Vector2d> sew;
-    for (int v : piece.outline) sew.push_back(piece.vertices2d[v]);
-    polygon(piece, sew);
+  for (const Group& group : groups) {
+    svg << "<g id=\"" << group.id << "\" " << group.style << ">\n";
+    for (const DrawnPiece& piece : drawing.pieces)
+      for (const DrawPath& path : piece.paths) {
+        if (path.layer != group.layer) continue;
+        svg << "<" << (path.closed ? "polygon" : "polyline") << " data-piece=\"" << piece.id << "\" points=\"";
+        for (std::size_t k = 0; k < path.points.size(); ++k)
+          svg << (k ? " " : "") << x(path.points[k]) << "," << y(path.points[k]);
+        svg << "\"/>\n";
+      }
+    svg << "</g>\n";
   }
-  svg << "</g>\n<g id=\"labels\" font-family=\"sans-serif\" text-anchor=\"middle\" fill=\"black\">\n";
-  for (const auto& piece : pattern.pieces) {
-    // The piece's area centroid (of its outline polygon).
-    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-    double area = 0;
-    for (std::size_t k = 0; k < piece.outline.size(); ++k) {
-      const Eigen::Vector2d a = placed(piece, piece.outline[k]);
-      const Eigen::Vector2d b = placed(piece, piece.outline[(k + 1) % piece.outline.size()]);
-      const double cross = a.x() * b.y() - a.y() * b.x();
-      area += cross;
-      centre += cross * (a + b);
-    }
-    if (std::abs(area) > 0) centre /= 3.0 * area;
-    svg << "<text class=\"piece\" x=\"" << x(centre) << "\" y=\"" << y(centre) << "\" font-size=\"6\">" << piece.id
-        << "</text>\n";
-  }
-  for (const auto& seam : pattern.seams)
-    for (const auto& side : seam.sides) {
-      const PatternPiece& piece = pattern.pieces[side.piece];
-      const int n = static_cast<int>(piece.outline.size());
-      const int count = (side.outlineTo - side.outlineFrom + n) % n;
-      const Eigen::Vector2d p = placed(piece, piece.outline[(side.outlineFrom + count / 2) % n]);
-      svg << "<text class=\"seam\" x=\"" << x(p) << "\" y=\"" << y(p) << "\" font-size=\"3\">" << seam.id
-          << "</text>\n";
+  svg << "<g id=\"labels\" font-family=\"sans-serif\" text-anchor=\"middle\" "
+         "dominant-baseline=\"central\" fill=\"black\">\n";
+  for (const DrawnPiece& piece : drawing.pieces)
+    for (const DrawText& text : piece.texts) {
+      // Capital height is about 0.72 of the font size.
+      // translate + rotate rather than rotate(a cx cy): not every renderer reads the latter.
+      svg << "<text class=\"" << text.kind << "\" data-piece=\"" << piece.id << "\" transform=\"translate(" << x(text.at)
+          << " " << y(text.at) << ")";
+      if (std::abs(text.angleDeg) > 1e-9) svg << " rotate(" << number(-text.angleDeg) << ")";
+      svg << "\" font-size=\"" << number(text.heightMm / 0.72) << "\"";
+      svg << ">" << escaped(text.text) << "</text>\n";
     }
   svg << "</g>\n</svg>\n";
   return svg.str();

@@ -1,10 +1,10 @@
-// pattern.svg: the placed pieces as a 1:1 drawing (1 user unit = 1 mm), for
-// printing or a cutter. Groups (DESIGN.md section 5): `cut` (the cut line,
-// solid, when there is a seam allowance), `sew` (each piece's outline as
-// placed, dashed inside a cut line), `labels` (the piece id at its centre,
-// and every seam side's seam id at its middle, so "S7" on one piece is sewn
-// to "S7" on another). Notches and the grain line are not drawn yet (issue
-// "Pattern sheets").
+// pattern.svg: the fabric drawing (every piece where nesting put it on the
+// fabric) at 1:1, 1 user unit = 1 mm, for a cutter or a plotter. Groups
+// (DESIGN.md section 5): `cut` (solid), `sew` (dashed inside a cut line),
+// `notches`, `grain`, `internal` (the stuffing opening), `labels` (piece
+// names, quantities, areas, and every seam side's seam name, so "S7" on one
+// piece is sewn to "S7" on another). Each piece's paths carry
+// data-piece="P3".
 #pragma once
 
 #include "pattern/Pattern.h"

@@ -7,6 +7,7 @@
 #include "vtkPlushCurvature.h"
 #include "vtkPlushEdgeWeights.h"
 #include "vtkPlushFlatten.h"
+#include "vtkPlushLayout.h"
 #include "vtkPlushSeamCandidates.h"
 #include "vtkPlushSeamRemoval.h"
 #include "vtkPlushPrepare.h"
@@ -145,9 +146,10 @@ TEST(PipelineErrors, NoInputIsAClearError) {
 // one of its own parameters changed.
 TEST_F(Pipeline, SeamStagesRerunOnlyWhatDependsOnAChange) {
   auto runs = [&] {
-    return std::array<int, 3>{pipeline.seamCandidatesFilter()->GetExecutionCount(),
+    return std::array<int, 4>{pipeline.seamCandidatesFilter()->GetExecutionCount(),
                               pipeline.seamRemovalFilter()->GetExecutionCount(),
-                              pipeline.flattenFilter()->GetExecutionCount()};
+                              pipeline.flattenFilter()->GetExecutionCount(),
+                              pipeline.layoutFilter()->GetExecutionCount()};
   };
   auto change = [&](auto edit) {
     Parameters p = pipeline.parameters();
@@ -157,22 +159,30 @@ TEST_F(Pipeline, SeamStagesRerunOnlyWhatDependsOnAChange) {
     return pipeline.makePattern();
   };
   const PatternResult first = pipeline.makePattern();
-  EXPECT_EQ(runs(), (std::array<int, 3>{1, 1, 1}));
+  EXPECT_EQ(runs(), (std::array<int, 4>{1, 1, 1, 1}));
   EXPECT_GE(first.pattern.pieces.size(), 1u);
-  // The stages' outputs: candidates with their segment arrays, pieces.
+  // The stages' outputs: candidates with their segment arrays, pieces, the layout's lines.
   vtkPolyData* candidates = pipeline.seamCandidatesFilter()->GetOutput(2);
   EXPECT_GT(candidates->GetNumberOfCells(), 0);
   for (const char* name : {"SeamType", "SegmentId", "SegmentCost"})
     EXPECT_NE(candidates->GetCellData()->GetArray(name), nullptr) << name;
   EXPECT_NE(pipeline.flattenFilter()->GetOutput(0)->GetCellData()->GetArray("PieceId"), nullptr);
+  EXPECT_NE(pipeline.layoutFilter()->GetOutput(1)->GetCellData()->GetArray("LineKind"), nullptr);
+  EXPECT_EQ(pipeline.layoutFilter()->GetOutput(0)->GetCellData()->GetArray("PieceId")->GetRange()[1] + 1,
+            static_cast<double>(first.pattern.pieces.size()));
   pipeline.makePattern();
-  EXPECT_EQ(runs(), (std::array<int, 3>{1, 1, 1}));
-  change([](Parameters& p) { p.sizeMm = 200; });
-  EXPECT_EQ(runs(), (std::array<int, 3>{1, 1, 2}));
+  EXPECT_EQ(runs(), (std::array<int, 4>{1, 1, 1, 1}));
+  // Size, allowance and notches are the layout's alone: nothing is flattened again.
+  const PatternResult smaller = change([](Parameters& p) { p.sizeMm = 200; });
+  EXPECT_EQ(runs(), (std::array<int, 4>{1, 1, 1, 2}));
+  EXPECT_NEAR(smaller.pattern.layout.sizeMm, 200.0, 1e-9);
+  EXPECT_NEAR(smaller.pattern.seamLengthMm, first.pattern.seamLengthMm * 200.0 / 300.0, 1e-6 * first.pattern.seamLengthMm);
+  change([](Parameters& p) { p.allowanceMm = 10; });
+  EXPECT_EQ(runs(), (std::array<int, 4>{1, 1, 1, 3}));
   change([](Parameters& p) { p.h = 0.04; });
-  EXPECT_EQ(runs(), (std::array<int, 3>{1, 2, 3}));
+  EXPECT_EQ(runs(), (std::array<int, 4>{1, 2, 2, 4}));
   EXPECT_EQ(counts(pipeline), (Counts{1, 1, 1, 1, 1}));  // no field stage ran
   change([](Parameters& p) { p.alpha = 0.6; });
-  EXPECT_EQ(runs(), (std::array<int, 3>{2, 3, 4}));
+  EXPECT_EQ(runs(), (std::array<int, 4>{2, 3, 3, 5}));
   EXPECT_EQ(counts(pipeline), (Counts{1, 1, 1, 1, 2}));
 }

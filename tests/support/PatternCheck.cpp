@@ -469,6 +469,7 @@ PatternReport checkPattern(const nlohmann::json& pattern, const std::string& inp
   }
   checkSeams(pattern, pieces, ctx);
   checkPlacement(pieces, ctx);
+  checkSheets(pattern, pieces, ctx);
   return report;
 }
 

@@ -73,4 +73,9 @@ void checkSeams(const nlohmann::json& pattern, std::vector<Piece>& pieces, Conte
 /// Placed pieces on one sheet must not overlap.
 void checkPlacement(const std::vector<Piece>& pieces, Context& ctx);
 
+/// The sheets: the cut line the allowance outside the sew line, both sides of
+/// every seam notched at the same arc lengths (0.1 mm) and 3D points (0.5 mm),
+/// pieces inside the fabric, printed pieces without overlap.
+void checkSheets(const nlohmann::json& pattern, const std::vector<Piece>& pieces, Context& ctx);
+
 }  // namespace plush::check::detail

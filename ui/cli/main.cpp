@@ -75,8 +75,21 @@ struct ParameterOptions {
         ->default_val(d.allowanceMm)->check(CLI::Range(0.0, 50.0));
     cmd->add_option("--size", values.sizeMm, "largest extent of the sewn toy in mm")
         ->default_val(d.sizeMm)->check(CLI::Range(10.0, 10000.0));
-    cmd->add_option("--fabric-width", values.fabricWidthMm, "fabric width in mm for placing the pieces")
+    cmd->add_option("--height", values.heightMm, "height of the sewn toy along --up in mm (instead of --size)")
+        ->check(CLI::Range(10.0, 10000.0));
+    cmd->add_option("--up", values.upAxis, "the model's up axis")
+        ->default_val(d.upAxis)->check(CLI::IsMember({"+x", "-x", "+y", "-y", "+z", "-z", "x", "y", "z"}));
+    cmd->add_option("--grain", values.grainAxis,
+                    "model direction the grain (pile) arrows follow: down, or an axis such as +x")
+        ->default_val(d.grainAxis)->check(CLI::IsMember({"down", "+x", "-x", "+y", "-y", "+z", "-z", "x", "y", "z"}));
+    cmd->add_option("--notch-spacing", values.notchSpacingMm, "arc length between notches in mm (0: seam ends only)")
+        ->default_val(d.notchSpacingMm)->check(CLI::Range(0.0, 1000.0));
+    cmd->add_option("--fabric-width", values.fabricWidthMm, "fabric width in mm for nesting the pieces")
         ->default_val(d.fabricWidthMm)->check(CLI::Range(100.0, 10000.0));
+    cmd->add_option("--rotations", values.rotations, "nesting rotations: 90 (steps of 90 degrees) or free (15)")
+        ->default_val(d.rotations)->check(CLI::IsMember({"90", "free"}));
+    cmd->add_option("--paper", values.paper, "pattern.pdf paper")
+        ->default_val(d.paper)->check(CLI::IsMember({"A4", "letter"}));
     cmd->add_flag("--segmentation", values.segmentation, "add part boundaries (SDF segmentation) to the seam candidates");
     cmd->add_flag("--keep-part-boundaries", values.keepPartBoundaries,
                   "with --segmentation: part boundaries are never removed, so every part gets pieces of its own");
@@ -109,6 +122,12 @@ struct ParameterOptions {
     if (given("--size")) p.sizeMm = values.sizeMm;
     if (given("--allowance")) p.allowanceMm = values.allowanceMm;
     if (given("--fabric-width")) p.fabricWidthMm = values.fabricWidthMm;
+    if (given("--height")) p.heightMm = values.heightMm;
+    if (given("--up")) p.upAxis = values.upAxis;
+    if (given("--grain")) p.grainAxis = values.grainAxis;
+    if (given("--notch-spacing")) p.notchSpacingMm = values.notchSpacingMm;
+    if (given("--rotations")) p.rotations = values.rotations;
+    if (given("--paper")) p.paper = values.paper;
     if (given("--segmentation")) p.segmentation = values.segmentation;
     if (given("--no-smooth-seams")) p.smoothSeams = false;
     if (given("--no-structural-seams")) p.structuralSeams = false;
@@ -175,6 +194,12 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
               << std::setprecision(3) << p.maxAreaChange << ", largest seam mismatch " << p.maxSeamMismatch << "\n";
     std::cerr << "  zig-zag (length / pulled taut): candidates on the mesh edges " << p.candidateZigZagRatio
               << ", seams shipped " << p.zigZagRatio << "\n";
+    int pairs = 0;
+    for (const auto& piece : p.pieces) pairs += piece.mirrorOf.empty() ? 0 : 1;
+    std::cerr << "  fabric " << std::setprecision(0) << p.layout.fabricWidthMm << " mm wide, "
+              << p.layout.fabricLengthMm << " mm long, " << std::setprecision(0) << 100.0 * p.layout.fabricUse
+              << " % used; " << pairs << " mirror pairs; sewing about " << p.sewingMinutes << " minutes\n"
+              << std::setprecision(3);
     const plush::SeamRemovalStats& r = result.removal;
     std::cerr << "  removal: " << r.cutsAdded << " starting cuts, " << r.segmentsRemoved << " of "
               << r.segmentsTried << " segments removed in " << r.passes << " passes, " << r.pieceChecks

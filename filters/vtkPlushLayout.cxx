@@ -1,0 +1,79 @@
+#include "vtkPlushLayout.h"
+
+#include "PatternExport.h"
+#include "vtkPlushFlatten.h"
+
+#include "mesh/Errors.h"
+#include "pattern/PatternDrawing.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkPlushLayout);
+
+vtkPlushLayout::vtkPlushLayout() { this->SetNumberOfOutputPorts(2); }
+
+void vtkPlushLayout::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SizeMm: " << this->SizeMm << "\n";
+  os << indent << "HeightMm: " << this->HeightMm << "\n";
+  os << indent << "Up: " << this->Up[0] << " " << this->Up[1] << " " << this->Up[2] << "\n";
+  os << indent << "GrainAxis: " << this->GrainAxis[0] << " " << this->GrainAxis[1] << " " << this->GrainAxis[2] << "\n";
+  os << indent << "AllowanceMm: " << this->AllowanceMm << "\n";
+  os << indent << "NotchSpacingMm: " << this->NotchSpacingMm << "\n";
+  os << indent << "FabricWidthMm: " << this->FabricWidthMm << "\n";
+  os << indent << "FreeRotation: " << this->FreeRotation << "\n";
+  os << indent << "PageWidthMm: " << this->PageWidthMm << "\n";
+}
+
+namespace {
+
+vtkSmartPointer<vtkPolyData> drawingLines(const plush::PatternDrawing& drawing) {
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> kind, piece;
+  kind->SetName("LineKind");
+  piece->SetName("PieceId");
+  for (std::size_t p = 0; p < drawing.pieces.size(); ++p)
+    for (const auto& path : drawing.pieces[p].paths) {
+      std::vector<vtkIdType> ids;
+      for (const auto& q : path.points) ids.push_back(points->InsertNextPoint(q.x(), q.y(), 0.0));
+      if (path.closed && !ids.empty()) ids.push_back(ids.front());
+      lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+      kind->InsertNextValue(static_cast<int>(path.layer));
+      piece->InsertNextValue(static_cast<int>(p));
+    }
+  out->SetPoints(points);
+  out->SetLines(lines);
+  out->GetCellData()->AddArray(kind);
+  out->GetCellData()->AddArray(piece);
+  return out;
+}
+
+}  // namespace
+
+void vtkPlushLayout::Execute(vtkPolyData*, vtkInformationVector* outputVector) {
+  // The document travels beside the data: it is the producer's stage.
+  auto* flatten = vtkPlushFlatten::SafeDownCast(this->GetInputAlgorithm(0, 0));
+  if (!flatten) throw plush::SolverFailure("vtkPlushLayout: input 0 must come from vtkPlushFlatten");
+  plush::Pattern pattern = flatten->GetStage().pattern;
+  plush::LayoutOptions options;
+  options.sizeMm = this->SizeMm;
+  options.heightMm = this->HeightMm;
+  options.up = Eigen::Vector3d(this->Up[0], this->Up[1], this->Up[2]);
+  options.grainAxis = Eigen::Vector3d(this->GrainAxis[0], this->GrainAxis[1], this->GrainAxis[2]);
+  options.allowanceMm = this->AllowanceMm;
+  options.notchSpacingMm = this->NotchSpacingMm;
+  options.fabricWidthMm = this->FabricWidthMm;
+  options.freeRotation = this->FreeRotation;
+  options.pageWidthMm = this->PageWidthMm;
+  plush::layoutPattern(pattern, options);
+  vtkPolyData::GetData(outputVector, 0)->ShallowCopy(plush::placedPieces(pattern));
+  vtkPolyData::GetData(outputVector, 1)->ShallowCopy(drawingLines(plush::fabricDrawing(pattern)));
+  this->Pattern = std::move(pattern);
+}

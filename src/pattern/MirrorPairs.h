@@ -1,0 +1,17 @@
+// Mirror pairs: pieces that are mirror images of each other (left and right
+// arm), so one printed piece is cut twice, once flipped.
+#pragma once
+
+#include "pattern/Pattern.h"
+
+namespace plush {
+
+/// Sets `mirrorOf` of the later piece of every mirror pair to the earlier
+/// one's id. Two pieces pair when one's sew outline, mirrored, matches the
+/// other's after the best rotation and shift to within `toleranceMm` at
+/// every one of 128 points spaced evenly by arc length (so seams sewn to the
+/// stand-in keep their lengths to about that), and their areas agree to 2 %.
+/// A piece pairs at most once. Returns the number of pairs.
+int findMirrorPairs(Pattern& pattern, double toleranceMm);
+
+}  // namespace plush

@@ -1,0 +1,144 @@
+#include "pattern/Nesting.h"
+
+#include "mesh/Errors.h"
+
+// libnest2d is header-only and configured by macros; without a threading
+// macro its parallel loop runs nothing and every no-fit polygon is empty
+// ("Error while merging geometries").
+#define LIBNEST2D_GEOMETRIES_clipper
+#define LIBNEST2D_OPTIMIZER_nlopt
+#define LIBNEST2D_THREADING_std
+#include <libnest2d/libnest2d.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace plush {
+namespace {
+
+// Clipper works on integers: 1 unit = 1 micrometre.
+constexpr double kScale = 1000.0;
+
+ClipperLib::IntPoint toInt(const Eigen::Vector2d& p) {
+  return {static_cast<ClipperLib::cInt>(std::llround(p.x() * kScale)),
+          static_cast<ClipperLib::cInt>(std::llround(p.y() * kScale))};
+}
+
+Eigen::Vector2d rotated(const Eigen::Vector2d& p, double radians) {
+  return {std::cos(radians) * p.x() - std::sin(radians) * p.y(), std::sin(radians) * p.x() + std::cos(radians) * p.y()};
+}
+
+double polygonArea(const std::vector<Eigen::Vector2d>& shape) {
+  double a = 0.0;
+  for (std::size_t k = 0; k < shape.size(); ++k) {
+    const auto& p = shape[k];
+    const auto& q = shape[(k + 1) % shape.size()];
+    a += p.x() * q.y() - p.y() * q.x();
+  }
+  return 0.5 * a;
+}
+
+}  // namespace
+
+NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, const NestOptions& options) {
+  using namespace libnest2d;
+  std::vector<double> rotations;
+  const int steps = options.freeRotation ? 24 : 4;
+  for (int k = 0; k < steps; ++k) rotations.push_back(2.0 * M_PI * k / steps);
+
+  NestResult result;
+  result.placements.resize(shapes.size());
+  if (shapes.empty()) return result;
+  std::vector<Item> items;
+  double totalArea = 0.0, stripLength = 0.0;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    // libnest2d wants clockwise, closed contours.
+    ClipperLib::Path path;
+    for (auto it = shapes[i].rbegin(); it != shapes[i].rend(); ++it) path.push_back(toInt(*it));
+    path.push_back(path.front());
+    PolygonImpl polygon(path);
+    Item item(shapelike::convexHull(polygon));
+    // The narrowest allowed rotation must fit across the fabric.
+    double narrowest = std::numeric_limits<double>::infinity(), tallest = 0.0;
+    double start = 0.0, startHeight = std::numeric_limits<double>::infinity();
+    for (double r : rotations) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo, ylo = lo, yhi = -lo;
+      for (const auto& p : shapes[i]) {
+        const Eigen::Vector2d q = rotated(p, r);
+        lo = std::min(lo, q.x()), hi = std::max(hi, q.x()), ylo = std::min(ylo, q.y()), yhi = std::max(yhi, q.y());
+      }
+      narrowest = std::min(narrowest, hi - lo);
+      if (hi - lo + options.gapMm <= options.widthMm && yhi - ylo < startHeight) startHeight = yhi - ylo, start = r;
+      tallest = std::max(tallest, yhi - ylo);
+    }
+    if (narrowest + options.gapMm > options.widthMm)
+      throw InvalidInput("piece " + std::to_string(i + 1) + " is " + std::to_string(static_cast<int>(std::ceil(narrowest))) +
+                         " mm wide at its narrowest, more than the fabric width of " +
+                         std::to_string(static_cast<int>(options.widthMm)) + " mm");
+    stripLength += tallest + options.gapMm;
+    totalArea += polygonArea(shapes[i]);
+    // The placer tries the rotations only from the second piece on: the
+    // first (largest) one keeps its start, the shortest that fits.
+    item.rotation(start);
+    items.push_back(std::move(item));
+  }
+
+  // The bin: the fabric's width, and a length every piece fits into one
+  // after another. Nesting packs towards y = 0 and keeps the used length short.
+  const auto width = static_cast<ClipperLib::cInt>(options.widthMm * kScale);
+  const auto length = static_cast<ClipperLib::cInt>((stripLength + options.gapMm) * kScale);
+  // Items are inflated by half the gap while nesting: the bin is too, so a
+  // piece may touch the fabric's edge.
+  const auto half = static_cast<ClipperLib::cInt>(0.5 * options.gapMm * kScale) + 1;
+  const Box bin(Point(-half, -half), Point(width + half, length));
+  NestConfig<NfpPlacer, FirstFitSelection> config;
+  config.placer_config.rotations.assign(rotations.begin(), rotations.end());
+  config.placer_config.alignment = NfpPlacer::Config::Alignment::DONT_ALIGN;
+  config.placer_config.starting_point = NfpPlacer::Config::Alignment::CENTER;
+  config.placer_config.parallel = false;  // the same layout on every run
+  Box pile;
+  bool havePile = false;
+  config.placer_config.before_packing = [&](const nfp::Shapes<PolygonImpl>& merged, const auto&, const auto&) {
+    havePile = !merged.empty();
+    if (havePile) pile = shapelike::boundingBox(merged);
+  };
+  // Score: the fabric length the pile would use, then a pull to the left;
+  // leaving the fabric costs more than any length. (The first piece starts
+  // in the bin's middle; the layout is moved to y = 0 afterwards.)
+  config.placer_config.object_function = [&](const Item& item) {
+    const Box box = item.boundingBox();
+    double top = static_cast<double>(getY(box.maxCorner())), bottom = static_cast<double>(getY(box.minCorner()));
+    if (havePile) {
+      top = std::max(top, static_cast<double>(getY(pile.maxCorner())));
+      bottom = std::min(bottom, static_cast<double>(getY(pile.minCorner())));
+    }
+    double score = (top - bottom) / length + 0.02 * static_cast<double>(getX(box.center())) / width;
+    if (getX(box.minCorner()) < -half || getX(box.maxCorner()) > width + half) score += 10.0;
+    return score;
+  };
+  nest(items, bin, static_cast<ClipperLib::cInt>(options.gapMm * kScale), config, NestControl{});
+
+  double lowest = std::numeric_limits<double>::infinity(), highest = -lowest, left = lowest;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (items[i].binId() != 0)
+      throw SolverFailure("nesting could not place piece " + std::to_string(i + 1) + " on the fabric");
+    const double radians = static_cast<double>(items[i].rotation());
+    const auto t = items[i].translation();
+    NestPlacement& placement = result.placements[i];
+    placement.rotationDeg = std::fmod(radians * 180.0 / M_PI + 360.0, 360.0);
+    placement.x = static_cast<double>(getX(t)) / kScale;
+    placement.y = static_cast<double>(getY(t)) / kScale;
+    for (const auto& p : shapes[i]) {
+      const Eigen::Vector2d q = rotated(p, radians) + Eigen::Vector2d(placement.x, placement.y);
+      lowest = std::min(lowest, q.y()), highest = std::max(highest, q.y()), left = std::min(left, q.x());
+    }
+  }
+  // Rounding may put a piece a micrometre left of the fabric's edge.
+  for (auto& placement : result.placements) placement.y -= lowest, placement.x -= std::min(left, 0.0);
+  result.lengthMm = highest - lowest;
+  result.use = totalArea / (options.widthMm * result.lengthMm);
+  return result;
+}
+
+}  // namespace plush

@@ -1,0 +1,37 @@
+// Nesting: pieces placed on a strip of fabric of a given width so that
+// their cut lines never overlap and the strip is as short as it can be
+// made, with libnest2d's no-fit-polygon placer.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace plush {
+
+struct NestOptions {
+  double widthMm = 1100.0;         // fabric width (x); the length (y) is what nesting minimises
+  double gapMm = 3.0;              // between any two cut lines
+  bool freeRotation = false;       // false: steps of 90 degrees; true: steps of 15 degrees
+};
+
+struct NestPlacement {
+  double x = 0.0, y = 0.0;         // placed = rotate(point, rotationDeg) + (x, y)
+  double rotationDeg = 0.0;
+};
+
+struct NestResult {
+  std::vector<NestPlacement> placements;  // per shape, same order
+  double lengthMm = 0.0;                  // of the strip used, from y = 0
+  double use = 0.0;                       // shapes' area / (width * length)
+};
+
+/// Places every shape (counter-clockwise polygons, mm) in [0, width] x
+/// [0, length]. Shapes are nested by their convex hulls (libnest2d's
+/// Clipper backend computes no-fit polygons of convex shapes only), so
+/// placed shapes never overlap. Throws InvalidInput when a shape is wider
+/// than the fabric in every allowed rotation.
+NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, const NestOptions& options);
+
+}  // namespace plush

@@ -1,0 +1,36 @@
+// pattern.pdf: a PatternDrawing as a printable, tiled vector PDF 1.4, written
+// by hand (lines, rectangles and base-14 Helvetica text, uncompressed).
+// Page 1 is an overview: the title, a 50 mm test square at true size, and the
+// whole canvas scaled down with the tile grid over it. Then one page per tile
+// at 1:1 (the canvas cut into printable areas, rows top to bottom, columns left
+// to right), each with a frame, alignment marks and the names of the tiles to
+// tape it to. Then the sewing sheet as text. Same input, same bytes.
+#pragma once
+
+#include "pattern/PatternDrawing.h"
+
+#include <string>
+#include <vector>
+
+namespace plush {
+
+struct PdfOptions {
+  std::string paper = "A4";  // "A4" (210 x 297 mm) or "letter" (215.9 x 279.4 mm); portrait
+  double marginMm = 10.0;    // unprintable border on every side of a page
+};
+
+struct PdfLayout {
+  int columns = 0, rows = 0, pages = 0;  // tile grid and total page count
+};
+
+/// The width a page of `options.paper` prints (paper minus both margins), mm;
+/// a canvas a whole number of these wide tiles without a sliver column.
+/// Throws std::invalid_argument for an unknown paper name.
+double printableWidthMm(const PdfOptions& options);
+
+/// Throws std::invalid_argument for an unknown paper name or a margin that
+/// leaves no printable area.
+std::string drawingToPdf(const PatternDrawing& print, const std::vector<std::string>& sewingSheet,
+                         const PdfOptions& options, PdfLayout* layout = nullptr);
+
+}  // namespace plush
