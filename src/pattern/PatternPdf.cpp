@@ -143,11 +143,15 @@ void drawPieces(Content& out, const PatternDrawing& d, const Eigen::Vector2d& lo
   };
   for (const auto& piece : d.pieces) {
     const bool cut = hasCut(piece);
+    int notch = 0;
     for (const auto& path : piece.paths) {
       if (path.points.empty()) continue;
+      // A notch on two tiles is one notch: a comment names it, so a reader can count.
+      if (path.layer == DrawLayer::Notch) ++notch;
       Eigen::Vector2d a = path.points[0], b = a;
       for (const auto& p : path.points) a = a.cwiseMin(p), b = b.cwiseMax(p);
       if (!reaches(a, b)) continue;
+      if (path.layer == DrawLayer::Notch) out.op("% notch " + piece.id + " " + std::to_string(notch));
       out.lineStyle(styleOf(path.layer, cut));
       out.path(path.points, path.closed);
     }

@@ -70,8 +70,8 @@ void checkOutline(const Piece& piece, const std::unordered_set<uint64_t>& bounda
 /// Fills report.seams, maxSeamMismatch, seamLengthMm and Piece::sideCover.
 void checkSeams(const nlohmann::json& pattern, std::vector<Piece>& pieces, Context& ctx);
 
-/// Placed pieces on one sheet must not overlap.
-void checkPlacement(const std::vector<Piece>& pieces, Context& ctx);
+/// Placed pieces on one sheet must not overlap; `what` names the placement in messages.
+void checkPlacement(const std::vector<Piece>& pieces, Context& ctx, const std::string& what = "placement");
 
 /// The sheets: the cut line the allowance outside the sew line, both sides of
 /// every seam notched at the same arc lengths (0.1 mm) and 3D points (0.5 mm),

@@ -158,7 +158,7 @@ void checkSeams(const json& pattern, std::vector<Piece>& pieces, Context& ctx) {
   }
 }
 
-void checkPlacement(const std::vector<Piece>& pieces, Context& ctx) {
+void checkPlacement(const std::vector<Piece>& pieces, Context& ctx, const std::string& what) {
   struct Placed {
     int piece;
     std::vector<Point2> polygon;
@@ -203,7 +203,7 @@ void checkPlacement(const std::vector<Piece>& pieces, Context& ctx) {
         [&](int i, int j) {
           const Segment &s = segments[i], &t = segments[j];
           reported.insert(key(s.group, t.group));
-          ctx.fail("placement: " + label(s.group) + " and " + label(t.group) + " overlap" +
+          ctx.fail(what + ": " + label(s.group) + " and " + label(t.group) + " overlap" +
                    where + ": edge " + std::to_string(s.index) + " of " + label(s.group) +
                    " meets edge " + std::to_string(t.index) + " of " + label(t.group) +
                    " near (" + num(s.a[0]) + ", " + num(s.a[1]) + ") mm");
@@ -218,7 +218,7 @@ void checkPlacement(const std::vector<Piece>& pieces, Context& ctx) {
           continue;
         const bool aInB = windingNumber(B.polygon, A.polygon[0]) != 0;
         if (aInB || windingNumber(A.polygon, B.polygon[0]) != 0)
-          ctx.fail("placement: " + label(aInB ? a : b) + " lies inside " + label(aInB ? b : a) +
+          ctx.fail(what + ": " + label(aInB ? a : b) + " lies inside " + label(aInB ? b : a) +
                    where + " (its vertex 0 at (" + num((aInB ? A : B).polygon[0][0]) + ", " +
                    num((aInB ? A : B).polygon[0][1]) + ") mm)");
       }

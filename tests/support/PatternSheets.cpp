@@ -215,7 +215,7 @@ void checkSheets(const json& pattern, const std::vector<Piece>& pieces, Context&
     copy.sheet = 0;
     printed.push_back(std::move(copy));
   }
-  checkPlacement(printed, ctx);
+  checkPlacement(printed, ctx, "print_placement");
 }
 
 }  // namespace plush::check::detail

@@ -62,13 +62,25 @@ json cubePattern() {
                   {"mirror_of", nullptr}, {"faces", {f}}, {"vertices_2d", v2},
                   {"vertex_source", {q[0], q[1], q[2], q[3]}}, {"vertices_3d", v3},
                   {"triangles", {{0, 1, 2}, {0, 2, 3}}}, {"outline", {0, 1, 2, 3}},
-                  {"placement", {{"sheet", 0}, {"x", 150.0 * f - minX}, {"y", -minY},
+                  {"placement", {{"sheet", 0}, {"x", 150.0 * f - minX + 6}, {"y", -minY + 6},
                                  {"rotation_deg", rotation}}}};
+    piece["print_placement"] = piece["placement"];
     if (f % 2 == 0)  // the others fall back to the outline for the overlap test
       piece["cut_outline"] = {{-6, -6}, {106, -6}, {106, 106}, {-6, 106}};
     pieces.push_back(piece);
   }
   // Edge k of face f runs q[k] -> q[k+1]; the neighbour runs it backwards.
+  // Notches every 100/3 mm (spacing 40): the second side counts from its end.
+  auto notches = [&](int f, int k, bool reversed) {
+    json out = json::array();
+    const json& v2 = pieces[f]["vertices_2d"];
+    for (int i = 0; i <= 3; ++i) {
+      const double t = (reversed ? 3 - i : i) / 3.0;
+      out.push_back({{"at", {(1 - t) * v2[k][0].get<double>() + t * v2[(k + 1) % 4][0].get<double>(),
+                             (1 - t) * v2[k][1].get<double>() + t * v2[(k + 1) % 4][1].get<double>()}}});
+    }
+    return out;
+  };
   for (int f = 0; f < 6; ++f)
     for (int k = 0; k < 4; ++k)
       for (int g = f + 1; g < 6; ++g)
@@ -78,15 +90,18 @@ json cubePattern() {
                              {"type", "structural"}, {"length_3d", 100},
                              {"sides", {{{"piece", "P" + std::to_string(f + 1)},
                                          {"outline_from", k}, {"outline_to", (k + 1) % 4},
-                                         {"length_2d", 100}},
+                                         {"length_2d", 100}, {"notches", notches(f, k, false)}},
                                         {{"piece", "P" + std::to_string(g + 1)},
                                          {"outline_from", m}, {"outline_to", (m + 1) % 4},
-                                         {"length_2d", 100}}}}});
+                                         {"length_2d", 100}, {"notches", notches(g, m, true)}}}}});
   return {{"format", "plushlab-pattern"}, {"version", 1}, {"units", "mm"},
           {"source", {{"mesh", "cube.off"}, {"vertices", 8}, {"faces", 6},
                       {"mm_per_unit", kMmPerUnit}}},
           {"parameters", {{"alpha", 0.3}, {"beta", 0.3}, {"gamma", 0.8}, {"h", 0.05}}},
           {"pieces", pieces}, {"seams", seams},
+          // No allowance: the cut outlines of the even pieces only test the overlap check.
+          {"layout", {{"allowance_mm", 0.0}, {"notch_spacing_mm", 40.0}, {"fabric_width_mm", 1000.0},
+                      {"fabric_length_mm", 200.0}}},
           {"metrics", {{"pieces", 6}, {"max_area_change", 0}, {"max_seam_mismatch", 0},
                        {"seam_length_mm", 1200}}}};
 }
@@ -186,11 +201,17 @@ TEST(PatternCheck, SeamSideOnePercentLonger) {
   json p = cubePattern();
   for (auto& v : p["pieces"][1]["vertices_2d"])
     v = {v[0].get<double>() * 1.01, v[1].get<double>() * 1.01};
+  for (auto& seam : p["seams"])  // P2's notches stay on its (longer) sides
+    for (auto& side : seam["sides"])
+      if (side["piece"] == "P2")
+        for (auto& n : side["notches"]) n["at"] = {n["at"][0].get<double>() * 1.01, n["at"][1].get<double>() * 1.01};
   const PatternReport r = checkPattern(p, kCube);
   EXPECT_TRUE(hasViolation(r, {"2D lengths differ by 0.990", "P2", "limit 0.5 %"}));
   EXPECT_NEAR(r.maxSeamMismatch, 0.01 / 1.01, 1e-9);
   EXPECT_NEAR(r.maxAreaChange, 1.01 * 1.01 - 1, 1e-9);
-  EXPECT_EQ(r.violations.size(), 4u) << all(r);  // the four seams of P2; area change 2 % <= h
+  // The four seams of P2, each also with notches 1 % apart; area change 2 % <= h.
+  EXPECT_EQ(r.violations.size(), 8u) << all(r);
+  EXPECT_TRUE(hasViolation(r, {"notch 2 is at 33.6", "mm on one side and 33.3"}));
   p["parameters"]["h"] = 0.01;
   EXPECT_TRUE(hasViolation(checkPattern(p, kCube), {"P2: area change 0.0201", "h = 0.01"}));
 }
@@ -274,6 +295,49 @@ TEST(PatternCheck, DartOnTwoPieces) {
   json p = cubePattern();
   p["seams"][0]["type"] = "dart";
   EXPECT_TRUE(hasViolation(checkPattern(p, kCube), {"S1: a dart has both sides on one piece"}));
+}
+
+// The sheets: notches that would not meet, a notch off its seam, a piece off
+// the fabric, a missing cut line, printed pieces on top of each other.
+TEST(PatternCheck, NotchesMustMeetOnTheToy) {
+  json p = cubePattern();
+  // Side 2's second notch moved 2 mm along its edge: still on the seam, but no longer where side 1's is.
+  json& at = p["seams"][0]["sides"][1]["notches"][1]["at"];
+  const json& side = p["seams"][0]["sides"][1];
+  const json& v2 = p["pieces"][std::stoi(side["piece"].get<std::string>().substr(1)) - 1]["vertices_2d"];
+  const int k = side["outline_from"], k1 = (k + 1) % 4;
+  for (int c = 0; c < 2; ++c)
+    at[c] = at[c].get<double>() + 0.02 * (v2[k1][c].get<double>() - v2[k][c].get<double>());
+  EXPECT_TRUE(hasViolation(checkPattern(p, kCube), {"S1", "notch 2", "mm on one side"}));
+  json q = cubePattern();
+  q["seams"][0]["sides"][0]["notches"][1]["at"][0] = q["seams"][0]["sides"][0]["notches"][1]["at"][0].get<double>() + 0.5;
+  q["seams"][0]["sides"][0]["notches"][1]["at"][1] = q["seams"][0]["sides"][0]["notches"][1]["at"][1].get<double>() + 0.5;
+  EXPECT_TRUE(hasViolation(checkPattern(q, kCube), {"S1", "off its seam side"}));
+  json r = cubePattern();
+  r["seams"][2]["sides"][0]["notches"].erase(1);
+  EXPECT_TRUE(hasViolation(checkPattern(r, kCube), {"S3", "3 notches on", "but 4 on"}));
+  json wide = cubePattern();
+  wide["layout"]["notch_spacing_mm"] = 30.0;  // 33.3 mm gaps are now too wide
+  EXPECT_TRUE(hasViolation(checkPattern(wide, kCube), {"apart, more than the spacing of 30 mm"}));
+}
+
+TEST(PatternCheck, SheetsKeepPiecesOnTheFabricAndThePaper) {
+  json p = cubePattern();
+  p["layout"]["fabric_width_mm"] = 800.0;  // the sixth piece reaches 856 mm
+  EXPECT_TRUE(hasViolation(checkPattern(p, kCube), {"P6", "outside the fabric 800 x 200 mm"}));
+  json q = cubePattern();
+  q["layout"]["allowance_mm"] = 6.0;  // odd pieces have no cut line; even ones have square corners
+  EXPECT_TRUE(hasViolation(checkPattern(q, kCube), {"P2", "no cut_outline"}));
+  EXPECT_TRUE(hasViolation(checkPattern(q, kCube), {"P1", "the cut line is", "not the allowance of 6 mm"}));
+  json r = cubePattern();
+  r["pieces"][1]["print_placement"] = r["pieces"][0]["print_placement"];
+  EXPECT_TRUE(hasViolation(checkPattern(r, kCube), {"print_placement: P2 lies inside P1"}));
+  json m = cubePattern();
+  m["pieces"][1]["mirror_of"] = "P9";
+  EXPECT_TRUE(hasViolation(checkPattern(m, kCube), {"P2", "mirror_of \"P9\""}));
+  json n = cubePattern();
+  n.erase("layout");
+  EXPECT_TRUE(hasViolation(checkPattern(n, kCube), {"layout: missing"}));
 }
 
 TEST(PatternCheck, MalformedInputIsReportedNotThrown) {
