@@ -33,6 +33,7 @@ add_executable(unit_tests
   unit/test_allowance.cpp
   unit/test_straighten.cpp
   unit/test_pattern_writers.cpp
+  unit/test_layout.cpp
 )
 target_link_libraries(unit_tests PRIVATE plushshapes plushpatterncheck plushcore GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE

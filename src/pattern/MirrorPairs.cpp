@@ -2,6 +2,7 @@
 
 #include "pattern/PieceShape.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -35,27 +36,42 @@ std::vector<Eigen::Vector2d> resample(const std::vector<Eigen::Vector2d>& polygo
   return out;
 }
 
-// Largest point distance between a and b after the best rotation of b,
-// over every cyclic shift of b.
-double bestFit(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+double distanceToPolyline(const std::vector<Eigen::Vector2d>& closed, const Eigen::Vector2d& p) {
   double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < closed.size(); ++k) {
+    const Eigen::Vector2d a = closed[k], d = closed[(k + 1) % closed.size()] - a;
+    const double t = d.squaredNorm() > 0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * d - p).squaredNorm());
+  }
+  return std::sqrt(best);
+}
+
+// The largest distance between the outlines a and b (resampled, centred)
+// after the rotation of b that fits its samples to a's best in the least
+// squares sense, over every cyclic shift of b's samples. Distances are to
+// the other resampled polygon, so where the samples start does not matter.
+double bestFit(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+  double bestSquares = std::numeric_limits<double>::infinity(), bestAngle = 0.0;
   for (int shift = 0; shift < kSamples; ++shift) {
-    double dot = 0.0, cross = 0.0;
+    double dot = 0.0, cross = 0.0, squares = 0.0;
     for (int i = 0; i < kSamples; ++i) {
       const Eigen::Vector2d& p = a[i];
       const Eigen::Vector2d& q = b[(i + shift) % kSamples];
       dot += p.dot(q);
       cross += q.x() * p.y() - q.y() * p.x();
+      squares += p.squaredNorm() + q.squaredNorm();
     }
-    const double angle = std::atan2(cross, dot), c = std::cos(angle), s = std::sin(angle);
-    double worst = 0.0;
-    for (int i = 0; i < kSamples && worst < best; ++i) {
-      const Eigen::Vector2d& q = b[(i + shift) % kSamples];
-      worst = std::max(worst, (a[i] - Eigen::Vector2d(c * q.x() - s * q.y(), s * q.x() + c * q.y())).norm());
-    }
-    best = std::min(best, worst);
+    // Sum of squared distances after the best rotation: |a|^2 + |b|^2 - 2 |(dot, cross)|.
+    squares -= 2.0 * std::hypot(dot, cross);
+    if (squares < bestSquares) bestSquares = squares, bestAngle = std::atan2(cross, dot);
   }
-  return best;
+  const double c = std::cos(bestAngle), s = std::sin(bestAngle);
+  std::vector<Eigen::Vector2d> turned;
+  for (const auto& q : b) turned.emplace_back(c * q.x() - s * q.y(), s * q.x() + c * q.y());
+  double worst = 0.0;
+  for (const auto& p : turned) worst = std::max(worst, distanceToPolyline(a, p));
+  for (const auto& p : a) worst = std::max(worst, distanceToPolyline(turned, p));
+  return worst;
 }
 
 }  // namespace

@@ -7,10 +7,10 @@
 namespace plush {
 
 /// Sets `mirrorOf` of the later piece of every mirror pair to the earlier
-/// one's id. Two pieces pair when one's sew outline, mirrored, matches the
-/// other's after the best rotation and shift to within `toleranceMm` at
-/// every one of 128 points spaced evenly by arc length (so seams sewn to the
-/// stand-in keep their lengths to about that), and their areas agree to 2 %.
+/// one's id. Two pieces pair when one's sew outline, mirrored, lies within
+/// `toleranceMm` of the other's everywhere after the best rotation and shift
+/// (outlines resampled at 128 points evenly by arc length; so seams sewn to
+/// the stand-in keep their lengths to about that), and their areas agree to 2 %.
 /// A piece pairs at most once. Returns the number of pairs.
 int findMirrorPairs(Pattern& pattern, double toleranceMm);
 

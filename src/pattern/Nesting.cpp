@@ -73,7 +73,7 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
       tallest = std::max(tallest, yhi - ylo);
     }
     if (narrowest + options.gapMm > options.widthMm)
-      throw InvalidInput("piece " + std::to_string(i + 1) + " is " + std::to_string(static_cast<int>(std::ceil(narrowest))) +
+      throw InvalidInput("piece " + std::to_string(i + 1) + " is " + std::to_string(static_cast<int>(std::ceil(narrowest - 1e-6))) +
                          " mm wide at its narrowest, more than the fabric width of " +
                          std::to_string(static_cast<int>(options.widthMm)) + " mm");
     stripLength += tallest + options.gapMm;

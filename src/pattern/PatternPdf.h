@@ -4,7 +4,9 @@
 // whole canvas scaled down with the tile grid over it. Then one page per tile
 // at 1:1 (the canvas cut into printable areas, rows top to bottom, columns left
 // to right), each with a frame, alignment marks and the names of the tiles to
-// tape it to. Then the sewing sheet as text. Same input, same bytes.
+// tape it to. Then the sewing sheet as text. Same input, same bytes. Every
+// notch path is preceded by a content-stream comment "% notch P3 7" (piece,
+// notch number), so a notch drawn on two tiles can be counted once.
 #pragma once
 
 #include "pattern/PatternDrawing.h"

@@ -237,3 +237,21 @@ TEST_F(TeddySheets, DxfHasAstmLayersAClosedBoundaryPerPieceAndEveryNotch) {
     EXPECT_NE(dxf.find("Piece Name: " + piece["id"].get<std::string>()), std::string::npos) << piece["id"];
   }
 }
+
+// A piece wider than the fabric is the user's setting to change: exit 1, the
+// piece and the width named, nothing written.
+TEST(SheetsCli, FabricTooNarrowIsRefusedWithTheWidth) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/triceratops.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
+  const fs::path out = fs::temp_directory_path() / ("plushlab-narrow-" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const std::string log = out.string() + ".log";
+  const int status = std::system((std::string(PLUSHLAB_EXE) + " pattern " + mesh + " -o " + out.string() +
+                                  " -q --fabric-width 100 > " + log + " 2>&1").c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const std::string text = readFile(log);
+  EXPECT_NE(text.find("more than the fabric width of 100 mm"), std::string::npos) << text;
+  EXPECT_NE(text.find("--fabric-width"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(out / "pattern.json"));
+}

@@ -44,3 +44,32 @@ TEST(Parameters, BadFilesAreRefusedWithTheKey) {
   EXPECT_NE(message(R"({"gamma": -1})").find("gamma"), std::string::npos);
   EXPECT_NE(message("not json").find("p.json"), std::string::npos);
 }
+
+TEST(Parameters, SheetSettingsRoundTripAndAreChecked) {
+  Parameters p;
+  p.upAxis = "+z";
+  p.grainAxis = "-x";
+  p.paper = "letter";
+  p.rotations = "free";
+  p.heightMm = 250;
+  const Parameters q = parametersFromJson(parametersToJson(p), "p.json");
+  EXPECT_EQ(q.upAxis, "+z");
+  EXPECT_EQ(q.grainAxis, "-x");
+  EXPECT_EQ(q.paper, "letter");
+  EXPECT_EQ(q.rotations, "free");
+  EXPECT_DOUBLE_EQ(q.heightMm, 250);
+  EXPECT_EQ(axisDirection("-y", "up"), (std::array<double, 3>{0, -1, 0}));
+  EXPECT_EQ(axisDirection("z", "up"), (std::array<double, 3>{0, 0, 1}));
+  auto refused = [](const std::string& text, const std::string& words) {
+    try {
+      parametersFromJson(text, "p.json");
+    } catch (const InvalidInput& e) {
+      return std::string(e.what()).find(words) != std::string::npos;
+    }
+    return false;
+  };
+  EXPECT_TRUE(refused(R"({"paper": "A3"})", "paper must be"));
+  EXPECT_TRUE(refused(R"({"up_axis": "up"})", "up_axis must be one of +x"));
+  EXPECT_TRUE(refused(R"({"rotations": 90})", "\"rotations\" has the wrong type"));
+  EXPECT_TRUE(refused(R"({"height_mm": 5})", "height_mm must be 0 or in [10, 10000]"));
+}

@@ -103,6 +103,8 @@ PageContent interpret(const std::string& s) {
     const char ch = s[i];
     if (std::isspace(static_cast<unsigned char>(ch))) {
       ++i;
+    } else if (ch == '%') {  // a comment runs to the end of its line
+      while (i < s.size() && s[i] != '\n') ++i;
     } else if (ch == '(') {
       lastString.clear();
       for (++i; i < s.size() && s[i] != ')'; ++i) {

@@ -1,0 +1,203 @@
+// Layout pieces on shapes with known answers: notches meet on the toy,
+// consecutive seams merge, mirror images pair (and only they), grain lines
+// follow the model's down, nesting never overlaps and stays on the fabric.
+#include "mesh/Errors.h"
+#include "pattern/GrainLine.h"
+#include "pattern/MergeSeams.h"
+#include "pattern/MirrorPairs.h"
+#include "pattern/Nesting.h"
+#include "pattern/Notches.h"
+#include "pattern/PieceShape.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace plush {
+namespace {
+
+// A piece from 2D points (outline = all of them, in order) with 3D = f(2D) and a triangle fan.
+PatternPiece makePiece(const std::string& id, const std::vector<Eigen::Vector2d>& points,
+                       const std::function<Eigen::Vector3d(const Eigen::Vector2d&)>& to3d) {
+  PatternPiece piece;
+  piece.id = piece.name = id;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    piece.vertices2d.push_back(points[k]);
+    piece.vertices3d.push_back(to3d(points[k]));
+    piece.outline.push_back(static_cast<int>(k));
+    if (k >= 2) piece.triangles.push_back({0, static_cast<int>(k) - 1, static_cast<int>(k)});
+  }
+  return piece;
+}
+
+// Two 100 mm squares side by side on the toy: A's right edge is B's left edge,
+// each split at its middle (an extreme point), so the shared cut is two seams.
+Pattern twoSquares() {
+  Pattern p;
+  p.pieces.push_back(makePiece("P1", {{0, 0}, {100, 0}, {100, 50}, {100, 100}, {0, 100}},
+                               [](const Eigen::Vector2d& q) { return Eigen::Vector3d(q.x(), q.y(), 0); }));
+  p.pieces.push_back(makePiece("P2", {{0, 0}, {100, 0}, {100, 100}, {0, 100}, {0, 50}},
+                               [](const Eigen::Vector2d& q) { return Eigen::Vector3d(q.x() + 100, q.y(), 0); }));
+  auto seam = [&](const std::string& id, int from0, int to0, int from1, int to1) {
+    PatternSeam s;
+    s.id = id;
+    s.type = "structural";
+    s.length3d = 50;
+    PatternSeamSide a, b;
+    a.piece = 0, a.outlineFrom = from0, a.outlineTo = to0, a.length2d = 50.0;
+    b.piece = 1, b.outlineFrom = from1, b.outlineTo = to1, b.length2d = 50.0;
+    s.sides = {a, b};
+    p.seams.push_back(s);
+  };
+  seam("S1", 1, 2, 4, 0);  // lower half: A (100,0)->(100,50), B (0,50)->(0,0)
+  seam("S2", 2, 3, 3, 4);  // upper half
+  return p;
+}
+
+TEST(MergeSeams, ConsecutiveSeamsBetweenTheSamePiecesBecomeOne) {
+  Pattern p = twoSquares();
+  EXPECT_EQ(mergeConsecutiveSeams(p), 1);
+  ASSERT_EQ(p.seams.size(), 1u);
+  const PatternSeam& s = p.seams[0];
+  EXPECT_EQ(s.id, "S1");
+  EXPECT_DOUBLE_EQ(s.length3d, 100.0);
+  EXPECT_EQ(s.sides[0].outlineFrom, 1);
+  EXPECT_EQ(s.sides[0].outlineTo, 3);
+  EXPECT_EQ(s.sides[1].outlineFrom, 3);
+  EXPECT_EQ(s.sides[1].outlineTo, 0);
+  EXPECT_DOUBLE_EQ(s.sides[1].length2d, 100.0);
+  // Different kinds stay apart.
+  Pattern q = twoSquares();
+  q.seams[1].type = "segmentation";
+  EXPECT_EQ(mergeConsecutiveSeams(q), 0);
+}
+
+TEST(Notches, BothSidesOfASeamCarryThemAtTheSamePointsOfTheToy) {
+  Pattern p = twoSquares();
+  mergeConsecutiveSeams(p);
+  placeNotches(p, 40.0);
+  const PatternSeam& s = p.seams[0];
+  ASSERT_EQ(s.sides[0].notches.size(), 4u);  // 100 mm at most 40 apart: 0, 33.3, 66.7, 100
+  ASSERT_EQ(s.sides[1].notches.size(), 4u);
+  EXPECT_FALSE(s.sides[0].reversed);
+  EXPECT_TRUE(s.sides[1].reversed);
+  for (int k = 0; k < 4; ++k) {
+    const PatternNotch& a = s.sides[0].notches[k];
+    // Side 2's notches are sorted along side 2, which runs the other way.
+    const PatternNotch& b = s.sides[1].notches[3 - k];
+    EXPECT_NEAR(a.seamArc, 100.0 * k / 3, 1e-9);
+    EXPECT_NEAR(b.seamArc, a.seamArc, 1e-9);
+    // On the toy, A's right edge is x = 100; B's 2D (0, y) is 3D (100, y).
+    EXPECT_NEAR((Eigen::Vector3d(a.at.x(), a.at.y(), 0) - Eigen::Vector3d(b.at.x() + 100, b.at.y(), 0)).norm(), 0.0,
+                1e-9);
+    EXPECT_NEAR(a.at.x(), 100.0, 1e-9);
+    EXPECT_NEAR(b.at.x(), 0.0, 1e-9);
+  }
+  // Notches point out of their piece: +x on A's right edge, -x on B's left edge.
+  EXPECT_NEAR(s.sides[0].notches[1].outward.x(), 1.0, 1e-9);
+  EXPECT_NEAR(s.sides[1].notches[1].outward.x(), -1.0, 1e-9);
+  // At a corner, between its two edges.
+  EXPECT_NEAR(s.sides[0].notches[0].outward.x(), std::sqrt(0.5), 1e-9);
+  EXPECT_NEAR(s.sides[0].notches[0].outward.y(), -std::sqrt(0.5), 1e-9);
+  // Spacing 0: the ends only.
+  placeNotches(p, 0.0);
+  EXPECT_EQ(p.seams[0].sides[0].notches.size(), 2u);
+}
+
+std::vector<Eigen::Vector2d> transformed(std::vector<Eigen::Vector2d> points, double degrees, Eigen::Vector2d shift,
+                                         bool mirror, double scale = 1.0) {
+  const double a = degrees * M_PI / 180;
+  for (auto& p : points) {
+    if (mirror) p.x() = -p.x();
+    p = scale * Eigen::Vector2d(std::cos(a) * p.x() - std::sin(a) * p.y(), std::sin(a) * p.x() + std::cos(a) * p.y()) + shift;
+  }
+  if (mirror) std::reverse(points.begin(), points.end());  // counter-clockwise again
+  return points;
+}
+
+TEST(MirrorPairs, OnlyAMirrorImagePairs) {
+  // An arm-like piece with no symmetry of its own, densely sampled.
+  std::vector<Eigen::Vector2d> arm;
+  for (int i = 0; i < 90; ++i) {
+    const double t = 2 * M_PI * i / 90;
+    arm.emplace_back(80 * std::cos(t) + 15 * std::cos(2 * t), 35 * std::sin(t) + 10 * std::sin(3 * t) + 5 * std::cos(t));
+  }
+  ASSERT_GT(polygonArea(arm), 0);
+  auto flat = [](const Eigen::Vector2d& q) { return Eigen::Vector3d(q.x(), q.y(), 0); };
+  Pattern p;
+  p.pieces.push_back(makePiece("P1", arm, flat));
+  p.pieces.push_back(makePiece("P2", transformed(arm, 0, {0, 0}, false, 1.04), flat));    // 4 % larger
+  p.pieces.push_back(makePiece("P3", transformed(arm, 37, {300, 50}, false), flat));      // turned, not mirrored
+  p.pieces.push_back(makePiece("P4", transformed(arm, 111, {-200, 80}, true), flat));     // mirrored and turned
+  // Resampled from another start vertex: pairing must not depend on where outlines begin.
+  std::rotate(p.pieces[3].outline.begin(), p.pieces[3].outline.begin() + 17, p.pieces[3].outline.end());
+  EXPECT_EQ(findMirrorPairs(p, 1.5), 1);
+  EXPECT_EQ(p.pieces[3].mirrorOf, "P1");
+  EXPECT_EQ(p.pieces[1].mirrorOf, "");
+  EXPECT_EQ(p.pieces[2].mirrorOf, "");
+}
+
+TEST(GrainLine, FollowsTheModelsDownAndFallsBackToTheLongAxis) {
+  const std::vector<Eigen::Vector2d> rectangle{{0, 0}, {200, 0}, {200, 50}, {0, 50}};
+  const Eigen::Vector3d down(0, -1, 0);
+  // Upright: 2D y is 3D y.
+  PatternPiece upright = makePiece("P1", rectangle, [](const Eigen::Vector2d& q) { return Eigen::Vector3d(q.x(), q.y(), 7); });
+  EXPECT_NEAR((grainDirection(upright, down) - Eigen::Vector2d(0, -1)).norm(), 0.0, 1e-9);
+  // Flattened turned by 90 degrees: 3D = (2D y, -2D x): down is 2D +x... (3D y = -x).
+  PatternPiece turned = makePiece("P2", rectangle, [](const Eigen::Vector2d& q) { return Eigen::Vector3d(q.y(), -q.x(), 0); });
+  EXPECT_NEAR((grainDirection(turned, down) - Eigen::Vector2d(1, 0)).norm(), 0.0, 1e-9);
+  // Lying flat (a foot sole): down is its normal; the grain runs along its 200 mm.
+  PatternPiece sole = makePiece("P3", rectangle, [](const Eigen::Vector2d& q) { return Eigen::Vector3d(q.x(), 0, q.y()); });
+  EXPECT_NEAR(std::abs(grainDirection(sole, down).x()), 1.0, 1e-9);
+}
+
+TEST(Nesting, PiecesNeverOverlapAndStayOnTheFabric) {
+  std::vector<std::vector<Eigen::Vector2d>> shapes;
+  for (int i = 0; i < 14; ++i) {
+    const double w = 60 + 23 * (i % 5), h = 40 + 31 * (i % 3);
+    // Concave L shapes and notched blocks.
+    if (i % 2) shapes.push_back({{0, 0}, {w, 0}, {w, 0.4 * h}, {0.4 * w, 0.4 * h}, {0.4 * w, h}, {0, h}});
+    else shapes.push_back({{0, 0}, {w, 0}, {w, h}, {0.5 * w, 0.6 * h}, {0, h}});
+  }
+  shapes.push_back({{0, 0}, {20, 0}, {20, 390}, {0, 390}});  // only fits standing
+  NestOptions options;
+  options.widthMm = 400;
+  options.gapMm = 3;
+  const NestResult r = nestShapes(shapes, options);
+  std::vector<std::vector<Eigen::Vector2d>> placed;
+  double area = 0;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const NestPlacement& p = r.placements[i];
+    placed.push_back(transformed(shapes[i], p.rotationDeg, {p.x, p.y}, false));
+    area += polygonArea(shapes[i]);
+    for (const auto& q : placed.back()) {
+      EXPECT_GE(q.x(), -1e-6) << i;
+      EXPECT_LE(q.x(), options.widthMm + 1e-6) << i;
+      EXPECT_GE(q.y(), -1e-6) << i;
+      EXPECT_LE(q.y(), r.lengthMm + 1e-6) << i;
+    }
+  }
+  // Apart by the gap: no vertex of one inside or near another.
+  for (std::size_t i = 0; i < placed.size(); ++i)
+    for (std::size_t j = 0; j < placed.size(); ++j) {
+      if (i == j) continue;
+      for (const auto& q : placed[i]) {
+        EXPECT_FALSE(insidePolygon(placed[j], q)) << i << " in " << j;
+        EXPECT_GE(distanceToBoundary(placed[j], q), options.gapMm - 0.01) << i << " near " << j;
+      }
+    }
+  EXPECT_NEAR(r.use, area / (options.widthMm * r.lengthMm), 1e-9);
+  EXPECT_GT(r.use, 0.3);
+  std::printf("[ figures  ] nesting 15 shapes on 400 mm: length %.0f mm, use %.0f %%\n", r.lengthMm, 100 * r.use);
+  // Too wide in every rotation: a clear error, not a layout off the fabric.
+  options.widthMm = 100;
+  try {
+    nestShapes({{{0, 0}, {150, 0}, {150, 120}, {0, 120}}}, options);
+    ADD_FAILURE() << "no error";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("120 mm wide at its narrowest"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace plush
