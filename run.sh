@@ -98,6 +98,10 @@ case "$cmd" in
       xvfb-run -a -s "-screen 0 1600x1200x24" "$BUILD/ui/views/plushlab-render" out/pieces2d.vtp --array PieceId \
         --look -z --up y --width 1400 --height 1000 -o out/pieces2d.png
     fi
+    if command -v pdftoppm >/dev/null; then  # the overview and the first tile of pattern.pdf
+      pdftoppm -png -r 60 -f 1 -l 1 -singlefile out/pattern.pdf out/sheet_overview
+      pdftoppm -png -r 60 -f 2 -l 2 -singlefile out/pattern.pdf out/sheet_page2
+    fi
     log "done: $(ls out | tr '\n' ' ')"
     ;;
   test)

@@ -125,7 +125,7 @@ void PlushPipeline::applyParameters() {
   layout_->SetAllowanceMm(p.allowanceMm);
   layout_->SetNotchSpacingMm(p.notchSpacingMm);
   layout_->SetFabricWidthMm(p.fabricWidthMm);
-  layout_->SetFreeRotation(p.rotations == "free");
+  layout_->SetRotations(p.rotations == "grain" ? 0 : p.rotations == "90" ? 1 : 2);
   PdfOptions paper;
   paper.paper = p.paper;
   layout_->SetPageWidthMm(printableWidthMm(paper));

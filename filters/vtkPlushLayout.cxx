@@ -26,7 +26,7 @@ void vtkPlushLayout::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "AllowanceMm: " << this->AllowanceMm << "\n";
   os << indent << "NotchSpacingMm: " << this->NotchSpacingMm << "\n";
   os << indent << "FabricWidthMm: " << this->FabricWidthMm << "\n";
-  os << indent << "FreeRotation: " << this->FreeRotation << "\n";
+  os << indent << "Rotations: " << this->Rotations << "\n";
   os << indent << "PageWidthMm: " << this->PageWidthMm << "\n";
 }
 
@@ -70,7 +70,7 @@ void vtkPlushLayout::Execute(vtkPolyData*, vtkInformationVector* outputVector) {
   options.allowanceMm = this->AllowanceMm;
   options.notchSpacingMm = this->NotchSpacingMm;
   options.fabricWidthMm = this->FabricWidthMm;
-  options.freeRotation = this->FreeRotation;
+  options.rotations = static_cast<plush::NestRotations>(this->Rotations);
   options.pageWidthMm = this->PageWidthMm;
   plush::layoutPattern(pattern, options);
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(plush::placedPieces(pattern));

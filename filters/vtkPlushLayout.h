@@ -41,10 +41,10 @@ class vtkPlushLayout : public vtkPlushAlgorithm {
   /// Fabric width, mm. Default 1100.
   vtkSetClampMacro(FabricWidthMm, double, 100.0, 10000.0);
   vtkGetMacro(FabricWidthMm, double);
-  /// Nesting in steps of 15 degrees instead of 90. Default off.
-  vtkSetMacro(FreeRotation, bool);
-  vtkGetMacro(FreeRotation, bool);
-  vtkBooleanMacro(FreeRotation, bool);
+  /// Rotations on the fabric: 0 every grain arrow down the fabric (a pile runs
+  /// one way), 1 steps of 90 degrees, 2 steps of 15 degrees. Default 0.
+  vtkSetClampMacro(Rotations, int, 0, 2);
+  vtkGetMacro(Rotations, int);
   /// Printable width of a page, mm (the paper canvas is a whole number of pages wide). Default 190 (A4).
   vtkSetClampMacro(PageWidthMm, double, 50.0, 2000.0);
   vtkGetMacro(PageWidthMm, double);
@@ -68,7 +68,7 @@ class vtkPlushLayout : public vtkPlushAlgorithm {
   double AllowanceMm = 6.0;
   double NotchSpacingMm = 40.0;
   double FabricWidthMm = 1100.0;
-  bool FreeRotation = false;
+  int Rotations = 0;
   double PageWidthMm = 190.0;
   plush::Pattern Pattern;
 };

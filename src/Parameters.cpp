@@ -97,7 +97,8 @@ void validateParameters(const Parameters& p, const std::string& sourceName) {
   require(p.fabricWidthMm >= 100 && p.fabricWidthMm <= 10000, "fabric_width_mm must be in [100, 10000]");
   require(p.heightMm == 0 || (p.heightMm >= 10 && p.heightMm <= 10000), "height_mm must be 0 or in [10, 10000]");
   require(p.notchSpacingMm >= 0 && p.notchSpacingMm <= 1000, "notch_spacing_mm must be in [0, 1000]");
-  require(p.rotations == "90" || p.rotations == "free", "rotations must be \"90\" or \"free\"");
+  require(p.rotations == "grain" || p.rotations == "90" || p.rotations == "free",
+          "rotations must be \"grain\", \"90\" or \"free\"");
   require(p.paper == "A4" || p.paper == "letter", "paper must be \"A4\" or \"letter\"");
   axisDirection(p.upAxis, sourceName + ": parameter up_axis");
   if (p.grainAxis != "down") axisDirection(p.grainAxis, sourceName + ": parameter grain_axis");

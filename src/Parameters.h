@@ -38,7 +38,7 @@ struct Parameters {
   std::string upAxis = "+y";            // the model's up: +x, -x, +y, -y, +z, -z
   std::string grainAxis = "down";       // grain arrows follow this model direction: down (-up) or an axis
   double notchSpacingMm = 40.0;         // arc length between notches
-  std::string rotations = "90";         // nesting rotations: "90" (steps of 90 degrees) or "free" (15)
+  std::string rotations = "grain";      // on the fabric: "grain" (grain arrows down the fabric), "90" or "free" (15)
   std::string paper = "A4";             // pattern.pdf pages: A4 or letter
   double allowanceMm = 6.0;             // seam allowance around every piece; 0: none
   double fabricWidthMm = 1100.0;

@@ -82,10 +82,14 @@ void layoutPattern(Pattern& pattern, const LayoutOptions& options) {
   NestOptions nest;
   nest.widthMm = options.fabricWidthMm;
   nest.gapMm = options.gapMm;
-  nest.freeRotation = options.freeRotation;
+  nest.rotations = options.rotations;
   std::vector<std::vector<Eigen::Vector2d>> shapes;
   std::vector<Eigen::Vector2d> scratch;
-  for (const auto& piece : pattern.pieces) shapes.push_back(cutOrSew(piece, scratch));
+  for (const auto& piece : pattern.pieces) {
+    shapes.push_back(cutOrSew(piece, scratch));
+    // The grain arrow turned to point along -y, down the fabric.
+    nest.fixedRotationDeg.push_back(-90.0 - std::atan2(piece.grain.y(), piece.grain.x()) * 180.0 / M_PI);
+  }
   NestResult fabric;
   try {
     fabric = nestShapes(shapes, nest);
@@ -99,7 +103,9 @@ void layoutPattern(Pattern& pattern, const LayoutOptions& options) {
   pattern.layout.fabricWidthMm = options.fabricWidthMm;
   pattern.layout.fabricLengthMm = fabric.lengthMm;
   pattern.layout.fabricUse = fabric.use;
-  pattern.layout.rotations = options.freeRotation ? "free" : "90";
+  pattern.layout.rotations = options.rotations == NestRotations::Fixed     ? "grain"
+                             : options.rotations == NestRotations::Quarter ? "90"
+                                                                           : "free";
 
   // The paper: one of each mirror pair, on a canvas a whole number of pages
   // wide, about as wide as tall so few pages print empty.
@@ -118,6 +124,7 @@ void layoutPattern(Pattern& pattern, const LayoutOptions& options) {
   const double pages = std::max(std::ceil((widest + options.gapMm) / options.pageWidthMm),
                                 std::round(std::sqrt(1.6 * area) / options.pageWidthMm));
   nest.widthMm = std::max(1.0, pages) * options.pageWidthMm;
+  nest.rotations = NestRotations::Quarter;  // paper has no grain: the arrow is drawn on it
   const NestResult paper = nestShapes(shapes, nest);
   for (std::size_t k = 0; k < printed.size(); ++k) {
     const NestPlacement& p = paper.placements[k];

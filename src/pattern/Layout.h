@@ -4,6 +4,7 @@
 // the fabric and on the paper canvas.
 #pragma once
 
+#include "pattern/Nesting.h"
 #include "pattern/Pattern.h"
 
 namespace plush {
@@ -17,7 +18,9 @@ struct LayoutOptions {
   double notchSpacingMm = 40.0;
   double fabricWidthMm = 1100.0;
   double gapMm = 3.0;                                 // between cut lines on the fabric and the paper
-  bool freeRotation = false;                          // nesting in steps of 15 degrees instead of 90
+  // On the fabric: Fixed turns every piece so its grain arrow points down the
+  // fabric's length (a pile runs one way); Quarter and Free for fabric without one.
+  NestRotations rotations = NestRotations::Fixed;
   double pageWidthMm = 190.0;                         // printable width of a page (A4 minus margins)
   double mirrorToleranceMm = 1.5;                     // largest outline deviation of a mirror pair
 };

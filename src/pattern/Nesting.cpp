@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace plush {
 namespace {
@@ -43,8 +44,12 @@ double polygonArea(const std::vector<Eigen::Vector2d>& shape) {
 
 NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, const NestOptions& options) {
   using namespace libnest2d;
+  const bool fixed = options.rotations == NestRotations::Fixed;
+  if (fixed && options.fixedRotationDeg.size() != shapes.size())
+    throw std::invalid_argument("nestShapes: Fixed rotations need one rotation per shape");
+  // Rotations the placer tries, added to each item's start rotation.
   std::vector<double> rotations;
-  const int steps = options.freeRotation ? 24 : 4;
+  const int steps = fixed ? 1 : options.rotations == NestRotations::Free ? 24 : 4;
   for (int k = 0; k < steps; ++k) rotations.push_back(2.0 * M_PI * k / steps);
 
   NestResult result;
@@ -61,20 +66,22 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
     Item item(shapelike::convexHull(polygon));
     // The narrowest allowed rotation must fit across the fabric.
     double narrowest = std::numeric_limits<double>::infinity(), tallest = 0.0;
-    double start = 0.0, startHeight = std::numeric_limits<double>::infinity();
-    for (double r : rotations) {
+    double start = fixed ? options.fixedRotationDeg[i] * M_PI / 180.0 : 0.0;
+    double startHeight = std::numeric_limits<double>::infinity();
+    for (double step : rotations) {
+      const double r = (fixed ? start : 0.0) + step;
       double lo = std::numeric_limits<double>::infinity(), hi = -lo, ylo = lo, yhi = -lo;
       for (const auto& p : shapes[i]) {
         const Eigen::Vector2d q = rotated(p, r);
         lo = std::min(lo, q.x()), hi = std::max(hi, q.x()), ylo = std::min(ylo, q.y()), yhi = std::max(yhi, q.y());
       }
       narrowest = std::min(narrowest, hi - lo);
-      if (hi - lo + options.gapMm <= options.widthMm && yhi - ylo < startHeight) startHeight = yhi - ylo, start = r;
+      if (!fixed && hi - lo + options.gapMm <= options.widthMm && yhi - ylo < startHeight) startHeight = yhi - ylo, start = r;
       tallest = std::max(tallest, yhi - ylo);
     }
     if (narrowest + options.gapMm > options.widthMm)
       throw InvalidInput("piece " + std::to_string(i + 1) + " is " + std::to_string(static_cast<int>(std::ceil(narrowest - 1e-6))) +
-                         " mm wide at its narrowest, more than the fabric width of " +
+                         (fixed ? " mm wide along its grain" : " mm wide at its narrowest") + ", more than the fabric width of " +
                          std::to_string(static_cast<int>(options.widthMm)) + " mm");
     stripLength += tallest + options.gapMm;
     totalArea += polygonArea(shapes[i]);

@@ -10,10 +10,17 @@
 
 namespace plush {
 
+enum class NestRotations {
+  Fixed,    // each shape keeps the rotation it is given (fabric with a pile: grain arrows all one way)
+  Quarter,  // steps of 90 degrees
+  Free,     // steps of 15 degrees
+};
+
 struct NestOptions {
   double widthMm = 1100.0;         // fabric width (x); the length (y) is what nesting minimises
   double gapMm = 3.0;              // between any two cut lines
-  bool freeRotation = false;       // false: steps of 90 degrees; true: steps of 15 degrees
+  NestRotations rotations = NestRotations::Quarter;
+  std::vector<double> fixedRotationDeg;  // with Fixed: per shape
 };
 
 struct NestPlacement {
@@ -28,10 +35,11 @@ struct NestResult {
 };
 
 /// Places every shape (counter-clockwise polygons, mm) in [0, width] x
-/// [0, length]. Shapes are nested by their convex hulls (libnest2d's
+/// [0, length], each turned by one of the allowed rotations. Shapes are nested by their convex hulls (libnest2d's
 /// Clipper backend computes no-fit polygons of convex shapes only), so
 /// placed shapes never overlap. Throws InvalidInput when a shape is wider
-/// than the fabric in every allowed rotation.
+/// than the fabric in every allowed rotation, std::invalid_argument when
+/// Fixed lacks a rotation per shape.
 NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, const NestOptions& options);
 
 }  // namespace plush

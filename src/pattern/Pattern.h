@@ -75,7 +75,7 @@ struct PatternLayoutInfo {
   double sizeMm = 0.0, heightMm = 0.0;               // largest extent and height along up of the sewn toy
   double fabricWidthMm = 0.0, fabricLengthMm = 0.0;  // length: yardage needed
   double fabricUse = 0.0;                            // area of the cut pieces / width * length
-  std::string rotations = "90";                      // "90" (steps of 90 degrees) or "free"
+  std::string rotations = "grain";                   // "grain" (every grain arrow down the fabric), "90" or "free" (15)
   double printWidthMm = 0.0, printHeightMm = 0.0;    // the canvas of printDrawing
   double allowanceMm = 0.0, notchSpacingMm = 0.0;
   Eigen::Vector3d grainAxis = -Eigen::Vector3d::UnitY();  // model direction the grain arrows follow

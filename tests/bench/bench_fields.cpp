@@ -20,6 +20,7 @@
 #include <sys/resource.h>
 
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <map>
@@ -147,6 +148,36 @@ void BM_PatternAfterAlphaChange(benchmark::State& state, const std::string& name
   }
 }
 
+// A new size (or allowance, notch spacing, fabric): only the layout re-runs
+// (scale, allowance, notches, grain, mirror pairs, sewing order, two nestings).
+void BM_LayoutAfterSizeChange(benchmark::State& state, const std::string& name) {
+  if (!available(state, name)) return;
+  PlushPipeline pipeline;
+  pipeline.setInputFile(std::string(PLUSH_SAMPLES_DIR) + "/" + name);
+  pipeline.update();
+  pipeline.makePattern();
+  Parameters p = pipeline.parameters();
+  for (auto _ : state) {
+    p.sizeMm = p.sizeMm == 300 ? 310 : 300;
+    pipeline.setParameters(p);
+    const PatternResult result = pipeline.makePattern();
+    state.counters["fabric_use"] = result.pattern.layout.fabricUse;
+  }
+}
+
+// Writing every output of `plushlab pattern` (JSON, SVG, PDF, DXF, VTK files).
+void BM_WritePattern(benchmark::State& state, const std::string& name) {
+  if (!available(state, name)) return;
+  PlushPipeline pipeline;
+  pipeline.setInputFile(std::string(PLUSH_SAMPLES_DIR) + "/" + name);
+  pipeline.update();
+  const PatternResult result = pipeline.makePattern();
+  const std::string dir = (std::filesystem::temp_directory_path() / ("plush-bench-" + std::to_string(getpid()))).string();
+  for (auto _ : state) pipeline.writePattern(dir, result, false);
+  state.counters["pdf_pages"] = pipeline.pdfLayout().pages;
+  std::filesystem::remove_all(dir);
+}
+
 // How the whole pattern scales: the teddy remeshed isotropically to about
 // state.range(0) vertices (closed mesh: F = 2V, equilateral triangles).
 void BM_PatternBySize(benchmark::State& state) {
@@ -191,6 +222,11 @@ BENCHMARK_CAPTURE(BM_PipelinePattern, triceratops, std::string("triceratops.off"
 BENCHMARK_CAPTURE(BM_PipelinePattern, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PatternAfterAlphaChange, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_PatternAfterAlphaChange, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
+
+BENCHMARK_CAPTURE(BM_LayoutAfterSizeChange, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(4);
+BENCHMARK_CAPTURE(BM_LayoutAfterSizeChange, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(4);
+BENCHMARK_CAPTURE(BM_WritePattern, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(4);
+BENCHMARK_CAPTURE(BM_WritePattern, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(4);
 
 // Ascending sizes, so the process peak memory is that of the run just made.
 BENCHMARK(BM_PatternBySize)->Arg(5000)->Arg(20000)->Arg(50000)->Arg(100000)->Unit(benchmark::kMillisecond)->Iterations(1);

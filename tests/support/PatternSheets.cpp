@@ -166,6 +166,23 @@ void checkSheets(const json& pattern, const std::vector<Piece>& pieces, Context&
     return ctx.fail("layout: allowance_mm, notch_spacing_mm, fabric_width_mm or fabric_length_mm missing");
   std::map<std::string, int> byId;
   for (int i = 0; i < static_cast<int>(pieces.size()); ++i) byId.emplace(pieces[i].label, i);
+  // With a pile, every grain arrow points down the fabric (-y) as placed.
+  const json* rotations = member(*layout, "rotations");
+  const json* piecesList = member(pattern, "pieces");
+  if (rotations && *rotations == "grain" && piecesList && piecesList->is_array() && piecesList->size() == pieces.size())
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      const json* grain = member((*piecesList)[i], "grain");
+      double gx = 0, gy = 0;
+      if (!grain || !grain->is_array() || grain->size() != 2 || !asFinite((*grain)[0], gx) || !asFinite((*grain)[1], gy)) {
+        ctx.fail(pieces[i].label + ": no grain [x, y]");
+        continue;
+      }
+      const double theta = pieces[i].rotationDeg * (3.14159265358979323846 / 180.0);
+      const double px = std::cos(theta) * gx - std::sin(theta) * gy, py = std::sin(theta) * gx + std::cos(theta) * gy;
+      if (std::hypot(px, py + 1.0) > 1e-3)
+        ctx.fail(pieces[i].label + ": its grain arrow points (" + num(px) + ", " + num(py) +
+                 ") on the fabric, not down it (0, -1)");
+    }
   for (const Piece& piece : pieces) {
     if (piece.outline.empty()) continue;
     checkAllowance(piece, allowance, ctx);

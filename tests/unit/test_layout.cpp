@@ -159,7 +159,7 @@ TEST(Nesting, PiecesNeverOverlapAndStayOnTheFabric) {
     if (i % 2) shapes.push_back({{0, 0}, {w, 0}, {w, 0.4 * h}, {0.4 * w, 0.4 * h}, {0.4 * w, h}, {0, h}});
     else shapes.push_back({{0, 0}, {w, 0}, {w, h}, {0.5 * w, 0.6 * h}, {0, h}});
   }
-  shapes.push_back({{0, 0}, {20, 0}, {20, 390}, {0, 390}});  // only fits standing
+  shapes.push_back({{0, 0}, {20, 0}, {20, 398}, {0, 398}});  // only fits standing
   NestOptions options;
   options.widthMm = 400;
   options.gapMm = 3;
@@ -189,6 +189,15 @@ TEST(Nesting, PiecesNeverOverlapAndStayOnTheFabric) {
   EXPECT_NEAR(r.use, area / (options.widthMm * r.lengthMm), 1e-9);
   EXPECT_GT(r.use, 0.3);
   std::printf("[ figures  ] nesting 15 shapes on 400 mm: length %.0f mm, use %.0f %%\n", r.lengthMm, 100 * r.use);
+  // Fixed rotations (a pile): each shape keeps the one it is given.
+  NestOptions fixed = options;
+  fixed.rotations = NestRotations::Fixed;
+  for (std::size_t i = 0; i < shapes.size(); ++i) fixed.fixedRotationDeg.push_back(i == shapes.size() - 1 ? 90.0 : 30.0 * i);
+  EXPECT_THROW(nestShapes(shapes, fixed), InvalidInput);  // the 398 mm strip lies across the 400 mm fabric
+  fixed.fixedRotationDeg.back() = 0.0;
+  const NestResult kept = nestShapes(shapes, fixed);
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    EXPECT_NEAR(std::remainder(kept.placements[i].rotationDeg - fixed.fixedRotationDeg[i], 360.0), 0.0, 1e-6) << i;
   // Too wide in every rotation: a clear error, not a layout off the fabric.
   options.widthMm = 100;
   try {

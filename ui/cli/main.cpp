@@ -86,8 +86,10 @@ struct ParameterOptions {
         ->default_val(d.notchSpacingMm)->check(CLI::Range(0.0, 1000.0));
     cmd->add_option("--fabric-width", values.fabricWidthMm, "fabric width in mm for nesting the pieces")
         ->default_val(d.fabricWidthMm)->check(CLI::Range(100.0, 10000.0));
-    cmd->add_option("--rotations", values.rotations, "nesting rotations: 90 (steps of 90 degrees) or free (15)")
-        ->default_val(d.rotations)->check(CLI::IsMember({"90", "free"}));
+    cmd->add_option("--rotations", values.rotations,
+                    "turning pieces on the fabric: grain (every grain arrow down the fabric, for a pile), "
+                    "90 (steps of 90 degrees) or free (15)")
+        ->default_val(d.rotations)->check(CLI::IsMember({"grain", "90", "free"}));
     cmd->add_option("--paper", values.paper, "pattern.pdf paper")
         ->default_val(d.paper)->check(CLI::IsMember({"A4", "letter"}));
     cmd->add_flag("--segmentation", values.segmentation, "add part boundaries (SDF segmentation) to the seam candidates");
