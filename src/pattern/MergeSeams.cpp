@@ -11,7 +11,7 @@ bool isDart(const PatternSeam& seam) { return seam.sides.size() == 2 && seam.sid
 // ends, on the other it ends where `seam` starts (the second piece walks
 // its outline the other way along the seam).
 bool continues(const PatternSeam& seam, const PatternSeam& next, int& first, int& second) {
-  if (seam.type != next.type || seam.sides.size() != 2 || next.sides.size() != 2 || isDart(seam) || isDart(next))
+  if (seam.type != next.type || seam.sides.size() != 2 || next.sides.size() != 2 || isDart(seam) != isDart(next))
     return false;
   for (int a = 0; a < 2; ++a)
     for (int b = 0; b < 2; ++b) {

@@ -8,8 +8,9 @@
 namespace plush {
 
 /// Merges seams of the same type whose sides run on, one after the other,
-/// along both pieces' outlines; darts are left as they are. Seams are
-/// renumbered S1, S2, ... in their old order. Returns the number merged away.
+/// along both pieces' outlines (a dart split at a node becomes one dart,
+/// mouth to tip). Seams are renumbered S1, S2, ... in their old order.
+/// Returns the number merged away.
 int mergeConsecutiveSeams(Pattern& pattern);
 
 }  // namespace plush

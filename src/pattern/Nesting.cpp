@@ -1,6 +1,7 @@
 #include "pattern/Nesting.h"
 
 #include "mesh/Errors.h"
+#include "pattern/PieceShape.h"
 
 // libnest2d is header-only and configured by macros; without a threading
 // macro its parallel loop runs nothing and every no-fit polygon is empty
@@ -28,16 +29,6 @@ ClipperLib::IntPoint toInt(const Eigen::Vector2d& p) {
 
 Eigen::Vector2d rotated(const Eigen::Vector2d& p, double radians) {
   return {std::cos(radians) * p.x() - std::sin(radians) * p.y(), std::sin(radians) * p.x() + std::cos(radians) * p.y()};
-}
-
-double polygonArea(const std::vector<Eigen::Vector2d>& shape) {
-  double a = 0.0;
-  for (std::size_t k = 0; k < shape.size(); ++k) {
-    const auto& p = shape[k];
-    const auto& q = shape[(k + 1) % shape.size()];
-    a += p.x() * q.y() - p.y() * q.x();
-  }
-  return 0.5 * a;
 }
 
 }  // namespace

@@ -64,6 +64,16 @@ struct PatternSeam {
   std::vector<PatternSeamSide> sides;
 };
 
+/// A dart whose two sides meet at its tip (a V cut into one piece): the index
+/// of the side that runs into the tip. -1 for any other seam, including one
+/// that sews a piece to itself elsewhere along its outline (closing a tube).
+inline int dartSideIntoTip(const PatternSeam& seam) {
+  if (seam.sides.size() != 2 || seam.sides[0].piece != seam.sides[1].piece) return -1;
+  const bool intoA = seam.sides[0].outlineTo == seam.sides[1].outlineFrom;
+  const bool intoB = seam.sides[1].outlineTo == seam.sides[0].outlineFrom;
+  return intoA == intoB ? -1 : intoA ? 0 : 1;
+}
+
 /// One step of the sewing order: sew `seam` (index into Pattern::seams).
 struct SewingStep {
   int seam = 0;

@@ -87,10 +87,30 @@ DrawnPiece drawPiece(const Pattern& pattern, int index, const PatternPlacement& 
       label.at = place(side.labelAt);
       label.heightMm = kSmallTextMm;
       label.angleDeg = readableAngle(place.angle(perpendicular(middle.outward)) + 180.0);
-      label.text = seam.id + (seam.type == "dart" ? " dart" : "");
+      label.text = seam.id + (dartSideIntoTip(seam) >= 0 ? " dart" : "");
       label.kind = "seam";
       out.texts.push_back(label);
     }
+
+  // Darts: the centre line from the tip out through the cut line, to slit
+  // (the cut line bridges a dart narrower than twice the allowance).
+  for (const auto& seam : pattern.seams) {
+    const int tip = dartSideIntoTip(seam);
+    if (tip < 0 || seam.sides[0].piece != index) continue;
+    const PatternSeamSide& into = seam.sides[tip];     // runs towards the tip
+    const PatternSeamSide& out = seam.sides[1 - tip];  // runs away from it
+    const double length = std::min(into.length2d, out.length2d);
+    std::vector<Eigen::Vector2d> centre;
+    for (int k = 0; k <= 20; ++k) {
+      const double t = length * k / 20;
+      const Eigen::Vector2d p = pointOnOutline(piece, into.outlineFrom, into.length2d - t).at;
+      const Eigen::Vector2d q = pointOnOutline(piece, out.outlineFrom, t).at;
+      centre.push_back(0.5 * (p + q));
+    }
+    const Eigen::Vector2d direction = (centre.back() - centre[centre.size() - 2]).normalized();
+    if (allowance > 0 && direction.allFinite()) centre.push_back(centre.back() + (allowance + 1.0) * direction);
+    add(DrawLayer::Internal, centre, false);
+  }
 
   // The stuffing opening: a line just inside the sew line along its range.
   if (pattern.openingSeam >= 0)

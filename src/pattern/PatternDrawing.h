@@ -20,7 +20,7 @@ enum class DrawLayer {
   Sew,       // sew line, dashed when there is a cut line (14: sew line)
   Notch,     // V notches into the allowance, or slits (4: notches)
   Grain,     // grain line arrow (7: grain line)
-  Internal,  // other marks inside a piece: dart legs, the stuffing opening (8: internal lines)
+  Internal,  // other marks inside a piece: dart centre lines to slit, the stuffing opening (8: internal lines)
 };
 
 struct DrawPath {

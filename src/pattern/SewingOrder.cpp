@@ -72,10 +72,16 @@ void planSewing(Pattern& pattern, const Eigen::Vector3d& up) {
     pattern.openingToMm = 0.5 * (length + open);
   }
 
-  // Darts close first: they shape a piece before it meets another.
-  for (int s = 0; s < seams; ++s)
-    if (pattern.seams[s].sides.size() == 2 && pattern.seams[s].sides[0].piece == pattern.seams[s].sides[1].piece)
-      pattern.sewingOrder.push_back({s, "dart on " + pattern.pieces[pattern.seams[s].sides[0].piece].id});
+  // Darts close first: they shape a piece before it meets another; then the
+  // seams that close a piece on itself (into a tube).
+  for (int pass = 0; pass < 2; ++pass)
+    for (int s = 0; s < seams; ++s) {
+      const PatternSeam& seam = pattern.seams[s];
+      if (seam.sides.size() != 2 || seam.sides[0].piece != seam.sides[1].piece) continue;
+      const bool dart = dartSideIntoTip(seam) >= 0;
+      const std::string& id = pattern.pieces[seam.sides[0].piece].id;
+      if (dart == (pass == 0)) pattern.sewingOrder.push_back({s, dart ? "dart on " + id : "sews " + id + " to itself"});
+    }
   // Then, repeatedly, the seam that joins the smallest assembly to another,
   // and every seam that closes within an assembly as soon as it can.
   UnionFind groups(pieces);
@@ -134,14 +140,23 @@ std::vector<std::string> sewingSheet(const Pattern& pattern) {
     for (const auto& other : pattern.pieces) pair = pair || other.mirrorOf == piece.id;
     lines.push_back("  " + piece.id + (pair ? ": cut 2, one mirrored" : ": cut 1") + format(", %.1f cm2", piece.areaMm2 / 100.0));
   }
+  lines.push_back("Slit every dart along its centre line (grey, dashed) up to its tip.");
   lines.push_back("");
   lines.push_back("Sew right sides together, matching the notches; seam allowance " +
                   format("%.0f mm", pattern.layout.allowanceMm) + ":");
+  // Steps in a row that do the same (join the same two pieces) read as one.
   int step = 1;
-  for (const auto& s : pattern.sewingOrder) {
-    const PatternSeam& seam = pattern.seams[s.seam];
-    lines.push_back(format("  %2.0f. ", step++) + seam.id + format(" (%.0f mm", seam.length3d) + ", " + seam.type +
-                    "): " + s.note);
+  for (std::size_t i = 0; i < pattern.sewingOrder.size();) {
+    std::size_t j = i;
+    std::string ids;
+    double length = 0.0;
+    for (; j < pattern.sewingOrder.size() && pattern.sewingOrder[j].note == pattern.sewingOrder[i].note; ++j) {
+      ids += (ids.empty() ? "" : ", ") + pattern.seams[pattern.sewingOrder[j].seam].id;
+      length += pattern.seams[pattern.sewingOrder[j].seam].length3d;
+    }
+    lines.push_back(format("  %2.0f. ", step++) + ids + format(" (%.0f mm", length) + ", " +
+                    pattern.seams[pattern.sewingOrder[i].seam].type + "): " + pattern.sewingOrder[i].note);
+    i = j;
   }
   lines.push_back("");
   lines.push_back(format("Total seam length %.2f m, ", pattern.seamLengthMm / 1000.0) +

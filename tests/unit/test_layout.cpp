@@ -7,6 +7,8 @@
 #include "pattern/MirrorPairs.h"
 #include "pattern/Nesting.h"
 #include "pattern/Notches.h"
+#include "pattern/PatternDrawing.h"
+#include "pattern/SewingOrder.h"
 #include "pattern/PieceShape.h"
 
 #include <gtest/gtest.h>
@@ -102,6 +104,42 @@ TEST(Notches, BothSidesOfASeamCarryThemAtTheSamePointsOfTheToy) {
   // Spacing 0: the ends only.
   placeNotches(p, 0.0);
   EXPECT_EQ(p.seams[0].sides[0].notches.size(), 2u);
+}
+
+// A square with a V dart cut into its top edge, tip at (50, 60).
+TEST(Darts, AVDartGetsItsCentreLineAndIsSewnFirst) {
+  Pattern p;
+  p.pieces.push_back(makePiece("P1", {{0, 0}, {100, 0}, {100, 100}, {60, 100}, {50, 60}, {40, 100}, {0, 100}},
+                               [](const Eigen::Vector2d& q) { return Eigen::Vector3d(q.x(), q.y(), 0); }));
+  PatternSeam dart;
+  dart.id = "S1";
+  dart.type = "dart";
+  PatternSeamSide into, out;
+  into.outlineFrom = 3, into.outlineTo = 4, into.length2d = std::hypot(10.0, 40.0);
+  out.outlineFrom = 4, out.outlineTo = 5, out.length2d = into.length2d;
+  dart.sides = {into, out};
+  PatternSeam rest;  // the rest of the outline, sewn to another piece not modelled here
+  rest.id = "S2";
+  rest.type = "structural";
+  PatternSeamSide around;
+  around.outlineFrom = 5, around.outlineTo = 3, around.length2d = 380.0;
+  rest.sides = {around};
+  p.seams = {dart, rest};
+  EXPECT_EQ(dartSideIntoTip(p.seams[0]), 0);
+  EXPECT_EQ(dartSideIntoTip(p.seams[1]), -1);
+  const PatternDrawing d = fabricDrawing(p);
+  ASSERT_EQ(d.pieces.size(), 1u);
+  std::vector<const DrawPath*> internal;
+  for (const auto& path : d.pieces[0].paths)
+    if (path.layer == DrawLayer::Internal) internal.push_back(&path);
+  ASSERT_EQ(internal.size(), 1u);
+  EXPECT_NEAR((internal[0]->points.front() - Eigen::Vector2d(50, 60)).norm(), 0.0, 1e-9);  // from the tip
+  EXPECT_NEAR((internal[0]->points.back() - Eigen::Vector2d(50, 100)).norm(), 0.0, 1e-9);  // to the mouth
+  for (const auto& q : internal[0]->points) EXPECT_NEAR(q.x(), 50.0, 1e-9);               // on the bisector
+  planSewing(p, Eigen::Vector3d::UnitY());
+  ASSERT_FALSE(p.sewingOrder.empty());
+  EXPECT_EQ(p.sewingOrder.front().seam, 0);
+  EXPECT_EQ(p.sewingOrder.front().note, "dart on P1");
 }
 
 std::vector<Eigen::Vector2d> transformed(std::vector<Eigen::Vector2d> points, double degrees, Eigen::Vector2d shift,
