@@ -121,7 +121,7 @@ void planSewing(Pattern& pattern, const Eigen::Vector3d& up) {
         {pattern.openingSeam, "joins " + pattern.pieces[seam.sides[0].piece].id + " to " +
                                   pattern.pieces[seam.sides[1].piece].id + "; leave " +
                                   format("%.0f", pattern.openingToMm - pattern.openingFromMm) +
-                                  " mm open between the notches marked \"opening\", turn, stuff, close by hand"});
+                                  " mm open where both pieces are marked \"opening\"; turn, stuff, close by hand"});
   }
   // A rough estimate for a home machine: 2 minutes to pin and match the
   // notches of each seam, 1 minute per 10 cm sewn, 20 minutes to turn,
