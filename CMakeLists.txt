@@ -25,7 +25,7 @@ find_package(CLI11 REQUIRED)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersSources
   IOXML IOLegacy IOImage RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
-  InteractionStyle)
+  InteractionStyle RenderingLabel GUISupportQt)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 

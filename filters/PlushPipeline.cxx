@@ -34,7 +34,9 @@
 
 namespace plush {
 namespace {
-const char* const kStageNames[] = {"prepare", "curvature", "conformal_factor", "skeleton", "edge_weights"};
+// allStages() in order; the first five are stages(), the field stages.
+const char* const kStageNames[] = {"prepare",         "curvature",    "conformal_factor", "skeleton", "edge_weights",
+                                   "seam_candidates", "seam_removal", "flatten",          "layout"};
 }  // namespace
 
 PlushPipeline::PlushPipeline() {
@@ -53,15 +55,16 @@ PlushPipeline::PlushPipeline() {
   flatten_->SetInputConnection(1, removal_->GetOutputPort(1));
   flatten_->SetInputConnection(2, conformal_->GetOutputPort(1));
   layout_->SetInputConnection(0, flatten_->GetOutputPort(1));
+  for (vtkPlushAlgorithm* stage : allStages()) stage->SetCancelFlag(&cancel_);
   applyParameters();
-  for (vtkPlushAlgorithm* stage : stages()) {
+  for (vtkPlushAlgorithm* stage : allStages()) {
     vtkNew<vtkCallbackCommand> onStart;
     onStart->SetClientData(this);
     onStart->SetCallback([](vtkObject* caller, unsigned long, void* self, void*) {
       auto* pipeline = static_cast<PlushPipeline*>(self);
       if (!pipeline->progress_) return;
       int k = 0;
-      for (vtkPlushAlgorithm* s : pipeline->stages()) {
+      for (vtkPlushAlgorithm* s : pipeline->allStages()) {
         if (s == caller) pipeline->progress_(kStageNames[k]);
         ++k;
       }
@@ -151,11 +154,26 @@ std::vector<vtkPlushAlgorithm*> PlushPipeline::stages() {
   return {prepare_, curvature_, conformal_, skeleton_, edgeWeights_};
 }
 
+std::vector<vtkPlushAlgorithm*> PlushPipeline::allStages() {
+  return {prepare_, curvature_, conformal_, skeleton_, edgeWeights_, candidates_, removal_, flatten_, layout_};
+}
+
+void PlushPipeline::throwIfCancelled() {
+  bool cancelled = false;
+  for (vtkPlushAlgorithm* stage : allStages())
+    if (stage->GetErrorKind() == vtkPlushAlgorithm::CancelledError) {
+      stage->Modified();  // its empty output is not a result: run it next time
+      cancelled = true;
+    }
+  if (cancelled) throw Cancelled("the run was cancelled");
+}
+
 void PlushPipeline::update() {
   if (!input_) throw InvalidInput("no input mesh: set a file or a mesh first");
   // Prepare first: a refused mesh is reported before any field runs.
   prepare_->Update();
   edgeWeights_->Update();
+  throwIfCancelled();
   for (vtkPlushAlgorithm* stage : stages()) {
     if (stage->GetErrorKind() == vtkPlushAlgorithm::InvalidInputError)
       throw InvalidInput(stage->GetErrorMessage());
@@ -184,10 +202,8 @@ PatternResult PlushPipeline::makePattern() {
   if (preparedMesh()->GetNumberOfPoints() == 0) throw SolverFailure("makePattern: run update() first");
   flatten_->SetMeshName(inputName_);
   flatten_->SetInputVertices(checkReport().vertices);
-  if (progress_) progress_("seams");
-  flatten_->Update();
-  if (progress_) progress_("layout");
   layout_->Update();
+  throwIfCancelled();
   for (vtkPlushAlgorithm* stage : std::initializer_list<vtkPlushAlgorithm*>{candidates_, removal_, flatten_, layout_}) {
     if (stage->GetErrorKind() == vtkPlushAlgorithm::InvalidInputError) throw InvalidInput(stage->GetErrorMessage());
     if (stage->GetErrorKind() != vtkPlushAlgorithm::NoError) throw SolverFailure(stage->GetErrorMessage());

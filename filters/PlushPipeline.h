@@ -18,6 +18,7 @@
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <utility>
@@ -76,6 +77,12 @@ class PlushPipeline {
   /// Called with a stage name ("skeleton", ...) whenever a stage starts.
   void setProgressCallback(std::function<void(const std::string&)> callback);
 
+  /// From any thread: stop the running update() or makePattern() at the next
+  /// stage, which then throws Cancelled; the stages that did not run run next
+  /// time. clearCancel() before the next run.
+  void requestCancel() { cancel_ = true; }
+  void clearCancel() { cancel_ = false; }
+
   /// Writes fields.vtp, edges.vtp, skeleton.vtp and extreme_points.vtp into
   /// `directory`, all or none (see writePolyDataFiles). fields.vtp carries the
   /// parameters as JSON in the field array PlushParameters. Call update() first.
@@ -112,6 +119,8 @@ class PlushPipeline {
 
  private:
   std::vector<vtkPlushAlgorithm*> stages();
+  std::vector<vtkPlushAlgorithm*> allStages();
+  void throwIfCancelled();
   void applyParameters();
 
   std::function<void(const std::string&)> progress_;
@@ -119,6 +128,7 @@ class PlushPipeline {
   std::string inputName_ = "mesh";
   double readSeconds_ = 0.0;
   PdfLayout pdfLayout_;
+  std::atomic<bool> cancel_{false};
   vtkSmartPointer<vtkPolyData> input_;
   vtkNew<vtkPlushPrepare> prepare_;
   vtkNew<vtkPlushCurvature> curvature_;

@@ -29,7 +29,12 @@ int vtkPlushAlgorithm::RequestData(vtkInformation*, vtkInformationVector** input
     vtkPolyData* in = this->GetInputPolyData(port);
     if (in && in->GetNumberOfPoints() == 0 && this->NeedsPoints(port)) emptyInput = true;
   }
-  if (emptyInput && this->SkipsEmptyInput()) {
+  if (this->CancelFlag && this->CancelFlag->load()) {
+    this->ErrorKind = CancelledError;
+    this->ErrorMessage = "cancelled";
+    for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
+      vtkPolyData::GetData(outputVector, port)->Initialize();
+  } else if (emptyInput && this->SkipsEmptyInput()) {
     for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
       vtkPolyData::GetData(outputVector, port)->Initialize();
   } else {

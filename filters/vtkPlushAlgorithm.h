@@ -10,6 +10,7 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
+#include <atomic>
 #include <string>
 
 class vtkPlushAlgorithm : public vtkPolyDataAlgorithm {
@@ -17,7 +18,12 @@ class vtkPlushAlgorithm : public vtkPolyDataAlgorithm {
   vtkTypeMacro(vtkPlushAlgorithm, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum ErrorKinds { NoError = 0, InvalidInputError = 1, InternalError = 3 };
+  enum ErrorKinds { NoError = 0, InvalidInputError = 1, CancelledError = 2, InternalError = 3 };
+
+  /// A flag another thread may set to stop a run: a filter that starts while
+  /// it is set produces empty outputs (CancelledError) instead of working.
+  /// Setting it does not modify the filter. Null: never cancelled.
+  void SetCancelFlag(const std::atomic<bool>* flag) { this->CancelFlag = flag; }
 
   /// Number of times RequestData ran (including failed runs).
   vtkGetMacro(ExecutionCount, int);
@@ -52,6 +58,7 @@ class vtkPlushAlgorithm : public vtkPolyDataAlgorithm {
 
  private:
   vtkInformationVector** CurrentInputs = nullptr;
+  const std::atomic<bool>* CancelFlag = nullptr;
   int ExecutionCount = 0;
   double LastExecutionSeconds = 0.0;
   int ErrorKind = NoError;

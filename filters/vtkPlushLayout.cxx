@@ -8,6 +8,9 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkPointData.h>
+#include <vtkStringArray.h>
 #include <vtkIntArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkPoints.h>
@@ -15,7 +18,7 @@
 
 vtkStandardNewMacro(vtkPlushLayout);
 
-vtkPlushLayout::vtkPlushLayout() { this->SetNumberOfOutputPorts(2); }
+vtkPlushLayout::vtkPlushLayout() { this->SetNumberOfOutputPorts(3); }
 
 void vtkPlushLayout::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
@@ -55,6 +58,31 @@ vtkSmartPointer<vtkPolyData> drawingLines(const plush::PatternDrawing& drawing) 
   return out;
 }
 
+vtkSmartPointer<vtkPolyData> drawingTexts(const plush::PatternDrawing& drawing) {
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> vertices;
+  vtkNew<vtkStringArray> text, kind;
+  vtkNew<vtkDoubleArray> height;
+  text->SetName("Label");
+  kind->SetName("LabelKind");
+  height->SetName("LabelHeight");
+  for (const auto& piece : drawing.pieces)
+    for (const auto& t : piece.texts) {
+      const vtkIdType id = points->InsertNextPoint(t.at.x(), t.at.y(), 0.0);
+      vertices->InsertNextCell(1, &id);
+      text->InsertNextValue(t.text);
+      kind->InsertNextValue(t.kind);
+      height->InsertNextValue(t.heightMm);
+    }
+  out->SetPoints(points);
+  out->SetVerts(vertices);
+  out->GetPointData()->AddArray(text);
+  out->GetPointData()->AddArray(kind);
+  out->GetPointData()->AddArray(height);
+  return out;
+}
+
 }  // namespace
 
 void vtkPlushLayout::Execute(vtkPolyData*, vtkInformationVector* outputVector) {
@@ -74,6 +102,8 @@ void vtkPlushLayout::Execute(vtkPolyData*, vtkInformationVector* outputVector) {
   options.pageWidthMm = this->PageWidthMm;
   plush::layoutPattern(pattern, options);
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(plush::placedPieces(pattern));
-  vtkPolyData::GetData(outputVector, 1)->ShallowCopy(drawingLines(plush::fabricDrawing(pattern)));
+  const plush::PatternDrawing drawing = plush::fabricDrawing(pattern);
+  vtkPolyData::GetData(outputVector, 1)->ShallowCopy(drawingLines(drawing));
+  vtkPolyData::GetData(outputVector, 2)->ShallowCopy(drawingTexts(drawing));
   this->Pattern = std::move(pattern);
 }

@@ -7,7 +7,9 @@
 // change re-runs this filter only. Output port 0: the pieces as placed on
 // the fabric, mm (PieceId, AreaDistortion, point data SourceVertex). Output
 // port 1: the fabric drawing's lines (cell data LineKind: 0 cut, 1 sew,
-// 2 notch, 3 grain, 4 internal; PieceId). GetPattern() holds the document.
+// 2 notch, 3 grain, 4 internal; PieceId). Output port 2: its texts as
+// vertices (point data Label, LabelKind, LabelHeight in mm). GetPattern()
+// holds the document.
 #pragma once
 
 #include "vtkPlushAlgorithm.h"

@@ -54,6 +54,21 @@ target_compile_definitions(e2e_tests PRIVATE
 add_dependencies(e2e_tests plushlab plushlab-render)
 gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60)
 
+# The workbench under Xvfb (QTest); one ctest test per test function.
+find_package(Qt5 REQUIRED COMPONENTS Test)
+add_executable(ui_tests ui/test_workbench.cpp)
+set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(ui_tests PRIVATE plushworkbench Qt5::Test)
+target_compile_definitions(ui_tests PRIVATE
+  PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}"
+  PLUSHLAB_WORKBENCH_EXE="$<TARGET_FILE:plushlab-workbench>")
+add_dependencies(ui_tests plushlab-workbench)
+vtk_module_autoinit(TARGETS ui_tests MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+foreach(test opensRunsAndEveryViewShowsTheMesh alphaReRunsOnlyTheEdgeWeightsAndChangesW
+        cancelKeepsThePreviousResult badFileShowsTheErrorAndKeepsTheMesh scriptedScreenshotWritesAPictureAndQuits)
+  add_test(NAME Workbench.${test} COMMAND ui_tests ${test})
+endforeach()
+
 add_subdirectory(bench)
 if(PLUSH_BUILD_FUZZER)
   add_subdirectory(fuzz)

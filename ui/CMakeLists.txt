@@ -1,2 +1,3 @@
 add_subdirectory(cli)
 add_subdirectory(views)
+add_subdirectory(workbench)

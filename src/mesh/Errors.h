@@ -14,6 +14,12 @@ class InvalidInput : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The user stopped a run (the workbench's Cancel); nothing is wrong.
+class Cancelled : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// A numerical step failed on input that passed the checks.
 class SolverFailure : public std::runtime_error {
  public:

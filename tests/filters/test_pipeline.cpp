@@ -186,3 +186,29 @@ TEST_F(Pipeline, SeamStagesRerunOnlyWhatDependsOnAChange) {
   EXPECT_EQ(runs(), (std::array<int, 4>{2, 3, 3, 5}));
   EXPECT_EQ(counts(pipeline), (Counts{1, 1, 1, 1, 2}));
 }
+
+// Cancel (the workbench's button) stops a run at the next stage; the stages it
+// skipped run next time, and the result is that of an uncancelled run.
+TEST(PipelineCancel, StopsAtTheNextStageAndTheNextRunCompletes) {
+  PlushPipeline cancelled, plain;
+  for (PlushPipeline* p : {&cancelled, &plain}) p->setInputMesh(toPolyData(shapes::capsule(1.2, 0.4, 0.08)), "capsule");
+  cancelled.requestCancel();
+  EXPECT_THROW(cancelled.update(), Cancelled);
+  EXPECT_EQ(cancelled.edgeWeightsFilter()->GetErrorKind(), vtkPlushAlgorithm::CancelledError);
+  cancelled.clearCancel();
+  cancelled.update();
+  plain.update();
+  const PatternResult a = cancelled.makePattern(), b = plain.makePattern();
+  EXPECT_EQ(a.pattern.pieces.size(), b.pattern.pieces.size());
+  EXPECT_DOUBLE_EQ(a.pattern.seamLengthMm, b.pattern.seamLengthMm);
+  // Cancelled in the seam stages: the fields stay, the seam stages run again.
+  const int skeletonRuns = cancelled.skeletonFilter()->GetExecutionCount();
+  Parameters p = cancelled.parameters();
+  p.h = 0.04;
+  cancelled.setParameters(p);
+  cancelled.requestCancel();
+  EXPECT_THROW(cancelled.makePattern(), Cancelled);
+  cancelled.clearCancel();
+  EXPECT_GE(cancelled.makePattern().pattern.pieces.size(), 1u);
+  EXPECT_EQ(cancelled.skeletonFilter()->GetExecutionCount(), skeletonRuns);
+}

@@ -1,10 +1,10 @@
 # Render setups shared by the workbench, reports and plushlab-render.
-add_library(plushviews STATIC FieldView.cxx)
+add_library(plushviews STATIC FieldView.cxx SeamsView.cxx PatternView.cxx)
 target_include_directories(plushviews PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(plushviews PUBLIC
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::RenderingFreeType
-  VTK::InteractionStyle VTK::IOXML VTK::IOLegacy VTK::IOImage)
+  VTK::InteractionStyle VTK::IOXML VTK::IOLegacy VTK::IOImage VTK::RenderingLabel)
 
 add_executable(plushlab-render render_main.cpp)
 target_link_libraries(plushlab-render PRIVATE plushviews CLI11::CLI11)

@@ -105,6 +105,10 @@ vtkSmartPointer<vtkRenderer> makeFieldView(vtkPolyData* mesh, vtkPolyData* extre
     bar->SetNumberOfLabels(5);
     bar->GetTitleTextProperty()->SetColor(0, 0, 0);
     bar->GetLabelTextProperty()->SetColor(0, 0, 0);
+    // Fixed point sizes: a scaled font is unreadable in a narrow view.
+    bar->UnconstrainedFontSizeOn();
+    bar->GetTitleTextProperty()->SetFontSize(14);
+    bar->GetLabelTextProperty()->SetFontSize(11);
     bar->SetWidth(0.08);
     bar->SetHeight(0.5);
     renderer->AddActor2D(bar);

@@ -1,0 +1,179 @@
+// The workbench under Xvfb: it opens a sample, runs on its worker thread and
+// every view shows the mesh; alpha re-runs only what depends on it; Cancel
+// keeps the previous result; a bad file shows the CLI's message and keeps the
+// mesh; the scripted screenshot mode writes a picture and quits.
+#include "ParameterPanel.h"
+#include "Workbench.h"
+#include "vtkPlushConformalFactor.h"
+#include "vtkPlushEdgeWeights.h"
+#include "vtkPlushSkeleton.h"
+
+#include <QDoubleSpinBox>
+#include <QMessageBox>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QVTKOpenGLNativeWidget.h>
+#include <QtTest>
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkPolyData.h>
+
+#include <set>
+
+using plush::Workbench;
+
+namespace {
+
+const QString kSample = QString(PLUSH_SAMPLES_DIR) + "/triceratops.off";
+
+// Not blank: the middle of the image has the mesh's pixels, in more than a few colours.
+bool showsSomething(const QImage& image, QString& why) {
+  if (image.isNull() || image.width() < 50 || image.height() < 50) return why = "no image", false;
+  int drawn = 0;
+  std::set<QRgb> colours;
+  for (int y = image.height() / 4; y < 3 * image.height() / 4; y += 2)
+    for (int x = image.width() / 4; x < 3 * image.width() / 4; x += 2) {
+      const QRgb c = image.pixel(x, y);
+      colours.insert(c);
+      drawn += qRed(c) < 240 || qGreen(c) < 240 || qBlue(c) < 240;
+    }
+  why = QString("%1 drawn pixels, %2 colours in the middle").arg(drawn).arg(colours.size());
+  return drawn > 200 && colours.size() > 8;
+}
+
+}  // namespace
+
+class WorkbenchTest : public QObject {
+  Q_OBJECT
+ private:
+  bool haveSample() const { return QFile::exists(kSample); }
+  void openAndWait(Workbench& w, const QString& path) {
+    QSignalSpy done(&w, &Workbench::runFinished);
+    w.openMesh(path);
+    QVERIFY2(done.wait(120000), qPrintable(w.statusText()));
+  }
+
+ private slots:
+  void opensRunsAndEveryViewShowsTheMesh() {
+    if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
+    Workbench w;
+    w.resize(1500, 700);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    openAndWait(w, kSample);
+    QTest::qWait(200);
+    for (auto view : {Workbench::FieldsView, Workbench::SeamsView, Workbench::PatternView}) {
+      QString why;
+      QVERIFY2(showsSomething(w.viewImage(view), why), qPrintable(QString("view %1: %2").arg(view).arg(why)));
+    }
+    QVERIFY(w.shown().pattern.pieces.size() >= 2);
+    QVERIFY2(w.statusText().contains("pieces"), qPrintable(w.statusText()));
+    QTemporaryDir dir;
+    QVERIFY(w.saveScreenshot(dir.filePath("all.png"), "all"));
+    QCOMPARE(QImage(dir.filePath("all.png")).width(), w.allViewsImage().width());
+  }
+
+  void alphaReRunsOnlyTheEdgeWeightsAndChangesW() {
+    if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
+    Workbench w;
+    w.show();
+    openAndWait(w, kSample);
+    plush::PlushPipeline& pipeline = w.runner()->pipeline();  // idle between runs
+    const int skeleton = pipeline.skeletonFilter()->GetExecutionCount();
+    const int conformal = pipeline.conformalFactorFilter()->GetExecutionCount();
+    const int weights = pipeline.edgeWeightsFilter()->GetExecutionCount();
+    const vtkSmartPointer<vtkPolyData> before = w.shown().edges;
+    QSignalSpy done(&w, &Workbench::runFinished);
+    w.panel()->alphaBox()->setValue(0.9);  // as a person would: the panel starts the run
+    QVERIFY(done.wait(120000));
+    QCOMPARE(pipeline.skeletonFilter()->GetExecutionCount(), skeleton);
+    QCOMPARE(pipeline.conformalFactorFilter()->GetExecutionCount(), conformal);
+    QCOMPARE(pipeline.edgeWeightsFilter()->GetExecutionCount(), weights + 1);
+    vtkDataArray* a = before->GetCellData()->GetArray("W");
+    vtkDataArray* b = w.shown().edges->GetCellData()->GetArray("W");
+    QVERIFY(a && b && a->GetNumberOfTuples() == b->GetNumberOfTuples());
+    int changed = 0;
+    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i) changed += a->GetTuple1(i) != b->GetTuple1(i);
+    QVERIFY2(changed > a->GetNumberOfTuples() / 2, qPrintable(QString("%1 edges changed").arg(changed)));
+  }
+
+  void cancelKeepsThePreviousResult() {
+    if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
+    Workbench w;
+    w.show();
+    openAndWait(w, kSample);
+    const vtkSmartPointer<vtkPolyData> shownPieces = w.shown().pieces2d;
+    const std::size_t pieces = w.shown().pattern.pieces.size();
+    QSignalSpy cancelled(&w, &Workbench::runCancelled);
+    QSignalSpy finished(&w, &Workbench::runFinished);
+    plush::Parameters p = w.panel()->parameters();
+    p.gamma = 1.7;
+    w.panel()->setParameters(p);
+    w.runNow();
+    QVERIFY(w.running());
+    w.cancelRun();
+    QVERIFY(cancelled.wait(120000));
+    QCOMPARE(finished.count(), 0);
+    QVERIFY(!w.running());
+    QCOMPARE(w.shown().pieces2d.Get(), shownPieces.Get());
+    QCOMPARE(w.shown().pattern.pieces.size(), pieces);
+    QVERIFY2(w.statusText().contains("cancelled"), qPrintable(w.statusText()));
+    // The next run after a cancel does the whole work again and finishes.
+    w.runNow();
+    QVERIFY(finished.wait(120000));
+    QVERIFY(w.shown().pieces2d.Get() != shownPieces.Get());
+  }
+
+  void badFileShowsTheErrorAndKeepsTheMesh() {
+    if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
+    Workbench w;
+    w.show();
+    openAndWait(w, kSample);
+    const QString title = w.windowTitle();
+    const vtkSmartPointer<vtkPolyData> shown = w.shown().fields;
+    QSignalSpy failed(&w, &Workbench::runFailed);
+    w.openMesh(QString(PLUSH_TEST_DATA_DIR) + "/bad/nonmanifold_edge.off");
+    QVERIFY(failed.wait(60000));
+    const QString message = failed.front().front().toString();
+    QVERIFY2(message.contains("non-manifold"), qPrintable(message));
+    QVERIFY(w.errorDialog() && w.errorDialog()->isVisible());
+    QCOMPARE(w.errorDialog()->text(), message);
+    QCOMPARE(w.windowTitle(), title);
+    QCOMPARE(w.shown().fields.Get(), shown.Get());
+    // The previous mesh is still the one parameters apply to.
+    QSignalSpy done(&w, &Workbench::runFinished);
+    w.panel()->alphaBox()->setValue(0.5);
+    QVERIFY(done.wait(120000));
+    QCOMPARE(w.shown().mesh, QString("triceratops.off"));
+  }
+
+  void scriptedScreenshotWritesAPictureAndQuits() {
+    if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
+    QTemporaryDir dir;
+    const QString out = dir.filePath("seams.png");
+    QProcess process;
+    process.start(PLUSHLAB_WORKBENCH_EXE, {kSample, "--screenshot", out, "--view", "seams", "--alpha", "0.5",
+                                          "--width", "900", "--height", "600"});
+    QVERIFY(process.waitForFinished(120000));
+    QCOMPARE(process.exitCode(), 0);
+    QString why;
+    QVERIFY2(showsSomething(QImage(out), why), qPrintable(why));
+    QProcess bad;
+    bad.start(PLUSHLAB_WORKBENCH_EXE, {QString(PLUSH_TEST_DATA_DIR) + "/bad/open.off", "--screenshot", dir.filePath("x.png")});
+    QVERIFY(bad.waitForFinished(60000));
+    QCOMPARE(bad.exitCode(), 1);
+    QVERIFY(!QFile::exists(dir.filePath("x.png")));
+  }
+};
+
+int main(int argc, char** argv) {
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  WorkbenchTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "test_workbench.moc"

@@ -1,0 +1,12 @@
+# The Qt workbench (plushlab-workbench). A library, so the QTest tests drive the same window.
+find_package(Qt5 REQUIRED COMPONENTS Widgets)
+set(CMAKE_AUTOMOC ON)
+add_library(plushworkbench STATIC Workbench.cxx ParameterPanel.cxx PipelineRunner.cxx)
+target_include_directories(plushworkbench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(plushworkbench PUBLIC plushviews plushfilters Qt5::Widgets VTK::GUISupportQt
+                      PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(plushlab-workbench main.cpp)
+target_link_libraries(plushlab-workbench PRIVATE plushworkbench)
+vtk_module_autoinit(TARGETS plushlab-workbench MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)

@@ -1,0 +1,123 @@
+#include "ParameterPanel.h"
+
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+#include <QTimer>
+
+#include <cmath>
+
+namespace plush {
+
+ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
+  pause_ = new QTimer(this);
+  pause_->setSingleShot(true);
+  pause_->setInterval(250);
+  connect(pause_, &QTimer::timeout, this, &ParameterPanel::changed);
+  auto* form = new QFormLayout(this);
+  auto row = [&](const QString& name, QDoubleSpinBox* box, QSlider* slider) {
+    auto* line = new QHBoxLayout;
+    line->addWidget(slider, 1);
+    line->addWidget(box);
+    form->addRow(name, line);
+  };
+  alpha_ = weight("alpha", "exponent of Wg, the edge length term", alphaSlider_);
+  row("alpha", alpha_, alphaSlider_);
+  beta_ = weight("beta", "exponent of Ws, the skeleton direction term", betaSlider_);
+  row("beta", beta_, betaSlider_);
+  gamma_ = weight("gamma", "exponent of Wc, the curvature term", gammaSlider_);
+  row("gamma", gamma_, gammaSlider_);
+  auto edited = [this] { pause_->start(); };
+  auto number = [&](double lo, double hi, double step, int decimals, const QString& tip) {
+    auto* box = new QDoubleSpinBox;
+    box->setRange(lo, hi);
+    box->setSingleStep(step);
+    box->setDecimals(decimals);
+    box->setToolTip(tip);
+    connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, edited);
+    return box;
+  };
+  h_ = number(0.005, 0.3, 0.005, 3, "largest area change |A2D - A3D| / A3D of a piece");
+  form->addRow("h", h_);
+  extremePoints_ = new QSpinBox;
+  extremePoints_->setRange(0, 48);
+  extremePoints_->setSpecialValueText("sqrt(V)");
+  extremePoints_->setToolTip("at most this many extreme points (0: sqrt of the vertex count)");
+  connect(extremePoints_, qOverload<int>(&QSpinBox::valueChanged), this, edited);
+  form->addRow("extreme points", extremePoints_);
+  segmentation_ = new QCheckBox("part boundaries as seams");
+  connect(segmentation_, &QCheckBox::toggled, this, edited);
+  form->addRow("segmentation", segmentation_);
+  parts_ = new QSpinBox;
+  parts_->setRange(1, 50);
+  connect(parts_, qOverload<int>(&QSpinBox::valueChanged), this, edited);
+  form->addRow("segmentation parts", parts_);
+  size_ = number(10, 10000, 10, 0, "largest extent of the sewn toy, mm");
+  size_->setSuffix(" mm");
+  form->addRow("size", size_);
+  allowance_ = number(0, 50, 1, 1, "seam allowance, mm (0: none)");
+  allowance_->setSuffix(" mm");
+  form->addRow("allowance", allowance_);
+  setParameters(Parameters{});
+}
+
+QDoubleSpinBox* ParameterPanel::weight(const QString& name, const QString& tip, QSlider*& slider) {
+  auto* box = new QDoubleSpinBox;
+  box->setRange(0.0, 2.0);
+  box->setSingleStep(0.05);
+  box->setDecimals(2);
+  box->setToolTip(tip);
+  box->setObjectName(name);
+  slider = new QSlider(Qt::Horizontal);
+  slider->setRange(0, 200);
+  slider->setToolTip(tip);
+  QSlider* s = slider;
+  connect(s, &QSlider::valueChanged, box, [box](int v) {
+    if (std::lround(box->value() * 100) != v) box->setValue(v / 100.0);
+  });
+  connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, s](double v) {
+    const QSignalBlocker block(s);
+    s->setValue(static_cast<int>(std::lround(v * 100)));
+    pause_->start();
+  });
+  return box;
+}
+
+Parameters ParameterPanel::parameters() const {
+  Parameters p = base_;
+  p.alpha = alpha_->value();
+  p.beta = beta_->value();
+  p.gamma = gamma_->value();
+  p.h = h_->value();
+  p.maxExtremePoints = extremePoints_->value();
+  p.segmentation = segmentation_->isChecked();
+  p.segmentationClusters = parts_->value();
+  p.sizeMm = size_->value();
+  p.allowanceMm = allowance_->value();
+  return p;
+}
+
+void ParameterPanel::setParameters(const Parameters& p) {
+  base_ = p;
+  for (QWidget* w : std::initializer_list<QWidget*>{alpha_, beta_, gamma_, alphaSlider_, betaSlider_, gammaSlider_, h_,
+                                                    extremePoints_, segmentation_, parts_, size_, allowance_})
+    w->blockSignals(true);
+  alpha_->setValue(p.alpha), alphaSlider_->setValue(static_cast<int>(std::lround(p.alpha * 100)));
+  beta_->setValue(p.beta), betaSlider_->setValue(static_cast<int>(std::lround(p.beta * 100)));
+  gamma_->setValue(p.gamma), gammaSlider_->setValue(static_cast<int>(std::lround(p.gamma * 100)));
+  h_->setValue(p.h);
+  extremePoints_->setValue(p.maxExtremePoints);
+  segmentation_->setChecked(p.segmentation);
+  parts_->setValue(p.segmentationClusters);
+  size_->setValue(p.sizeMm);
+  allowance_->setValue(p.allowanceMm);
+  for (QWidget* w : std::initializer_list<QWidget*>{alpha_, beta_, gamma_, alphaSlider_, betaSlider_, gammaSlider_, h_,
+                                                    extremePoints_, segmentation_, parts_, size_, allowance_})
+    w->blockSignals(false);
+}
+
+}  // namespace plush

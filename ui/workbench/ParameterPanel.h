@@ -1,0 +1,45 @@
+// ParameterPanel: the parameters a person tunes while looking (alpha, beta,
+// gamma as slider and spin box, h, the extreme-point limit, segmentation,
+// size, allowance). It only edits a Parameters value; the workbench runs it.
+#pragma once
+
+#include "Parameters.h"
+
+#include <QWidget>
+
+class QCheckBox;
+class QDoubleSpinBox;
+class QSlider;
+class QSpinBox;
+class QTimer;
+
+namespace plush {
+
+class ParameterPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ParameterPanel(QWidget* parent = nullptr);
+
+  /// The panel's values on top of the parameters last set.
+  Parameters parameters() const;
+  /// Shows `p` without emitting changed().
+  void setParameters(const Parameters& p);
+
+  QDoubleSpinBox* alphaBox() const { return alpha_; }
+
+ signals:
+  /// A value was edited; emitted once edits pause for 250 ms (a slider drag is one run).
+  void changed();
+
+ private:
+  QDoubleSpinBox* weight(const QString& name, const QString& tip, QSlider*& slider);
+  Parameters base_;
+  QDoubleSpinBox *alpha_ = nullptr, *beta_ = nullptr, *gamma_ = nullptr;
+  QSlider *alphaSlider_ = nullptr, *betaSlider_ = nullptr, *gammaSlider_ = nullptr;
+  QDoubleSpinBox *h_ = nullptr, *size_ = nullptr, *allowance_ = nullptr;
+  QSpinBox *extremePoints_ = nullptr, *parts_ = nullptr;
+  QCheckBox* segmentation_ = nullptr;
+  QTimer* pause_ = nullptr;
+};
+
+}  // namespace plush

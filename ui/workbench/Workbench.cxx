@@ -1,0 +1,377 @@
+#include "Workbench.h"
+
+#include "FieldView.h"
+#include "ParameterPanel.h"
+#include "PatternView.h"
+#include "SeamsView.h"
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPainter>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QThread>
+#include <QVBoxLayout>
+
+#include <nlohmann/json.hpp>
+
+namespace plush {
+
+Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
+  qRegisterMetaType<plush::Parameters>("plush::Parameters");
+  qRegisterMetaType<plush::RunOutputs>("plush::RunOutputs");
+  setWindowTitle("PlushLab workbench");
+  setAcceptDrops(true);
+
+  auto* splitter = new QSplitter(Qt::Horizontal, this);
+  for (auto& view : views_) {
+    view.widget = new QVTKOpenGLNativeWidget(splitter);
+    view.window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+    view.widget->setRenderWindow(view.window);
+    view.renderer = vtkSmartPointer<vtkRenderer>::New();
+    view.renderer->SetBackground(1, 1, 1);
+    view.window->AddRenderer(view.renderer);
+    view.widget->setMinimumSize(200, 200);
+    splitter->addWidget(view.widget);
+  }
+  setCentralWidget(splitter);
+  // The two 3D views share a camera: turning one turns the other.
+  for (int k = 0; k < 2; ++k) {
+    vtkNew<vtkCallbackCommand> onMove;
+    onMove->SetClientData(&views_[1 - k]);
+    onMove->SetCallback([](vtkObject*, unsigned long, void* other, void*) {
+      static_cast<ViewWidget*>(other)->window->Render();
+    });
+    views_[k].window->GetInteractor()->AddObserver(vtkCommand::InteractionEvent, onMove);
+  }
+
+  auto* dock = new QDockWidget("Parameters", this);
+  auto* side = new QWidget(dock);
+  auto* layout = new QVBoxLayout(side);
+  panel_ = new ParameterPanel(side);
+  layout->addWidget(panel_);
+  auto* show = new QFormLayout;
+  field_ = new QComboBox;
+  for (const char* name : {"SeamCost", "MeanCurvature", "GaussianCurvature", "ConformalFactor"}) field_->addItem(name);
+  show->addRow("field", field_);
+  extremePoints_ = new QCheckBox("extreme points");
+  skeleton_ = new QCheckBox("skeleton");
+  candidates_ = new QCheckBox("candidate seams");
+  distortion_ = new QCheckBox("pattern by area distortion");
+  seamLabels_ = new QCheckBox("seam names on the pattern");
+  extremePoints_->setChecked(true);
+  skeleton_->setChecked(true);
+  for (QCheckBox* box : {extremePoints_, skeleton_, candidates_, distortion_, seamLabels_}) {
+    show->addRow(box);
+    connect(box, &QCheckBox::toggled, this, &Workbench::rebuildViews);
+  }
+  connect(field_, &QComboBox::currentTextChanged, this, &Workbench::rebuildViews);
+  layout->addLayout(show);
+  layout->addStretch(1);
+  dock->setWidget(side);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+  connect(panel_, &ParameterPanel::changed, this, &Workbench::runNow);
+
+  timings_ = new QLabel("open a mesh (File > Open, or drop one here)");
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 0);
+  progress_->setMaximumWidth(220);
+  progress_->setVisible(false);
+  cancel_ = new QPushButton("Cancel");
+  cancel_->setVisible(false);
+  connect(cancel_, &QPushButton::clicked, this, &Workbench::cancelRun);
+  statusBar()->addWidget(timings_, 1);
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancel_);
+
+  thread_ = new QThread(this);
+  runner_ = new PipelineRunner;
+  runner_->moveToThread(thread_);
+  connect(thread_, &QThread::finished, runner_, &QObject::deleteLater);
+  connect(this, &Workbench::requestRun, runner_, &PipelineRunner::run, Qt::QueuedConnection);
+  connect(runner_, &PipelineRunner::finished, this, &Workbench::onFinished, Qt::QueuedConnection);
+  connect(runner_, &PipelineRunner::failed, this, &Workbench::onFailed, Qt::QueuedConnection);
+  connect(runner_, &PipelineRunner::cancelled, this, &Workbench::onCancelled, Qt::QueuedConnection);
+  connect(runner_, &PipelineRunner::stageStarted, this, [this](int id, const QString& stage) {
+    if (id == runId_) progress_->setFormat(stage), progress_->setToolTip(stage), timings_->setText("running: " + stage);
+  }, Qt::QueuedConnection);
+  thread_->start();
+  buildMenus();
+  resize(1500, 700);
+}
+
+Workbench::~Workbench() {
+  runner_->cancel(runId_);
+  thread_->quit();
+  thread_->wait();
+}
+
+void Workbench::buildMenus() {
+  QMenu* file = menuBar()->addMenu("&File");
+  file->addAction("&Open mesh...", this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open a mesh", QString(),
+                                                      "Meshes (*.obj *.off *.ply *.stl *.vtp *.vtk);;All files (*)");
+    if (!path.isEmpty()) openMesh(path);
+  }, QKeySequence::Open);
+  QMenu* recent = file->addMenu("Open &recent");
+  connect(recent, &QMenu::aboutToShow, this, [this, recent] {
+    recent->clear();
+    for (const QString& path : QSettings("PlushLab", "workbench").value("recent").toStringList())
+      recent->addAction(path, this, [this, path] { openMesh(path); });
+  });
+  file->addSeparator();
+  file->addAction("&Save project...", this, &Workbench::saveProject, QKeySequence::Save);
+  file->addAction("&Load project...", this, &Workbench::loadProject);
+  file->addAction("&Export pattern...", this, &Workbench::exportPattern);
+  QMenu* shots = file->addMenu("Save screens&hot");
+  for (const char* which : {"fields", "seams", "pattern", "all"})
+    shots->addAction(which, this, [this, which] {
+      const QString path = QFileDialog::getSaveFileName(this, "Save a screenshot", QString(which) + ".png", "PNG (*.png)");
+      if (!path.isEmpty() && !saveScreenshot(path, which)) showError("Screenshot", "could not write " + path);
+    });
+  file->addSeparator();
+  file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
+}
+
+void Workbench::openMesh(const QString& path) {
+  meshPath_ = path;
+  runNow();
+}
+
+void Workbench::runNow() {
+  if (meshPath_.isEmpty()) return;
+  if (running_) {  // one run at a time: the latest parameters run next
+    pending_ = true;
+    return;
+  }
+  running_ = true;
+  ++runId_;
+  progress_->setVisible(true);
+  cancel_->setVisible(true);
+  timings_->setText("running...");
+  emit requestRun(runId_, meshPath_, panel_->parameters());
+}
+
+void Workbench::cancelRun() {
+  if (!running_) return;
+  pending_ = false;
+  runner_->cancel(runId_);
+}
+
+void Workbench::runEnded() {
+  running_ = false;
+  progress_->setVisible(false);
+  cancel_->setVisible(false);
+  if (pending_) {
+    pending_ = false;
+    runNow();
+  }
+}
+
+void Workbench::onFinished(int runId, const RunOutputs& outputs) {
+  if (runId != runId_) return;
+  const bool newMesh = outputs.mesh != shown_.mesh;
+  shown_ = outputs;
+  shownMesh_ = meshPath_;
+  if (newMesh) camera3d_ = nullptr;  // a new mesh gets a fresh camera
+  addRecent(meshPath_);
+  setWindowTitle("PlushLab workbench - " + outputs.mesh);
+  rebuildViews();
+  QString text = QString("%1: %2 pieces, %3 seams").arg(outputs.mesh).arg(outputs.pattern.pieces.size()).arg(outputs.pattern.seams.size());
+  double total = 0;
+  for (const auto& [stage, seconds] : outputs.seconds) total += seconds;
+  text += QString(" | %1 s in all:").arg(total, 0, 'f', 2);
+  for (const auto& [stage, seconds] : outputs.seconds)
+    if (seconds >= 0.005) text += QString(" %1 %2").arg(QString::fromStdString(stage)).arg(seconds, 0, 'f', 2);
+  timings_->setText(text);
+  runEnded();
+  emit runFinished();
+}
+
+void Workbench::onFailed(int runId, const QString& message, bool badInput) {
+  if (runId != runId_) return;
+  meshPath_ = shownMesh_;  // the mesh shown stays the one parameters apply to
+  runEnded();
+  showError(badInput ? "The mesh cannot be used" : "The run failed", message);
+  timings_->setText("failed: " + message.left(120));
+  emit runFailed(message);
+}
+
+void Workbench::onCancelled(int runId) {
+  if (runId != runId_) return;
+  timings_->setText("cancelled; showing the previous result");
+  runEnded();
+  emit runCancelled();
+}
+
+void Workbench::showError(const QString& title, const QString& message) {
+  // Non-modal: a script or a test is not blocked, and the text is the CLI's.
+  if (!errorDialog_) errorDialog_ = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
+  errorDialog_->setWindowTitle(title);
+  errorDialog_->setText(message);
+  errorDialog_->setModal(false);
+  errorDialog_->show();
+}
+
+void Workbench::setField(const QString& arrayName) {
+  if (field_->findText(arrayName) < 0) field_->addItem(arrayName);
+  field_->setCurrentText(arrayName);
+}
+
+void Workbench::rebuildViews() {
+  if (!shown_.fields) return;
+  FieldViewOptions fieldOptions;
+  fieldOptions.array = field_->currentText().toStdString();
+  fieldOptions.meshOpacity = skeleton_->isChecked() ? 0.6 : 1.0;
+  auto fields = makeFieldView(shown_.fields, extremePoints_->isChecked() ? shown_.extremePoints.Get() : nullptr,
+                              skeleton_->isChecked() ? shown_.skeleton.Get() : nullptr, fieldOptions);
+  SeamsViewOptions seamOptions;
+  seamOptions.showCandidates = candidates_->isChecked();
+  auto seams = makeSeamsView(shown_.pieces, shown_.seams, shown_.candidates, seamOptions);
+  PatternViewOptions patternOptions;
+  patternOptions.byDistortion = distortion_->isChecked();
+  patternOptions.seamLabels = seamLabels_->isChecked();
+  auto pattern = makePatternView(shown_.pieces2d, shown_.lines, shown_.texts, patternOptions);
+  if (!camera3d_) {
+    // The model stands along its up axis; look at it from the front.
+    std::string up = panel_->parameters().upAxis;
+    if (!up.empty() && up[0] == '+') up.erase(0, 1);
+    const std::string axis = up.empty() ? "y" : up.substr(up.size() - 1);
+    setCameraAxes(fields, {axis == "z" ? "y" : "-z", up});
+    camera3d_ = fields->GetActiveCamera();
+    // The view fits the mesh's height; a view narrower than tall must fit its width.
+    const QSize size = views_[FieldsView].widget->size();
+    if (size.height() > 0 && size.width() < size.height()) camera3d_->Zoom(double(size.width()) / size.height());
+  } else {
+    fields->SetActiveCamera(camera3d_);
+  }
+  {
+    const QSize size = views_[PatternView].widget->size();
+    if (size.height() > 0 && size.width() < size.height())
+      pattern->GetActiveCamera()->Zoom(double(size.width()) / size.height());
+  }
+  seams->SetActiveCamera(camera3d_);
+  vtkSmartPointer<vtkRenderer> renderers[3] = {fields, seams, pattern};
+  for (int k = 0; k < 3; ++k) {
+    views_[k].window->RemoveRenderer(views_[k].renderer);
+    views_[k].renderer = renderers[k];
+    views_[k].window->AddRenderer(renderers[k]);
+    views_[k].window->Render();
+    views_[k].widget->update();
+  }
+}
+
+QImage Workbench::viewImage(View view) {
+  views_[view].window->Render();
+  return views_[view].widget->grabFramebuffer();
+}
+
+QImage Workbench::allViewsImage() {
+  QImage images[3] = {viewImage(FieldsView), viewImage(SeamsView), viewImage(PatternView)};
+  int width = 0, height = 0;
+  for (const QImage& image : images) width += image.width(), height = std::max(height, image.height());
+  QImage all(width, height, QImage::Format_RGB32);
+  all.fill(Qt::white);
+  QPainter painter(&all);
+  int x = 0;
+  for (const QImage& image : images) painter.drawImage(x, 0, image), x += image.width();
+  return all;
+}
+
+bool Workbench::saveScreenshot(const QString& path, const QString& which) {
+  const QImage image = which == "all"      ? allViewsImage()
+                       : which == "seams"   ? viewImage(SeamsView)
+                       : which == "pattern" ? viewImage(PatternView)
+                                            : viewImage(FieldsView);
+  return !image.isNull() && image.save(path);
+}
+
+QString Workbench::statusText() const { return timings_->text(); }
+
+void Workbench::addRecent(const QString& path) {
+  QSettings settings("PlushLab", "workbench");
+  QStringList recent = settings.value("recent").toStringList();
+  recent.removeAll(path);
+  recent.prepend(QFileInfo(path).absoluteFilePath());
+  while (recent.size() > 8) recent.removeLast();
+  settings.setValue("recent", recent);
+}
+
+void Workbench::saveProject() {
+  const QString path = QFileDialog::getSaveFileName(this, "Save the project", "project.plushlab.json", "JSON (*.json)");
+  if (path.isEmpty()) return;
+  nlohmann::json project;
+  project["mesh"] = QFileInfo(meshPath_).absoluteFilePath().toStdString();
+  project["parameters"] = nlohmann::json::parse(parametersToJson(panel_->parameters()));
+  QFile out(path);
+  if (!out.open(QIODevice::WriteOnly) || out.write(QByteArray::fromStdString(project.dump(2) + "\n")) < 0)
+    showError("Save project", "could not write " + path);
+}
+
+void Workbench::loadProject() {
+  const QString path = QFileDialog::getOpenFileName(this, "Load a project", QString(), "JSON (*.json)");
+  if (path.isEmpty()) return;
+  QFile in(path);
+  if (!in.open(QIODevice::ReadOnly)) return showError("Load project", "could not read " + path);
+  try {
+    const nlohmann::json project = nlohmann::json::parse(in.readAll().toStdString());
+    const Parameters p = parametersFromJson(project.at("parameters").dump(), path.toStdString());
+    panel_->setParameters(p);
+    openMesh(QString::fromStdString(project.at("mesh").get<std::string>()));
+  } catch (const std::exception& e) {
+    showError("Load project", path + ": " + e.what());
+  }
+}
+
+void Workbench::exportPattern() {
+  if (running_ || shownMesh_.isEmpty()) return showError("Export pattern", "run a pattern first");
+  const QString dir = QFileDialog::getExistingDirectory(this, "Export the pattern into");
+  if (dir.isEmpty()) return;
+  // The runner's thread owns the pipeline: write there, between runs.
+  QMetaObject::invokeMethod(runner_, [this, dir] {
+    try {
+      runner_->pipeline().writePattern(dir.toStdString(), runner_->pipeline().makePattern(), false);
+      QMetaObject::invokeMethod(this, [this, dir] { timings_->setText("pattern written to " + dir); });
+    } catch (const std::exception& e) {
+      const QString message = e.what();
+      QMetaObject::invokeMethod(this, [this, message] { showError("Export pattern", message); });
+    }
+  });
+}
+
+void Workbench::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void Workbench::dropEvent(QDropEvent* event) {
+  const auto urls = event->mimeData()->urls();
+  if (!urls.isEmpty() && urls.front().isLocalFile()) openMesh(urls.front().toLocalFile());
+}
+
+}  // namespace plush

@@ -1,0 +1,107 @@
+// Workbench: the main window. Three views side by side (fields on the mesh,
+// seams and pieces in 3D, the pattern in 2D), the parameter panel, and a run
+// of the pipeline on a worker thread whenever a parameter changes, with
+// progress, Cancel and stage timings. It computes no geometry: it sets
+// parameters and shows the pipeline's outputs.
+#pragma once
+
+#include "PipelineRunner.h"
+
+#include <QImage>
+#include <QMainWindow>
+#include <QString>
+
+#include <vtkSmartPointer.h>
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QMessageBox;
+class QProgressBar;
+class QPushButton;
+class QThread;
+class QVTKOpenGLNativeWidget;
+class vtkCamera;
+class vtkGenericOpenGLRenderWindow;
+class vtkRenderer;
+
+namespace plush {
+
+class ParameterPanel;
+
+class Workbench : public QMainWindow {
+  Q_OBJECT
+ public:
+  enum View { FieldsView = 0, SeamsView = 1, PatternView = 2 };
+
+  explicit Workbench(QWidget* parent = nullptr);
+  ~Workbench() override;
+
+  /// Opens `path` and runs; a mesh that fails leaves the previous one shown.
+  void openMesh(const QString& path);
+  /// Runs the pipeline with the panel's parameters (queued when one is going).
+  void runNow();
+  void cancelRun();
+  bool running() const { return running_; }
+
+  /// The view as shown (its framebuffer), or all three side by side.
+  QImage viewImage(View view);
+  QImage allViewsImage();
+  bool saveScreenshot(const QString& path, const QString& which);  // "fields", "seams", "pattern", "all"
+
+  void setField(const QString& arrayName);
+  ParameterPanel* panel() const { return panel_; }
+  /// For tests: the pipeline's execution counts are read while no run is going.
+  PipelineRunner* runner() const { return runner_; }
+  const RunOutputs& shown() const { return shown_; }
+  QString statusText() const;
+  /// The last error dialog (non-modal, so scripts and tests go on), or null.
+  QMessageBox* errorDialog() const { return errorDialog_; }
+
+ signals:
+  void runFinished();
+  void runFailed(const QString& message);
+  void runCancelled();
+  void requestRun(int runId, const QString& meshPath, const plush::Parameters& parameters);
+
+ protected:
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+ private:
+  void buildMenus();
+  void rebuildViews();
+  void showError(const QString& title, const QString& message);
+  void onFinished(int runId, const RunOutputs& outputs);
+  void onFailed(int runId, const QString& message, bool badInput);
+  void onCancelled(int runId);
+  void runEnded();
+  void addRecent(const QString& path);
+  void saveProject();
+  void loadProject();
+  void exportPattern();
+
+  struct ViewWidget {
+    QVTKOpenGLNativeWidget* widget = nullptr;
+    vtkSmartPointer<vtkGenericOpenGLRenderWindow> window;
+    vtkSmartPointer<vtkRenderer> renderer;
+  };
+  ViewWidget views_[3];
+  vtkSmartPointer<vtkCamera> camera3d_;  // shared by the fields and seams views
+  ParameterPanel* panel_ = nullptr;
+  QComboBox* field_ = nullptr;
+  QCheckBox *extremePoints_ = nullptr, *skeleton_ = nullptr, *candidates_ = nullptr, *distortion_ = nullptr;
+  QCheckBox* seamLabels_ = nullptr;
+  QLabel* timings_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QPushButton* cancel_ = nullptr;
+  QMessageBox* errorDialog_ = nullptr;
+  QThread* thread_ = nullptr;
+  PipelineRunner* runner_ = nullptr;
+  QString meshPath_, pendingMesh_, shownMesh_;
+  int runId_ = 0;
+  bool running_ = false, pending_ = false;
+  RunOutputs shown_;
+};
+
+}  // namespace plush

@@ -1,0 +1,61 @@
+// plushlab-workbench: the Qt workbench. With --screenshot it opens the mesh,
+// runs, saves the screenshot and quits, so screenshots need nobody at the screen.
+#include "ParameterPanel.h"
+#include "Workbench.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDoubleSpinBox>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <cstdio>
+
+int main(int argc, char** argv) {
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());  // before QApplication
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("plushlab-workbench");
+  QCommandLineParser args;
+  args.setApplicationDescription("PlushLab workbench: weight fields, seams and the pattern side by side");
+  args.addHelpOption();
+  args.addPositionalArgument("MESH", "mesh to open (OBJ, OFF, PLY, STL, VTP)");
+  const QCommandLineOption shot("screenshot", "save a screenshot to FILE and quit", "FILE");
+  const QCommandLineOption view("view", "fields, seams, pattern or all (default all)", "VIEW", "all");
+  const QCommandLineOption field("field", "field on the mesh: SeamCost, MeanCurvature, GaussianCurvature, ConformalFactor", "NAME");
+  const QCommandLineOption alpha("alpha", "alpha", "A"), beta("beta", "beta", "B"), gamma("gamma", "gamma", "C");
+  const QCommandLineOption width("width", "window width in pixels", "W", "1500"), height("height", "window height", "H", "700");
+  args.addOptions({shot, view, field, alpha, beta, gamma, width, height});
+  args.process(app);
+
+  plush::Workbench window;
+  window.resize(args.value(width).toInt(), args.value(height).toInt());
+  plush::Parameters p = window.panel()->parameters();
+  if (args.isSet(alpha)) p.alpha = args.value(alpha).toDouble();
+  if (args.isSet(beta)) p.beta = args.value(beta).toDouble();
+  if (args.isSet(gamma)) p.gamma = args.value(gamma).toDouble();
+  window.panel()->setParameters(p);
+  if (args.isSet(field)) window.setField(args.value(field));
+  window.show();
+  const QStringList meshes = args.positionalArguments();
+  if (args.isSet(shot)) {
+    if (meshes.isEmpty()) {
+      std::fprintf(stderr, "plushlab-workbench: --screenshot needs a MESH\n");
+      return 2;
+    }
+    QObject::connect(&window, &plush::Workbench::runFinished, &app, [&] {
+      // After the views' first paint.
+      QTimer::singleShot(300, &app, [&] {
+        const bool ok = window.saveScreenshot(args.value(shot), args.value(view));
+        if (!ok) std::fprintf(stderr, "plushlab-workbench: could not write %s\n", qPrintable(args.value(shot)));
+        app.exit(ok ? 0 : 3);
+      });
+    });
+    QObject::connect(&window, &plush::Workbench::runFailed, &app, [&](const QString& message) {
+      std::fprintf(stderr, "plushlab-workbench: %s\n", qPrintable(message));
+      app.exit(1);
+    });
+  }
+  if (!meshes.isEmpty()) window.openMesh(meshes.front());
+  return app.exec();
+}
