@@ -150,6 +150,37 @@ class WorkbenchTest : public QObject {
     QCOMPARE(w.shown().mesh, QString("triceratops.off"));
   }
 
+  void clickSelectsAPieceInBothViewsAndHoverReadsEdgeWeights() {
+    if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
+    Workbench w;
+    w.resize(1500, 700);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    openAndWait(w, kSample);
+    QTest::qWait(200);
+    const QImage before = w.viewImage(Workbench::PatternView);
+    auto* seams = w.viewWidget(Workbench::SeamsView);
+    const QPoint middle(seams->width() / 2, seams->height() / 2);
+    QTest::mouseClick(seams, Qt::LeftButton, Qt::NoModifier, middle);
+    QTest::qWait(200);
+    QVERIFY2(w.selectedPiece() >= 0, "a click on the mesh picks no piece");
+    QVERIFY2(w.readoutText().startsWith("P"), qPrintable(w.readoutText()));
+    QVERIFY(w.viewImage(Workbench::PatternView) != before);  // the other pieces fade
+    // The edge weights on the edges; hovering one reads them out.
+    w.setField("W");
+    QTest::qWait(200);
+    QString why;
+    QVERIFY2(showsSomething(w.viewImage(Workbench::FieldsView), why), qPrintable(why));
+    auto* fields = w.viewWidget(Workbench::FieldsView);
+    bool read = false;
+    for (int dx = -40; dx <= 40 && !read; dx += 4) {
+      QTest::mouseMove(fields, QPoint(fields->width() / 2 + dx, fields->height() / 2));
+      QTest::qWait(20);
+      read = w.readoutText().contains("Wg") && w.readoutText().contains(" W ");
+    }
+    QVERIFY2(read, qPrintable(w.readoutText()));
+  }
+
   void scriptedScreenshotWritesAPictureAndQuits() {
     if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
     QTemporaryDir dir;

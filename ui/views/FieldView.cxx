@@ -119,7 +119,21 @@ vtkSmartPointer<vtkRenderer> makeFieldView(vtkPolyData* mesh, vtkPolyData* extre
   meshActor->SetMapper(meshMapper);
   if (!field) meshActor->GetProperty()->SetColor(0.85, 0.75, 0.6);
   meshActor->GetProperty()->SetOpacity(options.meshOpacity);
+  if (mesh->GetNumberOfLines() > 0) meshActor->GetProperty()->SetLineWidth(2.0);
   renderer->AddActor(meshActor);
+  if (options.underlay) {
+    // Pushed back a little so the edges on it stay in front.
+    vtkNew<vtkPolyDataMapper> surfaceMapper;
+    surfaceMapper->SetInputData(options.underlay);
+    surfaceMapper->ScalarVisibilityOff();
+    surfaceMapper->SetResolveCoincidentTopologyToPolygonOffset();
+    vtkNew<vtkActor> surface;
+    surface->SetMapper(surfaceMapper);
+    surface->GetProperty()->SetColor(0.92, 0.92, 0.92);
+    surface->GetProperty()->SetOpacity(options.meshOpacity);
+    surface->PickableOff();
+    renderer->AddActor(surface);
+  }
 
   double bounds[6];
   mesh->GetBounds(bounds);

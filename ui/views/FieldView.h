@@ -16,6 +16,9 @@ struct FieldViewOptions {
   bool clampOutliers = true;    // colour range from the 2nd to 98th percentile
   std::string title;            // scalar bar title; empty: the array name
   double meshOpacity = 1.0;     // below 1 shows the skeleton inside the mesh
+  // Edge fields: when `mesh` is the edges (lines with cell data Wg, Ws, Wc,
+  // W), this surface is drawn plain under them.
+  vtkPolyData* underlay = nullptr;
 };
 
 /// Camera direction, as the axis the camera looks along ("x", "-y", ...) and

@@ -55,7 +55,10 @@ vtkSmartPointer<vtkRenderer> makeSeamsView(vtkPolyData* pieces, vtkPolyData* sea
   colours->SetNumberOfComponents(3);
   for (vtkIdType c = 0; c < pieces->GetNumberOfCells(); ++c) {
     double rgb[3] = {0.8, 0.8, 0.8};
-    if (piece) pieceColour(static_cast<int>(piece->GetComponent(c, 0)), rgb);
+    const int id = piece ? static_cast<int>(piece->GetComponent(c, 0)) : -1;
+    if (piece) pieceColour(id, rgb);
+    const double fade = options.highlightPiece < 0 || options.highlightPiece == id ? 0.0 : 0.6;
+    for (double& v : rgb) v += fade * (1 - v);
     colours->InsertNextTuple3(255 * rgb[0], 255 * rgb[1], 255 * rgb[2]);
   }
   coloured->GetCellData()->SetScalars(colours);

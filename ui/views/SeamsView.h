@@ -14,6 +14,7 @@ namespace plush {
 struct SeamsViewOptions {
   bool showCandidates = false;
   double tubeRadius = 0.0;  // 0: 0.3 % of the mesh's bounding-box diagonal
+  int highlightPiece = -1;  // drawn in its colour, the others paler; -1: none
 };
 
 /// `pieces`: mesh with cell data PieceId; `seams` and `candidates` (may be

@@ -8,8 +8,11 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkCellPicker.h>
 #include <vtkCommand.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDataSet.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -30,6 +33,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QMouseEvent>
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
@@ -71,6 +75,19 @@ Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
     views_[k].window->GetInteractor()->AddObserver(vtkCommand::InteractionEvent, onMove);
   }
 
+  // Hovering an edge (with an edge field shown) reads out its weights; a
+  // click on a piece in the seams or pattern view selects it in both.
+  picker_ = vtkSmartPointer<vtkCellPicker>::New();
+  picker_->SetTolerance(0.004);
+  vtkNew<vtkCallbackCommand> onHover;
+  onHover->SetClientData(this);
+  onHover->SetCallback([](vtkObject* caller, unsigned long, void* self, void*) {
+    static_cast<Workbench*>(self)->hover(static_cast<vtkRenderWindowInteractor*>(caller));
+  });
+  views_[FieldsView].window->GetInteractor()->AddObserver(vtkCommand::MouseMoveEvent, onHover);
+  // Clicks are told from drags at the Qt level (the camera style takes VTK's release).
+  for (int k : {int(SeamsView), int(PatternView)}) views_[k].widget->installEventFilter(this);
+
   auto* dock = new QDockWidget("Parameters", this);
   auto* side = new QWidget(dock);
   auto* layout = new QVBoxLayout(side);
@@ -78,7 +95,9 @@ Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
   layout->addWidget(panel_);
   auto* show = new QFormLayout;
   field_ = new QComboBox;
-  for (const char* name : {"SeamCost", "MeanCurvature", "GaussianCurvature", "ConformalFactor"}) field_->addItem(name);
+  // Point fields on the mesh, then the edge weights on the edges.
+  for (const char* name : {"SeamCost", "MeanCurvature", "GaussianCurvature", "ConformalFactor", "W", "Wg", "Ws", "Wc"})
+    field_->addItem(name);
   show->addRow("field", field_);
   extremePoints_ = new QCheckBox("extreme points");
   skeleton_ = new QCheckBox("skeleton");
@@ -106,7 +125,9 @@ Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
   cancel_ = new QPushButton("Cancel");
   cancel_->setVisible(false);
   connect(cancel_, &QPushButton::clicked, this, &Workbench::cancelRun);
+  readout_ = new QLabel;
   statusBar()->addWidget(timings_, 1);
+  statusBar()->addPermanentWidget(readout_);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
 
@@ -200,6 +221,7 @@ void Workbench::onFinished(int runId, const RunOutputs& outputs) {
   shown_ = outputs;
   shownMesh_ = meshPath_;
   if (newMesh) camera3d_ = nullptr;  // a new mesh gets a fresh camera
+  if (selectedPiece_ >= static_cast<int>(outputs.pattern.pieces.size())) selectedPiece_ = -1;
   addRecent(meshPath_);
   setWindowTitle("PlushLab workbench - " + outputs.mesh);
   rebuildViews();
@@ -249,14 +271,19 @@ void Workbench::rebuildViews() {
   FieldViewOptions fieldOptions;
   fieldOptions.array = field_->currentText().toStdString();
   fieldOptions.meshOpacity = skeleton_->isChecked() ? 0.6 : 1.0;
-  auto fields = makeFieldView(shown_.fields, extremePoints_->isChecked() ? shown_.extremePoints.Get() : nullptr,
+  const bool edgeField = shown_.edges && shown_.edges->GetCellData()->GetArray(fieldOptions.array.c_str());
+  if (edgeField) fieldOptions.underlay = shown_.fields;
+  auto fields = makeFieldView(edgeField ? shown_.edges.Get() : shown_.fields.Get(),
+                              extremePoints_->isChecked() ? shown_.extremePoints.Get() : nullptr,
                               skeleton_->isChecked() ? shown_.skeleton.Get() : nullptr, fieldOptions);
   SeamsViewOptions seamOptions;
   seamOptions.showCandidates = candidates_->isChecked();
+  seamOptions.highlightPiece = selectedPiece_;
   auto seams = makeSeamsView(shown_.pieces, shown_.seams, shown_.candidates, seamOptions);
   PatternViewOptions patternOptions;
   patternOptions.byDistortion = distortion_->isChecked();
   patternOptions.seamLabels = seamLabels_->isChecked();
+  patternOptions.highlightPiece = selectedPiece_;
   auto pattern = makePatternView(shown_.pieces2d, shown_.lines, shown_.texts, patternOptions);
   if (!camera3d_) {
     // The model stands along its up axis; look at it from the front.
@@ -287,10 +314,60 @@ void Workbench::rebuildViews() {
   }
 }
 
+void Workbench::hover(vtkRenderWindowInteractor* interactor) {
+  int* at = interactor->GetEventPosition();
+  if (!picker_->Pick(at[0], at[1], 0, views_[FieldsView].renderer)) return readout_->clear();
+  vtkDataSet* picked = picker_->GetDataSet();
+  const vtkIdType cell = picker_->GetCellId();
+  if (!picked || cell < 0 || !picked->GetCellData()->GetArray("W")) return readout_->clear();
+  QString text = QString("edge %1:").arg(cell);
+  for (const char* name : {"Wg", "Ws", "Wc", "W"})
+    if (vtkDataArray* a = picked->GetCellData()->GetArray(name)) text += QString(" %1 %2").arg(name).arg(a->GetTuple1(cell), 0, 'g', 4);
+  readout_->setText(text);
+}
+
+bool Workbench::eventFilter(QObject* watched, QEvent* event) {
+  for (int k : {int(SeamsView), int(PatternView)}) {
+    if (watched != views_[k].widget) continue;
+    auto* mouse = dynamic_cast<QMouseEvent*>(event);
+    if (!mouse || mouse->button() != Qt::LeftButton) break;
+    if (event->type() == QEvent::MouseButtonPress) pressAt_ = mouse->pos();
+    if (event->type() == QEvent::MouseButtonRelease && (mouse->pos() - pressAt_).manhattanLength() <= 2)
+      clickPiece(static_cast<View>(k), mouse->pos());
+  }
+  return QMainWindow::eventFilter(watched, event);
+}
+
+void Workbench::clickPiece(View view, const QPoint& at) {
+  // VTK counts device pixels from the bottom.
+  const double ratio = views_[view].widget->devicePixelRatioF();
+  const double x = at.x() * ratio, y = (views_[view].widget->height() - 1 - at.y()) * ratio;
+  int piece = -1;
+  if (picker_->Pick(x, y, 0, views_[view].renderer) && picker_->GetDataSet() && picker_->GetCellId() >= 0)
+    if (vtkDataArray* ids = picker_->GetDataSet()->GetCellData()->GetArray("PieceId"))
+      piece = static_cast<int>(ids->GetTuple1(picker_->GetCellId()));
+  selectPiece(piece);
+}
+
+void Workbench::selectPiece(int piece) {
+  if (piece == selectedPiece_) return;
+  selectedPiece_ = piece;
+  if (piece >= 0 && piece < static_cast<int>(shown_.pattern.pieces.size())) {
+    const PatternPiece& p = shown_.pattern.pieces[piece];
+    readout_->setText(QString("%1: %2 cm2, area change %3 %").arg(QString::fromStdString(p.id)).arg(p.areaMm2 / 100.0, 0, 'f', 1)
+                          .arg(100.0 * p.areaChange, 0, 'f', 2));
+  } else {
+    readout_->clear();
+  }
+  rebuildViews();
+}
+
 QImage Workbench::viewImage(View view) {
   views_[view].window->Render();
   return views_[view].widget->grabFramebuffer();
 }
+
+QWidget* Workbench::viewWidget(View view) const { return views_[view].widget; }
 
 QImage Workbench::allViewsImage() {
   QImage images[3] = {viewImage(FieldsView), viewImage(SeamsView), viewImage(PatternView)};
@@ -313,6 +390,7 @@ bool Workbench::saveScreenshot(const QString& path, const QString& which) {
 }
 
 QString Workbench::statusText() const { return timings_->text(); }
+QString Workbench::readoutText() const { return readout_->text(); }
 
 void Workbench::addRecent(const QString& path) {
   QSettings settings("PlushLab", "workbench");

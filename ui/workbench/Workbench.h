@@ -9,6 +9,7 @@
 
 #include <QImage>
 #include <QMainWindow>
+#include <QPoint>
 #include <QString>
 
 #include <vtkSmartPointer.h>
@@ -22,6 +23,8 @@ class QPushButton;
 class QThread;
 class QVTKOpenGLNativeWidget;
 class vtkCamera;
+class vtkCellPicker;
+class vtkRenderWindowInteractor;
 class vtkGenericOpenGLRenderWindow;
 class vtkRenderer;
 
@@ -46,10 +49,15 @@ class Workbench : public QMainWindow {
 
   /// The view as shown (its framebuffer), or all three side by side.
   QImage viewImage(View view);
+  QWidget* viewWidget(View view) const;
   QImage allViewsImage();
   bool saveScreenshot(const QString& path, const QString& which);  // "fields", "seams", "pattern", "all"
 
   void setField(const QString& arrayName);
+  /// Highlights piece `piece` (index into the pattern's pieces) in the 3D and 2D views; -1: none.
+  void selectPiece(int piece);
+  int selectedPiece() const { return selectedPiece_; }
+  QString readoutText() const;
   ParameterPanel* panel() const { return panel_; }
   /// For tests: the pipeline's execution counts are read while no run is going.
   PipelineRunner* runner() const { return runner_; }
@@ -67,6 +75,7 @@ class Workbench : public QMainWindow {
  protected:
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void buildMenus();
@@ -80,6 +89,8 @@ class Workbench : public QMainWindow {
   void saveProject();
   void loadProject();
   void exportPattern();
+  void hover(vtkRenderWindowInteractor* interactor);
+  void clickPiece(View view, const QPoint& at);
 
   struct ViewWidget {
     QVTKOpenGLNativeWidget* widget = nullptr;
@@ -93,6 +104,10 @@ class Workbench : public QMainWindow {
   QCheckBox *extremePoints_ = nullptr, *skeleton_ = nullptr, *candidates_ = nullptr, *distortion_ = nullptr;
   QCheckBox* seamLabels_ = nullptr;
   QLabel* timings_ = nullptr;
+  QLabel* readout_ = nullptr;
+  vtkSmartPointer<vtkCellPicker> picker_;
+  QPoint pressAt_;
+  int selectedPiece_ = -1;
   QProgressBar* progress_ = nullptr;
   QPushButton* cancel_ = nullptr;
   QMessageBox* errorDialog_ = nullptr;
