@@ -12,6 +12,7 @@
 #include <QMessageBox>
 #include <QProcess>
 #include <QSignalSpy>
+#include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QVTKOpenGLNativeWidget.h>
@@ -202,6 +203,7 @@ class WorkbenchTest : public QObject {
 
 int main(int argc, char** argv) {
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QStandardPaths::setTestModeEnabled(true);  // recent files go to a test location, not the user's settings
   QApplication app(argc, argv);
   WorkbenchTest test;
   return QTest::qExec(&test, argc, argv);

@@ -193,6 +193,7 @@ void Workbench::runNow() {
   }
   running_ = true;
   ++runId_;
+  runningMesh_ = meshPath_;
   progress_->setVisible(true);
   cancel_->setVisible(true);
   timings_->setText("running...");
@@ -219,10 +220,10 @@ void Workbench::onFinished(int runId, const RunOutputs& outputs) {
   if (runId != runId_) return;
   const bool newMesh = outputs.mesh != shown_.mesh;
   shown_ = outputs;
-  shownMesh_ = meshPath_;
+  shownMesh_ = runningMesh_;
   if (newMesh) camera3d_ = nullptr;  // a new mesh gets a fresh camera
   if (selectedPiece_ >= static_cast<int>(outputs.pattern.pieces.size())) selectedPiece_ = -1;
-  addRecent(meshPath_);
+  addRecent(runningMesh_);
   setWindowTitle("PlushLab workbench - " + outputs.mesh);
   rebuildViews();
   QString text = QString("%1: %2 pieces, %3 seams").arg(outputs.mesh).arg(outputs.pattern.pieces.size()).arg(outputs.pattern.seams.size());
@@ -238,7 +239,8 @@ void Workbench::onFinished(int runId, const RunOutputs& outputs) {
 
 void Workbench::onFailed(int runId, const QString& message, bool badInput) {
   if (runId != runId_) return;
-  meshPath_ = shownMesh_;  // the mesh shown stays the one parameters apply to
+  // The mesh shown stays the one parameters apply to (unless another was opened meanwhile).
+  if (meshPath_ == runningMesh_) meshPath_ = shownMesh_;
   runEnded();
   showError(badInput ? "The mesh cannot be used" : "The run failed", message);
   timings_->setText("failed: " + message.left(120));
@@ -395,8 +397,9 @@ QString Workbench::readoutText() const { return readout_->text(); }
 void Workbench::addRecent(const QString& path) {
   QSettings settings("PlushLab", "workbench");
   QStringList recent = settings.value("recent").toStringList();
-  recent.removeAll(path);
-  recent.prepend(QFileInfo(path).absoluteFilePath());
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  recent.removeAll(absolute);
+  recent.prepend(absolute);
   while (recent.size() > 8) recent.removeLast();
   settings.setValue("recent", recent);
 }

@@ -113,7 +113,7 @@ class Workbench : public QMainWindow {
   QMessageBox* errorDialog_ = nullptr;
   QThread* thread_ = nullptr;
   PipelineRunner* runner_ = nullptr;
-  QString meshPath_, pendingMesh_, shownMesh_;
+  QString meshPath_, runningMesh_, shownMesh_;  // to run next, running, shown
   int runId_ = 0;
   bool running_ = false, pending_ = false;
   RunOutputs shown_;
