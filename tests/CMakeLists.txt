@@ -46,8 +46,8 @@ target_compile_definitions(filter_tests PRIVATE
   PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}")
 gtest_discover_tests(filter_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(e2e_tests e2e/test_cli.cpp e2e/test_pattern.cpp e2e/test_sheets.cpp)
-target_link_libraries(e2e_tests PRIVATE plushfilters plushshapes plushpatterncheck GTest::gtest_main)
+add_executable(e2e_tests e2e/test_cli.cpp e2e/test_pattern.cpp e2e/test_sheets.cpp e2e/test_report.cpp)
+target_link_libraries(e2e_tests PRIVATE plushfilters plushshapes plushpatterncheck GTest::gtest_main VTK::IOImage)
 target_compile_definitions(e2e_tests PRIVATE
   PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}"
   PLUSHLAB_EXE="$<TARGET_FILE:plushlab>" PLUSHLAB_RENDER_EXE="$<TARGET_FILE:plushlab-render>")

@@ -1,2 +1,2 @@
 add_executable(plushlab main.cpp)
-target_link_libraries(plushlab PRIVATE plushfilters CLI11::CLI11)
+target_link_libraries(plushlab PRIVATE plushfilters plushreport CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -7,10 +7,12 @@
 #include "MeshFileIO.h"
 #include "Parameters.h"
 #include "PlushPipeline.h"
+#include "Report.h"
 #include "mesh/Errors.h"
 #include "mesh/MeshCheck.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <vtkObject.h>
 
 #include <chrono>
@@ -217,6 +219,87 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
   return kDone;
 }
 
+// "--sweep alpha=0,0.3,0.6": a parameter name and its values.
+struct Sweep {
+  std::string name;
+  std::vector<double> values;
+};
+
+Sweep parseSweep(const std::string& text) {
+  const auto equals = text.find('=');
+  if (equals == std::string::npos || equals == 0 || equals + 1 == text.size())
+    throw CLI::ValidationError("--sweep", "expected NAME=V1,V2,... (got \"" + text + "\")");
+  Sweep sweep{text.substr(0, equals), {}};
+  std::istringstream values(text.substr(equals + 1));
+  for (std::string v; std::getline(values, v, ',');) {
+    try {
+      std::size_t used = 0;
+      sweep.values.push_back(std::stod(v, &used));
+      if (used != v.size()) throw std::invalid_argument(v);
+    } catch (const std::exception&) {
+      throw CLI::ValidationError("--sweep", "\"" + v + "\" in \"" + text + "\" is not a number");
+    }
+  }
+  return sweep;
+}
+
+int runReport(const std::string& mesh, const std::string& outDir, const plush::Parameters& params,
+              const std::vector<std::string>& sweepTexts, int imageSize, bool quiet) {
+  std::vector<Sweep> sweeps;
+  for (const auto& text : sweepTexts) sweeps.push_back(parseSweep(text));
+  // Every combination; the sweep named last varies fastest.
+  std::vector<std::vector<double>> combinations{{}};
+  for (const Sweep& sweep : sweeps) {
+    std::vector<std::vector<double>> next;
+    for (const auto& c : combinations)
+      for (double v : sweep.values) {
+        next.push_back(c);
+        next.back().push_back(v);
+      }
+    combinations = next;
+  }
+  // Sweep values go through params.json's reader, so every numeric key is checked as there.
+  auto withValues = [&](const std::vector<double>& values, std::string& label) {
+    nlohmann::json j = nlohmann::json::parse(plush::parametersToJson(params));
+    label.clear();
+    for (std::size_t k = 0; k < sweeps.size(); ++k) {
+      if (!j.contains(sweeps[k].name))
+        throw CLI::ValidationError("--sweep", "unknown parameter \"" + sweeps[k].name + "\"");
+      if (j[sweeps[k].name].is_number_integer()) j[sweeps[k].name] = static_cast<int>(values[k]);
+      else j[sweeps[k].name] = values[k];
+      std::ostringstream v;
+      v << values[k];
+      label += (label.empty() ? "" : ", ") + sweeps[k].name + "=" + v.str();
+    }
+    return plush::parametersFromJson(j.dump(), "--sweep");
+  };
+  std::vector<std::pair<plush::Parameters, std::string>> runs;
+  for (const auto& values : combinations) {
+    std::string label;
+    const plush::Parameters p = withValues(values, label);
+    runs.push_back({p, label});
+  }
+  plush::PlushPipeline pipeline;
+  runFieldStages(pipeline, mesh, runs.front().first, quiet);
+  plush::ReportBuilder report(outDir, {imageSize});
+  std::vector<std::string> swept;
+  for (const Sweep& s : sweeps) swept.push_back(s.name);
+  for (const auto& [p, label] : runs) {
+    if (!quiet) std::cerr << "plushlab: report run " << (label.empty() ? "(no sweep)" : label) << "\n";
+    pipeline.setParameters(p);  // only the stages downstream of a changed parameter run again
+    pipeline.update();
+    const plush::PatternResult result = pipeline.makePattern();
+    // Each combination's outputs, pattern.json with them, beside the report.
+    pipeline.writePattern(label.empty() ? outDir : (std::filesystem::path(outDir) / "runs" / plush::fileNameOf(label)).string(),
+                          result, false);
+    report.addRun(label, pipeline, result);
+  }
+  report.write(pipeline.inputName(), pipeline.checkReport(), swept);
+  if (!quiet)
+    std::cerr << "plushlab: wrote report.html and " << report.images().size() << " images to " << outDir << "\n";
+  return kDone;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -255,6 +338,22 @@ int main(int argc, char** argv) {
   patternParameters.addTo(pattern);
   patternParameters.addPatternOptionsTo(pattern);
 
+  CLI::App* reportCommand = app.add_subcommand(
+      "report", "pattern a mesh and write report.html with its fields, seams and pattern as pictures (needs a display: "
+                "run under xvfb-run when there is none)");
+  reportCommand->add_option("MESH", mesh, "mesh file (.off .obj .ply .stl .vtp .vtk)")->required();
+  reportCommand->add_option("-o,--output", outDir, "output directory (created when missing)")->required();
+  reportCommand->add_flag("-q,--quiet", quiet, "print nothing but errors");
+  std::vector<std::string> sweepTexts;
+  reportCommand->add_option("--sweep", sweepTexts,
+                            "NAME=V1,V2,...: run every combination of the swept values (repeatable)");
+  int imageSize = 600;
+  reportCommand->add_option("--image-size", imageSize, "pictures are this many pixels square")
+      ->check(CLI::Range(64, 4096));
+  ParameterOptions reportParameters;
+  reportParameters.addTo(reportCommand);
+  reportParameters.addPatternOptionsTo(reportCommand);
+
   app.add_subcommand("params", "print the default parameters as params.json");
 
   try {
@@ -270,8 +369,13 @@ int main(int argc, char** argv) {
       return runFields(mesh, outDir, parameterOptions.resolve(fields), quiet);
     if (app.got_subcommand("pattern"))
       return runPattern(mesh, outDir, patternParameters.resolve(pattern), quiet, !noTimings);
+    if (app.got_subcommand("report"))
+      return runReport(mesh, outDir, reportParameters.resolve(reportCommand), sweepTexts, imageSize, quiet);
     std::cout << plush::parametersToJson(plush::Parameters{}) << "\n";
     return kDone;
+  } catch (const CLI::ValidationError& e) {
+    std::cerr << "plushlab: error: " << e.what() << "\n";
+    return kBadArguments;
   } catch (const plush::InvalidInput& e) {
     std::cerr << "plushlab: error: " << e.what() << "\n";
     return kBadInput;

@@ -2,14 +2,12 @@
 //   plushlab-render fields.vtp --array ConformalFactor --extreme-points extreme_points.vtp
 //                   --skeleton skeleton.vtp -o view.png [--width W --height H] [--look -z --up x]
 #include "FieldView.h"
+#include "ViewImage.h"
 
 #include <CLI/CLI.hpp>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPolyData.h>
-#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkWindowToImageFilter.h>
 #include <vtkPolyDataReader.h>
 #include <vtkXMLPolyDataReader.h>
 
@@ -64,21 +62,7 @@ int main(int argc, char** argv) {
     auto skeleton = readVtp(skeletonPath);
     auto renderer = plush::makeFieldView(mesh, extremes, skeleton, options);
     plush::setCameraAxes(renderer, axes);
-    vtkNew<vtkRenderWindow> window;
-    window->SetOffScreenRendering(1);
-    window->SetSize(width, height);
-    window->AddRenderer(renderer);
-    window->Render();
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    const std::string tmp = outPath + ".partial";
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetFileName(tmp.c_str());
-    writer->SetInputConnection(grab->GetOutputPort());
-    writer->Write();
-    std::filesystem::rename(tmp, outPath);
+    plush::writeViewPng(renderer, outPath, width, height);
   } catch (const std::exception& e) {
     std::cerr << "plushlab-render: error: " << e.what() << "\n";
     return 1;

@@ -1,0 +1,101 @@
+// `plushlab report` on the teddy with a 2 x 2 sweep: report.html refers only
+// to images that exist, every image is a non-blank PNG of the asked size, and
+// its metrics rows hold the figures of each combination's pattern.json.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(Report, TeddySweepHasEveryImageAndTheMetricsOfEachRun) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/bear.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
+  const fs::path out = fs::temp_directory_path() / ("plushlab-report-" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const int size = 240;
+  const std::string command = std::string(PLUSHLAB_EXE) + " report " + mesh + " -o " + out.string() +
+                              " -q --sweep alpha=0.3,0.9 --sweep gamma=0.4,0.8 --image-size " + std::to_string(size) +
+                              " > " + out.string() + ".log 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << readFile(out.string() + ".log");
+  const std::string html = readFile(out / "report.html");
+  // Every image the report shows exists and is a PNG of the asked size with a picture in it.
+  std::set<std::string> images;
+  const std::regex img("<img src=\"([^\"]+)\"");
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), img); it != std::sregex_iterator(); ++it)
+    images.insert((*it)[1].str());
+  EXPECT_EQ(images.size(), 8u + 4u + 1u + 4u);  // fields, four sides, pattern, contact sheet
+  for (const std::string& name : images) {
+    ASSERT_TRUE(fs::exists(out / name)) << name;
+    vtkNew<vtkPNGReader> reader;
+    reader->SetFileName((out / name).string().c_str());
+    reader->Update();
+    vtkImageData* image = reader->GetOutput();
+    int dims[3];
+    image->GetDimensions(dims);
+    EXPECT_EQ(dims[0], size) << name;
+    EXPECT_EQ(dims[1], size) << name;
+    std::set<int> colours;
+    int drawn = 0;
+    for (int y = size / 4; y < 3 * size / 4; y += 2)
+      for (int x = size / 4; x < 3 * size / 4; x += 2) {
+        const auto* p = static_cast<unsigned char*>(image->GetScalarPointer(x, y, 0));
+        colours.insert(p[0] << 16 | p[1] << 8 | p[2]);
+        drawn += p[0] < 240 || p[1] < 240 || p[2] < 240;
+      }
+    EXPECT_GT(drawn, 100) << name << " is blank";
+    EXPECT_GT(colours.size(), 5u) << name;
+  }
+  // One metrics row per combination, with the pieces and seam length of its pattern.json.
+  const std::regex row("data-run=\"([^\"]*)\" data-pieces=\"([0-9]+)\" data-seam-length=\"([0-9.]+)\"");
+  int rows = 0;
+  std::set<std::string> seen;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), row); it != std::sregex_iterator(); ++it, ++rows) {
+    const std::string run = (*it)[1].str();
+    seen.insert(run);
+    const auto pattern = nlohmann::json::parse(readFile(out / "runs" / run / "pattern.json"));
+    EXPECT_EQ(std::stoi((*it)[2].str()), static_cast<int>(pattern["pieces"].size())) << run;
+    EXPECT_NEAR(std::stod((*it)[3].str()), pattern["metrics"]["seam_length_mm"].get<double>(), 1e-3) << run;
+  }
+  EXPECT_EQ(rows, 4);
+  EXPECT_EQ(seen, (std::set<std::string>{"alpha0.3_gamma0.4", "alpha0.3_gamma0.8", "alpha0.9_gamma0.4", "alpha0.9_gamma0.8"}));
+  EXPECT_NE(html.find("<table id=\"parameters\">"), std::string::npos);
+  EXPECT_NE(html.find("<table id=\"timings\">"), std::string::npos);
+}
+
+TEST(Report, BadSweepIsABadArgument) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/triceratops.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
+  const fs::path out = fs::temp_directory_path() / ("plushlab-report-bad-" + std::to_string(getpid()));
+  for (const char* sweep : {"alpha", "alpha=0.3,x", "nosuch=1,2"}) {
+    fs::remove_all(out);
+    const int status = std::system((std::string(PLUSHLAB_EXE) + " report " + mesh + " -o " + out.string() +
+                                    " -q --sweep " + sweep + " > /dev/null 2>&1").c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2) << sweep;
+    EXPECT_FALSE(fs::exists(out / "report.html")) << sweep;
+  }
+}

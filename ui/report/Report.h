@@ -1,0 +1,58 @@
+// Report: report.html with the pictures of a pattern run (each field with
+// its scalar bar, the seams from four sides, the flat pattern) and its
+// tables (input, parameters, metrics, stage timings); with a sweep, a
+// contact sheet of the seams and a metrics row per combination. Images are
+// PNG files beside the report, named after what they show. Rendering needs
+// a display (xvfb-run when there is none).
+#pragma once
+
+#include "PlushPipeline.h"
+
+#include <string>
+#include <vector>
+
+class vtkRenderer;
+
+namespace plush {
+
+/// A file name from a run's label: "alpha=0.3, gamma=0.8" -> "alpha0.3_gamma0.8".
+std::string fileNameOf(const std::string& label);
+
+struct ReportOptions {
+  int imageSize = 600;  // pixels, square
+};
+
+class ReportBuilder {
+ public:
+  ReportBuilder(std::string directory, ReportOptions options);
+
+  /// Renders the pictures of the pipeline's current outputs and records the
+  /// run's tables. `label`: the swept values ("alpha=0.3, gamma=0.8"), empty
+  /// without a sweep. The first run gets every picture, later ones the seams
+  /// from the front for the contact sheet.
+  void addRun(const std::string& label, PlushPipeline& pipeline, const PatternResult& result);
+
+  /// Writes report.html (atomically). `swept`: the swept parameter names.
+  void write(const std::string& meshName, const MeshCheckReport& check, const std::vector<std::string>& swept);
+
+  /// The image files written so far, relative to the directory.
+  const std::vector<std::string>& images() const { return images_; }
+
+ private:
+  struct Run {
+    std::string label, seamImage;
+    Parameters parameters;
+    Pattern pattern;
+    std::vector<std::pair<std::string, double>> seconds;
+  };
+  std::string image(const std::string& name, vtkRenderer* renderer);
+
+  std::string directory_;
+  ReportOptions options_;
+  std::vector<Run> runs_;
+  std::vector<std::string> images_;
+  std::vector<std::pair<std::string, std::string>> fieldImages_, seamImages_;  // (caption, file)
+  std::string patternImage_;
+};
+
+}  // namespace plush
