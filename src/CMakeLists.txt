@@ -59,6 +59,7 @@ add_library(plushcore STATIC
   pattern/Nesting.cpp
   pattern/SewingOrder.cpp
   pattern/PatternDrawing.cpp
+  pattern/PdfFile.cpp
   pattern/PatternPdf.cpp
   pattern/PatternDxf.cpp
   pattern/MakePattern.cpp

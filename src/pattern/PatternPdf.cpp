@@ -1,5 +1,7 @@
 #include "pattern/PatternPdf.h"
 
+#include "pattern/PdfFile.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -37,22 +39,6 @@ std::string num(double x, int digits = 3) {
   return buffer;
 }
 
-std::string pdfString(const std::string& s) {
-  std::string out = "(";
-  for (unsigned char ch : s) {
-    if (ch == '(' || ch == ')' || ch == '\\') {
-      out += '\\';
-      out += static_cast<char>(ch);
-    } else if (ch < 32 || ch > 126) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\%03o", ch);
-      out += buffer;
-    } else {
-      out += static_cast<char>(ch);
-    }
-  }
-  return out + ")";
-}
 
 // "A".."Z", "AA", ...: spreadsheet row names.
 std::string rowName(int r) {
@@ -296,36 +282,9 @@ std::vector<std::string> wrapLines(const std::vector<std::string>& lines, double
 }
 
 std::string assemble(const std::vector<std::string>& contents, const Grid& g, const std::string& title) {
-  std::string pdf = "%PDF-1.4\n%\xE2\xE3\xCF\xD3\n";  // the binary comment tells transfer tools it is binary
-  std::vector<std::size_t> offsets;
-  auto object = [&](const std::string& body) {
-    offsets.push_back(pdf.size());
-    pdf += std::to_string(offsets.size()) + " 0 obj\n" + body + "\nendobj\n";
-  };
-  const int n = static_cast<int>(contents.size());
-  std::string kids;
-  for (int k = 0; k < n; ++k) kids += (k ? " " : "") + std::to_string(5 + 2 * k) + " 0 R";
-  object("<< /Type /Catalog /Pages 2 0 R >>");
-  object("<< /Type /Pages /Kids [" + kids + "] /Count " + std::to_string(n) + " >>");
-  object("<< /Type /Font /Subtype /Type1 /BaseFont /Helvetica /Encoding /WinAnsiEncoding >>");
-  object("<< /Title " + pdfString(title) + " /Producer (PlushLab) >>");
-  const std::string box = "[0 0 " + num(g.pageW * kPointsPerMm) + " " + num(g.pageH * kPointsPerMm) + "]";
-  for (int k = 0; k < n; ++k) {
-    object("<< /Type /Page /Parent 2 0 R /MediaBox " + box +
-           " /Resources << /Font << /F1 3 0 R >> >> /Contents " + std::to_string(6 + 2 * k) + " 0 R >>");
-    object("<< /Length " + std::to_string(contents[k].size()) + " >>\nstream\n" + contents[k] +
-           "\nendstream");
-  }
-  const std::size_t xref = pdf.size();
-  pdf += "xref\n0 " + std::to_string(offsets.size() + 1) + "\n0000000000 65535 f \n";
-  for (std::size_t offset : offsets) {
-    char entry[32];
-    std::snprintf(entry, sizeof entry, "%010zu 00000 n \n", offset);
-    pdf += entry;
-  }
-  pdf += "trailer\n<< /Size " + std::to_string(offsets.size() + 1) +
-         " /Root 1 0 R /Info 4 0 R >>\nstartxref\n" + std::to_string(xref) + "\n%%EOF\n";
-  return pdf;
+  PdfFile file(g.pageW * kPointsPerMm, g.pageH * kPointsPerMm);
+  for (const std::string& content : contents) file.addPage(content);
+  return file.bytes(title);
 }
 
 }  // namespace

@@ -82,6 +82,30 @@ TEST(Report, TeddySweepHasEveryImageAndTheMetricsOfEachRun) {
   }
   EXPECT_EQ(rows, 4);
   EXPECT_EQ(seen, (std::set<std::string>{"alpha0.3_gamma0.4", "alpha0.3_gamma0.8", "alpha0.9_gamma0.4", "alpha0.9_gamma0.8"}));
+  // report.pdf: a page of tables, then the 17 pictures six to a page, with a
+  // metrics line per combination that reads as its pattern.json.
+  const std::string pdf = readFile(out / "report.pdf");
+  ASSERT_EQ(pdf.rfind("%PDF-1.4", 0), 0u);
+  std::smatch count;
+  ASSERT_TRUE(std::regex_search(pdf, count, std::regex("/Count ([0-9]+)")));
+  EXPECT_EQ(std::stoi(count[1].str()), 1 + 3);
+  std::size_t pictures = 0;
+  for (std::size_t at = pdf.find("/Subtype /Image"); at != std::string::npos; at = pdf.find("/Subtype /Image", at + 1))
+    ++pictures;
+  EXPECT_EQ(pictures, images.size());
+  const std::pair<const char*, const char*> runs[] = {{"alpha0.3_gamma0.4", "alpha=0.3, gamma=0.4"},
+                                                       {"alpha0.3_gamma0.8", "alpha=0.3, gamma=0.8"},
+                                                       {"alpha0.9_gamma0.4", "alpha=0.9, gamma=0.4"},
+                                                       {"alpha0.9_gamma0.8", "alpha=0.9, gamma=0.8"}};
+  for (const auto& [run, label] : runs) {
+    const auto pattern = nlohmann::json::parse(readFile(out / "runs" / run / "pattern.json"));
+    char expected[160];
+    std::snprintf(expected, sizeof expected, "(%s: pieces %zu, seam length %.1f mm", label, pattern["pieces"].size(),
+                  pattern["metrics"]["seam_length_mm"].get<double>());
+    EXPECT_NE(pdf.find(expected), std::string::npos) << expected;
+  }
+  if (std::system(("pdfinfo " + (out / "report.pdf").string() + " > " + out.string() + ".pdfinfo 2>&1").c_str()) == 0)
+    EXPECT_NE(readFile(out.string() + ".pdfinfo").find("Pages:           4"), std::string::npos);
   EXPECT_NE(html.find("<table id=\"parameters\">"), std::string::npos);
   EXPECT_NE(html.find("<table id=\"timings\">"), std::string::npos);
 }

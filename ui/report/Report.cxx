@@ -4,6 +4,7 @@
 #include "PatternView.h"
 #include "SeamsView.h"
 #include "ViewImage.h"
+#include "pattern/PdfFile.h"
 #include "vtkPlushFlatten.h"
 #include "vtkPlushLayout.h"
 #include "vtkPlushSeamCandidates.h"
@@ -74,8 +75,7 @@ void ReportBuilder::addRun(const std::string& label, PlushPipeline& pipeline, co
   run.label = label;
   run.parameters = pipeline.parameters();
   run.pattern = result.pattern;
-  run.seconds = pipeline.stageSeconds();
-  for (const auto& [stage, s] : result.pattern.seconds) run.seconds.push_back({stage, s});
+  for (const auto& [stage, s] : result.pattern.seconds) run.seconds.push_back({stage, s});  // the field stages too
   vtkPolyData* pieces = pipeline.flattenFilter()->GetOutput(0);
   vtkPolyData* seams = pipeline.flattenFilter()->GetOutput(2);
   const std::string up = run.parameters.upAxis;
@@ -189,14 +189,87 @@ void ReportBuilder::write(const std::string& meshName, const MeshCheckReport& ch
   for (const auto& [stage, s] : first.seconds)
     html << "<tr><td>" << escaped(stage) << "</td><td>" << number(s, "%.3f") << "</td></tr>\n";
   html << "</table>\n</body></html>\n";
-  const auto path = std::filesystem::path(directory_) / "report.html";
+  writeFile("report.pdf", pdf(meshName, check, swept));
+  writeFile("report.html", html.str());
+}
+
+void ReportBuilder::writeFile(const std::string& name, const std::string& bytes) const {
+  const auto path = std::filesystem::path(directory_) / name;
   const std::string partial = path.string() + ".partial";
   {
     std::ofstream out(partial, std::ios::binary);
-    out << html.str();
+    out << bytes;
     if (!out) throw std::runtime_error(partial + ": cannot write");
   }
   std::filesystem::rename(partial, path);
+}
+
+static std::string metricsLine(const std::string& label, const Pattern& p) {
+  return (label.empty() ? std::string("run") : label) + ": pieces " + std::to_string(p.pieces.size()) + ", seam length " +
+         number(p.seamLengthMm, "%.1f") + " mm, mean W " + number(p.meanSeamCost) + ", largest area change " +
+         number(p.maxAreaChange) + ", largest seam mismatch " + number(p.maxSeamMismatch) + ", fabric length " +
+         number(p.layout.fabricLengthMm, "%.0f") + " mm";
+}
+
+std::string ReportBuilder::pdf(const std::string& meshName, const MeshCheckReport& check,
+                               const std::vector<std::string>& swept) const {
+  const double width = 595.276, height = 841.89, margin = 40;
+  PdfFile file(width, height);
+  // Text pages: the input, the parameters, the metrics and the timings, as lines.
+  std::vector<std::pair<double, std::string>> lines;  // (font size in pt, text)
+  lines.push_back({16, "PlushLab report: " + meshName});
+  lines.push_back({11, "Input"});
+  std::istringstream checkText(check.text());
+  for (std::string line; std::getline(checkText, line);) lines.push_back({8, line});
+  lines.push_back({11, "Parameters"});
+  std::istringstream json(parametersToJson(runs_.front().parameters));
+  for (std::string line; std::getline(json, line);)
+    if (line.find(':') != std::string::npos) lines.push_back({8, line});
+  lines.push_back({11, "Metrics" + std::string(swept.empty() ? "" : " (one line per combination)")});
+  for (const Run& run : runs_) lines.push_back({8, metricsLine(run.label, run.pattern)});
+  lines.push_back({11, "Stage timings (first run), seconds"});
+  for (const auto& [stage, seconds] : runs_.front().seconds) lines.push_back({8, stage + " " + number(seconds, "%.3f")});
+  std::string page = "0 g\n";
+  double y = height - margin;
+  for (const auto& [size, text] : lines) {
+    const double step = 1.35 * size + (size > 9 ? 6 : 0);
+    if (y - step < margin) {
+      file.addPage(page);
+      page = "0 g\n";
+      y = height - margin;
+    }
+    y -= step;
+    page += "BT /F1 " + number(size, "%.1f") + " Tf " + number(margin, "%.2f") + " " + number(y, "%.2f") + " Td " +
+            pdfString(text) + " Tj ET\n";
+  }
+  file.addPage(page);
+  // Picture pages: two columns, three rows, each picture with its caption.
+  std::vector<std::pair<std::string, std::string>> pictures = fieldImages_;
+  pictures.insert(pictures.end(), seamImages_.begin(), seamImages_.end());
+  pictures.push_back({"the pieces nested on the fabric", patternImage_});
+  for (const Run& run : runs_)
+    if (!run.seamImage.empty()) pictures.push_back({run.label, run.seamImage});
+  const double cell = (width - 2 * margin) / 2, side = cell - 20, rowHeight = (height - 2 * margin) / 3;
+  for (std::size_t k = 0; k < pictures.size(); k += 6) {
+    std::string content = "0 g\n";
+    for (std::size_t i = k; i < pictures.size() && i < k + 6; ++i) {
+      const int column = static_cast<int>((i - k) % 2), row = static_cast<int>((i - k) / 2);
+      const double x = margin + column * cell, top = height - margin - row * rowHeight;
+      const std::string bytes = [&] {
+        std::ifstream in(std::filesystem::path(directory_) / pictures[i].second, std::ios::binary);
+        std::ostringstream s;
+        s << in.rdbuf();
+        return s.str();
+      }();
+      const std::string name = file.addPng(bytes);
+      content += "q " + number(side, "%.2f") + " 0 0 " + number(side, "%.2f") + " " + number(x, "%.2f") + " " +
+                 number(top - side, "%.2f") + " cm " + name + " Do Q\n";
+      content += "BT /F1 8 Tf " + number(x, "%.2f") + " " + number(top - side - 11, "%.2f") + " Td " +
+                 pdfString(pictures[i].first) + " Tj ET\n";
+    }
+    file.addPage(content);
+  }
+  return file.bytes("PlushLab report: " + meshName);
 }
 
 }  // namespace plush

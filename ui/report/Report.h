@@ -1,4 +1,4 @@
-// Report: report.html with the pictures of a pattern run (each field with
+// Report: report.html and report.pdf with the pictures of a pattern run (each field with
 // its scalar bar, the seams from four sides, the flat pattern) and its
 // tables (input, parameters, metrics, stage timings); with a sweep, a
 // contact sheet of the seams and a metrics row per combination. Images are
@@ -32,7 +32,9 @@ class ReportBuilder {
   /// from the front for the contact sheet.
   void addRun(const std::string& label, PlushPipeline& pipeline, const PatternResult& result);
 
-  /// Writes report.html (atomically). `swept`: the swept parameter names.
+  /// Writes report.html and report.pdf (each atomically): the PDF has the
+  /// tables as text lines (one metrics line per run), then the pictures six
+  /// to a page. `swept`: the swept parameter names.
   void write(const std::string& meshName, const MeshCheckReport& check, const std::vector<std::string>& swept);
 
   /// The image files written so far, relative to the directory.
@@ -46,6 +48,8 @@ class ReportBuilder {
     std::vector<std::pair<std::string, double>> seconds;
   };
   std::string image(const std::string& name, vtkRenderer* renderer);
+  std::string pdf(const std::string& meshName, const MeshCheckReport& check, const std::vector<std::string>& swept) const;
+  void writeFile(const std::string& name, const std::string& bytes) const;
 
   std::string directory_;
   ReportOptions options_;
