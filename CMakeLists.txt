@@ -25,7 +25,7 @@ find_package(CLI11 REQUIRED)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersSources
   IOXML IOLegacy IOImage RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
-  InteractionStyle RenderingLabel GUISupportQt)
+  InteractionStyle RenderingLabel GUISupportQt ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 

@@ -47,7 +47,7 @@ TEST(Report, TeddySweepHasEveryImageAndTheMetricsOfEachRun) {
   const std::regex img("<img src=\"([^\"]+)\"");
   for (auto it = std::sregex_iterator(html.begin(), html.end(), img); it != std::sregex_iterator(); ++it)
     images.insert((*it)[1].str());
-  EXPECT_EQ(images.size(), 8u + 4u + 1u + 4u);  // fields, four sides, pattern, contact sheet
+  EXPECT_EQ(images.size(), 8u + 4u + 1u + 4u + 3u);  // fields, four sides, pattern, contact sheet, plots
   for (const std::string& name : images) {
     ASSERT_TRUE(fs::exists(out / name)) << name;
     vtkNew<vtkPNGReader> reader;
@@ -60,13 +60,13 @@ TEST(Report, TeddySweepHasEveryImageAndTheMetricsOfEachRun) {
     EXPECT_EQ(dims[1], size) << name;
     std::set<int> colours;
     int drawn = 0;
-    for (int y = size / 4; y < 3 * size / 4; y += 2)
-      for (int x = size / 4; x < 3 * size / 4; x += 2) {
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x) {
         const auto* p = static_cast<unsigned char*>(image->GetScalarPointer(x, y, 0));
         colours.insert(p[0] << 16 | p[1] << 8 | p[2]);
         drawn += p[0] < 240 || p[1] < 240 || p[2] < 240;
       }
-    EXPECT_GT(drawn, 100) << name << " is blank";
+    EXPECT_GT(drawn, size * size / 50) << name << " is blank";
     EXPECT_GT(colours.size(), 5u) << name;
   }
   // One metrics row per combination, with the pieces and seam length of its pattern.json.
@@ -82,13 +82,13 @@ TEST(Report, TeddySweepHasEveryImageAndTheMetricsOfEachRun) {
   }
   EXPECT_EQ(rows, 4);
   EXPECT_EQ(seen, (std::set<std::string>{"alpha0.3_gamma0.4", "alpha0.3_gamma0.8", "alpha0.9_gamma0.4", "alpha0.9_gamma0.8"}));
-  // report.pdf: a page of tables, then the 17 pictures six to a page, with a
+  // report.pdf: a page of tables, then the 20 pictures six to a page, with a
   // metrics line per combination that reads as its pattern.json.
   const std::string pdf = readFile(out / "report.pdf");
   ASSERT_EQ(pdf.rfind("%PDF-1.4", 0), 0u);
   std::smatch count;
   ASSERT_TRUE(std::regex_search(pdf, count, std::regex("/Count ([0-9]+)")));
-  EXPECT_EQ(std::stoi(count[1].str()), 1 + 3);
+  EXPECT_EQ(std::stoi(count[1].str()), 1 + 4);
   std::size_t pictures = 0;
   for (std::size_t at = pdf.find("/Subtype /Image"); at != std::string::npos; at = pdf.find("/Subtype /Image", at + 1))
     ++pictures;
@@ -105,7 +105,7 @@ TEST(Report, TeddySweepHasEveryImageAndTheMetricsOfEachRun) {
     EXPECT_NE(pdf.find(expected), std::string::npos) << expected;
   }
   if (std::system(("pdfinfo " + (out / "report.pdf").string() + " > " + out.string() + ".pdfinfo 2>&1").c_str()) == 0)
-    EXPECT_NE(readFile(out.string() + ".pdfinfo").find("Pages:           4"), std::string::npos);
+    EXPECT_NE(readFile(out.string() + ".pdfinfo").find("Pages:           5"), std::string::npos);
   EXPECT_NE(html.find("<table id=\"parameters\">"), std::string::npos);
   EXPECT_NE(html.find("<table id=\"timings\">"), std::string::npos);
 }

@@ -1,6 +1,7 @@
 #include "Report.h"
 
 #include "FieldView.h"
+#include "MetricsPlot.h"
 #include "PatternView.h"
 #include "SeamsView.h"
 #include "ViewImage.h"
@@ -13,6 +14,9 @@
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -123,7 +127,43 @@ void ReportBuilder::addRun(const std::string& label, PlushPipeline& pipeline, co
   runs_.push_back(std::move(run));
 }
 
+void ReportBuilder::plots(const std::vector<std::string>& swept) {
+  if (swept.empty() || runs_.size() < 2) return;
+  // x: the first swept parameter; one line per value of the others.
+  auto value = [](const Parameters& p, const std::string& name) {
+    const nlohmann::json j = nlohmann::json::parse(parametersToJson(p));
+    return j.contains(name) && j[name].is_number() ? j[name].get<double>() : 0.0;
+  };
+  struct Metric {
+    const char* file;
+    const char* title;
+    double (*of)(const Pattern&);
+  };
+  const Metric metrics[] = {
+      {"plot_pieces.png", "pieces", [](const Pattern& p) { return static_cast<double>(p.pieces.size()); }},
+      {"plot_seam_length.png", "seam length (mm)", [](const Pattern& p) { return p.seamLengthMm; }},
+      {"plot_mean_w.png", "mean W along the seams", [](const Pattern& p) { return p.meanSeamCost; }},
+  };
+  for (const Metric& metric : metrics) {
+    std::vector<PlotLine> lines;
+    for (const Run& run : runs_) {
+      std::string rest;
+      for (std::size_t k = 1; k < swept.size(); ++k)
+        rest += (rest.empty() ? "" : ", ") + swept[k] + "=" + number(value(run.parameters, swept[k]));
+      auto line = std::find_if(lines.begin(), lines.end(), [&](const PlotLine& l) { return l.name == rest; });
+      if (line == lines.end()) lines.push_back({rest, {}, {}}), line = lines.end() - 1;
+      line->x.push_back(value(run.parameters, swept[0]));
+      line->y.push_back(metric.of(run.pattern));
+    }
+    writeMetricsPlot((std::filesystem::path(directory_) / metric.file).string(), metric.title, swept[0], metric.title,
+                     lines, options_.imageSize, options_.imageSize);
+    images_.push_back(metric.file);
+    plotImages_.push_back({std::string(metric.title) + " against " + swept[0], metric.file});
+  }
+}
+
 void ReportBuilder::write(const std::string& meshName, const MeshCheckReport& check, const std::vector<std::string>& swept) {
+  plots(swept);
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>PlushLab report: " << escaped(meshName)
        << "</title>\n<style>body{font-family:sans-serif;margin:2em}img{width:" << options_.imageSize / 2
@@ -184,6 +224,7 @@ void ReportBuilder::write(const std::string& meshName, const MeshCheckReport& ch
     std::vector<std::pair<std::string, std::string>> sheet;
     for (const Run& run : runs_) sheet.push_back({run.label, run.seamImage});
     figures(sheet);
+    figures(plotImages_);
   }
   html << "<h2>Stage timings (first run)</h2>\n<table id=\"timings\"><tr><th>stage</th><th>seconds</th></tr>\n";
   for (const auto& [stage, s] : first.seconds)
@@ -249,6 +290,7 @@ std::string ReportBuilder::pdf(const std::string& meshName, const MeshCheckRepor
   pictures.push_back({"the pieces nested on the fabric", patternImage_});
   for (const Run& run : runs_)
     if (!run.seamImage.empty()) pictures.push_back({run.label, run.seamImage});
+  pictures.insert(pictures.end(), plotImages_.begin(), plotImages_.end());
   const double cell = (width - 2 * margin) / 2, side = cell - 20, rowHeight = (height - 2 * margin) / 3;
   for (std::size_t k = 0; k < pictures.size(); k += 6) {
     std::string content = "0 g\n";

@@ -50,12 +50,14 @@ class ReportBuilder {
   std::string image(const std::string& name, vtkRenderer* renderer);
   std::string pdf(const std::string& meshName, const MeshCheckReport& check, const std::vector<std::string>& swept) const;
   void writeFile(const std::string& name, const std::string& bytes) const;
+  void plots(const std::vector<std::string>& swept);
 
   std::string directory_;
   ReportOptions options_;
   std::vector<Run> runs_;
   std::vector<std::string> images_;
   std::vector<std::pair<std::string, std::string>> fieldImages_, seamImages_;  // (caption, file)
+  std::vector<std::pair<std::string, std::string>> plotImages_;
   std::string patternImage_;
 };
 
