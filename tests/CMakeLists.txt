@@ -54,6 +54,12 @@ target_compile_definitions(e2e_tests PRIVATE
 add_dependencies(e2e_tests plushlab plushlab-render)
 gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60)
 
+# Image regression of the views against tests/baselines/ (under Xvfb).
+add_executable(view_tests views/test_view_baselines.cpp)
+target_link_libraries(view_tests PRIVATE plushviews plushfilters plushshapes GTest::gtest_main)
+target_compile_definitions(view_tests PRIVATE PLUSH_BASELINES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
+gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60)
+
 # The workbench under Xvfb (QTest); one ctest test per test function.
 find_package(Qt5 REQUIRED COMPONENTS Test)
 add_executable(ui_tests ui/test_workbench.cpp)
