@@ -75,6 +75,18 @@ class WorkbenchTest : public QObject {
     QTemporaryDir dir;
     QVERIFY(w.saveScreenshot(dir.filePath("all.png"), "all"));
     QCOMPARE(QImage(dir.filePath("all.png")).width(), w.allViewsImage().width());
+    // Export report: the same report as the CLI's, of what is shown, drawn from the GUI thread.
+    QString error;
+    QVERIFY2(w.exportReport(dir.filePath("report"), &error), qPrintable(error));
+    QVERIFY(QFile::exists(dir.filePath("report/report.html")));
+    QVERIFY(QFile::exists(dir.filePath("report/report.pdf")));
+    for (const char* image : {"field_W.png", "seams_front.png", "pattern.png"}) {
+      QString why;
+      QVERIFY2(showsSomething(QImage(dir.filePath(QString("report/") + image)), why), qPrintable(why));
+    }
+    // The views still draw after the report's own windows.
+    QString again;
+    QVERIFY2(showsSomething(w.viewImage(Workbench::SeamsView), again), qPrintable(again));
   }
 
   void alphaReRunsOnlyTheEdgeWeightsAndChangesW() {

@@ -292,9 +292,9 @@ int runReport(const std::string& mesh, const std::string& outDir, const plush::P
     // Each combination's outputs, pattern.json with them, beside the report.
     pipeline.writePattern(label.empty() ? outDir : (std::filesystem::path(outDir) / "runs" / plush::fileNameOf(label)).string(),
                           result, false);
-    report.addRun(label, pipeline, result);
+    report.addRun(label, plush::reportRunOf(pipeline, result));
   }
-  report.write(pipeline.inputName(), pipeline.checkReport(), swept);
+  report.write(pipeline.inputName(), pipeline.checkReport().text(), swept);
   if (!quiet)
     std::cerr << "plushlab: wrote report.html and " << report.images().size() << " images to " << outDir << "\n";
   return kDone;

@@ -8,15 +8,14 @@
 #include "pattern/PdfFile.h"
 #include "vtkPlushFlatten.h"
 #include "vtkPlushLayout.h"
-#include "vtkPlushSeamCandidates.h"
 
-#include <vtkCellData.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -74,14 +73,27 @@ std::string ReportBuilder::image(const std::string& name, vtkRenderer* renderer)
   return name;
 }
 
-void ReportBuilder::addRun(const std::string& label, PlushPipeline& pipeline, const PatternResult& result) {
+ReportRun reportRunOf(PlushPipeline& pipeline, const PatternResult& result) {
+  ReportRun r;
+  r.parameters = pipeline.parameters();
+  r.fields = pipeline.fields(), r.edges = pipeline.edges(), r.skeleton = pipeline.skeleton();
+  r.extremePoints = pipeline.extremePoints();
+  r.pieces = pipeline.flattenFilter()->GetOutput(0), r.seams = pipeline.flattenFilter()->GetOutput(2);
+  r.pieces2d = pipeline.layoutFilter()->GetOutput(0), r.lines = pipeline.layoutFilter()->GetOutput(1);
+  r.texts = pipeline.layoutFilter()->GetOutput(2);
+  r.pattern = &result.pattern;
+  return r;
+}
+
+void ReportBuilder::addRun(const std::string& label, const ReportRun& data) {
   Run run;
   run.label = label;
-  run.parameters = pipeline.parameters();
-  run.pattern = result.pattern;
-  for (const auto& [stage, s] : result.pattern.seconds) run.seconds.push_back({stage, s});  // the field stages too
-  vtkPolyData* pieces = pipeline.flattenFilter()->GetOutput(0);
-  vtkPolyData* seams = pipeline.flattenFilter()->GetOutput(2);
+  run.parameters = data.parameters;
+  run.pattern = *data.pattern;
+  const Pattern& resultPattern = *data.pattern;
+  for (const auto& [stage, s] : resultPattern.seconds) run.seconds.push_back({stage, s});  // the field stages too
+  vtkPolyData* pieces = data.pieces;
+  vtkPolyData* seams = data.seams;
   const std::string up = run.parameters.upAxis;
   if (runs_.empty()) {
     struct Field {
@@ -103,10 +115,9 @@ void ReportBuilder::addRun(const std::string& label, PlushPipeline& pipeline, co
       FieldViewOptions options;
       options.array = f.array;
       if (f.skeleton) options.meshOpacity = 0.5;
-      if (f.edges) options.underlay = pipeline.fields();
-      auto renderer = makeFieldView(f.edges ? pipeline.edges() : pipeline.fields(),
-                                    f.extremes ? pipeline.extremePoints() : nullptr,
-                                    f.skeleton ? pipeline.skeleton() : nullptr, options);
+      if (f.edges) options.underlay = data.fields;
+      auto renderer = makeFieldView(f.edges ? data.edges : data.fields, f.extremes ? data.extremePoints : nullptr,
+                                    f.skeleton ? data.skeleton : nullptr, options);
       setCameraAxes(renderer, side(up, "front"));
       fieldImages_.push_back({f.caption, image(std::string("field_") + f.array + ".png", renderer)});
     }
@@ -115,8 +126,7 @@ void ReportBuilder::addRun(const std::string& label, PlushPipeline& pipeline, co
       setCameraAxes(renderer, side(up, which));
       seamImages_.push_back({which, image(std::string("seams_") + which + ".png", renderer)});
     }
-    auto pattern = makePatternView(pipeline.layoutFilter()->GetOutput(0), pipeline.layoutFilter()->GetOutput(1),
-                                   pipeline.layoutFilter()->GetOutput(2), {});
+    auto pattern = makePatternView(data.pieces2d, data.lines, data.texts, {});
     patternImage_ = image("pattern.png", pattern);
   }
   if (!label.empty()) {
@@ -162,7 +172,7 @@ void ReportBuilder::plots(const std::vector<std::string>& swept) {
   }
 }
 
-void ReportBuilder::write(const std::string& meshName, const MeshCheckReport& check, const std::vector<std::string>& swept) {
+void ReportBuilder::write(const std::string& meshName, const std::string& checkText, const std::vector<std::string>& swept) {
   plots(swept);
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>PlushLab report: " << escaped(meshName)
@@ -170,7 +180,7 @@ void ReportBuilder::write(const std::string& meshName, const MeshCheckReport& ch
        << "px;border:1px solid #ccc}figure{display:inline-block;margin:0.5em;text-align:center}"
           "table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:0.2em 0.6em;text-align:right}"
           "th{background:#eee}</style></head><body>\n";
-  html << "<h1>PlushLab report: " << escaped(meshName) << "</h1>\n<h2>Input</h2>\n<pre>" << escaped(check.text())
+  html << "<h1>PlushLab report: " << escaped(meshName) << "</h1>\n<h2>Input</h2>\n<pre>" << escaped(checkText)
        << "</pre>\n";
   auto figures = [&](const std::vector<std::pair<std::string, std::string>>& list) {
     for (const auto& [caption, file] : list)
@@ -230,7 +240,7 @@ void ReportBuilder::write(const std::string& meshName, const MeshCheckReport& ch
   for (const auto& [stage, s] : first.seconds)
     html << "<tr><td>" << escaped(stage) << "</td><td>" << number(s, "%.3f") << "</td></tr>\n";
   html << "</table>\n</body></html>\n";
-  writeFile("report.pdf", pdf(meshName, check, swept));
+  writeFile("report.pdf", pdf(meshName, checkText, swept));
   writeFile("report.html", html.str());
 }
 
@@ -252,7 +262,7 @@ static std::string metricsLine(const std::string& label, const Pattern& p) {
          number(p.layout.fabricLengthMm, "%.0f") + " mm";
 }
 
-std::string ReportBuilder::pdf(const std::string& meshName, const MeshCheckReport& check,
+std::string ReportBuilder::pdf(const std::string& meshName, const std::string& checkText,
                                const std::vector<std::string>& swept) const {
   const double width = 595.276, height = 841.89, margin = 40;
   PdfFile file(width, height);
@@ -260,8 +270,8 @@ std::string ReportBuilder::pdf(const std::string& meshName, const MeshCheckRepor
   std::vector<std::pair<double, std::string>> lines;  // (font size in pt, text)
   lines.push_back({16, "PlushLab report: " + meshName});
   lines.push_back({11, "Input"});
-  std::istringstream checkText(check.text());
-  for (std::string line; std::getline(checkText, line);) lines.push_back({8, line});
+  std::istringstream check(checkText);
+  for (std::string line; std::getline(check, line);) lines.push_back({8, line});
   lines.push_back({11, "Parameters"});
   std::istringstream json(parametersToJson(runs_.front().parameters));
   for (std::string line; std::getline(json, line);)

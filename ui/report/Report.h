@@ -11,12 +11,25 @@
 #include <string>
 #include <vector>
 
+class vtkPolyData;
 class vtkRenderer;
 
 namespace plush {
 
 /// A file name from a run's label: "alpha=0.3, gamma=0.8" -> "alpha0.3_gamma0.8".
 std::string fileNameOf(const std::string& label);
+
+/// What a report shows of one run: the stages' outputs and the pattern.
+struct ReportRun {
+  Parameters parameters;
+  vtkPolyData *fields = nullptr, *edges = nullptr, *skeleton = nullptr, *extremePoints = nullptr;
+  vtkPolyData *pieces = nullptr, *seams = nullptr;                  // vtkPlushFlatten ports 0 and 2
+  vtkPolyData *pieces2d = nullptr, *lines = nullptr, *texts = nullptr;  // vtkPlushLayout ports 0..2
+  const Pattern* pattern = nullptr;
+};
+
+/// The pipeline's current outputs (valid until it runs again).
+ReportRun reportRunOf(PlushPipeline& pipeline, const PatternResult& result);
 
 struct ReportOptions {
   int imageSize = 600;  // pixels, square
@@ -30,12 +43,12 @@ class ReportBuilder {
   /// run's tables. `label`: the swept values ("alpha=0.3, gamma=0.8"), empty
   /// without a sweep. The first run gets every picture, later ones the seams
   /// from the front for the contact sheet.
-  void addRun(const std::string& label, PlushPipeline& pipeline, const PatternResult& result);
+  void addRun(const std::string& label, const ReportRun& run);
 
   /// Writes report.html and report.pdf (each atomically): the PDF has the
   /// tables as text lines (one metrics line per run), then the pictures six
   /// to a page. `swept`: the swept parameter names.
-  void write(const std::string& meshName, const MeshCheckReport& check, const std::vector<std::string>& swept);
+  void write(const std::string& meshName, const std::string& checkText, const std::vector<std::string>& swept);
 
   /// The image files written so far, relative to the directory.
   const std::vector<std::string>& images() const { return images_; }
@@ -48,7 +61,7 @@ class ReportBuilder {
     std::vector<std::pair<std::string, double>> seconds;
   };
   std::string image(const std::string& name, vtkRenderer* renderer);
-  std::string pdf(const std::string& meshName, const MeshCheckReport& check, const std::vector<std::string>& swept) const;
+  std::string pdf(const std::string& meshName, const std::string& checkText, const std::vector<std::string>& swept) const;
   void writeFile(const std::string& name, const std::string& bytes) const;
   void plots(const std::vector<std::string>& swept);
 

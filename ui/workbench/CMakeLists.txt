@@ -3,7 +3,7 @@ find_package(Qt5 REQUIRED COMPONENTS Widgets)
 set(CMAKE_AUTOMOC ON)
 add_library(plushworkbench STATIC Workbench.cxx ParameterPanel.cxx PipelineRunner.cxx)
 target_include_directories(plushworkbench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(plushworkbench PUBLIC plushviews plushfilters Qt5::Widgets VTK::GUISupportQt
+target_link_libraries(plushworkbench PUBLIC plushviews plushreport plushfilters Qt5::Widgets VTK::GUISupportQt
                       PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(plushlab-workbench main.cpp)

@@ -59,6 +59,8 @@ void PipelineRunner::run(int runId, const QString& meshPath, const plush::Parame
     out.lines = copyOf(pipeline_.layoutFilter()->GetOutput(1));
     out.texts = copyOf(pipeline_.layoutFilter()->GetOutput(2));
     out.pattern = result.pattern;
+    out.parameters = pipeline_.parameters();
+    out.checkText = pipeline_.checkReport().text();
     for (const auto& [stage, seconds] : result.pattern.seconds) out.seconds.push_back({stage, seconds});
     emit finished(runId, out);
   } catch (const Cancelled&) {

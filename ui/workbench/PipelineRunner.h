@@ -27,6 +27,8 @@ struct RunOutputs {
   vtkSmartPointer<vtkPolyData> fields, edges, skeleton, extremePoints;
   vtkSmartPointer<vtkPolyData> pieces, seams, candidates, pieces2d, lines, texts;
   Pattern pattern;
+  Parameters parameters;
+  std::string checkText;                                // the input check, as the CLI prints it
   std::vector<std::pair<std::string, double>> seconds;  // per stage of this run
 };
 

@@ -3,6 +3,7 @@
 #include "FieldView.h"
 #include "ParameterPanel.h"
 #include "PatternView.h"
+#include "Report.h"
 #include "SeamsView.h"
 
 #include <QVTKOpenGLNativeWidget.h>
@@ -170,6 +171,11 @@ void Workbench::buildMenus() {
   file->addAction("&Save project...", this, &Workbench::saveProject, QKeySequence::Save);
   file->addAction("&Load project...", this, &Workbench::loadProject);
   file->addAction("&Export pattern...", this, &Workbench::exportPattern);
+  file->addAction("Export &report...", this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, "Write the report into");
+    QString error;
+    if (!dir.isEmpty() && !exportReport(dir, &error)) showError("Export report", error);
+  });
   QMenu* shots = file->addMenu("Save screens&hot");
   for (const char* which : {"fields", "seams", "pattern", "all"})
     shots->addAction(which, this, [this, which] {
@@ -444,6 +450,30 @@ void Workbench::exportPattern() {
       QMetaObject::invokeMethod(this, [this, message] { showError("Export pattern", message); });
     }
   });
+}
+
+bool Workbench::exportReport(const QString& directory, QString* error) {
+  if (!shown_.fields) {
+    if (error) *error = "open a mesh and let it run first";
+    return false;
+  }
+  try {
+    // Drawn here from the copies shown, so the pipeline's thread keeps running.
+    ReportRun run;
+    run.parameters = shown_.parameters;
+    run.fields = shown_.fields, run.edges = shown_.edges, run.skeleton = shown_.skeleton;
+    run.extremePoints = shown_.extremePoints, run.pieces = shown_.pieces, run.seams = shown_.seams;
+    run.pieces2d = shown_.pieces2d, run.lines = shown_.lines, run.texts = shown_.texts;
+    run.pattern = &shown_.pattern;
+    ReportBuilder report(directory.toStdString(), {600});
+    report.addRun("", run);
+    report.write(shown_.mesh.toStdString(), shown_.checkText, {});
+    timings_->setText("report written to " + directory);
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = e.what();
+    return false;
+  }
 }
 
 void Workbench::dragEnterEvent(QDragEnterEvent* event) {

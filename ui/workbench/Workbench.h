@@ -52,6 +52,9 @@ class Workbench : public QMainWindow {
   QWidget* viewWidget(View view) const;
   QImage allViewsImage();
   bool saveScreenshot(const QString& path, const QString& which);  // "fields", "seams", "pattern", "all"
+  /// The report of what is shown (report.html, report.pdf, pictures) into `directory`;
+  /// false with `error` set when it cannot be written.
+  bool exportReport(const QString& directory, QString* error = nullptr);
 
   void setField(const QString& arrayName);
   /// Highlights piece `piece` (index into the pattern's pieces) in the 3D and 2D views; -1: none.
