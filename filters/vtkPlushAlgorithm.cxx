@@ -43,6 +43,9 @@ int vtkPlushAlgorithm::RequestData(vtkInformation*, vtkInformationVector** input
     } catch (const plush::InvalidInput& e) {
       this->ErrorKind = InvalidInputError;
       this->ErrorMessage = e.what();
+    } catch (const plush::Cancelled& e) {
+      this->ErrorKind = CancelledError;
+      this->ErrorMessage = e.what();
     } catch (const std::exception& e) {
       this->ErrorKind = InternalError;
       this->ErrorMessage = std::string(this->GetClassName()) + ": " + e.what();

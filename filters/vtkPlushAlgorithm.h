@@ -56,6 +56,10 @@ class vtkPlushAlgorithm : public vtkPolyDataAlgorithm {
   /// Input on `port` during Execute (connection 0), or nullptr.
   vtkPolyData* GetInputPolyData(int port);
 
+  /// For long core loops to watch (may be null); an Execute that stops early
+  /// for it throws plush::Cancelled.
+  const std::atomic<bool>* GetCancelFlag() const { return this->CancelFlag; }
+
  private:
   vtkInformationVector** CurrentInputs = nullptr;
   const std::atomic<bool>* CancelFlag = nullptr;

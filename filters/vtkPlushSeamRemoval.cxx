@@ -1,5 +1,7 @@
 #include "vtkPlushSeamRemoval.h"
 
+#include "mesh/Errors.h"
+
 #include "SeamMeshData.h"
 
 #include <vtkObjectFactory.h>
@@ -32,7 +34,10 @@ void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outp
   request.removal.maxAreaChange = this->H;
   request.removal.maxMeanDistortion = this->MaxDistortion;
   if (this->KeepPartBoundaries) request.removal.keptKinds |= plush::kSegmentation;
+  // A Cancel stops the greedy removal within a trial or two; its result is not kept.
+  request.removal.stop = this->GetCancelFlag();
   this->Stage = plush::removeSeams(candidates, request);
+  if (this->GetCancelFlag() && this->GetCancelFlag()->load()) throw plush::Cancelled("cancelled in the seam removal");
   const plush::SmoothedSeamMesh& seams = this->Stage.seams;
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(plush::seamMeshPolyData(seams, input));
   vtkPolyData::GetData(outputVector, 1)->ShallowCopy(plush::seamEdgesPolyData(seams, seams.kinds));

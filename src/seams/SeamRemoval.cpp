@@ -189,7 +189,8 @@ int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const s
   int cuts = 0;
   const auto start = std::chrono::steady_clock::now();
   auto outOfTime = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.timeLimitSeconds;
+    return (options.stop && options.stop->load()) ||
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.timeLimitSeconds;
   };
   while (cuts < options.maxCuts && !outOfTime()) {
     const PieceSet pieces = findPieces(topo, mesh.numTriangles(), kinds);
@@ -449,7 +450,8 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
   }
   const auto start = std::chrono::steady_clock::now();
   auto outOfTime = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.timeLimitSeconds;
+    return (options.stop && options.stop->load()) ||
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.timeLimitSeconds;
   };
   bool changed = true;
   while (changed && !stats.timedOut) {

@@ -7,6 +7,7 @@
 #include "seams/Pieces.h"
 #include "seams/SeamGraph.h"
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ struct SeamRemovalOptions {
   int maxCuts = 400;             // cuts added to make the starting pieces developable
   bool pruneDarts = true;        // a removal also takes away the seam chains it leaves dangling
   double timeLimitSeconds = 30;  // the removal stops here (every piece is still developable then)
+  const std::atomic<bool>* stop = nullptr;  // set from another thread: stop as at the time limit (a Cancel)
   int threads = 2;               // piece checks run ahead on this many threads (same result for any count)
   // Segments with any of these kinds are never removed: texture seams always;
   // part boundaries too when the user wants the parts kept as pieces.
