@@ -106,6 +106,10 @@ TEST(Report, TeddySweepHasEveryImageAndTheMetricsOfEachRun) {
   }
   if (std::system(("pdfinfo " + (out / "report.pdf").string() + " > " + out.string() + ".pdfinfo 2>&1").c_str()) == 0)
     EXPECT_NE(readFile(out.string() + ".pdfinfo").find("Pages:           5"), std::string::npos);
+  // Written beside the output first and moved in whole: no staging folder is left.
+  for (const auto& entry : fs::directory_iterator(out.parent_path()))
+    EXPECT_EQ(entry.path().filename().string().find(out.filename().string() + ".partial"), std::string::npos)
+        << entry.path();
   EXPECT_NE(html.find("<table id=\"parameters\">"), std::string::npos);
   EXPECT_NE(html.find("<table id=\"timings\">"), std::string::npos);
 }

@@ -22,6 +22,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <unistd.h>
 
 namespace {
 
@@ -219,6 +220,8 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
   return kDone;
 }
 
+namespace fs = std::filesystem;
+
 // "--sweep alpha=0,0.3,0.6": a parameter name and its values.
 struct Sweep {
   std::string name;
@@ -281,7 +284,21 @@ int runReport(const std::string& mesh, const std::string& outDir, const plush::P
   }
   plush::PlushPipeline pipeline;
   runFieldStages(pipeline, mesh, runs.front().first, quiet);
-  plush::ReportBuilder report(outDir, {imageSize});
+  // Everything goes into a folder beside the output first and moves in when
+  // whole, so a run that fails half way leaves nothing behind.
+  fs::path target = fs::absolute(outDir).lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();  // "out/"
+  const fs::path staging = target.parent_path() / (target.filename().string() + ".partial-" + std::to_string(getpid()));
+  struct Cleanup {
+    fs::path path;
+    ~Cleanup() {
+      std::error_code ignored;
+      fs::remove_all(path, ignored);
+    }
+  } cleanup{staging};
+  fs::remove_all(staging);
+  const std::string work = staging.string();
+  plush::ReportBuilder report(work, {imageSize});
   std::vector<std::string> swept;
   for (const Sweep& s : sweeps) swept.push_back(s.name);
   for (const auto& [p, label] : runs) {
@@ -290,11 +307,16 @@ int runReport(const std::string& mesh, const std::string& outDir, const plush::P
     pipeline.update();
     const plush::PatternResult result = pipeline.makePattern();
     // Each combination's outputs, pattern.json with them, beside the report.
-    pipeline.writePattern(label.empty() ? outDir : (std::filesystem::path(outDir) / "runs" / plush::fileNameOf(label)).string(),
-                          result, false);
+    pipeline.writePattern(label.empty() ? work : (staging / "runs" / plush::fileNameOf(label)).string(), result, false);
     report.addRun(label, plush::reportRunOf(pipeline, result));
   }
   report.write(pipeline.inputName(), pipeline.checkReport().text(), swept);
+  fs::create_directories(target);
+  for (const auto& entry : fs::directory_iterator(staging)) {
+    const fs::path destination = target / entry.path().filename();
+    if (fs::is_directory(destination)) fs::remove_all(destination);  // an older report's runs/
+    fs::rename(entry.path(), destination);
+  }
   if (!quiet)
     std::cerr << "plushlab: wrote report.html and " << report.images().size() << " images to " << outDir << "\n";
   return kDone;
