@@ -7,7 +7,6 @@
 
 #include <vtkPolyData.h>
 
-
 namespace plush {
 namespace {
 
