@@ -227,6 +227,7 @@ void PlushPipeline::writePattern(const std::string& directory, const PatternResu
   Pattern pattern = result.pattern;
   PdfOptions paper;
   paper.paper = parameters_.paper;
+  const PatternDrawing fabric = fabricDrawing(pattern);  // the SVG and the DXF draw the same
   if (!timings) pattern.seconds.clear();
   // The seam stages' own outputs: pieces on the mesh refined along the
   // smoothed seams, the flat pieces as placed, final seams (recuts
@@ -241,8 +242,8 @@ void PlushPipeline::writePattern(const std::string& directory, const PatternResu
                      {{"seams.vtp", seams}, {"seam_candidates.vtp", candidates}, {"pieces.vtp", pieces},
                       {"pieces2d.vtp", flat}, {"pattern_lines.vtp", lines}},
                      {{"pattern.json", patternToJson(pattern)},
-                      {"pattern.svg", patternToSvg(pattern)},
-                      {"pattern.dxf", drawingToDxf(fabricDrawing(pattern))},
+                      {"pattern.svg", drawingToSvg(fabric)},
+                      {"pattern.dxf", drawingToDxf(fabric)},
                       {"pattern.pdf", drawingToPdf(printDrawing(pattern), sewingSheet(pattern), paper, &pdfLayout_)}});
 }
 

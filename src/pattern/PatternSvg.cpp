@@ -1,6 +1,6 @@
 #include "pattern/PatternSvg.h"
 
-#include "pattern/PatternDrawing.h"
+#include "util/XmlEscape.h"
 
 #include <cmath>
 #include <cstdio>
@@ -17,17 +17,6 @@ std::string number(double x) {
   return buffer;
 }
 
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
 
 struct Group {
   DrawLayer layer;
@@ -37,8 +26,7 @@ struct Group {
 
 }  // namespace
 
-std::string patternToSvg(const Pattern& pattern) {
-  const PatternDrawing drawing = fabricDrawing(pattern);
+std::string drawingToSvg(const PatternDrawing& drawing) {
   const double width = drawing.widthMm + 2 * kMarginMm, height = drawing.heightMm + 2 * kMarginMm;
   // SVG's y axis points down: flip so the drawing is not mirrored.
   auto x = [&](const Eigen::Vector2d& p) { return number(p.x() + kMarginMm); };
@@ -48,11 +36,14 @@ std::string patternToSvg(const Pattern& pattern) {
   svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << number(width) << "mm\" height=\"" << number(height)
       << "mm\" viewBox=\"0 0 " << number(width) << " " << number(height) << "\">\n"
-      << "<title>" << escaped(drawing.title) << "</title>\n"
+      << "<title>" << xmlEscaped(drawing.title) << "</title>\n"
       << "<rect id=\"fabric\" x=\"" << number(kMarginMm) << "\" y=\"" << number(kMarginMm) << "\" width=\""
       << number(drawing.widthMm) << "\" height=\"" << number(drawing.heightMm)
       << "\" fill=\"none\" stroke=\"#bbbbbb\" stroke-width=\"0.3\"/>\n";
-  const bool hasCut = pattern.layout.allowanceMm > 0;
+  // With an allowance the sew line is dashed inside the solid cut line.
+  bool hasCut = false;
+  for (const DrawnPiece& piece : drawing.pieces)
+    for (const DrawPath& path : piece.paths) hasCut = hasCut || path.layer == DrawLayer::Cut;
   const Group groups[] = {
       {DrawLayer::Cut, "cut", "fill=\"none\" stroke=\"black\" stroke-width=\"0.4\""},
       {DrawLayer::Sew, "sew",
@@ -84,7 +75,7 @@ std::string patternToSvg(const Pattern& pattern) {
           << " " << y(text.at) << ")";
       if (std::abs(text.angleDeg) > 1e-9) svg << " rotate(" << number(-text.angleDeg) << ")";
       svg << "\" font-size=\"" << number(text.heightMm / 0.72) << "\"";
-      svg << ">" << escaped(text.text) << "</text>\n";
+      svg << ">" << xmlEscaped(text.text) << "</text>\n";
     }
   svg << "</g>\n</svg>\n";
   return svg.str();

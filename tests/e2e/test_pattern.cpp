@@ -2,6 +2,7 @@
 // JSON and the input mesh alone by the independent checker (PatternCheck.h).
 #include "PatternCheck.h"
 #include "Shapes.h"
+#include "TestFiles.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -30,12 +31,7 @@ int runPattern(const std::string& mesh, const fs::path& out, const std::string& 
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using plush::testing::readFile;
 
 void writeOff(const plush::TriMesh& m, const fs::path& p) {
   std::ofstream out(p);

@@ -1,6 +1,8 @@
 // `plushlab report` on the teddy with a 2 x 2 sweep: report.html refers only
 // to images that exist, every image is a non-blank PNG of the asked size, and
 // its metrics rows hold the figures of each combination's pattern.json.
+#include "TestFiles.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -21,12 +23,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using plush::testing::readFile;
 
 }  // namespace
 
@@ -104,8 +101,9 @@ TEST(Report, TeddySweepHasEveryImageAndTheMetricsOfEachRun) {
                   pattern["metrics"]["seam_length_mm"].get<double>());
     EXPECT_NE(pdf.find(expected), std::string::npos) << expected;
   }
-  if (std::system(("pdfinfo " + (out / "report.pdf").string() + " > " + out.string() + ".pdfinfo 2>&1").c_str()) == 0)
+  if (std::system(("pdfinfo " + (out / "report.pdf").string() + " > " + out.string() + ".pdfinfo 2>&1").c_str()) == 0) {
     EXPECT_NE(readFile(out.string() + ".pdfinfo").find("Pages:           5"), std::string::npos);
+  }
   // Written beside the output first and moved in whole: no staging folder is left.
   for (const auto& entry : fs::directory_iterator(out.parent_path()))
     EXPECT_EQ(entry.path().filename().string().find(out.filename().string() + ".partial"), std::string::npos)

@@ -2,6 +2,7 @@
 // files: pattern.svg, pattern.pdf and pattern.dxf show the pieces, seam
 // labels and notches that pattern.json lists, at 1:1.
 #include "PatternCheck.h"
+#include "TestFiles.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -21,12 +22,7 @@ using nlohmann::json;
 
 namespace {
 
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using plush::testing::readFile;
 
 double polygonArea(const std::vector<std::array<double, 2>>& p) {
   double area = 0;

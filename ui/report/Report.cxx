@@ -6,6 +6,7 @@
 #include "SeamsView.h"
 #include "ViewImage.h"
 #include "pattern/PdfFile.h"
+#include "util/XmlEscape.h"
 #include "vtkPlushFlatten.h"
 #include "vtkPlushLayout.h"
 
@@ -24,17 +25,6 @@
 namespace plush {
 namespace {
 
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
 
 std::string number(double v, const char* format = "%.4g") {
   char buffer[64];
@@ -42,13 +32,11 @@ std::string number(double v, const char* format = "%.4g") {
   return buffer;
 }
 
-// The camera looking at the model from a side, with its up axis up.
-CameraAxes side(const std::string& upAxis, const std::string& which) {
-  std::string up = upAxis;
-  if (!up.empty() && up[0] == '+') up.erase(0, 1);
-  const bool zUp = !up.empty() && up.back() == 'z';
-  const std::string front = zUp ? "y" : "-z", back = zUp ? "-y" : "z", left = zUp ? "x" : "x", right = zUp ? "-x" : "-x";
-  return {which == "front" ? front : which == "back" ? back : which == "left" ? left : right, up};
+
+// A parameter by its params.json key (null when there is none).
+nlohmann::json parameter(const Parameters& p, const std::string& name) {
+  const nlohmann::json j = nlohmann::json::parse(parametersToJson(p));
+  return j.contains(name) ? j[name] : nlohmann::json();
 }
 
 }  // namespace
@@ -118,12 +106,12 @@ void ReportBuilder::addRun(const std::string& label, const ReportRun& data) {
       if (f.edges) options.underlay = data.fields;
       auto renderer = makeFieldView(f.edges ? data.edges : data.fields, f.extremes ? data.extremePoints : nullptr,
                                     f.skeleton ? data.skeleton : nullptr, options);
-      setCameraAxes(renderer, side(up, "front"));
+      setCameraAxes(renderer, sideView(up, "front"));
       fieldImages_.push_back({f.caption, image(std::string("field_") + f.array + ".png", renderer)});
     }
     for (const char* which : {"front", "back", "left", "right"}) {
       auto renderer = makeSeamsView(pieces, seams, nullptr, {});
-      setCameraAxes(renderer, side(up, which));
+      setCameraAxes(renderer, sideView(up, which));
       seamImages_.push_back({which, image(std::string("seams_") + which + ".png", renderer)});
     }
     auto pattern = makePatternView(data.pieces2d, data.lines, data.texts, {});
@@ -131,7 +119,7 @@ void ReportBuilder::addRun(const std::string& label, const ReportRun& data) {
   }
   if (!label.empty()) {
     auto renderer = makeSeamsView(pieces, seams, nullptr, {});
-    setCameraAxes(renderer, side(up, "front"));
+    setCameraAxes(renderer, sideView(up, "front"));
     run.seamImage = image("sweep_" + fileNameOf(label) + ".png", renderer);
   }
   runs_.push_back(std::move(run));
@@ -141,8 +129,8 @@ void ReportBuilder::plots(const std::vector<std::string>& swept) {
   if (swept.empty() || runs_.size() < 2) return;
   // x: the first swept parameter; one line per value of the others.
   auto value = [](const Parameters& p, const std::string& name) {
-    const nlohmann::json j = nlohmann::json::parse(parametersToJson(p));
-    return j.contains(name) && j[name].is_number() ? j[name].get<double>() : 0.0;
+    const nlohmann::json v = parameter(p, name);
+    return v.is_number() ? v.get<double>() : 0.0;
   };
   struct Metric {
     const char* file;
@@ -175,16 +163,16 @@ void ReportBuilder::plots(const std::vector<std::string>& swept) {
 void ReportBuilder::write(const std::string& meshName, const std::string& checkText, const std::vector<std::string>& swept) {
   plots(swept);
   std::ostringstream html;
-  html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>PlushLab report: " << escaped(meshName)
+  html << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>PlushLab report: " << xmlEscaped(meshName)
        << "</title>\n<style>body{font-family:sans-serif;margin:2em}img{width:" << options_.imageSize / 2
        << "px;border:1px solid #ccc}figure{display:inline-block;margin:0.5em;text-align:center}"
           "table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:0.2em 0.6em;text-align:right}"
           "th{background:#eee}</style></head><body>\n";
-  html << "<h1>PlushLab report: " << escaped(meshName) << "</h1>\n<h2>Input</h2>\n<pre>" << escaped(checkText)
+  html << "<h1>PlushLab report: " << xmlEscaped(meshName) << "</h1>\n<h2>Input</h2>\n<pre>" << xmlEscaped(checkText)
        << "</pre>\n";
   auto figures = [&](const std::vector<std::pair<std::string, std::string>>& list) {
     for (const auto& [caption, file] : list)
-      html << "<figure><img src=\"" << file << "\" alt=\"" << escaped(caption) << "\"><figcaption>" << escaped(caption)
+      html << "<figure><img src=\"" << file << "\" alt=\"" << xmlEscaped(caption) << "\"><figcaption>" << xmlEscaped(caption)
            << "</figcaption></figure>\n";
   };
   html << "<h2>Fields</h2>\n";
@@ -196,34 +184,21 @@ void ReportBuilder::write(const std::string& meshName, const std::string& checkT
 
   const Run& first = runs_.front();
   html << "<h2>Parameters</h2>\n<table id=\"parameters\"><tr><th>key</th><th>value</th></tr>\n";
-  std::istringstream json(parametersToJson(first.parameters));
-  for (std::string line; std::getline(json, line);) {
-    const auto colon = line.find(':');
-    if (colon == std::string::npos) continue;
-    std::string key = line.substr(0, colon), value = line.substr(colon + 1);
-    auto trim = [](std::string s) {
-      while (!s.empty() && (s.front() == ' ' || s.front() == '"')) s.erase(0, 1);
-      while (!s.empty() && (s.back() == ' ' || s.back() == ',' || s.back() == '"')) s.pop_back();
-      return s;
-    };
-    html << "<tr><td>" << escaped(trim(key)) << "</td><td>" << escaped(trim(value)) << "</td></tr>\n";
-  }
+  const nlohmann::json parameters = nlohmann::json::parse(parametersToJson(first.parameters));
+  for (const auto& [key, value] : parameters.items())
+    html << "<tr><td>" << xmlEscaped(key) << "</td><td>"
+         << xmlEscaped(value.is_string() ? value.get<std::string>() : value.dump()) << "</td></tr>\n";
   html << "</table>\n";
 
   html << "<h2>Metrics</h2>\n<table id=\"metrics\"><tr>";
-  for (const auto& name : swept) html << "<th>" << escaped(name) << "</th>";
+  for (const auto& name : swept) html << "<th>" << xmlEscaped(name) << "</th>";
   html << "<th>pieces</th><th>seam length (mm)</th><th>mean W along seams</th><th>largest area change</th>"
           "<th>largest seam mismatch</th><th>fabric length (mm)</th></tr>\n";
   for (const Run& run : runs_) {
     const Pattern& p = run.pattern;
     html << "<tr class=\"run\" data-run=\"" << (run.label.empty() ? "" : fileNameOf(run.label)) << "\" data-pieces=\""
          << p.pieces.size() << "\" data-seam-length=\"" << number(p.seamLengthMm, "%.3f") << "\">";
-    const std::string json = parametersToJson(run.parameters);
-    for (const auto& name : swept) {
-      const auto at = json.find("\"" + name + "\":");
-      html << "<td>" << (at == std::string::npos ? "" : escaped(json.substr(at + name.size() + 3, json.find_first_of(",\n", at) - at - name.size() - 3)))
-           << "</td>";
-    }
+    for (const auto& name : swept) html << "<td>" << xmlEscaped(parameter(run.parameters, name).dump()) << "</td>";
     html << "<td>" << p.pieces.size() << "</td><td>" << number(p.seamLengthMm, "%.1f") << "</td><td>"
          << number(p.meanSeamCost) << "</td><td>" << number(p.maxAreaChange) << "</td><td>" << number(p.maxSeamMismatch)
          << "</td><td>" << number(p.layout.fabricLengthMm, "%.0f") << "</td></tr>\n";
@@ -238,7 +213,7 @@ void ReportBuilder::write(const std::string& meshName, const std::string& checkT
   }
   html << "<h2>Stage timings (first run)</h2>\n<table id=\"timings\"><tr><th>stage</th><th>seconds</th></tr>\n";
   for (const auto& [stage, s] : first.seconds)
-    html << "<tr><td>" << escaped(stage) << "</td><td>" << number(s, "%.3f") << "</td></tr>\n";
+    html << "<tr><td>" << xmlEscaped(stage) << "</td><td>" << number(s, "%.3f") << "</td></tr>\n";
   html << "</table>\n</body></html>\n";
   writeFile("report.pdf", pdf(meshName, checkText, swept));
   writeFile("report.html", html.str());

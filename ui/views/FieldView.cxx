@@ -50,6 +50,31 @@ AxisVector parseAxis(const std::string& text) {
 
 }  // namespace
 
+vtkSmartPointer<vtkScalarBarActor> makeScalarBar(vtkScalarsToColors* colours, const std::string& title) {
+  auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
+  bar->SetLookupTable(colours);
+  bar->SetTitle(title.c_str());
+  bar->SetNumberOfLabels(5);
+  bar->GetTitleTextProperty()->SetColor(0, 0, 0);
+  bar->GetLabelTextProperty()->SetColor(0, 0, 0);
+  bar->UnconstrainedFontSizeOn();
+  bar->GetTitleTextProperty()->SetFontSize(14);
+  bar->GetLabelTextProperty()->SetFontSize(11);
+  bar->SetWidth(0.08);
+  bar->SetHeight(0.5);
+  return bar;
+}
+
+CameraAxes sideView(const std::string& upAxis, const std::string& side) {
+  std::string up = upAxis;
+  if (!up.empty() && up[0] == '+') up.erase(0, 1);
+  if (up.empty()) up = "y";
+  const bool zUp = up.back() == 'z';
+  const std::string front = zUp ? "y" : "-z", back = zUp ? "-y" : "z";
+  const std::string left = up.back() == 'x' ? "y" : "x", right = "-" + left;  // the axis neither up nor front
+  return {side == "front" ? front : side == "back" ? back : side == "left" ? left : right, up};
+}
+
 void setCameraAxes(vtkRenderer* renderer, const CameraAxes& axes) {
   double bounds[6];
   renderer->ComputeVisiblePropBounds(bounds);
@@ -99,18 +124,7 @@ vtkSmartPointer<vtkRenderer> makeFieldView(vtkPolyData* mesh, vtkPolyData* extre
     meshMapper->SelectColorArray(options.array.c_str());
     meshMapper->SetScalarRange(range);
     meshMapper->ScalarVisibilityOn();
-    vtkNew<vtkScalarBarActor> bar;
-    bar->SetLookupTable(lut);
-    bar->SetTitle((options.title.empty() ? options.array : options.title).c_str());
-    bar->SetNumberOfLabels(5);
-    bar->GetTitleTextProperty()->SetColor(0, 0, 0);
-    bar->GetLabelTextProperty()->SetColor(0, 0, 0);
-    // Fixed point sizes: a scaled font is unreadable in a narrow view.
-    bar->UnconstrainedFontSizeOn();
-    bar->GetTitleTextProperty()->SetFontSize(14);
-    bar->GetLabelTextProperty()->SetFontSize(11);
-    bar->SetWidth(0.08);
-    bar->SetHeight(0.5);
+    auto bar = makeScalarBar(lut, options.title.empty() ? options.array : options.title);
     renderer->AddActor2D(bar);
   } else {
     meshMapper->ScalarVisibilityOff();

@@ -8,6 +8,8 @@
 
 class vtkPolyData;
 class vtkRenderer;
+class vtkScalarBarActor;
+class vtkScalarsToColors;
 
 namespace plush {
 
@@ -29,10 +31,19 @@ struct CameraAxes {
   std::string up;
 };
 
+/// The camera looking at a model that stands along `upAxis` ("+y", "-z",
+/// "x", ...), from one `side`: "front" (along -z, or along +y when z is up),
+/// "back", "left" or "right" (along the third axis).
+CameraAxes sideView(const std::string& upAxis, const std::string& side);
+
 /// Points the renderer's camera at its visible props from the given axes.
 /// Throws std::invalid_argument for an axis that is not x, y, z, -x, -y, -z
 /// or an up axis parallel to the look axis.
 void setCameraAxes(vtkRenderer* renderer, const CameraAxes& axes);
+
+/// The scalar bar every view uses: black text at fixed point sizes (a scaled
+/// font is unreadable in a narrow view), five labels, at the right.
+vtkSmartPointer<vtkScalarBarActor> makeScalarBar(vtkScalarsToColors* colours, const std::string& title);
 
 /// A renderer showing `mesh` coloured by options.array, the extreme points
 /// (may be null) as spheres (blue: protrusion minima, red: maxima) and the

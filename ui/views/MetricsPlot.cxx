@@ -1,5 +1,7 @@
 #include "MetricsPlot.h"
 
+#include "ViewImage.h"
+
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
@@ -7,17 +9,13 @@
 #include <vtkContextView.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
-#include <vtkWindowToImageFilter.h>
 
-#include <filesystem>
-#include <stdexcept>
 
 namespace plush {
 
@@ -50,19 +48,7 @@ void writeMetricsPlot(const std::string& path, const std::string& title, const s
     plot->SetColor(c[0], c[1], c[2], 255);
     plot->SetWidth(2.0);
   }
-  view->GetRenderWindow()->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(view->GetRenderWindow());
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  const std::string partial = path + ".partial";
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(partial.c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
-  std::error_code error;
-  std::filesystem::rename(partial, path, error);
-  if (error || writer->GetErrorCode() != 0) throw std::runtime_error(path + ": cannot write the plot");
+  writeWindowPng(view->GetRenderWindow(), path);
 }
 
 }  // namespace plush

@@ -1,5 +1,6 @@
 #include "PatternView.h"
 
+#include "FieldView.h"
 #include "SeamsView.h"
 
 #include <vtkActor.h>
@@ -43,17 +44,7 @@ vtkSmartPointer<vtkRenderer> makePatternView(vtkPolyData* pieces, vtkPolyData* l
     pieceMapper->SetLookupTable(lut);
     pieceMapper->SetScalarRange(0.9, 1.1);
     pieceMapper->SetUseLookupTableScalarRange(true);
-    vtkNew<vtkScalarBarActor> bar;
-    bar->SetLookupTable(lut);
-    bar->SetTitle("AreaDistortion");
-    bar->SetNumberOfLabels(5);
-    bar->GetTitleTextProperty()->SetColor(0, 0, 0);
-    bar->GetLabelTextProperty()->SetColor(0, 0, 0);
-    bar->UnconstrainedFontSizeOn();
-    bar->GetTitleTextProperty()->SetFontSize(14);
-    bar->GetLabelTextProperty()->SetFontSize(11);
-    bar->SetWidth(0.08);
-    bar->SetHeight(0.5);
+    auto bar = makeScalarBar(lut, "AreaDistortion");
     renderer->AddActor2D(bar);
   } else {
     vtkDataArray* piece = pieces->GetCellData()->GetArray("PieceId");

@@ -16,6 +16,11 @@ void writeViewPng(vtkRenderer* renderer, const std::string& path, int width, int
   window->SetOffScreenRendering(1);
   window->SetSize(width, height);
   window->AddRenderer(renderer);
+  writeWindowPng(window, path);
+  window->RemoveRenderer(renderer);  // the renderer may be drawn again elsewhere
+}
+
+void writeWindowPng(vtkRenderWindow* window, const std::string& path) {
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
@@ -26,7 +31,6 @@ void writeViewPng(vtkRenderer* renderer, const std::string& path, int width, int
   writer->SetFileName(partial.c_str());
   writer->SetInputConnection(grab->GetOutputPort());
   writer->Write();
-  window->RemoveRenderer(renderer);  // the renderer may be drawn again elsewhere
   std::error_code error;
   std::filesystem::rename(partial, path, error);
   if (error || writer->GetErrorCode() != 0) throw std::runtime_error(path + ": cannot write the image");

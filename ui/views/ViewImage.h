@@ -4,6 +4,7 @@
 
 #include <string>
 
+class vtkRenderWindow;
 class vtkRenderer;
 
 namespace plush {
@@ -11,5 +12,8 @@ namespace plush {
 /// Renders `renderer` at width x height pixels into `path` (via a temporary
 /// name). Throws std::runtime_error when the file cannot be written.
 void writeViewPng(vtkRenderer* renderer, const std::string& path, int width, int height);
+
+/// What `window` shows (rendered) into `path`, the same way.
+void writeWindowPng(vtkRenderWindow* window, const std::string& path);
 
 }  // namespace plush

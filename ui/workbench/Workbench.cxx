@@ -295,10 +295,7 @@ void Workbench::rebuildViews() {
   auto pattern = makePatternView(shown_.pieces2d, shown_.lines, shown_.texts, patternOptions);
   if (!camera3d_) {
     // The model stands along its up axis; look at it from the front.
-    std::string up = panel_->parameters().upAxis;
-    if (!up.empty() && up[0] == '+') up.erase(0, 1);
-    const std::string axis = up.empty() ? "y" : up.substr(up.size() - 1);
-    setCameraAxes(fields, {axis == "z" ? "y" : "-z", up});
+    setCameraAxes(fields, sideView(panel_->parameters().upAxis, "front"));
     camera3d_ = fields->GetActiveCamera();
     // The view fits the mesh's height; a view narrower than tall must fit its width.
     const QSize size = views_[FieldsView].widget->size();
