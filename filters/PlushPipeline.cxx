@@ -117,6 +117,7 @@ void PlushPipeline::applyParameters() {
   removal_->SetMaxDistortion(p.maxDistortion);
   removal_->SetKeepPartBoundaries(p.keepPartBoundaries);
   removal_->SetSmoothSeams(p.smoothSeams);
+  removal_->SetSeamEdits(p.seamEdits);
   flatten_->SetH(p.h);
   layout_->SetSizeMm(p.sizeMm);
   layout_->SetHeightMm(p.heightMm);

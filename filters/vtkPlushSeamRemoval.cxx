@@ -21,6 +21,13 @@ void vtkPlushSeamRemoval::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "KeepPartBoundaries: " << this->KeepPartBoundaries << "\n";
   os << indent << "SmoothSeams: " << this->SmoothSeams << "\n";
   os << indent << "Threads: " << this->Threads << "\n";
+  os << indent << "SeamEdits: " << this->SeamEdits.size() << "\n";
+}
+
+void vtkPlushSeamRemoval::SetSeamEdits(const std::vector<plush::SeamEdit>& edits) {
+  if (edits == this->SeamEdits) return;
+  this->SeamEdits = edits;
+  this->Modified();
 }
 
 void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outputVector) {
@@ -36,6 +43,7 @@ void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outp
   if (this->KeepPartBoundaries) request.removal.keptKinds |= plush::kSegmentation;
   // A Cancel stops the greedy removal within a trial or two; its result is not kept.
   request.removal.stop = this->GetCancelFlag();
+  request.seamEdits = this->SeamEdits;
   this->Stage = plush::removeSeams(candidates, request);
   if (this->GetCancelFlag() && this->GetCancelFlag()->load()) throw plush::Cancelled("cancelled in the seam removal");
   const plush::SmoothedSeamMesh& seams = this->Stage.seams;

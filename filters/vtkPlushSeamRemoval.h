@@ -4,9 +4,10 @@
 //
 // Input ports 0 and 1: a mesh with seams and its edges (vtkPlushSeamCandidates'
 // ports 0 and 1). Input port 2: the extreme points (MeshVertex; they end
-// segments). Output ports 0 and 1: the mesh refined along the final seams
-// and its edges with W and SeamType. Output port 2: the final seams as lines
-// with SeamType, SegmentId, SegmentCost.
+// segments). Seam edits by hand go around the removal. Output ports 0 and
+// 1: the mesh refined along the final seams and its edges with W and
+// SeamType. Output port 2: the final seams as lines with SeamType,
+// SegmentId, SegmentCost.
 #pragma once
 
 #include "vtkPlushAlgorithm.h"
@@ -35,7 +36,13 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   vtkSetClampMacro(Threads, int, 1, 64);
   vtkGetMacro(Threads, int);
 
-  /// The last successful execution: statistics, zig-zag, seconds.
+  /// Seam edits by hand, in the order made (locks before the removal,
+  /// removes and restores after it). Modified only when they differ.
+  void SetSeamEdits(const std::vector<plush::SeamEdit>& edits);
+  const std::vector<plush::SeamEdit>& GetSeamEdits() const { return this->SeamEdits; }
+
+  /// The last successful execution: statistics, what became of each seam
+  /// edit, zig-zag, seconds.
   const plush::RemovalStage& GetStage() const { return this->Stage; }
 
   vtkPlushSeamRemoval(const vtkPlushSeamRemoval&) = delete;
@@ -53,5 +60,6 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   bool KeepPartBoundaries = false;
   bool SmoothSeams = true;
   int Threads = 2;
+  std::vector<plush::SeamEdit> SeamEdits;
   plush::RemovalStage Stage;
 };

@@ -43,6 +43,8 @@ add_library(plushcore STATIC
   seams/ShortestPaths.cpp
   seams/SeamCandidates.cpp
   seams/SeamRemoval.cpp
+  seams/SeamEdit.cpp
+  seams/ApplySeamEdits.cpp
   seams/SeamStraightening.cpp
   seams/SmoothSeams.cpp
   pattern/JointClosing.cpp

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <functional>
 #include <map>
 
@@ -43,12 +44,44 @@ void forEachParameter(Parameters& p, F&& f) {
   f("paper", p.paper);
 }
 
+std::vector<SeamEdit> seamEditsFromJson(const json& edits, const std::string& sourceName) {
+  if (!edits.is_array()) throw InvalidInput(sourceName + ": parameter \"seam_edits\" must be an array");
+  std::vector<SeamEdit> out;
+  for (std::size_t i = 0; i < edits.size(); ++i) {
+    const json& e = edits[i];
+    const std::string where = sourceName + ": seam_edits[" + std::to_string(i) + "]";
+    SeamEdit edit;
+    if (!e.is_object() || !e.contains("action") || !e["action"].is_string() ||
+        !seamEditActionFromName(e["action"].get<std::string>(), edit.action))
+      throw InvalidInput(where + " needs an \"action\" of \"remove\", \"restore\" or \"lock\"");
+    const json& point = e.contains("point") ? e["point"] : json();
+    if (!point.is_array() || point.size() != 3)
+      throw InvalidInput(where + " needs a \"point\" of three numbers");
+    for (int k = 0; k < 3; ++k) {
+      if (!point[k].is_number() || !std::isfinite(point[k].get<double>()))
+        throw InvalidInput(where + " needs a \"point\" of three finite numbers");
+      edit.point[k] = point[k].get<double>();
+    }
+    for (const auto& item : e.items())
+      if (item.key() != "action" && item.key() != "point")
+        throw InvalidInput(where + ": unknown key \"" + item.key() + "\"");
+    out.push_back(edit);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string parametersToJson(const Parameters& parameters) {
   Parameters p = parameters;
   json j = json::object();
   forEachParameter(p, [&](const char* key, auto& value) { j[key] = value; });
+  if (!p.seamEdits.empty()) {
+    json edits = json::array();
+    for (const SeamEdit& edit : p.seamEdits)
+      edits.push_back({{"action", seamEditActionName(edit.action)}, {"point", edit.point}});
+    j["seam_edits"] = edits;
+  }
   return j.dump(2);
 }
 
@@ -57,7 +90,8 @@ Parameters parametersFromJson(const std::string& text, const std::string& source
   json j = json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object())
     throw InvalidInput(sourceName + ": not a JSON object of parameters");
-  std::map<std::string, bool> known;
+  std::map<std::string, bool> known{{"seam_edits", true}};
+  if (j.contains("seam_edits")) base.seamEdits = seamEditsFromJson(j["seam_edits"], sourceName);
   forEachParameter(base, [&](const char* key, auto& value) {
     known[key] = true;
     if (!j.contains(key)) return;

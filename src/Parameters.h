@@ -3,8 +3,11 @@
 // all start from `Parameters{}`.
 #pragma once
 
+#include "seams/SeamEdit.h"
+
 #include <array>
 #include <string>
+#include <vector>
 
 namespace plush {
 
@@ -42,6 +45,10 @@ struct Parameters {
   std::string paper = "A4";             // pattern.pdf pages: A4 or letter
   double allowanceMm = 6.0;             // seam allowance around every piece; 0: none
   double fabricWidthMm = 1100.0;
+  // Seam edits by hand, in the order made ("seam_edits": [{"action":
+  // "remove"|"restore"|"lock", "point": [x, y, z]}, ...]; written only when
+  // there are some).
+  std::vector<SeamEdit> seamEdits;
 };
 
 /// Parameters as a JSON object text (keys as in params.json: "alpha", "fill_holes", ...).

@@ -1,6 +1,7 @@
 #include "pattern/MakePattern.h"
 
 #include "flatten/OverlapCheck.h"
+#include "seams/ApplySeamEdits.h"
 #include "seams/Pieces.h"
 #include "seams/SeamCandidates.h"
 #include "seams/SegmentationParts.h"
@@ -62,7 +63,10 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
   RemovalStage out;
   auto t = Clock::now();
   std::vector<std::uint8_t> kept = candidates.kinds;
-  out.stats = removeSeamsGreedily(candidates.mesh, candidates.topo, candidates.w, r.extremePoints, kept, r.removal);
+  const SmoothedSeamMesh& c = candidates;
+  lockSeamSegments(c.mesh, c.topo, c.w, r.extremePoints, r.seamEdits, kept, out.edits);
+  out.stats = removeSeamsGreedily(c.mesh, c.topo, c.w, r.extremePoints, kept, r.removal);
+  applySeamRemovalsAndRestores(c.mesh, c.topo, c.w, r.extremePoints, c.kinds, r.seamEdits, r.removal, kept, out.edits);
   out.seconds["seam_removal"] = secondsSince(t);
 
   // What the removal kept (and the cuts it added) is pulled taut once more:
@@ -135,6 +139,8 @@ PatternResult combineStages(const CandidateStage& candidates, const RemovalStage
   PatternResult result;
   result.pattern = flat.pattern;
   result.removal = removal.stats;
+  result.seamEdits = removal.edits;
+  result.pattern.seamEdits = removal.edits;
   result.recutRounds = flat.recutRounds;
   result.seamMesh = removal.seams.mesh;
   result.seamMeshKinds = flat.kinds;

@@ -8,6 +8,7 @@
 #include "pattern/AssemblePattern.h"
 #include "pattern/Layout.h"
 #include "pattern/Pattern.h"
+#include "seams/SeamEdit.h"
 #include "seams/SeamRemoval.h"
 #include "seams/SmoothSeams.h"
 
@@ -31,6 +32,7 @@ struct PatternRequest {
   int inputVertices = 0, inputFaces = 0;
   bool smoothSeams = true;             // straighten the final seams, refine the mesh along them
   SeamRemovalOptions removal;
+  std::vector<SeamEdit> seamEdits;     // by hand: locks before the removal, removes and restores after it
   PatternOptions layout;
   LayoutOptions sheets;                // makePattern: the layout of the sheets
   int threads = 2;
@@ -44,6 +46,7 @@ struct PatternResult {
   TriMesh seamMesh;
   std::vector<std::uint8_t> seamMeshKinds;
   SeamRemovalStats removal;
+  std::vector<SeamEditOutcome> seamEdits;    // what became of each of the request's seam edits
   int recutRounds = 0;                       // assemblies redone after cutting failing pieces
 };
 
@@ -56,11 +59,13 @@ struct CandidateStage {
 };
 CandidateStage findSeamCandidates(const PatternRequest& request);
 
-/// Stage 2: the greedy removal on the candidates' mesh, then what it kept
-/// pulled taut again (pieces re-checked).
+/// Stage 2: the greedy removal on the candidates' mesh (with the request's
+/// seam edits around it), then what it kept pulled taut again (pieces
+/// re-checked).
 struct RemovalStage {
   SmoothedSeamMesh seams;
   SeamRemovalStats stats;
+  std::vector<SeamEditOutcome> edits;  // one per request.seamEdits
   double zigZagRatio = 1.0;  // shipped length / pulled taut
   std::map<std::string, double> seconds;
 };

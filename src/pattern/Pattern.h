@@ -3,6 +3,8 @@
 // Field meanings follow DESIGN.md section 5.
 #pragma once
 
+#include "seams/SeamEdit.h"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -110,6 +112,7 @@ struct Pattern {
   double openingFromMm = 0.0, openingToMm = 0.0;  // seamArc range of the opening
   double sewingMinutes = 0.0;                 // estimate from the seam length and the seam count
   std::map<std::string, double> seconds;      // per stage; empty: left out of the JSON
+  std::vector<SeamEditOutcome> seamEdits;     // the seam edits by hand and what became of them
 };
 
 }  // namespace plush

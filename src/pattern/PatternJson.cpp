@@ -36,6 +36,15 @@ std::string patternToJson(const Pattern& pattern) {
   json parameters = json::object();
   for (const auto& [key, value] : pattern.parameters) parameters[key] = value;
   j["parameters"] = parameters;
+  if (!pattern.seamEdits.empty()) {
+    json edits = json::array();
+    for (const SeamEditOutcome& e : pattern.seamEdits)
+      edits.push_back({{"action", seamEditActionName(e.edit.action)},
+                       {"point", {round6(e.edit.point[0]), round6(e.edit.point[1]), round6(e.edit.point[2])}},
+                       {"applied", e.applied},
+                       {"message", e.message}});
+    j["seam_edits"] = edits;
+  }
   json pieces = json::array();
   for (const auto& p : pattern.pieces) {
     json piece;

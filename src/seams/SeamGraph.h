@@ -14,7 +14,8 @@ enum SeamKind : std::uint8_t {
   kStructural = 1,    // shortest path under W between extreme points
   kSegmentation = 2,  // boundary between parts
   kTexture = 4,       // boundary between face labels: never removed
-  kCut = 8            // added to cut a piece open into a disk
+  kCut = 8,           // added to cut a piece open into a disk
+  kLocked = 16        // locked by the user: the removal keeps it
 };
 
 struct SeamSegment {
@@ -38,7 +39,8 @@ std::vector<SeamSegment> seamSegments(const TriMesh& mesh, const MeshTopology& t
                                       const std::vector<int>& extraNodes);
 
 /// Removes seam chains with a free end (darts), repeatedly, so every seam
-/// edge lies on a path between two junctions or on a loop. Texture seams stay.
+/// edge lies on a path between two junctions or on a loop. Texture and
+/// locked seams stay.
 /// `seeds`: vertices to look at first; empty: all. Appends the removed
 /// (edge, kinds) pairs to `removed` when given. Returns the number removed.
 int pruneDanglingSeams(const MeshTopology& topo, std::vector<std::uint8_t>& edgeKinds,

@@ -22,9 +22,10 @@ struct SeamRemovalOptions {
   double timeLimitSeconds = 30;  // the removal stops here (every piece is still developable then)
   const std::atomic<bool>* stop = nullptr;  // set from another thread: stop as at the time limit (a Cancel)
   int threads = 2;               // piece checks run ahead on this many threads (same result for any count)
-  // Segments with any of these kinds are never removed: texture seams always;
-  // part boundaries too when the user wants the parts kept as pieces.
-  std::uint8_t keptKinds = kTexture;
+  // Segments with any of these kinds are never removed: texture seams and
+  // the user's locks always; part boundaries too when the user wants the
+  // parts kept as pieces.
+  std::uint8_t keptKinds = kTexture | kLocked;
 };
 
 struct PieceVerdict {

@@ -1,6 +1,7 @@
 // PlushPipeline: arrays named as in DESIGN.md and re-execution counts.
 #include "PlushPipeline.h"
 #include "PolyDataConversion.h"
+#include "SeamLines.h"
 #include "Shapes.h"
 #include "mesh/Errors.h"
 #include "vtkPlushConformalFactor.h"
@@ -185,6 +186,31 @@ TEST_F(Pipeline, SeamStagesRerunOnlyWhatDependsOnAChange) {
   change([](Parameters& p) { p.alpha = 0.6; });
   EXPECT_EQ(runs(), (std::array<int, 4>{2, 3, 3, 5}));
   EXPECT_EQ(counts(pipeline), (Counts{1, 1, 1, 1, 2}));
+}
+
+// A seam edit is the removal's parameter: the candidates are not sought again.
+TEST_F(Pipeline, ASeamEditRerunsTheRemovalAndWhatFollowsOnly) {
+  const PatternResult first = pipeline.makePattern();
+  Parameters p = pipeline.parameters();
+  p.seamEdits = {{SeamEdit::Action::Restore,
+                  plush::testing::removedCandidatePoint(pipeline.seamCandidatesFilter()->GetOutput(2),
+                                                        pipeline.seamRemovalFilter()->GetOutput(2))}};
+  pipeline.setParameters(p);
+  pipeline.update();
+  const PatternResult edited = pipeline.makePattern();
+  EXPECT_EQ(pipeline.seamCandidatesFilter()->GetExecutionCount(), 1);
+  EXPECT_EQ(pipeline.seamRemovalFilter()->GetExecutionCount(), 2);
+  EXPECT_EQ(pipeline.layoutFilter()->GetExecutionCount(), 2);
+  ASSERT_EQ(edited.pattern.seamEdits.size(), 1u);
+  EXPECT_TRUE(edited.pattern.seamEdits[0].applied) << edited.pattern.seamEdits[0].message;
+  EXPECT_GT(edited.pattern.seamLengthMm, first.pattern.seamLengthMm);
+  // The same edits again: nothing runs.
+  pipeline.setParameters(p);
+  pipeline.makePattern();
+  EXPECT_EQ(pipeline.seamRemovalFilter()->GetExecutionCount(), 2);
+  // Without them: the first pattern again.
+  pipeline.setParameters(Parameters{});
+  EXPECT_EQ(pipeline.makePattern().pattern.seamLengthMm, first.pattern.seamLengthMm);
 }
 
 // Cancel (the workbench's button) stops a run at the next stage; the stages it

@@ -45,7 +45,7 @@ struct ParameterOptions {
 
   void addTo(CLI::App* cmd) {
     const plush::Parameters d;
-    cmd->add_option("--params", paramsFile, "params.json with parameters (options given here win)")
+    cmd->add_option("--params", paramsFile, "params.json, or a workbench project, with parameters and seam edits (options given here win)")
         ->check(CLI::ExistingFile);
     cmd->add_option("--alpha", values.alpha, "exponent of the geodesic-length weight Wg")
         ->default_val(d.alpha)->check(CLI::Range(0.0, 10.0));
@@ -109,7 +109,14 @@ struct ParameterOptions {
   // params.json first, then every option the user typed on top of it.
   plush::Parameters resolve(CLI::App* cmd) const {
     plush::Parameters p;
-    if (!paramsFile.empty()) p = plush::parametersFromJson(readTextFile(paramsFile), paramsFile);
+    if (!paramsFile.empty()) {
+      std::string text = readTextFile(paramsFile);
+      // A workbench project keeps its parameters (seam edits too) under "parameters".
+      const nlohmann::json project = nlohmann::json::parse(text, nullptr, false);
+      if (project.is_object() && project.contains("mesh") && project.contains("parameters"))
+        text = project["parameters"].dump();
+      p = plush::parametersFromJson(text, paramsFile);
+    }
     auto given = [&](const char* name) {
       const CLI::Option* option = cmd->get_option_no_throw(name);
       return option != nullptr && option->count() > 0;
@@ -210,10 +217,14 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
               << r.segmentsTried << " segments removed in " << r.passes << " passes, " << r.pieceChecks
               << " piece flattenings, " << r.crumbsAbsorbed << " crumbs absorbed, " << result.recutRounds
               << " recut rounds\n";
+    for (const plush::SeamEditOutcome& edit : result.seamEdits)
+      if (edit.applied) std::cerr << "  seam edit: " << edit.message << "\n";
     for (const auto& [stage, seconds] : p.seconds)
       std::cerr << "  " << std::setw(22) << std::left << stage << seconds << " s\n";
     std::cerr << "  " << std::setw(22) << std::left << "total" << total << " s\n";
   }
+  for (const plush::SeamEditOutcome& edit : result.seamEdits)
+    if (!edit.applied) std::cerr << "plushlab: warning: seam edit not applied: " << edit.message << "\n";
   if (result.removal.timedOut)
     std::cerr << "plushlab: warning: seam removal stopped at its time limit; the pattern is valid but has more "
                  "seams than it would with more time\n";

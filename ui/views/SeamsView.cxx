@@ -27,8 +27,10 @@ void pieceColour(int id, double rgb[3]) {
 void seamKindColour(int seamType, double rgb[3]) {
   const double* c;
   static const double texture[3] = {0.95, 0.55, 0.10}, segmentation[3] = {0.10, 0.60, 0.20},
-                      cut[3] = {0.85, 0.15, 0.15}, structural[3] = {0.10, 0.30, 0.85};
-  if (seamType & 4) c = texture;
+                      cut[3] = {0.85, 0.15, 0.15}, structural[3] = {0.10, 0.30, 0.85},
+                      locked[3] = {0.70, 0.10, 0.75};
+  if (seamType & 16) c = locked;
+  else if (seamType & 4) c = texture;
   else if (seamType & 2) c = segmentation;
   else if (seamType & 8) c = cut;
   else c = structural;

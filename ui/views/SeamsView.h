@@ -1,5 +1,6 @@
 // SeamsView: the mesh coloured by piece with the seams as tubes coloured by
-// kind (structural blue, segmentation green, texture orange, cut red), and
+// kind (structural blue, segmentation green, texture orange, cut red, locked
+// by the user purple), and
 // optionally the candidate seams as thin grey lines. Shared by the workbench
 // and reports.
 #pragma once
@@ -19,12 +20,12 @@ struct SeamsViewOptions {
 
 /// `pieces`: mesh with cell data PieceId; `seams` and `candidates` (may be
 /// null): lines with cell data SeamType (bits 1 structural, 2 segmentation,
-/// 4 texture, 8 cut).
+/// 4 texture, 8 cut, 16 locked).
 vtkSmartPointer<vtkRenderer> makeSeamsView(vtkPolyData* pieces, vtkPolyData* seams, vtkPolyData* candidates,
                                            const SeamsViewOptions& options);
 
 /// RGB of a seam kind bit set, as the tubes draw it (the strongest bit wins:
-/// texture, then segmentation, cut, structural).
+/// locked, texture, then segmentation, cut, structural).
 void seamKindColour(int seamType, double rgb[3]);
 
 /// RGB of piece `id` in the piece colour cycle shared by the 3D and 2D views.
