@@ -64,6 +64,7 @@ gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60)
 # The workbench under Xvfb (QTest); one ctest test per test function.
 find_package(Qt5 REQUIRED COMPONENTS Test)
 add_executable(ui_tests ui/test_workbench.cpp)
+target_include_directories(ui_tests PRIVATE support)
 set_target_properties(ui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(ui_tests PRIVATE plushworkbench Qt5::Test)
 target_compile_definitions(ui_tests PRIVATE
@@ -73,7 +74,8 @@ add_dependencies(ui_tests plushlab-workbench)
 vtk_module_autoinit(TARGETS ui_tests MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
 foreach(test opensRunsAndEveryViewShowsTheMesh alphaReRunsOnlyTheEdgeWeightsAndChangesW
         cancelKeepsThePreviousResult badFileShowsTheErrorAndKeepsTheMesh
-        clickSelectsAPieceInBothViewsAndHoverReadsEdgeWeights scriptedScreenshotWritesAPictureAndQuits)
+        clickSelectsAPieceInBothViewsAndHoverReadsEdgeWeights seamEditsRunAndUndoGivesBackTheSamePattern
+        scriptedScreenshotWritesAPictureAndQuits)
   add_test(NAME Workbench.${test} COMMAND ui_tests ${test})
 endforeach()
 

@@ -62,11 +62,20 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
 RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternRequest& r) {
   RemovalStage out;
   auto t = Clock::now();
-  std::vector<std::uint8_t> kept = candidates.kinds;
   const SmoothedSeamMesh& c = candidates;
-  lockSeamSegments(c.mesh, c.topo, c.w, r.extremePoints, r.seamEdits, kept, out.edits);
+  std::vector<std::uint8_t> kept = c.kinds;
   out.stats = removeSeamsGreedily(c.mesh, c.topo, c.w, r.extremePoints, kept, r.removal);
-  applySeamRemovalsAndRestores(c.mesh, c.topo, c.w, r.extremePoints, c.kinds, r.seamEdits, r.removal, kept, out.edits);
+  if (!r.seamEdits.empty()) {
+    // The edits mean seams as this unedited removal leaves them (what the
+    // user saw and clicked); the removal runs again from the edited start.
+    const std::vector<std::uint8_t> unedited = std::move(kept);
+    SeamEditPlan plan = planSeamEdits(c.mesh, c.topo, c.w, r.extremePoints, c.kinds, unedited, r.seamEdits,
+                                      r.removal.keptKinds);
+    kept = plan.kinds;
+    out.stats = removeSeamsGreedily(c.mesh, c.topo, plan.w, r.extremePoints, kept, r.removal);
+    judgeSeamRemovals(c.mesh, c.topo, unedited, kept, r.removal, plan);
+    out.edits = std::move(plan.outcomes);
+  }
   out.seconds["seam_removal"] = secondsSince(t);
 
   // What the removal kept (and the cuts it added) is pulled taut once more:

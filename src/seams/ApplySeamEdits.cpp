@@ -76,123 +76,144 @@ std::string failingPieceReason(const TriMesh& mesh, const MeshTopology& topo, co
   return "";
 }
 
-SeamEditOutcome removeNearest(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
-                              const std::vector<int>& nodes, const SeamEdit& edit, const SeamRemovalOptions& options,
-                              std::vector<std::uint8_t>& kept) {
-  const std::vector<SeamSegment> segments = seamSegments(mesh, topo, kept, w, nodes);
-  const int s = nearestSegment(mesh, segments, toVector(edit.point), [](const SeamSegment&) { return true; });
-  const std::string where = " near " + pointText(edit.point);
-  if (s < 0) return {edit, false, "no seam of the removal" + where + " (seams added later to keep a piece flat stay)"};
-  const SeamSegment& segment = segments[s];
-  if (segment.kinds & (kTexture | kLocked))
-    return {edit, false, "the " + kindName(segment.kinds) + " seam" + where + " stays (" +
-                       (segment.kinds & kLocked ? "unlock it first: undo the lock" : "texture seams are never removed") +
-                       ")"};
-  if (segment.kinds & options.keptKinds) return {edit, false, "part boundaries are kept (keep_part_boundaries)"};
-  std::vector<std::pair<int, std::uint8_t>> saved;
-  std::vector<int> ends;
-  for (int e : segment.edges) {
-    saved.push_back({e, kept[e]});
-    kept[e] = 0;
-    for (int v : topo.edges[e]) ends.push_back(v);
-  }
-  if (options.pruneDarts) pruneDanglingSeams(topo, kept, ends, &saved);
-  std::vector<int> changed;
-  for (auto [e, k] : saved) changed.push_back(e);
-  const std::string reason = failingPieceReason(mesh, topo, kept, changed, options);
-  if (!reason.empty()) {
-    for (auto [e, k] : saved) kept[e] = k;
-    return {edit, false, "removing the " + kindName(segment.kinds) + " seam" + where +
-                       " was refused: the piece it leaves would not lie flat (" + reason + "; " + limitText(options) +
-                       ")"};
-  }
-  return {edit, true, "removed the " + kindName(segment.kinds) + " seam" + where + " (" + std::to_string(saved.size()) +
-                    " edges)"};
-}
-
-SeamEditOutcome restoreNearest(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
-                               const std::vector<int>& nodes, const std::vector<std::uint8_t>& candidates,
-                               const SeamEdit& edit, const SeamRemovalOptions& options,
-                               std::vector<std::uint8_t>& kept) {
+// The candidate segment nearest `point` that is not all in `seams`, with
+// each of its ends that lies off `seams` joined to them along the cheapest
+// candidate edges not in `seams`: a segment alone often ends inside a piece
+// (its nodes were junctions of candidates that are gone), and a slit with
+// two free ends is a hole, not a seam. Empty when no candidate is in reach.
+std::vector<int> candidateJoinedToSeams(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                                        const std::vector<int>& nodes, const std::vector<std::uint8_t>& candidates,
+                                        const std::vector<std::uint8_t>& seams, const Eigen::Vector3d& point,
+                                        std::uint8_t& kinds) {
   const std::vector<SeamSegment> segments = seamSegments(mesh, topo, candidates, w, nodes);
-  const int s = nearestSegment(mesh, segments, toVector(edit.point), [&](const SeamSegment& segment) {
+  const int s = nearestSegment(mesh, segments, point, [&](const SeamSegment& segment) {
     for (int e : segment.edges)
-      if (!kept[e]) return true;
+      if (!seams[e]) return true;
     return false;
   });
-  const std::string where = " near " + pointText(edit.point);
-  if (s < 0) return {edit, false, "no removed candidate seam" + where};
+  if (s < 0) return {};
   const SeamSegment& segment = segments[s];
-  // A segment alone often ends inside a piece (its nodes were junctions of
-  // candidates that are gone), and a slit with two free ends is a hole, not
-  // a seam: each free end is joined to the kept seams along the cheapest
-  // removed candidates.
-  std::vector<char> onKept(mesh.numVertices(), 0);
-  std::vector<int> keptVertices;
+  kinds = segment.kinds;
+  std::vector<char> onSeams(mesh.numVertices(), 0);
+  std::vector<int> seamVertices;
   for (int e = 0; e < topo.numEdges(); ++e)
-    if (kept[e])
+    if (seams[e])
       for (int v : topo.edges[e])
-        if (!onKept[v]) onKept[v] = 1, keptVertices.push_back(v);
+        if (!onSeams[v]) onSeams[v] = 1, seamVertices.push_back(v);
   std::vector<int> edges = segment.edges;
   std::vector<std::uint8_t> unusable(topo.numEdges(), 1);
-  for (int e = 0; e < topo.numEdges(); ++e) unusable[e] = !(candidates[e] && !kept[e]);
+  for (int e = 0; e < topo.numEdges(); ++e) unusable[e] = !(candidates[e] && !seams[e]);
   for (int e : segment.edges) unusable[e] = 1;
   const std::vector<char> anywhere(mesh.numVertices(), 1);
   for (int end : {segment.vertices.front(), segment.vertices.back()}) {
-    if (onKept[end] || keptVertices.empty()) continue;
-    for (int e : shortestPathBetweenSets(topo, w, {end}, keptVertices, anywhere, unusable)) {
+    if (onSeams[end] || seamVertices.empty()) continue;
+    for (int e : shortestPathBetweenSets(topo, w, {end}, seamVertices, anywhere, unusable)) {
       edges.push_back(e);
       unusable[e] = 1;
     }
   }
-  std::vector<std::pair<int, std::uint8_t>> saved;
-  for (int e : edges) {
-    saved.push_back({e, kept[e]});
-    kept[e] |= candidates[e];
-  }
-  const std::string reason = failingPieceReason(mesh, topo, kept, edges, options);
-  if (!reason.empty()) {
-    for (auto [e, k] : saved) kept[e] = k;
-    return {edit, false, "restoring the candidate" + where + " was refused: a piece it cuts would not lie flat (" + reason +
-                       "; " + limitText(options) + ")"};
-  }
-  return {edit, true, "restored the " + kindName(segment.kinds) + " candidate" + where + " (" +
-                    std::to_string(edges.size()) + " edges)"};
+  return edges;
 }
+
+// Cuts avoid a removed seam's edges unless nothing else opens the piece.
+constexpr double kRemovedSeamCost = 1e6;
 
 }  // namespace
 
-void lockSeamSegments(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
-                      const std::vector<int>& nodes, const std::vector<SeamEdit>& edits,
-                      std::vector<std::uint8_t>& kinds, std::vector<SeamEditOutcome>& outcomes) {
-  outcomes.resize(edits.size());
+SeamEditPlan planSeamEdits(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                           const std::vector<int>& nodes, const std::vector<std::uint8_t>& candidates,
+                           const std::vector<std::uint8_t>& unedited, const std::vector<SeamEdit>& edits,
+                           std::uint8_t keptKinds) {
+  SeamEditPlan plan;
+  plan.kinds = candidates;
+  plan.w = w;
+  plan.outcomes.resize(edits.size());
+  plan.removedEdges.resize(edits.size());
+  const std::vector<SeamSegment> seams = seamSegments(mesh, topo, unedited, w, nodes);
+  // Last edit wins on an edge: a lock or restore undoes a removal and back.
+  std::vector<char> locked(topo.numEdges(), 0), removed(topo.numEdges(), 0);
   for (std::size_t i = 0; i < edits.size(); ++i) {
-    if (edits[i].action != SeamEdit::Action::Lock) continue;
-    // Numbered anew after each lock: a locked segment ends where its kind changes.
-    const std::vector<SeamSegment> segments = seamSegments(mesh, topo, kinds, w, nodes);
-    const std::string where = " near " + pointText(edits[i].point);
-    const int s = nearestSegment(mesh, segments, toVector(edits[i].point),
-                                 [](const SeamSegment& segment) { return !(segment.kinds & kLocked); });
-    if (s < 0) {
-      outcomes[i] = {edits[i], false, "no unlocked candidate seam" + where};
+    const SeamEdit& edit = edits[i];
+    SeamEditOutcome& outcome = plan.outcomes[i];
+    outcome.edit = edit;
+    const std::string where = " near " + pointText(edit.point);
+    const Eigen::Vector3d point = toVector(edit.point);
+    // Locks and removals mean a seam as the removal leaves it unedited
+    // (what the user saw), whole from junction to junction.
+    const int s = edit.action == SeamEdit::Action::Restore
+                      ? -1
+                      : nearestSegment(mesh, seams, point, [](const SeamSegment&) { return true; });
+    std::uint8_t kind = s >= 0 ? seams[s].kinds : 0;
+    std::vector<int> edges = s >= 0 ? seams[s].edges : std::vector<int>();
+    if (edit.action == SeamEdit::Action::Remove) {
+      if (s < 0) {
+        outcome.message = "no seam" + where;
+        continue;
+      }
+      if (kind & keptKinds) {
+        outcome.message = "the " + kindName(kind) + " seam" + where + " stays (" +
+                          (kind & kTexture ? "texture seams are never removed" : "part boundaries are kept") + ")";
+        continue;
+      }
+      for (int e : edges) removed[e] = 1, locked[e] = 0;
+      plan.removedEdges[i] = edges;
+      outcome.applied = true;
+      outcome.message = "removed the " + kindName(kind) + " seam" + where + " (" + std::to_string(edges.size()) + " edges)";
       continue;
     }
-    for (int e : segments[s].edges) kinds[e] |= kLocked;
-    outcomes[i] = {edits[i], true, "locked the " + kindName(segments[s].kinds) + " seam" + where + " (" +
-                             std::to_string(segments[s].edges.size()) + " edges)"};
+    // A lock of no seam and a restore take the nearest candidate, joined to the seams.
+    const char* what = " seam";
+    if (s < 0) {
+      edges = candidateJoinedToSeams(mesh, topo, w, nodes, candidates, unedited, point, kind);
+      what = " candidate";
+    }
+    if (edges.empty()) {
+      outcome.message = std::string(edit.action == SeamEdit::Action::Lock ? "no seam or candidate seam" : "no removed candidate seam") + where;
+      continue;
+    }
+    for (int e : edges) locked[e] = 1, removed[e] = 0;
+    outcome.applied = true;
+    outcome.message = std::string(edit.action == SeamEdit::Action::Lock ? "locked the " : "restored the ") + kindName(kind) +
+                      what + where + " (" + std::to_string(edges.size()) + " edges; the removal keeps it)";
   }
+  for (int e = 0; e < topo.numEdges(); ++e) {
+    if (locked[e]) plan.kinds[e] |= kLocked;
+    if (removed[e]) plan.kinds[e] = 0, plan.w[e] = kRemovedSeamCost;
+  }
+  // A removal overridden by a later lock or restore of the same edges is gone.
+  for (std::size_t i = 0; i < edits.size(); ++i) {
+    if (plan.removedEdges[i].empty()) continue;
+    bool any = false;
+    for (int e : plan.removedEdges[i]) any |= removed[e] != 0;
+    if (!any) {
+      plan.outcomes[i].applied = false;
+      plan.outcomes[i].message += ", then put back by a later edit";
+      plan.removedEdges[i].clear();
+    }
+  }
+  return plan;
 }
 
-void applySeamRemovalsAndRestores(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
-                                  const std::vector<int>& nodes, const std::vector<std::uint8_t>& candidates,
-                                  const std::vector<SeamEdit>& edits, const SeamRemovalOptions& options,
-                                  std::vector<std::uint8_t>& kept, std::vector<SeamEditOutcome>& outcomes) {
-  outcomes.resize(edits.size());
-  for (std::size_t i = 0; i < edits.size(); ++i) {
-    if (edits[i].action == SeamEdit::Action::Remove)
-      outcomes[i] = removeNearest(mesh, topo, w, nodes, edits[i], options, kept);
-    else if (edits[i].action == SeamEdit::Action::Restore)
-      outcomes[i] = restoreNearest(mesh, topo, w, nodes, candidates, edits[i], options, kept);
+void judgeSeamRemovals(const TriMesh& mesh, const MeshTopology& topo, const std::vector<std::uint8_t>& unedited,
+                       const std::vector<std::uint8_t>& kept, const SeamRemovalOptions& options, SeamEditPlan& plan) {
+  for (std::size_t i = 0; i < plan.outcomes.size(); ++i) {
+    if (plan.removedEdges[i].empty()) continue;
+    int back = 0;
+    for (int e : plan.removedEdges[i]) back += kept[e] != 0;
+    if (back == 0) continue;
+    // Why the pieces need it: the piece the seam's removal makes, as the
+    // unedited removal would have had it.
+    std::vector<std::uint8_t> without = unedited;
+    for (int e : plan.removedEdges[i]) without[e] = 0;
+    if (options.pruneDarts) pruneDanglingSeams(topo, without, {}, nullptr);
+    const std::string reason = failingPieceReason(mesh, topo, without, plan.removedEdges[i], options);
+    SeamEditOutcome& outcome = plan.outcomes[i];
+    outcome.applied = false;
+    outcome.message = "removing the seam near " + pointText(outcome.edit.point) +
+                      " was refused: the pieces there do not lie flat without it" +
+                      (reason.empty() ? std::string() : " (" + reason + ")") + "; " + limitText(options) +
+                      ", and the removal cut along " + std::to_string(back) + " of its " +
+                      std::to_string(plan.removedEdges[i].size()) + " edges again";
   }
 }
 

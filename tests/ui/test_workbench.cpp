@@ -3,12 +3,16 @@
 // keeps the previous result; a bad file shows the CLI's message and keeps the
 // mesh; the scripted screenshot mode writes a picture and quits.
 #include "ParameterPanel.h"
+#include "SeamLines.h"
 #include "Workbench.h"
 #include "vtkPlushConformalFactor.h"
 #include "vtkPlushEdgeWeights.h"
 #include "vtkPlushSkeleton.h"
+#include "pattern/PatternJson.h"
 
+#include <QAction>
 #include <QDoubleSpinBox>
+#include <QUndoStack>
 #include <QMessageBox>
 #include <QProcess>
 #include <QSignalSpy>
@@ -192,6 +196,81 @@ class WorkbenchTest : public QObject {
       read = w.readoutText().contains("Wg") && w.readoutText().contains(" W ");
     }
     QVERIFY2(read, qPrintable(w.readoutText()));
+  }
+
+  void seamEditsRunAndUndoGivesBackTheSamePattern() {
+    if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
+    Workbench w;
+    w.resize(1500, 700);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    openAndWait(w, kSample);
+    auto patternText = [&] {
+      plush::Pattern p = w.shown().pattern;
+      p.seconds.clear();
+      p.seamEdits.clear();
+      return plush::patternToJson(p);
+    };
+    const std::string original = patternText();
+    QSignalSpy done(&w, &Workbench::runFinished);
+    auto edit = [&](plush::SeamEdit::Action action, const std::array<double, 3>& at) {
+      w.editSeam(action, at);
+      return done.wait(120000);
+    };
+    // Restore a candidate far from the seams: kept, the pattern changes, undo gives it back.
+    const std::array<double, 3> candidate = plush::testing::removedCandidatePoint(w.shown().candidates, w.shown().seams);
+    QVERIFY(edit(plush::SeamEdit::Action::Restore, candidate));
+    QCOMPARE(w.undoStack()->count(), 1);
+    QVERIFY2(w.statusText().contains("restored"), qPrintable(w.statusText()));
+    const std::string restored = patternText();
+    QVERIFY(restored != original);
+    w.undoStack()->undo();
+    QVERIFY(done.wait(120000));
+    QVERIFY(patternText() == original);
+    w.undoStack()->redo();
+    QVERIFY(done.wait(120000));
+    QVERIFY(patternText() == restored);
+    // Remove a seam: it goes (undo brings back the pattern before), or the
+    // removal is refused with a dialog and the edit is off the stack.
+    const std::array<double, 3> seam = plush::testing::seamPointFarFrom(w.shown().seams, candidate);
+    QVERIFY(edit(plush::SeamEdit::Action::Remove, seam));
+    if (w.running()) QVERIFY(done.wait(120000));  // a refused edit runs again without it
+    if (w.undoStack()->count() == 2) {
+      QVERIFY2(w.statusText().contains("removed"), qPrintable(w.statusText()));
+      QVERIFY(patternText() != restored);
+      w.undoStack()->undo();
+      QVERIFY(done.wait(120000));
+    } else {
+      QVERIFY(w.errorDialog() && w.errorDialog()->text().contains("refused"));
+    }
+    QCOMPARE(w.undoStack()->index(), 1);
+    QVERIFY(patternText() == restored);
+    // A click with the remove tool in the middle of the seams view makes
+    // an edit at the picked point: it stands (said in the status bar) or is
+    // refused with a dialog and taken off the stack.
+    QAction* removeTool = nullptr;
+    for (QAction* a : w.findChildren<QAction*>())
+      if (a->text() == "Remove seam") removeTool = a;
+    QVERIFY(removeTool);
+    removeTool->trigger();
+    auto* seams = w.viewWidget(Workbench::SeamsView);
+    QTest::mouseClick(seams, Qt::LeftButton, Qt::NoModifier, QPoint(seams->width() / 2, seams->height() / 2));
+    QVERIFY(done.wait(120000));
+    if (w.running()) QVERIFY(done.wait(120000));
+    if (w.seamEdits().size() == 2) {
+      QVERIFY2(w.statusText().contains("removed"), qPrintable(w.statusText()));
+      QCOMPARE(w.undoStack()->count(), 2);
+      w.undoStack()->undo();
+      QVERIFY(done.wait(120000));
+    } else {
+      QVERIFY(w.errorDialog() && w.errorDialog()->isVisible());
+      QVERIFY2(w.errorDialog()->text().contains("refused") || w.errorDialog()->text().contains("no seam"),
+               qPrintable(w.errorDialog()->text()));
+      QCOMPARE(w.undoStack()->count(), 1);
+      QVERIFY(!w.undoStack()->canRedo());
+    }
+    QCOMPARE(w.seamEdits().size(), std::size_t(1));
+    QVERIFY(patternText() == restored);
   }
 
   void scriptedScreenshotWritesAPictureAndQuits() {

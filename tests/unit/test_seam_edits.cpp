@@ -1,7 +1,7 @@
-// Seam edits by hand on the capsule: a restored candidate comes back and its
-// removal gives the greedy result again; a removal the developability test
-// refuses is refused with the reason; a lock keeps a segment the removal
-// would take; edits far from any seam do nothing.
+// Seam edits by hand on the capsule: a restored or locked seam is kept, a
+// removed one is gone or the removal is refused with the reason, the last
+// edit on a seam wins, edits far from any seam do nothing, and the pieces
+// are developable whatever the edits.
 #include "Shapes.h"
 #include "Parameters.h"
 #include "fields/ConformalFactor.h"
@@ -13,6 +13,9 @@
 #include "mesh/Prepare.h"
 #include "pattern/MakePattern.h"
 #include "seams/ApplySeamEdits.h"
+#include "seams/Pieces.h"
+
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -43,9 +46,11 @@ struct Capsule {
   std::vector<SeamSegment> segments(const std::vector<std::uint8_t>& kinds) const {
     return seamSegments(seams().mesh, seams().topo, kinds, seams().w, request.extremePoints);
   }
-  // The middle vertex of a segment, as an edit's point.
+  // The midpoint of a segment's middle edge (not a node, which other segments share), as an edit's point.
   SeamEdit editAt(SeamEdit::Action action, const SeamSegment& segment) const {
-    const Eigen::Vector3d& p = seams().mesh.positions[segment.vertices[segment.vertices.size() / 2]];
+    const std::size_t k = (segment.vertices.size() - 2) / 2;
+    const Eigen::Vector3d p =
+        0.5 * (seams().mesh.positions[segment.vertices[k]] + seams().mesh.positions[segment.vertices[k + 1]]);
     return {action, {p.x(), p.y(), p.z()}};
   }
   // A candidate segment the removal took entirely, the longest.
@@ -58,11 +63,21 @@ struct Capsule {
     }
     return best;
   }
-  std::vector<SeamEditOutcome> apply(const std::vector<SeamEdit>& edits, std::vector<std::uint8_t>& kept) const {
-    std::vector<SeamEditOutcome> outcomes;
-    applySeamRemovalsAndRestores(seams().mesh, seams().topo, seams().w, request.extremePoints, seams().kinds, edits,
-                                 request.removal, kept, outcomes);
-    return outcomes;
+  // The removal with the edits, as removeSeams runs it: the kept seams and the outcomes.
+  std::pair<std::vector<std::uint8_t>, std::vector<SeamEditOutcome>> edited(const std::vector<SeamEdit>& edits) const {
+    SeamEditPlan plan = planSeamEdits(seams().mesh, seams().topo, seams().w, request.extremePoints, seams().kinds, greedy,
+                                      edits, request.removal.keptKinds);
+    std::vector<std::uint8_t> kept = plan.kinds;
+    removeSeamsGreedily(seams().mesh, seams().topo, plan.w, request.extremePoints, kept, request.removal);
+    judgeSeamRemovals(seams().mesh, seams().topo, greedy, kept, request.removal, plan);
+    return {kept, plan.outcomes};
+  }
+  // Every piece of `kept` passes the removal's test.
+  bool allPiecesDevelopable(const std::vector<std::uint8_t>& kept) const {
+    const PieceSet pieces = findPieces(seams().topo, seams().mesh.numTriangles(), kept);
+    for (const auto& faces : pieces.faces)
+      if (!checkPiece(seams().mesh, seams().topo, faces, kept, 0.05, 0.10).ok) return false;
+    return true;
   }
 };
 
@@ -73,66 +88,74 @@ const Capsule& capsule() {
 
 }  // namespace
 
-TEST(SeamEdits, RestoringACandidateBringsItBackAndRemovingItUndoesThat) {
+TEST(SeamEdits, ARestoredCandidateIsKeptAndThePiecesStayDevelopable) {
   const Capsule& c = capsule();
   const SeamSegment removed = c.removedCandidate();
   ASSERT_FALSE(removed.edges.empty()) << "the removal took no candidate segment";
-  std::vector<std::uint8_t> kept = c.greedy;
-  const SeamEdit restore = c.editAt(SeamEdit::Action::Restore, removed);
-  auto outcomes = c.apply({restore}, kept);
+  const auto [kept, outcomes] = c.edited({c.editAt(SeamEdit::Action::Restore, removed)});
   ASSERT_EQ(outcomes.size(), 1u);
   EXPECT_TRUE(outcomes[0].applied) << outcomes[0].message;
-  for (int e : removed.edges) EXPECT_EQ(kept[e], c.seams().kinds[e]);
-  // Restore, then remove at the same point: the greedy result again.
-  kept = c.greedy;
-  outcomes = c.apply({restore, c.editAt(SeamEdit::Action::Remove, removed)}, kept);
-  ASSERT_EQ(outcomes.size(), 2u);
-  EXPECT_TRUE(outcomes[0].applied) << outcomes[0].message;
-  EXPECT_TRUE(outcomes[1].applied) << outcomes[1].message;
-  EXPECT_EQ(kept, c.greedy);
+  for (int e : removed.edges) EXPECT_TRUE(kept[e] & kLocked) << "edge " << e;
+  EXPECT_TRUE(c.allPiecesDevelopable(kept));
 }
 
-TEST(SeamEdits, RemovingASeamTheRemovalKeptIsRefusedWithTheReason) {
-  // At the removal's fixed point every kept segment was tried and refused.
+TEST(SeamEdits, ARemovedSeamIsGoneOrRefusedWithTheReason) {
+  // Each seam the removal keeps, removed by hand: either none of its edges
+  // is a seam afterwards, or the removal is refused saying why; the pieces
+  // are developable either way.
   const Capsule& c = capsule();
   const std::vector<SeamSegment> kept = c.segments(c.greedy);
   ASSERT_FALSE(kept.empty());
+  int removed = 0;
   for (const SeamSegment& s : kept) {
-    std::vector<std::uint8_t> after = c.greedy;
-    const auto outcomes = c.apply({c.editAt(SeamEdit::Action::Remove, s)}, after);
-    EXPECT_FALSE(outcomes[0].applied) << outcomes[0].message;
-    EXPECT_NE(outcomes[0].message.find("refused"), std::string::npos) << outcomes[0].message;
-    EXPECT_NE(outcomes[0].message.find("h = 0.05"), std::string::npos) << outcomes[0].message;
-    EXPECT_EQ(after, c.greedy) << "a refused removal changed the seams";
+    const auto [after, outcomes] = c.edited({c.editAt(SeamEdit::Action::Remove, s)});
+    int back = 0;
+    for (int e : s.edges) back += after[e] != 0;
+    if (outcomes[0].applied) {
+      EXPECT_EQ(back, 0) << outcomes[0].message;
+      ++removed;
+    } else {
+      EXPECT_GT(back, 0) << outcomes[0].message;
+      EXPECT_NE(outcomes[0].message.find("refused"), std::string::npos) << outcomes[0].message;
+      EXPECT_NE(outcomes[0].message.find("h = 0.05"), std::string::npos) << outcomes[0].message;
+    }
+    EXPECT_TRUE(c.allPiecesDevelopable(after));
   }
+  EXPECT_GT(removed, 0) << "no seam of the capsule could be removed by hand";
 }
 
-TEST(SeamEdits, ALockKeepsASegmentTheRemovalWouldTake) {
+TEST(SeamEdits, ALockKeepsASegmentTheRemovalWouldTakeAndTheLastEditWins) {
   const Capsule& c = capsule();
   const SeamSegment removed = c.removedCandidate();
   ASSERT_FALSE(removed.edges.empty());
-  std::vector<std::uint8_t> kinds = c.seams().kinds;
-  std::vector<SeamEditOutcome> outcomes;
-  const std::vector<SeamEdit> lock = {c.editAt(SeamEdit::Action::Lock, removed)};
-  lockSeamSegments(c.seams().mesh, c.seams().topo, c.seams().w, c.request.extremePoints, lock, kinds, outcomes);
+  const SeamEdit lock = c.editAt(SeamEdit::Action::Lock, removed);
+  auto [kept, outcomes] = c.edited({lock});
   ASSERT_TRUE(outcomes[0].applied) << outcomes[0].message;
-  removeSeamsGreedily(c.seams().mesh, c.seams().topo, c.seams().w, c.request.extremePoints, kinds, c.request.removal);
-  for (int e : removed.edges) EXPECT_TRUE(kinds[e] & kLocked) << "edge " << e;
-  // A locked seam is not removed by hand either.
-  std::vector<std::uint8_t> after = kinds;
-  const auto removal = c.apply({c.editAt(SeamEdit::Action::Remove, removed)}, after);
-  EXPECT_FALSE(removal[0].applied);
-  EXPECT_NE(removal[0].message.find("locked"), std::string::npos) << removal[0].message;
-  EXPECT_EQ(after, kinds);
+  EXPECT_NE(outcomes[0].message.find("candidate"), std::string::npos) << outcomes[0].message;
+  for (int e : removed.edges) EXPECT_TRUE(kept[e] & kLocked) << "edge " << e;
+  // A lock on a seam the removal keeps locks all of it, junction to junction.
+  const SeamSegment seam = c.segments(c.greedy).front();
+  std::tie(kept, outcomes) = c.edited({c.editAt(SeamEdit::Action::Lock, seam)});
+  ASSERT_TRUE(outcomes[0].applied) << outcomes[0].message;
+  for (int e : seam.edges) EXPECT_TRUE(kept[e] & kLocked) << "edge " << e;
+  // Lock, then remove the same seam: the removal wins; remove, then lock: the lock.
+  const SeamEdit lockSeam = c.editAt(SeamEdit::Action::Lock, seam), removeSeam = c.editAt(SeamEdit::Action::Remove, seam);
+  std::tie(kept, outcomes) = c.edited({lockSeam, removeSeam});
+  for (int e : seam.edges) EXPECT_FALSE(kept[e] & kLocked);
+  std::tie(kept, outcomes) = c.edited({removeSeam, lockSeam});
+  EXPECT_FALSE(outcomes[0].applied) << outcomes[0].message;
+  for (int e : seam.edges) EXPECT_TRUE(kept[e] & kLocked);
 }
 
 TEST(SeamEdits, AnEditFarFromEverySeamDoesNothing) {
   const Capsule& c = capsule();
-  std::vector<std::uint8_t> kept = c.greedy;
-  const auto outcomes = c.apply({{SeamEdit::Action::Remove, {5.0, 5.0, 5.0}}, {SeamEdit::Action::Restore, {5.0, 5.0, 5.0}}}, kept);
-  EXPECT_FALSE(outcomes[0].applied);
-  EXPECT_FALSE(outcomes[1].applied);
-  EXPECT_NE(outcomes[0].message.find("no seam"), std::string::npos) << outcomes[0].message;
+  const auto [kept, outcomes] =
+      c.edited({{SeamEdit::Action::Remove, {5.0, 5.0, 5.0}}, {SeamEdit::Action::Restore, {5.0, 5.0, 5.0}},
+                {SeamEdit::Action::Lock, {5.0, 5.0, 5.0}}});
+  for (const auto& o : outcomes) {
+    EXPECT_FALSE(o.applied);
+    EXPECT_NE(o.message.find("no "), std::string::npos) << o.message;
+  }
   EXPECT_EQ(kept, c.greedy);
 }
 

@@ -4,6 +4,7 @@
 #include "ParameterPanel.h"
 #include "PatternView.h"
 #include "Report.h"
+#include "SeamEditCommand.h"
 #include "SeamsView.h"
 
 #include <QVTKOpenGLNativeWidget.h>
@@ -21,6 +22,7 @@
 #include <vtkRenderer.h>
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
@@ -42,6 +44,8 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QThread>
+#include <QToolBar>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <nlohmann/json.hpp>
@@ -144,6 +148,7 @@ Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
     if (id == runId_) progress_->setFormat(stage), progress_->setToolTip(stage), timings_->setText("running: " + stage);
   }, Qt::QueuedConnection);
   thread_->start();
+  undo_ = new QUndoStack(this);
   buildMenus();
   resize(1500, 700);
 }
@@ -169,7 +174,7 @@ void Workbench::buildMenus() {
   });
   file->addSeparator();
   file->addAction("&Save project...", this, &Workbench::saveProject, QKeySequence::Save);
-  file->addAction("&Load project...", this, &Workbench::loadProject);
+  file->addAction("&Load project...", this, &Workbench::chooseProject);
   file->addAction("&Export pattern...", this, &Workbench::exportPattern);
   file->addAction("Export &report...", this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(this, "Write the report into");
@@ -184,11 +189,68 @@ void Workbench::buildMenus() {
     });
   file->addSeparator();
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
+
+  // Seam editing: a tool says what a click in the seams view does; every
+  // edit is on the undo stack.
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  QAction* undo = undo_->createUndoAction(this, "&Undo");
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = undo_->createRedoAction(this, "&Redo");
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  QToolBar* tools = addToolBar("Seam tools");
+  seamTool_ = new QActionGroup(this);
+  struct Tool {
+    const char* text;
+    int action;  // -1: select pieces; else a SeamEdit::Action
+    const char* tip;
+  };
+  for (const Tool& tool : {Tool{"Select piece", -1, "a click selects a piece in the 3D and 2D views"},
+                           Tool{"Remove seam", int(SeamEdit::Action::Remove),
+                                "a click near a seam removes it, if the pieces it joins still lie flat"},
+                           Tool{"Restore candidate", int(SeamEdit::Action::Restore),
+                                "a click near a grey candidate seam puts it back"},
+                           Tool{"Lock seam", int(SeamEdit::Action::Lock),
+                                "a click near a candidate or seam locks it: the removal keeps it"}}) {
+    QAction* a = seamTool_->addAction(tool.text);
+    a->setCheckable(true);
+    a->setData(tool.action);
+    a->setToolTip(tool.tip);
+    a->setStatusTip(tool.tip);
+    a->setChecked(tool.action < 0);
+    edit->addAction(a);
+    tools->addAction(a);
+  }
+  // Restoring needs the candidates in sight.
+  connect(seamTool_, &QActionGroup::triggered, this, [this](QAction* a) {
+    if (a->data().toInt() == int(SeamEdit::Action::Restore)) candidates_->setChecked(true);
+  });
+  tools->addSeparator();
+  tools->addAction(undo);
+  tools->addAction(redo);
 }
 
 void Workbench::openMesh(const QString& path) {
+  if (path != meshPath_) {  // edits are points on this mesh
+    seamEdits_.clear();
+    undo_->clear();
+  }
   meshPath_ = path;
   runNow();
+}
+
+Parameters Workbench::currentParameters() const {
+  Parameters p = panel_->parameters();
+  p.seamEdits = seamEdits_;
+  return p;
+}
+
+void Workbench::editSeam(SeamEdit::Action action, const std::array<double, 3>& point) {
+  if (meshPath_.isEmpty()) return;
+  undo_->push(new SeamEditCommand(seamEdits_, {action, point}, [this] { runNow(); }));
+  editsToJudge_ = seamEdits_;
 }
 
 void Workbench::runNow() {
@@ -203,7 +265,7 @@ void Workbench::runNow() {
   progress_->setVisible(true);
   cancel_->setVisible(true);
   timings_->setText("running...");
-  emit requestRun(runId_, meshPath_, panel_->parameters());
+  emit requestRun(runId_, meshPath_, currentParameters());
 }
 
 void Workbench::cancelRun() {
@@ -238,8 +300,34 @@ void Workbench::onFinished(int runId, const RunOutputs& outputs) {
   text += QString(" | %1 s in all:").arg(total, 0, 'f', 2);
   for (const auto& [stage, seconds] : outputs.seconds)
     if (seconds >= 0.005) text += QString(" %1 %2").arg(QString::fromStdString(stage)).arg(seconds, 0, 'f', 2);
+  // The edit just made: said in the status bar, or refused, taken back off
+  // the stack and run again without it.
+  const auto& outcomes = outputs.pattern.seamEdits;
+  QString refusal;
+  if (!outcomes.empty() && outputs.parameters.seamEdits == seamEdits_ && seamEdits_ == editsToJudge_) {
+    editsToJudge_.clear();
+    const QString message = QString::fromStdString(outcomes.back().message);
+    if (outcomes.back().applied)
+      text += " | seam edit: " + message;
+    else
+      refusal = message;
+  }
   timings_->setText(text);
   runEnded();
+  if (!refusal.isEmpty()) {
+    // Dropped from the stack, so Redo does not bring it back. Qt deletes an
+    // obsolete command without calling its undo(), so the edit is taken off
+    // the list here.
+    const std::size_t edits = seamEdits_.size();
+    const_cast<QUndoCommand*>(undo_->command(undo_->index() - 1))->setObsolete(true);
+    undo_->undo();
+    if (seamEdits_.size() == edits) {
+      seamEdits_.pop_back();
+      runNow();
+    }
+    showError("Seam edit refused", refusal);
+    timings_->setText(text + " | seam edit refused: " + refusal);
+  }
   emit runFinished();
 }
 
@@ -268,6 +356,8 @@ void Workbench::showError(const QString& title, const QString& message) {
   errorDialog_->setModal(false);
   errorDialog_->show();
 }
+
+void Workbench::showCandidates(bool show) { candidates_->setChecked(show); }
 
 void Workbench::setField(const QString& arrayName) {
   if (field_->findText(arrayName) < 0) field_->addItem(arrayName);
@@ -337,16 +427,35 @@ bool Workbench::eventFilter(QObject* watched, QEvent* event) {
     auto* mouse = dynamic_cast<QMouseEvent*>(event);
     if (!mouse || mouse->button() != Qt::LeftButton) break;
     if (event->type() == QEvent::MouseButtonPress) pressAt_ = mouse->pos();
-    if (event->type() == QEvent::MouseButtonRelease && (mouse->pos() - pressAt_).manhattanLength() <= 2)
-      clickPiece(static_cast<View>(k), mouse->pos());
+    if (event->type() == QEvent::MouseButtonRelease && (mouse->pos() - pressAt_).manhattanLength() <= 2) {
+      if (k == SeamsView && seamTool_->checkedAction() && seamTool_->checkedAction()->data().toInt() >= 0)
+        clickSeam(mouse->pos());
+      else
+        clickPiece(static_cast<View>(k), mouse->pos());
+    }
   }
   return QMainWindow::eventFilter(watched, event);
 }
 
-void Workbench::clickPiece(View view, const QPoint& at) {
+QPoint Workbench::devicePixel(View view, const QPoint& at) const {
   // VTK counts device pixels from the bottom.
   const double ratio = views_[view].widget->devicePixelRatioF();
-  const double x = at.x() * ratio, y = (views_[view].widget->height() - 1 - at.y()) * ratio;
+  return QPoint(static_cast<int>(at.x() * ratio), static_cast<int>((views_[view].widget->height() - 1 - at.y()) * ratio));
+}
+
+void Workbench::clickSeam(const QPoint& at) {
+  const QPoint pixel = devicePixel(SeamsView, at);
+  if (!picker_->Pick(pixel.x(), pixel.y(), 0, views_[SeamsView].renderer) || picker_->GetCellId() < 0) {
+    timings_->setText("seam edit: click on the model, near the seam");
+    return;
+  }
+  double* p = picker_->GetPickPosition();
+  editSeam(static_cast<SeamEdit::Action>(seamTool_->checkedAction()->data().toInt()), {p[0], p[1], p[2]});
+}
+
+void Workbench::clickPiece(View view, const QPoint& at) {
+  const QPoint pixel = devicePixel(view, at);
+  const double x = pixel.x(), y = pixel.y();
   int piece = -1;
   if (picker_->Pick(x, y, 0, views_[view].renderer) && picker_->GetDataSet() && picker_->GetCellId() >= 0)
     if (vtkDataArray* ids = picker_->GetDataSet()->GetCellData()->GetArray("PieceId"))
@@ -412,24 +521,36 @@ void Workbench::saveProject() {
   if (path.isEmpty()) return;
   nlohmann::json project;
   project["mesh"] = QFileInfo(meshPath_).absoluteFilePath().toStdString();
-  project["parameters"] = nlohmann::json::parse(parametersToJson(panel_->parameters()));
+  project["parameters"] = nlohmann::json::parse(parametersToJson(currentParameters()));
   QFile out(path);
   if (!out.open(QIODevice::WriteOnly) || out.write(QByteArray::fromStdString(project.dump(2) + "\n")) < 0)
     showError("Save project", "could not write " + path);
 }
 
-void Workbench::loadProject() {
+void Workbench::chooseProject() {
   const QString path = QFileDialog::getOpenFileName(this, "Load a project", QString(), "JSON (*.json)");
-  if (path.isEmpty()) return;
+  if (!path.isEmpty()) loadProject(path);
+}
+
+bool Workbench::loadProject(const QString& path) {
   QFile in(path);
-  if (!in.open(QIODevice::ReadOnly)) return showError("Load project", "could not read " + path);
+  if (!in.open(QIODevice::ReadOnly)) {
+    showError("Load project", "could not read " + path);
+    return false;
+  }
   try {
     const nlohmann::json project = nlohmann::json::parse(in.readAll().toStdString());
     const Parameters p = parametersFromJson(project.at("parameters").dump(), path.toStdString());
     panel_->setParameters(p);
-    openMesh(QString::fromStdString(project.at("mesh").get<std::string>()));
+    // The project's edits replace this session's; they cannot be undone one by one.
+    meshPath_ = QString::fromStdString(project.at("mesh").get<std::string>());
+    seamEdits_ = p.seamEdits;
+    undo_->clear();
+    runNow();
+    return true;
   } catch (const std::exception& e) {
     showError("Load project", path + ": " + e.what());
+    return false;
   }
 }
 

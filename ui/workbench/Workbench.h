@@ -12,8 +12,12 @@
 #include <QPoint>
 #include <QString>
 
+#include <array>
+#include <vector>
+
 #include <vtkSmartPointer.h>
 
+class QActionGroup;
 class QCheckBox;
 class QComboBox;
 class QLabel;
@@ -21,6 +25,7 @@ class QMessageBox;
 class QProgressBar;
 class QPushButton;
 class QThread;
+class QUndoStack;
 class QVTKOpenGLNativeWidget;
 class vtkCamera;
 class vtkCellPicker;
@@ -42,6 +47,9 @@ class Workbench : public QMainWindow {
 
   /// Opens `path` and runs; a mesh that fails leaves the previous one shown.
   void openMesh(const QString& path);
+  /// Opens a project (mesh, parameters, seam edits) and runs; false, with
+  /// the error dialog shown, when it cannot be read.
+  bool loadProject(const QString& path);
   /// Runs the pipeline with the panel's parameters (queued when one is going).
   void runNow();
   void cancelRun();
@@ -56,7 +64,17 @@ class Workbench : public QMainWindow {
   /// false with `error` set when it cannot be written.
   bool exportReport(const QString& directory, QString* error = nullptr);
 
+  /// A seam edit at `point` (on the prepared mesh, as the 3D views show it):
+  /// pushed on the undo stack and run. A removal or restore the seam
+  /// removal refuses is taken back off the stack, with a dialog saying why.
+  void editSeam(SeamEdit::Action action, const std::array<double, 3>& point);
+  QUndoStack* undoStack() const { return undo_; }
+  const std::vector<SeamEdit>& seamEdits() const { return seamEdits_; }
+  /// The panel's parameters with the seam edits: what runs.
+  Parameters currentParameters() const;
+
   void setField(const QString& arrayName);
+  void showCandidates(bool show);
   /// Highlights piece `piece` (index into the pattern's pieces) in the 3D and 2D views; -1: none.
   void selectPiece(int piece);
   int selectedPiece() const { return selectedPiece_; }
@@ -90,10 +108,12 @@ class Workbench : public QMainWindow {
   void runEnded();
   void addRecent(const QString& path);
   void saveProject();
-  void loadProject();
+  void chooseProject();
   void exportPattern();
   void hover(vtkRenderWindowInteractor* interactor);
   void clickPiece(View view, const QPoint& at);
+  void clickSeam(const QPoint& at);
+  QPoint devicePixel(View view, const QPoint& at) const;
 
   struct ViewWidget {
     QVTKOpenGLNativeWidget* widget = nullptr;
@@ -120,6 +140,10 @@ class Workbench : public QMainWindow {
   int runId_ = 0;
   bool running_ = false, pending_ = false;
   RunOutputs shown_;
+  QUndoStack* undo_ = nullptr;
+  std::vector<SeamEdit> seamEdits_;  // in the order made; the undo stack's commands add and take them
+  QActionGroup* seamTool_ = nullptr;  // what a click in the seams view does: select a piece or edit a seam
+  std::vector<SeamEdit> editsToJudge_;  // the edits just after one was made: their run says if it stands
 };
 
 }  // namespace plush

@@ -24,8 +24,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption view("view", "fields, seams, pattern or all (default all)", "VIEW", "all");
   const QCommandLineOption field("field", "field on the mesh: SeamCost, MeanCurvature, GaussianCurvature, ConformalFactor", "NAME");
   const QCommandLineOption alpha("alpha", "alpha", "A"), beta("beta", "beta", "B"), gamma("gamma", "gamma", "C");
+  const QCommandLineOption project("project", "open a saved project (mesh, parameters, seam edits) instead of MESH", "FILE");
+  const QCommandLineOption candidates("candidates", "show the candidate seams in the seams view");
   const QCommandLineOption width("width", "window width in pixels", "W", "1500"), height("height", "window height", "H", "700");
-  args.addOptions({shot, view, field, alpha, beta, gamma, width, height});
+  args.addOptions({shot, view, field, alpha, beta, gamma, project, candidates, width, height});
   args.process(app);
 
   plush::Workbench window;
@@ -38,9 +40,10 @@ int main(int argc, char** argv) {
   if (args.isSet(field)) window.setField(args.value(field));
   window.show();
   const QStringList meshes = args.positionalArguments();
+  if (args.isSet(candidates)) window.showCandidates(true);
   if (args.isSet(shot)) {
-    if (meshes.isEmpty()) {
-      std::fprintf(stderr, "plushlab-workbench: --screenshot needs a MESH\n");
+    if (meshes.isEmpty() && !args.isSet(project)) {
+      std::fprintf(stderr, "plushlab-workbench: --screenshot needs a MESH or a --project\n");
       return 2;
     }
     QObject::connect(&window, &plush::Workbench::runFinished, &app, [&] {
@@ -56,6 +59,14 @@ int main(int argc, char** argv) {
       app.exit(1);
     });
   }
-  if (!meshes.isEmpty()) window.openMesh(meshes.front());
+  if (args.isSet(project)) {
+    // A project's parameters are its own; --alpha and the like are for a MESH.
+    if (!window.loadProject(args.value(project))) {
+      std::fprintf(stderr, "plushlab-workbench: cannot load the project %s\n", qPrintable(args.value(project)));
+      if (args.isSet(shot)) return 1;
+    }
+  } else if (!meshes.isEmpty()) {
+    window.openMesh(meshes.front());
+  }
   return app.exec();
 }
