@@ -1,10 +1,12 @@
 // `plushlab pattern` end to end: every pattern.json is verified from the
 // JSON and the input mesh alone by the independent checker (PatternCheck.h).
 #include "PatternCheck.h"
+#include "SeamLines.h"
 #include "Shapes.h"
 #include "TestFiles.h"
 
 #include <gtest/gtest.h>
+#include <vtkXMLPolyDataReader.h>
 #include <nlohmann/json.hpp>
 
 #include <array>
@@ -214,3 +216,49 @@ TEST(SegmentationPattern, KeptPartBoundariesStaySeams) {
               without["pieces"].size(), partSeamLength(without), withParts["pieces"].size(), partSeamLength(withParts));
 }
 
+
+// Seam edits from a workbench project: the CLI applies them, says which did
+// not stand, writes them into pattern.json, and the pattern passes the check.
+TEST(EditedPattern, ProjectSeamEditsApplyAndThePatternPassesTheCheck) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/triceratops.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const fs::path plain = fs::temp_directory_path() / "plushlab-edit-plain";
+  ASSERT_EQ(runPattern(mesh, plain), 0) << readFile(plain.string() + ".log");
+  auto read = [](const fs::path& file) {
+    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    reader->SetFileName(file.string().c_str());
+    reader->Update();
+    return reader;
+  };
+  auto candidates = read(plain / "seam_candidates.vtp"), seams = read(plain / "seams.vtp");
+  const auto restore = plush::testing::removedCandidatePoint(candidates->GetOutput(), seams->GetOutput());
+  nlohmann::json project = {
+      {"mesh", mesh},
+      {"parameters",
+       {{"seam_edits",
+         {{{"action", "restore"}, {"point", restore}},
+          {{"action", "lock"}, {"point", plush::testing::seamPointFarFrom(seams->GetOutput(), restore)}},
+          {{"action", "remove"}, {"point", {9.0, 9.0, 9.0}}}}}}}};
+  const fs::path projectFile = fs::temp_directory_path() / "plushlab-edit.project.json";
+  std::ofstream(projectFile) << project.dump(2);
+  const fs::path out = fs::temp_directory_path() / "plushlab-edit";
+  ASSERT_EQ(runPattern(mesh, out, "--params " + projectFile.string()), 0) << readFile(out.string() + ".log");
+  const std::string log = readFile(out.string() + ".log");
+  EXPECT_NE(log.find("warning: seam edit not applied: no seam near (9.000, 9.000, 9.000)"), std::string::npos) << log;
+  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+  ASSERT_EQ(json["seam_edits"].size(), 3u);
+  EXPECT_TRUE(json["seam_edits"][0]["applied"].get<bool>()) << json["seam_edits"][0];
+  EXPECT_TRUE(json["seam_edits"][1]["applied"].get<bool>()) << json["seam_edits"][1];
+  EXPECT_FALSE(json["seam_edits"][2]["applied"].get<bool>());
+  const auto before = nlohmann::json::parse(readFile(plain / "pattern.json"));
+  EXPECT_GT(json["metrics"]["seam_length_mm"].get<double>(), before["metrics"]["seam_length_mm"].get<double>());
+  const plush::check::PatternReport r = plush::check::checkPattern(json, mesh);
+  for (std::size_t i = 0; i < r.violations.size() && i < 10; ++i) ADD_FAILURE() << r.violations[i];
+  EXPECT_TRUE(r.ok());
+  // A bad edit is bad input: exit 1, the file and the entry named, nothing written.
+  std::ofstream(projectFile) << R"({"mesh": "m.off", "parameters": {"seam_edits": [{"action": "cut", "point": [0, 0, 0]}]}})";
+  const fs::path bad = fs::temp_directory_path() / "plushlab-edit-bad";
+  EXPECT_EQ(runPattern(mesh, bad, "--params " + projectFile.string()), 1);
+  EXPECT_NE(readFile(bad.string() + ".log").find("seam_edits[0]"), std::string::npos) << readFile(bad.string() + ".log");
+  EXPECT_FALSE(fs::exists(bad / "pattern.json"));
+}

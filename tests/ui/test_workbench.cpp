@@ -271,6 +271,14 @@ class WorkbenchTest : public QObject {
     }
     QCOMPARE(w.seamEdits().size(), std::size_t(1));
     QVERIFY(patternText() == restored);
+    // Export report: the report of what is shown lists the edit.
+    QTemporaryDir dir;
+    QString error;
+    QVERIFY2(w.exportReport(dir.filePath("report"), &error), qPrintable(error));
+    QFile html(dir.filePath("report/report.html"));
+    QVERIFY(html.open(QIODevice::ReadOnly));
+    const QString text = html.readAll();
+    QVERIFY2(text.contains("id=\"seam-edits\"") && text.contains("restored the"), qPrintable(text.left(400)));
   }
 
   void scriptedScreenshotWritesAPictureAndQuits() {

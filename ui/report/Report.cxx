@@ -160,6 +160,14 @@ void ReportBuilder::plots(const std::vector<std::string>& swept) {
   }
 }
 
+// One line per seam edit by hand: what it asked and what became of it.
+static std::vector<std::string> seamEditLines(const Pattern& p) {
+  std::vector<std::string> out;
+  for (const SeamEditOutcome& e : p.seamEdits)
+    out.push_back(std::to_string(out.size() + 1) + ". " + (e.applied ? "" : "not applied: ") + e.message);
+  return out;
+}
+
 void ReportBuilder::write(const std::string& meshName, const std::string& checkText, const std::vector<std::string>& swept) {
   plots(swept);
   std::ostringstream html;
@@ -186,9 +194,15 @@ void ReportBuilder::write(const std::string& meshName, const std::string& checkT
   html << "<h2>Parameters</h2>\n<table id=\"parameters\"><tr><th>key</th><th>value</th></tr>\n";
   const nlohmann::json parameters = nlohmann::json::parse(parametersToJson(first.parameters));
   for (const auto& [key, value] : parameters.items())
-    html << "<tr><td>" << xmlEscaped(key) << "</td><td>"
-         << xmlEscaped(value.is_string() ? value.get<std::string>() : value.dump()) << "</td></tr>\n";
+    if (key != "seam_edits")  // listed below with what became of them
+      html << "<tr><td>" << xmlEscaped(key) << "</td><td>"
+           << xmlEscaped(value.is_string() ? value.get<std::string>() : value.dump()) << "</td></tr>\n";
   html << "</table>\n";
+  if (!first.pattern.seamEdits.empty()) {
+    html << "<h2>Seam edits</h2>\n<ol id=\"seam-edits\">\n";
+    for (const std::string& line : seamEditLines(first.pattern)) html << "<li>" << xmlEscaped(line) << "</li>\n";
+    html << "</ol>\n";
+  }
 
   html << "<h2>Metrics</h2>\n<table id=\"metrics\"><tr>";
   for (const auto& name : swept) html << "<th>" << xmlEscaped(name) << "</th>";
@@ -248,9 +262,15 @@ std::string ReportBuilder::pdf(const std::string& meshName, const std::string& c
   std::istringstream check(checkText);
   for (std::string line; std::getline(check, line);) lines.push_back({8, line});
   lines.push_back({11, "Parameters"});
-  std::istringstream json(parametersToJson(runs_.front().parameters));
+  nlohmann::json parameters = nlohmann::json::parse(parametersToJson(runs_.front().parameters));
+  parameters.erase("seam_edits");
+  std::istringstream json(parameters.dump(2));
   for (std::string line; std::getline(json, line);)
     if (line.find(':') != std::string::npos) lines.push_back({8, line});
+  if (!runs_.front().pattern.seamEdits.empty()) {
+    lines.push_back({11, "Seam edits"});
+    for (const std::string& line : seamEditLines(runs_.front().pattern)) lines.push_back({8, line});
+  }
   lines.push_back({11, "Metrics" + std::string(swept.empty() ? "" : " (one line per combination)")});
   for (const Run& run : runs_) lines.push_back({8, metricsLine(run.label, run.pattern)});
   lines.push_back({11, "Stage timings (first run), seconds"});
