@@ -7,6 +7,9 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
+#include <array>
+
 vtkStandardNewMacro(vtkPlushSeamRemoval);
 
 vtkPlushSeamRemoval::vtkPlushSeamRemoval() {
@@ -44,8 +47,17 @@ void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outp
   // A Cancel stops the greedy removal within a trial or two; its result is not kept.
   request.removal.stop = this->GetCancelFlag();
   request.seamEdits = this->SeamEdits;
-  this->Stage = plush::removeSeams(candidates, request);
-  if (this->GetCancelFlag() && this->GetCancelFlag()->load()) throw plush::Cancelled("cancelled in the seam removal");
+  // An edit or its undo changes only the edits: the removal without them
+  // is the last one's when the candidates and the bounds are the same.
+  const std::array<double, 4> key = {static_cast<double>(std::max(input->GetMTime(), this->GetInputPolyData(1)->GetMTime())),
+                                     this->H, this->MaxDistortion, this->KeepPartBoundaries ? 1.0 : 0.0};
+  const bool same = key == this->UneditedKey && !this->Stage.unedited.empty();
+  this->Stage = plush::removeSeams(candidates, request, same ? &this->Stage : nullptr);
+  this->UneditedKey = key;
+  if (this->GetCancelFlag() && this->GetCancelFlag()->load()) {
+    this->Stage.unedited.clear();  // stopped early: not the removal's result
+    throw plush::Cancelled("cancelled in the seam removal");
+  }
   const plush::SmoothedSeamMesh& seams = this->Stage.seams;
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(plush::seamMeshPolyData(seams, input));
   vtkPolyData::GetData(outputVector, 1)->ShallowCopy(plush::seamEdgesPolyData(seams, seams.kinds));

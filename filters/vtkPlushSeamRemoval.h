@@ -14,6 +14,8 @@
 
 #include "pattern/MakePattern.h"
 
+#include <array>
+
 class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
  public:
   static vtkPlushSeamRemoval* New();
@@ -62,4 +64,5 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   int Threads = 2;
   std::vector<plush::SeamEdit> SeamEdits;
   plush::RemovalStage Stage;
+  std::array<double, 4> UneditedKey{};  // what Stage.unedited was removed from: inputs' time, H, MaxDistortion, KeepPartBoundaries
 };

@@ -59,21 +59,27 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
   return out;
 }
 
-RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternRequest& r) {
+RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternRequest& r, const RemovalStage* previous) {
   RemovalStage out;
   auto t = Clock::now();
   const SmoothedSeamMesh& c = candidates;
-  std::vector<std::uint8_t> kept = c.kinds;
-  out.stats = removeSeamsGreedily(c.mesh, c.topo, c.w, r.extremePoints, kept, r.removal);
+  if (previous && previous->unedited.size() == c.kinds.size()) {
+    out.unedited = previous->unedited;
+    out.uneditedStats = previous->uneditedStats;
+  } else {
+    out.unedited = c.kinds;
+    out.uneditedStats = removeSeamsGreedily(c.mesh, c.topo, c.w, r.extremePoints, out.unedited, r.removal);
+  }
+  std::vector<std::uint8_t> kept = out.unedited;
+  out.stats = out.uneditedStats;
   if (!r.seamEdits.empty()) {
-    // The edits mean seams as this unedited removal leaves them (what the
+    // The edits mean seams as the unedited removal leaves them (what the
     // user saw and clicked); the removal runs again from the edited start.
-    const std::vector<std::uint8_t> unedited = std::move(kept);
-    SeamEditPlan plan = planSeamEdits(c.mesh, c.topo, c.w, r.extremePoints, c.kinds, unedited, r.seamEdits,
+    SeamEditPlan plan = planSeamEdits(c.mesh, c.topo, c.w, r.extremePoints, c.kinds, out.unedited, r.seamEdits,
                                       r.removal.keptKinds);
     kept = plan.kinds;
     out.stats = removeSeamsGreedily(c.mesh, c.topo, plan.w, r.extremePoints, kept, r.removal);
-    judgeSeamRemovals(c.mesh, c.topo, unedited, kept, r.removal, plan);
+    judgeSeamRemovals(c.mesh, c.topo, out.unedited, kept, r.removal, plan);
     out.edits = std::move(plan.outcomes);
   }
   out.seconds["seam_removal"] = secondsSince(t);

@@ -68,8 +68,15 @@ struct RemovalStage {
   std::vector<SeamEditOutcome> edits;  // one per request.seamEdits
   double zigZagRatio = 1.0;  // shipped length / pulled taut
   std::map<std::string, double> seconds;
+  // The removal without edits, on the candidates' mesh (what edits mean).
+  std::vector<std::uint8_t> unedited;
+  SeamRemovalStats uneditedStats;
 };
-RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternRequest& request);
+/// `previous`: an earlier stage of the same candidates and removal options,
+/// whose removal without edits is taken instead of run again (an edit and
+/// its undo in the workbench).
+RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternRequest& request,
+                         const RemovalStage* previous = nullptr);
 
 /// Stage 3: every piece flattened, closed jointly, laid out; pieces that fail
 /// after the joint closing are cut again. Uses the request's transform,

@@ -12,6 +12,9 @@
 #include "mesh/MeshRepair.h"
 #include "mesh/Prepare.h"
 #include "PolyDataConversion.h"
+#include "SeamLines.h"
+#include "vtkPlushFlatten.h"
+#include "vtkPlushSeamCandidates.h"
 
 #include <vtkPolyData.h>
 
@@ -148,6 +151,28 @@ void BM_PatternAfterAlphaChange(benchmark::State& state, const std::string& name
   }
 }
 
+// A seam edit in the workbench (restore the candidate farthest from the
+// seams, then undo it): the seam removal (twice with edits: once without, to
+// know what the click means), flattening and layout re-run.
+void BM_PatternAfterSeamEdit(benchmark::State& state, const std::string& name) {
+  if (!available(state, name)) return;
+  PlushPipeline pipeline;
+  pipeline.setInputFile(std::string(PLUSH_SAMPLES_DIR) + "/" + name);
+  pipeline.update();
+  pipeline.makePattern();
+  Parameters plain = pipeline.parameters(), edited = plain;
+  edited.seamEdits = {{SeamEdit::Action::Restore,
+                       plush::testing::removedCandidatePoint(pipeline.seamCandidatesFilter()->GetOutput(2),
+                                                             pipeline.flattenFilter()->GetOutput(2))}};
+  bool edit = false;
+  for (auto _ : state) {
+    edit = !edit;
+    pipeline.setParameters(edit ? edited : plain);
+    const PatternResult result = pipeline.makePattern();
+    if (edit) state.counters["pieces_edited"] = static_cast<double>(result.pattern.pieces.size());
+  }
+}
+
 // A new size (or allowance, notch spacing, fabric): only the layout re-runs
 // (scale, allowance, notches, grain, mirror pairs, sewing order, two nestings).
 void BM_LayoutAfterSizeChange(benchmark::State& state, const std::string& name) {
@@ -223,6 +248,8 @@ BENCHMARK_CAPTURE(BM_PipelinePattern, bear, std::string("bear.off"))->Unit(bench
 BENCHMARK_CAPTURE(BM_PatternAfterAlphaChange, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_PatternAfterAlphaChange, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 
+BENCHMARK_CAPTURE(BM_PatternAfterSeamEdit, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_PatternAfterSeamEdit, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_LayoutAfterSizeChange, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(4);
 BENCHMARK_CAPTURE(BM_LayoutAfterSizeChange, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(4);
 BENCHMARK_CAPTURE(BM_WritePattern, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(4);
