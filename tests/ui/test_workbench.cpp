@@ -196,6 +196,20 @@ class WorkbenchTest : public QObject {
       read = w.readoutText().contains("Wg") && w.readoutText().contains(" W ");
     }
     QVERIFY2(read, qPrintable(w.readoutText()));
+    // The weight of the bone under the cursor: moving across the model
+    // passes over more than one bone, and the view follows.
+    w.setField("BoneWeight");
+    QTest::qWait(200);
+    std::set<int> bones;
+    QImage first;
+    for (int dx = -fields->width() / 3; dx <= fields->width() / 3; dx += 6) {
+      QTest::mouseMove(fields, QPoint(fields->width() / 2 + dx, fields->height() / 2));
+      QTest::qWait(20);
+      if (w.readoutText().startsWith("bone")) bones.insert(w.shownBone());
+      if (first.isNull() && !bones.empty()) first = w.viewImage(Workbench::FieldsView);
+    }
+    QVERIFY2(bones.size() >= 2, qPrintable(QString("bones under the cursor: %1").arg(bones.size())));
+    QVERIFY(w.viewImage(Workbench::FieldsView) != first);
   }
 
   void seamEditsRunAndUndoGivesBackTheSamePattern() {

@@ -93,7 +93,7 @@ void ReportBuilder::addRun(const std::string& label, const ReportRun& data) {
         {"MeanCurvature", "mean curvature H", false, false, false},
         {"GaussianCurvature", "Gaussian curvature K", false, false, false},
         {"ConformalFactor", "conformal factor u with the extreme points (blue: tips)", true, false, false},
-        {"BoneAgreement", "skeleton bones over the bone-weight agreement", false, true, false},
+        {kAllBonesField, "skeleton with its bone weights: each vertex in the colours of its bones", false, true, false},
         {"Wg", "Wg, edge length term", false, false, true},
         {"Ws", "Ws, skeleton direction term", false, false, true},
         {"Wc", "Wc, curvature term", false, false, true},

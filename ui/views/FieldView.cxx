@@ -1,7 +1,11 @@
 #include "FieldView.h"
 
+#include "SeamsView.h"
+
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCell.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkGlyph3D.h>
@@ -14,6 +18,8 @@
 #include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkDoubleArray.h>
 
 #include <algorithm>
 #include <array>
@@ -48,7 +54,62 @@ AxisVector parseAxis(const std::string& text) {
   return v;
 }
 
+// The mesh with the bone field `array` made from BoneIds and BoneWeights:
+// RGB colours (all bones) or the weight of `bone`; null without them.
+vtkSmartPointer<vtkPolyData> withBoneField(vtkPolyData* mesh, const std::string& array, int bone) {
+  vtkDataArray* ids = mesh->GetPointData()->GetArray("BoneIds");
+  vtkDataArray* weights = mesh->GetPointData()->GetArray("BoneWeights");
+  if (!ids || !weights || ids->GetNumberOfComponents() != weights->GetNumberOfComponents()) return nullptr;
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(mesh);
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  const int k = ids->GetNumberOfComponents();
+  if (array == kAllBonesField) {
+    vtkNew<vtkUnsignedCharArray> rgb;
+    rgb->SetName(kAllBonesField);
+    rgb->SetNumberOfComponents(3);
+    rgb->SetNumberOfTuples(n);
+    for (vtkIdType v = 0; v < n; ++v) {
+      double mixed[3] = {0, 0, 0}, total = 0;
+      for (int c = 0; c < k; ++c) {
+        const double w = weights->GetComponent(v, c);
+        const int id = static_cast<int>(ids->GetComponent(v, c));
+        if (id < 0 || w <= 0) continue;
+        double colour[3];
+        pieceColour(id, colour);
+        for (int j = 0; j < 3; ++j) mixed[j] += w * colour[j];
+        total += w;
+      }
+      for (int j = 0; j < 3; ++j) rgb->SetComponent(v, j, 255.0 * (total > 0 ? mixed[j] / total : 0.8));
+    }
+    out->GetPointData()->AddArray(rgb);
+  } else {
+    vtkNew<vtkDoubleArray> weight;
+    weight->SetName(kBoneWeightField);
+    weight->SetNumberOfTuples(n);
+    for (vtkIdType v = 0; v < n; ++v) {
+      double w = 0;
+      for (int c = 0; c < k; ++c)
+        if (static_cast<int>(ids->GetComponent(v, c)) == bone) w += weights->GetComponent(v, c);
+      weight->SetValue(v, w);
+    }
+    out->GetPointData()->AddArray(weight);
+  }
+  return out;
+}
+
 }  // namespace
+
+int strongestBone(vtkPolyData* mesh, long long v) {
+  vtkDataArray* ids = mesh ? mesh->GetPointData()->GetArray("BoneIds") : nullptr;
+  vtkDataArray* weights = mesh ? mesh->GetPointData()->GetArray("BoneWeights") : nullptr;
+  if (!ids || !weights || v < 0 || v >= ids->GetNumberOfTuples()) return -1;
+  int best = -1;
+  double bestWeight = 0;
+  for (int c = 0; c < ids->GetNumberOfComponents(); ++c)
+    if (weights->GetComponent(v, c) > bestWeight) bestWeight = weights->GetComponent(v, c), best = static_cast<int>(ids->GetComponent(v, c));
+  return best;
+}
 
 vtkSmartPointer<vtkScalarBarActor> makeScalarBar(vtkScalarsToColors* colours, const std::string& title) {
   auto bar = vtkSmartPointer<vtkScalarBarActor>::New();
@@ -106,13 +167,22 @@ vtkSmartPointer<vtkRenderer> makeFieldView(vtkPolyData* mesh, vtkPolyData* extre
   renderer->SetBackground(1.0, 1.0, 1.0);
 
   vtkNew<vtkPolyDataMapper> meshMapper;
+  const bool allBones = options.array == kAllBonesField, oneBone = options.array == kBoneWeightField;
+  vtkSmartPointer<vtkPolyData> bones = allBones || oneBone ? withBoneField(mesh, options.array, options.bone) : nullptr;
+  if (bones) mesh = bones;
   meshMapper->SetInputData(mesh);
   vtkDataArray* field = options.array.empty() ? nullptr : mesh->GetPointData()->GetArray(options.array.c_str());
   const bool onCells = !field && !options.array.empty() && mesh->GetCellData()->GetArray(options.array.c_str());
   if (onCells) field = mesh->GetCellData()->GetArray(options.array.c_str());
-  if (field) {
+  if (field && allBones) {
+    meshMapper->SetScalarModeToUsePointFieldData();
+    meshMapper->SelectColorArray(kAllBonesField);
+    meshMapper->SetColorModeToDirectScalars();
+    meshMapper->ScalarVisibilityOn();
+  } else if (field) {
     double range[2];
-    percentileRange(field, options.clampOutliers, range);
+    percentileRange(field, options.clampOutliers && !oneBone, range);
+    if (oneBone) range[0] = 0, range[1] = 1;
     vtkNew<vtkLookupTable> lut;  // blue (low: good seam places) to red (high)
     lut->SetHueRange(0.667, 0.0);
     lut->SetNumberOfTableValues(256);
@@ -124,7 +194,10 @@ vtkSmartPointer<vtkRenderer> makeFieldView(vtkPolyData* mesh, vtkPolyData* extre
     meshMapper->SelectColorArray(options.array.c_str());
     meshMapper->SetScalarRange(range);
     meshMapper->ScalarVisibilityOn();
-    auto bar = makeScalarBar(lut, options.title.empty() ? options.array : options.title);
+    const std::string title = !options.title.empty() ? options.title
+                              : oneBone             ? "bone " + std::to_string(options.bone)
+                                                    : options.array;
+    auto bar = makeScalarBar(lut, title);
     renderer->AddActor2D(bar);
   } else {
     meshMapper->ScalarVisibilityOff();
@@ -183,14 +256,53 @@ vtkSmartPointer<vtkRenderer> makeFieldView(vtkPolyData* mesh, vtkPolyData* extre
     renderer->AddActor(glyphActor);
   }
   if (skeleton && skeleton->GetNumberOfPoints() > 0) {
+    // Each bone in its colour (the colours of the all-bones field); with one
+    // bone's weight shown, that bone thick and dark, the others thin and grey.
+    vtkDataArray* boneIds = skeleton->GetCellData()->GetArray("BoneId");
+    auto coloured = vtkSmartPointer<vtkPolyData>::New();
+    coloured->ShallowCopy(skeleton);
+    vtkNew<vtkUnsignedCharArray> rgb;
+    rgb->SetName("BoneColour");
+    rgb->SetNumberOfComponents(3);
+    for (vtkIdType c = 0; c < skeleton->GetNumberOfCells(); ++c) {
+      const int id = boneIds ? static_cast<int>(boneIds->GetTuple1(c)) : 0;
+      double colour[3] = {0.1, 0.1, 0.1};
+      if (oneBone) {
+        if (id != options.bone) colour[0] = colour[1] = colour[2] = 0.6;
+      } else if (boneIds) {
+        pieceColour(id, colour);
+        for (double& v : colour) v *= 0.7;  // darker than the mesh under it
+      }
+      rgb->InsertNextTuple3(255 * colour[0], 255 * colour[1], 255 * colour[2]);
+    }
+    coloured->GetCellData()->SetScalars(rgb);
     vtkNew<vtkPolyDataMapper> boneMapper;
-    boneMapper->SetInputData(skeleton);
-    boneMapper->ScalarVisibilityOff();
+    boneMapper->SetInputData(coloured);
+    boneMapper->SetScalarModeToUseCellData();
+    boneMapper->SetColorModeToDirectScalars();
     vtkNew<vtkActor> boneActor;
     boneActor->SetMapper(boneMapper);
-    boneActor->GetProperty()->SetColor(0.1, 0.1, 0.1);
-    boneActor->GetProperty()->SetLineWidth(3.0);
+    boneActor->GetProperty()->SetLineWidth(oneBone ? 2.0 : 3.0);
+    boneActor->PickableOff();
     renderer->AddActor(boneActor);
+    if (oneBone && boneIds) {
+      // The chosen bone once more, thick, on top.
+      auto chosen = vtkSmartPointer<vtkPolyData>::New();
+      chosen->SetPoints(skeleton->GetPoints());
+      vtkNew<vtkCellArray> lines;
+      for (vtkIdType c = 0; c < skeleton->GetNumberOfCells(); ++c)
+        if (static_cast<int>(boneIds->GetTuple1(c)) == options.bone) lines->InsertNextCell(skeleton->GetCell(c));
+      chosen->SetLines(lines);
+      vtkNew<vtkPolyDataMapper> chosenMapper;
+      chosenMapper->SetInputData(chosen);
+      chosenMapper->ScalarVisibilityOff();
+      vtkNew<vtkActor> chosenActor;
+      chosenActor->SetMapper(chosenMapper);
+      chosenActor->GetProperty()->SetColor(0.05, 0.05, 0.05);
+      chosenActor->GetProperty()->SetLineWidth(6.0);
+      chosenActor->PickableOff();
+      renderer->AddActor(chosenActor);
+    }
   }
 
   setCameraAxes(renderer, {});

@@ -13,8 +13,17 @@ class vtkScalarsToColors;
 
 namespace plush {
 
+/// The two bone fields of the skeleton's vertex weights (point arrays
+/// BoneIds and BoneWeights, several bones per vertex): every vertex in the
+/// colours of its bones, blended by weight, or the weight of one bone.
+constexpr const char* kAllBonesField = "Bones";
+constexpr const char* kBoneWeightField = "BoneWeight";
+
 struct FieldViewOptions {
-  std::string array;            // point array to colour by; empty: plain shading
+  // Point array to colour by (kAllBonesField and kBoneWeightField too);
+  // empty: plain shading.
+  std::string array;
+  int bone = 0;                 // kBoneWeightField: this bone's weight, its line drawn thick
   bool clampOutliers = true;    // colour range from the 2nd to 98th percentile
   std::string title;            // scalar bar title; empty: the array name
   double meshOpacity = 1.0;     // below 1 shows the skeleton inside the mesh
@@ -47,8 +56,12 @@ vtkSmartPointer<vtkScalarBarActor> makeScalarBar(vtkScalarsToColors* colours, co
 
 /// A renderer showing `mesh` coloured by options.array, the extreme points
 /// (may be null) as spheres (blue: protrusion minima, red: maxima) and the
-/// skeleton bones (may be null) as lines, with the default camera of setCameraAxes.
+/// skeleton bones (may be null) as lines, each in its bone's colour, with
+/// the default camera of setCameraAxes.
 vtkSmartPointer<vtkRenderer> makeFieldView(vtkPolyData* mesh, vtkPolyData* extremePoints,
                                            vtkPolyData* skeleton, const FieldViewOptions& options);
+
+/// The bone that vertex `v` of `mesh` weighs most, or -1 without bone weights.
+int strongestBone(vtkPolyData* mesh, long long v);
 
 }  // namespace plush

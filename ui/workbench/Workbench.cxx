@@ -101,8 +101,12 @@ Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
   auto* show = new QFormLayout;
   field_ = new QComboBox;
   // Point fields on the mesh, then the edge weights on the edges.
-  for (const char* name : {"SeamCost", "MeanCurvature", "GaussianCurvature", "ConformalFactor", "W", "Wg", "Ws", "Wc"})
+  for (const char* name : {"SeamCost", "MeanCurvature", "GaussianCurvature", "ConformalFactor", kAllBonesField,
+                           kBoneWeightField, "W", "Wg", "Ws", "Wc"})
     field_->addItem(name);
+  field_->setItemData(field_->findText(kAllBonesField), "the skeleton's bones, each vertex in its bones' colours",
+                      Qt::ToolTipRole);
+  field_->setItemData(field_->findText(kBoneWeightField), "the weight of the bone under the cursor", Qt::ToolTipRole);
   show->addRow("field", field_);
   extremePoints_ = new QCheckBox("extreme points");
   skeleton_ = new QCheckBox("skeleton");
@@ -364,16 +368,29 @@ void Workbench::setField(const QString& arrayName) {
   field_->setCurrentText(arrayName);
 }
 
-void Workbench::rebuildViews() {
-  if (!shown_.fields) return;
+vtkSmartPointer<vtkRenderer> Workbench::makeFieldsRenderer() {
   FieldViewOptions fieldOptions;
   fieldOptions.array = field_->currentText().toStdString();
+  fieldOptions.bone = std::max(0, bone_);
   fieldOptions.meshOpacity = skeleton_->isChecked() ? 0.6 : 1.0;
   const bool edgeField = shown_.edges && shown_.edges->GetCellData()->GetArray(fieldOptions.array.c_str());
   if (edgeField) fieldOptions.underlay = shown_.fields;
-  auto fields = makeFieldView(edgeField ? shown_.edges.Get() : shown_.fields.Get(),
-                              extremePoints_->isChecked() ? shown_.extremePoints.Get() : nullptr,
-                              skeleton_->isChecked() ? shown_.skeleton.Get() : nullptr, fieldOptions);
+  return makeFieldView(edgeField ? shown_.edges.Get() : shown_.fields.Get(),
+                       extremePoints_->isChecked() ? shown_.extremePoints.Get() : nullptr,
+                       skeleton_->isChecked() ? shown_.skeleton.Get() : nullptr, fieldOptions);
+}
+
+void Workbench::showRenderer(View view, vtkRenderer* renderer) {
+  views_[view].window->RemoveRenderer(views_[view].renderer);
+  views_[view].renderer = renderer;
+  views_[view].window->AddRenderer(renderer);
+  views_[view].window->Render();
+  views_[view].widget->update();
+}
+
+void Workbench::rebuildViews() {
+  if (!shown_.fields) return;
+  auto fields = makeFieldsRenderer();
   SeamsViewOptions seamOptions;
   seamOptions.showCandidates = candidates_->isChecked();
   seamOptions.highlightPiece = selectedPiece_;
@@ -400,13 +417,7 @@ void Workbench::rebuildViews() {
   }
   seams->SetActiveCamera(camera3d_);
   vtkSmartPointer<vtkRenderer> renderers[3] = {fields, seams, pattern};
-  for (int k = 0; k < 3; ++k) {
-    views_[k].window->RemoveRenderer(views_[k].renderer);
-    views_[k].renderer = renderers[k];
-    views_[k].window->AddRenderer(renderers[k]);
-    views_[k].window->Render();
-    views_[k].widget->update();
-  }
+  for (int k = 0; k < 3; ++k) showRenderer(static_cast<View>(k), renderers[k]);
 }
 
 void Workbench::hover(vtkRenderWindowInteractor* interactor) {
@@ -414,6 +425,18 @@ void Workbench::hover(vtkRenderWindowInteractor* interactor) {
   if (!picker_->Pick(at[0], at[1], 0, views_[FieldsView].renderer)) return readout_->clear();
   vtkDataSet* picked = picker_->GetDataSet();
   const vtkIdType cell = picker_->GetCellId();
+  if (field_->currentText() == kBoneWeightField) {
+    // The weight of the bone under the cursor: redrawn when that bone changes.
+    const int bone = strongestBone(shown_.fields, picker_->GetPointId());
+    if (bone >= 0) readout_->setText(QString("bone %1").arg(bone));
+    if (bone >= 0 && bone != bone_) {
+      bone_ = bone;
+      auto fields = makeFieldsRenderer();
+      fields->SetActiveCamera(camera3d_);
+      showRenderer(FieldsView, fields);
+    }
+    return;
+  }
   if (!picked || cell < 0 || !picked->GetCellData()->GetArray("W")) return readout_->clear();
   QString text = QString("edge %1:").arg(cell);
   for (const char* name : {"Wg", "Ws", "Wc", "W"})

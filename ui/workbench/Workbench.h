@@ -54,6 +54,7 @@ class Workbench : public QMainWindow {
   void runNow();
   void cancelRun();
   bool running() const { return running_; }
+  int shownBone() const { return bone_; }
 
   /// The view as shown (its framebuffer), or all three side by side.
   QImage viewImage(View view);
@@ -101,6 +102,8 @@ class Workbench : public QMainWindow {
  private:
   void buildMenus();
   void rebuildViews();
+  vtkSmartPointer<vtkRenderer> makeFieldsRenderer();
+  void showRenderer(View view, vtkRenderer* renderer);
   void showError(const QString& title, const QString& message);
   void onFinished(int runId, const RunOutputs& outputs);
   void onFailed(int runId, const QString& message, bool badInput);
@@ -131,6 +134,7 @@ class Workbench : public QMainWindow {
   vtkSmartPointer<vtkCellPicker> picker_;
   QPoint pressAt_;
   int selectedPiece_ = -1;
+  int bone_ = 0;  // the bone whose weight the BoneWeight field shows: the last one under the cursor
   QProgressBar* progress_ = nullptr;
   QPushButton* cancel_ = nullptr;
   QMessageBox* errorDialog_ = nullptr;
