@@ -79,6 +79,13 @@ class WorkbenchTest : public QObject {
     QTemporaryDir dir;
     QVERIFY(w.saveScreenshot(dir.filePath("all.png"), "all"));
     QCOMPARE(QImage(dir.filePath("all.png")).width(), w.allViewsImage().width());
+    // At twice the resolution: twice the size, and still the mesh.
+    QVERIFY(w.saveScreenshot(dir.filePath("seams2.png"), "seams", 2));
+    const QImage twice(dir.filePath("seams2.png")), once = w.viewImage(Workbench::SeamsView);
+    QCOMPARE(twice.width(), 2 * once.width());
+    QCOMPARE(twice.height(), 2 * once.height());
+    QString twiceWhy;
+    QVERIFY2(showsSomething(twice, twiceWhy), qPrintable(twiceWhy));
     // Export report: the same report as the CLI's, of what is shown, drawn from the GUI thread.
     QString error;
     QVERIFY2(w.exportReport(dir.filePath("report"), &error), qPrintable(error));

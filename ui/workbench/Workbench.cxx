@@ -16,6 +16,10 @@
 #include <vtkDataArray.h>
 #include <vtkDataSet.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkWindowToImageFilter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkRenderWindowInteractor.h>
@@ -32,6 +36,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -188,8 +193,11 @@ void Workbench::buildMenus() {
   QMenu* shots = file->addMenu("Save screens&hot");
   for (const char* which : {"fields", "seams", "pattern", "all"})
     shots->addAction(which, this, [this, which] {
+      bool ok = false;
+      const int scale = QInputDialog::getInt(this, "Save a screenshot", "resolution (times the view's size)", 1, 1, 4, 1, &ok);
+      if (!ok) return;
       const QString path = QFileDialog::getSaveFileName(this, "Save a screenshot", QString(which) + ".png", "PNG (*.png)");
-      if (!path.isEmpty() && !saveScreenshot(path, which)) showError("Screenshot", "could not write " + path);
+      if (!path.isEmpty() && !saveScreenshot(path, which, scale)) showError("Screenshot", "could not write " + path);
     });
   file->addSeparator();
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
@@ -499,15 +507,49 @@ void Workbench::selectPiece(int piece) {
   rebuildViews();
 }
 
-QImage Workbench::viewImage(View view) {
+QImage Workbench::viewImage(View view, int scale) {
+  if (scale <= 1) {
+    views_[view].window->Render();
+    return views_[view].widget->grabFramebuffer();
+  }
+  // At a higher resolution: the view's renderer drawn off screen at `scale`
+  // times the widget's size (same camera), then given back to the widget.
+  const QSize size = views_[view].widget->size() * views_[view].widget->devicePixelRatioF();
+  vtkRenderer* renderer = views_[view].renderer;
+  views_[view].window->RemoveRenderer(renderer);
+  QImage image;
+  {
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    window->SetSize(size.width() * scale, size.height() * scale);
+    window->AddRenderer(renderer);
+    window->Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    vtkImageData* pixels = grab->GetOutput();
+    int dims[3];
+    pixels->GetDimensions(dims);
+    const int components = pixels->GetNumberOfScalarComponents();
+    image = QImage(dims[0], dims[1], QImage::Format_RGB32);
+    const auto* data = static_cast<const unsigned char*>(pixels->GetScalarPointer());
+    for (int y = 0; y < dims[1]; ++y)  // VTK's rows run from the bottom
+      for (int x = 0; x < dims[0]; ++x) {
+        const unsigned char* p = data + components * (static_cast<std::size_t>(y) * dims[0] + x);
+        image.setPixel(x, dims[1] - 1 - y, qRgb(p[0], p[1], p[2]));
+      }
+    window->RemoveRenderer(renderer);
+  }
+  views_[view].window->AddRenderer(renderer);
   views_[view].window->Render();
-  return views_[view].widget->grabFramebuffer();
+  return image;
 }
 
 QWidget* Workbench::viewWidget(View view) const { return views_[view].widget; }
 
-QImage Workbench::allViewsImage() {
-  QImage images[3] = {viewImage(FieldsView), viewImage(SeamsView), viewImage(PatternView)};
+QImage Workbench::allViewsImage(int scale) {
+  QImage images[3] = {viewImage(FieldsView, scale), viewImage(SeamsView, scale), viewImage(PatternView, scale)};
   int width = 0, height = 0;
   for (const QImage& image : images) width += image.width(), height = std::max(height, image.height());
   QImage all(width, height, QImage::Format_RGB32);
@@ -518,11 +560,11 @@ QImage Workbench::allViewsImage() {
   return all;
 }
 
-bool Workbench::saveScreenshot(const QString& path, const QString& which) {
-  const QImage image = which == "all"      ? allViewsImage()
-                       : which == "seams"   ? viewImage(SeamsView)
-                       : which == "pattern" ? viewImage(PatternView)
-                                            : viewImage(FieldsView);
+bool Workbench::saveScreenshot(const QString& path, const QString& which, int scale) {
+  const QImage image = which == "all"      ? allViewsImage(scale)
+                       : which == "seams"   ? viewImage(SeamsView, scale)
+                       : which == "pattern" ? viewImage(PatternView, scale)
+                                            : viewImage(FieldsView, scale);
   return !image.isNull() && image.save(path);
 }
 

@@ -56,11 +56,13 @@ class Workbench : public QMainWindow {
   bool running() const { return running_; }
   int shownBone() const { return bone_; }
 
-  /// The view as shown (its framebuffer), or all three side by side.
-  QImage viewImage(View view);
+  /// The view as shown (its framebuffer; `scale` > 1: drawn again at that
+  /// many times its size), or all three side by side.
+  QImage viewImage(View view, int scale = 1);
   QWidget* viewWidget(View view) const;
-  QImage allViewsImage();
-  bool saveScreenshot(const QString& path, const QString& which);  // "fields", "seams", "pattern", "all"
+  QImage allViewsImage(int scale = 1);
+  /// `which`: "fields", "seams", "pattern", "all"; `scale`: times the views' size in pixels.
+  bool saveScreenshot(const QString& path, const QString& which, int scale = 1);
   /// The report of what is shown (report.html, report.pdf, pictures) into `directory`;
   /// false with `error` set when it cannot be written.
   bool exportReport(const QString& directory, QString* error = nullptr);

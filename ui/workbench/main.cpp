@@ -10,6 +10,7 @@
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 
+#include <algorithm>
 #include <cstdio>
 
 int main(int argc, char** argv) {
@@ -25,9 +26,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption field("field", "field on the mesh: SeamCost, MeanCurvature, GaussianCurvature, ConformalFactor", "NAME");
   const QCommandLineOption alpha("alpha", "alpha", "A"), beta("beta", "beta", "B"), gamma("gamma", "gamma", "C");
   const QCommandLineOption project("project", "open a saved project (mesh, parameters, seam edits) instead of MESH", "FILE");
+  const QCommandLineOption scale("scale", "screenshot resolution: times the views' size (1 to 4)", "N", "1");
   const QCommandLineOption candidates("candidates", "show the candidate seams in the seams view");
   const QCommandLineOption width("width", "window width in pixels", "W", "1500"), height("height", "window height", "H", "700");
-  args.addOptions({shot, view, field, alpha, beta, gamma, project, candidates, width, height});
+  args.addOptions({shot, view, field, alpha, beta, gamma, project, candidates, scale, width, height});
   args.process(app);
 
   plush::Workbench window;
@@ -49,7 +51,7 @@ int main(int argc, char** argv) {
     QObject::connect(&window, &plush::Workbench::runFinished, &app, [&] {
       // After the views' first paint.
       QTimer::singleShot(300, &app, [&] {
-        const bool ok = window.saveScreenshot(args.value(shot), args.value(view));
+        const bool ok = window.saveScreenshot(args.value(shot), args.value(view), std::clamp(args.value(scale).toInt(), 1, 4));
         if (!ok) std::fprintf(stderr, "plushlab-workbench: could not write %s\n", qPrintable(args.value(shot)));
         app.exit(ok ? 0 : 3);
       });
