@@ -94,7 +94,7 @@ SmoothedSeamMesh seamMeshFromPolyData(vtkPolyData* mesh, vtkPolyData* edges, con
 }
 
 vtkSmartPointer<vtkPolyData> seamSegmentLines(const SmoothedSeamMesh& seams, const std::vector<std::uint8_t>& kinds,
-                                              const std::vector<int>& nodes) {
+                                              const std::vector<int>& nodes, const std::vector<int>* facePiece) {
   vtkSmartPointer<vtkPolyData> out = onMeshPoints(seams.mesh);
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkIntArray> type, segmentId;
@@ -112,6 +112,17 @@ vtkSmartPointer<vtkPolyData> seamSegmentLines(const SmoothedSeamMesh& seams, con
       cost->InsertNextValue(segments[s].cost);
     }
   out->SetLines(lines);
+  if (facePiece) {
+    // A seam with one piece on both sides is a dart (or a slit).
+    vtkNew<vtkUnsignedCharArray> dart;
+    dart->SetName("Dart");
+    for (const SeamSegment& segment : segments)
+      for (int e : segment.edges) {
+        const auto& faces = seams.topo.edgeFaces[e];
+        dart->InsertNextValue(faces.size() == 2 && (*facePiece)[faces[0]] == (*facePiece)[faces[1]] ? 1 : 0);
+      }
+    out->GetCellData()->AddArray(dart);
+  }
   out->GetCellData()->AddArray(type);
   out->GetCellData()->AddArray(segmentId);
   out->GetCellData()->AddArray(cost);

@@ -24,9 +24,10 @@ SmoothedSeamMesh seamMeshFromPolyData(vtkPolyData* mesh, vtkPolyData* edges, con
 
 /// The seams as lines on `seams.mesh`, one cell per seam edge, with cell
 /// data SeamType, SegmentId (the chain between nodes it is on) and
-/// SegmentCost (that chain's length-weighted mean W).
+/// SegmentCost (that chain's length-weighted mean W); with `facePiece` (per
+/// triangle) also Dart (1: the same piece on both sides).
 vtkSmartPointer<vtkPolyData> seamSegmentLines(const SmoothedSeamMesh& seams, const std::vector<std::uint8_t>& kinds,
-                                              const std::vector<int>& nodes);
+                                              const std::vector<int>& nodes, const std::vector<int>* facePiece = nullptr);
 
 /// The extreme points' mesh vertices (point data MeshVertex), or empty.
 std::vector<int> extremePointVertices(vtkPolyData* extremePoints);

@@ -42,5 +42,5 @@ void vtkPlushFlatten::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   const auto pieces = plush::piecesOnMesh(seams.mesh, this->Stage.facePiece);
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(pieces);
   vtkPolyData::GetData(outputVector, 1)->ShallowCopy(plush::placedPieces(this->Stage.pattern));
-  vtkPolyData::GetData(outputVector, 2)->ShallowCopy(plush::seamSegmentLines(seams, this->Stage.kinds, request.extremePoints));
+  vtkPolyData::GetData(outputVector, 2)->ShallowCopy(plush::seamSegmentLines(seams, this->Stage.kinds, request.extremePoints, &this->Stage.facePiece));
 }

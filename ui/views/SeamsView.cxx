@@ -24,13 +24,14 @@ void pieceColour(int id, double rgb[3]) {
   for (int c = 0; c < 3; ++c) rgb[c] = table[k][c];
 }
 
-void seamKindColour(int seamType, double rgb[3]) {
+void seamKindColour(int seamType, double rgb[3], bool dart) {
   const double* c;
   static const double texture[3] = {0.95, 0.55, 0.10}, segmentation[3] = {0.10, 0.60, 0.20},
                       cut[3] = {0.85, 0.15, 0.15}, structural[3] = {0.10, 0.30, 0.85},
-                      locked[3] = {0.70, 0.10, 0.75};
+                      locked[3] = {0.70, 0.10, 0.75}, darts[3] = {0.0, 0.65, 0.70};
   if (seamType & 16) c = locked;
   else if (seamType & 4) c = texture;
+  else if (dart) c = darts;
   else if (seamType & 2) c = segmentation;
   else if (seamType & 8) c = cut;
   else c = structural;
@@ -77,12 +78,13 @@ vtkSmartPointer<vtkRenderer> makeSeamsView(vtkPolyData* pieces, vtkPolyData* sea
     auto withColours = vtkSmartPointer<vtkPolyData>::New();
     withColours->ShallowCopy(lines);
     vtkDataArray* kind = lines->GetCellData()->GetArray("SeamType");
+    vtkDataArray* dart = lines->GetCellData()->GetArray("Dart");
     vtkNew<vtkUnsignedCharArray> rgbs;
     rgbs->SetName("SeamColour");
     rgbs->SetNumberOfComponents(3);
     for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c) {
       double rgb[3] = {0.45, 0.45, 0.45};
-      if (byKind && kind) seamKindColour(static_cast<int>(kind->GetComponent(c, 0)), rgb);
+      if (byKind && kind) seamKindColour(static_cast<int>(kind->GetComponent(c, 0)), rgb, dart && dart->GetComponent(c, 0) > 0);
       rgbs->InsertNextTuple3(255 * rgb[0], 255 * rgb[1], 255 * rgb[2]);
     }
     withColours->GetCellData()->SetScalars(rgbs);
