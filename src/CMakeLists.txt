@@ -1,10 +1,11 @@
-# plushcore: the algorithms. No VTK, no Qt. CGAL only inside the three
+# plushcore: the algorithms. No VTK, no Qt. CGAL only inside the few
 # translation units of plushcore_cgal, behind plain headers.
 add_library(plushcore_cgal STATIC
   mesh/MeshRepair.cpp
   fields/CurveSkeleton.cpp
   fields/DeterministicArena.cpp
   seams/SegmentationParts.cpp
+  parts/MeshUnion.cpp
 )
 target_include_directories(plushcore_cgal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(plushcore_cgal PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
@@ -24,6 +25,10 @@ add_library(plushcore STATIC
   mesh/Normalize.cpp
   mesh/Prepare.cpp
   mesh/RefineAlongCurves.cpp
+  mesh/Primitives.cpp
+  parts/ToyModel.cpp
+  parts/MakeToy.cpp
+  mesh/MeshWriter.cpp
   fields/Laplacian.cpp
   fields/Curvature.cpp
   fields/ConformalFactor.cpp

@@ -1,5 +1,10 @@
 // The plushlab program end to end: exit codes, messages, files written.
+#include "PatternCheck.h"
+#include "TestFiles.h"
+#include "mesh/MeshReader.h"
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
 #include <vtkPointData.h>
@@ -10,12 +15,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <set>
 #include <string>
 #include <sys/wait.h>
 
 namespace fs = std::filesystem;
 
 namespace {
+
+using plush::testing::readFile;
 
 struct CliRun {
   int exitCode;
@@ -168,4 +176,43 @@ TEST(Cli, OtherFormatsRead) {
     EXPECT_EQ(r.exitCode, 0) << f << "\n" << r.output;
     EXPECT_NE(r.output.find("vertices 4"), std::string::npos) << f << "\n" << r.output;
   }
+}
+
+// plushlab make-toy: the files of one seed, the same bytes twice; the OBJ
+// reads back with a face label per category, and the union patterns and
+// passes the independent check.
+TEST(Cli, MakeToyWritesTheToyItsPartsAndLabelsAndItPatterns) {
+  const fs::path a = freshDir("toy-a"), b = freshDir("toy-b");
+  const CliRun first = run("make-toy --seed 7 -o " + a.string());
+  ASSERT_EQ(first.exitCode, 0) << first.output;
+  ASSERT_EQ(run("make-toy --seed 7 -q -o " + b.string()).exitCode, 0);
+  for (const char* file : {"toy.off", "toy.obj", "toy.json"}) {
+    EXPECT_FALSE(readFile(a / file).empty()) << file;
+    EXPECT_EQ(readFile(a / file), readFile(b / file)) << file << " differs between two runs of one seed";
+  }
+  const auto manifest = nlohmann::json::parse(readFile(a / "toy.json"));
+  const auto& parts = manifest["parts"];
+  ASSERT_GE(parts.size(), 8u);  // body, head, two arms, legs and ears at least
+  std::set<std::string> categories;
+  for (const auto& part : parts) {
+    categories.insert(part["category"].get<std::string>());
+    EXPECT_TRUE(fs::exists(a / part["file"].get<std::string>())) << part["file"];
+    EXPECT_GT(part["area"].get<double>(), 0.0) << part["name"];
+  }
+  for (const char* c : {"body", "head", "arm", "leg", "ear"}) EXPECT_TRUE(categories.count(c)) << c;
+  const plush::TriMesh obj = plush::readMesh((a / "toy.obj").string());
+  ASSERT_EQ(obj.faceLabel.size(), manifest["face_part"].size());
+  std::set<int> labels(obj.faceLabel.begin(), obj.faceLabel.end());
+  EXPECT_EQ(labels.size(), categories.size());  // one material per category
+  const CliRun info = run("info " + (a / "toy.off").string());
+  EXPECT_EQ(info.exitCode, 0) << info.output;
+  EXPECT_NE(info.output.find("genus 0"), std::string::npos) << info.output;
+  const fs::path out = freshDir("toy-pattern");
+  const CliRun pattern = run("pattern " + (a / "toy.off").string() + " -q -o " + out.string());
+  ASSERT_EQ(pattern.exitCode, 0) << pattern.output;
+  const auto report = plush::check::checkPattern(nlohmann::json::parse(readFile(out / "pattern.json")),
+                                                 (a / "toy.off").string());
+  for (std::size_t i = 0; i < report.violations.size() && i < 10; ++i) ADD_FAILURE() << report.violations[i];
+  // Bad arguments: no seed.
+  EXPECT_EQ(run("make-toy -o " + freshDir("toy-bad").string()).exitCode, 2);
 }

@@ -207,16 +207,22 @@ class WorkbenchTest : public QObject {
     // passes over more than one bone, and the view follows.
     w.setField("BoneWeight");
     QTest::qWait(200);
-    std::set<int> bones;
-    QImage first;
-    for (int dx = -fields->width() / 3; dx <= fields->width() / 3; dx += 6) {
+    int firstBone = -1;
+    QImage firstImage;
+    bool followed = false;  // another bone under the cursor, another picture
+    for (int dx = -fields->width() / 3; dx <= fields->width() / 3 && !followed; dx += 6) {
       QTest::mouseMove(fields, QPoint(fields->width() / 2 + dx, fields->height() / 2));
-      QTest::qWait(20);
-      if (w.readoutText().startsWith("bone")) bones.insert(w.shownBone());
-      if (first.isNull() && !bones.empty()) first = w.viewImage(Workbench::FieldsView);
+      QTest::qWait(40);
+      if (!w.readoutText().startsWith("bone")) continue;
+      if (firstBone < 0) {
+        firstBone = w.shownBone();
+        firstImage = w.viewImage(Workbench::FieldsView);
+      } else if (w.shownBone() != firstBone) {
+        followed = w.viewImage(Workbench::FieldsView) != firstImage;
+      }
     }
-    QVERIFY2(bones.size() >= 2, qPrintable(QString("bones under the cursor: %1").arg(bones.size())));
-    QVERIFY(w.viewImage(Workbench::FieldsView) != first);
+    QVERIFY2(firstBone >= 0, qPrintable(w.readoutText()));
+    QVERIFY2(followed, "the view did not follow the bone under the cursor");
   }
 
   void seamEditsRunAndUndoGivesBackTheSamePattern() {

@@ -2,12 +2,17 @@
 //   plushlab info MESH               the input check report
 //   plushlab fields MESH -o DIR      the weight fields as VTK files
 //   plushlab pattern MESH -o DIR     seams, pieces and the flat pattern (pattern.json)
+//   plushlab report MESH -o DIR      the pattern's pictures and figures as report.html and report.pdf
+//   plushlab make-toy --seed N -o DIR  a generated toy: its parts, their union and the part of each face
 //   plushlab params                  the default parameters as params.json
 // Exit codes (DESIGN.md section 7): 0 done, 1 bad input, 2 bad arguments, 3 internal failure.
 #include "MeshFileIO.h"
 #include "Parameters.h"
 #include "PlushPipeline.h"
 #include "Report.h"
+#include "StagingDirectory.h"
+#include "mesh/MeshWriter.h"
+#include "parts/MakeToy.h"
 #include "mesh/Errors.h"
 #include "mesh/MeshCheck.h"
 
@@ -297,17 +302,8 @@ int runReport(const std::string& mesh, const std::string& outDir, const plush::P
   runFieldStages(pipeline, mesh, runs.front().first, quiet);
   // Everything goes into a folder beside the output first and moves in when
   // whole, so a run that fails half way leaves nothing behind.
-  fs::path target = fs::absolute(outDir).lexically_normal();
-  if (target.filename().empty()) target = target.parent_path();  // "out/"
-  const fs::path staging = target.parent_path() / (target.filename().string() + ".partial-" + std::to_string(getpid()));
-  struct Cleanup {
-    fs::path path;
-    ~Cleanup() {
-      std::error_code ignored;
-      fs::remove_all(path, ignored);
-    }
-  } cleanup{staging};
-  fs::remove_all(staging);
+  plush::StagingDirectory stage{fs::path(outDir)};
+  const fs::path& staging = stage.path();
   const std::string work = staging.string();
   plush::ReportBuilder report(work, {imageSize});
   std::vector<std::string> swept;
@@ -322,14 +318,55 @@ int runReport(const std::string& mesh, const std::string& outDir, const plush::P
     report.addRun(label, plush::reportRunOf(pipeline, result));
   }
   report.write(pipeline.inputName(), pipeline.checkReport().text(), swept);
-  fs::create_directories(target);
-  for (const auto& entry : fs::directory_iterator(staging)) {
-    const fs::path destination = target / entry.path().filename();
-    if (fs::is_directory(destination)) fs::remove_all(destination);  // an older report's runs/
-    fs::rename(entry.path(), destination);
-  }
+  stage.commit();  // an older report's runs/ is replaced
   if (!quiet)
     std::cerr << "plushlab: wrote report.html and " << report.images().size() << " images to " << outDir << "\n";
+  return kDone;
+}
+
+// The toy of one seed: toy.off (the union), toy.obj (the union with a group
+// per part and a material per category), components/ (each part closed) and
+// toy.json (the parts and the part of every face of toy.off).
+int runMakeToy(unsigned seed, double edgeLength, const std::string& outDir, bool quiet) {
+  const auto start = std::chrono::steady_clock::now();
+  const plush::Toy toy = plush::makeToy(seed, edgeLength);
+  plush::StagingDirectory stage{fs::path(outDir)};
+  auto write = [&](const fs::path& name, const std::string& text) {
+    fs::create_directories((stage.path() / name).parent_path());
+    std::ofstream out(stage.path() / name, std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error((fs::path(outDir) / name).string() + ": cannot write");
+  };
+  std::vector<std::string> groups, materials;
+  nlohmann::json parts = nlohmann::json::array();
+  std::vector<double> area(toy.model.parts.size(), 0.0);
+  for (int f = 0; f < toy.united.numTriangles(); ++f) area[toy.facePart[f]] += plush::triangleArea(toy.united, f);
+  for (std::size_t k = 0; k < toy.model.parts.size(); ++k) {
+    const plush::ToyPart& part = toy.model.parts[k];
+    char file[64];
+    std::snprintf(file, sizeof file, "components/%02zu_%s.off", k, part.name.c_str());
+    write(file, plush::offText(toy.components[k]));
+    groups.push_back(part.name);
+    materials.push_back(plush::partCategoryName(part.category));
+    parts.push_back({{"name", part.name},
+                     {"category", plush::partCategoryName(part.category)},
+                     {"shape", part.shape == plush::ToyPart::Shape::Capsule ? "capsule" : "ellipsoid"},
+                     {"file", file},
+                     {"area", area[k]}});
+  }
+  write("toy.off", plush::offText(toy.united));
+  write("toy.obj", plush::objText(toy.united, toy.facePart, groups, materials));
+  const nlohmann::json manifest = {{"format", "plushlab-toy"}, {"version", 1},       {"seed", seed},
+                                   {"edge_length", edgeLength}, {"parts", parts}, {"face_part", toy.facePart}};
+  write("toy.json", manifest.dump(1) + "\n");
+  stage.commit();
+  if (!quiet) {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cerr << "plushlab: toy " << seed << ": " << toy.model.parts.size() << " parts, union of "
+              << toy.united.numVertices() << " vertices and " << toy.united.numTriangles() << " faces in "
+              << std::fixed << std::setprecision(2) << seconds << " s; wrote toy.off, toy.obj, toy.json and "
+              << toy.components.size() << " components to " << outDir << "\n";
+  }
   return kDone;
 }
 
@@ -387,6 +424,17 @@ int main(int argc, char** argv) {
   reportParameters.addTo(reportCommand);
   reportParameters.addPatternOptionsTo(reportCommand);
 
+  CLI::App* makeToyCommand = app.add_subcommand(
+      "make-toy", "generate a toy from primitives (body, head, arms, legs, ears, snout, tail) with the part of every face");
+  unsigned toySeed = 1;
+  double toyEdge = 0.035;
+  makeToyCommand->add_option("--seed", toySeed, "the toy's seed: the same seed gives the same toy")->required();
+  makeToyCommand->add_option("-o,--output", outDir, "output directory (created when missing)")->required();
+  makeToyCommand->add_option("--edge-length", toyEdge, "edge length of the meshes (the toy stands about 2 tall)")
+      ->check(CLI::Range(0.01, 0.2))
+      ->default_val(0.035);
+  makeToyCommand->add_flag("-q,--quiet", quiet, "print nothing but errors");
+
   app.add_subcommand("params", "print the default parameters as params.json");
 
   try {
@@ -402,6 +450,7 @@ int main(int argc, char** argv) {
       return runFields(mesh, outDir, parameterOptions.resolve(fields), quiet);
     if (app.got_subcommand("pattern"))
       return runPattern(mesh, outDir, patternParameters.resolve(pattern), quiet, !noTimings);
+    if (app.got_subcommand("make-toy")) return runMakeToy(toySeed, toyEdge, outDir, quiet);
     if (app.got_subcommand("report"))
       return runReport(mesh, outDir, reportParameters.resolve(reportCommand), sweepTexts, imageSize, quiet);
     std::cout << plush::parametersToJson(plush::Parameters{}) << "\n";

@@ -1,0 +1,39 @@
+#include "mesh/MeshWriter.h"
+
+#include <sstream>
+
+namespace plush {
+namespace {
+void writeVertices(std::ostringstream& out, const TriMesh& mesh, const char* prefix) {
+  for (const auto& p : mesh.positions) out << prefix << p.x() << " " << p.y() << " " << p.z() << "\n";
+}
+}  // namespace
+
+std::string offText(const TriMesh& mesh) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "OFF\n" << mesh.numVertices() << " " << mesh.numTriangles() << " 0\n";
+  writeVertices(out, mesh, "");
+  for (const auto& t : mesh.triangles) out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+  return out.str();
+}
+
+std::string objText(const TriMesh& mesh, const std::vector<int>& faceGroup, const std::vector<std::string>& groups,
+                    const std::vector<std::string>& materials) {
+  std::ostringstream out;
+  out.precision(17);
+  writeVertices(out, mesh, "v ");
+  int current = -1;
+  for (int f = 0; f < mesh.numTriangles(); ++f) {
+    const int g = f < static_cast<int>(faceGroup.size()) ? faceGroup[f] : 0;
+    if (g != current && g >= 0 && g < static_cast<int>(groups.size())) {
+      out << "g " << groups[g] << "\nusemtl " << materials[g] << "\n";
+      current = g;
+    }
+    const auto& t = mesh.triangles[f];
+    out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace plush
