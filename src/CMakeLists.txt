@@ -28,6 +28,7 @@ add_library(plushcore STATIC
   mesh/Primitives.cpp
   parts/ToyModel.cpp
   parts/MakeToy.cpp
+  parts/RefineSegmentation.cpp
   mesh/MeshWriter.cpp
   fields/Laplacian.cpp
   fields/Curvature.cpp

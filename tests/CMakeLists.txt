@@ -36,6 +36,7 @@ add_executable(unit_tests
   unit/test_layout.cpp
   unit/test_seam_edits.cpp
   unit/test_toy.cpp
+  unit/test_refine_segmentation.cpp
 )
 target_link_libraries(unit_tests PRIVATE plushshapes plushpatterncheck plushcore GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE
