@@ -113,6 +113,7 @@ void PlushPipeline::applyParameters() {
   candidates_->SetSegmentation(p.segmentation);
   candidates_->SetSegmentationClusters(p.segmentationClusters);
   candidates_->SetSegmentationSmoothing(p.segmentationSmoothing);
+  candidates_->SetRefineParts(p.refineParts);
   removal_->SetH(p.h);
   removal_->SetMaxDistortion(p.maxDistortion);
   removal_->SetKeepPartBoundaries(p.keepPartBoundaries);

@@ -21,7 +21,7 @@ void vtkPlushSeamCandidates::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "SmoothSeams: " << this->SmoothSeams << "\n";
   os << indent << "StructuralSeams: " << this->StructuralSeams << "\n";
   os << indent << "Segmentation: " << this->Segmentation << " (" << this->SegmentationClusters << " clusters, smoothing "
-     << this->SegmentationSmoothing << ")\n";
+     << this->SegmentationSmoothing << (this->RefineParts ? ", refined" : "") << ")\n";
   os << indent << "Threads: " << this->Threads << "\n";
 }
 
@@ -40,6 +40,7 @@ void vtkPlushSeamCandidates::Execute(vtkPolyData* input, vtkInformationVector* o
   request.structuralSeams = this->StructuralSeams;
   request.segmentation = this->Segmentation;
   request.segmentationClusters = this->SegmentationClusters;
+  request.refineParts = this->RefineParts;
   request.segmentationSmoothing = this->SegmentationSmoothing;
   request.threads = this->Threads;
   this->Stage = plush::findSeamCandidates(request);

@@ -35,6 +35,9 @@ class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
   vtkGetMacro(SegmentationClusters, int);
   vtkSetClampMacro(SegmentationSmoothing, double, 0.0, 1.0);
   vtkGetMacro(SegmentationSmoothing, double);
+  /// Move the part boundaries onto the creases by a graph cut. Default on.
+  vtkSetMacro(RefineParts, bool);
+  vtkGetMacro(RefineParts, bool);
   /// Threads of the shortest paths (the result does not depend on it). Default 2.
   vtkSetClampMacro(Threads, int, 1, 64);
   vtkGetMacro(Threads, int);
@@ -57,6 +60,7 @@ class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
   bool StructuralSeams = true;
   bool Segmentation = false;
   int SegmentationClusters = 5;
+  bool RefineParts = true;
   double SegmentationSmoothing = 0.26;
   int Threads = 2;
   plush::CandidateStage Stage;

@@ -32,6 +32,7 @@ void forEachParameter(Parameters& p, F&& f) {
   f("segmentation_clusters", p.segmentationClusters);
   f("keep_part_boundaries", p.keepPartBoundaries);
   f("segmentation_smoothing", p.segmentationSmoothing);
+  f("refine_parts", p.refineParts);
   f("h", p.h);
   f("allowance_mm", p.allowanceMm);
   f("size_mm", p.sizeMm);

@@ -1,6 +1,7 @@
 #include "pattern/MakePattern.h"
 
 #include "flatten/OverlapCheck.h"
+#include "parts/RefineSegmentation.h"
 #include "seams/ApplySeamEdits.h"
 #include "seams/Pieces.h"
 #include "seams/SeamCandidates.h"
@@ -33,6 +34,7 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
     options.clusters = r.segmentationClusters;
     options.smoothing = r.segmentationSmoothing;
     facePart = segmentParts(mesh, options).facePart;
+    if (r.refineParts) facePart = refinePartBoundaries(mesh, topo, facePart);
   }
   out.seconds["segmentation"] = secondsSince(t);
 
