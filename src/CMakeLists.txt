@@ -29,6 +29,7 @@ add_library(plushcore STATIC
   parts/ToyModel.cpp
   parts/MakeToy.cpp
   parts/RefineSegmentation.cpp
+  parts/Componentize.cpp
   mesh/MeshWriter.cpp
   fields/Laplacian.cpp
   fields/Curvature.cpp

@@ -37,6 +37,7 @@ add_executable(unit_tests
   unit/test_seam_edits.cpp
   unit/test_toy.cpp
   unit/test_refine_segmentation.cpp
+  unit/test_componentize.cpp
 )
 target_link_libraries(unit_tests PRIVATE plushshapes plushpatterncheck plushcore GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE
