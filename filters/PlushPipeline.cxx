@@ -9,6 +9,7 @@
 #include "pattern/SewingOrder.h"
 #include "PolyDataConversion.h"
 #include "mesh/Errors.h"
+#include "mesh/MeshWriter.h"
 #include "vtkPlushConformalFactor.h"
 #include "vtkPlushCurvature.h"
 #include "vtkPlushEdgeWeights.h"
@@ -101,6 +102,7 @@ void PlushPipeline::applyParameters() {
   const Parameters& p = parameters_;
   prepare_->SetFillHoles(p.fillHoles);
   prepare_->SetCheckSelfIntersections(p.checkSelfIntersections);
+  prepare_->SetUnionComponents(p.unionComponents);
   conformal_->SetMaxExtremePoints(p.maxExtremePoints);
   conformal_->SetMinMagnitude(p.extremeMinMagnitude);
   skeleton_->SetBoneTolerance(p.boneTolerance);
@@ -202,8 +204,11 @@ std::vector<std::pair<std::string, double>> PlushPipeline::stageSeconds() const 
 
 PatternResult PlushPipeline::makePattern() {
   if (preparedMesh()->GetNumberOfPoints() == 0) throw SolverFailure("makePattern: run update() first");
-  flatten_->SetMeshName(inputName_);
-  flatten_->SetInputVertices(checkReport().vertices);
+  // After a union of components the pattern's faces and vertices are the
+  // union's, written beside it as union.obj.
+  const bool united = prepare_->GetUnitedComponents() > 0;
+  flatten_->SetMeshName(united ? std::string("union.obj") : inputName_);
+  flatten_->SetInputVertices(united ? prepare_->GetUnionMesh().numVertices() : checkReport().vertices);
   layout_->Update();
   throwIfCancelled();
   for (vtkPlushAlgorithm* stage : std::initializer_list<vtkPlushAlgorithm*>{candidates_, removal_, flatten_, layout_}) {
@@ -240,13 +245,22 @@ void PlushPipeline::writePattern(const std::string& directory, const PatternResu
   vtkPolyData* lines = layout_->GetOutput(1);
   vtkPolyData* seams = flatten_->GetOutput(2);
   vtkPolyData* candidates = candidates_->GetOutput(2);
+  std::vector<std::pair<std::string, std::string>> texts = {
+      {"pattern.json", patternToJson(pattern)},
+      {"pattern.svg", drawingToSvg(fabric)},
+      {"pattern.dxf", drawingToDxf(fabric)},
+      {"pattern.pdf", drawingToPdf(printDrawing(pattern), sewingSheet(pattern), paper, &pdfLayout_)}};
+  if (prepare_->GetUnitedComponents() > 0) {
+    // The pattern's faces are the union's: it goes beside them, a group per component.
+    const TriMesh& united = prepare_->GetUnionMesh();
+    std::vector<std::string> names;
+    for (int k = 0; k < prepare_->GetUnitedComponents(); ++k) names.push_back("component_" + std::to_string(k));
+    texts.push_back({"union.obj", objText(united, united.faceLabel, names, names)});
+  }
   writePolyDataFiles(directory,
                      {{"seams.vtp", seams}, {"seam_candidates.vtp", candidates}, {"pieces.vtp", pieces},
                       {"pieces2d.vtp", flat}, {"pattern_lines.vtp", lines}},
-                     {{"pattern.json", patternToJson(pattern)},
-                      {"pattern.svg", drawingToSvg(fabric)},
-                      {"pattern.dxf", drawingToDxf(fabric)},
-                      {"pattern.pdf", drawingToPdf(printDrawing(pattern), sewingSheet(pattern), paper, &pdfLayout_)}});
+                     texts);
 }
 
 void PlushPipeline::setProgressCallback(std::function<void(const std::string&)> callback) {

@@ -14,6 +14,7 @@ void vtkPlushPrepare::PrintSelf(ostream& os, vtkIndent indent) {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FillHoles: " << this->FillHoles << "\n";
   os << indent << "CheckSelfIntersections: " << this->CheckSelfIntersections << "\n";
+  os << indent << "UnionComponents: " << this->UnionComponents << "\n";
   os << indent << "SourceName: " << this->SourceName << "\n";
 }
 
@@ -22,7 +23,10 @@ void vtkPlushPrepare::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   plush::PrepareOptions options;
   options.fillHoles = this->FillHoles;
   options.checkSelfIntersections = this->CheckSelfIntersections;
+  options.unionComponents = this->UnionComponents;
   this->Holes = {};
+  this->UnitedComponents = 0;
+  this->UnionMesh = {};
   this->Flipped = 0;
   plush::PreparedMesh prepared;
   try {
@@ -34,6 +38,8 @@ void vtkPlushPrepare::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   this->Report = prepared.report;
   this->Holes = prepared.holes;
   this->Flipped = prepared.flippedTriangles;
+  this->UnitedComponents = prepared.unitedComponents;
+  this->UnionMesh = std::move(prepared.unionMesh);
 
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->ShallowCopy(plush::toPolyData(prepared.mesh));

@@ -7,6 +7,7 @@
 //   point data SourceVertex (int, input vertex id, -1 for vertices added by hole filling)
 //   field data NormalizeCenter (3 doubles, input units), NormalizeScale (1 double):
 //              mesh = (input - center) * scale.
+// A model of several closed components is unioned first (UnionComponents).
 // A refused mesh gives an empty output and ErrorKind InvalidInputError.
 #pragma once
 
@@ -30,6 +31,11 @@ class vtkPlushPrepare : public vtkPlushAlgorithm {
   vtkGetMacro(CheckSelfIntersections, bool);
   vtkBooleanMacro(CheckSelfIntersections, bool);
 
+  /// Union a model of several closed components into one surface (each
+  /// face's FaceLabel its component) instead of refusing it. Default on.
+  vtkSetMacro(UnionComponents, bool);
+  vtkGetMacro(UnionComponents, bool);
+
   /// The name used in messages (the file name).
   vtkSetStdStringFromCharMacro(SourceName);
   vtkGetCharFromStdStringMacro(SourceName);
@@ -38,6 +44,10 @@ class vtkPlushPrepare : public vtkPlushAlgorithm {
   const plush::MeshCheckReport& GetReport() const { return this->Report; }
   const plush::HoleFillResult& GetHoleFill() const { return this->Holes; }
   int GetFlippedTriangles() const { return this->Flipped; }
+  /// After a union of components: how many, and the union in input
+  /// coordinates (what the pattern's faces refer to); else 0 and empty.
+  int GetUnitedComponents() const { return this->UnitedComponents; }
+  const plush::TriMesh& GetUnionMesh() const { return this->UnionMesh; }
 
   vtkPlushPrepare(const vtkPlushPrepare&) = delete;
   void operator=(const vtkPlushPrepare&) = delete;
@@ -51,6 +61,9 @@ class vtkPlushPrepare : public vtkPlushAlgorithm {
  private:
   bool FillHoles = false;
   bool CheckSelfIntersections = true;
+  bool UnionComponents = true;
+  int UnitedComponents = 0;
+  plush::TriMesh UnionMesh;
   std::string SourceName = "mesh";
   plush::MeshCheckReport Report;
   plush::HoleFillResult Holes;

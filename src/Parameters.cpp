@@ -18,6 +18,7 @@ template <class F>
 void forEachParameter(Parameters& p, F&& f) {
   f("fill_holes", p.fillHoles);
   f("check_self_intersections", p.checkSelfIntersections);
+  f("union_components", p.unionComponents);
   f("max_extreme_points", p.maxExtremePoints);
   f("extreme_min_magnitude", p.extremeMinMagnitude);
   f("bone_tolerance", p.boneTolerance);

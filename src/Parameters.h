@@ -15,6 +15,7 @@ struct Parameters {
   // Prepare
   bool fillHoles = false;               // close open boundaries instead of refusing the mesh
   bool checkSelfIntersections = true;
+  bool unionComponents = true;          // a model of several closed components is unioned, not refused
   // Extreme points
   int maxExtremePoints = 0;             // 0: sqrt(|V|), at most 48
   double extremeMinMagnitude = 0.05;    // |u| below this is not an extremum worth a seam

@@ -240,7 +240,8 @@ MeshCheckReport checkMesh(const TriMesh& mesh, const std::string& sourceName,
     add(r, "several-components", r.components,
         "the mesh has " + std::to_string(r.components) + " connected components",
         "e.g. face " + std::to_string(exampleFace) + " is not connected to face 0", Severity::Fatal,
-        "save each part as its own file; PlushLab patterns one closed surface at a time");
+        "closed components that overlap are unioned into one surface by plushlab pattern; components that do not "
+        "touch must go in files of their own");
   }
   r.eulerCharacteristic = (r.vertices - r.unreferencedVertices) - r.edges + r.triangles;
 

@@ -2,6 +2,10 @@
 
 #include "mesh/Errors.h"
 #include "mesh/MeshOrient.h"
+#include "mesh/MeshTopology.h"
+#include "parts/MeshUnion.h"
+
+#include <algorithm>
 
 namespace plush {
 namespace {
@@ -30,6 +34,48 @@ int dropUnreferencedVertices(TriMesh& mesh) {
   return dropped;
 }
 
+// Refused only for having several components (each closed and sound).
+bool onlySeveralComponents(const MeshCheckReport& report) {
+  bool several = false;
+  for (const MeshProblem& p : report.problems) {
+    if (p.severity != Severity::Fatal) continue;
+    if (p.kind != "several-components") return false;
+    several = true;
+  }
+  return several;
+}
+
+// The components of `mesh` as meshes of their own, each oriented outward.
+std::vector<TriMesh> splitComponents(const TriMesh& mesh, const std::string& sourceName) {
+  const MeshTopology topo = buildTopology(mesh);
+  std::vector<int> component;
+  const int count = faceComponents(topo, mesh.numTriangles(), component);
+  std::vector<TriMesh> parts(count);
+  std::vector<std::vector<int>> index(count, std::vector<int>(mesh.numVertices(), -1));
+  for (int f = 0; f < mesh.numTriangles(); ++f) {
+    TriMesh& part = parts[component[f]];
+    std::array<int, 3> t{};
+    for (int k = 0; k < 3; ++k) {
+      int& v = index[component[f]][mesh.triangles[f][k]];
+      if (v < 0) v = part.numVertices(), part.positions.push_back(mesh.positions[mesh.triangles[f][k]]);
+      t[k] = v;
+    }
+    part.triangles.push_back(t);
+  }
+  for (TriMesh& part : parts) {
+    ensureFaceArrays(part);
+    orientOutward(part, sourceName);
+  }
+  return parts;
+}
+
+double meanEdgeLength(const TriMesh& mesh) {
+  double sum = 0;
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) sum += (mesh.positions[t[k]] - mesh.positions[t[(k + 1) % 3]]).norm();
+  return mesh.numTriangles() > 0 ? sum / (3.0 * mesh.numTriangles()) : 0.0;
+}
+
 }  // namespace
 
 PreparedMesh prepareMesh(const TriMesh& input, const std::string& sourceName,
@@ -39,9 +85,32 @@ PreparedMesh prepareMesh(const TriMesh& input, const std::string& sourceName,
   check.fillHoles = options.fillHoles;
   check.checkSelfIntersections = options.checkSelfIntersections;
   out.report = checkMesh(input, sourceName, check);
-  if (out.report.hasFatal()) throw InvalidInput(out.report.refusal());
+  TriMesh mesh = input;
+  if (options.unionComponents && onlySeveralComponents(out.report)) {
+    // Each component closed (the check found nothing else fatal): their
+    // union is the model, and the pattern refers to it.
+    const std::vector<TriMesh> parts = splitComponents(input, sourceName);
+    LabelledUnion united;
+    try {
+      united = labelledUnion(parts, meanEdgeLength(input));
+    } catch (const SolverFailure& e) {
+      throw InvalidInput(sourceName + ": its " + std::to_string(parts.size()) +
+                         " components could not be unioned into one surface (" + e.what() + ")");
+    }
+    mesh = std::move(united.mesh);
+    mesh.faceLabel = std::move(united.faceComponent);
+    mesh.sourceFace.clear();
+    mesh.sourceVertex.clear();
+    ensureFaceArrays(mesh);
+    out.unitedComponents = static_cast<int>(parts.size());
+    out.unionMesh = mesh;
+    const MeshCheckReport after = checkMesh(mesh, sourceName + " (union of its components)", check);
+    if (after.hasFatal()) throw InvalidInput(after.refusal());
+  } else if (out.report.hasFatal()) {
+    throw InvalidInput(out.report.refusal());
+  }
 
-  out.mesh = input;
+  out.mesh = mesh;
   ensureFaceArrays(out.mesh);
   if (out.mesh.sourceVertex.size() != out.mesh.positions.size()) {
     out.mesh.sourceVertex.resize(out.mesh.positions.size());

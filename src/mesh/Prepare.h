@@ -14,6 +14,10 @@ namespace plush {
 struct PrepareOptions {
   bool fillHoles = false;               // close open boundaries instead of refusing them
   bool checkSelfIntersections = true;
+  // A model of several closed components (a component-based model, as toy
+  // designers build them) is unioned into one watertight surface, each
+  // face labelled with its component, instead of being refused.
+  bool unionComponents = true;
 };
 
 struct PreparedMesh {
@@ -23,6 +27,11 @@ struct PreparedMesh {
   HoleFillResult holes;
   int flippedTriangles = 0;
   int droppedVertices = 0;       // unreferenced input vertices
+  // With unionComponents, when the input had several closed components:
+  // their union in input coordinates (what the pattern refers to: its
+  // faces are sourceFace and its FaceLabel the component), and how many.
+  TriMesh unionMesh;
+  int unitedComponents = 0;
 };
 
 /// Input: a mesh as read (sourceFace may be empty: then 0..F-1).

@@ -2,7 +2,14 @@
 
 #include "mesh/SurfaceMeshConversion.h"
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+
+#include <limits>
+#include <memory>
 
 #include <string>
 
@@ -22,6 +29,39 @@ TriMesh meshUnion(const std::vector<TriMesh>& components) {
     result.collect_garbage();
   }
   return fromSurfaceMesh(result);
+}
+
+LabelledUnion labelledUnion(const std::vector<TriMesh>& components, double edgeLength) {
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<SurfaceMesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  LabelledUnion out;
+  SurfaceMesh united = toSurfaceMesh(meshUnion(components));
+  std::vector<SurfaceMesh> meshes;
+  meshes.reserve(components.size());
+  for (const TriMesh& c : components) meshes.push_back(toSurfaceMesh(c));
+  std::vector<std::unique_ptr<Tree>> trees;
+  for (const SurfaceMesh& m : meshes) {
+    trees.push_back(std::make_unique<Tree>(faces(m).first, faces(m).second, m));
+    trees.back()->accelerate_distance_queries();
+  }
+  auto patch = united.add_property_map<SurfaceMesh::Face_index, int>("f:component", 0).first;
+  for (auto f : united.faces()) {
+    Kernel::Vector_3 sum(0, 0, 0);
+    for (auto v : CGAL::vertices_around_face(united.halfedge(f), united)) sum = sum + (united.point(v) - CGAL::ORIGIN);
+    const Kernel::Point_3 centroid = CGAL::ORIGIN + sum / 3.0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < trees.size(); ++k) {
+      const double d = trees[k]->squared_distance(centroid);
+      if (d < best) best = d, patch[f] = static_cast<int>(k);
+    }
+  }
+  if (edgeLength > 0)
+    PMP::isotropic_remeshing(faces(united), edgeLength, united,
+                             CGAL::parameters::number_of_iterations(3).face_patch_map(patch));
+  united.collect_garbage();
+  out.mesh = fromSurfaceMesh(united);
+  for (auto f : united.faces()) out.faceComponent.push_back(patch[f]);
+  return out;
 }
 
 }  // namespace plush

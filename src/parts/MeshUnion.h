@@ -13,4 +13,15 @@ namespace plush {
 /// component CGAL could not add.
 TriMesh meshUnion(const std::vector<TriMesh>& components);
 
+struct LabelledUnion {
+  TriMesh mesh;
+  std::vector<int> faceComponent;  // per triangle: the component whose surface it lies on
+};
+
+/// The union with, per face, the component it came from (the nearest
+/// component surface, CGAL AABB trees). With `edgeLength` > 0 the union is
+/// then remeshed isotropically to it, each component's region on its own
+/// (a face patch map), so the intersection curves stay where they are.
+LabelledUnion labelledUnion(const std::vector<TriMesh>& components, double edgeLength);
+
 }  // namespace plush

@@ -11,6 +11,7 @@
 #include "PlushPipeline.h"
 #include "Report.h"
 #include "StagingDirectory.h"
+#include "vtkPlushPrepare.h"
 #include "mesh/MeshWriter.h"
 #include "parts/MakeToy.h"
 #include "mesh/Errors.h"
@@ -209,6 +210,9 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
     std::cerr << "  pieces " << p.pieces.size() << ", seams " << p.seams.size() << ", seam length "
               << std::fixed << std::setprecision(0) << p.seamLengthMm << " mm, largest area change "
               << std::setprecision(3) << p.maxAreaChange << ", largest seam mismatch " << p.maxSeamMismatch << "\n";
+    if (const int united = pipeline.prepareFilter()->GetUnitedComponents())
+      std::cerr << "  the input's " << united << " closed components were unioned into one surface: the pattern's faces "
+                   "are those of union.obj (a group per component), and every intersection curve is a seam\n";
     std::cerr << "  zig-zag (length / pulled taut): candidates on the mesh edges " << p.candidateZigZagRatio
               << ", seams shipped " << p.zigZagRatio << "\n";
     int pairs = 0;
@@ -355,6 +359,16 @@ int runMakeToy(unsigned seed, double edgeLength, const std::string& outDir, bool
                      {"area", area[k]}});
   }
   write("toy.off", plush::offText(toy.united));
+  {
+    // The parts as one file of intersecting closed components, as a designer's model is.
+    plush::TriMesh all;
+    for (const plush::TriMesh& c : toy.components) {
+      const int offset = all.numVertices();
+      all.positions.insert(all.positions.end(), c.positions.begin(), c.positions.end());
+      for (auto t : c.triangles) all.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+    }
+    write("components.off", plush::offText(all));
+  }
   write("toy.obj", plush::objText(toy.united, toy.facePart, groups, materials));
   const nlohmann::json manifest = {{"format", "plushlab-toy"}, {"version", 1},       {"seed", seed},
                                    {"edge_length", edgeLength}, {"parts", parts}, {"face_part", toy.facePart}};
@@ -364,7 +378,7 @@ int runMakeToy(unsigned seed, double edgeLength, const std::string& outDir, bool
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "plushlab: toy " << seed << ": " << toy.model.parts.size() << " parts, union of "
               << toy.united.numVertices() << " vertices and " << toy.united.numTriangles() << " faces in "
-              << std::fixed << std::setprecision(2) << seconds << " s; wrote toy.off, toy.obj, toy.json and "
+              << std::fixed << std::setprecision(2) << seconds << " s; wrote toy.off, toy.obj, toy.json, components.off and "
               << toy.components.size() << " components to " << outDir << "\n";
   }
   return kDone;
