@@ -51,12 +51,13 @@ std::vector<TriMesh> splitComponents(const TriMesh& mesh, const std::string& sou
   std::vector<int> component;
   const int count = faceComponents(topo, mesh.numTriangles(), component);
   std::vector<TriMesh> parts(count);
-  std::vector<std::vector<int>> index(count, std::vector<int>(mesh.numVertices(), -1));
+  // A vertex is in one component only (the check refused shared vertices).
+  std::vector<int> index(mesh.numVertices(), -1);
   for (int f = 0; f < mesh.numTriangles(); ++f) {
     TriMesh& part = parts[component[f]];
     std::array<int, 3> t{};
     for (int k = 0; k < 3; ++k) {
-      int& v = index[component[f]][mesh.triangles[f][k]];
+      int& v = index[mesh.triangles[f][k]];
       if (v < 0) v = part.numVertices(), part.positions.push_back(mesh.positions[mesh.triangles[f][k]]);
       t[k] = v;
     }
