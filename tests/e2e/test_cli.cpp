@@ -222,29 +222,33 @@ TEST(Cli, MakeToyWritesTheToyItsPartsAndLabelsAndItPatterns) {
 // closed components): unioned, every intersection curve a seam, the pattern
 // passes the check against union.obj, and no piece spans two components.
 TEST(Cli, ComponentBasedModelIsUnionedWithASeamAtEveryIntersection) {
-  const fs::path toy = freshDir("toy-components");
-  ASSERT_EQ(run("make-toy --seed 3 -q -o " + toy.string()).exitCode, 0);
-  const fs::path out = freshDir("toy-components-pattern");
-  const CliRun r = run("pattern " + (toy / "components.off").string() + " -o " + out.string());
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_NE(r.output.find("closed components were unioned"), std::string::npos) << r.output;
-  ASSERT_TRUE(fs::exists(out / "union.obj"));
-  const auto pattern = nlohmann::json::parse(readFile(out / "pattern.json"));
-  const auto report = plush::check::checkPattern(pattern, (out / "union.obj").string());
-  for (std::size_t i = 0; i < report.violations.size() && i < 10; ++i) ADD_FAILURE() << report.violations[i];
-  const plush::TriMesh united = plush::readMesh((out / "union.obj").string());
-  const auto manifest = nlohmann::json::parse(readFile(toy / "toy.json"));
-  std::set<int> components(united.faceLabel.begin(), united.faceLabel.end());
-  EXPECT_EQ(components.size(), manifest["parts"].size());  // every part is on the surface
-  for (const auto& piece : pattern["pieces"]) {
-    std::set<int> of;
-    for (int f : piece["triangle_faces"]) of.insert(united.faceLabel[f]);
-    EXPECT_EQ(of.size(), 1u) << piece["id"] << " spans " << of.size() << " components";
+  for (const char* seed : {"3", "8", "13"}) {
+    SCOPED_TRACE(std::string("toy ") + seed);
+    const fs::path toy = freshDir(std::string("toy-components-") + seed);
+    ASSERT_EQ(run(std::string("make-toy --seed ") + seed + " -q -o " + toy.string()).exitCode, 0);
+    const fs::path out = freshDir(std::string("toy-components-pattern-") + seed);
+    const CliRun r = run("pattern " + (toy / "components.off").string() + " -o " + out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("closed components were unioned"), std::string::npos) << r.output;
+    ASSERT_TRUE(fs::exists(out / "union.obj"));
+    const auto pattern = nlohmann::json::parse(readFile(out / "pattern.json"));
+    const auto report = plush::check::checkPattern(pattern, (out / "union.obj").string());
+    for (std::size_t i = 0; i < report.violations.size() && i < 10; ++i) ADD_FAILURE() << report.violations[i];
+    const plush::TriMesh united = plush::readMesh((out / "union.obj").string());
+    const auto manifest = nlohmann::json::parse(readFile(toy / "toy.json"));
+    std::set<int> components(united.faceLabel.begin(), united.faceLabel.end());
+    EXPECT_EQ(components.size(), manifest["parts"].size());  // every part is on the surface
+    for (const auto& piece : pattern["pieces"]) {
+      std::set<int> of;
+      for (int f : piece["triangle_faces"]) of.insert(united.faceLabel[f]);
+      EXPECT_EQ(of.size(), 1u) << piece["id"] << " spans " << of.size() << " components";
+    }
+    if (std::string(seed) != "3") continue;
+    // With the union off, the same file is refused for its components, exit 1.
+    std::ofstream(out.string() + ".params.json") << R"({"union_components": false})";
+    const CliRun refused = run("pattern " + (toy / "components.off").string() + " -q --params " + out.string() +
+                               ".params.json -o " + freshDir("toy-components-refused").string());
+    EXPECT_EQ(refused.exitCode, 1) << refused.output;
+    EXPECT_NE(refused.output.find("connected components"), std::string::npos) << refused.output;
   }
-  // With the union off, the same file is refused for its components, exit 1.
-  std::ofstream(out.string() + ".params.json") << R"({"union_components": false})";
-  const CliRun refused = run("pattern " + (toy / "components.off").string() + " -q --params " + out.string() +
-                             ".params.json -o " + freshDir("toy-components-refused").string());
-  EXPECT_EQ(refused.exitCode, 1) << refused.output;
-  EXPECT_NE(refused.output.find("connected components"), std::string::npos) << refused.output;
 }
