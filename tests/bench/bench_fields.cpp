@@ -12,6 +12,9 @@
 #include "mesh/MeshRepair.h"
 #include "mesh/Prepare.h"
 #include "PolyDataConversion.h"
+#include "parts/MakeToy.h"
+#include "parts/RefineSegmentation.h"
+#include "seams/SegmentationParts.h"
 #include "SeamLines.h"
 #include "vtkPlushFlatten.h"
 #include "vtkPlushSeamCandidates.h"
@@ -173,6 +176,26 @@ void BM_PatternAfterSeamEdit(benchmark::State& state, const std::string& name) {
   }
 }
 
+// A generated toy: parts meshed, their union (CGAL corefinement), remeshed, labelled.
+void BM_MakeToy(benchmark::State& state) {
+  for (auto _ : state) {
+    const Toy toy = makeToy(static_cast<unsigned>(state.range(0)));
+    state.counters["vertices"] = toy.united.numVertices();
+    state.counters["parts"] = static_cast<double>(toy.model.parts.size());
+  }
+}
+
+// The graph cut on a toy's SDF parts (the SDF itself not timed).
+void BM_RefinePartBoundaries(benchmark::State& state) {
+  const Toy toy = makeToy(static_cast<unsigned>(state.range(0)));
+  const MeshTopology topo = buildTopology(toy.united);
+  const SegmentationParts rough = segmentParts(toy.united);
+  for (auto _ : state) {
+    const std::vector<int> refined = refinePartBoundaries(toy.united, topo, rough.facePart);
+    state.counters["agreement"] = labelAgreement(toy.united, refined, toy.facePart);
+  }
+}
+
 // A new size (or allowance, notch spacing, fabric): only the layout re-runs
 // (scale, allowance, notches, grain, mirror pairs, sewing order, two nestings).
 void BM_LayoutAfterSizeChange(benchmark::State& state, const std::string& name) {
@@ -250,6 +273,8 @@ BENCHMARK_CAPTURE(BM_PatternAfterAlphaChange, bear, std::string("bear.off"))->Un
 
 BENCHMARK_CAPTURE(BM_PatternAfterSeamEdit, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_PatternAfterSeamEdit, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_MakeToy)->Arg(1)->Arg(7)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_RefinePartBoundaries)->Arg(1)->Arg(7)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_LayoutAfterSizeChange, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(4);
 BENCHMARK_CAPTURE(BM_LayoutAfterSizeChange, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(4);
 BENCHMARK_CAPTURE(BM_WritePattern, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(4);
