@@ -70,13 +70,6 @@ std::vector<TriMesh> splitComponents(const TriMesh& mesh, const std::string& sou
   return parts;
 }
 
-double meanEdgeLength(const TriMesh& mesh) {
-  double sum = 0;
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) sum += (mesh.positions[t[k]] - mesh.positions[t[(k + 1) % 3]]).norm();
-  return mesh.numTriangles() > 0 ? sum / (3.0 * mesh.numTriangles()) : 0.0;
-}
-
 }  // namespace
 
 PreparedMesh prepareMesh(const TriMesh& input, const std::string& sourceName,

@@ -33,4 +33,10 @@ void ensureFaceArrays(TriMesh& mesh);
 /// Area of triangle f.
 double triangleArea(const TriMesh& mesh, int f);
 
+/// Centroid of triangle f.
+Eigen::Vector3d triangleCentroid(const TriMesh& mesh, int f);
+
+/// Mean length of the triangles' edges (each shared edge counted from both sides); 0 without triangles.
+double meanEdgeLength(const TriMesh& mesh);
+
 }  // namespace plush

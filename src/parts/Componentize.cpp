@@ -2,6 +2,9 @@
 
 #include "mesh/MeshRepair.h"
 #include "mesh/MeshTopology.h"
+#include "seams/Pieces.h"
+
+#include <cstdint>
 
 #include <algorithm>
 #include <map>
@@ -61,24 +64,14 @@ TriMesh extract(const TriMesh& mesh, const MeshTopology& topo, const std::vector
 
 std::vector<PartComponent> componentize(const TriMesh& mesh, const std::vector<int>& facePart) {
   const MeshTopology topo = buildTopology(mesh);
-  // Connected pieces of each label.
-  std::vector<int> piece(mesh.numTriangles(), -1);
-  std::vector<std::vector<int>> pieces;
-  for (int f = 0; f < mesh.numTriangles(); ++f) {
-    if (piece[f] >= 0) continue;
-    std::vector<int> stack{f}, faces;
-    piece[f] = static_cast<int>(pieces.size());
-    while (!stack.empty()) {
-      const int g = stack.back();
-      stack.pop_back();
-      faces.push_back(g);
-      for (int e : topo.faceEdges[g])
-        for (int h : topo.edgeFaces[e])
-          if (piece[h] < 0 && facePart[h] == facePart[f]) piece[h] = piece[f], stack.push_back(h);
-    }
-    std::sort(faces.begin(), faces.end());
-    pieces.push_back(std::move(faces));
+  // Connected pieces of each label: the face components across edges whose
+  // two faces have the same label.
+  std::vector<std::uint8_t> between(topo.numEdges(), 0);
+  for (int e = 0; e < topo.numEdges(); ++e) {
+    const auto& faces = topo.edgeFaces[e];
+    between[e] = faces.size() == 2 && facePart[faces[0]] != facePart[faces[1]];
   }
+  std::vector<std::vector<int>> pieces = findPieces(topo, mesh.numTriangles(), between).faces;
   std::stable_sort(pieces.begin(), pieces.end(),
                    [&](const auto& a, const auto& b) { return facePart[a.front()] < facePart[b.front()]; });
   std::vector<PartComponent> out;

@@ -14,11 +14,6 @@
 namespace plush {
 namespace {
 
-Eigen::Vector3d centroid(const TriMesh& mesh, int f) {
-  const auto& t = mesh.triangles[f];
-  return (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
-}
-
 Eigen::Vector3d normal(const TriMesh& mesh, int f) {
   const auto& t = mesh.triangles[f];
   return (mesh.positions[t[1]] - mesh.positions[t[0]]).cross(mesh.positions[t[2]] - mesh.positions[t[0]]).normalized();
@@ -79,7 +74,7 @@ void refinePair(const TriMesh& mesh, const MeshTopology& topo, int a, int b, con
     for (int e : topo.faceEdges[f]) {
       const int g = across(topo, e, f);
       if (g < 0 || (labels[g] != a && labels[g] != b)) continue;
-      const double next = d + (centroid(mesh, g) - centroid(mesh, f)).norm();
+      const double next = d + (triangleCentroid(mesh, g) - triangleCentroid(mesh, f)).norm();
       if (next < distance[g] && next <= reach) distance[g] = next, queue.push({next, g});
     }
   }
@@ -99,7 +94,7 @@ void refinePair(const TriMesh& mesh, const MeshTopology& topo, int a, int b, con
       const int g = across(topo, e, f);
       if (g < f || g < 0 || node[g] < 0) continue;  // each pair once
       const Eigen::Vector3d nf = normal(mesh, f), ng = normal(mesh, g);
-      const bool concave = (centroid(mesh, g) - centroid(mesh, f)).dot(nf) > 0;
+      const bool concave = (triangleCentroid(mesh, g) - triangleCentroid(mesh, f)).dot(nf) > 0;
       const double angDist = (concave ? options.concaveMu : options.convexMu) * (1.0 - std::clamp(nf.dot(ng), -1.0, 1.0));
       arcs.push_back({node[f], node[g], angDist});
       sum += angDist;

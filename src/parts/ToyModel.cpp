@@ -33,26 +33,12 @@ constexpr double kDegree = M_PI / 180.0;
 
 ToyPart ellipsoid(std::string name, PartCategory category, const Eigen::Vector3d& center, const Eigen::Vector3d& radii,
                   const Eigen::Matrix3d& frame = Eigen::Matrix3d::Identity()) {
-  ToyPart part;
-  part.name = std::move(name);
-  part.category = category;
-  part.shape = ToyPart::Shape::Ellipsoid;
-  part.center = center;
-  part.radii = radii;
-  part.frame = frame;
-  return part;
+  return {std::move(name), category, ToyPart::Shape::Ellipsoid, center, Eigen::Vector3d::Zero(), radii, frame};
 }
 
 ToyPart capsule(std::string name, PartCategory category, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                 double radius) {
-  ToyPart part;
-  part.name = std::move(name);
-  part.category = category;
-  part.shape = ToyPart::Shape::Capsule;
-  part.center = from;
-  part.end = to;
-  part.radii = Eigen::Vector3d::Constant(radius);
-  return part;
+  return {std::move(name), category, ToyPart::Shape::Capsule, from, to, Eigen::Vector3d::Constant(radius)};
 }
 
 }  // namespace
@@ -139,8 +125,7 @@ TriMesh partSurface(const ToyPart& part, double edgeLength) {
 std::vector<int> labelFacesByPart(const TriMesh& mesh, const ToyModel& toy) {
   std::vector<int> labels(mesh.numTriangles(), 0);
   for (int f = 0; f < mesh.numTriangles(); ++f) {
-    const auto& t = mesh.triangles[f];
-    const Eigen::Vector3d c = (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
+    const Eigen::Vector3d c = triangleCentroid(mesh, f);
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < toy.parts.size(); ++k) {
       const double d = std::abs(partSignedDistance(toy.parts[k], c));

@@ -4,9 +4,7 @@
 #include "seams/ShortestPaths.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <limits>
 #include <set>
 
 namespace plush {

@@ -1,5 +1,6 @@
 #include "ViewImage.h"
 
+#include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
@@ -10,30 +11,46 @@
 #include <stdexcept>
 
 namespace plush {
+namespace {
 
-void writeViewPng(vtkRenderer* renderer, const std::string& path, int width, int height) {
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(width, height);
-  window->AddRenderer(renderer);
-  writeWindowPng(window, path);
-  window->RemoveRenderer(renderer);  // the renderer may be drawn again elsewhere
-}
-
-void writeWindowPng(vtkRenderWindow* window, const std::string& path) {
+vtkSmartPointer<vtkImageData> windowImage(vtkRenderWindow* window) {
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
   grab->Update();
+  auto pixels = vtkSmartPointer<vtkImageData>::New();
+  pixels->DeepCopy(grab->GetOutput());
+  return pixels;
+}
+
+void writePng(vtkImageData* pixels, const std::string& path) {
   const std::string partial = path + ".partial";
   vtkNew<vtkPNGWriter> writer;
   writer->SetFileName(partial.c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
+  writer->SetInputData(pixels);
   writer->Write();
   std::error_code error;
   std::filesystem::rename(partial, path, error);
   if (error || writer->GetErrorCode() != 0) throw std::runtime_error(path + ": cannot write the image");
 }
+
+}  // namespace
+
+vtkSmartPointer<vtkImageData> renderViewImage(vtkRenderer* renderer, int width, int height) {
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(width, height);
+  window->AddRenderer(renderer);
+  vtkSmartPointer<vtkImageData> pixels = windowImage(window);
+  window->RemoveRenderer(renderer);  // the renderer may be drawn again elsewhere
+  return pixels;
+}
+
+void writeViewPng(vtkRenderer* renderer, const std::string& path, int width, int height) {
+  writePng(renderViewImage(renderer, width, height), path);
+}
+
+void writeWindowPng(vtkRenderWindow* window, const std::string& path) { writePng(windowImage(window), path); }
 
 }  // namespace plush

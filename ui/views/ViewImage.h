@@ -1,13 +1,21 @@
-// ViewImage: a renderer drawn off screen to a PNG file (needs a display:
-// run under xvfb-run when there is none). Written whole or not at all.
+// ViewImage: a renderer drawn off screen to pixels or a PNG file (needs a
+// display: run under xvfb-run when there is none). Files are written whole
+// or not at all.
 #pragma once
+
+#include <vtkSmartPointer.h>
 
 #include <string>
 
+class vtkImageData;
 class vtkRenderWindow;
 class vtkRenderer;
 
 namespace plush {
+
+/// `renderer` drawn at width x height pixels in an off-screen window of its
+/// own (rows from the bottom, RGB); the renderer is free again afterwards.
+vtkSmartPointer<vtkImageData> renderViewImage(vtkRenderer* renderer, int width, int height);
 
 /// Renders `renderer` at width x height pixels into `path` (via a temporary
 /// name). Throws std::runtime_error when the file cannot be written.

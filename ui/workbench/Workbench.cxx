@@ -6,6 +6,7 @@
 #include "Report.h"
 #include "SeamEditCommand.h"
 #include "SeamsView.h"
+#include "ViewImage.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCallbackCommand.h>
@@ -17,9 +18,6 @@
 #include <vtkDataSet.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
-#include <vtkNew.h>
-#include <vtkRenderWindow.h>
-#include <vtkWindowToImageFilter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkRenderWindowInteractor.h>
@@ -517,30 +515,17 @@ QImage Workbench::viewImage(View view, int scale) {
   const QSize size = views_[view].widget->size() * views_[view].widget->devicePixelRatioF();
   vtkRenderer* renderer = views_[view].renderer;
   views_[view].window->RemoveRenderer(renderer);
-  QImage image;
-  {
-    vtkNew<vtkRenderWindow> window;
-    window->SetOffScreenRendering(1);
-    window->SetSize(size.width() * scale, size.height() * scale);
-    window->AddRenderer(renderer);
-    window->Render();
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    vtkImageData* pixels = grab->GetOutput();
-    int dims[3];
-    pixels->GetDimensions(dims);
-    const int components = pixels->GetNumberOfScalarComponents();
-    image = QImage(dims[0], dims[1], QImage::Format_RGB32);
-    const auto* data = static_cast<const unsigned char*>(pixels->GetScalarPointer());
-    for (int y = 0; y < dims[1]; ++y)  // VTK's rows run from the bottom
-      for (int x = 0; x < dims[0]; ++x) {
-        const unsigned char* p = data + components * (static_cast<std::size_t>(y) * dims[0] + x);
-        image.setPixel(x, dims[1] - 1 - y, qRgb(p[0], p[1], p[2]));
-      }
-    window->RemoveRenderer(renderer);
-  }
+  vtkSmartPointer<vtkImageData> pixels = renderViewImage(renderer, size.width() * scale, size.height() * scale);
+  int dims[3];
+  pixels->GetDimensions(dims);
+  const int components = pixels->GetNumberOfScalarComponents();
+  QImage image(dims[0], dims[1], QImage::Format_RGB32);
+  const auto* data = static_cast<const unsigned char*>(pixels->GetScalarPointer());
+  for (int y = 0; y < dims[1]; ++y)  // VTK's rows run from the bottom
+    for (int x = 0; x < dims[0]; ++x) {
+      const unsigned char* p = data + components * (static_cast<std::size_t>(y) * dims[0] + x);
+      image.setPixel(x, dims[1] - 1 - y, qRgb(p[0], p[1], p[2]));
+    }
   views_[view].window->AddRenderer(renderer);
   views_[view].window->Render();
   return image;
