@@ -55,6 +55,17 @@ bool available(benchmark::State& state, const std::string& name) {
   return false;
 }
 
+// The sample's fields, and its pattern, in `pipeline`.
+void loadSample(PlushPipeline& pipeline, const std::string& name) {
+  pipeline.setInputFile(std::string(PLUSH_SAMPLES_DIR) + "/" + name);
+  pipeline.update();
+}
+
+PatternResult patternSample(PlushPipeline& pipeline, const std::string& name) {
+  loadSample(pipeline, name);
+  return pipeline.makePattern();
+}
+
 void BM_Read(benchmark::State& state, const std::string& name) {
   if (!available(state, name)) return;
   for (auto _ : state) benchmark::DoNotOptimize(readMesh(std::string(PLUSH_SAMPLES_DIR) + "/" + name));
@@ -103,8 +114,7 @@ void BM_PipelineAllFields(benchmark::State& state, const std::string& name) {
   if (!available(state, name)) return;
   for (auto _ : state) {
     PlushPipeline pipeline;
-    pipeline.setInputFile(std::string(PLUSH_SAMPLES_DIR) + "/" + name);
-    pipeline.update();
+    loadSample(pipeline, name);
     benchmark::DoNotOptimize(pipeline.fields());
   }
 }
@@ -113,8 +123,7 @@ void BM_PipelineAllFields(benchmark::State& state, const std::string& name) {
 void BM_PipelineAlphaChange(benchmark::State& state, const std::string& name) {
   if (!available(state, name)) return;
   PlushPipeline pipeline;
-  pipeline.setInputFile(std::string(PLUSH_SAMPLES_DIR) + "/" + name);
-  pipeline.update();
+  loadSample(pipeline, name);
   double alpha = 0.3;
   for (auto _ : state) {
     alpha = alpha == 0.3 ? 0.4 : 0.3;
@@ -128,9 +137,7 @@ void BM_PipelinePattern(benchmark::State& state, const std::string& name) {
   if (!available(state, name)) return;
   for (auto _ : state) {
     PlushPipeline pipeline;
-    pipeline.setInputFile(std::string(PLUSH_SAMPLES_DIR) + "/" + name);
-    pipeline.update();
-    const PatternResult result = pipeline.makePattern();
+    const PatternResult result = patternSample(pipeline, name);
     state.counters["pieces"] = static_cast<double>(result.pattern.pieces.size());
     state.counters["removal_s"] = result.pattern.seconds.at("seam_removal");
   }
@@ -141,9 +148,7 @@ void BM_PipelinePattern(benchmark::State& state, const std::string& name) {
 void BM_PatternAfterAlphaChange(benchmark::State& state, const std::string& name) {
   if (!available(state, name)) return;
   PlushPipeline pipeline;
-  pipeline.setInputFile(std::string(PLUSH_SAMPLES_DIR) + "/" + name);
-  pipeline.update();
-  pipeline.makePattern();
+  patternSample(pipeline, name);
   double alpha = 0.3;
   for (auto _ : state) {
     alpha = alpha == 0.3 ? 0.4 : 0.3;
@@ -160,9 +165,7 @@ void BM_PatternAfterAlphaChange(benchmark::State& state, const std::string& name
 void BM_PatternAfterSeamEdit(benchmark::State& state, const std::string& name) {
   if (!available(state, name)) return;
   PlushPipeline pipeline;
-  pipeline.setInputFile(std::string(PLUSH_SAMPLES_DIR) + "/" + name);
-  pipeline.update();
-  pipeline.makePattern();
+  patternSample(pipeline, name);
   Parameters plain = pipeline.parameters(), edited = plain;
   edited.seamEdits = {{SeamEdit::Action::Restore,
                        plush::testing::removedCandidatePoint(pipeline.seamCandidatesFilter()->GetOutput(2),
@@ -201,9 +204,7 @@ void BM_RefinePartBoundaries(benchmark::State& state) {
 void BM_LayoutAfterSizeChange(benchmark::State& state, const std::string& name) {
   if (!available(state, name)) return;
   PlushPipeline pipeline;
-  pipeline.setInputFile(std::string(PLUSH_SAMPLES_DIR) + "/" + name);
-  pipeline.update();
-  pipeline.makePattern();
+  patternSample(pipeline, name);
   Parameters p = pipeline.parameters();
   for (auto _ : state) {
     p.sizeMm = p.sizeMm == 300 ? 310 : 300;
@@ -217,9 +218,7 @@ void BM_LayoutAfterSizeChange(benchmark::State& state, const std::string& name) 
 void BM_WritePattern(benchmark::State& state, const std::string& name) {
   if (!available(state, name)) return;
   PlushPipeline pipeline;
-  pipeline.setInputFile(std::string(PLUSH_SAMPLES_DIR) + "/" + name);
-  pipeline.update();
-  const PatternResult result = pipeline.makePattern();
+  const PatternResult result = patternSample(pipeline, name);
   const std::string dir = (std::filesystem::temp_directory_path() / ("plush-bench-" + std::to_string(getpid()))).string();
   for (auto _ : state) pipeline.writePattern(dir, result, false);
   state.counters["pdf_pages"] = pipeline.pdfLayout().pages;

@@ -85,11 +85,6 @@ TriMesh uvSphere(int rings, int sectors) {
   return m;
 }
 
-double meanEdgeLength(const TriMesh& mesh) {
-  double sum = 0;
-  for (const auto& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k) sum += (mesh.positions[t[k]] - mesh.positions[t[(k + 1) % 3]]).norm();
-  return sum / (3.0 * mesh.numTriangles());
-}
+double meanEdgeLength(const TriMesh& mesh) { return plush::meanEdgeLength(mesh); }
 
 }  // namespace plush::shapes

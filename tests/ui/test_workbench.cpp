@@ -60,15 +60,19 @@ class WorkbenchTest : public QObject {
     w.openMesh(path);
     QVERIFY2(done.wait(120000), qPrintable(w.statusText()));
   }
+  // The window at its usual size, on screen, with the sample run.
+  void showAndOpenSample(Workbench& w) {
+    w.resize(1500, 700);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    openAndWait(w, kSample);
+  }
 
  private slots:
   void opensRunsAndEveryViewShowsTheMesh() {
     if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
     Workbench w;
-    w.resize(1500, 700);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    openAndWait(w, kSample);
+    showAndOpenSample(w);
     QTest::qWait(200);
     for (auto view : {Workbench::FieldsView, Workbench::SeamsView, Workbench::PatternView}) {
       QString why;
@@ -177,10 +181,7 @@ class WorkbenchTest : public QObject {
   void clickSelectsAPieceInBothViewsAndHoverReadsEdgeWeights() {
     if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
     Workbench w;
-    w.resize(1500, 700);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    openAndWait(w, kSample);
+    showAndOpenSample(w);
     QTest::qWait(200);
     const QImage before = w.viewImage(Workbench::PatternView);
     auto* seams = w.viewWidget(Workbench::SeamsView);
@@ -228,10 +229,7 @@ class WorkbenchTest : public QObject {
   void seamEditsRunAndUndoGivesBackTheSamePattern() {
     if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
     Workbench w;
-    w.resize(1500, 700);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    openAndWait(w, kSample);
+    showAndOpenSample(w);
     auto patternText = [&] {
       plush::Pattern p = w.shown().pattern;
       p.seconds.clear();

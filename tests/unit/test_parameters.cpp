@@ -5,6 +5,18 @@
 
 using namespace plush;
 
+namespace {
+// The message parametersFromJson refuses `text` with, or "" when it takes it.
+std::string refusal(const std::string& text) {
+  try {
+    parametersFromJson(text, "p.json");
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
 TEST(Parameters, DefaultsAreTheSeeds) {
   const Parameters p;
   EXPECT_DOUBLE_EQ(p.alpha, 0.3);
@@ -31,18 +43,23 @@ TEST(Parameters, PartialFileKeepsOtherDefaults) {
 }
 
 TEST(Parameters, BadFilesAreRefusedWithTheKey) {
-  auto message = [](const std::string& text) {
-    try {
-      parametersFromJson(text, "p.json");
-    } catch (const InvalidInput& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  EXPECT_NE(message(R"({"alpah": 1})").find("alpah"), std::string::npos);
-  EXPECT_NE(message(R"({"alpha": "x"})").find("alpha"), std::string::npos);
-  EXPECT_NE(message(R"({"gamma": -1})").find("gamma"), std::string::npos);
-  EXPECT_NE(message("not json").find("p.json"), std::string::npos);
+  EXPECT_NE(refusal(R"({"alpah": 1})").find("alpah"), std::string::npos);
+  EXPECT_NE(refusal(R"({"alpha": "x"})").find("alpha"), std::string::npos);
+  EXPECT_NE(refusal(R"({"gamma": -1})").find("gamma"), std::string::npos);
+  EXPECT_NE(refusal("not json").find("p.json"), std::string::npos);
+}
+
+TEST(Parameters, SeamEditsRoundTripAndBadOnesAreRefused) {
+  Parameters p;
+  p.seamEdits = {{SeamEdit::Action::Restore, {0.1, -0.2, 0.3}}, {SeamEdit::Action::Lock, {0.0, 0.5, 0.0}}};
+  const Parameters q = parametersFromJson(parametersToJson(p), "project.json");
+  EXPECT_EQ(q.seamEdits, p.seamEdits);
+  EXPECT_EQ(parametersToJson(Parameters{}).find("seam_edits"), std::string::npos);
+  EXPECT_NE(refusal(R"({"seam_edits": [{"action": "cut", "point": [0, 0, 0]}]})").find("seam_edits[0]"), std::string::npos);
+  EXPECT_NE(refusal(R"({"seam_edits": [{"action": "lock", "point": [0, 0]}]})").find("point"), std::string::npos);
+  EXPECT_NE(refusal(R"({"seam_edits": {"action": "lock"}})").find("array"), std::string::npos);
+  EXPECT_NE(refusal(R"({"seam_edits": [{"action": "lock", "point": [0, 0, 0], "pont": 1}]})").find("pont"),
+            std::string::npos);
 }
 
 TEST(Parameters, SheetSettingsRoundTripAndAreChecked) {
@@ -61,12 +78,7 @@ TEST(Parameters, SheetSettingsRoundTripAndAreChecked) {
   EXPECT_EQ(axisDirection("-y", "up"), (std::array<double, 3>{0, -1, 0}));
   EXPECT_EQ(axisDirection("z", "up"), (std::array<double, 3>{0, 0, 1}));
   auto refused = [](const std::string& text, const std::string& words) {
-    try {
-      parametersFromJson(text, "p.json");
-    } catch (const InvalidInput& e) {
-      return std::string(e.what()).find(words) != std::string::npos;
-    }
-    return false;
+    return refusal(text).find(words) != std::string::npos;
   };
   EXPECT_TRUE(refused(R"({"paper": "A3"})", "paper must be"));
   EXPECT_TRUE(refused(R"({"up_axis": "up"})", "up_axis must be one of +x"));

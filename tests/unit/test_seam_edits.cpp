@@ -3,13 +3,11 @@
 // edit on a seam wins, edits far from any seam do nothing, and the pieces
 // are developable whatever the edits.
 #include "Shapes.h"
-#include "Parameters.h"
 #include "fields/ConformalFactor.h"
 #include "fields/Curvature.h"
 #include "fields/EdgeWeights.h"
 #include "fields/ExtremePoints.h"
 #include "fields/Skeleton.h"
-#include "mesh/Errors.h"
 #include "mesh/Prepare.h"
 #include "pattern/MakePattern.h"
 #include "seams/ApplySeamEdits.h"
@@ -172,25 +170,4 @@ TEST(SeamEdits, ARestoredSeamReachesThePatternWithItsOutcome) {
   EXPECT_GT(after.pattern.seamLengthMm, before.pattern.seamLengthMm + 0.5 * removed.length * after.pattern.mmPerUnit);
   EXPECT_LE(after.pattern.maxAreaChange, 0.05);
   EXPECT_LT(after.pattern.maxSeamMismatch, 0.005);
-}
-
-TEST(SeamEdits, ParametersCarryTheEditsAndRefuseBadOnes) {
-  Parameters p;
-  p.seamEdits = {{SeamEdit::Action::Restore, {0.1, -0.2, 0.3}}, {SeamEdit::Action::Lock, {0.0, 0.5, 0.0}}};
-  const Parameters q = parametersFromJson(parametersToJson(p), "project.json");
-  EXPECT_EQ(q.seamEdits, p.seamEdits);
-  EXPECT_EQ(parametersToJson(Parameters{}).find("seam_edits"), std::string::npos);
-  auto message = [](const std::string& text) {
-    try {
-      parametersFromJson(text, "p.json");
-    } catch (const InvalidInput& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  EXPECT_NE(message(R"({"seam_edits": [{"action": "cut", "point": [0, 0, 0]}]})").find("seam_edits[0]"), std::string::npos);
-  EXPECT_NE(message(R"({"seam_edits": [{"action": "lock", "point": [0, 0]}]})").find("point"), std::string::npos);
-  EXPECT_NE(message(R"({"seam_edits": {"action": "lock"}})").find("array"), std::string::npos);
-  EXPECT_NE(message(R"({"seam_edits": [{"action": "lock", "point": [0, 0, 0], "pont": 1}]})").find("pont"),
-            std::string::npos);
 }
