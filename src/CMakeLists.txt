@@ -30,6 +30,7 @@ add_library(plushcore STATIC
   parts/MakeToy.cpp
   parts/RefineSegmentation.cpp
   parts/Componentize.cpp
+  parts/StructureLine.cpp
   mesh/MeshWriter.cpp
   fields/Laplacian.cpp
   fields/Curvature.cpp

@@ -1,5 +1,7 @@
 #include "seams/SeamStraightening.h"
 
+#include "parts/StructureLine.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -374,7 +376,9 @@ StraightenedSeams straightenSeams(const TriMesh& mesh, const MeshTopology& topo,
   const int ns = static_cast<int>(segments.size());
   StraightenedSeams result;
   result.straightened.assign(ns, false);
+  result.structureLine.assign(ns, false);
   result.curves.resize(ns);
+  std::vector<SurfaceCurve> fallback(ns);  // per structure line: the taut string, or empty
   result.segmentLengthBefore.assign(ns, 0.0);
   result.segmentLengthAfter.assign(ns, 0.0);
 
@@ -393,16 +397,27 @@ StraightenedSeams straightenSeams(const TriMesh& mesh, const MeshTopology& topo,
     if (path.size() < 3 || ((segments[s].kinds & kTexture) && options.keepTexture)) continue;
     if (s < static_cast<int>(options.keepOnEdges.size()) && options.keepOnEdges[s]) continue;
     const SegmentContext context{nullptr, &owner, s, path.front(), path.back(), options.snap};
-    SurfaceCurve curve = straightenSegment(mesh, topo, path, context, options.flipAtBends);
-    if (curve.points.empty()) continue;
-    const double length = surfaceCurveLength(mesh, topo, curve);
-    if (!(length < result.segmentLengthBefore[s] * (1.0 - 1e-12))) continue;  // nothing to gain
-    result.curves[s] = std::move(curve);
-    result.segmentLengthAfter[s] = length;
+    SurfaceCurve taut = straightenSegment(mesh, topo, path, context, options.flipAtBends);
+    if (!taut.points.empty() && !(surfaceCurveLength(mesh, topo, taut) < result.segmentLengthBefore[s] * (1.0 - 1e-12)))
+      taut = {};  // nothing to gain
+    if ((segments[s].kinds & options.structureLineKinds) && !(segments[s].kinds & kTexture)) {
+      StructureLineOptions lineOptions;
+      lineOptions.snap = options.snap;
+      SurfaceCurve line = structureLine(mesh, topo, path, [&](int v) { return !context.forbidden(v); }, lineOptions);
+      if (!line.points.empty() && findCurveConflicts(mesh, topo, {line}).empty()) {
+        fallback[s] = std::move(taut);
+        taut = std::move(line);
+        result.structureLine[s] = true;
+      }
+    }
+    if (taut.points.empty()) continue;
+    result.segmentLengthAfter[s] = surfaceCurveLength(mesh, topo, taut);
+    result.curves[s] = std::move(taut);
     result.straightened[s] = true;
   }
 
-  // Conflicts: keep the segment that gains less on its edges, until none is left.
+  // Conflicts: keep the segment that gains less on its edges, until none is
+  // left; a structure line falls back to its taut string first.
   while (true) {
     std::vector<std::pair<int, int>> conflicts;
     for (const auto& c : findCurveConflicts(mesh, topo, result.curves))
@@ -421,6 +436,13 @@ StraightenedSeams straightenSeams(const TriMesh& mesh, const MeshTopology& topo,
         }
       }
       reverted[loser] = 1;
+      result.structureLine[loser] = false;
+      if (!fallback[loser].points.empty()) {
+        result.curves[loser] = std::move(fallback[loser]);
+        fallback[loser] = {};
+        result.segmentLengthAfter[loser] = surfaceCurveLength(mesh, topo, result.curves[loser]);
+        continue;
+      }
       result.straightened[loser] = false;
       result.curves[loser] = original[loser];
       result.segmentLengthAfter[loser] = result.segmentLengthBefore[loser];

@@ -15,6 +15,7 @@
 #include "seams/SeamGraph.h"
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace plush {
@@ -30,6 +31,11 @@ struct StraightenOptions {
   // the path and keep it when the string gets shorter (bear: zig-zag 1.09 ->
   // 1.11, about 3x the time).
   bool flipAtBends = false;
+  // Segments of these kinds (texture aside) become structure lines: a
+  // spline along the chain, projected onto the surface (parts/StructureLine),
+  // instead of the taut string; where that cannot be traced or meets another
+  // seam, the taut string, else the edges.
+  std::uint8_t structureLineKinds = 0;
 };
 
 struct StraightenedSeams {
@@ -43,6 +49,7 @@ struct StraightenedSeams {
   std::vector<std::vector<int>> paths;  // per input segment: its vertex path in the refined mesh, same end nodes
   std::vector<SurfaceCurve> curves;     // per input segment: the same path on the input mesh
   std::vector<bool> straightened;       // false: kept on its edges (texture, conflict, nothing to gain)
+  std::vector<bool> structureLine;      // straightened as a structure line (else pulled taut)
   std::vector<double> segmentLengthBefore, segmentLengthAfter;  // 3D lengths per segment
   double lengthBefore = 0, lengthAfter = 0;                     // their sums
 };

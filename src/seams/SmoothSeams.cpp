@@ -36,6 +36,7 @@ struct SeamState {
   std::vector<SeamSegment> segments;  // same order and kinds as the segments smoothed
   double length = 0.0;
   std::vector<bool> moved;            // per segment: straightened in some pass
+  int structureLines = 0;             // segments drawn as structure lines in the last pass
 };
 
 // One straightening pass: `from`'s segments pulled taut, the mesh refined,
@@ -51,6 +52,7 @@ SeamState straightenOnce(const SeamState& from, const StraightenOptions& options
   to.segments.resize(from.segments.size());
   for (std::size_t s = 0; s < from.segments.size(); ++s) {
     if (straight.straightened[s]) to.moved[s] = true;
+    if (straight.structureLine[s]) ++to.structureLines;
     SeamSegment& segment = to.segments[s];
     segment.kinds = from.segments[s].kinds;
     segment.vertices = straight.paths[s];
@@ -107,6 +109,7 @@ SmoothedSeamMesh smoothSeams(const TriMesh& mesh, const MeshTopology& topo, cons
 
   StraightenOptions options;
   options.keepOnEdges.assign(input.segments.size(), 0);
+  if (smoothing.structureLines) options.structureLineKinds = kSegmentation;
   SmoothedSeamMesh out;
   out.segments = static_cast<int>(input.segments.size());
   out.lengthOnEdges = input.length;
@@ -123,6 +126,7 @@ SmoothedSeamMesh smoothSeams(const TriMesh& mesh, const MeshTopology& topo, cons
     if (round == 0) out.lengthTaut = state.length;
     out.lengthShipped = state.length;
     out.straightened = 0;
+    out.structureLines = state.structureLines;
     for (bool moved : state.moved) out.straightened += moved ? 1 : 0;
     bool reverted = false;
     if (smoothing.verifyPieces && round < kMaxRounds) {

@@ -18,6 +18,7 @@ struct SmoothedSeamMesh {
   std::vector<std::uint8_t> kinds;   // per refined edge: the seams
   std::vector<double> w;             // per refined edge: W of the input edge or face it lies in
   int segments = 0, straightened = 0;
+  int structureLines = 0;            // of those straightened: part boundaries drawn as structure lines
   // Seam lengths in mesh units: on the input's edges, all pulled taut, and
   // as shipped (taut except where a piece check kept a segment on its edges).
   double lengthOnEdges = 0.0, lengthTaut = 0.0, lengthShipped = 0.0;
@@ -31,6 +32,9 @@ struct SmoothSeamsOptions {
   double maxAreaChange = 0.05;  // h, for the check
   double maxMeanDistortion = 0.10;
   int threads = 2;
+  // Part boundaries (segmentation seams) become structure lines, splines
+  // along the boundary (parts/StructureLine), not taut strings.
+  bool structureLines = true;
 };
 
 /// `kinds` and `w`: per edge of `topo`; `nodes`: vertices that end segments.

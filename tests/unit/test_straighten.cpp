@@ -5,6 +5,7 @@
 #include "mesh/MeshTopology.h"
 #include "mesh/Prepare.h"
 #include "mesh/RefineAlongCurves.h"
+#include "parts/StructureLine.h"
 #include "seams/SeamGraph.h"
 #include "seams/SeamStraightening.h"
 #include "seams/ShortestPaths.h"
@@ -629,4 +630,89 @@ TEST(Straighten, ConflictsFoundBetweenCurves) {
   EXPECT_EQ(conflicts, (std::vector<std::pair<int, int>>{{0, 1}, {0, 2}}));
   SurfaceCurve alongSide{{{0, -1, 0}, at(e01, 0, 0.5)}, {0}};  // runs along side 0-1: degenerate
   EXPECT_EQ(findCurveConflicts(m, topo, {alongSide}), (std::vector<std::pair<int, int>>{{0, 0}}));
+}
+
+// Structure lines (parts/StructureLine): part boundaries as splines on the surface.
+
+TEST(StructureLine, CatmullRomInterpolatesItsControlPoints) {
+  const Eigen::Vector3d p0(0, 0, 0), p1(1, 0, 0), p2(2, 1, 0), p3(3, 1, 1);
+  EXPECT_LT((catmullRomPoint(p0, p1, p2, p3, 0.0) - p1).norm(), 1e-12);
+  EXPECT_LT((catmullRomPoint(p0, p1, p2, p3, 1.0) - p2).norm(), 1e-12);
+  // Evenly spaced points on a line give the line, evenly.
+  const Eigen::Vector3d d(0.3, -0.2, 0.5);
+  EXPECT_LT((catmullRomPoint(0 * d, 1 * d, 2 * d, 3 * d, 0.25) - 1.25 * d).norm(), 1e-12);
+}
+
+TEST(StructureLine, ChordHeightKeepsTheCornersOfAnLShapedChain) {
+  const int n = 20;
+  const TriMesh grid = planarGrid(n, n, 1.0, 1.0);
+  std::vector<int> straight, corner;
+  for (int i = 0; i <= n; ++i) straight.push_back(i);             // along the bottom row
+  for (int i = 0; i <= 10; ++i) corner.push_back(i);              // 10 right ...
+  for (int j = 1; j <= 10; ++j) corner.push_back(j * (n + 1) + 10);  // ... then 10 up
+  // Straight: control points by arc length alone, every 5 edges.
+  EXPECT_EQ(chordHeightControlPoints(grid, straight), (std::vector<int>{0, 5, 10, 15, 20}));
+  // The corner is 3.5 edges off the chord of its interval: it becomes a control point.
+  const std::vector<int> controls = chordHeightControlPoints(grid, corner);
+  EXPECT_NE(std::find(controls.begin(), controls.end(), 10), controls.end());
+  EXPECT_EQ(controls.front(), 0);
+  EXPECT_EQ(controls.back(), 20);
+}
+
+TEST(StructureLine, JaggedPartBoundaryOnASphereBecomesItsCircle) {
+  // Two parts of a sphere split by a tilted plane: the boundary on the mesh
+  // edges is a staircase around the circle where the plane cuts the sphere.
+  const TriMesh sphere = shapes::icosphere(4, 1.0);
+  const MeshTopology topo = buildTopology(sphere);
+  const Eigen::Vector3d normal = Eigen::Vector3d(0.3, 0.2, 1.0).normalized();
+  const double offset = 0.3;
+  std::vector<std::uint8_t> kinds(topo.numEdges(), 0);
+  for (int e = 0; e < topo.numEdges(); ++e) {
+    const auto& faces = topo.edgeFaces[e];
+    const bool a = triangleCentroid(sphere, faces[0]).dot(normal) > offset;
+    const bool b = triangleCentroid(sphere, faces[1]).dot(normal) > offset;
+    if (a != b) kinds[e] = kSegmentation;
+  }
+  const auto segments = seamSegments(sphere, topo, kinds, edgeLengths(sphere, topo), {});
+  ASSERT_EQ(segments.size(), 1u);
+  const double circle = 2 * M_PI * std::sqrt(1 - offset * offset);
+  const double edge = shapes::meanEdgeLength(sphere);
+
+  StraightenOptions options;
+  options.structureLineKinds = kSegmentation;
+  const StraightenedSeams r = straightenSeams(sphere, topo, segments, options);
+  ASSERT_TRUE(r.straightened[0]);
+  ASSERT_TRUE(r.structureLine[0]);
+  report("structure line on a sphere", r, expectValidRefinement(sphere, segments, r));
+  // On the edges the boundary is far longer than the circle; the structure
+  // line is within a few per cent of it (inscribed, so a little shorter) and
+  // stays close to the plane, on the surface.
+  EXPECT_GT(r.lengthBefore, 1.15 * circle);
+  EXPECT_NEAR(r.lengthAfter, circle, 0.02 * circle);
+  EXPECT_GT(zigZagRatio(r), 1.15);
+  // Distance from the plane, mean and largest, along the line and along the
+  // chain (the loop's first vertex stays on the chain, so the largest is
+  // bounded by the chain's).
+  auto offPlane = [&](const TriMesh& m, const std::vector<int>& path) {
+    double sum = 0, largest = 0;
+    for (int v : path) {
+      const double d = std::abs(m.positions[v].dot(normal) - offset);
+      sum += d, largest = std::max(largest, d);
+    }
+    return std::pair<double, double>(sum / path.size(), largest);
+  };
+  const auto [lineMean, lineLargest] = offPlane(r.mesh, r.paths[0]);
+  const auto [chainMean, chainLargest] = offPlane(sphere, segments[0].vertices);
+  EXPECT_LT(lineMean, 0.5 * chainMean);
+  EXPECT_LE(lineLargest, chainLargest);
+  EXPECT_LT(lineLargest, 0.75 * edge);
+  for (int v : r.paths[0]) EXPECT_NEAR(r.mesh.positions[v].norm(), 1.0, 0.02) << "vertex " << v << " off the sphere";
+  std::cout << "[ structure line ] circle " << circle << ", on edges " << r.lengthBefore << ", structure line "
+            << r.lengthAfter << ", off the plane: mean " << lineMean << " largest " << lineLargest
+            << " (chain: " << chainMean << ", " << chainLargest << ")\n";
+
+  // Without the option the same boundary is pulled taut instead.
+  const StraightenedSeams taut = straightenSeams(sphere, topo, segments);
+  EXPECT_TRUE(taut.straightened[0]);
+  EXPECT_FALSE(taut.structureLine[0]);
 }
