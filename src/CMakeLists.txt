@@ -31,6 +31,7 @@ add_library(plushcore STATIC
   parts/RefineSegmentation.cpp
   parts/Componentize.cpp
   parts/StructureLine.cpp
+  parts/EditPart.cpp
   mesh/MeshWriter.cpp
   fields/Laplacian.cpp
   fields/Curvature.cpp

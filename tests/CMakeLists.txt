@@ -38,6 +38,7 @@ add_executable(unit_tests
   unit/test_toy.cpp
   unit/test_refine_segmentation.cpp
   unit/test_componentize.cpp
+  unit/test_edit_part.cpp
 )
 target_link_libraries(unit_tests PRIVATE plushshapes plushpatterncheck plushcore GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE

@@ -16,6 +16,15 @@
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 namespace plush {
+namespace {
+
+Kernel::Point_3 faceCentroid(const SurfaceMesh& mesh, SurfaceMesh::Face_index f) {
+  Kernel::Vector_3 sum(0, 0, 0);
+  for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) sum = sum + (mesh.point(v) - CGAL::ORIGIN);
+  return CGAL::ORIGIN + sum / 3.0;
+}
+
+}  // namespace
 
 TriMesh meshUnion(const std::vector<TriMesh>& components) {
   if (components.empty()) return {};
@@ -46,9 +55,7 @@ LabelledUnion labelledUnion(const std::vector<TriMesh>& components, double edgeL
   }
   auto patch = united.add_property_map<SurfaceMesh::Face_index, int>("f:component", 0).first;
   for (auto f : united.faces()) {
-    Kernel::Vector_3 sum(0, 0, 0);
-    for (auto v : CGAL::vertices_around_face(united.halfedge(f), united)) sum = sum + (united.point(v) - CGAL::ORIGIN);
-    const Kernel::Point_3 centroid = CGAL::ORIGIN + sum / 3.0;
+    const Kernel::Point_3 centroid = faceCentroid(united, f);
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < trees.size(); ++k) {
       const double d = trees[k]->squared_distance(centroid);
@@ -60,7 +67,17 @@ LabelledUnion labelledUnion(const std::vector<TriMesh>& components, double edgeL
                              CGAL::parameters::number_of_iterations(3).face_patch_map(patch));
   united.collect_garbage();
   out.mesh = fromSurfaceMesh(united);
-  for (auto f : united.faces()) out.faceComponent.push_back(patch[f]);
+  for (auto f : united.faces()) {
+    const int k = patch[f];
+    out.faceComponent.push_back(k);
+    const auto& labels = components[k].faceLabel;
+    if (labels.empty()) {
+      out.faceLabel.push_back(0);
+      continue;
+    }
+    const auto nearest = trees[k]->closest_point_and_primitive(faceCentroid(united, f));
+    out.faceLabel.push_back(labels[static_cast<std::size_t>(nearest.second.idx())]);
+  }
   return out;
 }
 

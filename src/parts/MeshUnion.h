@@ -16,6 +16,9 @@ TriMesh meshUnion(const std::vector<TriMesh>& components);
 struct LabelledUnion {
   TriMesh mesh;
   std::vector<int> faceComponent;  // per triangle: the component whose surface it lies on
+  // Per triangle: the faceLabel of the nearest face of that component (0
+  // where the component has no labels).
+  std::vector<int> faceLabel;
 };
 
 /// The union with, per face, the component it came from (the nearest

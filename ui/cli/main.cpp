@@ -4,6 +4,8 @@
 //   plushlab pattern MESH -o DIR     seams, pieces and the flat pattern (pattern.json)
 //   plushlab report MESH -o DIR      the pattern's pictures and figures as report.html and report.pdf
 //   plushlab make-toy --seed N -o DIR  a generated toy: its parts, their union and the part of each face
+//   plushlab parts MESH              the parts of a model (face labels, else the refined segmentation)
+//   plushlab edit-part MESH --part N -o OUT.obj  a part moved, turned or scaled and merged back
 //   plushlab params                  the default parameters as params.json
 // Exit codes (DESIGN.md section 7): 0 done, 1 bad input, 2 bad arguments, 3 internal failure.
 #include "MeshFileIO.h"
@@ -13,7 +15,10 @@
 #include "StagingDirectory.h"
 #include "vtkPlushPrepare.h"
 #include "mesh/MeshWriter.h"
+#include "parts/EditPart.h"
 #include "parts/MakeToy.h"
+#include "mesh/MeshReader.h"
+#include "mesh/Prepare.h"
 #include "mesh/Errors.h"
 #include "mesh/MeshCheck.h"
 
@@ -27,6 +32,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <unistd.h>
 
@@ -384,6 +390,84 @@ int runMakeToy(unsigned seed, double edgeLength, const std::string& outDir, bool
   return kDone;
 }
 
+// The model as the pipeline sees it (checked, oriented, unioned, unit
+// diagonal) and its parts.
+struct PreparedParts {
+  plush::PreparedMesh prepared;
+  plush::ModelParts parts;
+};
+
+PreparedParts preparedParts(const std::string& mesh) {
+  PreparedParts out;
+  out.prepared = plush::prepareMesh(plush::readMeshFile(mesh), fs::path(mesh).filename().string());
+  out.parts = plush::modelParts(out.prepared.mesh);
+  return out;
+}
+
+// The parts of a model, one line each, in the input's units.
+int runParts(const std::string& mesh) {
+  const PreparedParts p = preparedParts(mesh);
+  const plush::TriMesh& m = p.prepared.mesh;
+  std::vector<double> area(p.parts.parts, 0.0);
+  std::vector<Eigen::Vector3d> centroid(p.parts.parts, Eigen::Vector3d::Zero());
+  double total = 0;
+  for (int f = 0; f < m.numTriangles(); ++f) {
+    const double a = plush::triangleArea(m, f);
+    area[p.parts.facePart[f]] += a;
+    centroid[p.parts.facePart[f]] += a * plush::triangleCentroid(m, f);
+    total += a;
+  }
+  std::cout << fs::path(mesh).filename().string() << ": " << p.parts.parts << " parts (from the " << p.parts.source
+            << ")\n" << std::fixed << std::setprecision(4);
+  for (int k = 0; k < p.parts.parts; ++k) {
+    const Eigen::Vector3d c = p.prepared.transform.toOriginal(centroid[k] / area[k]);
+    std::cout << "  part " << k << ": " << std::setprecision(1) << 100.0 * area[k] / total << " % of the surface, centre "
+              << std::setprecision(4) << c.x() << " " << c.y() << " " << c.z() << "\n";
+  }
+  return kDone;
+}
+
+// Part `part` moved by `placement` (translation in the input's units) and
+// merged back, written as OBJ with a group and material per face label.
+int runEditPart(const std::string& mesh, int part, plush::PartPlacement placement, const std::string& output,
+                bool quiet) {
+  std::error_code ignored;
+  if (fs::equivalent(mesh, output, ignored))
+    throw CLI::ValidationError("--output", output + " is the input mesh; write the edited model to another file");
+  const auto start = std::chrono::steady_clock::now();
+  const PreparedParts p = preparedParts(mesh);
+  placement.translation *= p.prepared.transform.scale;
+  plush::EditedModel edited = plush::editPart(p.prepared.mesh, p.parts.facePart, part, placement);
+  for (auto& v : edited.mesh.positions) v = p.prepared.transform.toOriginal(v);
+  std::map<int, int> group;
+  for (int l : edited.mesh.faceLabel) group.emplace(l, 0);
+  std::vector<std::string> names;
+  for (auto& [label, index] : group) {
+    index = static_cast<int>(names.size());
+    names.push_back("part_" + std::to_string(label));
+  }
+  std::vector<int> faceGroup;
+  for (int l : edited.mesh.faceLabel) faceGroup.push_back(group[l]);
+  const fs::path target(output), partial = target.string() + ".partial";
+  {
+    std::ofstream out(partial, std::ios::binary);
+    out << plush::objText(edited.mesh, faceGroup, names, names);
+    if (!out) {
+      fs::remove(partial, ignored);
+      throw std::runtime_error(output + ": cannot write");
+    }
+  }
+  fs::rename(partial, target);
+  if (!quiet) {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cerr << "plushlab: part " << part << " of " << p.parts.parts << " (from the " << p.parts.source
+              << ") merged back: " << edited.mesh.numVertices() << " vertices, " << edited.mesh.numTriangles()
+              << " faces, " << names.size() << " labels, in " << std::fixed << std::setprecision(2) << seconds
+              << " s; wrote " << output << "\n";
+  }
+  return kDone;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -449,6 +533,26 @@ int main(int argc, char** argv) {
       ->default_val(0.035);
   makeToyCommand->add_flag("-q,--quiet", quiet, "print nothing but errors");
 
+  CLI::App* partsCommand =
+      app.add_subcommand("parts", "list the parts of a model: its face labels, else the refined segmentation");
+  partsCommand->add_option("MESH", mesh, "mesh file (.off .obj .ply .stl .vtp .vtk)")->required();
+
+  CLI::App* editPartCommand = app.add_subcommand(
+      "edit-part", "move, turn or scale one part of a model (see plushlab parts) and merge it back into one surface");
+  int editedPart = 0;
+  std::vector<double> translate{0, 0, 0}, rotate{0, 0, 0};
+  double partScale = 1.0;
+  std::string editOutput;
+  editPartCommand->add_option("MESH", mesh, "mesh file (.off .obj .ply .stl .vtp .vtk)")->required();
+  editPartCommand->add_option("--part", editedPart, "the part, as plushlab parts numbers them")->required();
+  editPartCommand->add_option("--translate", translate, "X,Y,Z in the mesh's units")->delimiter(',')->expected(3);
+  editPartCommand->add_option("--rotate", rotate, "degrees about x, then y, then z, through the part's centre")
+      ->delimiter(',')
+      ->expected(3);
+  editPartCommand->add_option("--scale", partScale, "about the part's centre")->check(CLI::PositiveNumber);
+  editPartCommand->add_option("-o,--output", editOutput, "the edited model (.obj, a group per part)")->required();
+  editPartCommand->add_flag("-q,--quiet", quiet, "print nothing but errors");
+
   app.add_subcommand("params", "print the default parameters as params.json");
 
   try {
@@ -465,6 +569,14 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("pattern"))
       return runPattern(mesh, outDir, patternParameters.resolve(pattern), quiet, !noTimings);
     if (app.got_subcommand("make-toy")) return runMakeToy(toySeed, toyEdge, outDir, quiet);
+    if (app.got_subcommand("parts")) return runParts(mesh);
+    if (app.got_subcommand("edit-part")) {
+      plush::PartPlacement placement;
+      placement.translation = Eigen::Vector3d(translate[0], translate[1], translate[2]);
+      placement.rotationDegrees = Eigen::Vector3d(rotate[0], rotate[1], rotate[2]);
+      placement.scale = partScale;
+      return runEditPart(mesh, editedPart, placement, editOutput, quiet);
+    }
     if (app.got_subcommand("report"))
       return runReport(mesh, outDir, reportParameters.resolve(reportCommand), sweepTexts, imageSize, quiet);
     std::cout << plush::parametersToJson(plush::Parameters{}) << "\n";

@@ -1,0 +1,50 @@
+// Editing a model by parts (the data-driven paper's section 6.3): a part is
+// cut out and closed into a component (componentization), moved, turned or
+// scaled, and merged back: the rest's hole is repaired the same way and the
+// two are unioned, so the seam stage sees one watertight model whose
+// intersection curve is a structure line.
+#pragma once
+
+#include "mesh/TriMesh.h"
+
+#include <string>
+#include <vector>
+
+namespace plush {
+
+struct ModelParts {
+  std::vector<int> facePart;  // per triangle, 0..parts-1
+  int parts = 0;
+  std::string source;         // "face labels" or "segmentation"
+};
+
+/// The parts of a closed, prepared model: its face labels (components,
+/// materials) when it has two or more, else the shape-diameter-function
+/// segmentation refined by the graph cut (parts/RefineSegmentation).
+ModelParts modelParts(const TriMesh& mesh);
+
+/// The part of the face nearest to `point` (a point on the surface, as the views pick it).
+int partNear(const TriMesh& mesh, const std::vector<int>& facePart, const Eigen::Vector3d& point);
+
+struct PartPlacement {
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();      // in mesh units
+  Eigen::Vector3d rotationDegrees = Eigen::Vector3d::Zero();  // about x, then y, then z, through the part's centroid
+  double scale = 1.0;                                          // about the part's centroid
+
+  bool isIdentity() const { return translation.isZero() && rotationDegrees.isZero() && scale == 1.0; }
+};
+
+struct EditedModel {
+  TriMesh mesh;       // closed and manifold; faceLabel: the input's labels on the rest, partLabel on the part
+  int partLabel = 0;  // the part's own label (its face label when parts are face labels, else a new one)
+  int restHoles = 0;  // holes filled in the rest, where the part was
+};
+
+/// Part `part` of `mesh` (closed, prepared; facePart as modelParts gives)
+/// moved by `placement` and merged back: remeshed to the model's mean edge
+/// length, the intersection curve kept. Throws InvalidInput for a part that
+/// does not exist, a scale that is not positive, or a part moved off the
+/// rest (the union would not be one surface); SolverFailure if CGAL fails.
+EditedModel editPart(const TriMesh& mesh, const std::vector<int>& facePart, int part, const PartPlacement& placement);
+
+}  // namespace plush
