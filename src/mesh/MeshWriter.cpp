@@ -1,5 +1,6 @@
 #include "mesh/MeshWriter.h"
 
+#include <map>
 #include <sstream>
 
 namespace plush {
@@ -34,6 +35,20 @@ std::string objText(const TriMesh& mesh, const std::vector<int>& faceGroup, cons
     out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
   }
   return out.str();
+}
+
+std::string labelledObjText(const TriMesh& mesh) {
+  std::map<int, int> group;
+  for (int l : mesh.faceLabel) group.emplace(l, 0);
+  std::vector<std::string> names;
+  for (auto& [label, index] : group) {
+    index = static_cast<int>(names.size());
+    names.push_back("part_" + std::to_string(label));
+  }
+  std::vector<int> faceGroup;
+  for (int l : mesh.faceLabel) faceGroup.push_back(group[l]);
+  if (mesh.faceLabel.empty()) faceGroup.assign(mesh.numTriangles(), 0), names.push_back("part_0");
+  return objText(mesh, faceGroup, names, names);
 }
 
 }  // namespace plush

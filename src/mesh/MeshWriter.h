@@ -17,4 +17,7 @@ std::string offText(const TriMesh& mesh);
 std::string objText(const TriMesh& mesh, const std::vector<int>& faceGroup, const std::vector<std::string>& groups,
                     const std::vector<std::string>& materials);
 
+/// OBJ with a group and a material "part_<label>" per face label.
+std::string labelledObjText(const TriMesh& mesh);
+
 }  // namespace plush

@@ -54,6 +54,23 @@ ModelParts modelParts(const TriMesh& mesh) {
   return out;
 }
 
+std::vector<PartSummary> summarizeParts(const TriMesh& mesh, const ModelParts& parts) {
+  std::vector<PartSummary> out(parts.parts);
+  std::vector<double> area(parts.parts, 0.0);
+  double total = 0;
+  for (int f = 0; f < mesh.numTriangles(); ++f) {
+    const double a = triangleArea(mesh, f);
+    area[parts.facePart[f]] += a;
+    out[parts.facePart[f]].centroid += a * triangleCentroid(mesh, f);
+    total += a;
+  }
+  for (int k = 0; k < parts.parts; ++k) {
+    if (area[k] > 0) out[k].centroid /= area[k];
+    out[k].areaFraction = total > 0 ? area[k] / total : 0.0;
+  }
+  return out;
+}
+
 int partNear(const TriMesh& mesh, const std::vector<int>& facePart, const Eigen::Vector3d& point) {
   int best = -1;
   double bestDistance = std::numeric_limits<double>::infinity();
@@ -71,6 +88,9 @@ EditedModel editPart(const TriMesh& mesh, const std::vector<int>& facePart, int 
                        std::to_string(parts - 1) + ")");
   if (!(placement.scale > 0) || !std::isfinite(placement.scale))
     throw InvalidInput("scale " + std::to_string(placement.scale) + " is not a positive number");
+  if (static_cast<int>(facePart.size()) != mesh.numTriangles())
+    throw InvalidInput("the parts name " + std::to_string(facePart.size()) + " faces, the model has " +
+                       std::to_string(mesh.numTriangles()));
   TriMesh input = mesh;
   ensureFaceArrays(input);
 
@@ -87,11 +107,8 @@ EditedModel editPart(const TriMesh& mesh, const std::vector<int>& facePart, int 
   out.partLabel = ownLabel ? partLabels.begin()->first : labelFaces.rbegin()->first + 1;
 
   // Rotation and scale about the part's area centroid.
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  double area = 0;
-  for (int f = 0; f < input.numTriangles(); ++f)
-    if (inPart[f]) centroid += triangleArea(input, f) * triangleCentroid(input, f), area += triangleArea(input, f);
-  centroid /= area;
+  ModelParts binary{inPart, 2, ""};
+  const Eigen::Vector3d centroid = summarizeParts(input, binary)[1].centroid;
   const Eigen::Vector3d r = placement.rotationDegrees * (M_PI / 180.0);
   const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
                                     Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *

@@ -23,6 +23,14 @@ struct ModelParts {
 /// segmentation refined by the graph cut (parts/RefineSegmentation).
 ModelParts modelParts(const TriMesh& mesh);
 
+struct PartSummary {
+  double areaFraction = 0.0;  // of the model's surface
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // of the part's surface
+};
+
+/// One summary per part.
+std::vector<PartSummary> summarizeParts(const TriMesh& mesh, const ModelParts& parts);
+
 /// The part of the face nearest to `point` (a point on the surface, as the views pick it).
 int partNear(const TriMesh& mesh, const std::vector<int>& facePart, const Eigen::Vector3d& point);
 

@@ -8,6 +8,9 @@
 #include "vtkPlushConformalFactor.h"
 #include "vtkPlushEdgeWeights.h"
 #include "vtkPlushSkeleton.h"
+#include "PartEditDialog.h"
+#include "mesh/MeshWriter.h"
+#include "parts/MakeToy.h"
 #include "pattern/PatternJson.h"
 
 #include <QAction>
@@ -224,6 +227,64 @@ class WorkbenchTest : public QObject {
     }
     QVERIFY2(firstBone >= 0, qPrintable(w.readoutText()));
     QVERIFY2(followed, "the view did not follow the bone under the cursor");
+  }
+
+  void aPartMovedIsMergedBackAndUndoGivesTheModelBack() {
+    // Toy 3 as a model with a group per part.
+    const plush::Toy toy = plush::makeToy(3);
+    plush::TriMesh model = toy.united;
+    model.faceLabel = toy.facePart;
+    QTemporaryDir dir;
+    const QString path = dir.filePath("toy3.obj");
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(QByteArray::fromStdString(plush::labelledObjText(model)));
+    file.close();
+    Workbench w;
+    w.resize(1500, 700);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    openAndWait(w, path);
+    const int pieces = static_cast<int>(w.shown().pattern.pieces.size());
+
+    QVERIFY(w.findParts());
+    QCOMPARE(QString::fromStdString(w.parts().source), QString("face labels"));
+    QCOMPARE(w.parts().parts, static_cast<int>(toy.model.parts.size()));
+    // The Select part tool: a click on the model selects a part and the dialog names it.
+    for (QAction* a : w.findChildren<QAction*>())
+      if (a->text() == "Select part") a->trigger();
+    QVERIFY(w.partDialog() && w.partDialog()->isVisible());
+    auto* seams = w.viewWidget(Workbench::SeamsView);
+    QTest::mouseClick(seams, Qt::LeftButton, Qt::NoModifier, QPoint(seams->width() / 2, seams->height() / 2));
+    QVERIFY(w.selectedPart() >= 0);
+    QCOMPARE(w.partDialog()->part(), w.selectedPart());
+
+    // A part moved off the model is refused with the reason; nothing changes.
+    plush::PartPlacement away;
+    away.translation = Eigen::Vector3d(3, 0, 0);
+    QString error;
+    QVERIFY(!w.editPart(w.selectedPart(), away, &error));
+    QVERIFY2(error.contains("does not touch"), qPrintable(error));
+    QVERIFY(w.errorDialog() && w.errorDialog()->isVisible());
+    QCOMPARE(w.undoStack()->count(), 0);
+    QCOMPARE(w.meshPath(), path);
+
+    // Turned a little and merged back: a new model, patterned; undo gives the toy back.
+    plush::PartPlacement turned;
+    turned.rotationDegrees = Eigen::Vector3d(0, 0, 8);
+    turned.scale = 1.1;
+    QSignalSpy done(&w, &Workbench::runFinished);
+    QVERIFY2(w.editPart(w.selectedPart(), turned, &error), qPrintable(error));
+    QVERIFY2(done.wait(120000), qPrintable(w.statusText()));
+    QVERIFY(w.meshPath() != path);
+    QCOMPARE(w.undoStack()->count(), 1);
+    QVERIFY(!w.shown().pattern.pieces.empty());
+    QVERIFY(w.findParts());  // the merged model's parts: its labels again
+    QCOMPARE(QString::fromStdString(w.parts().source), QString("face labels"));
+    w.undoStack()->undo();
+    QVERIFY(done.wait(120000));
+    QCOMPARE(w.meshPath(), path);
+    QCOMPARE(static_cast<int>(w.shown().pattern.pieces.size()), pieces);
   }
 
   void seamEditsRunAndUndoGivesBackTheSamePattern() {

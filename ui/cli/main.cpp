@@ -407,22 +407,13 @@ PreparedParts preparedParts(const std::string& mesh) {
 // The parts of a model, one line each, in the input's units.
 int runParts(const std::string& mesh) {
   const PreparedParts p = preparedParts(mesh);
-  const plush::TriMesh& m = p.prepared.mesh;
-  std::vector<double> area(p.parts.parts, 0.0);
-  std::vector<Eigen::Vector3d> centroid(p.parts.parts, Eigen::Vector3d::Zero());
-  double total = 0;
-  for (int f = 0; f < m.numTriangles(); ++f) {
-    const double a = plush::triangleArea(m, f);
-    area[p.parts.facePart[f]] += a;
-    centroid[p.parts.facePart[f]] += a * plush::triangleCentroid(m, f);
-    total += a;
-  }
+  const std::vector<plush::PartSummary> summaries = plush::summarizeParts(p.prepared.mesh, p.parts);
   std::cout << fs::path(mesh).filename().string() << ": " << p.parts.parts << " parts (from the " << p.parts.source
-            << ")\n" << std::fixed << std::setprecision(4);
+            << ")\n" << std::fixed;
   for (int k = 0; k < p.parts.parts; ++k) {
-    const Eigen::Vector3d c = p.prepared.transform.toOriginal(centroid[k] / area[k]);
-    std::cout << "  part " << k << ": " << std::setprecision(1) << 100.0 * area[k] / total << " % of the surface, centre "
-              << std::setprecision(4) << c.x() << " " << c.y() << " " << c.z() << "\n";
+    const Eigen::Vector3d c = p.prepared.transform.toOriginal(summaries[k].centroid);
+    std::cout << "  part " << k << ": " << std::setprecision(1) << 100.0 * summaries[k].areaFraction
+              << " % of the surface, centre " << std::setprecision(4) << c.x() << " " << c.y() << " " << c.z() << "\n";
   }
   return kDone;
 }
@@ -439,19 +430,10 @@ int runEditPart(const std::string& mesh, int part, plush::PartPlacement placemen
   placement.translation *= p.prepared.transform.scale;
   plush::EditedModel edited = plush::editPart(p.prepared.mesh, p.parts.facePart, part, placement);
   for (auto& v : edited.mesh.positions) v = p.prepared.transform.toOriginal(v);
-  std::map<int, int> group;
-  for (int l : edited.mesh.faceLabel) group.emplace(l, 0);
-  std::vector<std::string> names;
-  for (auto& [label, index] : group) {
-    index = static_cast<int>(names.size());
-    names.push_back("part_" + std::to_string(label));
-  }
-  std::vector<int> faceGroup;
-  for (int l : edited.mesh.faceLabel) faceGroup.push_back(group[l]);
   const fs::path target(output), partial = target.string() + ".partial";
   {
     std::ofstream out(partial, std::ios::binary);
-    out << plush::objText(edited.mesh, faceGroup, names, names);
+    out << plush::labelledObjText(edited.mesh);
     if (!out) {
       fs::remove(partial, ignored);
       throw std::runtime_error(output + ": cannot write");
@@ -462,7 +444,7 @@ int runEditPart(const std::string& mesh, int part, plush::PartPlacement placemen
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "plushlab: part " << part << " of " << p.parts.parts << " (from the " << p.parts.source
               << ") merged back: " << edited.mesh.numVertices() << " vertices, " << edited.mesh.numTriangles()
-              << " faces, " << names.size() << " labels, in " << std::fixed << std::setprecision(2) << seconds
+              << " faces, in " << std::fixed << std::setprecision(2) << seconds
               << " s; wrote " << output << "\n";
   }
   return kDone;

@@ -1,7 +1,8 @@
 # The Qt workbench (plushlab-workbench). A library, so the QTest tests drive the same window.
 find_package(Qt5 REQUIRED COMPONENTS Widgets)
 set(CMAKE_AUTOMOC ON)
-add_library(plushworkbench STATIC Workbench.cxx ParameterPanel.cxx PipelineRunner.cxx SeamEditCommand.cxx)
+add_library(plushworkbench STATIC Workbench.cxx ParameterPanel.cxx PipelineRunner.cxx SeamEditCommand.cxx
+            MeshChangeCommand.cxx PartEditDialog.cxx)
 target_include_directories(plushworkbench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(plushworkbench PUBLIC plushviews plushreport plushfilters Qt5::Widgets VTK::GUISupportQt
                       PRIVATE nlohmann_json::nlohmann_json)

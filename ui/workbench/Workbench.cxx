@@ -1,12 +1,17 @@
 #include "Workbench.h"
 
 #include "FieldView.h"
+#include "MeshChangeCommand.h"
 #include "ParameterPanel.h"
+#include "PartEditDialog.h"
+#include "PolyDataConversion.h"
 #include "PatternView.h"
 #include "Report.h"
 #include "SeamEditCommand.h"
 #include "SeamsView.h"
 #include "ViewImage.h"
+#include "mesh/Errors.h"
+#include "mesh/MeshWriter.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCallbackCommand.h>
@@ -45,6 +50,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSplitter>
+#include <QTemporaryDir>
 #include <QStatusBar>
 #include <QThread>
 #include <QToolBar>
@@ -54,6 +60,10 @@
 #include <nlohmann/json.hpp>
 
 namespace plush {
+namespace {
+// The seam tool that selects parts (the others are -1, select pieces, and the SeamEdit actions).
+constexpr int kSelectPartTool = -2;
+}  // namespace
 
 Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
   qRegisterMetaType<plush::Parameters>("plush::Parameters");
@@ -214,7 +224,7 @@ void Workbench::buildMenus() {
   seamTool_ = new QActionGroup(this);
   struct Tool {
     const char* text;
-    int action;  // -1: select pieces; else a SeamEdit::Action
+    int action;  // -1: select pieces; kSelectPartTool; else a SeamEdit::Action
     const char* tip;
   };
   for (const Tool& tool : {Tool{"Select piece", -1, "a click selects a piece in the 3D and 2D views"},
@@ -223,20 +233,25 @@ void Workbench::buildMenus() {
                            Tool{"Restore candidate", int(SeamEdit::Action::Restore),
                                 "a click near a grey candidate seam puts it back"},
                            Tool{"Lock seam", int(SeamEdit::Action::Lock),
-                                "a click near a candidate or seam locks it: the removal keeps it"}}) {
+                                "a click near a candidate or seam locks it: the removal keeps it"},
+                           Tool{"Select part", kSelectPartTool,
+                                "a click selects the part of the model under it, for Edit > Edit a part"}}) {
     QAction* a = seamTool_->addAction(tool.text);
     a->setCheckable(true);
     a->setData(tool.action);
     a->setToolTip(tool.tip);
     a->setStatusTip(tool.tip);
-    a->setChecked(tool.action < 0);
+    a->setChecked(tool.action == -1);
     edit->addAction(a);
     tools->addAction(a);
   }
-  // Restoring needs the candidates in sight.
+  // Restoring needs the candidates in sight; selecting a part, the dialog.
   connect(seamTool_, &QActionGroup::triggered, this, [this](QAction* a) {
     if (a->data().toInt() == int(SeamEdit::Action::Restore)) candidates_->setChecked(true);
+    if (a->data().toInt() == kSelectPartTool) showPartDialog();
   });
+  edit->addSeparator();
+  edit->addAction("Edit a &part...", this, &Workbench::showPartDialog);
   tools->addSeparator();
   tools->addAction(undo);
   tools->addAction(redo);
@@ -457,7 +472,10 @@ bool Workbench::eventFilter(QObject* watched, QEvent* event) {
     if (!mouse || mouse->button() != Qt::LeftButton) break;
     if (event->type() == QEvent::MouseButtonPress) pressAt_ = mouse->pos();
     if (event->type() == QEvent::MouseButtonRelease && (mouse->pos() - pressAt_).manhattanLength() <= 2) {
-      if (k == SeamsView && seamTool_->checkedAction() && seamTool_->checkedAction()->data().toInt() >= 0)
+      const int tool = seamTool_->checkedAction() ? seamTool_->checkedAction()->data().toInt() : -1;
+      if (k == SeamsView && tool == kSelectPartTool)
+        clickPart(mouse->pos());
+      else if (k == SeamsView && tool >= 0)
         clickSeam(mouse->pos());
       else
         clickPiece(static_cast<View>(k), mouse->pos());
@@ -480,6 +498,112 @@ void Workbench::clickSeam(const QPoint& at) {
   }
   double* p = picker_->GetPickPosition();
   editSeam(static_cast<SeamEdit::Action>(seamTool_->checkedAction()->data().toInt()), {p[0], p[1], p[2]});
+}
+
+void Workbench::clickPart(const QPoint& at) {
+  const QPoint pixel = devicePixel(SeamsView, at);
+  if (!picker_->Pick(pixel.x(), pixel.y(), 0, views_[SeamsView].renderer) || picker_->GetCellId() < 0) {
+    timings_->setText("select part: click on the model");
+    return;
+  }
+  const double* p = picker_->GetPickPosition();
+  selectPartAt({p[0], p[1], p[2]});
+}
+
+bool Workbench::findParts(QString* error) {
+  auto fail = [&](const QString& why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (running_ || shownMesh_.isEmpty() || shownMesh_ != meshPath_) return fail("wait for the run to finish");
+  if (partsOf_ == shownMesh_) return true;
+  statusBar()->showMessage("finding the parts of " + QFileInfo(shownMesh_).fileName() + "...");
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  try {
+    partsMesh_ = toTriMesh(runner_->pipeline().preparedMesh());
+    parts_ = modelParts(partsMesh_);
+    partsOf_ = shownMesh_;
+  } catch (const std::exception& e) {
+    QApplication::restoreOverrideCursor();
+    return fail(QString("the parts cannot be found: ") + e.what());
+  }
+  QApplication::restoreOverrideCursor();
+  selectedPart_ = -1;
+  statusBar()->showMessage(QString("%1 parts from the %2").arg(parts_.parts).arg(QString::fromStdString(parts_.source)));
+  return true;
+}
+
+int Workbench::selectPartAt(const std::array<double, 3>& point) {
+  QString error;
+  if (!findParts(&error)) {
+    timings_->setText("select part: " + error);
+    return -1;
+  }
+  selectedPart_ = partNear(partsMesh_, parts_.facePart, Eigen::Vector3d(point[0], point[1], point[2]));
+  const PartSummary summary = summarizeParts(partsMesh_, parts_)[selectedPart_];
+  const QString about = QString("Part %1: %2 % of the surface, centre (%3, %4, %5).")
+                            .arg(selectedPart_)
+                            .arg(100.0 * summary.areaFraction, 0, 'f', 1)
+                            .arg(summary.centroid.x(), 0, 'f', 3)
+                            .arg(summary.centroid.y(), 0, 'f', 3)
+                            .arg(summary.centroid.z(), 0, 'f', 3);
+  timings_->setText(about);
+  if (partDialog_) partDialog_->setParts(parts_.parts, QString::fromStdString(parts_.source), selectedPart_, about);
+  return selectedPart_;
+}
+
+void Workbench::showPartDialog() {
+  if (!partDialog_) {
+    partDialog_ = new PartEditDialog(this);
+    connect(partDialog_, &PartEditDialog::mergeRequested, this,
+            [this](int part, const PartPlacement& placement) { editPart(part, placement); });
+    connect(partDialog_, &PartEditDialog::partChosen, this, [this](int part) { selectedPart_ = part; });
+  }
+  QString error;
+  if (findParts(&error))
+    partDialog_->setParts(parts_.parts, QString::fromStdString(parts_.source), selectedPart_,
+                          "Click on a part with the Select part tool.");
+  else
+    timings_->setText("edit a part: " + error);
+  partDialog_->show();
+  partDialog_->raise();
+}
+
+bool Workbench::editPart(int part, const PartPlacement& placement, QString* error) {
+  QString why;
+  if (!findParts(&why)) {
+    if (error) *error = why;
+    showError("Edit a part", why);
+    return false;
+  }
+  if (!editedModels_) editedModels_ = std::make_unique<QTemporaryDir>();
+  const QString path = editedModels_->filePath(QString("%1_part%2_%3.obj")
+                                                   .arg(QFileInfo(shownMesh_).completeBaseName())
+                                                   .arg(part)
+                                                   .arg(++editedCount_));
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  statusBar()->showMessage(QString("merging part %1 back...").arg(part));
+  try {
+    const EditedModel edited = plush::editPart(partsMesh_, parts_.facePart, part, placement);
+    QFile out(path);
+    if (!out.open(QIODevice::WriteOnly) || out.write(QByteArray::fromStdString(labelledObjText(edited.mesh))) < 0)
+      throw SolverFailure("cannot write " + path.toStdString());
+  } catch (const std::exception& e) {
+    QApplication::restoreOverrideCursor();
+    why = QString("part %1: %2").arg(part).arg(e.what());
+    if (error) *error = why;
+    showError("Edit a part", why);
+    return false;
+  }
+  QApplication::restoreOverrideCursor();
+  const QString text = QString("Edit part %1").arg(part);
+  undo_->push(new MeshChangeCommand(text, meshPath_, path, seamEdits_,
+                                    [this](const QString& mesh, const std::vector<SeamEdit>& edits) {
+                                      meshPath_ = mesh;
+                                      seamEdits_ = edits;
+                                      runNow();
+                                    }));
+  return true;
 }
 
 void Workbench::clickPiece(View view, const QPoint& at) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "PipelineRunner.h"
+#include "parts/EditPart.h"
 
 #include <QImage>
 #include <QMainWindow>
@@ -13,6 +14,7 @@
 #include <QString>
 
 #include <array>
+#include <memory>
 #include <vector>
 
 #include <vtkSmartPointer.h>
@@ -24,6 +26,7 @@ class QLabel;
 class QMessageBox;
 class QProgressBar;
 class QPushButton;
+class QTemporaryDir;
 class QThread;
 class QUndoStack;
 class QVTKOpenGLNativeWidget;
@@ -36,6 +39,7 @@ class vtkRenderer;
 namespace plush {
 
 class ParameterPanel;
+class PartEditDialog;
 
 class Workbench : public QMainWindow {
   Q_OBJECT
@@ -72,6 +76,21 @@ class Workbench : public QMainWindow {
   /// removal refuses is taken back off the stack, with a dialog saying why.
   void editSeam(SeamEdit::Action action, const std::array<double, 3>& point);
   QUndoStack* undoStack() const { return undo_; }
+
+  /// Editing by parts. The parts of the shown model (its face labels, else
+  /// the refined segmentation, found once per model); false with `error`
+  /// while a run is going or when they cannot be found.
+  bool findParts(QString* error = nullptr);
+  const ModelParts& parts() const { return parts_; }
+  /// Selects the part nearest `point` (on the model as the views show it); -1 when there are no parts.
+  int selectPartAt(const std::array<double, 3>& point);
+  int selectedPart() const { return selectedPart_; }
+  /// Part `part` moved by `placement` (in the views' units: the model has a
+  /// unit diagonal) and merged back; the result becomes the model, on the
+  /// undo stack, and runs. False, with `error` (also shown), when refused.
+  bool editPart(int part, const PartPlacement& placement, QString* error = nullptr);
+  PartEditDialog* partDialog() const { return partDialog_; }
+  const QString& meshPath() const { return meshPath_; }
   const std::vector<SeamEdit>& seamEdits() const { return seamEdits_; }
   /// The panel's parameters with the seam edits: what runs.
   Parameters currentParameters() const;
@@ -118,6 +137,8 @@ class Workbench : public QMainWindow {
   void hover(vtkRenderWindowInteractor* interactor);
   void clickPiece(View view, const QPoint& at);
   void clickSeam(const QPoint& at);
+  void clickPart(const QPoint& at);
+  void showPartDialog();
   QPoint devicePixel(View view, const QPoint& at) const;
 
   struct ViewWidget {
@@ -150,6 +171,13 @@ class Workbench : public QMainWindow {
   std::vector<SeamEdit> seamEdits_;  // in the order made; the undo stack's commands add and take them
   QActionGroup* seamTool_ = nullptr;  // what a click in the seams view does: select a piece or edit a seam
   std::vector<SeamEdit> editsToJudge_;  // the edits just after one was made: their run says if it stands
+  ModelParts parts_;                    // of partsMesh_, the prepared model of partsOf_
+  TriMesh partsMesh_;
+  QString partsOf_;
+  int selectedPart_ = -1;
+  PartEditDialog* partDialog_ = nullptr;
+  std::unique_ptr<QTemporaryDir> editedModels_;  // the models made by part edits, for this session
+  int editedCount_ = 0;
 };
 
 }  // namespace plush
