@@ -12,8 +12,11 @@
 #include "mesh/MeshRepair.h"
 #include "mesh/Prepare.h"
 #include "PolyDataConversion.h"
+#include "parts/EditPart.h"
 #include "parts/MakeToy.h"
 #include "parts/RefineSegmentation.h"
+#include "seams/SeamGraph.h"
+#include "seams/SeamStraightening.h"
 #include "seams/SegmentationParts.h"
 #include "SeamLines.h"
 #include "vtkPlushFlatten.h"
@@ -199,6 +202,45 @@ void BM_RefinePartBoundaries(benchmark::State& state) {
   }
 }
 
+// One part of a toy (its first arm) moved, turned and merged back:
+// componentization of the part and the rest, the union, the remeshing.
+void BM_EditPart(benchmark::State& state) {
+  const Toy toy = makeToy(static_cast<unsigned>(state.range(0)));
+  TriMesh model = toy.united;
+  model.faceLabel = toy.facePart;
+  int arm = 0;
+  while (toy.model.parts[arm].category != PartCategory::Arm) ++arm;
+  PartPlacement placement;
+  placement.translation = Eigen::Vector3d(0, 0, -0.05);
+  placement.rotationDegrees = Eigen::Vector3d(0, 10, 0);
+  for (auto _ : state) {
+    const EditedModel edited = editPart(model, toy.facePart, arm, placement);
+    state.counters["faces"] = edited.mesh.numTriangles();
+  }
+}
+
+// Part boundaries as structure lines on the toy's SDF parts: the spline,
+// its projection and tracing, and the refinement of the mesh along them.
+void BM_StructureLines(benchmark::State& state) {
+  const Toy toy = makeToy(static_cast<unsigned>(state.range(0)));
+  const MeshTopology topo = buildTopology(toy.united);
+  const std::vector<int> parts = refinePartBoundaries(toy.united, topo, segmentParts(toy.united).facePart);
+  std::vector<std::uint8_t> kinds(topo.numEdges(), 0);
+  for (int e = 0; e < topo.numEdges(); ++e)
+    if (topo.edgeFaces[e].size() == 2 && parts[topo.edgeFaces[e][0]] != parts[topo.edgeFaces[e][1]]) kinds[e] = kSegmentation;
+  const std::vector<SeamSegment> segments = seamSegments(toy.united, topo, kinds, edgeLengths(toy.united, topo), {});
+  StraightenOptions options;
+  options.structureLineKinds = kSegmentation;
+  for (auto _ : state) {
+    const StraightenedSeams lines = straightenSeams(toy.united, topo, segments, options);
+    int drawn = 0;
+    for (bool b : lines.structureLine) drawn += b;
+    state.counters["segments"] = static_cast<double>(segments.size());
+    state.counters["structure_lines"] = drawn;
+    state.counters["zigzag"] = zigZagRatio(lines);
+  }
+}
+
 // A new size (or allowance, notch spacing, fabric): only the layout re-runs
 // (scale, allowance, notches, grain, mirror pairs, sewing order, two nestings).
 void BM_LayoutAfterSizeChange(benchmark::State& state, const std::string& name) {
@@ -274,6 +316,8 @@ BENCHMARK_CAPTURE(BM_PatternAfterSeamEdit, triceratops, std::string("triceratops
 BENCHMARK_CAPTURE(BM_PatternAfterSeamEdit, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_MakeToy)->Arg(1)->Arg(7)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_RefinePartBoundaries)->Arg(1)->Arg(7)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_EditPart)->Arg(3)->Arg(8)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_StructureLines)->Arg(1)->Arg(7)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_LayoutAfterSizeChange, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(4);
 BENCHMARK_CAPTURE(BM_LayoutAfterSizeChange, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(4);
 BENCHMARK_CAPTURE(BM_WritePattern, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(4);

@@ -1,6 +1,7 @@
 // The plushlab program end to end: exit codes, messages, files written.
 #include "PatternCheck.h"
 #include "TestFiles.h"
+#include "mesh/MeshCheck.h"
 #include "mesh/MeshReader.h"
 
 #include <gtest/gtest.h>
@@ -216,6 +217,43 @@ TEST(Cli, MakeToyWritesTheToyItsPartsAndLabelsAndItPatterns) {
   for (std::size_t i = 0; i < report.violations.size() && i < 10; ++i) ADD_FAILURE() << report.violations[i];
   // Bad arguments: no seed.
   EXPECT_EQ(run("make-toy -o " + freshDir("toy-bad").string()).exitCode, 2);
+}
+
+// plushlab parts and edit-part: a toy's parts listed; one part moved and
+// merged back into one closed surface that patterns and passes the check;
+// a move off the toy, a bad part and the input as output refused, nothing written.
+TEST(Cli, EditPartMovesAPartAndTheResultPatterns) {
+  const fs::path toy = freshDir("toy-edit");
+  ASSERT_EQ(run("make-toy --seed 8 -q -o " + toy.string()).exitCode, 0);
+  const std::string model = (toy / "toy.obj").string();
+  const CliRun parts = run("parts " + model);
+  ASSERT_EQ(parts.exitCode, 0) << parts.output;
+  EXPECT_NE(parts.output.find("from the face labels"), std::string::npos) << parts.output;
+  EXPECT_NE(parts.output.find("part 1:"), std::string::npos) << parts.output;
+
+  const fs::path edited = toy / "edited.obj";
+  const CliRun edit = run("edit-part " + model + " --part 1 --translate 0,0.03,0 --rotate 0,5,0 -o " + edited.string());
+  ASSERT_EQ(edit.exitCode, 0) << edit.output;
+  const plush::TriMesh result = plush::readMesh(edited.string());
+  const plush::MeshCheckReport check = plush::checkMesh(result, "edited.obj");
+  EXPECT_FALSE(check.hasFatal()) << check.text();
+  EXPECT_EQ(check.boundaryEdges, 0);
+  EXPECT_EQ(check.components, 1);
+  const fs::path out = freshDir("toy-edit-pattern");
+  const CliRun pattern = run("pattern " + edited.string() + " -q -o " + out.string());
+  ASSERT_EQ(pattern.exitCode, 0) << pattern.output;
+  const auto report = plush::check::checkPattern(nlohmann::json::parse(readFile(out / "pattern.json")), edited.string());
+  for (std::size_t i = 0; i < report.violations.size() && i < 10; ++i) ADD_FAILURE() << report.violations[i];
+
+  const fs::path away = toy / "away.obj";
+  const CliRun off = run("edit-part " + model + " --part 1 --translate 9,0,0 -o " + away.string());
+  EXPECT_EQ(off.exitCode, 1) << off.output;
+  EXPECT_NE(off.output.find("does not touch the rest"), std::string::npos) << off.output;
+  EXPECT_EQ(run("edit-part " + model + " --part 99 -o " + away.string()).exitCode, 1);
+  EXPECT_FALSE(fs::exists(away));
+  const std::string before = readFile(toy / "toy.obj");
+  EXPECT_EQ(run("edit-part " + model + " --part 1 --scale 1.1 -o " + model).exitCode, 2);
+  EXPECT_EQ(readFile(toy / "toy.obj"), before);
 }
 
 // A component-based model (the toy's parts as one file of intersecting
