@@ -159,6 +159,7 @@ PatternResult combineStages(const CandidateStage& candidates, const RemovalStage
   result.seamEdits = removal.edits;
   result.pattern.seamEdits = removal.edits;
   result.recutRounds = flat.recutRounds;
+  result.structureLines = removal.seams.structureLines;
   result.seamMesh = removal.seams.mesh;
   result.seamMeshKinds = flat.kinds;
   // Mean W along the final seams, weighted by length (lower: better placed).

@@ -49,6 +49,7 @@ struct PatternResult {
   SeamRemovalStats removal;
   std::vector<SeamEditOutcome> seamEdits;    // what became of each of the request's seam edits
   int recutRounds = 0;                       // assemblies redone after cutting failing pieces
+  int structureLines = 0;                    // final seam segments that are part boundaries drawn as structure lines
 };
 
 /// Stage 1: the seam candidates (and part boundaries with segmentation),

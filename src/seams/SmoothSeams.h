@@ -19,8 +19,9 @@ struct SmoothedSeamMesh {
   std::vector<double> w;             // per refined edge: W of the input edge or face it lies in
   int segments = 0, straightened = 0;
   int structureLines = 0;            // of those straightened: part boundaries drawn as structure lines
-  // Seam lengths in mesh units: on the input's edges, all pulled taut, and
-  // as shipped (taut except where a piece check kept a segment on its edges).
+  // Seam lengths in mesh units: on the input's edges, all pulled taut (part
+  // boundaries: as structure lines), and as shipped (so, except where a
+  // piece check kept a segment on its edges).
   double lengthOnEdges = 0.0, lengthTaut = 0.0, lengthShipped = 0.0;
 };
 

@@ -220,7 +220,9 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
       std::cerr << "  the input's " << united << " closed components were unioned into one surface: the pattern's faces "
                    "are those of union.obj (a group per component), and every intersection curve is a seam\n";
     std::cerr << "  zig-zag (length / pulled taut): candidates on the mesh edges " << p.candidateZigZagRatio
-              << ", seams shipped " << p.zigZagRatio << "\n";
+              << ", seams shipped " << p.zigZagRatio;
+    if (result.structureLines > 0) std::cerr << "; " << result.structureLines << " part boundaries as structure lines";
+    std::cerr << "\n";
     int pairs = 0;
     for (const auto& piece : p.pieces) pairs += piece.mirrorOf.empty() ? 0 : 1;
     std::cerr << "  fabric " << std::setprecision(0) << p.layout.fabricWidthMm << " mm wide, "
