@@ -88,6 +88,10 @@ EditedModel editPart(const TriMesh& mesh, const std::vector<int>& facePart, int 
                        std::to_string(parts - 1) + ")");
   if (!(placement.scale > 0) || !std::isfinite(placement.scale))
     throw InvalidInput("scale " + std::to_string(placement.scale) + " is not a positive number");
+  // Unmoved, the part and the rest would meet along their whole rims, which
+  // the corefinement cannot take.
+  if (placement.isIdentity())
+    throw InvalidInput("part " + std::to_string(part) + " is not moved: give a move, a turn or a scale");
   if (static_cast<int>(facePart.size()) != mesh.numTriangles())
     throw InvalidInput("the parts name " + std::to_string(facePart.size()) + " faces, the model has " +
                        std::to_string(mesh.numTriangles()));

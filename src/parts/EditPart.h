@@ -51,7 +51,7 @@ struct EditedModel {
 /// Part `part` of `mesh` (closed, prepared; facePart as modelParts gives)
 /// moved by `placement` and merged back: remeshed to the model's mean edge
 /// length, the intersection curve kept. Throws InvalidInput for a part that
-/// does not exist, a scale that is not positive, or a part moved off the
+/// does not exist, a placement that does not move it, a scale that is not positive, or a part moved off the
 /// rest (the union would not be one surface); SolverFailure if CGAL fails.
 EditedModel editPart(const TriMesh& mesh, const std::vector<int>& facePart, int part, const PartPlacement& placement);
 

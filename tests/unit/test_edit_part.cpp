@@ -105,7 +105,8 @@ TEST(EditPart, BadEditsAreRefusedWithTheReason) {
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("does not touch the rest"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(editPart(t.mesh, t.toy.facePart, 99, {}), InvalidInput);
+  EXPECT_THROW(editPart(t.mesh, t.toy.facePart, 99, away), InvalidInput);
+  EXPECT_THROW(editPart(t.mesh, t.toy.facePart, arm, {}), InvalidInput);  // not moved
   PartPlacement flat;
   flat.scale = 0;
   EXPECT_THROW(editPart(t.mesh, t.toy.facePart, arm, flat), InvalidInput);
