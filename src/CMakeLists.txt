@@ -28,7 +28,9 @@ add_library(plushcore STATIC
   mesh/Primitives.cpp
   parts/ToyModel.cpp
   parts/MakeToy.cpp
+  parts/FaceGraphCut.cpp
   parts/RefineSegmentation.cpp
+  parts/CreaseSplit.cpp
   parts/Componentize.cpp
   parts/StructureLine.cpp
   parts/EditPart.cpp

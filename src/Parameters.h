@@ -33,7 +33,7 @@ struct Parameters {
   int segmentationClusters = 5;
   bool keepPartBoundaries = false;      // part boundaries are never removed (each part its own pieces)
   double segmentationSmoothing = 0.26;
-  bool refineParts = true;              // part boundaries moved onto the creases by a graph cut
+  bool refineParts = true;              // parts split at creases, boundaries moved onto them by graph cuts
   // Seam removal and pattern
   double h = 0.05;                      // largest area change |A2D - A3D| / A3D of a piece
   double maxDistortion = 0.10;          // largest mean local area distortion of a piece (area-weighted mean |a2D/a3D - 1|)

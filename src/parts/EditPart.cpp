@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 namespace plush {
 namespace {
@@ -38,19 +39,21 @@ void labelFills(TriMesh& component, const std::vector<int>& inputLabels) {
 }  // namespace
 
 ModelParts modelParts(const TriMesh& mesh) {
+  // Labels numbered 0..parts-1 in the order of their values.
   ModelParts out;
-  std::map<int, int> ids;
-  for (int l : mesh.faceLabel) ids.emplace(l, 0);
-  if (ids.size() >= 2) {
+  auto number = [&out](const std::vector<int>& labels) {
+    std::map<int, int> ids;
+    for (int l : labels) ids.emplace(l, 0);
     for (auto& [label, id] : ids) id = out.parts++;
-    for (int l : mesh.faceLabel) out.facePart.push_back(ids[l]);
+    for (int l : labels) out.facePart.push_back(ids[l]);
+  };
+  if (std::set<int>(mesh.faceLabel.begin(), mesh.faceLabel.end()).size() >= 2) {
+    number(mesh.faceLabel);
     out.source = "face labels";
-    return out;
+  } else {
+    number(refineParts(mesh, buildTopology(mesh), segmentParts(mesh).facePart));
+    out.source = "segmentation";
   }
-  const SegmentationParts segmented = segmentParts(mesh);
-  out.facePart = refinePartBoundaries(mesh, buildTopology(mesh), segmented.facePart);
-  out.parts = segmented.parts;
-  out.source = "segmentation";
   return out;
 }
 

@@ -1,8 +1,7 @@
 #include "parts/RefineSegmentation.h"
 
-#include <Eigen/Geometry>
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
+#include "parts/CreaseSplit.h"
+#include "parts/FaceGraphCut.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,28 +13,12 @@
 namespace plush {
 namespace {
 
-Eigen::Vector3d normal(const TriMesh& mesh, int f) {
-  const auto& t = mesh.triangles[f];
-  return (mesh.positions[t[1]] - mesh.positions[t[0]]).cross(mesh.positions[t[2]] - mesh.positions[t[0]]).normalized();
-}
-
 // The face across edge `e` from `f`, or -1.
 int across(const MeshTopology& topo, int e, int f) {
   const auto& faces = topo.edgeFaces[e];
   if (faces.size() != 2) return -1;
   return faces[0] == f ? faces[1] : faces[0];
 }
-
-using Traits = boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
-using FlowGraph = boost::adjacency_list<
-    boost::vecS, boost::vecS, boost::directedS,
-    boost::property<boost::vertex_index_t, long,
-                    boost::property<boost::vertex_color_t, boost::default_color_type,
-                                    boost::property<boost::vertex_distance_t, long,
-                                                    boost::property<boost::vertex_predecessor_t, Traits::edge_descriptor>>>>,
-    boost::property<boost::edge_capacity_t, double,
-                    boost::property<boost::edge_residual_capacity_t, double,
-                                    boost::property<boost::edge_reverse_t, Traits::edge_descriptor>>>>;
 
 // One pair: relabels the band between parts a and b in `labels`.
 void refinePair(const TriMesh& mesh, const MeshTopology& topo, int a, int b, const RefineOptions& options,
@@ -78,55 +61,20 @@ void refinePair(const TriMesh& mesh, const MeshTopology& topo, int a, int b, con
       if (next < distance[g] && next <= reach) distance[g] = next, queue.push({next, g});
     }
   }
-  std::vector<long> node(n, -1);
   std::vector<int> band;
   for (int f = 0; f < n; ++f)
-    if (std::isfinite(distance[f])) node[f] = static_cast<long>(band.size()), band.push_back(f);
-  // AngDist across each edge inside the band (mu: 1 concave, 0.1 convex).
-  struct Arc {
-    long from, to;
-    double angDist;
-  };
-  std::vector<Arc> arcs;
-  double sum = 0;
+    if (std::isfinite(distance[f])) band.push_back(f);
+  // The band's outer faces are tied to their part.
+  std::vector<char> tie(n, 0);
   for (int f : band)
     for (int e : topo.faceEdges[f]) {
       const int g = across(topo, e, f);
-      if (g < f || g < 0 || node[g] < 0) continue;  // each pair once
-      const Eigen::Vector3d nf = normal(mesh, f), ng = normal(mesh, g);
-      const bool concave = (triangleCentroid(mesh, g) - triangleCentroid(mesh, f)).dot(nf) > 0;
-      const double angDist = (concave ? options.concaveMu : options.convexMu) * (1.0 - std::clamp(nf.dot(ng), -1.0, 1.0));
-      arcs.push_back({node[f], node[g], angDist});
-      sum += angDist;
+      if (g < 0 || std::isfinite(distance[g])) continue;
+      if (labels[g] == a) tie[f] |= 1;
+      if (labels[g] == b) tie[f] |= 2;
     }
-  const double mean = arcs.empty() ? 1.0 : std::max(sum / arcs.size(), 1e-12);
-  FlowGraph graph(band.size() + 2);
-  const long source = static_cast<long>(band.size()), sink = source + 1;
-  auto capacity = boost::get(boost::edge_capacity, graph);
-  auto reverse = boost::get(boost::edge_reverse, graph);
-  auto addArc = [&](long u, long v, double forward, double backward) {
-    const auto e = boost::add_edge(u, v, graph).first, r = boost::add_edge(v, u, graph).first;
-    capacity[e] = forward, capacity[r] = backward;
-    reverse[e] = r, reverse[r] = e;
-  };
-  for (const Arc& arc : arcs) {
-    const double c = 1.0 / (1.0 + arc.angDist / mean);
-    addArc(arc.from, arc.to, c, c);
-  }
-  // The band's outer faces: tied to their part (infinite capacity).
-  const double tie = 1e9;
-  for (int f : band)
-    for (int e : topo.faceEdges[f]) {
-      const int g = across(topo, e, f);
-      if (g < 0 || node[g] >= 0) continue;
-      if (labels[g] == a) addArc(source, node[f], tie, 0);
-      if (labels[g] == b) addArc(node[f], sink, tie, 0);
-    }
-  boost::boykov_kolmogorov_max_flow(graph, source, sink);
-  // Black: on the source's side of the cut (Boost's convention).
-  auto colour = boost::get(boost::vertex_color, graph);
-  for (int f : band)
-    labels[f] = boost::get(colour, node[f]) == boost::color_traits<boost::default_color_type>::black() ? a : b;
+  const FaceCut cut = minimumFaceCut(mesh, topo, band, tie, {options.concaveMu, options.convexMu});
+  for (int f : band) labels[f] = cut.sourceSide[f] ? a : b;
 }
 
 }  // namespace
@@ -142,6 +90,10 @@ std::vector<int> refinePartBoundaries(const TriMesh& mesh, const MeshTopology& t
   }
   for (const auto& [a, b] : pairs) refinePair(mesh, topo, a, b, options, labels);
   return labels;
+}
+
+std::vector<int> refineParts(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& facePart) {
+  return refinePartBoundaries(mesh, topo, splitPartsAtCreases(mesh, topo, facePart));
 }
 
 namespace {

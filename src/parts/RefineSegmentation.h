@@ -25,6 +25,10 @@ struct RefineOptions {
 std::vector<int> refinePartBoundaries(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& facePart,
                                       const RefineOptions& options = {});
 
+/// The whole refinement of rough parts: parts split at their concave
+/// creases (parts/CreaseSplit), then every boundary refined as above.
+std::vector<int> refineParts(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& facePart);
+
 /// The fraction of the surface area where `predicted` agrees with `truth`
 /// once each predicted part is mapped to the true label it overlaps most,
 /// and the same with the roles swapped: the smaller of the two (so an

@@ -34,7 +34,7 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
     options.clusters = r.segmentationClusters;
     options.smoothing = r.segmentationSmoothing;
     facePart = segmentParts(mesh, options).facePart;
-    if (r.refineParts) facePart = refinePartBoundaries(mesh, topo, facePart);
+    if (r.refineParts) facePart = refineParts(mesh, topo, facePart);
   }
   out.seconds["segmentation"] = secondsSince(t);
 

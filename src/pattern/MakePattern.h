@@ -28,7 +28,7 @@ struct PatternRequest {
   bool segmentation = false;           // add part boundaries (CGAL SDF segmentation) as candidates
   int segmentationClusters = 5;
   double segmentationSmoothing = 0.26;
-  bool refineParts = true;             // part boundaries moved onto the creases by a graph cut
+  bool refineParts = true;             // parts split at creases, boundaries moved onto them by graph cuts
   std::string meshName;
   int inputVertices = 0, inputFaces = 0;
   bool smoothSeams = true;             // straighten the final seams, refine the mesh along them

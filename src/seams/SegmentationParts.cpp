@@ -2,6 +2,11 @@
 
 #include "mesh/SurfaceMeshConversion.h"
 
+// CGAL's default graph cut for the segmentation is the bundled MaxFlow
+// code, which reads uninitialised memory (valgrind, in process_sink_orphan):
+// its parts could depend on what the heap held. The Boost adjacency-list
+// alpha expansion gives the same kind of cut from initialised data only.
+#define CGAL_DO_NOT_USE_BOYKOV_KOLMOGOROV_MAXFLOW_SOFTWARE
 #include <CGAL/mesh_segmentation.h>
 
 #include <algorithm>

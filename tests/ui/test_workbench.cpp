@@ -203,8 +203,8 @@ class WorkbenchTest : public QObject {
     bool read = false;
     for (int dx = -40; dx <= 40 && !read; dx += 4) {
       QTest::mouseMove(fields, QPoint(fields->width() / 2 + dx, fields->height() / 2));
-      QTest::qWait(20);
-      read = w.readoutText().contains("Wg") && w.readoutText().contains(" W ");
+      // Under load (ctest -j2) the hover may take a while to be drawn and read.
+      read = QTest::qWaitFor([&] { return w.readoutText().contains("Wg") && w.readoutText().contains(" W "); }, 300);
     }
     QVERIFY2(read, qPrintable(w.readoutText()));
     // The weight of the bone under the cursor: moving across the model
@@ -217,7 +217,7 @@ class WorkbenchTest : public QObject {
     for (int dx = -fields->width() / 3; dx <= fields->width() / 3 && !followed; dx += 6) {
       QTest::mouseMove(fields, QPoint(fields->width() / 2 + dx, fields->height() / 2));
       QTest::qWait(40);
-      if (!w.readoutText().startsWith("bone")) continue;
+      if (!QTest::qWaitFor([&] { return w.readoutText().startsWith("bone"); }, 300)) continue;
       if (firstBone < 0) {
         firstBone = w.shownBone();
         firstImage = w.viewImage(Workbench::FieldsView);

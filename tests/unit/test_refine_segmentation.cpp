@@ -1,12 +1,18 @@
 // Part segmentation refined by the graph cut, against the toy generator's
-// known parts: a boundary pushed off the crease comes back to it, and the
-// SDF segmentation of 20 toys agrees better with the parts once refined
-// (the figures per toy are printed for the notes).
+// known parts: a boundary pushed off the crease comes back to it, parts
+// merged over a crease are split there, and the SDF segmentation of 20 toys
+// agrees with the parts on 90 % of the surface or more once refined (the
+// figures per toy are printed for the notes).
+#include "Shapes.h"
+#include "parts/CreaseSplit.h"
 #include "parts/MakeToy.h"
+#include "parts/MeshUnion.h"
 #include "parts/RefineSegmentation.h"
 #include "seams/SegmentationParts.h"
 
 #include <gtest/gtest.h>
+
+#include <set>
 
 #include <cstdio>
 
@@ -39,25 +45,53 @@ TEST(RefineSegmentation, ABoundaryPushedOffTheCreaseComesBack) {
   EXPECT_NEAR(labelAgreement(toy.united, toy.facePart, toy.facePart), 1.0, 1e-9);
 }
 
+TEST(CreaseSplit, ASnowmanSplitsAtItsNeckAndACapsuleStaysWhole) {
+  // Two spheres unioned, given as one part: split along the circle where they meet.
+  TriMesh head = shapes::icosphere(4, 0.7);
+  for (auto& p : head.positions) p.z() += 1.3;
+  const LabelledUnion snowman = labelledUnion({shapes::icosphere(4, 1.0), head}, 0.08);
+  const MeshTopology topo = buildTopology(snowman.mesh);
+  const std::vector<int> one(snowman.mesh.numTriangles(), 0);
+  const std::vector<int> split = splitPartsAtCreases(snowman.mesh, topo, one);
+  EXPECT_EQ(std::set<int>(split.begin(), split.end()).size(), 2u);
+  EXPECT_GT(labelAgreement(snowman.mesh, split, snowman.faceComponent), 0.97);
+  // A capsule has no crease: nothing is split off.
+  const TriMesh capsule = shapes::capsule(1.0, 0.5, 0.1);
+  const std::vector<int> whole = splitPartsAtCreases(capsule, buildTopology(capsule), std::vector<int>(capsule.numTriangles(), 0));
+  EXPECT_EQ(std::set<int>(whole.begin(), whole.end()).size(), 1u);
+}
+
 TEST(RefineSegmentation, SdfPartsOfTwentyToysAgreeBetterOnceRefined) {
-  double before = 0, after = 0;
-  int good = 0, worse = 0;
+  // The bar: the refined parts agree with the toy's own on at
+  // least 90 % of the surface, on every one of toys 1 to 20. The boundary
+  // cut alone cannot split parts the SDF merged (a head and a body of one
+  // thickness); the crease split before it can.
+  double before = 0, boundaries = 0, after = 0;
+  int good = 0, goodBoundariesOnly = 0, worse = 0;
   for (unsigned seed = 1; seed <= 20; ++seed) {
     const Toy toy = makeToy(seed);
     const MeshTopology topo = buildTopology(toy.united);
     const SegmentationParts rough = segmentParts(toy.united);
-    const std::vector<int> refined = refinePartBoundaries(toy.united, topo, rough.facePart);
+    const std::vector<int> boundaryCut = refinePartBoundaries(toy.united, topo, rough.facePart);
+    const std::vector<int> refined = refineParts(toy.united, topo, rough.facePart);
     const double b = labelAgreement(toy.united, rough.facePart, toy.facePart);
+    const double c = labelAgreement(toy.united, boundaryCut, toy.facePart);
     const double a = labelAgreement(toy.united, refined, toy.facePart);
-    std::printf("[ figures  ] toy %2u: %zu parts, SDF %d parts, agreement %.3f rough, %.3f refined\n", seed,
-                toy.model.parts.size(), rough.parts, b, a);
-    before += b, after += a;
+    std::printf("[ figures  ] toy %2u: %zu parts, SDF %d parts, agreement %.3f rough, %.3f boundaries cut, %.3f "
+                "split and cut (%zu parts)\n",
+                seed, toy.model.parts.size(), rough.parts, b, c, a,
+                std::set<int>(refined.begin(), refined.end()).size());
+    before += b, boundaries += c, after += a;
     good += a >= 0.9;
+    goodBoundariesOnly += c >= 0.9;
     worse += a < b - 0.01;
+    EXPECT_GE(a, 0.9) << "toy " << seed;
   }
-  std::printf("[ figures  ] mean agreement %.3f rough, %.3f refined; %d of 20 toys at 90 %% or more\n", before / 20,
-              after / 20, good);
-  EXPECT_GT(after, before + 0.02 * 20);  // the cut adds two points on average at least
-  EXPECT_GE(good, 12);
-  EXPECT_LE(worse, 2);
+  std::printf("[ figures  ] mean agreement %.3f rough, %.3f boundaries cut, %.3f split and cut; %d (boundaries cut: %d) "
+              "of 20 toys at 90 %% or more\n",
+              before / 20, boundaries / 20, after / 20, good, goodBoundariesOnly);
+  EXPECT_GE(boundaries, before);           // the boundary cut alone never loses on average
+  EXPECT_GT(after, before + 0.05 * 20);    // split and cut add five points on average at least
+  EXPECT_EQ(good, 20);
+  EXPECT_EQ(worse, 0);
 }
