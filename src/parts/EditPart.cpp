@@ -74,6 +74,14 @@ std::vector<PartSummary> summarizeParts(const TriMesh& mesh, const ModelParts& p
   return out;
 }
 
+TriMesh partSurface(const TriMesh& mesh, const std::vector<int>& facePart, int part) {
+  TriMesh out;
+  out.positions = mesh.positions;
+  for (int f = 0; f < mesh.numTriangles(); ++f)
+    if (facePart[f] == part) out.triangles.push_back(mesh.triangles[f]);
+  return out;
+}
+
 int partNear(const TriMesh& mesh, const std::vector<int>& facePart, const Eigen::Vector3d& point) {
   int best = -1;
   double bestDistance = std::numeric_limits<double>::infinity();

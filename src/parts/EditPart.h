@@ -31,6 +31,9 @@ struct PartSummary {
 /// One summary per part.
 std::vector<PartSummary> summarizeParts(const TriMesh& mesh, const ModelParts& parts);
 
+/// The faces of part `part` as a mesh (all of `mesh`'s vertices, so the same indices).
+TriMesh partSurface(const TriMesh& mesh, const std::vector<int>& facePart, int part);
+
 /// The part of the face nearest to `point` (a point on the surface, as the views pick it).
 int partNear(const TriMesh& mesh, const std::vector<int>& facePart, const Eigen::Vector3d& point);
 

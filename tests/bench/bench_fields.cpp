@@ -202,6 +202,17 @@ void BM_RefinePartBoundaries(benchmark::State& state) {
   }
 }
 
+// The whole refinement: split at creases, then the boundary cut (the SDF not timed).
+void BM_RefineParts(benchmark::State& state) {
+  const Toy toy = makeToy(static_cast<unsigned>(state.range(0)));
+  const MeshTopology topo = buildTopology(toy.united);
+  const SegmentationParts rough = segmentParts(toy.united);
+  for (auto _ : state) {
+    const std::vector<int> refined = refineParts(toy.united, topo, rough.facePart);
+    state.counters["agreement"] = labelAgreement(toy.united, refined, toy.facePart);
+  }
+}
+
 // One part of a toy (its first arm) moved, turned and merged back:
 // componentization of the part and the rest, the union, the remeshing.
 void BM_EditPart(benchmark::State& state) {
@@ -316,6 +327,7 @@ BENCHMARK_CAPTURE(BM_PatternAfterSeamEdit, triceratops, std::string("triceratops
 BENCHMARK_CAPTURE(BM_PatternAfterSeamEdit, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_MakeToy)->Arg(1)->Arg(7)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_RefinePartBoundaries)->Arg(1)->Arg(7)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_RefineParts)->Arg(1)->Arg(15)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_EditPart)->Arg(3)->Arg(8)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_StructureLines)->Arg(1)->Arg(7)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_LayoutAfterSizeChange, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(4);

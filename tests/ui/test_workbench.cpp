@@ -258,6 +258,12 @@ class WorkbenchTest : public QObject {
     QTest::mouseClick(seams, Qt::LeftButton, Qt::NoModifier, QPoint(seams->width() / 2, seams->height() / 2));
     QVERIFY(w.selectedPart() >= 0);
     QCOMPARE(w.partDialog()->part(), w.selectedPart());
+    // The selected part is drawn over the seams view: another part, another picture.
+    const QImage selected = w.viewImage(Workbench::SeamsView);
+    const int other = (w.selectedPart() + 1) % w.parts().parts;
+    QCOMPARE(w.selectPart(other), other);
+    QCOMPARE(w.selectedPart(), other);
+    QVERIFY(w.viewImage(Workbench::SeamsView) != selected);
 
     // A part moved off the model is refused with the reason; nothing changes.
     plush::PartPlacement away;

@@ -60,7 +60,8 @@ vtkSmartPointer<vtkRenderer> makeSeamsView(vtkPolyData* pieces, vtkPolyData* sea
     double rgb[3] = {0.8, 0.8, 0.8};
     const int id = piece ? static_cast<int>(piece->GetComponent(c, 0)) : -1;
     if (piece) pieceColour(id, rgb);
-    const double fade = options.highlightPiece < 0 || options.highlightPiece == id ? 0.0 : 0.6;
+    const bool part = options.highlightSurface && options.highlightSurface->GetNumberOfCells() > 0;
+    const double fade = !part && (options.highlightPiece < 0 || options.highlightPiece == id) ? 0.0 : 0.6;
     for (double& v : rgb) v += fade * (1 - v);
     colours->InsertNextTuple3(255 * rgb[0], 255 * rgb[1], 255 * rgb[2]);
   }
@@ -101,6 +102,18 @@ vtkSmartPointer<vtkRenderer> makeSeamsView(vtkPolyData* pieces, vtkPolyData* sea
     actor->GetProperty()->SetOpacity(opacity);
     renderer->AddActor(actor);
   };
+  if (options.highlightSurface && options.highlightSurface->GetNumberOfCells() > 0) {
+    // Drawn over the (faded) pieces, coincident, pulled to the front.
+    vtkNew<vtkPolyDataMapper> partMapper;
+    partMapper->SetInputData(options.highlightSurface);
+    partMapper->ScalarVisibilityOff();
+    partMapper->SetResolveCoincidentTopologyToPolygonOffset();
+    partMapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1, -1);
+    vtkNew<vtkActor> part;
+    part->SetMapper(partMapper);
+    part->GetProperty()->SetColor(1.0, 0.85, 0.0);
+    renderer->AddActor(part);
+  }
   const double radius = options.tubeRadius > 0 ? options.tubeRadius : 0.003 * diagonal;
   if (options.showCandidates) addLines(candidates, 0.4 * radius, 0.5, false);
   addLines(seams, radius, 1.0, true);

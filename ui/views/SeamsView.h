@@ -16,6 +16,7 @@ struct SeamsViewOptions {
   bool showCandidates = false;
   double tubeRadius = 0.0;  // 0: 0.3 % of the mesh's bounding-box diagonal
   int highlightPiece = -1;  // drawn in its colour, the others paler; -1: none
+  vtkPolyData* highlightSurface = nullptr;  // drawn in yellow over the pieces, all paler (a selected part); may be null
 };
 
 /// `pieces`: mesh with cell data PieceId; `seams` and `candidates` (may be

@@ -415,6 +415,7 @@ void Workbench::rebuildViews() {
   SeamsViewOptions seamOptions;
   seamOptions.showCandidates = candidates_->isChecked();
   seamOptions.highlightPiece = selectedPiece_;
+  if (partsOf_ == shownMesh_) seamOptions.highlightSurface = selectedPartSurface_;
   auto seams = makeSeamsView(shown_.pieces, shown_.seams, shown_.candidates, seamOptions);
   PatternViewOptions patternOptions;
   patternOptions.byDistortion = distortion_->isChecked();
@@ -529,6 +530,7 @@ bool Workbench::findParts(QString* error) {
   }
   QApplication::restoreOverrideCursor();
   selectedPart_ = -1;
+  selectedPartSurface_ = nullptr;
   statusBar()->showMessage(QString("%1 parts from the %2").arg(parts_.parts).arg(QString::fromStdString(parts_.source)));
   return true;
 }
@@ -539,7 +541,13 @@ int Workbench::selectPartAt(const std::array<double, 3>& point) {
     timings_->setText("select part: " + error);
     return -1;
   }
-  selectedPart_ = partNear(partsMesh_, parts_.facePart, Eigen::Vector3d(point[0], point[1], point[2]));
+  return selectPart(partNear(partsMesh_, parts_.facePart, Eigen::Vector3d(point[0], point[1], point[2])));
+}
+
+int Workbench::selectPart(int part) {
+  QString error;
+  if (!findParts(&error) || part < 0 || part >= parts_.parts) return -1;
+  selectedPart_ = part;
   const PartSummary summary = summarizeParts(partsMesh_, parts_)[selectedPart_];
   const QString about = QString("Part %1: %2 % of the surface, centre (%3, %4, %5).")
                             .arg(selectedPart_)
@@ -548,6 +556,8 @@ int Workbench::selectPartAt(const std::array<double, 3>& point) {
                             .arg(summary.centroid.y(), 0, 'f', 3)
                             .arg(summary.centroid.z(), 0, 'f', 3);
   timings_->setText(about);
+  selectedPartSurface_ = toPolyData(partSurface(partsMesh_, parts_.facePart, selectedPart_));
+  rebuildViews();
   if (partDialog_) partDialog_->setParts(parts_.parts, QString::fromStdString(parts_.source), selectedPart_, about);
   return selectedPart_;
 }
@@ -557,7 +567,7 @@ void Workbench::showPartDialog() {
     partDialog_ = new PartEditDialog(this);
     connect(partDialog_, &PartEditDialog::mergeRequested, this,
             [this](int part, const PartPlacement& placement) { editPart(part, placement); });
-    connect(partDialog_, &PartEditDialog::partChosen, this, [this](int part) { selectedPart_ = part; });
+    connect(partDialog_, &PartEditDialog::partChosen, this, [this](int part) { selectPart(part); });
   }
   QString error;
   if (findParts(&error))

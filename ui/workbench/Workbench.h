@@ -84,6 +84,8 @@ class Workbench : public QMainWindow {
   const ModelParts& parts() const { return parts_; }
   /// Selects the part nearest `point` (on the model as the views show it); -1 when there are no parts.
   int selectPartAt(const std::array<double, 3>& point);
+  /// Selects part `part` (drawn yellow in the seams view, named in the dialog); -1 when there is no such part.
+  int selectPart(int part);
   int selectedPart() const { return selectedPart_; }
   /// Part `part` moved by `placement` (in the views' units: the model has a
   /// unit diagonal) and merged back; the result becomes the model, on the
@@ -175,6 +177,7 @@ class Workbench : public QMainWindow {
   TriMesh partsMesh_;
   QString partsOf_;
   int selectedPart_ = -1;
+  vtkSmartPointer<vtkPolyData> selectedPartSurface_;  // drawn over the seams view while partsOf_ is shown
   PartEditDialog* partDialog_ = nullptr;
   std::unique_ptr<QTemporaryDir> editedModels_;  // the models made by part edits, for this session
   int editedCount_ = 0;
