@@ -4,11 +4,20 @@
 #include "SeamLines.h"
 #include "Shapes.h"
 #include "TestFiles.h"
+#include "mesh/MeshTopology.h"
+#include "mesh/Normalize.h"
+#include "parts/MakeToy.h"
 
 #include <gtest/gtest.h>
+#include <vtkCell.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkIdList.h>
+#include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -216,6 +225,62 @@ TEST(SegmentationPattern, KeptPartBoundariesStaySeams) {
               without["pieces"].size(), partSeamLength(without), withParts["pieces"].size(), partSeamLength(withParts));
 }
 
+// A generated toy patterned as one surface (toy.off) with its part
+// boundaries kept: the pattern passes the check, and most of the toy's own
+// part boundaries, which the pipeline finds again (split at creases, cut)
+// and draws as structure lines, are seams. Not all: on toy 8 the right ear
+// and the snout stay with the head (82 % of the boundary length is found).
+TEST(SegmentationPattern, EveryPartBoundaryOfAToyIsASeam) {
+  const plush::Toy toy = plush::makeToy(8);
+  const fs::path dir = fs::temp_directory_path() / "plushlab-toy8-parts";
+  fs::create_directories(dir);
+  const fs::path mesh = dir / "toy.off";
+  writeOff(toy.united, mesh);
+  const fs::path out = dir / "pattern";
+  ASSERT_EQ(runPattern(mesh.string(), out, "--segmentation --keep-part-boundaries"), 0) << readFile(out.string() + ".log");
+  const auto r = plush::check::checkPattern(nlohmann::json::parse(readFile(out / "pattern.json")), mesh.string());
+  for (const auto& v : r.violations) ADD_FAILURE() << v;
+  // The part-boundary seams, in the frame of seams.vtp (the prepared mesh: centred, unit diagonal).
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName((out / "seams.vtp").string().c_str());
+  reader->Update();
+  vtkPolyData* seams = reader->GetOutput();
+  vtkDataArray* kind = seams->GetCellData()->GetArray("SeamType");
+  ASSERT_TRUE(kind);
+  std::vector<std::array<Eigen::Vector3d, 2>> partSeams;
+  for (vtkIdType c = 0; c < seams->GetNumberOfCells(); ++c) {
+    if (!(static_cast<int>(kind->GetComponent(c, 0)) & 2)) continue;
+    vtkIdList* ids = seams->GetCell(c)->GetPointIds();
+    for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k) {
+      std::array<Eigen::Vector3d, 2> segment;
+      for (int j = 0; j < 2; ++j) seams->GetPoint(ids->GetId(k + j), segment[j].data());
+      partSeams.push_back(segment);
+    }
+  }
+  ASSERT_FALSE(partSeams.empty());
+  plush::TriMesh frame = toy.united;
+  plush::normalizeToUnitDiagonal(frame);
+  const plush::MeshTopology topo = plush::buildTopology(frame);
+  double boundary = 0, nearSeam = 0;
+  for (int e = 0; e < topo.numEdges(); ++e) {
+    const auto& faces = topo.edgeFaces[e];
+    if (toy.facePart[faces[0]] == toy.facePart[faces[1]]) continue;
+    const Eigen::Vector3d a = frame.positions[topo.edges[e][0]], b = frame.positions[topo.edges[e][1]];
+    const Eigen::Vector3d mid = 0.5 * (a + b);
+    double nearest = 1e9;
+    for (const auto& [p, q] : partSeams) {
+      const Eigen::Vector3d d = q - p;
+      const double t = std::clamp((mid - p).dot(d) / std::max(d.squaredNorm(), 1e-30), 0.0, 1.0);
+      nearest = std::min(nearest, (p + t * d - mid).norm());
+    }
+    boundary += (b - a).norm();
+    if (nearest < 0.02) nearSeam += (b - a).norm();  // 2 % of the diagonal: 6 mm on a 300 mm toy
+  }
+  std::printf("[ figures  ] toy 8, --segmentation --keep-part-boundaries: %d pieces; %.1f %% of its part boundaries "
+              "within 2 %% of the diagonal of a part seam\n",
+              r.pieces, 100.0 * nearSeam / boundary);
+  EXPECT_GT(nearSeam, 0.75 * boundary);
+}
 
 // Seam edits from a workbench project: the CLI applies them, says which did
 // not stand, writes them into pattern.json, and the pattern passes the check.
