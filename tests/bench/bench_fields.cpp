@@ -191,24 +191,19 @@ void BM_MakeToy(benchmark::State& state) {
   }
 }
 
-// The graph cut on a toy's SDF parts (the SDF itself not timed).
-void BM_RefinePartBoundaries(benchmark::State& state) {
-  const Toy toy = makeToy(static_cast<unsigned>(state.range(0)));
-  const MeshTopology topo = buildTopology(toy.united);
-  const SegmentationParts rough = segmentParts(toy.united);
-  for (auto _ : state) {
-    const std::vector<int> refined = refinePartBoundaries(toy.united, topo, rough.facePart);
-    state.counters["agreement"] = labelAgreement(toy.united, refined, toy.facePart);
-  }
+// Refining a toy's SDF parts (the SDF itself not timed): the boundary
+// graph cut alone, or the whole refinement (split at creases, then the cut).
+using RefineFunction = std::vector<int> (*)(const TriMesh&, const MeshTopology&, const std::vector<int>&);
+std::vector<int> boundariesOnly(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& parts) {
+  return refinePartBoundaries(mesh, topo, parts);
 }
 
-// The whole refinement: split at creases, then the boundary cut (the SDF not timed).
-void BM_RefineParts(benchmark::State& state) {
+void BM_Refine(benchmark::State& state, RefineFunction refine) {
   const Toy toy = makeToy(static_cast<unsigned>(state.range(0)));
   const MeshTopology topo = buildTopology(toy.united);
   const SegmentationParts rough = segmentParts(toy.united);
   for (auto _ : state) {
-    const std::vector<int> refined = refineParts(toy.united, topo, rough.facePart);
+    const std::vector<int> refined = refine(toy.united, topo, rough.facePart);
     state.counters["agreement"] = labelAgreement(toy.united, refined, toy.facePart);
   }
 }
@@ -326,8 +321,8 @@ BENCHMARK_CAPTURE(BM_PatternAfterAlphaChange, bear, std::string("bear.off"))->Un
 BENCHMARK_CAPTURE(BM_PatternAfterSeamEdit, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_PatternAfterSeamEdit, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_MakeToy)->Arg(1)->Arg(7)->Unit(benchmark::kMillisecond)->Iterations(2);
-BENCHMARK(BM_RefinePartBoundaries)->Arg(1)->Arg(7)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_RefineParts)->Arg(1)->Arg(15)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Refine, boundaries, &boundariesOnly)->Arg(1)->Arg(15)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_Refine, split_and_boundaries, &refineParts)->Arg(1)->Arg(15)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_EditPart)->Arg(3)->Arg(8)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_StructureLines)->Arg(1)->Arg(7)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(BM_LayoutAfterSizeChange, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(4);
