@@ -226,10 +226,9 @@ TEST(SegmentationPattern, KeptPartBoundariesStaySeams) {
 }
 
 // A generated toy patterned as one surface (toy.off) with its part
-// boundaries kept: the pattern passes the check, and most of the toy's own
-// part boundaries, which the pipeline finds again (split at creases, cut)
-// and draws as structure lines, are seams. Not all: on toy 8 the right ear
-// and the snout stay with the head (82 % of the boundary length is found).
+// boundaries kept: the pattern passes the check, and the toy's own part
+// boundaries, which the pipeline finds again (split at creases, cut) and
+// draws as structure lines, are seams almost all along (98 % on toy 8).
 TEST(SegmentationPattern, EveryPartBoundaryOfAToyIsASeam) {
   const plush::Toy toy = plush::makeToy(8);
   const fs::path dir = fs::temp_directory_path() / "plushlab-toy8-parts";
@@ -279,7 +278,7 @@ TEST(SegmentationPattern, EveryPartBoundaryOfAToyIsASeam) {
   std::printf("[ figures  ] toy 8, --segmentation --keep-part-boundaries: %d pieces; %.1f %% of its part boundaries "
               "within 2 %% of the diagonal of a part seam\n",
               r.pieces, 100.0 * nearSeam / boundary);
-  EXPECT_GT(nearSeam, 0.75 * boundary);
+  EXPECT_GT(nearSeam, 0.9 * boundary);
 }
 
 // Seam edits from a workbench project: the CLI applies them, says which did
