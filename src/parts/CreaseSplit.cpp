@@ -8,31 +8,9 @@
 #include <cstdint>
 #include <deque>
 #include <limits>
-#include <queue>
 
 namespace plush {
 namespace {
-
-// Distances between face centroids across shared edges, from `from`, inside `in`.
-std::vector<double> faceDistances(const TriMesh& mesh, const MeshTopology& topo, const std::vector<char>& in,
-                                  int from) {
-  std::vector<double> d(mesh.numTriangles(), std::numeric_limits<double>::infinity());
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  d[from] = 0, queue.push({0.0, from});
-  while (!queue.empty()) {
-    const auto [dist, f] = queue.top();
-    queue.pop();
-    if (dist > d[f]) continue;
-    for (int e : topo.faceEdges[f])
-      for (int g : topo.edgeFaces[e]) {
-        if (g == f || !in[g]) continue;
-        const double next = dist + (triangleCentroid(mesh, g) - triangleCentroid(mesh, f)).norm();
-        if (next < d[g]) d[g] = next, queue.push({next, g});
-      }
-  }
-  return d;
-}
 
 int farthest(const std::vector<int>& region, const std::vector<double>& d) {
   int best = region.front();
@@ -45,31 +23,6 @@ double area(const TriMesh& mesh, const std::vector<int>& faces) {
   double a = 0;
   for (int f : faces) a += triangleArea(mesh, f);
   return a;
-}
-
-// The connected pieces of `faces` (edges between faces of different `side`
-// and edges leaving `faces` separate them).
-std::vector<std::vector<int>> piecesOf(const MeshTopology& topo, int numFaces, const std::vector<int>& faces,
-                                       const std::vector<char>& side) {
-  std::vector<int> piece(numFaces, -2);
-  for (int f : faces) piece[f] = -1;
-  std::vector<std::vector<int>> out;
-  for (int seed : faces) {
-    if (piece[seed] != -1) continue;
-    out.emplace_back();
-    std::deque<int> open{seed};
-    piece[seed] = static_cast<int>(out.size()) - 1;
-    while (!open.empty()) {
-      const int f = open.front();
-      open.pop_front();
-      out.back().push_back(f);
-      for (int e : topo.faceEdges[f])
-        for (int g : topo.edgeFaces[e])
-          if (piece[g] == -1 && side[g] == side[f]) piece[g] = piece[f], open.push_back(g);
-    }
-    std::sort(out.back().begin(), out.back().end());
-  }
-  return out;
 }
 
 // Both sides large enough, and most of the cut's length on concave creases.
@@ -121,12 +74,12 @@ std::vector<int> splitPartsAtCreases(const TriMesh& mesh, const MeshTopology& to
     // Far ends by farthest-point sampling; each in turn against the others,
     // as seed discs tied to either side. Of the cuts that run along creases
     // the cheapest is kept.
-    std::vector<int> ends{farthest(region, faceDistances(mesh, topo, in, region.front()))};
-    std::vector<std::vector<double>> fromEnd{faceDistances(mesh, topo, in, ends.front())};
+    std::vector<int> ends{farthest(region, faceDistances(mesh, topo, in, {region.front()}))};
+    std::vector<std::vector<double>> fromEnd{faceDistances(mesh, topo, in, {ends.front()})};
     std::vector<double> nearest = fromEnd.front();
     while (static_cast<int>(ends.size()) < std::max(2, options.ends)) {
       ends.push_back(farthest(region, nearest));
-      fromEnd.push_back(faceDistances(mesh, topo, in, ends.back()));
+      fromEnd.push_back(faceDistances(mesh, topo, in, {ends.back()}));
       for (int f : region) nearest[f] = std::min(nearest[f], fromEnd.back()[f]);
     }
     // Seed discs: the faces within seedFraction of the extent of their nearest end.
@@ -143,12 +96,24 @@ std::vector<int> splitPartsAtCreases(const TriMesh& mesh, const MeshTopology& to
       if (cut.cost < best.cost && acceptable(mesh, topo, region, cut, labels, minArea, creaseCos, options.minCreaseShare))
         best = std::move(cut);
     }
-    for (int f : region) in[f] = 0, tie[f] = 0;
-    if (!std::isfinite(best.cost)) continue;
-    // The source side keeps the label; every other connected piece (a cut
-    // may leave a side in two, when what it cut off joined them) a new one.
+    for (int f : region) tie[f] = 0;
+    if (!std::isfinite(best.cost)) {
+      for (int f : region) in[f] = 0;
+      continue;
+    }
+    // The cut's edges separate parts from now on. The source side keeps the
+    // label; every other connected piece of the region (a cut may leave a
+    // side in two, when what it cut off joined them) gets a new one.
+    for (int f : region)
+      for (int e : topo.faceEdges[f])
+        for (int g : topo.edgeFaces[e])
+          if (in[g] && best.sourceSide[g] != best.sourceSide[f]) between[e] = 1;
+    std::vector<std::vector<int>> pieces;
+    for (auto& piece : findPieces(topo, n, between).faces)
+      if (in[piece.front()]) pieces.push_back(std::move(piece));
+    for (int f : region) in[f] = 0;
     bool sourceLabelled = false;
-    for (auto& piece : piecesOf(topo, n, region, best.sourceSide)) {
+    for (auto& piece : pieces) {
       const bool keep = best.sourceSide[piece.front()] && !sourceLabelled;
       sourceLabelled = sourceLabelled || keep;
       if (!keep) {

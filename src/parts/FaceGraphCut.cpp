@@ -5,6 +5,7 @@
 #include <boost/graph/boykov_kolmogorov_max_flow.hpp>
 
 #include <algorithm>
+#include <queue>
 
 namespace plush {
 namespace {
@@ -37,6 +38,27 @@ double foldCosine(const TriMesh& mesh, const MeshTopology& topo, int e) {
   const auto& faces = topo.edgeFaces[e];
   if (faces.size() != 2) return 1.0;
   return std::clamp(normal(mesh, faces[0]).dot(normal(mesh, faces[1])), -1.0, 1.0);
+}
+
+std::vector<double> faceDistances(const TriMesh& mesh, const MeshTopology& topo, const std::vector<char>& in,
+                                  const std::vector<int>& sources, double reach) {
+  std::vector<double> d(mesh.numTriangles(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (int f : sources)
+    if (d[f] > 0) d[f] = 0, queue.push({0.0, f});
+  while (!queue.empty()) {
+    const auto [dist, f] = queue.top();
+    queue.pop();
+    if (dist > d[f]) continue;
+    for (int e : topo.faceEdges[f])
+      for (int g : topo.edgeFaces[e]) {
+        if (g == f || !in[g]) continue;
+        const double next = dist + (triangleCentroid(mesh, g) - triangleCentroid(mesh, f)).norm();
+        if (next < d[g] && next <= reach) d[g] = next, queue.push({next, g});
+      }
+  }
+  return d;
 }
 
 FaceCut minimumFaceCut(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& region,

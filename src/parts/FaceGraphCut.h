@@ -1,11 +1,13 @@
 // A minimum cut over the faces of a mesh region whose capacities come from
-// the dihedral angles (Katz and Tal's AngDist, as the data-driven paper's
+// the dihedral angles, and the distances over faces that choose the region
+// and its ties (Katz and Tal's AngDist, as the data-driven paper's
 // section 4.1 uses it): cutting across a concave crease is cheap, across a
 // smooth or convex edge dear. Boost's Boykov-Kolmogorov max-flow.
 #pragma once
 
 #include "mesh/MeshTopology.h"
 
+#include <limits>
 #include <vector>
 
 namespace plush {
@@ -19,6 +21,13 @@ struct AngDistWeights {
 bool isConcaveEdge(const TriMesh& mesh, const MeshTopology& topo, int e);
 /// The cosine of the angle between the normals of the two faces on edge e (1: flat).
 double foldCosine(const TriMesh& mesh, const MeshTopology& topo, int e);
+
+/// Distances between face centroids across shared edges, from `sources`
+/// (distance 0), through the faces with in[f] only, and no farther than
+/// `reach`; infinity elsewhere.
+std::vector<double> faceDistances(const TriMesh& mesh, const MeshTopology& topo, const std::vector<char>& in,
+                                  const std::vector<int>& sources,
+                                  double reach = std::numeric_limits<double>::infinity());
 
 struct FaceCut {
   std::vector<char> sourceSide;  // per face of the mesh: 1 on the source's side (region faces only)

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <queue>
 #include <set>
 
 namespace plush {
@@ -38,29 +37,17 @@ void refinePair(const TriMesh& mesh, const MeshTopology& topo, int a, int b, con
   const double reach = options.bandFraction * (hi[smaller] - lo[smaller]).norm();
   // The band: faces of a and b within `reach` of their common boundary,
   // measured between face centroids across shared edges.
-  std::vector<double> distance(n, std::numeric_limits<double>::infinity());
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  std::vector<char> inPair(n, 0);
+  for (int f = 0; f < n; ++f) inPair[f] = labels[f] == a || labels[f] == b;
+  std::vector<int> rim;
   for (int e = 0; e < topo.numEdges(); ++e) {
     const auto& faces = topo.edgeFaces[e];
     if (faces.size() != 2) continue;
     const int la = labels[faces[0]], lb = labels[faces[1]];
-    if (!((la == a && lb == b) || (la == b && lb == a))) continue;
-    for (int f : faces)
-      if (distance[f] > 0) distance[f] = 0, queue.push({0.0, f});
+    if ((la == a && lb == b) || (la == b && lb == a)) rim.insert(rim.end(), faces.begin(), faces.end());
   }
-  if (queue.empty()) return;
-  while (!queue.empty()) {
-    const auto [d, f] = queue.top();
-    queue.pop();
-    if (d > distance[f]) continue;
-    for (int e : topo.faceEdges[f]) {
-      const int g = across(topo, e, f);
-      if (g < 0 || (labels[g] != a && labels[g] != b)) continue;
-      const double next = d + (triangleCentroid(mesh, g) - triangleCentroid(mesh, f)).norm();
-      if (next < distance[g] && next <= reach) distance[g] = next, queue.push({next, g});
-    }
-  }
+  if (rim.empty()) return;
+  const std::vector<double> distance = faceDistances(mesh, topo, inPair, rim, reach);
   std::vector<int> band;
   for (int f = 0; f < n; ++f)
     if (std::isfinite(distance[f])) band.push_back(f);
