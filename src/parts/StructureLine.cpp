@@ -71,7 +71,8 @@ struct Projected {
 // The spline of one structure line and the faces its spans may land on.
 class TracedSpline {
  public:
-  TracedSpline(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& path,
+  // `s`: the chain's arc length at each of its vertices.
+  TracedSpline(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& path, const std::vector<double>& s,
                const std::vector<int>& controls)
       : mesh_(mesh), topo_(topo) {
     closed_ = path.front() == path.back();
@@ -79,7 +80,6 @@ class TracedSpline {
     // (half the gap to the nearer neighbour either side), so the spline
     // runs through the middle of the staircase, not its corners; the ends
     // of an open chain and the first point of a loop stay where they are.
-    const std::vector<double> s = arcLengths(mesh, path);
     const int m = static_cast<int>(controls.size()) - 1;
     for (int k = 0; k <= m; ++k) {
       if (k == 0 || k == m) {
@@ -261,7 +261,7 @@ SurfaceCurve structureLine(const TriMesh& mesh, const MeshTopology& topo, const 
   const std::vector<int> controls = chordHeightControlPoints(mesh, path, options);
   const std::vector<double> s = arcLengths(mesh, path);
   const double step = options.sampleSpacing * s.back() / (path.size() - 1);
-  const TracedSpline spline(mesh, topo, path, controls);
+  const TracedSpline spline(mesh, topo, path, s, controls);
   const int front = path.front(), back = path.back();
 
   // The projected spline as surface points between its ends.

@@ -5,6 +5,7 @@
 #include "Shapes.h"
 #include "TestFiles.h"
 #include "mesh/MeshTopology.h"
+#include "mesh/MeshWriter.h"
 #include "mesh/Normalize.h"
 #include "parts/MakeToy.h"
 
@@ -44,13 +45,7 @@ int runPattern(const std::string& mesh, const fs::path& out, const std::string& 
 
 using plush::testing::readFile;
 
-void writeOff(const plush::TriMesh& m, const fs::path& p) {
-  std::ofstream out(p);
-  out.precision(17);
-  out << "OFF\n" << m.numVertices() << " " << m.numTriangles() << " 0\n";
-  for (const auto& v : m.positions) out << v.x() << " " << v.y() << " " << v.z() << "\n";
-  for (const auto& t : m.triangles) out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
-}
+void writeOff(const plush::TriMesh& m, const fs::path& p) { std::ofstream(p) << plush::offText(m); }
 
 // Runs the CLI on `mesh`, checks the pattern and prints the figures of the note.
 plush::check::PatternReport patternAndCheck(const std::string& mesh, const std::string& name) {

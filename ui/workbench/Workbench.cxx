@@ -474,10 +474,8 @@ bool Workbench::eventFilter(QObject* watched, QEvent* event) {
     if (event->type() == QEvent::MouseButtonPress) pressAt_ = mouse->pos();
     if (event->type() == QEvent::MouseButtonRelease && (mouse->pos() - pressAt_).manhattanLength() <= 2) {
       const int tool = seamTool_->checkedAction() ? seamTool_->checkedAction()->data().toInt() : -1;
-      if (k == SeamsView && tool == kSelectPartTool)
-        clickPart(mouse->pos());
-      else if (k == SeamsView && tool >= 0)
-        clickSeam(mouse->pos());
+      if (k == SeamsView && (tool == kSelectPartTool || tool >= 0))
+        clickModel(mouse->pos(), tool);
       else
         clickPiece(static_cast<View>(k), mouse->pos());
     }
@@ -491,24 +489,18 @@ QPoint Workbench::devicePixel(View view, const QPoint& at) const {
   return QPoint(static_cast<int>(at.x() * ratio), static_cast<int>((views_[view].widget->height() - 1 - at.y()) * ratio));
 }
 
-void Workbench::clickSeam(const QPoint& at) {
+void Workbench::clickModel(const QPoint& at, int tool) {
   const QPoint pixel = devicePixel(SeamsView, at);
   if (!picker_->Pick(pixel.x(), pixel.y(), 0, views_[SeamsView].renderer) || picker_->GetCellId() < 0) {
-    timings_->setText("seam edit: click on the model, near the seam");
-    return;
-  }
-  double* p = picker_->GetPickPosition();
-  editSeam(static_cast<SeamEdit::Action>(seamTool_->checkedAction()->data().toInt()), {p[0], p[1], p[2]});
-}
-
-void Workbench::clickPart(const QPoint& at) {
-  const QPoint pixel = devicePixel(SeamsView, at);
-  if (!picker_->Pick(pixel.x(), pixel.y(), 0, views_[SeamsView].renderer) || picker_->GetCellId() < 0) {
-    timings_->setText("select part: click on the model");
+    timings_->setText(tool == kSelectPartTool ? "select part: click on the model"
+                                              : "seam edit: click on the model, near the seam");
     return;
   }
   const double* p = picker_->GetPickPosition();
-  selectPartAt({p[0], p[1], p[2]});
+  if (tool == kSelectPartTool)
+    selectPartAt({p[0], p[1], p[2]});
+  else
+    editSeam(static_cast<SeamEdit::Action>(tool), {p[0], p[1], p[2]});
 }
 
 bool Workbench::findParts(QString* error) {

@@ -138,8 +138,8 @@ class Workbench : public QMainWindow {
   void exportPattern();
   void hover(vtkRenderWindowInteractor* interactor);
   void clickPiece(View view, const QPoint& at);
-  void clickSeam(const QPoint& at);
-  void clickPart(const QPoint& at);
+  /// A click on the model in the seams view with `tool` (a SeamEdit action, or select part).
+  void clickModel(const QPoint& at, int tool);
   void showPartDialog();
   QPoint devicePixel(View view, const QPoint& at) const;
 
