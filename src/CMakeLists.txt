@@ -76,8 +76,14 @@ add_library(plushcore STATIC
   pattern/PatternPdf.cpp
   pattern/PatternDxf.cpp
   pattern/MakePattern.cpp
+  templates/SeamTemplate.cpp
+  templates/MakeTemplates.cpp
+  templates/ComponentDescriptor.cpp
 )
 target_include_directories(plushcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The shipped seam template library (plushlab make-templates writes it).
+set_source_files_properties(templates/SeamTemplate.cpp PROPERTIES
+  COMPILE_DEFINITIONS PLUSH_TEMPLATES_DIR="${PROJECT_SOURCE_DIR}/resources/templates")
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
