@@ -116,9 +116,12 @@ void PlushPipeline::applyParameters() {
   candidates_->SetSegmentationClusters(p.segmentationClusters);
   candidates_->SetSegmentationSmoothing(p.segmentationSmoothing);
   candidates_->SetRefineParts(p.refineParts);
+  candidates_->SetMethod(p.method == "template" ? 1 : 0);
+  candidates_->SetTemplatesDir(p.templatesDir.c_str());
+  candidates_->SetTemplateChoices(p.templateChoices.c_str());
   removal_->SetH(p.h);
   removal_->SetMaxDistortion(p.maxDistortion);
-  removal_->SetKeepPartBoundaries(p.keepPartBoundaries);
+  removal_->SetKeepPartBoundaries(p.keepPartBoundaries || p.method == "template");
   removal_->SetSmoothSeams(p.smoothSeams);
   removal_->SetSeamEdits(p.seamEdits);
   flatten_->SetH(p.h);

@@ -2,6 +2,7 @@
 
 #include "PolyDataConversion.h"
 #include "SeamMeshData.h"
+#include "Parameters.h"
 #include "mesh/Errors.h"
 
 #include <vtkCellData.h>
@@ -22,6 +23,8 @@ void vtkPlushSeamCandidates::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "StructuralSeams: " << this->StructuralSeams << "\n";
   os << indent << "Segmentation: " << this->Segmentation << " (" << this->SegmentationClusters << " clusters, smoothing "
      << this->SegmentationSmoothing << (this->RefineParts ? ", refined" : "") << ")\n";
+  os << indent << "Method: " << (this->Method ? "template" : "appearance") << " (templates \"" << this->TemplatesDir
+     << "\", choices \"" << this->TemplateChoices << "\")\n";
   os << indent << "Threads: " << this->Threads << "\n";
 }
 
@@ -43,6 +46,11 @@ void vtkPlushSeamCandidates::Execute(vtkPolyData* input, vtkInformationVector* o
   request.refineParts = this->RefineParts;
   request.segmentationSmoothing = this->SegmentationSmoothing;
   request.threads = this->Threads;
+  if (this->Method == 1) {
+    request.method = plush::SeamMethod::Template;
+    request.templates = plush::loadTemplateLibrary(this->TemplatesDir);
+    request.templateChoices = plush::parseTemplateChoices(this->TemplateChoices, "template choices");
+  }
   this->Stage = plush::findSeamCandidates(request);
   const plush::SmoothedSeamMesh& seams = this->Stage.seams;
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(plush::seamMeshPolyData(seams, input));

@@ -38,6 +38,16 @@ class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
   /// Move the part boundaries onto the creases by a graph cut. Default on.
   vtkSetMacro(RefineParts, bool);
   vtkGetMacro(RefineParts, bool);
+  /// The seam method: 0 the appearance method (default), 1 the template
+  /// method (parts, structure lines, template seams; see pattern/MakePattern.h).
+  vtkSetClampMacro(Method, int, 0, 1);
+  vtkGetMacro(Method, int);
+  /// The template library's directory; empty: the shipped one.
+  vtkSetStdStringFromCharMacro(TemplatesDir);
+  vtkGetCharFromStdStringMacro(TemplatesDir);
+  /// Templates picked by hand: "PART=NAME,...".
+  vtkSetStdStringFromCharMacro(TemplateChoices);
+  vtkGetCharFromStdStringMacro(TemplateChoices);
   /// Threads of the shortest paths (the result does not depend on it). Default 2.
   vtkSetClampMacro(Threads, int, 1, 64);
   vtkGetMacro(Threads, int);
@@ -63,5 +73,7 @@ class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
   bool RefineParts = true;
   double SegmentationSmoothing = 0.26;
   int Threads = 2;
+  int Method = 0;
+  std::string TemplatesDir, TemplateChoices;
   plush::CandidateStage Stage;
 };

@@ -79,6 +79,9 @@ add_library(plushcore STATIC
   templates/SeamTemplate.cpp
   templates/MakeTemplates.cpp
   templates/ComponentDescriptor.cpp
+  templates/SphericalMap.cpp
+  templates/SeamMapping.cpp
+  templates/TemplateSeams.cpp
 )
 target_include_directories(plushcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The shipped seam template library (plushlab make-templates writes it).

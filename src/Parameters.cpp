@@ -34,6 +34,10 @@ void forEachParameter(Parameters& p, F&& f) {
   f("keep_part_boundaries", p.keepPartBoundaries);
   f("segmentation_smoothing", p.segmentationSmoothing);
   f("refine_parts", p.refineParts);
+  f("method", p.method);
+  f("templates_dir", p.templatesDir);
+  f("template_choices", p.templateChoices);
+  f("flattener", p.flattener);
   f("h", p.h);
   f("allowance_mm", p.allowanceMm);
   f("size_mm", p.sizeMm);
@@ -136,8 +140,36 @@ void validateParameters(const Parameters& p, const std::string& sourceName) {
   require(p.rotations == "grain" || p.rotations == "90" || p.rotations == "free",
           "rotations must be \"grain\", \"90\" or \"free\"");
   require(p.paper == "A4" || p.paper == "letter", "paper must be \"A4\" or \"letter\"");
+  require(p.method == "appearance" || p.method == "template", "method must be \"appearance\" or \"template\"");
+  require(p.flattener == "length-preserving" || p.flattener == "mass-spring",
+          "flattener must be \"length-preserving\" or \"mass-spring\"");
+  parseTemplateChoices(p.templateChoices, sourceName);
   axisDirection(p.upAxis, sourceName + ": parameter up_axis");
   if (p.grainAxis != "down") axisDirection(p.grainAxis, sourceName + ": parameter grain_axis");
+}
+
+std::map<int, std::string> parseTemplateChoices(const std::string& text, const std::string& sourceName) {
+  std::map<int, std::string> choices;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find(',', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string entry = text.substr(start, end - start);
+    const std::size_t equals = entry.find('=');
+    std::size_t digits = 0;
+    int part = -1;
+    try {
+      part = equals == std::string::npos ? -1 : std::stoi(entry.substr(0, equals), &digits);
+    } catch (const std::exception&) {
+      part = -1;
+    }
+    if (part < 0 || digits != equals || equals + 1 >= entry.size())
+      throw InvalidInput(sourceName + ": parameter template_choices: \"" + entry +
+                         "\" is not PART=NAME (a part number, then a template name)");
+    choices[part] = entry.substr(equals + 1);
+    start = end + 1;
+  }
+  return choices;
 }
 
 std::array<double, 3> axisDirection(const std::string& name, const std::string& what) {

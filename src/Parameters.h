@@ -6,6 +6,7 @@
 #include "seams/SeamEdit.h"
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,14 @@ struct Parameters {
   bool keepPartBoundaries = false;      // part boundaries are never removed (each part its own pieces)
   double segmentationSmoothing = 0.26;
   bool refineParts = true;              // parts split at creases, boundaries moved onto them by graph cuts
+  // Seam method: "appearance" (the seed's seams, greedy removal) or
+  // "template" (each part given the seams of its most similar template).
+  std::string method = "appearance";
+  std::string templatesDir;             // the template library; empty: the shipped resources/templates
+  std::string templateChoices;          // "PART=NAME,...": templates picked by hand instead of the best
+  // Flattener: "length-preserving" (Boundary First Flattening, jointly
+  // closed) or "mass-spring" (the same, then relaxed by a multilevel mass-spring model).
+  std::string flattener = "length-preserving";
   // Seam removal and pattern
   double h = 0.05;                      // largest area change |A2D - A3D| / A3D of a piece
   double maxDistortion = 0.10;          // largest mean local area distortion of a piece (area-weighted mean |a2D/a3D - 1|)
@@ -63,6 +72,10 @@ std::array<double, 3> axisDirection(const std::string& name, const std::string& 
 /// keys or values out of range throw InvalidInput naming `sourceName` and the key.
 Parameters parametersFromJson(const std::string& text, const std::string& sourceName,
                               Parameters base = {});
+
+/// template_choices as part -> template name; throws InvalidInput naming
+/// `sourceName` on an entry that is not PART=NAME.
+std::map<int, std::string> parseTemplateChoices(const std::string& text, const std::string& sourceName);
 
 /// Throws InvalidInput naming the first parameter out of its range.
 void validateParameters(const Parameters& p, const std::string& sourceName);

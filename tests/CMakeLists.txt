@@ -39,6 +39,7 @@ add_executable(unit_tests
   unit/test_refine_segmentation.cpp
   unit/test_componentize.cpp
   unit/test_edit_part.cpp
+  unit/test_spherical_map.cpp
 )
 target_link_libraries(unit_tests PRIVATE plushshapes plushpatterncheck plushcore GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE

@@ -21,6 +21,7 @@ std::string seamType(std::uint8_t kinds, bool dart) {
   if (kinds & kTexture) return "texture";
   if (dart) return "dart";
   if (kinds & kSegmentation) return "segmentation";
+  if (kinds & kTemplate) return "template";
   return "structural";
 }
 

@@ -1,6 +1,8 @@
 #include "pattern/MakePattern.h"
 
 #include "flatten/OverlapCheck.h"
+#include "mesh/Errors.h"
+#include "parts/EditPart.h"
 #include "parts/RefineSegmentation.h"
 #include "seams/ApplySeamEdits.h"
 #include "seams/Pieces.h"
@@ -29,7 +31,11 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
   CandidateStage out;
   auto t = Clock::now();
   std::vector<int> facePart;
-  if (r.segmentation) {
+  const bool byTemplate = r.method == SeamMethod::Template;
+  if (byTemplate) {
+    if (!r.templates) throw InvalidInput("the template method needs a template library");
+    facePart = modelParts(mesh).facePart;
+  } else if (r.segmentation) {
     SegmentationOptions options;
     options.clusters = r.segmentationClusters;
     options.smoothing = r.segmentationSmoothing;
@@ -43,11 +49,20 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
   candidates.mesh = &mesh;
   candidates.topo = &topo;
   candidates.w = r.w;
-  if (r.structuralSeams) candidates.extremePoints = r.extremePoints;
+  if (r.structuralSeams && !byTemplate) candidates.extremePoints = r.extremePoints;
   candidates.facePart = facePart;
   candidates.threads = r.threads;
-  const std::vector<std::uint8_t> kinds = buildSeamCandidates(candidates).edgeKinds;
+  std::vector<std::uint8_t> kinds = buildSeamCandidates(candidates).edgeKinds;
   out.seconds["seam_candidates"] = secondsSince(t);
+  if (byTemplate) {
+    t = Clock::now();
+    TemplateSeamOptions options;
+    options.choices = r.templateChoices;
+    TemplateSeamResult designed = templateSeams(mesh, topo, facePart, *r.templates, options);
+    for (std::size_t e = 0; e < kinds.size(); ++e) kinds[e] |= designed.edgeKinds[e];
+    out.templateParts = std::move(designed.parts);
+    out.seconds["template_seams"] = secondsSince(t);
+  }
 
   // Shortest paths zig-zag along the mesh edges. The candidates are pulled
   // taut on the surface and the mesh refined along them before the removal,
@@ -65,12 +80,14 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
   RemovalStage out;
   auto t = Clock::now();
   const SmoothedSeamMesh& c = candidates;
+  SeamRemovalOptions removal = r.removal;  // the template method keeps its parts' boundaries
+  if (r.method == SeamMethod::Template) removal.keptKinds |= kSegmentation | kTemplate;
   if (previous && previous->unedited.size() == c.kinds.size()) {
     out.unedited = previous->unedited;
     out.uneditedStats = previous->uneditedStats;
   } else {
     out.unedited = c.kinds;
-    out.uneditedStats = removeSeamsGreedily(c.mesh, c.topo, c.w, r.extremePoints, out.unedited, r.removal);
+    out.uneditedStats = removeSeamsGreedily(c.mesh, c.topo, c.w, r.extremePoints, out.unedited, removal);
   }
   std::vector<std::uint8_t> kept = out.unedited;
   out.stats = out.uneditedStats;
@@ -78,10 +95,10 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
     // The edits mean seams as the unedited removal leaves them (what the
     // user saw and clicked); the removal runs again from the edited start.
     SeamEditPlan plan = planSeamEdits(c.mesh, c.topo, c.w, r.extremePoints, c.kinds, out.unedited, r.seamEdits,
-                                      r.removal.keptKinds);
+                                      removal.keptKinds);
     kept = plan.kinds;
-    out.stats = removeSeamsGreedily(c.mesh, c.topo, plan.w, r.extremePoints, kept, r.removal);
-    judgeSeamRemovals(c.mesh, c.topo, out.unedited, kept, r.removal, plan);
+    out.stats = removeSeamsGreedily(c.mesh, c.topo, plan.w, r.extremePoints, kept, removal);
+    judgeSeamRemovals(c.mesh, c.topo, out.unedited, kept, removal, plan);
     out.edits = std::move(plan.outcomes);
   }
   out.seconds["seam_removal"] = secondsSince(t);
@@ -92,8 +109,8 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
   t = Clock::now();
   SmoothSeamsOptions smoothing;
   smoothing.verifyPieces = true;
-  smoothing.maxAreaChange = r.removal.maxAreaChange;
-  smoothing.maxMeanDistortion = r.removal.maxMeanDistortion;
+  smoothing.maxAreaChange = removal.maxAreaChange;
+  smoothing.maxMeanDistortion = removal.maxMeanDistortion;
   smoothing.threads = r.threads;
   out.seams = r.smoothSeams ? smoothSeams(candidates.mesh, candidates.topo, kept, candidates.w, r.extremePoints, smoothing)
                             : seamsOnEdges(candidates.mesh, candidates.topo, kept, candidates.w, r.extremePoints);
@@ -160,6 +177,7 @@ PatternResult combineStages(const CandidateStage& candidates, const RemovalStage
   result.pattern.seamEdits = removal.edits;
   result.recutRounds = flat.recutRounds;
   result.structureLines = removal.seams.structureLines;
+  result.templateParts = candidates.templateParts;
   result.seamMesh = removal.seams.mesh;
   result.seamMeshKinds = flat.kinds;
   // Mean W along the final seams, weighted by length (lower: better placed).

@@ -11,6 +11,7 @@
 #include "seams/SeamEdit.h"
 #include "seams/SeamRemoval.h"
 #include "seams/SmoothSeams.h"
+#include "templates/TemplateSeams.h"
 
 #include <cstdint>
 #include <map>
@@ -19,8 +20,16 @@
 
 namespace plush {
 
+enum class SeamMethod {
+  Appearance,  // the seed's: candidates under W, greedy removal
+  Template     // the data-driven paper's: parts, structure lines and template seams, kept
+};
+
 struct PatternRequest {
   const TriMesh* mesh = nullptr;       // prepared (normalised) mesh
+  SeamMethod method = SeamMethod::Appearance;
+  std::shared_ptr<const TemplateLibrary> templates;  // the template method's library
+  std::map<int, std::string> templateChoices;        // part -> template name, instead of the best
   NormalizeTransform transform;
   std::vector<double> w;               // seam cost per buildTopology(*mesh) edge
   std::vector<int> extremePoints;      // vertices
@@ -50,6 +59,7 @@ struct PatternResult {
   std::vector<SeamEditOutcome> seamEdits;    // what became of each of the request's seam edits
   int recutRounds = 0;                       // assemblies redone after cutting failing pieces
   int structureLines = 0;                    // final seam segments that are part boundaries drawn as structure lines
+  std::vector<PartTemplate> templateParts;   // the template method: what each part was given
 };
 
 /// Stage 1: the seam candidates (and part boundaries with segmentation),
@@ -58,7 +68,11 @@ struct CandidateStage {
   SmoothedSeamMesh seams;                  // on the mesh refined along them
   double zigZagRatio = 1.0;                // edge paths' length / pulled taut
   std::map<std::string, double> seconds;
+  std::vector<PartTemplate> templateParts;  // the template method: per part, its templates
 };
+/// With the template method: the model's parts (modelParts), their boundaries
+/// and the template seams, all kept by the removal (which only cuts pieces
+/// that do not flatten). Throws InvalidInput without a library.
 CandidateStage findSeamCandidates(const PatternRequest& request);
 
 /// Stage 2: the greedy removal on the candidates' mesh (with the request's

@@ -93,7 +93,7 @@ int pruneDanglingSeams(const MeshTopology& topo, std::vector<std::uint8_t>& kind
     int degree = 0, last = -1;
     for (int e : topo.vertexEdges[v])
       if (kinds[e]) { ++degree; last = e; }
-    if (degree != 1 || (kinds[last] & (kTexture | kLocked))) continue;
+    if (degree != 1 || (kinds[last] & (kTexture | kLocked | kTemplate))) continue;
     if (removed) removed->push_back({last, kinds[last]});
     kinds[last] = 0;
     ++count;

@@ -15,7 +15,8 @@ enum SeamKind : std::uint8_t {
   kSegmentation = 2,  // boundary between parts
   kTexture = 4,       // boundary between face labels: never removed
   kCut = 8,           // added to cut a piece open into a disk
-  kLocked = 16        // locked by the user: the removal keeps it
+  kLocked = 16,       // locked by the user: the removal keeps it
+  kTemplate = 32      // mapped from a seam template (the template method): kept
 };
 
 struct SeamSegment {

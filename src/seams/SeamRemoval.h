@@ -25,7 +25,7 @@ struct SeamRemovalOptions {
   // Segments with any of these kinds are never removed: texture seams and
   // the user's locks always; part boundaries too when the user wants the
   // parts kept as pieces.
-  std::uint8_t keptKinds = kTexture | kLocked;
+  std::uint8_t keptKinds = kTexture | kLocked | kTemplate;
 };
 
 struct PieceVerdict {

@@ -5,6 +5,7 @@
 #include "parts/Componentize.h"
 #include "parts/MeshUnion.h"
 #include "parts/ToyModel.h"
+#include "templates/SphericalMap.h"
 
 #include <Eigen/Geometry>
 
@@ -40,7 +41,7 @@ struct TemplateDesign {
   ToyPart part;                      // the component's own shape
   std::vector<ToyPart> neighbours;   // where they cut it are its structure lines
   std::vector<SeamPlane> seams;
-  double edgeLength = 0.08;
+  double edgeLength = 0.1;
 };
 
 // The parts the designs share, in units where the part is about 1 across.
@@ -75,37 +76,37 @@ std::vector<TemplateDesign> designs() {
   std::vector<ToyPart> withTail = bodyNeighbours;
   withTail.push_back(tailOnBody());
   d.push_back({"body_four_gores", "body", "four gores from the neck to a point between the legs", plumpBody(),
-               withTail, {meridian(45), meridian(135)}, 0.09});
+               withTail, {meridian(45), meridian(135)}, 0.11});
   d.push_back({"body_six_gores", "body", "six gores from the neck to a point between the legs", plumpBody(),
-               bodyNeighbours, {meridian(0), meridian(60), meridian(120)}, 0.09});
+               bodyNeighbours, {meridian(0), meridian(60), meridian(120)}, 0.11});
   d.push_back({"body_front_back", "body", "a front and a back joined by side seams through the arms and legs",
-               plumpBody(), bodyNeighbours, {plane(z, 0.0)}, 0.09});
+               plumpBody(), bodyNeighbours, {plane(z, 0.0)}, 0.11});
   // Limbs: a capsule from the body; the pad's ring just before the tip.
   const ToyPart body = ellipsoidPart({-0.75, 0, 0}, {0.9, 0.9, 0.9});
   const ToyPart arm = capsulePart({0, 0, 0}, {1.2, 0, 0}, 0.3);
   d.push_back({"limb_paw", "limb", "a tube with one seam along its inner side and a round paw pad", arm, {body},
-               {plane(z, 0.0, {{-y, 0.0}, {-x, -1.15}}), plane(x, 1.15)}});
+               {plane(z, 0.0, {{-y, 0.0}, {-x, -1.15}}), plane(x, 1.15)}, 0.08});
   const ToyPart hipBody = ellipsoidPart({0, 0.8, 0}, {0.9, 0.9, 0.9});
   const ToyPart leg = capsulePart({0, 0, 0}, {0, -1.0, 0.05}, 0.36);
   d.push_back({"limb_sole", "limb", "a tube with one seam up its back and an oval sole", leg, {hipBody},
-               {plane(x, 0.0, {{-z, 0.0}, {y, -0.95}}), plane(y, -0.95)}});
+               {plane(x, 0.0, {{-z, 0.0}, {y, -0.95}}), plane(y, -0.95)}, 0.08});
   d.push_back({"limb_stub", "limb", "a short tube with one seam along its inner side and a round paw pad",
                capsulePart({0, 0, 0}, {0.55, 0, 0}, 0.3), {body},
-               {plane(z, 0.0, {{-y, 0.0}, {-x, -0.5}}), plane(x, 0.5)}});
+               {plane(z, 0.0, {{-y, 0.0}, {-x, -0.5}}), plane(x, 0.5)}, 0.08});
   d.push_back({"limb_nub", "limb", "a stubby arm: a tube with one seam underneath and a round paw pad",
                capsulePart({0, 0, 0}, {0.3, 0, 0}, 0.3), {body},
-               {plane(z, 0.0, {{-y, 0.0}, {-x, -0.3}}), plane(x, 0.3)}});
+               {plane(z, 0.0, {{-y, 0.0}, {-x, -0.3}}), plane(x, 0.3)}, 0.08});
   d.push_back({"limb_tube", "limb", "a tube with one seam along its inner side, closed over the tip", arm, {body},
-               {plane(z, 0.0, {{-y, 0.0}})}});
+               {plane(z, 0.0, {{-y, 0.0}})}, 0.08});
   d.push_back({"limb_two_piece", "limb", "an upper and an under piece joined all round the limb", arm, {body},
-               {plane(y, 0.0)}});
+               {plane(y, 0.0)}, 0.08});
   // Ears: flat, half sunk in the head.
   const ToyPart head = ellipsoidPart({0, -0.6, 0}, {0.7, 0.6, 0.7});
   d.push_back({"ear_round", "ear", "a front and a back joined round the rim", ellipsoidPart({0, 0, 0}, {0.5, 0.5, 0.18}),
-               {head}, {plane(z, 0.0)}, 0.04});
+               {head}, {plane(z, 0.0)}, 0.045});
   d.push_back({"ear_tall", "ear", "a tall front and back joined round the rim",
                ellipsoidPart({0, 0, 0}, {0.38, 0.7, 0.14}), {ellipsoidPart({0, -0.95, 0}, {0.6, 0.55, 0.6})},
-               {plane(z, 0.0)}, 0.04});
+               {plane(z, 0.0)}, 0.045});
   // A tail and a snout.
   d.push_back({"tail_one_seam", "tail", "one piece rolled round, with one seam underneath to the tip",
                capsulePart({0, 0, 0}, {1.1, 0, 0}, 0.16), {ellipsoidPart({-0.6, 0, 0}, {0.7, 0.7, 0.7})},
@@ -138,6 +139,11 @@ SeamTemplate makeTemplate(const TemplateDesign& design) {
   for (const SeamPlane& p : design.seams)
     for (auto& seam : planeSections(t.mesh, own->partFaces, p)) t.seams.push_back(std::move(seam));
   t.structureLines = ownFacesBorder(t.mesh, own->partFaces);
+  const SphericalMap sphere = sphericalMap(t.mesh);
+  if (sphere.flippedTriangles || sphere.foldedVertices)
+    throw SolverFailure("template " + design.name + ": its sphere map folds (" +
+                        std::to_string(sphere.flippedTriangles) + " flipped triangles)");
+  t.sphere = sphere.onSphere;
   return t;
 }
 

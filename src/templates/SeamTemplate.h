@@ -27,13 +27,17 @@ struct SeamTemplate {
   TriMesh mesh;          // the component: closed, genus 0 (its part's faces and the faired fill where neighbours were)
   std::vector<std::vector<SurfacePoint>> seams;  // polylines on the part's own faces
   std::vector<std::vector<int>> structureLines;  // loops of vertices: the border of the part's own faces
+  // Its spherical parameterization (templates/SphericalMap), per vertex: made
+  // once by the generator, so retrieval does not redo it on every run.
+  std::vector<Eigen::Vector3d> sphere;
 };
 
 /// The library's categories, in the order of the confusion table.
 const std::vector<std::string>& templateCategories();
 
 /// Writes `library.json` (names, categories, designs, seams, structure lines),
-/// one OFF per template and README.md into `directory` (created if missing).
+/// per component NAME.off and its sphere NAME_sphere.off (designs on the
+/// same component share them), and README.md into `directory` (created if missing).
 /// Throws InvalidInput when the directory cannot be written.
 void writeTemplateLibrary(const std::vector<SeamTemplate>& library, const std::string& directory);
 

@@ -104,7 +104,7 @@ void checkSeams(const json& pattern, std::vector<Piece>& pieces, Context& ctx) {
   } else {
     ctx.report.seams = static_cast<int>(seams->size());
     std::set<std::string> seamIds;
-    static const std::set<std::string> kTypes = {"structural", "segmentation", "texture", "dart"};
+    static const std::set<std::string> kTypes = {"structural", "segmentation", "texture", "template", "dart"};
     for (size_t i = 0; i < seams->size(); ++i) {
       const json& seam = (*seams)[i];
       const json* id = member(seam, "id");

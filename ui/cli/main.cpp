@@ -6,6 +6,7 @@
 //   plushlab make-toy --seed N -o DIR  a generated toy: its parts, their union and the part of each face
 //   plushlab parts MESH              the parts of a model (face labels, else the refined segmentation)
 //   plushlab edit-part MESH --part N -o OUT.obj  a part moved, turned or scaled and merged back
+//   plushlab make-templates -o DIR   the seam template library (resources/templates)
 //   plushlab params                  the default parameters as params.json
 // Exit codes (DESIGN.md section 7): 0 done, 1 bad input, 2 bad arguments, 3 internal failure.
 #include "MeshFileIO.h"
@@ -17,6 +18,8 @@
 #include "mesh/MeshWriter.h"
 #include "parts/EditPart.h"
 #include "parts/MakeToy.h"
+#include "templates/MakeTemplates.h"
+#include "templates/TemplateSeams.h"
 #include "mesh/MeshReader.h"
 #include "mesh/Prepare.h"
 #include "mesh/Errors.h"
@@ -53,6 +56,7 @@ struct ParameterOptions {
   plush::Parameters values;
   bool noSmoothSeams = false;
   bool noStructuralSeams = false;
+  std::vector<std::string> templateChoices;
 
   void addTo(CLI::App* cmd) {
     const plush::Parameters d;
@@ -115,6 +119,19 @@ struct ParameterOptions {
                   "leave the final seams on the mesh edges (no straightening, no refinement)");
     cmd->add_option("--segmentation-parts", values.segmentationClusters, "clusters of the SDF segmentation")
         ->default_val(d.segmentationClusters)->check(CLI::Range(1, 50));
+    cmd->add_option("--method", values.method,
+                    "seams by appearance (the seed's method) or by template (each part given the seams of its most "
+                    "similar template)")
+        ->default_val(d.method)->check(CLI::IsMember({"appearance", "template"}));
+    cmd->add_option("--templates", values.templatesDir, "template library directory (default: the shipped one)")
+        ->check(CLI::ExistingDirectory);
+    cmd->add_option("--template", templateChoices,
+                    "PART=NAME: give part PART (as plushlab pattern --method template lists them) template NAME")
+        ->delimiter(',');
+    cmd->add_option("--flattener", values.flattener,
+                    "length-preserving (Boundary First Flattening) or mass-spring (the same, relaxed by a multilevel "
+                    "mass-spring model)")
+        ->default_val(d.flattener)->check(CLI::IsMember({"length-preserving", "mass-spring"}));
   }
 
   // params.json first, then every option the user typed on top of it.
@@ -156,6 +173,19 @@ struct ParameterOptions {
     if (given("--no-structural-seams")) p.structuralSeams = false;
     if (given("--keep-part-boundaries")) p.keepPartBoundaries = values.keepPartBoundaries;
     if (given("--segmentation-parts")) p.segmentationClusters = values.segmentationClusters;
+    if (given("--method")) p.method = values.method;
+    if (given("--templates")) p.templatesDir = values.templatesDir;
+    if (given("--flattener")) p.flattener = values.flattener;
+    if (given("--template")) {
+      p.templateChoices.clear();
+      for (const std::string& choice : templateChoices)
+        p.templateChoices += (p.templateChoices.empty() ? "" : ",") + choice;
+    }
+    try {
+      plush::validateParameters(p, "the command line");
+    } catch (const plush::InvalidInput& e) {
+      throw CLI::ValidationError(e.what());
+    }
     return p;
   }
 };
@@ -200,6 +230,43 @@ int runFields(const std::string& mesh, const std::string& outDir, const plush::P
   return kDone;
 }
 
+// The template method's choice per part, with the next best (what --template can pick).
+void printTemplateParts(const plush::PatternResult& result, const plush::Parameters& params) {
+  if (result.templateParts.empty()) return;
+  const auto library = plush::loadTemplateLibrary(params.templatesDir);
+  std::cerr << "  templates (part: share of the surface, template [shape/structure similarity]; next best):\n";
+  for (const plush::PartTemplate& part : result.templateParts) {
+    std::cerr << "    part " << part.part << ": " << std::setprecision(1) << 100.0 * part.areaFraction << " %, ";
+    if (part.chosen < 0) {
+      std::cerr << part.note << "\n";
+      continue;
+    }
+    std::cerr << library->templates[part.chosen].name << ";";
+    for (const plush::TemplateMatch& m : part.best)
+      std::cerr << " " << library->templates[m.index].name << " [" << std::setprecision(0) << m.shape << "/"
+                << m.structure << "]";
+    std::cerr << "\n";
+  }
+  std::cerr << std::setprecision(3);
+}
+
+int runMakeTemplates(const std::string& outDir, bool quiet) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<plush::SeamTemplate> library = plush::makeTemplateLibrary();
+  plush::StagingDirectory stage{std::filesystem::path(outDir)};
+  plush::writeTemplateLibrary(library, stage.path().string());
+  stage.commit();
+  if (!quiet) {
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cerr << "plushlab: wrote " << library.size() << " templates (library.json, README.md, a mesh and a sphere "
+              << "per template) to " << outDir << " in " << std::fixed << std::setprecision(1) << total << " s\n";
+    for (const plush::SeamTemplate& t : library)
+      std::cerr << "  " << std::setw(18) << std::left << t.name << std::setw(7) << t.category << t.seams.size()
+                << " seams, " << t.structureLines.size() << " structure lines: " << t.design << "\n";
+  }
+  return kDone;
+}
+
 int runPattern(const std::string& mesh, const std::string& outDir, const plush::Parameters& params,
                bool quiet, bool timings) {
   const auto start = std::chrono::steady_clock::now();
@@ -235,6 +302,7 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
               << " recut rounds\n";
     for (const plush::SeamEditOutcome& edit : result.seamEdits)
       if (edit.applied) std::cerr << "  seam edit: " << edit.message << "\n";
+    printTemplateParts(result, params);
     for (const auto& [stage, seconds] : p.seconds)
       std::cerr << "  " << std::setw(22) << std::left << stage << seconds << " s\n";
     std::cerr << "  " << std::setw(22) << std::left << "total" << total << " s\n";
@@ -536,6 +604,11 @@ int main(int argc, char** argv) {
   editPartCommand->add_option("-o,--output", editOutput, "the edited model (.obj, a group per part)")->required();
   editPartCommand->add_flag("-q,--quiet", quiet, "print nothing but errors");
 
+  CLI::App* makeTemplatesCommand = app.add_subcommand(
+      "make-templates", "generate the seam template library (the shipped one is resources/templates)");
+  makeTemplatesCommand->add_option("-o,--output", outDir, "output directory (created when missing)")->required();
+  makeTemplatesCommand->add_flag("-q,--quiet", quiet, "print nothing but errors");
+
   app.add_subcommand("params", "print the default parameters as params.json");
 
   try {
@@ -553,6 +626,7 @@ int main(int argc, char** argv) {
       return runPattern(mesh, outDir, patternParameters.resolve(pattern), quiet, !noTimings);
     if (app.got_subcommand("make-toy")) return runMakeToy(toySeed, toyEdge, outDir, quiet);
     if (app.got_subcommand("parts")) return runParts(mesh);
+    if (app.got_subcommand("make-templates")) return runMakeTemplates(outDir, quiet);
     if (app.got_subcommand("edit-part")) {
       plush::PartPlacement placement;
       placement.translation = Eigen::Vector3d(translate[0], translate[1], translate[2]);

@@ -28,11 +28,13 @@ void seamKindColour(int seamType, double rgb[3], bool dart) {
   const double* c;
   static const double texture[3] = {0.95, 0.55, 0.10}, segmentation[3] = {0.10, 0.60, 0.20},
                       cut[3] = {0.85, 0.15, 0.15}, structural[3] = {0.10, 0.30, 0.85},
-                      locked[3] = {0.70, 0.10, 0.75}, darts[3] = {0.0, 0.65, 0.70};
+                      locked[3] = {0.70, 0.10, 0.75}, darts[3] = {0.0, 0.65, 0.70},
+                      designed[3] = {0.85, 0.45, 0.65};
   if (seamType & 16) c = locked;
   else if (seamType & 4) c = texture;
   else if (dart) c = darts;
   else if (seamType & 2) c = segmentation;
+  else if (seamType & 32) c = designed;  // mapped from a template
   else if (seamType & 8) c = cut;
   else c = structural;
   for (int k = 0; k < 3; ++k) rgb[k] = c[k];
