@@ -1,0 +1,115 @@
+// `plushlab pattern --method template` on ten generated toys (watertight, no
+// labels: the parts come from the refined segmentation) and on the teddy:
+// the pattern passes the same independent check as the appearance method's,
+// its seams include the templates' designs, and both methods' figures are
+// printed side by side for the note.
+#include "PatternCheck.h"
+#include "TestFiles.h"
+#include "mesh/MeshWriter.h"
+#include "parts/MakeToy.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+using plush::testing::readFile;
+
+namespace {
+
+int runPlushlab(const std::string& arguments, const fs::path& log) {
+  const std::string command = std::string(PLUSHLAB_EXE) + " " + arguments + " > " + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+struct Figures {
+  plush::check::PatternReport report;
+  int templateSeams = 0;
+};
+
+Figures patternWith(const std::string& mesh, const fs::path& out, const std::string& options) {
+  fs::remove_all(out);
+  Figures f;
+  const int code = runPlushlab("pattern " + mesh + " -o " + out.string() + " -q --no-timings " + options,
+                               out.string() + ".log");
+  EXPECT_EQ(code, 0) << options << ": " << readFile(out.string() + ".log");
+  if (code != 0) return f;
+  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+  f.report = plush::check::checkPattern(json, mesh);
+  for (std::size_t i = 0; i < f.report.violations.size() && i < 10; ++i)
+    ADD_FAILURE() << options << ": " << f.report.violations[i];
+  for (const auto& seam : json["seams"]) f.templateSeams += seam["type"] == "template";
+  return f;
+}
+
+void printFigures(const std::string& name, const std::string& method, const Figures& f) {
+  const auto& r = f.report;
+  std::printf("[ figures  ] %-6s %-28s pieces %3d, seam length %6.0f mm (/ sqrt(area) %5.2f), max area change %.4f, "
+              "max seam mismatch %.5f, %d template seams\n",
+              name.c_str(), method.c_str(), r.pieces, r.seamLengthMm, r.seamLengthMm / std::sqrt(r.surfaceAreaMm2),
+              r.maxAreaChange, r.maxSeamMismatch, f.templateSeams);
+}
+
+class TemplateMethod : public ::testing::TestWithParam<const char*> {};
+
+}  // namespace
+
+TEST_P(TemplateMethod, PassesTheSameCheckAsTheAppearanceMethod) {
+  const std::string name = GetParam();
+  const fs::path dir = fs::temp_directory_path() / ("plushlab-template-" + name);
+  fs::create_directories(dir);
+  std::string mesh;
+  if (name == "bear") {
+    mesh = std::string(PLUSH_SAMPLES_DIR) + "/bear.off";
+    if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
+  } else {
+    mesh = (dir / "toy.off").string();
+    std::ofstream(mesh) << plush::offText(plush::makeToy(std::stoi(name.substr(3))).united);
+  }
+  const Figures byTemplate = patternWith(mesh, dir / "template", "--method template");
+  const Figures byAppearance = patternWith(mesh, dir / "appearance", "");
+  printFigures(name, "template", byTemplate);
+  printFigures(name, "appearance", byAppearance);
+  EXPECT_TRUE(byTemplate.report.ok());
+  EXPECT_TRUE(byAppearance.report.ok());
+  EXPECT_GE(byTemplate.templateSeams, 3) << "the templates' seams should be in the pattern";
+  EXPECT_LE(byTemplate.report.maxAreaChange, 0.05 + 1e-9);
+  EXPECT_LE(byTemplate.report.maxSeamMismatch, 0.005);
+}
+
+INSTANTIATE_TEST_SUITE_P(ToysAndTeddy, TemplateMethod,
+                         ::testing::Values("toy1", "toy2", "toy3", "toy4", "toy5", "toy6", "toy7", "toy8", "toy9",
+                                           "toy10", "bear"));
+
+TEST(TemplateMethodCli, BadChoicesAndLibrariesAreRefused) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/triceratops.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const fs::path dir = fs::temp_directory_path() / "plushlab-template-refusals";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // Not PART=NAME: a bad argument (2), nothing written.
+  EXPECT_EQ(runPlushlab("pattern " + mesh + " -o " + (dir / "a").string() + " --method template --template head",
+                        dir / "a.log"),
+            2);
+  EXPECT_FALSE(fs::exists(dir / "a"));
+  // A template the library does not have: bad input (1), named in the message.
+  EXPECT_EQ(runPlushlab("pattern " + mesh + " -o " + (dir / "b").string() + " --method template --template 0=nothing",
+                        dir / "b.log"),
+            1);
+  EXPECT_NE(readFile(dir / "b.log").find("nothing"), std::string::npos) << readFile(dir / "b.log");
+  EXPECT_FALSE(fs::exists(dir / "b"));
+  // A directory that is not a library: bad input (1), naming library.json.
+  fs::create_directories(dir / "empty");
+  EXPECT_EQ(runPlushlab("pattern " + mesh + " -o " + (dir / "c").string() + " --method template --templates " +
+                            (dir / "empty").string(),
+                        dir / "c.log"),
+            1);
+  EXPECT_NE(readFile(dir / "c.log").find("library.json"), std::string::npos) << readFile(dir / "c.log");
+}
