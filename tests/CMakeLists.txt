@@ -82,7 +82,8 @@ vtk_module_autoinit(TARGETS ui_tests MODULES VTK::RenderingOpenGL2 VTK::Renderin
 foreach(test opensRunsAndEveryViewShowsTheMesh alphaReRunsOnlyTheEdgeWeightsAndChangesW
         cancelKeepsThePreviousResult badFileShowsTheErrorAndKeepsTheMesh
         clickSelectsAPieceInBothViewsAndHoverReadsEdgeWeights seamEditsRunAndUndoGivesBackTheSamePattern
-        scriptedScreenshotWritesAPictureAndQuits)
+        scriptedScreenshotWritesAPictureAndQuits aPartMovedIsMergedBackAndUndoGivesTheModelBack
+        templateMethodRunsAndAChosenTemplateIsUsed)
   add_test(NAME Workbench.${test} COMMAND ui_tests ${test})
 endforeach()
 

@@ -18,6 +18,7 @@
 #include <QUndoStack>
 #include <QMessageBox>
 #include <QProcess>
+#include <QComboBox>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
@@ -291,6 +292,48 @@ class WorkbenchTest : public QObject {
     QVERIFY(done.wait(120000));
     QCOMPARE(w.meshPath(), path);
     QCOMPARE(static_cast<int>(w.shown().pattern.pieces.size()), pieces);
+  }
+
+  void templateMethodRunsAndAChosenTemplateIsUsed() {
+    // Toy 3, watertight: its parts come from the refined segmentation.
+    QTemporaryDir dir;
+    const QString path = dir.filePath("toy3.off");
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(QByteArray::fromStdString(plush::offText(plush::makeToy(3).united)));
+    file.close();
+    Workbench w;
+    w.resize(1500, 700);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    openAndWait(w, path);
+    QVERIFY(w.shown().templateParts.empty());  // the appearance method retrieves nothing
+    // The seam method in the panel: a run by templates.
+    auto* method = w.panel()->findChild<QComboBox*>("method");
+    QVERIFY(method);
+    QSignalSpy done(&w, &Workbench::runFinished);
+    method->setCurrentText("template");
+    QVERIFY2(done.wait(120000), qPrintable(w.statusText()));
+    QCOMPARE(QString::fromStdString(w.shown().parameters.method), QString("template"));
+    QVERIFY(w.shown().templateParts.size() >= 5);
+    // A part with templates; its second best picked by hand is what the next run uses.
+    int part = -1;
+    for (const plush::PartTemplate& t : w.shown().templateParts)
+      if (t.best.size() == 4 && t.areaFraction > 0.05) part = t.part;
+    QVERIFY(part >= 0);
+    const QStringList candidates = w.templateCandidates(part);
+    QCOMPARE(candidates.size(), 4);
+    const QString second = candidates[1].section(' ', 0, 0);
+    QVERIFY(!w.chooseTemplate(part, "no_such_template"));
+    QVERIFY(w.chooseTemplate(part, second));
+    QVERIFY2(done.wait(120000), qPrintable(w.statusText()));
+    QVERIFY2(QString::fromStdString(w.shown().parameters.templateChoices).contains(QString("%1=%2").arg(part).arg(second)),
+             w.shown().parameters.templateChoices.c_str());
+    bool used = false;
+    for (const plush::PartTemplate& t : w.shown().templateParts)
+      if (t.part == part && t.chosen >= 0) used = w.shown().templateNames[t.chosen] == second.toStdString();
+    QVERIFY(used);
+    QVERIFY(!w.shown().pattern.pieces.empty());
   }
 
   void seamEditsRunAndUndoGivesBackTheSamePattern() {

@@ -1,6 +1,7 @@
 #include "ParameterPanel.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -56,6 +57,23 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   parts_->setRange(1, 50);
   connect(parts_, qOverload<int>(&QSpinBox::valueChanged), this, edited);
   form->addRow("segmentation parts", parts_);
+  auto choice = [&](const QStringList& items, const QString& tip) {
+    auto* box = new QComboBox;
+    box->addItems(items);
+    box->setToolTip(tip);
+    connect(box, qOverload<int>(&QComboBox::currentIndexChanged), this, edited);
+    return box;
+  };
+  method_ = choice({"appearance", "template"},
+                   "appearance: the seed's seams under W, greedy removal; template: each part given the seams of its "
+                   "most similar template (Edit > Choose a template picks another)");
+  method_->setObjectName("method");
+  form->addRow("seam method", method_);
+  flattener_ = choice({"length-preserving", "mass-spring"},
+                      "length-preserving: Boundary First Flattening; mass-spring: the same, relaxed by a multilevel "
+                      "mass-spring model");
+  flattener_->setObjectName("flattener");
+  form->addRow("flattener", flattener_);
   size_ = number(10, 10000, 10, 0, "largest extent of the sewn toy, mm");
   size_->setSuffix(" mm");
   form->addRow("size", size_);
@@ -96,6 +114,8 @@ Parameters ParameterPanel::parameters() const {
   p.maxExtremePoints = extremePoints_->value();
   p.segmentation = segmentation_->isChecked();
   p.segmentationClusters = parts_->value();
+  p.method = method_->currentText().toStdString();
+  p.flattener = flattener_->currentText().toStdString();
   p.sizeMm = size_->value();
   p.allowanceMm = allowance_->value();
   return p;
@@ -104,7 +124,7 @@ Parameters ParameterPanel::parameters() const {
 void ParameterPanel::setParameters(const Parameters& p) {
   base_ = p;
   for (QWidget* w : std::initializer_list<QWidget*>{alpha_, beta_, gamma_, alphaSlider_, betaSlider_, gammaSlider_, h_,
-                                                    extremePoints_, segmentation_, parts_, size_, allowance_})
+                                                    extremePoints_, segmentation_, parts_, method_, flattener_, size_, allowance_})
     w->blockSignals(true);
   alpha_->setValue(p.alpha), alphaSlider_->setValue(static_cast<int>(std::lround(p.alpha * 100)));
   beta_->setValue(p.beta), betaSlider_->setValue(static_cast<int>(std::lround(p.beta * 100)));
@@ -113,10 +133,12 @@ void ParameterPanel::setParameters(const Parameters& p) {
   extremePoints_->setValue(p.maxExtremePoints);
   segmentation_->setChecked(p.segmentation);
   parts_->setValue(p.segmentationClusters);
+  method_->setCurrentText(QString::fromStdString(p.method));
+  flattener_->setCurrentText(QString::fromStdString(p.flattener));
   size_->setValue(p.sizeMm);
   allowance_->setValue(p.allowanceMm);
   for (QWidget* w : std::initializer_list<QWidget*>{alpha_, beta_, gamma_, alphaSlider_, betaSlider_, gammaSlider_, h_,
-                                                    extremePoints_, segmentation_, parts_, size_, allowance_})
+                                                    extremePoints_, segmentation_, parts_, method_, flattener_, size_, allowance_})
     w->blockSignals(false);
 }
 

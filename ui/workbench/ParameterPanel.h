@@ -1,6 +1,6 @@
 // ParameterPanel: the parameters a person tunes while looking (alpha, beta,
 // gamma as slider and spin box, h, the extreme-point limit, segmentation,
-// size, allowance). It only edits a Parameters value; the workbench runs it.
+// the seam method and the flattener, size, allowance). It only edits a Parameters value; the workbench runs it.
 #pragma once
 
 #include "Parameters.h"
@@ -8,6 +8,7 @@
 #include <QWidget>
 
 class QCheckBox;
+class QComboBox;
 class QDoubleSpinBox;
 class QSlider;
 class QSpinBox;
@@ -39,6 +40,7 @@ class ParameterPanel : public QWidget {
   QDoubleSpinBox *h_ = nullptr, *size_ = nullptr, *allowance_ = nullptr;
   QSpinBox *extremePoints_ = nullptr, *parts_ = nullptr;
   QCheckBox* segmentation_ = nullptr;
+  QComboBox *method_ = nullptr, *flattener_ = nullptr;
   QTimer* pause_ = nullptr;
 };
 

@@ -61,6 +61,9 @@ void PipelineRunner::run(int runId, const QString& meshPath, const plush::Parame
     out.parameters = pipeline_.parameters();
     out.checkText = pipeline_.checkReport().text();
     for (const auto& [stage, seconds] : result.pattern.seconds) out.seconds.push_back({stage, seconds});
+    out.templateParts = result.templateParts;
+    if (!out.templateParts.empty())
+      for (const SeamTemplate& t : loadTemplateLibrary(parameters.templatesDir)->templates) out.templateNames.push_back(t.name);
     emit finished(runId, out);
   } catch (const Cancelled&) {
     emit cancelled(runId);

@@ -30,6 +30,10 @@ struct RunOutputs {
   Parameters parameters;
   std::string checkText;                                // the input check, as the CLI prints it
   std::vector<std::pair<std::string, double>> seconds;  // per stage of this run
+  // The template method: per part, its four best templates and the one used;
+  // the library's template names, by index.
+  std::vector<PartTemplate> templateParts;
+  std::vector<std::string> templateNames;
 };
 
 class PipelineRunner : public QObject {

@@ -252,6 +252,17 @@ void Workbench::buildMenus() {
   });
   edit->addSeparator();
   edit->addAction("Edit a &part...", this, &Workbench::showPartDialog);
+  edit->addAction("Choose a &template for the selected part...", this, [this] {
+    const QStringList items = templateCandidates(selectedPart_);
+    if (items.isEmpty())
+      return showError("Choose a template",
+                       "Select a part first (the Select part tool), with the seam method set to template.");
+    bool ok = false;
+    const QString item = QInputDialog::getItem(this, "Choose a template",
+                                               QString("Template for part %1 (best first):").arg(selectedPart_), items,
+                                               0, false, &ok);
+    if (ok) chooseTemplate(selectedPart_, item.section(' ', 0, 0));
+  });
   tools->addSeparator();
   tools->addAction(undo);
   tools->addAction(redo);
@@ -264,6 +275,35 @@ void Workbench::openMesh(const QString& path) {
   }
   meshPath_ = path;
   runNow();
+}
+
+QStringList Workbench::templateCandidates(int part) const {
+  QStringList items;
+  for (const PartTemplate& t : shown_.templateParts) {
+    if (t.part != part || t.best.empty()) continue;
+    for (const TemplateMatch& m : t.best)
+      items << QString("%1 (shape %2, structure %3)")
+                   .arg(QString::fromStdString(shown_.templateNames.at(m.index)))
+                   .arg(m.shape, 0, 'f', 0)
+                   .arg(m.structure, 0, 'f', 0);
+    break;
+  }
+  return items;
+}
+
+bool Workbench::chooseTemplate(int part, const QString& name) {
+  if (templateCandidates(part).isEmpty()) return false;
+  const auto& names = shown_.templateNames;
+  if (std::find(names.begin(), names.end(), name.toStdString()) == names.end()) return false;
+  Parameters p = panel_->parameters();
+  std::map<int, std::string> choices = parseTemplateChoices(p.templateChoices, "template choices");
+  choices[part] = name.toStdString();
+  p.templateChoices.clear();
+  for (const auto& [which, chosen] : choices)
+    p.templateChoices += (p.templateChoices.empty() ? "" : ",") + std::to_string(which) + "=" + chosen;
+  panel_->setParameters(p);
+  runNow();
+  return true;
 }
 
 Parameters Workbench::currentParameters() const {

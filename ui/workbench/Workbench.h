@@ -92,6 +92,13 @@ class Workbench : public QMainWindow {
   /// undo stack, and runs. False, with `error` (also shown), when refused.
   bool editPart(int part, const PartPlacement& placement, QString* error = nullptr);
   PartEditDialog* partDialog() const { return partDialog_; }
+  /// The template method: part `part`'s four best templates of the last run,
+  /// best first, as "name (shape S, structure T)"; empty when it got none.
+  QStringList templateCandidates(int part) const;
+  /// Gives part `part` the template `name` instead of the best (the
+  /// template_choices parameter) and runs; false when the last run did not
+  /// retrieve templates for that part, or has no template of that name.
+  bool chooseTemplate(int part, const QString& name);
   const QString& meshPath() const { return meshPath_; }
   const std::vector<SeamEdit>& seamEdits() const { return seamEdits_; }
   /// The panel's parameters with the seam edits: what runs.
