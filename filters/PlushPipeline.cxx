@@ -125,6 +125,7 @@ void PlushPipeline::applyParameters() {
   removal_->SetSmoothSeams(p.smoothSeams);
   removal_->SetSeamEdits(p.seamEdits);
   flatten_->SetH(p.h);
+  flatten_->SetMassSpring(p.flattener == "mass-spring");
   layout_->SetSizeMm(p.sizeMm);
   layout_->SetHeightMm(p.heightMm);
   const std::array<double, 3> up = axisDirection(p.upAxis, "parameter up_axis");

@@ -38,6 +38,7 @@ void vtkPlushFlatten::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   request.inputVertices = this->InputVertices;
   for (int f : seams.mesh.sourceFace) request.inputFaces = std::max(request.inputFaces, f + 1);
   request.removal.maxAreaChange = this->H;
+  request.layout.massSpring = this->MassSpring;
   this->Stage = plush::flattenPieces(seams, request);
   const auto pieces = plush::piecesOnMesh(seams.mesh, this->Stage.facePiece);
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(pieces);

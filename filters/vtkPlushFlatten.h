@@ -26,6 +26,10 @@ class vtkPlushFlatten : public vtkPlushAlgorithm {
   /// A piece whose area changes more than this after the joint closing is cut again. Default 0.05.
   vtkSetClampMacro(H, double, 1e-3, 0.5);
   vtkGetMacro(H, double);
+  /// Relax every piece by the multilevel mass-spring model after the joint
+  /// closing (the flattener "mass-spring"). Default off.
+  vtkSetMacro(MassSpring, bool);
+  vtkGetMacro(MassSpring, bool);
   /// What pattern.json calls the input, and its vertex count.
   /// (VTK's string macro would mark the filter modified on every call.)
   void SetMeshName(const std::string& name) {
@@ -49,6 +53,7 @@ class vtkPlushFlatten : public vtkPlushAlgorithm {
 
  private:
   double H = 0.05;
+  bool MassSpring = false;
   std::string MeshName = "mesh";
   int InputVertices = 0;
   plush::FlattenStage Stage;

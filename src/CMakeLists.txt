@@ -49,6 +49,7 @@ add_library(plushcore STATIC
   flatten/BoundaryFirstFlattening.cpp
   flatten/Distortion.cpp
   flatten/OverlapCheck.cpp
+  flatten/MassSpringFlattening.cpp
   seams/SeamGraph.cpp
   seams/Pieces.cpp
   seams/ShortestPaths.cpp

@@ -21,4 +21,8 @@ struct FlatteningQuality {
 
 FlatteningQuality measureFlattening(const TriMesh& mesh, const std::vector<Eigen::Vector2d>& uv);
 
+/// The edge-length deformation rate of a flattening (the mass-spring
+/// paper's measure): sum over edges |l2D - l3D| / sum l3D, each edge once.
+double edgeDeformationRate(const TriMesh& mesh, const std::vector<Eigen::Vector2d>& uv);
+
 }  // namespace plush

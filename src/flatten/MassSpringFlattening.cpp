@@ -3,12 +3,11 @@
 #include "flatten/Distortion.h"
 #include "mesh/Errors.h"
 
+#include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <array>
 #include <cmath>
 #include <complex>
@@ -23,7 +22,11 @@ namespace {
 
 using Vec2 = Eigen::Vector2d;
 
-constexpr double kBoundaryTolerance = 1e-5;  // relative boundary length error the Lagrangian aims at
+constexpr double kBoundaryTolerance = 1e-5;  // relative boundary length error the Lagrangian aims at (finest level)
+constexpr double kCoarseBoundaryTolerance = 1e-3;
+constexpr double kCoarseTolerance = 1e-5;    // coarse levels only give the finer one its start
+constexpr int kSmoothing = 3;                // Gauss-Seidel sweeps after each prolongation
+constexpr int kAnderson = 5;                 // past steps the acceleration combines
 constexpr int kAutoCoarsest = 200;           // vertices of the coarsest level (levels = 0)
 constexpr int kMinLoop = 8;                  // coarse boundaries keep at least this many vertices
 constexpr double kBarrierRatio = 0.5;        // triangles keeping less of their area than this are pushed back
@@ -55,7 +58,7 @@ struct Step {
 struct Level {
   std::vector<int> vertex;  // local -> vertex of the disk
   std::vector<std::array<int, 3>> triangles;
-  std::vector<double> area3d, barrierWeight;  // per triangle
+  std::vector<double> restArea, barrierWeight;  // per triangle
   std::vector<int> springA, springB;
   std::vector<double> rest, weight;  // weight = k / rest
   std::vector<int> boundarySprings;
@@ -94,9 +97,10 @@ void buildAdjacency(Level& level) {
     for (int v : level.triangles[f]) level.triIndex[fill[v]++] = f;
 }
 
-// The disk being coarsened, in the disk's vertex indices: triangles, the
-// boundary loop as a doubly linked list, and per loop edge (keyed by its
-// first vertex) the wanted and 3D lengths of the fine edges it stands for.
+// The disk being coarsened, in the disk's vertex indices: triangles, the rest
+// length of every edge (3D on the finest level), the boundary loop as a doubly
+// linked list, and per loop edge (keyed by its first vertex) the wanted and
+// 3D lengths of the fine edges it stands for.
 class Coarsening {
  public:
   Coarsening(const TriMesh& disk, const std::vector<int>& loop, const std::vector<Vec2>& start,
@@ -137,27 +141,26 @@ class Coarsening {
       // The area of the rest triangle (Heron), and a weight in the springs' units: a length.
       const double a = rest(t[0], t[1]), b = rest(t[1], t[2]), c = rest(t[2], t[0]);
       const double h = (a + b + c) / 2, squared = h * (h - a) * (h - b) * (h - c);
-      out.area3d.push_back(std::max(std::sqrt(std::max(squared, 0.0)), 1e-6 * std::max({a, b, c}) * std::max({a, b, c})));
+      out.restArea.push_back(std::max(std::sqrt(std::max(squared, 0.0)), 1e-6 * std::max({a, b, c}) * std::max({a, b, c})));
       out.barrierWeight.push_back(kBarrierWeight * (a + b + c) / 3);
       for (int k = 0; k < 3; ++k) edges.emplace_back(std::minmax(t[k], t[(k + 1) % 3]));
     }
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     for (const auto& [a, b] : edges) {
-      const double chord = rest(a, b);
-      double rest = chord, k = 1.0;
+      double length = rest(a, b), k = 1.0;
       const int first = next_[a] == b ? a : next_[b] == a ? b : -1;
       if (first >= 0) {
         // A coarse boundary edge stands for a run of fine ones: its rest
         // length, scaled by their wanted over their 3D length.
-        rest = chord * spanWanted_[first] / span3d_[first];
+        length *= spanWanted_[first] / span3d_[first];
         k = boundaryStiffness;
         out.boundarySprings.push_back(static_cast<int>(out.springA.size()));
       }
       out.springA.push_back(local[a]);
       out.springB.push_back(local[b]);
-      out.rest.push_back(rest);
-      out.weight.push_back(k / rest);
+      out.rest.push_back(length);
+      out.weight.push_back(k / length);
     }
     buildAdjacency(out);
     return out;
@@ -322,8 +325,13 @@ class Coarsening {
   int loopSize_ = 0, aliveCount_ = 0;
 };
 
-// The barrier of a triangle keeping r = A2D / A3D of its area: zero down to
-// kBarrierRatio, then (ln r / r0)^2, infinite at r = 0. Convex in r below r0.
+// The barrier of a triangle keeping r = A2D / A3D of its rest area: zero
+// down to kBarrierRatio, then (ln r / r0)^2, infinite at r = 0; convex in r.
+// Springs alone can lower their energy by squeezing triangles flat where the
+// piece has too much area for the plane (the middle of a hemisphere, with its
+// rim held at its length), and a merely flip-free minimum is then a crumple of
+// near-degenerate triangles where vertex moves get stuck; the barrier keeps
+// the minimum inside, and is zero wherever no triangle loses half its area.
 struct Barrier {
   double value, slope, curvature;  // phi, dphi/dr, d2phi/dr2
 };
@@ -343,7 +351,7 @@ double energy(const Level& level, const std::vector<Vec2>& x, const std::vector<
   }
   for (int f = 0; f < static_cast<int>(level.triangles.size()); ++f) {
     const auto& t = level.triangles[f];
-    e += level.barrierWeight[f] * barrier(signedArea(x[t[0]], x[t[1]], x[t[2]]) / level.area3d[f]).value;
+    e += level.barrierWeight[f] * barrier(signedArea(x[t[0]], x[t[1]], x[t[2]]) / level.restArea[f]).value;
   }
   return e;
 }
@@ -361,25 +369,23 @@ double localEnergy(const Level& level, const std::vector<Vec2>& x, const std::ve
     const int f = level.triIndex[i];
     const auto& t = level.triangles[f];
     const double area = signedArea(t[0] == v ? p : x[t[0]], t[1] == v ? p : x[t[1]], t[2] == v ? p : x[t[2]]);
-    e += level.barrierWeight[f] * barrier(area / level.area3d[f]).value;
+    e += level.barrierWeight[f] * barrier(area / level.restArea[f]).value;
   }
   return e;
 }
 
-bool anyFlipped(const Level& level, const std::vector<Vec2>& x) {
-  for (const auto& t : level.triangles)
-    if (!(signedArea(x[t[0]], x[t[1]], x[t[2]]) > 0)) return true;
-  return false;
+// d(A2D / A3D) / dx for corner k of triangle f.
+Vec2 areaGradient(const Level& level, const std::vector<Vec2>& x, int f, int k) {
+  const auto& t = level.triangles[f];
+  const Vec2 &u = x[t[(k + 1) % 3]], &w = x[t[(k + 2) % 3]];
+  return 0.5 * Vec2(u.y() - w.y(), w.x() - u.x()) / level.restArea[f];
 }
 
-// One Gauss-Seidel sweep; each vertex takes a Newton step on its terms with
-// the springs replaced by a quadratic upper bound: with the spring
-// directions d frozen, (|x_i - x_j| - L)^2 <= |x_i - x_j - L d|^2, equal at
-// the current position (without the barrier the step goes to the bound's
-// minimum, a weighted mean). The step is halved until the energy drops; the
-// over-relaxed step (omega > 1) is taken where it lowers it further. The
-// barrier is infinite at zero area, so no accepted step flips a triangle.
-void sweep(const Level& level, std::vector<Vec2>& x, const std::vector<double>& rest, double omega) {
+// One Gauss-Seidel sweep, the fallback where the global step is blocked by
+// the barrier: each vertex takes a Newton step on its own terms with its
+// springs replaced by the quadratic upper bound below, halved until the
+// energy drops. Without the barrier the step goes to the bound's minimum.
+void sweep(const Level& level, std::vector<Vec2>& x, const std::vector<double>& rest) {
   for (int v = 0; v < level.size(); ++v) {
     Vec2 sum = Vec2::Zero();
     double weights = 0;
@@ -387,9 +393,8 @@ void sweep(const Level& level, std::vector<Vec2>& x, const std::vector<double>& 
       const int j = level.adjVertex[i], s = level.adjSpring[i];
       const Vec2 diff = x[v] - x[j];
       const double len = diff.norm();
-      const double w = level.weight[s];
-      sum += w * (len > 0 ? Vec2(x[j] + rest[s] / len * diff) : x[j]);
-      weights += w;
+      sum += level.weight[s] * (len > 0 ? Vec2(x[j] + rest[s] / len * diff) : x[j]);
+      weights += level.weight[s];
     }
     if (!(weights > 0)) continue;
     Vec2 gradient = 2 * weights * x[v] - 2 * sum;
@@ -397,36 +402,20 @@ void sweep(const Level& level, std::vector<Vec2>& x, const std::vector<double>& 
     for (int i = level.triOffset[v]; i < level.triOffset[v + 1]; ++i) {
       const int f = level.triIndex[i];
       const auto& t = level.triangles[f];
-      const int k = t[0] == v ? 0 : t[1] == v ? 1 : 2;
-      const Vec2 &u = x[t[(k + 1) % 3]], &w = x[t[(k + 2) % 3]];
-      const Barrier b = barrier(signedArea(x[v], u, w) / level.area3d[f]);
-      if (b.slope == 0 && b.curvature == 0) continue;
-      const Vec2 dr = 0.5 * Vec2(u.y() - w.y(), w.x() - u.x()) / level.area3d[f];  // d(A2D / A3D) / dx_v
+      const Barrier b = barrier(signedArea(x[t[0]], x[t[1]], x[t[2]]) / level.restArea[f]);
+      if (b.curvature == 0) continue;
+      const Vec2 dr = areaGradient(level, x, f, t[0] == v ? 0 : t[1] == v ? 1 : 2);
       gradient += level.barrierWeight[f] * b.slope * dr;
       hessian += level.barrierWeight[f] * b.curvature * dr * dr.transpose();
     }
     Vec2 step = -hessian.inverse() * gradient;
     if (!step.allFinite() || step.squaredNorm() == 0) continue;
     const double e0 = localEnergy(level, x, rest, v, x[v]);
-    const double e1 = localEnergy(level, x, rest, v, x[v] + step);
-    if (omega > 1 && e1 < e0) {
-      const Vec2 p = x[v] + omega * step;
-      if (localEnergy(level, x, rest, v, p) < e1) {
-        x[v] = p;
-        continue;
-      }
-    }
-    if (e1 < e0) {
-      x[v] += step;
-      continue;
-    }
-    for (int tries = 0; tries < 6; ++tries) {
-      step *= 0.5;
+    for (int tries = 0; tries < 8; ++tries, step *= 0.5)
       if (localEnergy(level, x, rest, v, x[v] + step) < e0) {
         x[v] += step;
         break;
       }
-    }
   }
 }
 
@@ -444,90 +433,133 @@ void gradient(const Level& level, const std::vector<Vec2>& x, const std::vector<
     const Vec2 diff = x[a] - x[b];
     const double len = diff.norm();
     if (!(len > 0)) continue;
-    const Vec2 f = 2 * level.weight[s] * (len - rest[s]) / len * diff;
-    g.row(a) += f.transpose();
-    g.row(b) -= f.transpose();
+    const Eigen::RowVector2d f = 2 * level.weight[s] * (len - rest[s]) / len * diff.transpose();
+    g.row(a) += f;
+    g.row(b) -= f;
   }
   for (int f = 0; f < static_cast<int>(level.triangles.size()); ++f) {
     const auto& t = level.triangles[f];
-    const Barrier b = barrier(signedArea(x[t[0]], x[t[1]], x[t[2]]) / level.area3d[f]);
+    const Barrier b = barrier(signedArea(x[t[0]], x[t[1]], x[t[2]]) / level.restArea[f]);
     if (b.slope == 0) continue;
-    const double c = level.barrierWeight[f] * b.slope / level.area3d[f] * 0.5;
-    for (int k = 0; k < 3; ++k) {
-      const Vec2 &u = x[t[(k + 1) % 3]], &w = x[t[(k + 2) % 3]];
-      g.row(t[k]) += c * Eigen::RowVector2d(u.y() - w.y(), w.x() - u.x());
-    }
+    for (int k = 0; k < 3; ++k) g.row(t[k]) += level.barrierWeight[f] * b.slope * areaGradient(level, x, f, k).transpose();
   }
 }
 
-// Relaxes until the energy settles (relative change below `tolerance`) with
-// the boundary lengths met, or `maxIterations`. Returns the iterations made.
+struct RelaxGoal {
+  int maxIterations;
+  double tolerance;          // stop when an iteration lowers the energy by less than this, relatively
+  double boundaryTolerance;  // ... and every boundary spring is this close to its rest length
+  int extraIterations;       // allowed past maxIterations while the boundary is off by more than 1e-4
+};
+
+// Relaxes one level. Returns the iterations made.
 //
 // Each iteration is a gradient step preconditioned by the springs' weighted
-// Laplacian, factorised once per level: for the springs alone it is the
-// global step of Liu et al. 2013 (with every spring's direction frozen, the
-// exact minimum of the same quadratic upper bound), so it lowers the energy
-// at full length and treats all wavelengths alike; with the barrier the step
-// is halved until the energy drops (no step flips a triangle, since the
-// barrier is infinite there). A Gauss-Seidel sweep follows when it had to be
-// halved, and when it fails altogether.
+// Laplacian, factorised once: for springs alone it is the global step of Liu
+// et al. 2013 (the exact minimum of the upper bound (|x_i - x_j| - L)^2 <=
+// |x_i - x_j - L d|^2 with every spring's current direction d), so at full
+// length it lowers the energy and treats all wavelengths alike; Anderson
+// acceleration (Peng et al. 2018) combines the last steps, kept only where it
+// beats the plain step, since the stiff boundary makes the plain iteration
+// converge slowly. When the barrier makes the full step raise the energy, the
+// step is halved until it does not and a Gauss-Seidel sweep follows. Every
+// accepted move lowers the energy, and the barrier is infinite at zero area,
+// so no triangle flips.
 //
-// Augmented Lagrangian on the boundary: k/L (l - L)^2 + lambda (l - L) is a
+// Boundary lengths: augmented Lagrangian. k/L (l - L)^2 + lambda (l - L) is a
 // spring of rest length L - lambda L / 2k, so each multiplier update, made
 // when the energy has settled, shifts the boundary springs' rest lengths by
 // their remaining error.
-int relax(const Level& level, std::vector<Vec2>& x, int maxIterations, double tolerance) {
+int relax(const Level& level, std::vector<Vec2>& x, RelaxGoal goal) {
   const int n = level.size();
+  const int m = static_cast<int>(level.rest.size());
   std::vector<Eigen::Triplet<double>> entries;
   Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(n);
-  for (int s = 0; s < static_cast<int>(level.rest.size()); ++s) {
+  for (int s = 0; s < m; ++s) {
     const int a = level.springA[s], b = level.springB[s];
     const double w = 2 * level.weight[s];
     entries.emplace_back(a, b, -w);
     entries.emplace_back(b, a, -w);
     diagonal[a] += w, diagonal[b] += w;
   }
-  // A small proximal term removes the translations from the null space.
+  // A tiny proximal term takes the translations out of the null space.
   for (int v = 0; v < n; ++v) entries.emplace_back(v, v, diagonal[v] * (1 + 1e-8));
-  Eigen::SparseMatrix<double> h(n, n);
-  h.setFromTriplets(entries.begin(), entries.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(h);
-  if (solver.info() != Eigen::Success) throw SolverFailure("mass-spring flattening: the spring Laplacian could not be factorised");
+  Eigen::SparseMatrix<double> laplacian(n, n);
+  laplacian.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
+  if (solver.info() != Eigen::Success)
+    throw SolverFailure("mass-spring flattening: the spring Laplacian could not be factorised");
 
   std::vector<double> rest = level.rest;
   double scale = 0;  // sum k L: E / scale is a mean squared strain
-  for (int s = 0; s < static_cast<int>(rest.size()); ++s) scale += level.weight[s] * rest[s] * rest[s];
-  double previous = energy(level, x, rest);
-  Eigen::MatrixXd g;
+  for (int s = 0; s < m; ++s) scale += level.weight[s] * rest[s] * rest[s];
+  auto flat = [n](const std::vector<Vec2>& p) {
+    Eigen::VectorXd out(2 * n);
+    for (int v = 0; v < n; ++v) out.segment<2>(2 * v) = p[v];
+    return out;
+  };
+  std::vector<Eigen::VectorXd> pastX, pastG;  // iterates and their full steps' ends, newest last
   std::vector<Vec2> candidate(n);
-  int iterations = 0;
-  while (iterations < maxIterations) {
+  Eigen::MatrixXd g;
+  double previous = energy(level, x, rest);
+  int iterations = 0, limit = goal.maxIterations;
+  for (;;) {
+    if (iterations >= limit) {
+      if (limit > goal.maxIterations || goal.extraIterations == 0 || maxBoundaryError(level, x) <= 1e-4) break;
+      limit += goal.extraIterations;
+      goal.tolerance = std::max(goal.tolerance, kCoarseTolerance);
+    }
     ++iterations;
     gradient(level, x, rest, g);
     const Eigen::MatrixXd step = -solver.solve(g);
-    double e = previous;
-    double t = 1;
-    for (int tries = 0; tries < 12; ++tries, t *= 0.5) {
-      for (int v = 0; v < n; ++v) candidate[v] = x[v] + t * step.row(v).transpose();
-      const double ec = energy(level, candidate, rest);
-      if (ec < previous) {
-        x.swap(candidate);
-        e = ec;
-        break;
+    for (int v = 0; v < n; ++v) candidate[v] = x[v] + step.row(v).transpose();
+    double e = energy(level, candidate, rest);
+    if (e < previous) {
+      pastX.push_back(flat(x));
+      pastG.push_back(flat(candidate));
+      if (static_cast<int>(pastX.size()) > kAnderson + 1) pastX.erase(pastX.begin()), pastG.erase(pastG.begin());
+      x.swap(candidate);
+      const int k = static_cast<int>(pastX.size()) - 1;
+      if (k >= 1) {
+        // Mix the past steps to cancel the newest residual G(x) - x in least squares.
+        Eigen::MatrixXd df(2 * n, k), dg(2 * n, k);
+        for (int j = 0; j < k; ++j) {
+          df.col(j) = (pastG[j + 1] - pastX[j + 1]) - (pastG[j] - pastX[j]);
+          dg.col(j) = pastG[j + 1] - pastG[j];
+        }
+        const Eigen::VectorXd theta = df.colPivHouseholderQr().solve(pastG[k] - pastX[k]);
+        const Eigen::VectorXd mixed = pastG[k] - dg * theta;
+        for (int v = 0; v < n; ++v) candidate[v] = mixed.segment<2>(2 * v);
+        const double em = mixed.allFinite() ? energy(level, candidate, rest) : std::numeric_limits<double>::infinity();
+        if (em < e) {
+          x.swap(candidate);
+          e = em;
+        } else {
+          pastX.erase(pastX.begin(), pastX.end() - 1);
+          pastG.erase(pastG.begin(), pastG.end() - 1);
+        }
       }
-    }
-    if (t < 1) {
-      sweep(level, x, rest, 1.0);
+    } else {
+      pastX.clear(), pastG.clear();
+      e = previous;
+      double t = 0.5;
+      for (int tries = 0; tries < 12; ++tries, t *= 0.5) {
+        for (int v = 0; v < n; ++v) candidate[v] = x[v] + t * step.row(v).transpose();
+        const double ec = energy(level, candidate, rest);
+        if (ec < previous) {
+          x.swap(candidate);
+          e = ec;
+          break;
+        }
+      }
+      sweep(level, x, rest);
       e = energy(level, x, rest);
     }
-    if (std::getenv("MSCURVE") && (iterations < 20 || iterations % 25 == 0)) std::fprintf(stderr, "      it %d E=%.8g t=%g bnd=%g\n", iterations, e, t, maxBoundaryError(level, x));
-    if (previous - e < tolerance * previous || e < 1e-18 * scale) {
-      if (maxBoundaryError(level, x) <= kBoundaryTolerance) break;
-      if (std::getenv("MSDEBUG2")) std::fprintf(stderr, "    n=%d it %d E=%g bnd=%g\n", level.size(), iterations, e, maxBoundaryError(level, x));
-      for (int s : level.boundarySprings) {
-        const double len = (x[level.springA[s]] - x[level.springB[s]]).norm();
-        rest[s] -= len - level.rest[s];
-      }
+    if (previous - e < goal.tolerance * previous || e < 1e-18 * scale) {
+      if (maxBoundaryError(level, x) <= goal.boundaryTolerance) break;
+      pastX.clear(), pastG.clear();
+      for (int s : level.boundarySprings)
+        rest[s] -= (x[level.springA[s]] - x[level.springB[s]]).norm() - level.rest[s];
       e = energy(level, x, rest);
     }
     previous = e;
@@ -535,55 +567,47 @@ int relax(const Level& level, std::vector<Vec2>& x, int maxIterations, double to
   return iterations;
 }
 
-// The coarse level's displacement carried into the finer level; vertices of
-// triangles it would flip keep less of it, until none flips; kept only where
-// it lowers the finer level's energy.
-std::vector<Vec2> prolong(const Level& fine, const std::vector<Vec2>& fineStart, const Level& coarse,
-                          const std::vector<Vec2>& coarseX, const std::vector<Vec2>& coarseStart) {
+// The coarse level's result carried into the finer level (see Step); where
+// that flips a triangle its vertices keep less of the displacement, until
+// none flips; kept only as far as it lowers the finer level's energy.
+std::vector<Vec2> prolong(const Level& fine, const std::vector<Vec2>& fineStart, const std::vector<Vec2>& coarseX) {
   std::vector<Vec2> x(fine.size());
-  for (int i = 0; i < coarse.size(); ++i) x[fine.coarseToHere[i]] = coarseX[i];
+  for (int i = 0; i < static_cast<int>(coarseX.size()); ++i) x[fine.coarseToHere[i]] = coarseX[i];
   for (auto it = fine.steps.rbegin(); it != fine.steps.rend(); ++it) {
     const auto& t = it->t;
     if (it->boundary) {
-      // Complex numbers: the similarity z -> x_p + (z - s_p) (x_q - x_p) / (s_q - s_p).
-      const std::complex<double> sp(fineStart[t[0]].x(), fineStart[t[0]].y()), sq(fineStart[t[1]].x(), fineStart[t[1]].y());
-      const std::complex<double> xp(x[t[0]].x(), x[t[0]].y()), xq(x[t[1]].x(), x[t[1]].y());
-      const std::complex<double> sv(fineStart[it->v].x(), fineStart[it->v].y());
-      const std::complex<double> xv = xp + (sv - sp) * (xq - xp) / (sq - sp);
-      x[it->v] = Vec2(xv.real(), xv.imag());
+      // As complex numbers: z -> x_p + (z - s_p) (x_q - x_p) / (s_q - s_p).
+      auto c = [](const Vec2& p) { return std::complex<double>(p.x(), p.y()); };
+      const std::complex<double> z = c(x[t[0]]) + (c(fineStart[it->v]) - c(fineStart[t[0]])) *
+                                                      (c(x[t[1]]) - c(x[t[0]])) / (c(fineStart[t[1]]) - c(fineStart[t[0]]));
+      x[it->v] = Vec2(z.real(), z.imag());
     } else {
       x[it->v] = it->w[0] * x[t[0]] + it->w[1] * x[t[1]] + it->w[2] * x[t[2]];
     }
   }
   std::vector<Vec2> d(fine.size());
   for (int v = 0; v < fine.size(); ++v) d[v] = x[v] - fineStart[v];
-  if (std::getenv("MSDEBUG")) { std::fprintf(stderr, "  raw prolong E=%g\n", energy(fine, x, fine.rest));
-    std::vector<std::pair<double,int>> es; double eb = 0, ei = 0, et = 0;
-    std::vector<char> isb(fine.rest.size(), 0); for (int s : fine.boundarySprings) isb[s] = 1;
-    for (int s = 0; s < (int)fine.rest.size(); ++s) { double d = (x[fine.springA[s]] - x[fine.springB[s]]).norm() - fine.rest[s]; es.emplace_back(fine.weight[s]*d*d, s); (isb[s] ? eb : ei) += fine.weight[s]*d*d; }
-    for (int f = 0; f < (int)fine.triangles.size(); ++f) { auto& t = fine.triangles[f]; et += fine.barrierWeight[f] * barrier(signedArea(x[t[0]], x[t[1]], x[t[2]]) / fine.area3d[f]).value; }
-    std::sort(es.rbegin(), es.rend());
-    std::fprintf(stderr, "  boundary %g interior %g barrier %g\n", eb, ei, et);
-    for (int i = 0; i < 5; ++i) { int s = es[i].second; std::fprintf(stderr, "   spring %d b=%d e=%g strain=%g\n", s, isb[s], es[i].first, (x[fine.springA[s]] - x[fine.springB[s]]).norm() / fine.rest[s] - 1); } }
-  for (int round = 0; round < 40 && anyFlipped(fine, x); ++round) {
+  for (int round = 0; round < 40; ++round) {
     std::vector<char> mark(fine.size(), 0);
+    bool flipped = false;
     for (const auto& t : fine.triangles)
-      if (!(signedArea(x[t[0]], x[t[1]], x[t[2]]) > 0))
+      if (!(signedArea(x[t[0]], x[t[1]], x[t[2]]) > 0)) {
+        flipped = true;
         for (int v : t) mark[v] = 1;
-    for (int v = 0; v < fine.size(); ++v) {
-      if (!mark[v]) continue;
-      d[v] = round < 30 ? Vec2(0.5 * d[v]) : Vec2::Zero();
-      x[v] = fineStart[v] + d[v];
-    }
+      }
+    if (!flipped) break;
+    for (int v = 0; v < fine.size(); ++v)
+      if (mark[v]) {
+        d[v] = round < 30 ? Vec2(0.5 * d[v]) : Vec2::Zero();
+        x[v] = fineStart[v] + d[v];
+      }
   }
+  // A few sweeps take out what the interpolation got wrong on the fine scale.
   const double startEnergy = energy(fine, fineStart, fine.rest);
   for (double s : {1.0, 0.5, 0.25}) {
-    std::vector<Vec2> candidate(fine.size());
-    for (int v = 0; v < fine.size(); ++v) candidate[v] = fineStart[v] + s * d[v];
-    if (energy(fine, candidate, fine.rest) < startEnergy) {
-      if (std::getenv("MSDEBUG")) std::fprintf(stderr, "  accepted s=%g\n", s);
-      return candidate;
-    }
+    for (int v = 0; v < fine.size(); ++v) x[v] = fineStart[v] + s * d[v];
+    for (int k = 0; k < kSmoothing; ++k) sweep(fine, x, fine.rest);
+    if (energy(fine, x, fine.rest) < startEnergy) return x;
   }
   return fineStart;
 }
@@ -677,30 +701,35 @@ MassSpringFlattening flattenMassSpring(const TriMesh& disk, const std::vector<in
     for (int i = 0; i < level.size(); ++i) s[i] = start[level.vertex[i]];
     return s;
   };
-  std::vector<Vec2> coarseStart, coarseX;
+  // Coarsest first; each level starts from the coarser one's result.
+  std::vector<Vec2> x;
   for (int l = out.levels - 1; l >= 0; --l) {
-    std::vector<Vec2> levelStart = restrictStart(levels[l]);
-    std::vector<Vec2> x = l == out.levels - 1 ? levelStart
-                                              : prolong(levels[l], levelStart, levels[l + 1], coarseX, coarseStart);
-    const double e0 = energy(levels[l], levelStart, levels[l].rest), e1 = energy(levels[l], x, levels[l].rest);
-    const int sw = relax(levels[l], x, options.maxIterationsPerLevel, options.tolerance);
-    out.iterations += sw;
-    if (std::getenv("MSDEBUG")) { const Level& fine = levels[l]; const std::vector<Vec2>& x = levelStart; std::vector<double> st; double eb = 0, ei = 0;
-      std::vector<char> isb(fine.rest.size(), 0); for (int s : fine.boundarySprings) isb[s] = 1;
-      for (int s = 0; s < (int)fine.rest.size(); ++s) { double d = (x[fine.springA[s]] - x[fine.springB[s]]).norm() - fine.rest[s]; (isb[s] ? eb : ei) += fine.weight[s]*d*d; if (!isb[s]) st.push_back(std::abs(d / fine.rest[s])); }
-      std::sort(st.begin(), st.end());
-      std::fprintf(stderr, "  START boundary %g interior %g; interior strain median %g p90 %g\n", eb, ei, st[st.size()/2], st[st.size()*9/10]); }
-    if (std::getenv("MSDEBUG")) { std::vector<double> st; for (int s = 0; s < (int)levels[l].rest.size(); ++s) st.push_back(std::abs((x[levels[l].springA[s]] - x[levels[l].springB[s]]).norm() / levels[l].rest[s] - 1)); std::sort(st.begin(), st.end());
-      std::vector<double> q3; for (int f = 0; f < (int)levels[l].triangles.size(); ++f) { auto& t = levels[l].triangles[f]; q3.push_back(quality(levelStart[t[0]], levelStart[t[1]], levelStart[t[2]])); } std::sort(q3.begin(), q3.end());
-      std::fprintf(stderr, "  strain median %g p99 %g max %g; start quality min %g p1 %g median %g\n", st[st.size()/2], st[st.size()*99/100], st.back(), q3[0], q3[q3.size()/100], q3[q3.size()/2]); }
-    if (std::getenv("MSDEBUG")) std::fprintf(stderr, "level %d n=%d steps=%zu Estart=%g Eprolong=%g Eend=%g sweeps=%d\n", l, levels[l].size(), levels[l].steps.size(), e0, e1, energy(levels[l], x, levels[l].rest), sw);
-    coarseStart = std::move(levelStart);
-    coarseX = std::move(x);
+    const std::vector<Vec2> levelStart = restrictStart(levels[l]);
+    x = l == out.levels - 1 ? levelStart : prolong(levels[l], levelStart, x);
+    RelaxGoal goal{options.maxIterationsPerLevel, options.tolerance, kBoundaryTolerance, 0};
+    if (l > 0) {
+      goal.tolerance = std::max(goal.tolerance, kCoarseTolerance);
+      goal.boundaryTolerance = kCoarseBoundaryTolerance;
+    } else {
+      // The seam lengths must hold even when the energy's budget is spent.
+      goal.extraIterations = std::max(10 * options.maxIterationsPerLevel, 1000);
+    }
+    out.iterations += relax(levels[l], x, goal);
   }
-  out.uv = std::move(coarseX);
+  out.uv = std::move(x);
 
   const Level& finest = levels[0];
   out.energyEnd = energy(finest, out.uv, finest.rest);
+  // The multipliers trade energy for exact boundary lengths; a start that
+  // already has them is not given up for a worse result.
+  const bool startKeepsLengths = maxBoundaryError(finest, start) <= kBoundaryTolerance;
+  const bool resultKeepsLengths = maxBoundaryError(finest, out.uv) <= 1e-3;
+  if (startKeepsLengths && (out.energyEnd > out.energyStart || !resultKeepsLengths)) {
+    out.uv = start;
+    out.energyEnd = out.energyStart;
+  } else if (!resultKeepsLengths) {
+    throw SolverFailure("mass-spring flattening: the boundary lengths could not be met within 0.1 %");
+  }
   double change = 0, total = 0;
   for (int s = 0; s < static_cast<int>(finest.rest.size()); ++s) {
     const int a = finest.springA[s], b = finest.springB[s];

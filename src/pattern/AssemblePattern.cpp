@@ -4,6 +4,7 @@
 #include "flatten/Distortion.h"
 #include "flatten/OverlapCheck.h"
 #include "mesh/Errors.h"
+#include "flatten/MassSpringFlattening.h"
 #include "pattern/JointClosing.h"
 #include "seams/Pieces.h"
 #include "seams/SeamGraph.h"
@@ -92,6 +93,7 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
   // neighbours) gets stiffer edges and the closing is solved again.
   Eigen::VectorXd stiffness = Eigen::VectorXd::Ones(rest.size());
   std::vector<Flattening> flats(patches.size());
+  std::vector<Eigen::VectorXd> closedLengths(patches.size());
   for (int attempt = 0; attempt < 6; ++attempt) {
     const Eigen::VectorXd closed = closeJointly(closing, rest, stiffness);
     bool folded = false;
@@ -99,6 +101,7 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
       Eigen::VectorXd lengths(closing[p].edge.size());
       for (std::size_t k = 0; k < closing[p].edge.size(); ++k) lengths[k] = closed[closing[p].edge[k]];
       bool ok = true;
+      closedLengths[p] = lengths;
       try {
         flats[p] = problems[p]->extend(lengths);
       } catch (const SolverFailure&) {
@@ -118,11 +121,34 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
     if (flats[p].uv.size() != static_cast<std::size_t>(patches[p]->mesh.numVertices()))
       throw SolverFailure("piece " + std::to_string(p + 1) + " cannot be closed with its neighbours");
 
+  if (options.massSpring) {
+    pattern.flattener = "mass-spring";
+    for (std::size_t p = 0; p < patches.size(); ++p) {
+      const Patch& patch = *patches[p];
+      try {
+        const MassSpringFlattening relaxed =
+            flattenMassSpring(patch.mesh, patch.boundary[0], flats[p].uv, closedLengths[p]);
+        std::vector<Eigen::Vector2d> outline;
+        for (int b : patch.boundary[0]) outline.push_back(relaxed.uv[b]);
+        if (relaxed.flippedTriangles == 0 && isSimplePolygon(outline)) {
+          flats[p].uv = relaxed.uv;
+          continue;
+        }
+      } catch (const std::exception&) {
+        // InvalidInput or SolverFailure: the piece keeps its closing.
+      }
+      ++pattern.massSpringKept;
+    }
+  }
+
   // Pieces in millimetres.
   for (std::size_t p = 0; p < patches.size(); ++p) {
     const Patch& patch = *patches[p];
     const Flattening& flat = flats[p];
     const FlatteningQuality q = measureFlattening(patch.mesh, flat.uv);
+    const double deformation = edgeDeformationRate(patch.mesh, flat.uv);
+    pattern.maxDeformationRate = std::max(pattern.maxDeformationRate, deformation);
+    pattern.meanDeformationRate += deformation / static_cast<double>(patches.size());
     PatternPiece piece;
     piece.id = "P" + std::to_string(p + 1);
     piece.name = piece.id;

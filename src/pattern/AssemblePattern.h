@@ -16,6 +16,10 @@ namespace plush {
 
 struct PatternOptions {
   double targetSizeMm = 300.0;   // largest extent of the sewn toy
+  // After the joint closing, relax every piece by the multilevel mass-spring
+  // model (flatten/MassSpringFlattening), its outline edges held at their
+  // closed lengths; a piece it cannot relax without flips keeps its closing.
+  bool massSpring = false;
 };
 
 struct PatternInput {

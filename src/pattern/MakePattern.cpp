@@ -61,7 +61,17 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
     TemplateSeamResult designed = templateSeams(mesh, topo, facePart, *r.templates, options);
     for (std::size_t e = 0; e < kinds.size(); ++e) kinds[e] |= designed.edgeKinds[e];
     out.templateParts = std::move(designed.parts);
+    for (const PartTemplate& part : out.templateParts) {
+      Pattern::TemplateUse use;
+      use.part = part.part;
+      use.note = part.note;
+      if (part.chosen >= 0) use.chosen = r.templates->templates[part.chosen].name;
+      for (const TemplateMatch& m : part.best)
+        use.best.push_back({r.templates->templates[m.index].name, {m.shape, m.structure}});
+      out.templateUses.push_back(std::move(use));
+    }
     out.seconds["template_seams"] = secondsSince(t);
+    out.byTemplate = true;
   }
 
   // Shortest paths zig-zag along the mesh edges. The candidates are pulled
@@ -178,6 +188,8 @@ PatternResult combineStages(const CandidateStage& candidates, const RemovalStage
   result.recutRounds = flat.recutRounds;
   result.structureLines = removal.seams.structureLines;
   result.templateParts = candidates.templateParts;
+  result.pattern.templates = candidates.templateUses;
+  result.pattern.method = candidates.byTemplate ? "template" : "appearance";
   result.seamMesh = removal.seams.mesh;
   result.seamMeshKinds = flat.kinds;
   // Mean W along the final seams, weighted by length (lower: better placed).

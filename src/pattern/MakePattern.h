@@ -69,6 +69,8 @@ struct CandidateStage {
   double zigZagRatio = 1.0;                // edge paths' length / pulled taut
   std::map<std::string, double> seconds;
   std::vector<PartTemplate> templateParts;  // the template method: per part, its templates
+  std::vector<Pattern::TemplateUse> templateUses;  // the same by name, for pattern.json
+  bool byTemplate = false;                         // the seams came from the template method
 };
 /// With the template method: the model's parts (modelParts), their boundaries
 /// and the template seams, all kept by the removal (which only cuts pieces

@@ -106,6 +106,22 @@ struct Pattern {
   // the surface, for the candidates as found on the mesh edges (before
   // smoothing) and for the seams shipped (after).
   double candidateZigZagRatio = 1.0, zigZagRatio = 1.0;
+  // The flattener ("length-preserving" or "mass-spring") and its edge-length
+  // deformation rate, sum |l2D - l3D| / sum l3D over a piece's edges: the
+  // largest and the mean over the pieces; pieces the mass-spring model left
+  // as the length-preserving flattener gave them (it did not converge).
+  std::string method = "appearance";  // the seam method: "appearance" or "template"
+  std::string flattener = "length-preserving";
+  double maxDeformationRate = 0.0, meanDeformationRate = 0.0;
+  int massSpringKept = 0;
+  // The template method: per part, the template used and the four best.
+  struct TemplateUse {
+    int part = 0;
+    std::string chosen;                 // empty: none (the note says why)
+    std::string note;
+    std::vector<std::pair<std::string, std::array<double, 2>>> best;  // name, (shape, structure)
+  };
+  std::vector<TemplateUse> templates;
   PatternLayoutInfo layout;
   std::vector<SewingStep> sewingOrder;
   int openingSeam = -1;                       // seam left partly open for stuffing; -1: none

@@ -117,13 +117,30 @@ std::string patternToJson(const Pattern& pattern) {
                   {"seam_length_mm", round6(pattern.seamLengthMm)},
                   {"mean_seam_w", round6(pattern.meanSeamCost)},
                   {"seam_zigzag_ratio", round6(pattern.zigZagRatio)},
-                  {"candidate_zigzag_ratio", round6(pattern.candidateZigZagRatio)}};
+                  {"candidate_zigzag_ratio", round6(pattern.candidateZigZagRatio)},
+                  {"method", pattern.method},
+                  {"flattener", pattern.flattener},
+                  {"max_deformation_rate", round6(pattern.maxDeformationRate)},
+                  {"mean_deformation_rate", round6(pattern.meanDeformationRate)}};
+  if (pattern.flattener == "mass-spring") metrics["mass_spring_kept"] = pattern.massSpringKept;
   if (!pattern.seconds.empty()) {
     json seconds = json::object();
     for (const auto& [stage, t] : pattern.seconds) seconds[stage] = std::round(t * 1e3) / 1e3;
     metrics["seconds"] = seconds;
   }
   j["metrics"] = metrics;
+  if (!pattern.templates.empty()) {
+    json templates = json::array();
+    for (const Pattern::TemplateUse& use : pattern.templates) {
+      json best = json::array();
+      for (const auto& [name, scores] : use.best)
+        best.push_back({{"template", name}, {"shape", round6(scores[0])}, {"structure", round6(scores[1])}});
+      json entry = {{"part", use.part}, {"template", use.chosen}, {"best", best}};
+      if (!use.note.empty()) entry["note"] = use.note;
+      templates.push_back(entry);
+    }
+    j["templates"] = templates;
+  }
   return j.dump(1) + "\n";
 }
 

@@ -32,6 +32,7 @@ int runPlushlab(const std::string& arguments, const fs::path& log) {
 struct Figures {
   plush::check::PatternReport report;
   int templateSeams = 0;
+  double meanDeformation = 0.0, maxDeformation = 0.0;
 };
 
 Figures patternWith(const std::string& mesh, const fs::path& out, const std::string& options) {
@@ -46,15 +47,17 @@ Figures patternWith(const std::string& mesh, const fs::path& out, const std::str
   for (std::size_t i = 0; i < f.report.violations.size() && i < 10; ++i)
     ADD_FAILURE() << options << ": " << f.report.violations[i];
   for (const auto& seam : json["seams"]) f.templateSeams += seam["type"] == "template";
+  f.meanDeformation = json["metrics"].value("mean_deformation_rate", -1.0);
+  f.maxDeformation = json["metrics"].value("max_deformation_rate", -1.0);
   return f;
 }
 
 void printFigures(const std::string& name, const std::string& method, const Figures& f) {
   const auto& r = f.report;
-  std::printf("[ figures  ] %-6s %-28s pieces %3d, seam length %6.0f mm (/ sqrt(area) %5.2f), max area change %.4f, "
-              "max seam mismatch %.5f, %d template seams\n",
+  std::printf("[ figures  ] %-6s %-30s pieces %3d, seam length %6.0f mm (/ sqrt(area) %5.2f), max area change %.4f, "
+              "max seam mismatch %.5f, deformation rate mean %.4f max %.4f, %d template seams\n",
               name.c_str(), method.c_str(), r.pieces, r.seamLengthMm, r.seamLengthMm / std::sqrt(r.surfaceAreaMm2),
-              r.maxAreaChange, r.maxSeamMismatch, f.templateSeams);
+              r.maxAreaChange, r.maxSeamMismatch, f.meanDeformation, f.maxDeformation, f.templateSeams);
 }
 
 class TemplateMethod : public ::testing::TestWithParam<const char*> {};
@@ -75,10 +78,22 @@ TEST_P(TemplateMethod, PassesTheSameCheckAsTheAppearanceMethod) {
   }
   const Figures byTemplate = patternWith(mesh, dir / "template", "--method template");
   const Figures byAppearance = patternWith(mesh, dir / "appearance", "");
+  // The same pieces flattened by the mass-spring model: the same check.
+  const Figures byTemplateSprings = patternWith(mesh, dir / "template-springs", "--method template --flattener mass-spring");
+  const Figures byAppearanceSprings = patternWith(mesh, dir / "appearance-springs", "--flattener mass-spring");
   printFigures(name, "template", byTemplate);
+  printFigures(name, "template, mass-spring", byTemplateSprings);
   printFigures(name, "appearance", byAppearance);
-  EXPECT_TRUE(byTemplate.report.ok());
-  EXPECT_TRUE(byAppearance.report.ok());
+  printFigures(name, "appearance, mass-spring", byAppearanceSprings);
+  for (const Figures* f : {&byTemplate, &byAppearance, &byTemplateSprings, &byAppearanceSprings}) {
+    EXPECT_TRUE(f->report.ok());
+    EXPECT_LE(f->report.maxSeamMismatch, 0.005);
+  }
+  // Same seams: the springs spread the length error, so fewer pieces fail
+  // after the joint closing and are cut again, never more.
+  EXPECT_LE(byTemplateSprings.report.pieces, byTemplate.report.pieces);
+  EXPECT_LE(byTemplateSprings.meanDeformation, byTemplate.meanDeformation + 1e-6);
+  EXPECT_LE(byAppearanceSprings.meanDeformation, byAppearance.meanDeformation + 1e-6);
   EXPECT_GE(byTemplate.templateSeams, 3) << "the templates' seams should be in the pattern";
   EXPECT_LE(byTemplate.report.maxAreaChange, 0.05 + 1e-9);
   EXPECT_LE(byTemplate.report.maxSeamMismatch, 0.005);
