@@ -58,8 +58,7 @@ std::vector<std::vector<SurfacePoint>> mapSeams(const std::vector<std::vector<Su
       const auto& t = from.mesh->triangles[p.face];
       const Eigen::Vector3d s = p.barycentric[0] * (*from.onSphere)[t[0]] + p.barycentric[1] * (*from.onSphere)[t[1]] +
                                 p.barycentric[2] * (*from.onSphere)[t[2]];
-      const SpherePoint hit = locator.locate(rotation * s);
-      mapped.push_back({hit.face, hit.barycentric});
+      mapped.push_back(locator.locate(rotation * s));
     }
     out.push_back(std::move(mapped));
   }

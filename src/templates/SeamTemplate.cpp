@@ -55,12 +55,6 @@ std::string readme(const std::vector<SeamTemplate>& library) {
 
 }  // namespace
 
-Eigen::Vector3d surfacePosition(const TriMesh& mesh, const SurfacePoint& p) {
-  const auto& t = mesh.triangles[p.face];
-  return p.barycentric[0] * mesh.positions[t[0]] + p.barycentric[1] * mesh.positions[t[1]] +
-         p.barycentric[2] * mesh.positions[t[2]];
-}
-
 const std::vector<std::string>& templateCategories() {
   static const std::vector<std::string> categories = {"head", "body", "limb", "ear", "tail", "snout"};
   return categories;

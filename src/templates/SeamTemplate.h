@@ -4,21 +4,13 @@
 // part is given the seams of the most similar template.
 #pragma once
 
+#include "mesh/SurfacePoint.h"
 #include "mesh/TriMesh.h"
 
 #include <string>
 #include <vector>
 
 namespace plush {
-
-/// A point on a mesh: a triangle and barycentric coordinates in it.
-struct SurfacePoint {
-  int face = -1;
-  Eigen::Vector3d barycentric = Eigen::Vector3d::Constant(1.0 / 3.0);
-};
-
-/// The 3D position of `p` on `mesh`.
-Eigen::Vector3d surfacePosition(const TriMesh& mesh, const SurfacePoint& p);
 
 struct SeamTemplate {
   std::string name;      // "head_gusset"

@@ -323,11 +323,11 @@ bool SphereLocator::inside(int face, const Eigen::Vector3d& d, Eigen::Vector3d& 
   return weights.minCoeff() >= 0.0 && weights.sum() > 0.0 && (a + b + c).dot(d) > 0.0;
 }
 
-SpherePoint SphereLocator::locate(const Eigen::Vector3d& direction) const {
+SurfacePoint SphereLocator::locate(const Eigen::Vector3d& direction) const {
   const double len = direction.norm();
   if (!(len > 0) || !std::isfinite(len)) throw InvalidInput("sphere locator: the direction is zero or not finite");
   const Eigen::Vector3d d = direction / len;
-  SpherePoint out;
+  SurfacePoint out;
   Eigen::Vector3d w;
   auto found = [&](int f) {
     out.face = f;
@@ -365,15 +365,6 @@ SpherePoint SphereLocator::locate(const Eigen::Vector3d& direction) const {
     }
   }
   return out;
-}
-
-Eigen::Vector3d pointOf(const TriMesh& mesh, const SpherePoint& p) {
-  if (p.face < 0 || p.face >= mesh.numTriangles())
-    throw InvalidInput("sphere point: face " + std::to_string(p.face) + " is not one of the mesh's " +
-                       std::to_string(mesh.numTriangles()) + " triangles");
-  const auto& t = mesh.triangles[p.face];
-  return p.barycentric[0] * mesh.positions[t[0]] + p.barycentric[1] * mesh.positions[t[1]] +
-         p.barycentric[2] * mesh.positions[t[2]];
 }
 
 }  // namespace plush

@@ -20,6 +20,7 @@
 //   lies in exactly one (up to shared edges) and SphereLocator inverts the map.
 #pragma once
 
+#include "mesh/SurfacePoint.h"
 #include "mesh/TriMesh.h"
 
 #include <Eigen/Core>
@@ -75,11 +76,6 @@ SphericalMap sphericalMap(const TriMesh& closedGenus0, const SphericalMapOptions
 /// counter-clockwise seen from outside; the areas of a tiling sum to 4 pi.
 double sphericalTriangleArea(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
-struct SpherePoint {
-  int face = -1;
-  Eigen::Vector3d barycentric = Eigen::Vector3d::Zero();  // sums to 1, entries >= 0
-};
-
 /// Point location on a spherical map: a (theta, phi) bucket grid holding each
 /// spherical triangle in the cells its bounding cap touches.
 class SphereLocator {
@@ -92,7 +88,7 @@ class SphereLocator {
   /// triangle contains it (flips left by the map), the nearest one with the
   /// barycentrics clamped to >= 0. Throws InvalidInput for a zero or
   /// non-finite direction.
-  SpherePoint locate(const Eigen::Vector3d& direction) const;
+  SurfacePoint locate(const Eigen::Vector3d& direction) const;
 
  private:
   int cellOf(const Eigen::Vector3d& unit) const;
@@ -104,8 +100,5 @@ class SphereLocator {
   std::vector<int> cellStart_;  // CSR: faces of cell k are cellFaces_[cellStart_[k] .. cellStart_[k + 1])
   std::vector<int> cellFaces_;
 };
-
-/// The 3D point on `mesh` at a face and barycentric coordinates.
-Eigen::Vector3d pointOf(const TriMesh& mesh, const SpherePoint& p);
 
 }  // namespace plush

@@ -22,22 +22,13 @@ struct Piece {
   Eigen::VectorXd lengths;  // wanted boundary lengths (empty: the 3D ones)
 };
 
-Patch facesWhere(const TriMesh& mesh, const std::function<bool(const Eigen::Vector3d&)>& keep) {
-  std::vector<int> faces;
-  for (int f = 0; f < mesh.numTriangles(); ++f) {
-    const auto& t = mesh.triangles[f];
-    if (keep((mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0)) faces.push_back(f);
-  }
-  return extractPatch(mesh, faces);
-}
-
 // Half a capsule cut along its axis (a half tube with quarter-sphere ends,
 // about 10k vertices), started from its length-preserving flattening with the
 // closed lengths kept, as the pattern would call it.
 const Piece& capsuleHalf() {
   static const Piece piece = [] {
     Piece p;
-    p.patch = facesWhere(shapes::capsule(1.0, 0.5, 0.025), [](const Eigen::Vector3d& c) { return c.x() > 0; });
+    p.patch = shapes::facesWhere(shapes::capsule(1.0, 0.5, 0.025), [](const Eigen::Vector3d& c) { return c.x() > 0; });
     const auto& loop = p.patch.boundary[0];
     p.start = flattenLengthPreserving(p.patch.mesh, loop).uv;
     p.lengths.resize(loop.size());
@@ -53,7 +44,7 @@ const Piece& capsuleHalf() {
 const Piece& stretchedFlatDisk() {
   static const Piece piece = [] {
     Piece p;
-    p.patch = facesWhere(shapes::icosphere(6), [](const Eigen::Vector3d& c) { return c.z() > 0.5; });
+    p.patch = shapes::facesWhere(shapes::icosphere(6), [](const Eigen::Vector3d& c) { return c.z() > 0.5; });
     for (auto& x : p.patch.mesh.positions) x.z() = 0;
     for (const auto& x : p.patch.mesh.positions) p.start.emplace_back(1.3 * x.x(), x.y());
     return p;

@@ -85,6 +85,29 @@ TriMesh uvSphere(int rings, int sectors) {
   return m;
 }
 
+TriMesh openTube(double radius, double height, int nu, int nv, double sweep) {
+  TriMesh m;
+  for (int i = 0; i <= nu; ++i)
+    for (int j = 0; j <= nv; ++j) {
+      const double a = sweep * i / nu;
+      m.positions.emplace_back(radius * std::cos(a), radius * std::sin(a), height * j / nv);
+    }
+  auto id = [&](int i, int j) { return i * (nv + 1) + j; };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return m;
+}
+
+Patch facesWhere(const TriMesh& mesh, const std::function<bool(const Eigen::Vector3d&)>& keep) {
+  std::vector<int> faces;
+  for (int f = 0; f < mesh.numTriangles(); ++f)
+    if (keep(triangleCentroid(mesh, f))) faces.push_back(f);
+  return extractPatch(mesh, faces);
+}
+
 double meanEdgeLength(const TriMesh& mesh) { return plush::meanEdgeLength(mesh); }
 
 }  // namespace plush::shapes

@@ -1,6 +1,7 @@
 // Analytic test shapes made in code, with known answers.
 #pragma once
 
+#include "flatten/Patch.h"
 #include "mesh/TriMesh.h"
 
 #include <functional>
@@ -34,6 +35,13 @@ TriMesh torus(double majorRadius, double minorRadius, int nu, int nv);
 /// Latitude-longitude sphere of radius 1: `rings` (even) bands from pole to
 /// pole, `sectors` around; its equator is a loop of edges on z = 0.
 TriMesh uvSphere(int rings, int sectors);
+
+/// An open tube of `nu` x `nv` quads around the z axis, `sweep` radians
+/// round (less than 2 pi: a developable disk).
+TriMesh openTube(double radius, double height, int nu, int nv, double sweep);
+
+/// The faces of `mesh` whose centroid `keep` accepts, as a patch.
+Patch facesWhere(const TriMesh& mesh, const std::function<bool(const Eigen::Vector3d&)>& keep);
 
 /// Mean edge length.
 double meanEdgeLength(const TriMesh& mesh);

@@ -64,12 +64,18 @@ class WorkbenchTest : public QObject {
     w.openMesh(path);
     QVERIFY2(done.wait(120000), qPrintable(w.statusText()));
   }
-  // The window at its usual size, on screen, with the sample run.
-  void showAndOpenSample(Workbench& w) {
+  // The window at its usual size, on screen, with `path` run.
+  void showAndOpen(Workbench& w, const QString& path) {
     w.resize(1500, 700);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
-    openAndWait(w, kSample);
+    openAndWait(w, path);
+  }
+  void showAndOpenSample(Workbench& w) { showAndOpen(w, kSample); }
+  // `text` written to `path`; false when it cannot be.
+  static bool writeText(const QString& path, const std::string& text) {
+    QFile file(path);
+    return file.open(QIODevice::WriteOnly) && file.write(QByteArray::fromStdString(text)) == static_cast<qint64>(text.size());
   }
 
  private slots:
@@ -237,15 +243,9 @@ class WorkbenchTest : public QObject {
     model.faceLabel = toy.facePart;
     QTemporaryDir dir;
     const QString path = dir.filePath("toy3.obj");
-    QFile file(path);
-    QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write(QByteArray::fromStdString(plush::labelledObjText(model)));
-    file.close();
+    QVERIFY(writeText(path, plush::labelledObjText(model)));
     Workbench w;
-    w.resize(1500, 700);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    openAndWait(w, path);
+    showAndOpen(w, path);
     const int pieces = static_cast<int>(w.shown().pattern.pieces.size());
 
     QVERIFY(w.findParts());
@@ -298,15 +298,9 @@ class WorkbenchTest : public QObject {
     // Toy 3, watertight: its parts come from the refined segmentation.
     QTemporaryDir dir;
     const QString path = dir.filePath("toy3.off");
-    QFile file(path);
-    QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write(QByteArray::fromStdString(plush::offText(plush::makeToy(3).united)));
-    file.close();
+    QVERIFY(writeText(path, plush::offText(plush::makeToy(3).united)));
     Workbench w;
-    w.resize(1500, 700);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    openAndWait(w, path);
+    showAndOpen(w, path);
     QVERIFY(w.shown().templateParts.empty());  // the appearance method retrieves nothing
     // The seam method in the panel: a run by templates.
     auto* method = w.panel()->findChild<QComboBox*>("method");

@@ -13,32 +13,6 @@ using namespace plush;
 
 namespace {
 
-Patch facesWhere(const TriMesh& mesh, const std::function<bool(const Eigen::Vector3d&)>& keep) {
-  std::vector<int> faces;
-  for (int f = 0; f < mesh.numTriangles(); ++f) {
-    const auto& t = mesh.triangles[f];
-    if (keep((mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0)) faces.push_back(f);
-  }
-  return extractPatch(mesh, faces);
-}
-
-// An open tube of `nu` x `nv` quads, not closed around: a developable disk.
-TriMesh openTube(double radius, double height, int nu, int nv, double sweep) {
-  TriMesh m;
-  for (int i = 0; i <= nu; ++i)
-    for (int j = 0; j <= nv; ++j) {
-      const double a = sweep * i / nu;
-      m.positions.emplace_back(radius * std::cos(a), radius * std::sin(a), height * j / nv);
-    }
-  auto id = [&](int i, int j) { return i * (nv + 1) + j; };
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  return m;
-}
-
 // Spherical cap of the unit sphere from the north pole down to polar angle
 // `maxPolar`, in latitude rings: its rim is an exact regular polygon.
 TriMesh sphericalCap(double maxPolar, int rings, int sectors) {
@@ -77,9 +51,9 @@ std::vector<Eigen::Vector2d> outline(const Patch& p, const Flattening& f) {
 
 TEST(Patch, HemisphereIsADiskAndSphereIsNot) {
   const TriMesh sphere = shapes::icosphere(3);
-  const Patch half = facesWhere(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
+  const Patch half = shapes::facesWhere(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
   EXPECT_TRUE(half.isDisk());
-  const Patch band = facesWhere(sphere, [](const Eigen::Vector3d& c) { return std::abs(c.z()) < 0.5; });
+  const Patch band = shapes::facesWhere(sphere, [](const Eigen::Vector3d& c) { return std::abs(c.z()) < 0.5; });
   EXPECT_FALSE(band.isDisk());
   EXPECT_EQ(band.boundary.size(), 2u);
   std::vector<int> all(sphere.numTriangles());
@@ -89,7 +63,7 @@ TEST(Patch, HemisphereIsADiskAndSphereIsNot) {
 
 TEST(Flatten, DevelopableTubeUnrollsIsometrically) {
   const double r = 1.0, h = 2.0, sweep = 1.5 * M_PI;
-  const TriMesh tube = openTube(r, h, 60, 20, sweep);
+  const TriMesh tube = shapes::openTube(r, h, 60, 20, sweep);
   const Patch p = extractPatch(tube, [&] {
     std::vector<int> f(tube.numTriangles());
     for (int i = 0; i < tube.numTriangles(); ++i) f[i] = i;
@@ -144,7 +118,7 @@ TEST(Flatten, ShallowCapHasTheAreaChangeOfItsStereographicDisk) {
 
 TEST(Flatten, JaggedHemisphereOfAnIcosphereFlattensWithoutFlips) {
   const TriMesh sphere = shapes::icosphere(4);
-  const Patch p = facesWhere(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
+  const Patch p = shapes::facesWhere(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
   ASSERT_TRUE(p.isDisk());
   const Flattening flat = flattenLengthPreserving(p.mesh, p.boundary[0]);
   EXPECT_EQ(measureFlattening(p.mesh, flat.uv).flippedTriangles, 0);

@@ -17,17 +17,8 @@ using namespace plush;
 
 namespace {
 
-Patch facesWhere(const TriMesh& mesh, const std::function<bool(const Eigen::Vector3d&)>& keep) {
-  std::vector<int> faces;
-  for (int f = 0; f < mesh.numTriangles(); ++f) {
-    const auto& t = mesh.triangles[f];
-    if (keep((mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0)) faces.push_back(f);
-  }
-  return extractPatch(mesh, faces);
-}
-
 Patch wholeMesh(const TriMesh& m) {
-  return facesWhere(m, [](const Eigen::Vector3d&) { return true; });
+  return shapes::facesWhere(m, [](const Eigen::Vector3d&) { return true; });
 }
 
 // Equilateral lattice in the plane z = 0, the faces whose centroid lies in
@@ -43,24 +34,7 @@ TriMesh latticeDisk(int n, double radius) {
       lattice.triangles.push_back({id(i, j), id(i + 1, j), id(i, j + 1)});
       lattice.triangles.push_back({id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
     }
-  return facesWhere(lattice, [&](const Eigen::Vector3d& c) { return c.head<2>().norm() < radius; }).mesh;
-}
-
-// An open tube of `nu` x `nv` quads, not closed around: a developable disk.
-TriMesh openTube(double radius, double height, int nu, int nv, double sweep) {
-  TriMesh m;
-  for (int i = 0; i <= nu; ++i)
-    for (int j = 0; j <= nv; ++j) {
-      const double a = sweep * i / nu;
-      m.positions.emplace_back(radius * std::cos(a), radius * std::sin(a), height * j / nv);
-    }
-  auto id = [&](int i, int j) { return i * (nv + 1) + j; };
-  for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-    }
-  return m;
+  return shapes::facesWhere(lattice, [&](const Eigen::Vector3d& c) { return c.head<2>().norm() < radius; }).mesh;
 }
 
 // sum over edges |l2D - l3D| / sum l3D, each edge once.
@@ -95,7 +69,7 @@ struct Hemisphere {
 };
 
 Hemisphere hemisphere(int level) {
-  Hemisphere h{facesWhere(shapes::icosphere(level), [](const Eigen::Vector3d& c) { return c.z() > 0; }), {}};
+  Hemisphere h{shapes::facesWhere(shapes::icosphere(level), [](const Eigen::Vector3d& c) { return c.z() > 0; }), {}};
   h.start = flattenLengthPreserving(h.patch.mesh, h.patch.boundary[0]);
   return h;
 }
@@ -118,7 +92,7 @@ TEST(MassSpring, FlatDiskStretchedReturnsToAnIsometry) {
 }
 
 TEST(MassSpring, CutCylinderUnrollsIsometrically) {
-  const Patch p = wholeMesh(openTube(1.0, 2.0, 60, 20, 1.5 * M_PI));
+  const Patch p = wholeMesh(shapes::openTube(1.0, 2.0, 60, 20, 1.5 * M_PI));
   ASSERT_TRUE(p.isDisk());
   // The isometric unrolling, then sheared and stretched (still without flips).
   std::vector<Eigen::Vector2d> start = flattenLengthPreserving(p.mesh, p.boundary[0]).uv;

@@ -93,18 +93,18 @@ void expectRoundTrip(const TriMesh& mesh, const SphericalMap& map, const char* n
   double worst = 0;
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < 500; ++i) {
-    SpherePoint p;
+    SurfacePoint p;
     p.face = face(rng);
     const double s = std::sqrt(unit(rng)), r = unit(rng);
     p.barycentric = Eigen::Vector3d(1 - s, s * (1 - r), s * r);
     const auto& t = mesh.triangles[p.face];
     const Eigen::Vector3d direction = p.barycentric[0] * map.onSphere[t[0]] +
                                       p.barycentric[1] * map.onSphere[t[1]] + p.barycentric[2] * map.onSphere[t[2]];
-    const SpherePoint q = locator.locate(direction);
+    const SurfacePoint q = locator.locate(direction);
     ASSERT_GE(q.face, 0);
     EXPECT_NEAR(q.barycentric.sum(), 1.0, 1e-12);
     EXPECT_GE(q.barycentric.minCoeff(), -1e-9);
-    worst = std::max(worst, (pointOf(mesh, q) - pointOf(mesh, p)).norm());
+    worst = std::max(worst, (surfacePosition(mesh, q) - surfacePosition(mesh, p)).norm());
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_LE(worst, tolerance) << name;
@@ -198,7 +198,7 @@ TEST(SphericalMap, ReportsTheFlipsItDidNotRepair) {
   std::mt19937 rng(3);
   std::normal_distribution<double> gauss;
   for (int i = 0; i < 200; ++i) {
-    const SpherePoint p = locator.locate(Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)));
+    const SurfacePoint p = locator.locate(Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)));
     ASSERT_GE(p.face, 0);
     EXPECT_NEAR(p.barycentric.sum(), 1.0, 1e-12);
     EXPECT_GE(p.barycentric.minCoeff(), 0.0);
@@ -220,11 +220,11 @@ TEST(SphereLocator, EveryDirectionLandsInATriangleThatContainsIt) {
                                    Eigen::Vector3d(-1, -1e-17, 0.3), Eigen::Vector3d(-1, 1e-17, -0.3)})
     directions.push_back(d);
   const auto start = std::chrono::steady_clock::now();
-  std::vector<SpherePoint> found;
+  std::vector<SurfacePoint> found;
   for (const auto& d : directions) found.push_back(locator.locate(d));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (std::size_t i = 0; i < directions.size(); ++i) {
-    const SpherePoint& p = found[i];
+    const SurfacePoint& p = found[i];
     ASSERT_GE(p.face, 0);
     EXPECT_NEAR(p.barycentric.sum(), 1.0, 1e-12);
     EXPECT_GE(p.barycentric.minCoeff(), -1e-9);
