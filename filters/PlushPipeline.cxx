@@ -117,8 +117,8 @@ void PlushPipeline::applyParameters() {
   candidates_->SetSegmentationSmoothing(p.segmentationSmoothing);
   candidates_->SetRefineParts(p.refineParts);
   candidates_->SetMethod(p.method == "template" ? 1 : 0);
-  candidates_->SetTemplatesDir(p.templatesDir.c_str());
-  candidates_->SetTemplateChoices(p.templateChoices.c_str());
+  candidates_->SetTemplatesDir(p.templatesDir);
+  candidates_->SetTemplateChoices(p.templateChoices);
   removal_->SetH(p.h);
   removal_->SetMaxDistortion(p.maxDistortion);
   removal_->SetKeepPartBoundaries(p.keepPartBoundaries || p.method == "template");

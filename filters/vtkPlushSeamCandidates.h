@@ -42,12 +42,17 @@ class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
   /// method (parts, structure lines, template seams; see pattern/MakePattern.h).
   vtkSetClampMacro(Method, int, 0, 1);
   vtkGetMacro(Method, int);
-  /// The template library's directory; empty: the shipped one.
-  vtkSetStdStringFromCharMacro(TemplatesDir);
-  vtkGetCharFromStdStringMacro(TemplatesDir);
+  /// The template library's directory; empty: the shipped one. (VTK's
+  /// string macro would mark the filter modified on every call.)
+  void SetTemplatesDir(const std::string& dir) {
+    if (dir != this->TemplatesDir) this->TemplatesDir = dir, this->Modified();
+  }
+  const std::string& GetTemplatesDir() const { return this->TemplatesDir; }
   /// Templates picked by hand: "PART=NAME,...".
-  vtkSetStdStringFromCharMacro(TemplateChoices);
-  vtkGetCharFromStdStringMacro(TemplateChoices);
+  void SetTemplateChoices(const std::string& choices) {
+    if (choices != this->TemplateChoices) this->TemplateChoices = choices, this->Modified();
+  }
+  const std::string& GetTemplateChoices() const { return this->TemplateChoices; }
   /// Threads of the shortest paths (the result does not depend on it). Default 2.
   vtkSetClampMacro(Threads, int, 1, 64);
   vtkGetMacro(Threads, int);

@@ -2,9 +2,9 @@
 
 #include "flatten/BoundaryFirstFlattening.h"
 #include "flatten/Distortion.h"
+#include "flatten/MassSpringFlattening.h"
 #include "flatten/OverlapCheck.h"
 #include "mesh/Errors.h"
-#include "flatten/MassSpringFlattening.h"
 #include "pattern/JointClosing.h"
 #include "seams/Pieces.h"
 #include "seams/SeamGraph.h"

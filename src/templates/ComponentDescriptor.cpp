@@ -1,6 +1,7 @@
 #include "templates/ComponentDescriptor.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -98,16 +99,17 @@ ComponentFrame principalFrame(const TriMesh& mesh) {
 ComponentDescriptor describeComponent(const TriMesh& mesh, const std::vector<std::vector<Eigen::Vector3d>>& lines) {
   ComponentDescriptor d;
   d.frame = principalFrame(mesh);
-  double norm = 0.0;
   for (int i = 0; i < 20; ++i) {
     const Eigen::Vector3d& u = descriptorDirections()[i];
-    d.shape[i] = farthestHit(mesh, d.frame.center, d.frame.axes * u) / d.frame.radius;
-    d.shapeSwapped[i] = farthestHit(mesh, d.frame.center, d.frame.axes * Eigen::Vector3d(u.y(), u.x(), u.z())) /
-                        d.frame.radius;
-    norm += d.shape[i] * d.shape[i];
+    d.shape[i] = farthestHit(mesh, d.frame.center, d.frame.axes * u);
+    d.shapeSwapped[i] = farthestHit(mesh, d.frame.center, d.frame.axes * Eigen::Vector3d(u.y(), u.x(), u.z()));
   }
-  if (norm > 0)
-    for (int i = 0; i < 20; ++i) d.shape[i] /= std::sqrt(norm), d.shapeSwapped[i] /= std::sqrt(norm);
+  for (auto* f : {&d.shape, &d.shapeSwapped}) {
+    double norm = 0.0;
+    for (double v : *f) norm += v * v;
+    if (norm > 0)
+      for (double& v : *f) v /= std::sqrt(norm);
+  }
   for (const auto& line : lines) {
     if (line.empty()) continue;
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
@@ -127,10 +129,14 @@ TemplateMatch compareComponents(const ComponentDescriptor& a, const ComponentDes
   for (int i = 0; i < 20; ++i) {
     const Eigen::Vector3d d = flip.transpose() * directions[i];
     const Eigen::Vector3d swapped(d.y(), d.x(), d.z());
+    // An even permutation keeps the 20 (take f), an odd one swaps them
+    // (shapeSwapped[j] is measured along swap(d_j)); the 8 cube corners are
+    // in both sets, and an even permutation must read them from f.
+    const bool even = flip.cwiseAbs().determinant() > 0;
     double value = 0.0;
     for (int j = 0; j < 20; ++j) {
-      if ((directions[j] - d).squaredNorm() < 1e-12) value = a.shape[j];
-      if ((directions[j] - swapped).squaredNorm() < 1e-12) value = a.shapeSwapped[j];
+      if (even && (directions[j] - d).squaredNorm() < 1e-12) value = a.shape[j];
+      if (!even && (directions[j] - swapped).squaredNorm() < 1e-12) value = a.shapeSwapped[j];
     }
     difference += std::abs(value - b.shape[i]);
   }

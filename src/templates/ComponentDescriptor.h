@@ -23,10 +23,10 @@
 // cyclic permutations; an odd permutation takes them to their x-y swapped
 // twins, so f is also measured along those 20 (shapeSwapped). The paper does
 // not say how the two similarities combine; templates are ranked by
-// 0.7 shape + 0.3 structure (on toys 1-20, 0.5 / 0.6 / 0.7 / 0.8 / 1.0 of
-// shape picked the right category for 88 / 93 / 95 / 95 / 88 % of parts:
-// short arms look like snouts by shape alone, oblique limb roots like ears
-// by structure alone).
+// 0.7 shape + 0.3 structure (on toys 1-20, 0.5 / 0.6 / 0.7 / 0.8 / 0.9 / 1.0
+// of shape picked the right category for 88 / 94 / 96 / 95 / 94 / 88 % of
+// parts: short arms look like snouts by shape alone, oblique limb roots like
+// ears by structure alone).
 #pragma once
 
 #include "mesh/TriMesh.h"
@@ -48,7 +48,7 @@ struct ComponentFrame {
 struct ComponentDescriptor {
   ComponentFrame frame;
   std::array<double, 20> shape{};                 // unit length
-  std::array<double, 20> shapeSwapped{};          // along the directions with x and y swapped, same scale
+  std::array<double, 20> shapeSwapped{};          // along the directions with x and y swapped, unit length
   std::vector<Eigen::Vector3d> structureCentres;  // normalised frame
 };
 

@@ -170,8 +170,11 @@ TemplateSeamResult templateSeams(const TriMesh& mesh, const MeshTopology& topo, 
                                  &chosen.structureLines};
     const MappableComponent to{&c.mesh, &sphere.onSphere, &descriptor, &loops};
     const auto mapped = mapSeams(chosen.seams, from, to, alignSpheres(from, to, match));
-    for (int e : traceOnModel(topo, length, mesh, c, mapped, 
-                                     std::max(options.joinDistance * descriptor.frame.radius, 4.0 * meanEdge))) {
+    if (sphere.flippedTriangles || sphere.foldedVertices)
+      part.note = "the part's sphere map folds at " + std::to_string(sphere.flippedTriangles) +
+                  " triangles: its seams may be off there";
+    const double joinLength = std::max(options.joinDistance * descriptor.frame.radius, 4.0 * meanEdge);
+    for (int e : traceOnModel(topo, length, mesh, c, mapped, joinLength)) {
       const auto& faces = topo.edgeFaces[e];
       if (faces.size() == 2 && facePart[faces[0]] != facePart[faces[1]]) continue;  // a part boundary already
       result.edgeKinds[e] |= kTemplate;
