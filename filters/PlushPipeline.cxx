@@ -166,9 +166,9 @@ std::vector<vtkPlushAlgorithm*> PlushPipeline::allStages() {
   return {prepare_, curvature_, conformal_, skeleton_, edgeWeights_, candidates_, removal_, flatten_, layout_};
 }
 
-void PlushPipeline::throwIfCancelled() {
+void PlushPipeline::throwIfCancelled(const std::vector<vtkPlushAlgorithm*>& updated) {
   bool cancelled = false;
-  for (vtkPlushAlgorithm* stage : allStages())
+  for (vtkPlushAlgorithm* stage : updated)
     if (stage->GetErrorKind() == vtkPlushAlgorithm::CancelledError) {
       stage->Modified();  // its empty output is not a result: run it next time
       cancelled = true;
@@ -181,7 +181,9 @@ void PlushPipeline::update() {
   // Prepare first: a refused mesh is reported before any field runs.
   prepare_->Update();
   edgeWeights_->Update();
-  throwIfCancelled();
+  // Only the stages this update ran: a seam stage cancelled in the last run
+  // still says so until makePattern runs it again.
+  throwIfCancelled(stages());
   for (vtkPlushAlgorithm* stage : stages()) {
     if (stage->GetErrorKind() == vtkPlushAlgorithm::InvalidInputError)
       throw InvalidInput(stage->GetErrorMessage());
@@ -214,7 +216,7 @@ PatternResult PlushPipeline::makePattern() {
   flatten_->SetMeshName(united ? std::string("union.obj") : inputName_);
   flatten_->SetInputVertices(united ? prepare_->GetUnionMesh().numVertices() : checkReport().vertices);
   layout_->Update();
-  throwIfCancelled();
+  throwIfCancelled(allStages());
   for (vtkPlushAlgorithm* stage : std::initializer_list<vtkPlushAlgorithm*>{candidates_, removal_, flatten_, layout_}) {
     if (stage->GetErrorKind() == vtkPlushAlgorithm::InvalidInputError) throw InvalidInput(stage->GetErrorMessage());
     if (stage->GetErrorKind() != vtkPlushAlgorithm::NoError) throw SolverFailure(stage->GetErrorMessage());

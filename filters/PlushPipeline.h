@@ -121,7 +121,7 @@ class PlushPipeline {
  private:
   std::vector<vtkPlushAlgorithm*> stages();
   std::vector<vtkPlushAlgorithm*> allStages();
-  void throwIfCancelled();
+  void throwIfCancelled(const std::vector<vtkPlushAlgorithm*>& updated);
   void applyParameters();
 
   std::function<void(const std::string&)> progress_;

@@ -235,6 +235,9 @@ TEST(PipelineCancel, StopsAtTheNextStageAndTheNextRunCompletes) {
   cancelled.requestCancel();
   EXPECT_THROW(cancelled.makePattern(), Cancelled);
   cancelled.clearCancel();
+  // The next run, as the workbench makes it: the fields first (a seam
+  // stage's cancel from the last run is not this run's), then the pattern.
+  EXPECT_NO_THROW(cancelled.update());
   EXPECT_GE(cancelled.makePattern().pattern.pieces.size(), 1u);
   EXPECT_EQ(cancelled.skeletonFilter()->GetExecutionCount(), skeletonRuns);
 }
