@@ -26,6 +26,23 @@ Eigen::Vector3d triangleCentroid(const TriMesh& mesh, int f) {
   return (mesh.positions[t[0]] + mesh.positions[t[1]] + mesh.positions[t[2]]) / 3.0;
 }
 
+double surfaceArea(const TriMesh& mesh) {
+  double area = 0.0;
+  for (int f = 0; f < mesh.numTriangles(); ++f) area += triangleArea(mesh, f);
+  return area;
+}
+
+Eigen::Vector3d areaCentroid(const TriMesh& mesh) {
+  double area = 0.0;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (int f = 0; f < mesh.numTriangles(); ++f) {
+    const double a = triangleArea(mesh, f);
+    area += a;
+    centroid += a * triangleCentroid(mesh, f);
+  }
+  return area > 0 ? Eigen::Vector3d(centroid / area) : Eigen::Vector3d::Zero();
+}
+
 double meanEdgeLength(const TriMesh& mesh) {
   double sum = 0;
   for (const auto& t : mesh.triangles)

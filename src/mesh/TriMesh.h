@@ -36,6 +36,12 @@ double triangleArea(const TriMesh& mesh, int f);
 /// Centroid of triangle f.
 Eigen::Vector3d triangleCentroid(const TriMesh& mesh, int f);
 
+/// Total area of the triangles.
+double surfaceArea(const TriMesh& mesh);
+
+/// Area-weighted centroid of the surface (the origin for an empty mesh).
+Eigen::Vector3d areaCentroid(const TriMesh& mesh);
+
 /// Mean length of the triangles' edges (each shared edge counted from both sides); 0 without triangles.
 double meanEdgeLength(const TriMesh& mesh);
 

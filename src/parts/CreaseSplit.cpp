@@ -53,8 +53,7 @@ std::vector<int> splitPartsAtCreases(const TriMesh& mesh, const MeshTopology& to
   std::vector<int> labels = facePart;
   if (n == 0) return labels;
   int nextLabel = *std::max_element(labels.begin(), labels.end()) + 1;
-  double total = 0;
-  for (int f = 0; f < n; ++f) total += triangleArea(mesh, f);
+  const double total = surfaceArea(mesh);
   const double minArea = options.minPartArea * total;
   const double creaseCos = std::cos(options.creaseDegrees * M_PI / 180.0);
 

@@ -67,14 +67,7 @@ const std::array<Eigen::Vector3d, 20>& descriptorDirections() {
 
 ComponentFrame principalFrame(const TriMesh& mesh) {
   ComponentFrame frame;
-  double area = 0.0;
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (int f = 0; f < mesh.numTriangles(); ++f) {
-    const double a = triangleArea(mesh, f);
-    area += a;
-    centroid += a * triangleCentroid(mesh, f);
-  }
-  if (area > 0) centroid /= area;
+  const Eigen::Vector3d centroid = areaCentroid(mesh);
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   for (int f = 0; f < mesh.numTriangles(); ++f) {
     const double a = triangleArea(mesh, f) / 3.0;

@@ -69,15 +69,9 @@ MeshTopology checkClosedGenus0(const TriMesh& mesh) {
 
 // Moves the surface's area centroid to the origin and scales it to unit area.
 void centreAndScale(TriMesh& surface) {
-  double area = 0;
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (int f = 0; f < surface.numTriangles(); ++f) {
-    const double a = triangleArea(surface, f);
-    area += a;
-    centroid += a * triangleCentroid(surface, f);
-  }
+  const double area = surfaceArea(surface);
   if (!(area > 0)) throw SolverFailure("spherical map: the flow collapsed the surface to zero area");
-  centroid /= area;
+  const Eigen::Vector3d centroid = areaCentroid(surface);
   const double scale = 1.0 / std::sqrt(area);
   for (auto& p : surface.positions) p = (p - centroid) * scale;
 }
@@ -233,9 +227,9 @@ SphericalMap sphericalMap(const TriMesh& mesh, const SphericalMapOptions& option
   out.flippedTriangles = static_cast<int>(flippedFaces(mesh, out.onSphere).size());
   out.foldedVertices = static_cast<int>(foldedVertices(mesh, out.onSphere).size());
 
-  double surfaceArea = 0;
+  double total = 0;
   std::vector<double> faceArea(mesh.numTriangles());
-  for (int f = 0; f < mesh.numTriangles(); ++f) surfaceArea += faceArea[f] = triangleArea(mesh, f);
+  for (int f = 0; f < mesh.numTriangles(); ++f) total += faceArea[f] = triangleArea(mesh, f);
   // Flipped or degenerate triangles have no positive share; the floor keeps
   // their log finite (and large, as it should be).
   constexpr double kMinShare = 1e-12;
@@ -244,7 +238,7 @@ SphericalMap sphericalMap(const TriMesh& mesh, const SphericalMapOptions& option
     const auto& t = mesh.triangles[f];
     const double sphereShare =
         sphericalTriangleArea(out.onSphere[t[0]], out.onSphere[t[1]], out.onSphere[t[2]]) / (4.0 * M_PI);
-    const double surfaceShare = faceArea[f] / surfaceArea;
+    const double surfaceShare = faceArea[f] / total;
     distortion += std::abs(std::log(std::max(sphereShare, kMinShare) / std::max(surfaceShare, kMinShare)));
   }
   out.areaDistortion = distortion / mesh.numTriangles();

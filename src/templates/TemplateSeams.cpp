@@ -31,13 +31,13 @@ double pathLength(const std::vector<int>& path, const std::vector<double>& lengt
 // the part's own faces become vertex paths inside the part; run ends are
 // joined to the part's border or to another run when one is near.
 std::set<int> traceOnModel(const MeshTopology& topo, const std::vector<double>& length, const TriMesh& mesh,
-                           const PartComponent& c, const std::vector<std::vector<SurfacePoint>>& mapped,
-                           double joinLength) {
+                           const PartComponent& c, const std::vector<std::vector<int>>& borderLoops,
+                           const std::vector<std::vector<SurfacePoint>>& mapped, double joinLength) {
   std::vector<char> allowed(mesh.numVertices(), 0);
   for (int f = 0; f < c.partFaces; ++f)
     for (int v : mesh.triangles[c.mesh.sourceFace[f]]) allowed[v] = 1;
   std::vector<int> border;
-  for (const auto& loop : ownFacesBorder(c.mesh, c.partFaces))
+  for (const auto& loop : borderLoops)
     for (int v : loop) border.push_back(c.mesh.sourceVertex[v]);
   const std::vector<std::uint8_t> none(topo.numEdges(), 0);
 
@@ -134,8 +134,7 @@ TemplateSeamResult templateSeams(const TriMesh& mesh, const MeshTopology& topo, 
   result.edgeKinds.assign(topo.numEdges(), 0);
   const std::vector<double> length = edgeLengths(mesh, topo);
   const double meanEdge = meanEdgeLength(mesh);
-  double total = 0.0;
-  for (int f = 0; f < mesh.numTriangles(); ++f) total += triangleArea(mesh, f);
+  const double total = surfaceArea(mesh);
   for (const PartComponent& c : componentize(mesh, facePart)) {
     PartTemplate part;
     part.part = c.part;
@@ -174,7 +173,7 @@ TemplateSeamResult templateSeams(const TriMesh& mesh, const MeshTopology& topo, 
       part.note = "the part's sphere map folds at " + std::to_string(sphere.flippedTriangles) +
                   " triangles: its seams may be off there";
     const double joinLength = std::max(options.joinDistance * descriptor.frame.radius, 4.0 * meanEdge);
-    for (int e : traceOnModel(topo, length, mesh, c, mapped, joinLength)) {
+    for (int e : traceOnModel(topo, length, mesh, c, loops, mapped, joinLength)) {
       const auto& faces = topo.edgeFaces[e];
       if (faces.size() == 2 && facePart[faces[0]] != facePart[faces[1]]) continue;  // a part boundary already
       result.edgeKinds[e] |= kTemplate;
