@@ -83,13 +83,17 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
   }
 
   // The bin: the fabric's width, and a length every piece fits into one
-  // after another. Nesting packs towards y = 0 and keeps the used length short.
+  // after another on either side of the first, which starts in the bin's
+  // middle (a long first piece left too little room for the next one
+  // otherwise). Nesting keeps the used length short; the layout is moved to
+  // y = 0 afterwards.
   const auto width = static_cast<ClipperLib::cInt>(options.widthMm * kScale);
   const auto length = static_cast<ClipperLib::cInt>((stripLength + options.gapMm) * kScale);
+  const auto binLength = static_cast<ClipperLib::cInt>((2.0 * stripLength + options.gapMm) * kScale);
   // Items are inflated by half the gap while nesting: the bin is too, so a
   // piece may touch the fabric's edge.
   const auto half = static_cast<ClipperLib::cInt>(0.5 * options.gapMm * kScale) + 1;
-  const Box bin(Point(-half, -half), Point(width + half, length));
+  const Box bin(Point(-half, -half), Point(width + half, binLength));
   NestConfig<NfpPlacer, FirstFitSelection> config;
   config.placer_config.rotations.assign(rotations.begin(), rotations.end());
   config.placer_config.alignment = NfpPlacer::Config::Alignment::DONT_ALIGN;

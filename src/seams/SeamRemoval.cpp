@@ -47,6 +47,12 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
   }
   if (q.flippedTriangles > 0) {
     v.reason = "flipped triangles";
+    for (int t = 0; t < patch.mesh.numTriangles(); ++t) {
+      const auto& tri = patch.mesh.triangles[t];
+      const Eigen::Vector2d a = flat.uv[tri[1]] - flat.uv[tri[0]], b = flat.uv[tri[2]] - flat.uv[tri[0]];
+      if (!(a.x() * b.y() - a.y() * b.x() > 0))
+        for (int corner : tri) v.flippedCorners.push_back(patch.globalVertex[corner]);
+    }
     return v;
   }
   if (q.areaChange > maxAreaChange || q.meanAreaDistortion > maxMeanDistortion) {

@@ -32,6 +32,7 @@ struct PieceVerdict {
   bool ok = false;
   std::string reason;            // "not a disk", "area change 0.081", "flipped", "outline not simple", ""
   double areaChange = 0.0;
+  std::vector<int> flippedCorners;  // with "flipped triangles": the flipped triangles' mesh vertices
 };
 
 /// The developability test of one piece: a disk whose length-preserving

@@ -150,6 +150,10 @@ TEST(SmoothSeams, TeddySeamsAreShorterAndTheRefinedPatternPasses) {
   EXPECT_GT(candidateZigZag, 1.02);  // shortest edge paths zig-zag
   // The seams shipped zig-zag less when smoothed than when left on the edges.
   EXPECT_LT(on["metrics"]["seam_zigzag_ratio"].get<double>(), off["metrics"]["seam_zigzag_ratio"].get<double>());
+  // And they are nearly taut: a piece the taut seams push over the bounds
+  // gets them pulled taut between anchors, not put back on the edges (the
+  // staircases across the teddy's belly and back shipped at 1.061 so).
+  EXPECT_LT(on["metrics"]["seam_zigzag_ratio"].get<double>(), 1.02);
   const double perAreaOn = checkOn.seamLengthMm / std::sqrt(checkOn.surfaceAreaMm2);
   const double perAreaOff = checkOff.seamLengthMm / std::sqrt(checkOff.surfaceAreaMm2);
   std::printf("[ figures  ] bear: seam length / sqrt(area) %.2f on edges, %.2f smoothed; candidates zig-zag %.3f; "
