@@ -22,7 +22,8 @@ constexpr double kMaxClosingChange = 0.01;
 }  // namespace
 
 PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
-                        const std::vector<std::uint8_t>& seam, double maxAreaChange, double maxMeanDistortion) {
+                        const std::vector<std::uint8_t>& seam, double maxAreaChange, double maxMeanDistortion,
+                        double minAreaRatio) {
   PieceVerdict v;
   const Patch patch = cutPiece(mesh, topo, faces, seam);
   if (!patch.isDisk()) {
@@ -45,14 +46,11 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
     v.reason = "closing change " + std::to_string(flat.maxBoundaryLengthChange);
     return v;
   }
-  if (q.flippedTriangles > 0) {
+  for (int t = 0; t < patch.mesh.numTriangles(); ++t)
+    if (!(q.triangleAreaRatio[t] > minAreaRatio))
+      for (int corner : patch.mesh.triangles[t]) v.flippedCorners.push_back(patch.globalVertex[corner]);
+  if (!v.flippedCorners.empty()) {
     v.reason = "flipped triangles";
-    for (int t = 0; t < patch.mesh.numTriangles(); ++t) {
-      const auto& tri = patch.mesh.triangles[t];
-      const Eigen::Vector2d a = flat.uv[tri[1]] - flat.uv[tri[0]], b = flat.uv[tri[2]] - flat.uv[tri[0]];
-      if (!(a.x() * b.y() - a.y() * b.x() > 0))
-        for (int corner : tri) v.flippedCorners.push_back(patch.globalVertex[corner]);
-    }
     return v;
   }
   if (q.areaChange > maxAreaChange || q.meanAreaDistortion > maxMeanDistortion) {

@@ -39,8 +39,10 @@ struct PieceVerdict {
 /// flattening closes with at most 1 % change of a boundary edge, flips no
 /// triangle, changes the area by at most `maxAreaChange`, stretches its
 /// triangles by at most `maxMeanDistortion` on average and has a simple outline.
+/// A triangle keeping `minAreaRatio` of its area or less counts as flipped.
 PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
-                        const std::vector<std::uint8_t>& seam, double maxAreaChange, double maxMeanDistortion);
+                        const std::vector<std::uint8_t>& seam, double maxAreaChange, double maxMeanDistortion,
+                        double minAreaRatio = 0.0);
 
 /// Adds cut seams (kCut) until every piece passes checkPiece: closed pieces
 /// get a loop through two far vertices, pieces with several boundary loops a

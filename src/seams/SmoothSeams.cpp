@@ -27,13 +27,19 @@ constexpr int kOnEdges = static_cast<int>(std::size(kAnchorSpacing));
 // still fails is left to the pattern's recut.
 constexpr int kMaxRounds = kOnEdges + 1;
 
+// Refinement along taut seams can leave slivers that flatten nearly flat;
+// the joint closing moves every piece a little and would flip them, and a
+// piece the pattern stage must recut can set off recuts of its neighbours
+// (man.off: 40 pieces became 250). So they count as flipped here.
+constexpr double kMinAreaRatio = 0.1;
+
 // checkPiece on every piece, spread over `threads`.
 std::vector<PieceVerdict> checkPieces(const TriMesh& mesh, const MeshTopology& topo, const PieceSet& pieces,
                                       const std::vector<std::uint8_t>& kinds, double maxAreaChange,
                                       double maxMeanDistortion, int threads) {
   std::vector<PieceVerdict> verdicts(pieces.count());
   parallelFor(pieces.count(), threads, [&](int p) {
-    verdicts[p] = checkPiece(mesh, topo, pieces.faces[p], kinds, maxAreaChange, maxMeanDistortion);
+    verdicts[p] = checkPiece(mesh, topo, pieces.faces[p], kinds, maxAreaChange, maxMeanDistortion, kMinAreaRatio);
   });
   return verdicts;
 }
