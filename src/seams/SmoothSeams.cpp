@@ -9,8 +9,6 @@
 
 #include <algorithm>
 #include <iterator>
-#include <cstdio>
-#include <cstdlib>
 
 namespace plush {
 namespace {
@@ -76,7 +74,7 @@ struct SeamState {
 };
 
 // `segments` cut at anchors `spacing[s]` edges apart (0: whole), as
-// segments that meet at their ends, and per piece the segment it is part of.
+// segments that meet at their ends, and per part the segment it is part of.
 std::vector<SeamSegment> splitAtAnchors(const std::vector<SeamSegment>& segments, const std::vector<int>& spacing,
                                         std::vector<int>& parent) {
   std::vector<SeamSegment> parts;
