@@ -246,5 +246,29 @@ TEST(Nesting, PiecesNeverOverlapAndStayOnTheFabric) {
   }
 }
 
+// The first (largest) piece starts in the middle of the bin: a piece taller
+// than all the others together once left them no room ("nesting could not
+// place piece 2": the teddy in two pieces, cube.off, fandisk.off and nine
+// more samples).
+TEST(Nesting, AFirstPieceTallerThanTheRestLeavesRoomForThem) {
+  const std::vector<std::vector<Eigen::Vector2d>> shapes = {
+      {{0, 0}, {470, 0}, {470, 700}, {0, 700}}, {{0, 0}, {260, 0}, {260, 410}, {0, 410}}};
+  // Turned by 75-105 degrees (a grain along the piece's width), the first
+  // piece is 700 mm wide and failed; 0 degrees always worked.
+  for (double turn : {0.0, 75.0, 90.0, 105.0}) {
+    NestOptions options;
+    options.widthMm = 1100;
+    options.rotations = NestRotations::Fixed;
+    options.fixedRotationDeg = {turn, 0.0};
+    NestResult r;
+    ASSERT_NO_THROW(r = nestShapes(shapes, options)) << turn;
+    const auto a = transformed(shapes[0], r.placements[0].rotationDeg, {r.placements[0].x, r.placements[0].y}, false);
+    const auto b = transformed(shapes[1], r.placements[1].rotationDeg, {r.placements[1].x, r.placements[1].y}, false);
+    for (const auto& q : b) EXPECT_FALSE(insidePolygon(a, q)) << turn;
+    for (const auto& q : a) EXPECT_FALSE(insidePolygon(b, q)) << turn;
+    EXPECT_LE(r.lengthMm, 700 + 410 + options.gapMm + 1e-6) << turn;
+  }
+}
+
 }  // namespace
 }  // namespace plush
