@@ -88,7 +88,7 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
   // otherwise). Nesting keeps the used length short; the layout is moved to
   // y = 0 afterwards.
   const auto width = static_cast<ClipperLib::cInt>(options.widthMm * kScale);
-  const auto length = static_cast<ClipperLib::cInt>((stripLength + options.gapMm) * kScale);
+  const auto length = static_cast<ClipperLib::cInt>((stripLength + options.gapMm) * kScale);  // scales the score
   const auto binLength = static_cast<ClipperLib::cInt>((2.0 * stripLength + options.gapMm) * kScale);
   // Items are inflated by half the gap while nesting: the bin is too, so a
   // piece may touch the fabric's edge.

@@ -46,9 +46,12 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
     v.reason = "closing change " + std::to_string(flat.maxBoundaryLengthChange);
     return v;
   }
-  for (int t = 0; t < patch.mesh.numTriangles(); ++t)
-    if (!(q.triangleAreaRatio[t] > minAreaRatio))
-      for (int corner : patch.mesh.triangles[t]) v.flippedCorners.push_back(patch.globalVertex[corner]);
+  // Only a failing piece lists its corners: the removal checks pieces by
+  // the thousand and most have no flipped triangle.
+  if (q.flippedTriangles > 0 || minAreaRatio > 0)
+    for (int t = 0; t < patch.mesh.numTriangles(); ++t)
+      if (!(q.triangleAreaRatio[t] > minAreaRatio))
+        for (int corner : patch.mesh.triangles[t]) v.flippedCorners.push_back(patch.globalVertex[corner]);
   if (!v.flippedCorners.empty()) {
     v.reason = "flipped triangles";
     return v;

@@ -26,9 +26,9 @@ struct SmoothedSeamMesh {
 };
 
 struct SmoothSeamsOptions {
-  // Check every piece after straightening and give a failing piece its
-  // seams back on the edges (the candidates need no check: the removal
-  // checks what it keeps).
+  // Check every piece after straightening; a failing piece's seams are
+  // pulled taut between closer anchors, and last put back on their edges
+  // (the candidates need no check: the removal checks what it keeps).
   bool verifyPieces = false;
   double maxAreaChange = 0.05;  // h, for the check
   double maxMeanDistortion = 0.10;

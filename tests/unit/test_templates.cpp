@@ -219,6 +219,9 @@ TEST(Templates, EveryPartOfAToyGetsItsTemplatesSeamsOnTheModel) {
   }
   EXPECT_GE(mapped, 8);
   // Template seams stay inside their parts: none runs along a part boundary.
-  for (int e = 0; e < topo.numEdges(); ++e)
-    if (result.edgeKinds[e]) EXPECT_EQ(toy.facePart[topo.edgeFaces[e][0]], toy.facePart[topo.edgeFaces[e][1]]);
+  for (int e = 0; e < topo.numEdges(); ++e) {
+    if (result.edgeKinds[e]) {
+      EXPECT_EQ(toy.facePart[topo.edgeFaces[e][0]], toy.facePart[topo.edgeFaces[e][1]]);
+    }
+  }
 }
