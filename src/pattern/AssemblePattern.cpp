@@ -90,7 +90,8 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
     rest[c] = (mesh.positions[e[0]] - mesh.positions[e[1]]).norm();
   }
   // Close jointly; a piece that folds (a small one pulled by its
-  // neighbours) gets stiffer edges and the closing is solved again.
+  // neighbours) or goes over the area bound gets stiffer edges and the
+  // closing is solved again.
   Eigen::VectorXd stiffness = Eigen::VectorXd::Ones(rest.size());
   std::vector<Flattening> flats(patches.size());
   std::vector<Eigen::VectorXd> closedLengths(patches.size());
@@ -110,7 +111,13 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
       std::vector<Eigen::Vector2d> outline;
       if (ok)
         for (int b : patches[p]->boundary[0]) outline.push_back(flats[p].uv[b]);
-      if (!ok || measureFlattening(patches[p]->mesh, flats[p].uv).flippedTriangles > 0 || !isSimplePolygon(outline)) {
+      bool overBound = false;
+      if (ok) {
+        const FlatteningQuality q = measureFlattening(patches[p]->mesh, flats[p].uv);
+        ok = q.flippedTriangles == 0;
+        overBound = options.maxAreaChange > 0 && q.areaChange > options.maxAreaChange;
+      }
+      if (!ok || overBound || !isSimplePolygon(outline)) {
         folded = true;
         for (int c : closing[p].edge) stiffness[c] *= 30.0;
       }

@@ -20,6 +20,11 @@ struct PatternOptions {
   // model (flatten/MassSpringFlattening), its outline edges held at their
   // closed lengths; a piece it cannot relax without flips keeps its closing.
   bool massSpring = false;
+  // > 0: a piece whose area changes by more than this after the joint
+  // closing is treated as a folded one: its seam edges get stiffer and the
+  // closing is solved again, so its neighbours give way. (The removal passed
+  // it on its own lengths; the shared ones can push it just over h.)
+  double maxAreaChange = 0.0;
 };
 
 struct PatternInput {

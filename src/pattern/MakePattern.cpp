@@ -150,11 +150,15 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
   assembly.inputVertices = r.inputVertices;
   assembly.inputFaces = r.inputFaces;
   // The joint closing moves each piece a little from the flattening the
-  // removal accepted; a piece that comes out folded, self-touching or over h
-  // gets a seam back (a cut through it) and the pattern is assembled again.
+  // removal accepted; a piece that comes out folded or over h gets stiffer
+  // seam edges in the closing first (assemblePattern). One still folded,
+  // self-touching or over h gets a seam back (a cut through it) and the
+  // pattern is assembled again.
+  PatternOptions assemblyOptions = r.layout;
+  assemblyOptions.maxAreaChange = r.removal.maxAreaChange;
   for (int round = 0;; ++round) {
     PieceSet pieces;
-    out.pattern = assemblePattern(assembly, r.layout, &pieces);
+    out.pattern = assemblePattern(assembly, assemblyOptions, &pieces);
     bool recut = false;
     for (std::size_t p = 0; p < out.pattern.pieces.size(); ++p) {
       const PatternPiece& piece = out.pattern.pieces[p];

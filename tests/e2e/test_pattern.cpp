@@ -325,3 +325,26 @@ TEST(EditedPattern, ProjectSeamEditsApplyAndThePatternPassesTheCheck) {
   EXPECT_NE(readFile(bad.string() + ".log").find("seam_edits[0]"), std::string::npos) << readFile(bad.string() + ".log");
   EXPECT_FALSE(fs::exists(bad / "pattern.json"));
 }
+
+// A piece the removal passed on its own lengths can come out of the joint
+// closing just over h. The closing first gives such a piece stiffer seam
+// edges; before, the pinion's pieces were cut again instead, in 4 rounds
+// (15 pieces, seam length / sqrt(area) 15.25; now 13 and 14.33).
+TEST(RecutPattern, PinionPiecesPushedOverHByTheClosingAreStiffenedNotCut) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/pinion.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const fs::path out = fs::temp_directory_path() / "plushlab-pattern-pinion";
+  fs::remove_all(out);
+  const std::string command = std::string(PLUSHLAB_EXE) + " pattern " + mesh + " -o " + out.string() +
+                              " --no-timings > " + out.string() + ".log 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << readFile(out.string() + ".log");
+  const std::string log = readFile(out.string() + ".log");
+  std::smatch rounds;
+  ASSERT_TRUE(std::regex_search(log, rounds, std::regex("([0-9]+) recut rounds"))) << log;
+  EXPECT_LE(std::stoi(rounds[1]), 1);
+  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+  const auto report = plush::check::checkPattern(json, mesh);
+  EXPECT_TRUE(report.ok()) << (report.violations.empty() ? "" : report.violations.front());
+  EXPECT_LE(report.maxAreaChange, 0.05 + 1e-9);
+  EXPECT_LE(report.pieces, 13);
+}
