@@ -13,10 +13,7 @@ namespace {
 constexpr double kMaxCot = 1e5;
 
 double cotangent(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
-  const double s = u.cross(v).norm();
-  const double c = u.dot(v);
-  if (s <= 0.0) return c >= 0 ? kMaxCot : -kMaxCot;
-  return std::clamp(c / s, -kMaxCot, kMaxCot);
+  return cornerCotangent(u.cross(v).norm(), u.dot(v));
 }
 
 double angle(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
@@ -24,6 +21,11 @@ double angle(const Eigen::Vector3d& u, const Eigen::Vector3d& v) {
 }
 
 }  // namespace
+
+double cornerCotangent(double sine, double cosine) {
+  if (sine <= 0.0) return cosine >= 0 ? kMaxCot : -kMaxCot;
+  return std::clamp(cosine / sine, -kMaxCot, kMaxCot);
+}
 
 SparseMatrix cotanStiffness(const TriMesh& mesh) {
   const int n = mesh.numVertices();

@@ -21,6 +21,10 @@ using SparseMatrix = Eigen::SparseMatrix<double>;
 
 SparseMatrix cotanStiffness(const TriMesh& mesh);
 
+/// The cotangent of a corner from |u x v| and u . v of its two edge vectors,
+/// clamped as cotanStiffness clamps it (needle triangles).
+double cornerCotangent(double sine, double cosine);
+
 Eigen::VectorXd vertexAreas(const TriMesh& mesh);
 
 /// Angle deficit 2*pi - sum of corner angles at each vertex (integrated

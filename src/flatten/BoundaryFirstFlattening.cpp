@@ -4,6 +4,7 @@
 #include "mesh/Errors.h"
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 
 #include <cmath>
 
@@ -21,22 +22,37 @@ FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>
     if (boundaryIndex[v] < 0) interiorIndex_[v] = interiorCount_++;
   const int ni = interiorCount_;
 
-  // Blocks A_II and A_BI of the cotangent stiffness.
-  const SparseMatrix a = cotanStiffness(disk);
+  // Blocks A_II and A_BI of the cotangent stiffness and the angle defects,
+  // in one pass: a corner's cross and dot give both its cotangent and its
+  // angle. (This runs for every piece the removal tries; the sums run in the
+  // order of cotanStiffness and angleDeficits, so the numbers are theirs.)
   std::vector<Eigen::Triplet<double>> ii, bi;
-  for (int col = 0; col < a.outerSize(); ++col)
-    for (SparseMatrix::InnerIterator it(a, col); it; ++it) {
-      const int r = static_cast<int>(it.row()), c = static_cast<int>(it.col());
-      if (interiorIndex_[c] < 0) continue;
-      if (interiorIndex_[r] >= 0) ii.emplace_back(interiorIndex_[r], interiorIndex_[c], it.value());
-      else bi.emplace_back(boundaryIndex[r], interiorIndex_[c], it.value());
+  ii.reserve(12 * disk.triangles.size());
+  auto add = [&](int r, int c, double value) {
+    if (interiorIndex_[c] < 0) return;
+    if (interiorIndex_[r] >= 0) ii.emplace_back(interiorIndex_[r], interiorIndex_[c], value);
+    else bi.emplace_back(boundaryIndex[r], interiorIndex_[c], value);
+  };
+  Eigen::VectorXd deficit = Eigen::VectorXd::Constant(n, 2.0 * M_PI);  // 2 pi - sum of angles
+  for (const auto& t : disk.triangles)
+    for (int k = 0; k < 3; ++k) {
+      // The corner opposite edge ij is o.
+      const int i = t[k], j = t[(k + 1) % 3], o = t[(k + 2) % 3];
+      const Eigen::Vector3d u = disk.positions[i] - disk.positions[o];
+      const Eigen::Vector3d v = disk.positions[j] - disk.positions[o];
+      const double sine = u.cross(v).norm(), cosine = u.dot(v);
+      deficit[o] -= std::atan2(sine, cosine);
+      const double w = 0.5 * cornerCotangent(sine, cosine);
+      add(i, j, -w);
+      add(j, i, -w);
+      add(i, i, w);
+      add(j, j, w);
     }
   SparseMatrix aII(ni, ni);
   aII.setFromTriplets(ii.begin(), ii.end());
   aBI_.resize(nb, ni);
   aBI_.setFromTriplets(bi.begin(), bi.end());
 
-  const Eigen::VectorXd deficit = angleDeficits(disk);  // 2 pi - sum of angles
   Eigen::VectorXd h = Eigen::VectorXd::Zero(nb);
   if (ni > 0) {
     solver_.compute(aII);
