@@ -22,6 +22,7 @@ void vtkPlushSeamRemoval::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "H: " << this->H << "\n";
   os << indent << "MaxDistortion: " << this->MaxDistortion << "\n";
   os << indent << "KeepPartBoundaries: " << this->KeepPartBoundaries << "\n";
+  os << indent << "CentreSeams: " << this->CentreSeams << "\n";
   os << indent << "SmoothSeams: " << this->SmoothSeams << "\n";
   os << indent << "Threads: " << this->Threads << "\n";
   os << indent << "SeamEdits: " << this->SeamEdits.size() << "\n";
@@ -39,6 +40,7 @@ void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outp
   plush::PatternRequest request;
   request.extremePoints = plush::extremePointVertices(this->GetInputPolyData(2));
   request.smoothSeams = this->SmoothSeams;
+  request.centreSeams = this->CentreSeams;
   request.threads = this->Threads;
   request.removal.threads = this->Threads;
   request.removal.maxAreaChange = this->H;
@@ -49,8 +51,9 @@ void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outp
   request.seamEdits = this->SeamEdits;
   // An edit or its undo changes only the edits: the removal without them
   // is the last one's when the candidates and the bounds are the same.
-  const std::array<double, 4> key = {static_cast<double>(std::max(input->GetMTime(), this->GetInputPolyData(1)->GetMTime())),
-                                     this->H, this->MaxDistortion, this->KeepPartBoundaries ? 1.0 : 0.0};
+  const std::array<double, 5> key = {static_cast<double>(std::max(input->GetMTime(), this->GetInputPolyData(1)->GetMTime())),
+                                     this->H, this->MaxDistortion, this->KeepPartBoundaries ? 1.0 : 0.0,
+                                     this->CentreSeams ? 1.0 : 0.0};
   const bool same = key == this->UneditedKey && !this->Stage.unedited.empty();
   this->Stage = plush::removeSeams(candidates, request, same ? &this->Stage : nullptr);
   this->UneditedKey = key;

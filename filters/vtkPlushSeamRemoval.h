@@ -31,6 +31,10 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   /// Part boundaries (SeamType bit 2) are never removed. Default off.
   vtkSetMacro(KeepPartBoundaries, bool);
   vtkGetMacro(KeepPartBoundaries, bool);
+  // Centre-front and centre-back seams on a symmetric toy's mirror plane,
+  // kept by the removal (seams/CentreSeams); none on a toy without one.
+  vtkSetMacro(CentreSeams, bool);
+  vtkGetMacro(CentreSeams, bool);
   /// Pull the kept seams taut again. Default on.
   vtkSetMacro(SmoothSeams, bool);
   vtkGetMacro(SmoothSeams, bool);
@@ -60,9 +64,10 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   double H = 0.05;
   double MaxDistortion = 0.10;
   bool KeepPartBoundaries = false;
+  bool CentreSeams = false;
   bool SmoothSeams = true;
   int Threads = 2;
   std::vector<plush::SeamEdit> SeamEdits;
   plush::RemovalStage Stage;
-  std::array<double, 4> UneditedKey{};  // what Stage.unedited was removed from: inputs' time, H, MaxDistortion, KeepPartBoundaries
+  std::array<double, 5> UneditedKey{};  // what Stage.unedited was removed from: inputs' time, H, MaxDistortion, KeepPartBoundaries, CentreSeams
 };

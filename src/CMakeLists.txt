@@ -26,6 +26,8 @@ add_library(plushcore STATIC
   mesh/Prepare.cpp
   mesh/RefineAlongCurves.cpp
   mesh/Primitives.cpp
+  mesh/PointGrid.cpp
+  fields/MirrorPlane.cpp
   parts/ToyModel.cpp
   parts/MakeToy.cpp
   parts/FaceGraphCut.cpp
@@ -59,6 +61,7 @@ add_library(plushcore STATIC
   seams/ApplySeamEdits.cpp
   seams/SeamStraightening.cpp
   seams/SmoothSeams.cpp
+  seams/CentreSeams.cpp
   pattern/JointClosing.cpp
   pattern/AssemblePattern.cpp
   pattern/Layout.cpp

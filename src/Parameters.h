@@ -47,6 +47,7 @@ struct Parameters {
   double h = 0.05;                      // largest area change |A2D - A3D| / A3D of a piece
   double maxDistortion = 0.10;          // largest mean local area distortion of a piece (area-weighted mean |a2D/a3D - 1|)
   bool smoothSeams = true;              // straighten the final seams on the surface, refine the mesh along them
+  bool centreSeams = false;             // centre-front and centre-back seams on a symmetric toy's mirror plane, kept
   double sizeMm = 300.0;                // largest extent of the sewn toy
   double heightMm = 0.0;                // > 0: the sewn toy's height along up_axis instead of size_mm
   std::string upAxis = "+y";            // the model's up: +x, -x, +y, -y, +z, -z

@@ -32,6 +32,7 @@ add_executable(unit_tests
   unit/test_segmentation.cpp
   unit/test_allowance.cpp
   unit/test_straighten.cpp
+  unit/test_centre_seams.cpp
   unit/test_pattern_writers.cpp
   unit/test_layout.cpp
   unit/test_seam_edits.cpp

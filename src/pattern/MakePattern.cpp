@@ -1,10 +1,12 @@
 #include "pattern/MakePattern.h"
 
 #include "flatten/OverlapCheck.h"
+#include "fields/MirrorPlane.h"
 #include "mesh/Errors.h"
 #include "parts/EditPart.h"
 #include "parts/RefineSegmentation.h"
 #include "seams/ApplySeamEdits.h"
+#include "seams/CentreSeams.h"
 #include "seams/Pieces.h"
 #include "seams/SeamCandidates.h"
 #include "seams/SegmentationParts.h"
@@ -98,9 +100,24 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
   if (previous && previous->unedited.size() == c.kinds.size()) {
     out.unedited = previous->unedited;
     out.uneditedStats = previous->uneditedStats;
+    out.centreSeamShare = previous->centreSeamShare;
   } else {
     out.unedited = c.kinds;
+    // Centre seams are structural seams the removal keeps (as a lock).
+    std::vector<int> centre;
+    if (r.centreSeams)
+      if (const std::optional<MirrorPlane> plane = findMirrorPlane(c.mesh))
+        centre = centreSeamEdges(c.mesh, c.topo, c.w, *plane);
+    for (int e : centre) out.unedited[e] |= kStructural | kLocked;
     out.uneditedStats = removeSeamsGreedily(c.mesh, c.topo, c.w, r.extremePoints, out.unedited, removal);
+    if (!centre.empty()) {
+      const std::vector<double> lengths = edgeLengths(c.mesh, c.topo);
+      double all = 0, centreLength = 0;
+      for (int e = 0; e < c.topo.numEdges(); ++e)
+        if (out.unedited[e]) all += lengths[e];
+      for (int e : centre) centreLength += lengths[e];
+      out.centreSeamShare = all > 0 ? centreLength / all : 0.0;
+    }
   }
   std::vector<std::uint8_t> kept = out.unedited;
   out.stats = out.uneditedStats;
@@ -198,6 +215,7 @@ PatternResult combineStages(const CandidateStage& candidates, const RemovalStage
   result.pattern.seamEdits = removal.edits;
   result.recutRounds = flat.recutRounds;
   result.structureLines = removal.seams.structureLines;
+  result.centreSeamShare = removal.centreSeamShare;
   result.templateParts = candidates.templateParts;
   result.pattern.templates = candidates.templateUses;
   result.pattern.method = candidates.byTemplate ? "template" : "appearance";

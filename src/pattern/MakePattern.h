@@ -41,6 +41,10 @@ struct PatternRequest {
   std::string meshName;
   int inputVertices = 0, inputFaces = 0;
   bool smoothSeams = true;             // straighten the final seams, refine the mesh along them
+  // A mirror-symmetric toy gets centre-front and centre-back seams on its
+  // mirror plane, kept by the removal (seams/CentreSeams); a toy with no
+  // mirror plane (findMirrorPlane) is patterned without them.
+  bool centreSeams = false;
   SeamRemovalOptions removal;
   std::vector<SeamEdit> seamEdits;     // by hand: locks before the removal, removes and restores after it
   PatternOptions layout;
@@ -59,6 +63,7 @@ struct PatternResult {
   std::vector<SeamEditOutcome> seamEdits;    // what became of each of the request's seam edits
   int recutRounds = 0;                       // assemblies redone after cutting failing pieces
   int structureLines = 0;                    // final seam segments that are part boundaries drawn as structure lines
+  double centreSeamShare = 0.0;              // centre seams' share of the seams the removal kept; 0: none
   std::vector<PartTemplate> templateParts;   // the template method: what each part was given
 };
 
@@ -89,6 +94,7 @@ struct RemovalStage {
   // The removal without edits, on the candidates' mesh (what edits mean).
   std::vector<std::uint8_t> unedited;
   SeamRemovalStats uneditedStats;
+  double centreSeamShare = 0.0;  // centre seams' share of the seam length the removal kept; 0: none (not asked for, or no mirror plane)
 };
 /// `previous`: an earlier stage of the same candidates and removal options,
 /// whose removal without edits is taken instead of run again (an edit and

@@ -4,6 +4,8 @@
 #include "SeamLines.h"
 #include "Shapes.h"
 #include "TestFiles.h"
+#include "fields/MirrorPlane.h"
+#include "mesh/MeshReader.h"
 #include "mesh/MeshTopology.h"
 #include "mesh/MeshWriter.h"
 #include "mesh/Normalize.h"
@@ -17,6 +19,7 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 #include <nlohmann/json.hpp>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <array>
@@ -347,4 +350,37 @@ TEST(RecutPattern, PinionPiecesPushedOverHByTheClosingAreStiffenedNotCut) {
   EXPECT_TRUE(report.ok()) << (report.violations.empty() ? "" : report.violations.front());
   EXPECT_LE(report.maxAreaChange, 0.05 + 1e-9);
   EXPECT_LE(report.pieces, 13);
+}
+
+// --centre-seams: the teddy is cut along its mirror plane, so its pieces lie
+// on one side of it each (a piece's other side is only where the seam wanders
+// a few edges off the plane); a mesh with no mirror plane is patterned as
+// without the option.
+TEST(CentreSeamsPattern, TeddyPiecesLieOnOneSideOfItsMirrorPlane) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/bear.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const fs::path out = fs::temp_directory_path() / "plushlab-centre-seams";
+  ASSERT_EQ(runPattern(mesh, out, "--centre-seams"), 0) << readFile(out.string() + ".log");
+  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+  const auto report = plush::check::checkPattern(json, mesh);
+  EXPECT_TRUE(report.ok()) << (report.violations.empty() ? "" : report.violations.front());
+  const auto plane = plush::findMirrorPlane(plush::readMesh(mesh));
+  ASSERT_TRUE(plane.has_value());
+  const double mmPerUnit = json["source"]["mm_per_unit"];
+  std::array<int, 2> piecesOnSide{0, 0};
+  for (const auto& piece : json["pieces"]) {
+    std::array<double, 2> area{0, 0};
+    const auto& v = piece["vertices_3d"];
+    for (const auto& t : piece["triangles"]) {
+      Eigen::Vector3d p[3];
+      for (int k = 0; k < 3; ++k)
+        for (int c = 0; c < 3; ++c) p[k][c] = v[t[k].get<int>()][c].get<double>() / mmPerUnit;
+      area[plane->signedDistance((p[0] + p[1] + p[2]) / 3.0) > 0] += 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
+    }
+    const int side = area[1] > area[0];
+    EXPECT_LT(area[1 - side], 0.05 * (area[0] + area[1])) << "piece " << piece["id"] << " lies across the plane";
+    ++piecesOnSide[side];
+  }
+  EXPECT_GE(piecesOnSide[0], 2);
+  EXPECT_GE(piecesOnSide[1], 2);
 }

@@ -115,6 +115,8 @@ struct ParameterOptions {
                   "with --segmentation: part boundaries are never removed, so every part gets pieces of its own");
     cmd->add_flag("--no-structural-seams", noStructuralSeams,
                   "no shortest paths between extreme points as candidates (with --segmentation: part boundaries alone)");
+    cmd->add_flag("--centre-seams", values.centreSeams,
+                  "centre-front and centre-back seams on the mirror plane of a symmetric toy, kept (halves for pieces)");
     cmd->add_flag("--no-smooth-seams", noSmoothSeams,
                   "leave the final seams on the mesh edges (no straightening, no refinement)");
     cmd->add_option("--segmentation-parts", values.segmentationClusters, "clusters of the SDF segmentation")
@@ -170,6 +172,7 @@ struct ParameterOptions {
     if (given("--paper")) p.paper = values.paper;
     if (given("--segmentation")) p.segmentation = values.segmentation;
     if (given("--no-smooth-seams")) p.smoothSeams = false;
+    if (given("--centre-seams")) p.centreSeams = values.centreSeams;
     if (given("--no-structural-seams")) p.structuralSeams = false;
     if (given("--keep-part-boundaries")) p.keepPartBoundaries = values.keepPartBoundaries;
     if (given("--segmentation-parts")) p.segmentationClusters = values.segmentationClusters;
@@ -289,6 +292,13 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
               << ", seams shipped " << p.zigZagRatio;
     if (result.structureLines > 0) std::cerr << "; " << result.structureLines << " part boundaries as structure lines";
     std::cerr << "\n";
+    if (params.centreSeams) {
+      if (result.centreSeamShare > 0)
+        std::cerr << "  centre seams on the mirror plane: " << std::setprecision(0) << 100.0 * result.centreSeamShare
+                  << " % of the seam length\n" << std::setprecision(3);
+      else
+        std::cerr << "  no centre seams: the model has no mirror plane (or the plane cuts it in no closed loop)\n";
+    }
     int pairs = 0;
     for (const auto& piece : p.pieces) pairs += piece.mirrorOf.empty() ? 0 : 1;
     std::cerr << "  fabric " << std::setprecision(0) << p.layout.fabricWidthMm << " mm wide, "

@@ -1,0 +1,88 @@
+#include "fields/MirrorPlane.h"
+
+#include "fields/Laplacian.h"
+#include "mesh/PointGrid.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+
+namespace plush {
+std::optional<MirrorPlane> findMirrorPlane(const TriMesh& mesh, double maxMeanError) {
+  if (mesh.numVertices() < 4 || mesh.numTriangles() == 0) return std::nullopt;
+  Eigen::Vector3d lo = mesh.positions[0], hi = mesh.positions[0];
+  for (const auto& p : mesh.positions) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+  const double diagonal = (hi - lo).norm();
+  if (!(diagonal > 0)) return std::nullopt;
+  const Eigen::Vector3d centroid = areaCentroid(mesh);
+  Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+  for (int f = 0; f < mesh.numTriangles(); ++f) {
+    const Eigen::Vector3d d = triangleCentroid(mesh, f) - centroid;
+    spread += triangleArea(mesh, f) * d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> axes(spread);
+
+  // Cells a few edges long hold some tens of vertices each. A mirror image
+  // farther than `far` from every vertex counts as that far, and so does one
+  // whose nearest vertex faces another way (the image of an arm landing on
+  // the body beside it is no match).
+  const double edge = meanEdgeLength(mesh);
+  const PointGrid grid(mesh.positions, std::max(4.0 * edge, 1e-3 * diagonal));
+  const std::vector<Eigen::Vector3d> normals = vertexNormals(mesh);
+  const double far = 0.05 * diagonal;
+  auto meanError = [&](const MirrorPlane& plane, std::vector<int>& match) {
+    double sum = 0;
+    for (int v = 0; v < mesh.numVertices(); ++v) {
+      const Eigen::Vector3d q = plane.mirrored(mesh.positions[v]);
+      const Eigen::Vector3d n = normals[v] - 2.0 * normals[v].dot(plane.normal) * plane.normal;
+      match[v] = grid.nearest(q, far);
+      if (match[v] >= 0 && normals[match[v]].dot(n) < 0.5) match[v] = -1;
+      if (match[v] < 0) {
+        sum += far;
+        continue;
+      }
+      // Near its match the image is as far from the surface as from the
+      // match's tangent plane: vertices of a remeshed twin do not coincide.
+      const Eigen::Vector3d offset = q - mesh.positions[match[v]];
+      sum += offset.norm() < 2.0 * edge ? std::abs(normals[match[v]].dot(offset)) : offset.norm();
+    }
+    return sum / mesh.numVertices() / diagonal;
+  };
+
+  std::optional<MirrorPlane> best;
+  for (int axis = 0; axis < 3; ++axis) {
+    MirrorPlane plane;
+    plane.point = centroid;
+    plane.normal = axes.eigenvectors().col(axis).normalized();
+    std::vector<int> match(mesh.numVertices(), -1);
+    plane.meanError = meanError(plane, match);
+    // Refine: a vertex and its match are mirror images, so their
+    // differences give the normal and their midpoints lie on the plane.
+    for (int iteration = 0; iteration < 4; ++iteration) {
+      Eigen::Vector3d normal = Eigen::Vector3d::Zero(), point = Eigen::Vector3d::Zero();
+      int pairs = 0;
+      for (int v = 0; v < mesh.numVertices(); ++v) {
+        if (match[v] < 0) continue;
+        ++pairs;
+        Eigen::Vector3d d = mesh.positions[v] - mesh.positions[match[v]];
+        if (d.dot(plane.normal) < 0) d = -d;
+        normal += d;
+        point += 0.5 * (mesh.positions[v] + mesh.positions[match[v]]);
+      }
+      if (pairs == 0 || normal.norm() == 0) break;
+      MirrorPlane next;
+      next.normal = normal.normalized();
+      next.point = point / pairs;
+      std::vector<int> nextMatch(mesh.numVertices(), -1);
+      next.meanError = meanError(next, nextMatch);
+      if (!(next.meanError < plane.meanError)) break;
+      plane = next;
+      match.swap(nextMatch);
+    }
+    if (!best || plane.meanError < best->meanError) best = plane;
+  }
+  if (best->meanError > maxMeanError) return std::nullopt;
+  return best;
+}
+
+}  // namespace plush
