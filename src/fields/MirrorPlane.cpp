@@ -8,6 +8,7 @@
 #include <algorithm>
 
 namespace plush {
+
 std::optional<MirrorPlane> findMirrorPlane(const TriMesh& mesh, double maxMeanError) {
   if (mesh.numVertices() < 4 || mesh.numTriangles() == 0) return std::nullopt;
   Eigen::Vector3d lo = mesh.positions[0], hi = mesh.positions[0];
