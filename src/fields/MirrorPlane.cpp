@@ -1,6 +1,7 @@
 #include "fields/MirrorPlane.h"
 
 #include "fields/Laplacian.h"
+#include "mesh/Normalize.h"
 #include "mesh/PointGrid.h"
 
 #include <Eigen/Eigenvalues>
@@ -11,9 +12,7 @@ namespace plush {
 
 std::optional<MirrorPlane> findMirrorPlane(const TriMesh& mesh, double maxMeanError) {
   if (mesh.numVertices() < 4 || mesh.numTriangles() == 0) return std::nullopt;
-  Eigen::Vector3d lo = mesh.positions[0], hi = mesh.positions[0];
-  for (const auto& p : mesh.positions) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
-  const double diagonal = (hi - lo).norm();
+  const double diagonal = boundingBoxDiagonal(mesh);
   if (!(diagonal > 0)) return std::nullopt;
   const Eigen::Vector3d centroid = areaCentroid(mesh);
   Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();

@@ -38,10 +38,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int runPattern(const std::string& mesh, const fs::path& out, const std::string& extra = "") {
+// The CLI's messages go to OUT.log; `quiet` = false keeps its summary there.
+int runPattern(const std::string& mesh, const fs::path& out, const std::string& extra = "", bool quiet = true) {
   fs::remove_all(out);
   const std::string command = std::string(PLUSHLAB_EXE) + " pattern " + mesh + " -o " + out.string() +
-                              " -q --no-timings " + extra + " > " + (out.string() + ".log") + " 2>&1";
+                              (quiet ? " -q" : "") + " --no-timings " + extra + " > " + (out.string() + ".log") +
+                              " 2>&1";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
@@ -337,10 +339,7 @@ TEST(RecutPattern, PinionPiecesPushedOverHByTheClosingAreStiffenedNotCut) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/pinion.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
   const fs::path out = fs::temp_directory_path() / "plushlab-pattern-pinion";
-  fs::remove_all(out);
-  const std::string command = std::string(PLUSHLAB_EXE) + " pattern " + mesh + " -o " + out.string() +
-                              " --no-timings > " + out.string() + ".log 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << readFile(out.string() + ".log");
+  ASSERT_EQ(runPattern(mesh, out, "", false), 0) << readFile(out.string() + ".log");
   const std::string log = readFile(out.string() + ".log");
   std::smatch rounds;
   ASSERT_TRUE(std::regex_search(log, rounds, std::regex("([0-9]+) recut rounds"))) << log;

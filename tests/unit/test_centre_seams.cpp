@@ -20,14 +20,15 @@ using namespace plush;
 namespace {
 
 // A capsule along z with a nose in the x = 0 plane (towards +y and up): the
-// plane x = 0 is its only mirror plane.
-TriMesh capsuleWithNose() {
-  return shapes::starShaped(
+// plane x = 0 is its only mirror plane. Made once (the remeshing takes a second).
+const TriMesh& capsuleWithNose() {
+  static const TriMesh mesh = shapes::starShaped(
       [](const Eigen::Vector3d& p) {
         return std::min(capsuleDistance(p, {0, 0, -0.6}, {0, 0, 0.6}, 0.5),
                         capsuleDistance(p, {0, 0, 0}, {0, 0.75, 0.4}, 0.25));
       },
       1.5, 0.06);
+  return mesh;
 }
 
 }  // namespace
@@ -68,7 +69,7 @@ TEST(MirrorPlane, AShapeWithArmsEveryWhichWayMatchesItsBestPlaneFarWorse) {
 }
 
 TEST(CentreSeams, ALoopOnThePlaneCutsTheShapeIntoEqualHalves) {
-  const TriMesh mesh = capsuleWithNose();
+  const TriMesh& mesh = capsuleWithNose();
   const MeshTopology topo = buildTopology(mesh);
   const auto plane = findMirrorPlane(mesh);
   ASSERT_TRUE(plane.has_value());
