@@ -71,6 +71,21 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
   return v;
 }
 
+std::vector<PieceVerdict> checkPieces(const TriMesh& mesh, const MeshTopology& topo, const PieceSet& pieces,
+                                      const std::vector<std::uint8_t>& seam, double maxAreaChange,
+                                      double maxMeanDistortion, double minAreaRatio, int threads) {
+  std::vector<int> order(pieces.count());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return pieces.faces[a].size() > pieces.faces[b].size(); });
+  std::vector<PieceVerdict> verdicts(pieces.count());
+  parallelFor(pieces.count(), threads, [&](int k) {
+    const int p = order[k];
+    verdicts[p] = checkPiece(mesh, topo, pieces.faces[p], seam, maxAreaChange, maxMeanDistortion, minAreaRatio);
+  });
+  return verdicts;
+}
+
 namespace {
 
 // A cut through `piece` that makes it closer to developable, or empty.
@@ -201,10 +216,24 @@ int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const s
   };
   while (cuts < options.maxCuts && !outOfTime()) {
     const PieceSet pieces = findPieces(topo, mesh.numTriangles(), kinds);
+    // All pieces are judged at once, on all threads. A cut stays inside
+    // its piece as a rule, but a path may run along a chord of a
+    // neighbour; a piece one touched is judged again when its turn comes.
+    const std::vector<PieceVerdict> verdicts =
+        checkPieces(mesh, topo, pieces, kinds, options.maxAreaChange, options.maxMeanDistortion, 0.0, options.threads);
+    std::vector<char> faceTouched(mesh.numTriangles(), 0);
     bool added = false;
-    for (const auto& faces : pieces.faces) {
-      if (checkPiece(mesh, topo, faces, kinds, options.maxAreaChange, options.maxMeanDistortion).ok) continue;
+    for (int p = 0; p < pieces.count(); ++p) {
+      const auto& faces = pieces.faces[p];
+      const bool touched = std::any_of(faces.begin(), faces.end(), [&](int f) { return faceTouched[f] != 0; });
+      if (touched ? checkPiece(mesh, topo, faces, kinds, options.maxAreaChange, options.maxMeanDistortion).ok
+                  : verdicts[p].ok)
+        continue;
+      const std::vector<std::uint8_t> before = kinds;
       if (!addCutThrough(mesh, topo, w, faces, kinds)) continue;
+      for (int e = 0; e < topo.numEdges(); ++e)
+        if (kinds[e] != before[e])
+          for (int f : topo.edgeFaces[e]) faceTouched[f] = 1;
       ++cuts;
       added = true;
     }
@@ -212,11 +241,12 @@ int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const s
   }
   // Out of cuts: what still fails falls into its triangles, so the removal
   // always starts from developable pieces.
+  // (Cutting a piece into its triangles touches no other piece.)
   const PieceSet pieces = findPieces(topo, mesh.numTriangles(), kinds);
-  for (const auto& faces : pieces.faces)
-    if (!checkPiece(mesh, topo, faces, kinds, options.maxAreaChange, options.maxMeanDistortion).ok &&
-        addCutThrough(mesh, topo, w, faces, kinds, true))
-      ++cuts;
+  const std::vector<PieceVerdict> verdicts =
+      checkPieces(mesh, topo, pieces, kinds, options.maxAreaChange, options.maxMeanDistortion, 0.0, options.threads);
+  for (int p = 0; p < pieces.count(); ++p)
+    if (!verdicts[p].ok && addCutThrough(mesh, topo, w, pieces.faces[p], kinds, true)) ++cuts;
   return cuts;
 }
 
@@ -333,6 +363,9 @@ class VerdictCache {
 
   /// Computes the queued verdicts, spread over the threads.
   void compute(int& checks) {
+    // Largest pieces first, so that no thread is left with a big one at the end.
+    std::stable_sort(pending_.begin(), pending_.end(),
+                     [](const Task& a, const Task& b) { return a.faces.size() > b.faces.size(); });
     std::vector<char> ok(pending_.size(), 0);
     parallelFor(static_cast<int>(pending_.size()), threads_, [&](int i) {
       ok[i] = checkPiece(mesh_, topo_, pending_[i].faces, pending_[i].kinds, maxAreaChange_, maxMeanDistortion_).ok;
@@ -369,6 +402,12 @@ class VerdictCache {
   std::unordered_map<std::uint64_t, bool> verdicts_;
   std::vector<Task> pending_;
 };
+
+// Trials judged ahead per thread in the greedy removal: enough for the
+// threads to share out pieces of unequal size, few enough that little is
+// judged for nothing when a removal is accepted.
+constexpr int kLookahead = 4;
+constexpr std::size_t kLookaheadScan = 32;  // segments looked through for them
 
 // Pieces this small (of the whole surface) are crumbs no one wants to cut
 // out: typically triangles left where a piece had to fall into its triangles.
@@ -479,12 +518,24 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
       TrialRemoval trial = removeForTrial(topo, segments[order[i]], options.pruneDarts, tracker, kinds);
       if (!trial.valid) continue;
       if (!verdicts.known(trial, kinds)) {
-        // Most trials are refused, so the next segments' pieces are judged
-        // alongside on the other threads, as if this one stays.
+        // Most trials are refused, so later segments' pieces are judged
+        // alongside on the other threads, as if this one stays. Only trials
+        // that share no piece with this one or with each other: a removal
+        // accepted among them leaves the others' pieces as they were.
+        std::vector<int> busy = trial.pieceIds;
         putBack(trial, kinds);
-        for (std::size_t ahead = i + 1; ahead < std::min(order.size(), i + static_cast<std::size_t>(std::max(1, options.threads))); ++ahead) {
+        const int wanted = options.threads > 1 ? kLookahead * options.threads - 1 : 0;
+        for (std::size_t ahead = i + 1, taken = 0;
+             ahead < order.size() && ahead < i + kLookaheadScan && taken < static_cast<std::size_t>(wanted); ++ahead) {
           const TrialRemoval next = removeForTrial(topo, segments[order[ahead]], options.pruneDarts, tracker, kinds);
-          if (next.valid) verdicts.request(next, kinds);
+          const bool apart = std::none_of(next.pieceIds.begin(), next.pieceIds.end(), [&](int id) {
+            return std::find(busy.begin(), busy.end(), id) != busy.end();
+          });
+          if (next.valid && apart) {
+            verdicts.request(next, kinds);
+            busy.insert(busy.end(), next.pieceIds.begin(), next.pieceIds.end());
+            ++taken;
+          }
           putBack(next, kinds);
         }
         trial = removeForTrial(topo, segments[order[i]], options.pruneDarts, tracker, kinds);

@@ -44,6 +44,12 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
                         const std::vector<std::uint8_t>& seam, double maxAreaChange, double maxMeanDistortion,
                         double minAreaRatio = 0.0);
 
+/// checkPiece on every piece of `pieces`, spread over `threads`, largest
+/// piece first; verdicts by piece index.
+std::vector<PieceVerdict> checkPieces(const TriMesh& mesh, const MeshTopology& topo, const PieceSet& pieces,
+                                      const std::vector<std::uint8_t>& seam, double maxAreaChange,
+                                      double maxMeanDistortion, double minAreaRatio, int threads);
+
 /// Adds cut seams (kCut) until every piece passes checkPiece: closed pieces
 /// get a loop through two far vertices, pieces with several boundary loops a
 /// path joining two loops, others a path across them between opposite

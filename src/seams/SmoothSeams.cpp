@@ -5,7 +5,6 @@
 #include "seams/SeamGraph.h"
 #include "seams/SeamRemoval.h"
 #include "seams/SeamStraightening.h"
-#include "util/ParallelFor.h"
 
 #include <algorithm>
 #include <iterator>
@@ -30,17 +29,6 @@ constexpr int kMaxRounds = kOnEdges + 1;
 // piece the pattern stage must recut can set off recuts of its neighbours
 // (man.off: 40 pieces became 250). So they count as flipped here.
 constexpr double kMinAreaRatio = 0.1;
-
-// checkPiece on every piece, spread over `threads`.
-std::vector<PieceVerdict> checkPieces(const TriMesh& mesh, const MeshTopology& topo, const PieceSet& pieces,
-                                      const std::vector<std::uint8_t>& kinds, double maxAreaChange,
-                                      double maxMeanDistortion, int threads) {
-  std::vector<PieceVerdict> verdicts(pieces.count());
-  parallelFor(pieces.count(), threads, [&](int p) {
-    verdicts[p] = checkPiece(mesh, topo, pieces.faces[p], kinds, maxAreaChange, maxMeanDistortion, kMinAreaRatio);
-  });
-  return verdicts;
-}
 
 // Seams within this many edge rings of a flipped triangle are taken to be
 // what flipped it.
@@ -214,7 +202,7 @@ SmoothedSeamMesh smoothSeams(const TriMesh& mesh, const MeshTopology& topo, cons
       const PieceSet pieces = findPieces(state.topo, state.mesh.numTriangles(), out.kinds);
       const std::vector<PieceVerdict> verdicts =
           checkPieces(state.mesh, state.topo, pieces, out.kinds, smoothing.maxAreaChange, smoothing.maxMeanDistortion,
-                      std::max(1, smoothing.threads));
+                      kMinAreaRatio, std::max(1, smoothing.threads));
       // A piece that fails by flipped triangles blames the seams near them
       // (refinement slivers, typically); other failures blame all its seams.
       std::vector<int> flippedCorners;
