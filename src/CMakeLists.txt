@@ -49,6 +49,7 @@ add_library(plushcore STATIC
   fields/EdgeWeights.cpp
   flatten/Patch.cpp
   flatten/BoundaryFirstFlattening.cpp
+  flatten/Unfolding.cpp
   flatten/Distortion.cpp
   flatten/OverlapCheck.cpp
   flatten/MassSpringFlattening.cpp

@@ -4,6 +4,7 @@
 #include "flatten/Distortion.h"
 #include "flatten/MassSpringFlattening.h"
 #include "flatten/OverlapCheck.h"
+#include "flatten/Unfolding.h"
 #include "mesh/Errors.h"
 #include "pattern/JointClosing.h"
 #include "seams/Pieces.h"
@@ -17,6 +18,10 @@
 
 namespace plush {
 namespace {
+
+// A piece's curve counts as closed up to this gap over its perimeter (the
+// gap goes into its last edge: 0.03 mm on a 300 mm outline).
+constexpr double kMaxClosingGap = 1e-4;
 
 std::string seamType(std::uint8_t kinds, bool dart) {
   if (kinds & kTexture) return "texture";
@@ -74,6 +79,7 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
     problems.push_back(std::make_unique<FlatteningProblem>(patch.mesh, patch.boundary[0]));
     ClosingPiece cp;
     cp.tangents = problems.back()->boundaryTangents();
+    cp.rigid = patch.mesh.numVertices() == static_cast<int>(patch.boundary[0].size());
     const auto& loop = patch.boundary[0];
     for (std::size_t k = 0; k < loop.size(); ++k) {
       const int e = edgeBetween(topo, patch.globalVertex[loop[k]], patch.globalVertex[loop[(k + 1) % loop.size()]]);
@@ -95,19 +101,22 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
   Eigen::VectorXd stiffness = Eigen::VectorXd::Ones(rest.size());
   std::vector<Flattening> flats(patches.size());
   std::vector<Eigen::VectorXd> closedLengths(patches.size());
+  std::vector<char> closedJointly(patches.size(), 0);  // in the last attempt
   for (int attempt = 0; attempt < 6; ++attempt) {
     const Eigen::VectorXd closed = closeJointly(closing, rest, stiffness);
     bool folded = false;
     for (std::size_t p = 0; p < patches.size(); ++p) {
       Eigen::VectorXd lengths(closing[p].edge.size());
       for (std::size_t k = 0; k < closing[p].edge.size(); ++k) lengths[k] = closed[closing[p].edge[k]];
-      bool ok = true;
+      bool ok = closing[p].rigid || closingGap(closing[p], closed) <= kMaxClosingGap;
       closedLengths[p] = lengths;
       try {
-        flats[p] = problems[p]->extend(lengths);
+        if (closing[p].rigid) flats[p].uv = unfoldFromLengths(patches[p]->mesh, patches[p]->boundary[0], lengths);
+        else if (ok) flats[p] = problems[p]->extend(lengths);
       } catch (const SolverFailure&) {
-        ok = false;  // a length closed to <= 0
+        ok = false;  // a length closed to <= 0, or a triangle that cannot be made
       }
+      closedJointly[p] = ok;
       std::vector<Eigen::Vector2d> outline;
       if (ok)
         for (int b : patches[p]->boundary[0]) outline.push_back(flats[p].uv[b]);
@@ -124,9 +133,21 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
     }
     if (!folded) break;
   }
-  for (std::size_t p = 0; p < patches.size(); ++p)
-    if (flats[p].uv.size() != static_cast<std::size_t>(patches[p]->mesh.numVertices()))
-      throw SolverFailure("piece " + std::to_string(p + 1) + " cannot be closed with its neighbours");
+  // A piece the joint closing could not close keeps its own closing (or,
+  // should that fail too, its 3D lengths laid flat) and is marked, for the
+  // pattern stage to cut it again.
+  for (std::size_t p = 0; p < patches.size(); ++p) {
+    if (closedJointly[p]) continue;
+    const FlatteningProblem& problem = *problems[p];
+    try {
+      flats[p] = closing[p].rigid
+                     ? Flattening{unfoldFromLengths(patches[p]->mesh, patches[p]->boundary[0], problem.boundaryLengths())}
+                     : problem.extend(closeCurve(problem.boundaryLengths(), problem.boundaryTangents()));
+    } catch (const SolverFailure&) {
+      flats[p] = problem.extend(problem.boundaryLengths());
+    }
+    closedLengths[p] = problem.boundaryLengths();
+  }
 
   if (options.massSpring) {
     pattern.flattener = "mass-spring";
@@ -175,6 +196,7 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
     piece.outline = patch.boundary[0];
     piece.areaChange = q.areaChange;
     piece.flippedTriangles = q.flippedTriangles;
+    piece.closedJointly = closedJointly[p];
     pattern.maxAreaChange = std::max(pattern.maxAreaChange, q.areaChange);
     pattern.pieces.push_back(std::move(piece));
   }

@@ -187,8 +187,8 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
         const double l3 = (piece.vertices3d[b] - piece.vertices3d[a]).norm();
         if (l3 > 0) stretch = std::max(stretch, std::abs((piece.vertices2d[b] - piece.vertices2d[a]).norm() - l3) / l3);
       }
-      if (piece.flippedTriangles == 0 && piece.areaChange <= r.removal.maxAreaChange && stretch <= kMaxStretch &&
-          isSimplePolygon(outline))
+      if (piece.closedJointly && piece.flippedTriangles == 0 && piece.areaChange <= r.removal.maxAreaChange &&
+          stretch <= kMaxStretch && isSimplePolygon(outline))
         continue;
       // From the last round on there is no doubt left: such a piece falls
       // into its triangles (which always pass), until no piece fails; a
@@ -197,6 +197,9 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
                              round >= kMaxRecutRounds);
     }
     if (!recut) {
+      for (std::size_t p = 0; p < out.pattern.pieces.size(); ++p)
+        if (!out.pattern.pieces[p].closedJointly)
+          throw SolverFailure("piece " + std::to_string(p + 1) + " cannot be closed with its neighbours");
       out.facePiece = std::move(pieces.facePiece);
       break;
     }

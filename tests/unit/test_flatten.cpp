@@ -4,6 +4,8 @@
 #include "flatten/Distortion.h"
 #include "flatten/OverlapCheck.h"
 #include "flatten/Patch.h"
+#include "flatten/Unfolding.h"
+#include "mesh/Errors.h"
 
 #include <gtest/gtest.h>
 
@@ -84,6 +86,36 @@ TEST(Flatten, DevelopableTubeUnrollsIsometrically) {
     }
   EXPECT_TRUE(isSimplePolygon(outline(p, flat)));
   EXPECT_GT(signedArea(outline(p, flat)), 0.0);
+}
+
+// A strip one triangle wide (every vertex on the boundary) is laid out from
+// its edge lengths: with its 3D lengths it comes out isometric and
+// counter-clockwise; lengths a triangle cannot have are refused.
+TEST(Unfolding, AStripOfATubeLaysOutFromItsLengths) {
+  const TriMesh strip = shapes::openTube(1.0, 0.3, 40, 1, 1.5 * M_PI);
+  std::vector<int> all(strip.numTriangles());
+  for (int i = 0; i < strip.numTriangles(); ++i) all[i] = i;
+  const Patch p = extractPatch(strip, all);
+  ASSERT_TRUE(p.isDisk());
+  ASSERT_EQ(p.mesh.numVertices(), static_cast<int>(p.boundary[0].size()));  // no interior vertex
+  const auto& loop = p.boundary[0];
+  Eigen::VectorXd lengths(loop.size());
+  for (std::size_t k = 0; k < loop.size(); ++k)
+    lengths[k] = (p.mesh.positions[loop[(k + 1) % loop.size()]] - p.mesh.positions[loop[k]]).norm();
+  const std::vector<Eigen::Vector2d> uv = unfoldFromLengths(p.mesh, loop, lengths);
+  const FlatteningQuality q = measureFlattening(p.mesh, uv);
+  EXPECT_EQ(q.flippedTriangles, 0);
+  EXPECT_LT(q.areaChange, 1e-9);
+  for (const auto& t : p.mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      ASSERT_NEAR((uv[a] - uv[b]).norm(), (p.mesh.positions[a] - p.mesh.positions[b]).norm(), 1e-9);
+    }
+  Flattening flat;
+  flat.uv = uv;
+  EXPECT_TRUE(isSimplePolygon(outline(p, flat)));
+  lengths[0] = 10.0;  // longer than the other two sides of its triangle together
+  EXPECT_THROW(unfoldFromLengths(p.mesh, loop, lengths), SolverFailure);
 }
 
 TEST(Flatten, HemisphereBecomesTheStereographicDisk) {

@@ -111,6 +111,38 @@ TEST(Pattern, HemispheresSewTogetherWithEqualSides) {
   for (const auto& piece : p.pieces) EXPECT_EQ(piece.flippedTriangles, 0);
 }
 
+// The pattern stage's last resort cuts a failing piece into its triangles.
+// Next to a curved piece whose curve needs other lengths to close, the
+// triangles must take those lengths and stay triangles: held to their flat
+// directions, the whole web of them shrank to nothing (area change 1.0,
+// sides 0.04 % apart) before the triangles were left out of the closing.
+TEST(Pattern, TrianglesBesideACurvedPieceTakeItsLengthsAndStayTriangles) {
+  const TriMesh ellipsoid = shapes::ellipsoid(3, 2.0, 1.0, 0.6);
+  const MeshTopology topo = buildTopology(ellipsoid);
+  auto inCap = [&](int f) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int v : ellipsoid.triangles[f]) c += ellipsoid.positions[v] / 3.0;
+    return c.x() + 0.5 * c.z() > 0.3;  // a slanted cap with a staircase rim
+  };
+  PatternInput in;
+  in.mesh = &ellipsoid;
+  in.topo = &topo;
+  in.edgeKinds.assign(topo.numEdges(), 0);
+  int capFaces = 0;
+  for (int f = 0; f < ellipsoid.numTriangles(); ++f) capFaces += inCap(f) ? 1 : 0;
+  for (int e = 0; e < topo.numEdges(); ++e)
+    if (!inCap(topo.edgeFaces[e][0]) || !inCap(topo.edgeFaces[e][1])) in.edgeKinds[e] = kCut;
+  in.w = edgeLengths(ellipsoid, topo);
+  const Pattern p = assemblePattern(in);
+  ASSERT_EQ(p.pieces.size(), 1u + static_cast<std::size_t>(ellipsoid.numTriangles() - capFaces));
+  EXPECT_LT(p.maxSeamMismatch, 1e-9);
+  for (const auto& piece : p.pieces) {
+    EXPECT_TRUE(piece.closedJointly);
+    EXPECT_EQ(piece.flippedTriangles, 0);
+    if (piece.triangles.size() == 1) EXPECT_LT(piece.areaChange, 0.01);
+  }
+}
+
 TEST(SeamRemoval, CapsuleEndsWithFewDevelopablePieces) {
   const TriMesh capsule = prepareMesh(shapes::capsule(1.2, 0.4, 0.06), "capsule").mesh;
   const MeshTopology topo = buildTopology(capsule);
