@@ -8,9 +8,9 @@
 //
 // A piece without interior vertices (a triangle, a strip) adds no rows: it
 // is laid out from its edge lengths (flatten/Unfolding.h) and closes at any
-// lengths. With rows, thousands of triangles (a piece cut into its
-// triangles) made the system so rank-deficient that the solve shrank every
-// edge by half.
+// lengths. With rows, a triangle could only change its size, so triangles
+// beside a curved piece whose curve needed other lengths shrank as one web
+// (to half their size on man.off, to nothing on an ellipsoid's cap).
 #pragma once
 
 #include <Eigen/Core>

@@ -38,9 +38,9 @@ struct PatternPiece {
   double areaMm2 = 0.0;                       // of the sew outline
   double areaChange = 0.0;                    // |A2D - A3D| / A3D
   int flippedTriangles = 0;
-  // false: the joint closing gave an edge of this piece no positive length;
-  // the piece's own closing stands in, so its seam sides need not match
-  // (the pattern stage cuts such a piece again; it is never shipped).
+  // false: the joint closing left this piece open or gave an edge of it no
+  // positive length; the piece's own closing stands in, so its seam sides
+  // need not match (the pattern stage cuts such a piece again; never shipped).
   bool closedJointly = true;
 };
 
