@@ -10,6 +10,11 @@
 #include <utility>
 
 namespace plush {
+namespace {
+// Lengths may break a triangle's inequality by this much of its perimeter
+// (a sliver beside a closing change) before the triangle cannot be made.
+constexpr double kMaxInequalityBreak = 1e-3;
+}  // namespace
 
 std::vector<Eigen::Vector2d> unfoldFromLengths(const TriMesh& disk, const std::vector<int>& loop,
                                                const Eigen::VectorXd& loopLengths) {
@@ -33,10 +38,17 @@ std::vector<Eigen::Vector2d> unfoldFromLengths(const TriMesh& disk, const std::v
   // Third corner c of the counter-clockwise triangle (a, b, c) with a and b placed.
   auto placeThird = [&](int a, int b, int c) {
     const double ab = (uv[b] - uv[a]).norm(), ac = length(a, c), bc = length(b, c);
-    if (!(ab > 0) || ac + bc <= ab || ab + ac <= bc || ab + bc <= ac)
+    const double slack = std::min({ac + bc - ab, ab + ac - bc, ab + bc - ac});
+    if (!(ab > 0) || slack < -kMaxInequalityBreak * (ab + ac + bc))
       throw SolverFailure("unfolding: a triangle's lengths break the triangle inequality");
     const double along = (ab * ab + ac * ac - bc * bc) / (2 * ab);
-    const double up = std::sqrt(std::max(0.0, ac * ac - along * along));
+    double up = std::sqrt(std::max(0.0, ac * ac - along * along));
+    // A sliver (collinear to 1e-12 in 3D, as some meshes have) that the
+    // closing's changes leave flat or just past flat keeps its 3D height.
+    if (!(slack > 0) || !(up > 0)) {
+      const Eigen::Vector3d u = disk.positions[b] - disk.positions[a], v = disk.positions[c] - disk.positions[a];
+      up = u.norm() > 0 ? u.cross(v).norm() / u.norm() : 0.0;
+    }
     const Eigen::Vector2d x = (uv[b] - uv[a]) / ab, y(-x.y(), x.x());
     uv[c] = uv[a] + along * x + up * y;
     placed[c] = 1;

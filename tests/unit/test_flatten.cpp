@@ -118,6 +118,21 @@ TEST(Unfolding, AStripOfATubeLaysOutFromItsLengths) {
   EXPECT_THROW(unfoldFromLengths(p.mesh, loop, lengths), SolverFailure);
 }
 
+// mpi_triang.off has triangles collinear to 1e-12; the joint closing moved
+// one's long side a hair past the sum of the others, and the run ended.
+TEST(Unfolding, ASliverPushedJustPastFlatKeepsItsHeight) {
+  TriMesh sliver;
+  sliver.positions = {{0, 0, 0}, {1, 0, 0}, {0.5, 1e-7, 0}};
+  sliver.triangles = {{0, 1, 2}};
+  const std::vector<int> loop{0, 1, 2};
+  Eigen::VectorXd lengths(3);
+  lengths << 1.0 + 1e-6, (sliver.positions[2] - sliver.positions[1]).norm(), (sliver.positions[2] - sliver.positions[0]).norm();
+  const std::vector<Eigen::Vector2d> uv = unfoldFromLengths(sliver, loop, lengths);
+  const FlatteningQuality q = measureFlattening(sliver, uv);
+  EXPECT_EQ(q.flippedTriangles, 0);
+  EXPECT_NEAR(q.area2d, 0.5e-7, 1e-9);
+}
+
 TEST(Flatten, HemisphereBecomesTheStereographicDisk) {
   // With boundary lengths kept, the conformal flattening of a hemisphere is
   // its stereographic projection: the unit disk, area pi, rim a unit circle.
