@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <numeric>
 #include <set>
 #include <unordered_map>
@@ -412,6 +413,8 @@ constexpr std::size_t kLookaheadScan = 32;  // segments looked through for them
 // Pieces this small (of the whole surface) are crumbs no one wants to cut
 // out: typically triangles left where a piece had to fall into its triangles.
 constexpr double kCrumbArea = 0.01;
+// Crumbs this small (a few triangles of the teddy's 28k) may hang on by one edge.
+constexpr double kSpeckArea = 0.0002;
 
 // Crumbs get a second chance: a segment around one is removed without taking
 // the seam chains it leaves dangling (they stay as darts). The greedy pass
@@ -475,6 +478,62 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
         continue;
       }
       putBack(trial, kinds);
+    }
+  }
+  // A crumb no whole segment can free (a face where three seams meet: each
+  // segment around it also parts two big pieces) joins a neighbour across
+  // all the edges it shares with it; the rest of those segments stays. A
+  // speck (a few triangles) that no neighbour takes whole is joined across
+  // one edge, its other edges left as a dart.
+  const std::vector<double> lengths = edgeLengths(mesh, topo);
+  for (bool changed = true; changed && !stats.timedOut;) {
+    changed = false;
+    for (std::size_t p = 0; p < tracker.faces.size(); ++p) {
+      if (tracker.faces[p].empty() || pieceArea[p] >= kCrumbArea * total) continue;
+      if (outOfTime()) {
+        stats.timedOut = true;
+        break;
+      }
+      // Shared edges per neighbour piece, the longest border first.
+      std::map<int, std::vector<int>> shared;
+      for (int f : tracker.faces[p])
+        for (int e : topo.faceEdges[f]) {
+          if (!kinds[e] || (kinds[e] & options.keptKinds)) continue;
+          for (int g : topo.edgeFaces[e])
+            if (tracker.facePiece[g] != static_cast<int>(p)) shared[tracker.facePiece[g]].push_back(e);
+        }
+      std::vector<std::pair<double, int>> byBorder;
+      for (auto& [neighbour, edges] : shared) {
+        double border = 0;
+        for (int e : edges) border += lengths[e];
+        byBorder.push_back({-border, neighbour});
+      }
+      std::sort(byBorder.begin(), byBorder.end());
+      std::vector<std::vector<int>> borders;
+      for (const auto& [negBorder, neighbour] : byBorder) borders.push_back(shared[neighbour]);
+      if (pieceArea[p] < kSpeckArea * total)
+        for (const auto& [negBorder, neighbour] : byBorder)
+          if (shared[neighbour].size() > 1)
+            for (int e : shared[neighbour]) borders.push_back({e});
+      for (const std::vector<int>& edges : borders) {
+        SeamSegment border;
+        border.edges = edges;
+        TrialRemoval trial = removeForTrial(topo, border, false, tracker, kinds);
+        if (!trial.valid) continue;
+        verdicts.request(trial, kinds);
+        verdicts.compute(stats.pieceChecks);
+        if (!verdicts.allPass(trial, kinds)) {
+          putBack(trial, kinds);
+          continue;
+        }
+        double merged = 0;
+        for (int id : trial.pieceIds) merged += pieceArea[id], pieceArea[id] = 0;
+        pieceArea[trial.pieceIds.front()] = merged;
+        accept(trial, tracker);
+        ++stats.crumbsAbsorbed;
+        changed = true;
+        break;
+      }
     }
   }
 }

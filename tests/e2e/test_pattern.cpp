@@ -351,6 +351,23 @@ TEST(RecutPattern, PinionPiecesPushedOverHByTheClosingAreStiffenedNotCut) {
   EXPECT_LE(report.pieces, 13);
 }
 
+// A face where three seams meet used to ship as a piece of its own (the
+// triceratops' face 2032: 0.7 mm^2); such a speck now joins a neighbour.
+TEST(CrumbPattern, TriceratopsShipsNoSpeckOfAPiece) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/triceratops.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const fs::path out = fs::temp_directory_path() / "plushlab-pattern-specks";
+  ASSERT_EQ(runPattern(mesh, out), 0) << readFile(out.string() + ".log");
+  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+  EXPECT_TRUE(plush::check::checkPattern(json, mesh).ok());
+  double total = 0, smallest = INFINITY;
+  for (const auto& piece : json["pieces"]) {
+    total += piece["area_mm2"].get<double>();
+    smallest = std::min(smallest, piece["area_mm2"].get<double>());
+  }
+  EXPECT_GT(smallest, 1e-4 * total);
+}
+
 // --centre-seams: the teddy is cut along its mirror plane, so its pieces lie
 // on one side of it each (a piece's other side is only where the seam wanders
 // a few edges off the plane); a mesh with no mirror plane is patterned as
