@@ -123,6 +123,7 @@ void PlushPipeline::applyParameters() {
   removal_->SetMaxDistortion(p.maxDistortion);
   removal_->SetKeepPartBoundaries(p.keepPartBoundaries || p.method == "template");
   removal_->SetSmoothSeams(p.smoothSeams);
+  removal_->SetDarts(p.darts);
   removal_->SetCentreSeams(p.centreSeams);
   removal_->SetSeamEdits(p.seamEdits);
   flatten_->SetH(p.h);

@@ -35,6 +35,10 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   // kept by the removal (seams/CentreSeams); none on a toy without one.
   vtkSetMacro(CentreSeams, bool);
   vtkGetMacro(CentreSeams, bool);
+  /// A segment that cannot go whole may go in part, the rest left as a
+  /// dart. Default off.
+  vtkSetMacro(Darts, bool);
+  vtkGetMacro(Darts, bool);
   /// Pull the kept seams taut again. Default on.
   vtkSetMacro(SmoothSeams, bool);
   vtkGetMacro(SmoothSeams, bool);
@@ -66,8 +70,9 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   bool KeepPartBoundaries = false;
   bool CentreSeams = false;
   bool SmoothSeams = true;
+  bool Darts = false;
   int Threads = 2;
   std::vector<plush::SeamEdit> SeamEdits;
   plush::RemovalStage Stage;
-  std::array<double, 5> UneditedKey{};  // what Stage.unedited was removed from: inputs' time, H, MaxDistortion, KeepPartBoundaries, CentreSeams
+  std::array<double, 6> UneditedKey{};  // what Stage.unedited was removed from: inputs' time, H, MaxDistortion, KeepPartBoundaries, CentreSeams, Darts
 };

@@ -28,6 +28,7 @@ void forEachParameter(Parameters& p, F&& f) {
   f("gamma", p.gamma);
   f("max_distortion", p.maxDistortion);
   f("smooth_seams", p.smoothSeams);
+  f("darts", p.darts);
   f("centre_seams", p.centreSeams);
   f("structural_seams", p.structuralSeams);
   f("segmentation", p.segmentation);

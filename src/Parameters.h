@@ -47,6 +47,10 @@ struct Parameters {
   double h = 0.05;                      // largest area change |A2D - A3D| / A3D of a piece
   double maxDistortion = 0.10;          // largest mean local area distortion of a piece (area-weighted mean |a2D/a3D - 1|)
   bool smoothSeams = true;              // straighten the final seams on the surface, refine the mesh along them
+  // A seam that cannot go whole may go in part, the rest left as a dart.
+  // Off by default: it shortened the seams of 36 of the 77 closed samples,
+  // but costs the teddy about 0.5 s (over the 2 s bar after an alpha change).
+  bool darts = false;
   bool centreSeams = false;             // centre-front and centre-back seams on a symmetric toy's mirror plane, kept
   double sizeMm = 300.0;                // largest extent of the sewn toy
   double heightMm = 0.0;                // > 0: the sewn toy's height along up_axis instead of size_mm

@@ -32,9 +32,11 @@ bool segmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const
 
 }  // namespace
 
-bool isSimplePolygon(const std::vector<Eigen::Vector2d>& p) {
+bool isSimplePolygon(const std::vector<Eigen::Vector2d>& p) { return !firstSelfCrossing(p); }
+
+std::optional<std::pair<int, int>> firstSelfCrossing(const std::vector<Eigen::Vector2d>& p) {
   const int n = static_cast<int>(p.size());
-  if (n < 3) return false;
+  if (n < 3) return std::pair<int, int>{0, 0};
   Eigen::Vector2d boxLo = p.front(), boxHi = boxLo;
   for (const auto& q : p) { boxLo = boxLo.cwiseMin(q); boxHi = boxHi.cwiseMax(q); }
   // About 1e-8 of the size as a distance: pattern.json keeps micrometres, so
@@ -58,13 +60,13 @@ bool isSimplePolygon(const std::vector<Eigen::Vector2d>& p) {
         const Eigen::Vector2d& shared = (e + 1) % n == f ? b : a;
         const Eigen::Vector2d& u = (e + 1) % n == f ? a : b;
         const Eigen::Vector2d& w = (e + 1) % n == f ? d : c;
-        if (std::abs(cross(shared, u, w)) <= eps && (u - shared).dot(w - shared) > 0) return false;
+        if (std::abs(cross(shared, u, w)) <= eps && (u - shared).dot(w - shared) > 0) return std::pair<int, int>{e, f};
         continue;
       }
-      if (segmentsIntersect(a, b, c, d, eps)) return false;
+      if (segmentsIntersect(a, b, c, d, eps)) return std::pair<int, int>{e, f};
     }
   }
-  return true;
+  return std::nullopt;
 }
 
 double signedArea(const std::vector<Eigen::Vector2d>& p) {

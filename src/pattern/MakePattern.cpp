@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace plush {
 namespace {
@@ -153,6 +154,33 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
   return out;
 }
 
+namespace {
+
+// Cuts the piece made of `faces` where its flat outline `outline` (the
+// patch's boundary loop) first meets itself: between the nearest corners of
+// the two edges that meet, straight through the piece, which mostly parts a
+// neck or a lobe laid over its neighbour. False when there is no such cut.
+bool cutAtCrossing(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
+                   const std::vector<Eigen::Vector2d>& outline, std::vector<std::uint8_t>& kinds) {
+  const auto crossing = firstSelfCrossing(outline);
+  if (!crossing) return false;
+  const Patch patch = cutPiece(mesh, topo, faces, kinds);
+  if (patch.boundary.size() != 1 || patch.boundary[0].size() != outline.size()) return false;
+  const std::vector<int>& loop = patch.boundary[0];
+  const int n = static_cast<int>(loop.size());
+  int a = -1, b = -1;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int i : {crossing->first, (crossing->first + 1) % n})
+    for (int j : {crossing->second, (crossing->second + 1) % n}) {
+      const int u = patch.globalVertex[loop[i]], v = patch.globalVertex[loop[j]];
+      const double d = (mesh.positions[u] - mesh.positions[v]).norm();
+      if (u != v && d < nearest) nearest = d, a = u, b = v;
+    }
+  return a >= 0 && addCutBetween(mesh, topo, faces, a, b, kinds);
+}
+
+}  // namespace
+
 FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& r) {
   const auto t = Clock::now();
   FlattenStage out;
@@ -187,12 +215,20 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
         const double l3 = (piece.vertices3d[b] - piece.vertices3d[a]).norm();
         if (l3 > 0) stretch = std::max(stretch, std::abs((piece.vertices2d[b] - piece.vertices2d[a]).norm() - l3) / l3);
       }
+      const bool simple = isSimplePolygon(outline);
       if (piece.closedJointly && piece.flippedTriangles == 0 && piece.areaChange <= r.removal.maxAreaChange &&
-          stretch <= kMaxStretch && isSimplePolygon(outline))
+          stretch <= kMaxStretch && simple)
         continue;
-      // From the last round on there is no doubt left: such a piece falls
-      // into its triangles (which always pass), until no piece fails; a
-      // piece's neighbours can change after the closing is solved again.
+      // From the last round on there is no doubt left: a piece whose outline
+      // meets itself is cut where it does (cutting it a corner at a time
+      // went on for ever on the pinion), any other falls into its triangles
+      // (which always pass), until no piece fails; a piece's neighbours can
+      // change after the closing is solved again.
+      if (!simple && round >= kMaxRecutRounds &&
+          cutAtCrossing(seams.mesh, seams.topo, pieces.faces[p], outline, assembly.edgeKinds)) {
+        recut = true;
+        continue;
+      }
       recut |= addCutThrough(seams.mesh, seams.topo, seams.w, pieces.faces[p], assembly.edgeKinds,
                              round >= kMaxRecutRounds);
     }

@@ -14,6 +14,7 @@
 #include <functional>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <unordered_map>
 
@@ -207,6 +208,29 @@ bool addCutThrough(const TriMesh& mesh, const MeshTopology& topo, const std::vec
   return true;
 }
 
+bool addCutBetween(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces, int a, int b,
+                   std::vector<std::uint8_t>& kinds) {
+  if (a == b) return false;
+  std::vector<char> inPiece(mesh.numTriangles(), 0);
+  for (int f : faces) inPiece[f] = 1;
+  // On edges inside the piece (both faces in it, no seam): every such edge
+  // between two boundary vertices parts the disk, so the path may touch the
+  // boundary on its way (a spike of boundary vertices only is crossed so).
+  std::vector<char> through(mesh.numVertices(), 0);
+  std::vector<std::uint8_t> closed(topo.numEdges(), 1);
+  for (int f : faces)
+    for (int e : topo.faceEdges[f]) {
+      bool inside = !kinds[e];
+      for (int g : topo.edgeFaces[e]) inside &= inPiece[g] != 0;
+      closed[e] = inside ? 0 : 1;
+      for (int v : topo.edges[e]) through[v] = 1;
+    }
+  const std::vector<int> path = shortestPathBetweenSets(topo, edgeLengths(mesh, topo), {a}, {b}, through, closed);
+  if (path.empty()) return false;
+  for (int e : path) kinds[e] |= kCut;
+  return true;
+}
+
 int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                           std::vector<std::uint8_t>& kinds, const SeamRemovalOptions& options) {
   int cuts = 0;
@@ -341,6 +365,8 @@ void putBack(const TrialRemoval& trial, std::vector<std::uint8_t>& kinds) {
 // Verdicts are a pure function of a piece (its faces and inner seam edges),
 // so they can be computed ahead, in parallel, and kept by key.
 class VerdictCache {
+  enum class Outcome : std::uint8_t { Passes, OverArea, Refused };
+
  public:
   VerdictCache(const TriMesh& mesh, const MeshTopology& topo, double maxAreaChange, double maxMeanDistortion,
                int threads)
@@ -367,11 +393,14 @@ class VerdictCache {
     // Largest pieces first, so that no thread is left with a big one at the end.
     std::stable_sort(pending_.begin(), pending_.end(),
                      [](const Task& a, const Task& b) { return a.faces.size() > b.faces.size(); });
-    std::vector<char> ok(pending_.size(), 0);
+    std::vector<Outcome> outcome(pending_.size(), Outcome::Refused);
     parallelFor(static_cast<int>(pending_.size()), threads_, [&](int i) {
-      ok[i] = checkPiece(mesh_, topo_, pending_[i].faces, pending_[i].kinds, maxAreaChange_, maxMeanDistortion_).ok;
+      const PieceVerdict v =
+          checkPiece(mesh_, topo_, pending_[i].faces, pending_[i].kinds, maxAreaChange_, maxMeanDistortion_);
+      const bool overArea = v.reason.rfind("area change", 0) == 0 || v.reason.rfind("closing change", 0) == 0;
+      outcome[i] = v.ok ? Outcome::Passes : overArea ? Outcome::OverArea : Outcome::Refused;
     });
-    for (std::size_t i = 0; i < pending_.size(); ++i) verdicts_[pending_[i].key] = ok[i];
+    for (std::size_t i = 0; i < pending_.size(); ++i) verdicts_[pending_[i].key] = outcome[i];
     checks += static_cast<int>(pending_.size());
     pending_.clear();
   }
@@ -385,8 +414,20 @@ class VerdictCache {
   /// Every piece of `trial` passes (all must have been computed).
   bool allPass(const TrialRemoval& trial, const std::vector<std::uint8_t>& kinds) const {
     for (const auto& piece : trial.pieces)
-      if (!verdicts_.at(pieceKey(topo_, piece, kinds))) return false;
+      if (verdicts_.at(pieceKey(topo_, piece, kinds)) != Outcome::Passes) return false;
     return true;
+  }
+
+  /// All pieces of `trial` are known, and those that fail only change their
+  /// area too much (or need too much change to close): what a dart eases.
+  bool failsOnlyOnArea(const TrialRemoval& trial, const std::vector<std::uint8_t>& kinds) const {
+    bool over = false;
+    for (const auto& piece : trial.pieces) {
+      const auto it = verdicts_.find(pieceKey(topo_, piece, kinds));
+      if (it == verdicts_.end() || it->second == Outcome::Refused) return false;
+      over |= it->second == Outcome::OverArea;
+    }
+    return over;
   }
 
  private:
@@ -400,7 +441,7 @@ class VerdictCache {
   double maxAreaChange_;
   double maxMeanDistortion_;
   int threads_;
-  std::unordered_map<std::uint64_t, bool> verdicts_;
+  std::unordered_map<std::uint64_t, Outcome> verdicts_;
   std::vector<Task> pending_;
 };
 
@@ -538,6 +579,80 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
   }
 }
 
+// A segment between two pieces that cannot go whole may go in part: the
+// part left at one end becomes a dart into the merged piece, where its
+// flattening can open a wedge (what a plush designer does at a curved
+// spot). Only segments whose whole removal failed on the area alone (as
+// the last greedy pass judged it) are tried: a dart of half the segment
+// from either end, then of a quarter.
+// Returns the number of segments opened.
+int openIntoDarts(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                  const std::vector<int>& nodes, std::vector<std::uint8_t>& kinds, const SeamRemovalOptions& options,
+                  const std::function<bool()>& outOfTime, PieceTracker& tracker, VerdictCache& verdicts,
+                  SeamRemovalStats& stats) {
+  constexpr double kLongDart = 0.5, kShortDart = 0.25;  // of the segment's edges
+  constexpr std::size_t kShortestOpened = 4;  // edges: shorter segments are not worth a dart
+  std::vector<SeamSegment> segments = seamSegments(mesh, topo, kinds, w, nodes);
+  std::stable_sort(segments.begin(), segments.end(),
+                   [](const SeamSegment& a, const SeamSegment& b) { return a.cost > b.cost; });
+  auto eligible = [&](const SeamSegment& segment) {
+    const std::size_t n = segment.edges.size();
+    if ((segment.kinds & options.keptKinds) || n < kShortestOpened || segment.vertices.front() == segment.vertices.back())
+      return false;
+    const TrialRemoval whole = removeForTrial(topo, segment, options.pruneDarts, tracker, kinds);
+    const bool overArea = whole.valid && verdicts.failsOnlyOnArea(whole, kinds);
+    putBack(whole, kinds);
+    return overArea;
+  };
+  // A dart of `share` of the segment left at its front or back end: the
+  // trial, its pieces queued for judging.
+  auto dartTrial = [&](const SeamSegment& segment, double share, bool atFront) {
+    const std::size_t n = segment.edges.size();
+    const std::size_t kept = std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(share * n)), 1, n - 1);
+    SeamSegment open;
+    if (atFront) open.edges.assign(segment.edges.begin() + kept, segment.edges.end());
+    else open.edges.assign(segment.edges.begin(), segment.edges.end() - kept);
+    TrialRemoval trial = removeForTrial(topo, open, false, tracker, kinds);
+    if (trial.valid && trial.pieceIds.size() >= 2) verdicts.request(trial, kinds);
+    putBack(trial, kinds);
+    return trial;
+  };
+  auto passes = [&](const TrialRemoval& trial) {
+    if (!trial.valid || trial.pieceIds.size() < 2) return false;
+    for (auto [e, k] : trial.saved) kinds[e] = 0;
+    const bool ok = verdicts.allPass(trial, kinds);
+    putBack(trial, kinds);
+    return ok;
+  };
+  int opened = 0;
+  for (const SeamSegment& segment : segments) {
+    if (outOfTime()) {
+      stats.timedOut = true;
+      break;
+    }
+    if (!eligible(segment)) continue;
+    ++stats.segmentsTried;
+    // Half the segment from either end, both judged at once; where one
+    // passes, a quarter from that end.
+    TrialRemoval front = dartTrial(segment, kLongDart, true), back = dartTrial(segment, kLongDart, false);
+    verdicts.compute(stats.pieceChecks);
+    std::optional<TrialRemoval> best;
+    for (TrialRemoval* half : {&front, &back}) {
+      if (!passes(*half)) continue;
+      TrialRemoval quarter = dartTrial(segment, kShortDart, half == &front);
+      verdicts.compute(stats.pieceChecks);
+      best = passes(quarter) ? std::move(quarter) : std::move(*half);
+      break;
+    }
+    if (!best) continue;
+    for (auto [e, k] : best->saved) kinds[e] = 0;
+    accept(*best, tracker);
+    ++stats.segmentsRemoved;
+    ++opened;
+  }
+  return opened;
+}
+
 }  // namespace
 
 SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
@@ -559,6 +674,7 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.timeLimitSeconds;
   };
   bool changed = true;
+  bool dartPassDone = !options.openDarts;
   while (changed && !stats.timedOut) {
     changed = false;
     ++stats.passes;
@@ -608,6 +724,13 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
       } else {
         putBack(trial, kinds);
       }
+    }
+    // At the fixed point, once: segments that cannot go whole go in part,
+    // and the pieces they merge may let more segments go.
+    if (!changed && !dartPassDone && !stats.timedOut) {
+      dartPassDone = true;
+      stats.dartsOpened = openIntoDarts(mesh, topo, w, nodes, kinds, options, outOfTime, tracker, verdicts, stats);
+      changed = stats.dartsOpened > 0;
     }
   }
   if (!stats.timedOut) absorbCrumbs(mesh, topo, w, nodes, kinds, options, outOfTime, tracker, verdicts, stats);

@@ -19,6 +19,7 @@ struct SeamRemovalOptions {
   double maxMeanDistortion = 0.10;  // area-weighted mean |a2D / a3D - 1| over the piece's triangles
   int maxCuts = 400;             // cuts added to make the starting pieces developable
   bool pruneDarts = true;        // a removal also takes away the seam chains it leaves dangling
+  bool openDarts = false;        // at the fixed point, segments that cannot go whole go in part, leaving darts
   double timeLimitSeconds = 30;  // the removal stops here (every piece is still developable then)
   const std::atomic<bool>* stop = nullptr;  // set from another thread: stop as at the time limit (a Cancel)
   int threads = 2;               // piece checks run ahead on this many threads (same result for any count)
@@ -66,12 +67,20 @@ bool addCutThrough(const TriMesh& mesh, const MeshTopology& topo, const std::vec
                    const std::vector<int>& faces, std::vector<std::uint8_t>& edgeKinds,
                    bool intoTriangles = false);
 
+/// Adds a cut (kCut) from mesh vertex `a` to `b`, both on the boundary of
+/// the piece made of `faces`, along the shortest path of edges inside the
+/// piece, so the piece falls apart there. Returns false when there is no
+/// such path.
+bool addCutBetween(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces, int a, int b,
+                   std::vector<std::uint8_t>& edgeKinds);
+
 struct SeamRemovalStats {
   int cutsAdded = 0;
   int segmentsTried = 0;
   int segmentsRemoved = 0;
   int passes = 0;
   int pieceChecks = 0;
+  int dartsOpened = 0;           // segments taken away in part, the rest left as a dart
   int crumbsAbsorbed = 0;        // tiny pieces merged into a neighbour at the end, leaving darts
   bool timedOut = false;         // stopped by timeLimitSeconds before the fixed point
 };

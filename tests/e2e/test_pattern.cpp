@@ -368,6 +368,29 @@ TEST(CrumbPattern, TriceratopsShipsNoSpeckOfAPiece) {
   EXPECT_GT(smallest, 1e-4 * total);
 }
 
+// --darts: a seam the removal cannot take whole may go in part, the rest
+// left as a dart. On the pinion (gear teeth, curved everywhere) that gives
+// fewer pieces and shorter seams, and the pattern still checks. Its darted
+// piece once came out of the closing with an outline touching itself at a
+// notch, and recutting it a face at a time ended in hundreds of triangles
+// the nesting never finished with; such a piece is now cut at the crossing.
+TEST(DartPattern, PinionSeamsOpenedIntoDartsAreShorterAndCheck) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/pinion.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const fs::path darts = fs::temp_directory_path() / "plushlab-darts";
+  const fs::path whole = fs::temp_directory_path() / "plushlab-no-darts";
+  ASSERT_EQ(runPattern(mesh, darts, "--darts", false), 0) << readFile(darts.string() + ".log");
+  ASSERT_EQ(runPattern(mesh, whole, "", false), 0) << readFile(whole.string() + ".log");
+  EXPECT_EQ(readFile(darts.string() + ".log").find(" 0 opened into darts"), std::string::npos);
+  EXPECT_NE(readFile(whole.string() + ".log").find(" 0 opened into darts"), std::string::npos);
+  const auto withDarts = nlohmann::json::parse(readFile(darts / "pattern.json"));
+  const auto without = nlohmann::json::parse(readFile(whole / "pattern.json"));
+  const auto report = plush::check::checkPattern(withDarts, mesh);
+  EXPECT_TRUE(report.ok()) << (report.violations.empty() ? "" : report.violations.front());
+  EXPECT_LT(withDarts["pieces"].size(), without["pieces"].size());
+  EXPECT_LT(withDarts["metrics"]["seam_length_mm"].get<double>(), 0.95 * without["metrics"]["seam_length_mm"].get<double>());
+}
+
 // --centre-seams: the teddy is cut along its mirror plane, so its pieces lie
 // on one side of it each (a piece's other side is only where the seam wanders
 // a few edges off the plane); a mesh with no mirror plane is patterned as

@@ -181,4 +181,13 @@ TEST(OverlapCheck, SimpleAndCrossingPolygons) {
   EXPECT_FALSE(isSimplePolygon(bowtie));
   EXPECT_FALSE(isSimplePolygon(spike));
   EXPECT_NEAR(signedArea(square), 1.0, 1e-15);
+  EXPECT_FALSE(firstSelfCrossing(square));
+  // The bow-tie's edges 0 (corner 0 to 1) and 2 (corner 2 to 3) cross.
+  const auto crossing = firstSelfCrossing(bowtie);
+  ASSERT_TRUE(crossing);
+  EXPECT_EQ(std::minmax(crossing->first, crossing->second), std::minmax(0, 2));
+  // The spike folds back: edges 0 and 1 meet along their length.
+  const auto fold = firstSelfCrossing(spike);
+  ASSERT_TRUE(fold);
+  EXPECT_EQ(std::minmax(fold->first, fold->second), std::minmax(0, 1));
 }

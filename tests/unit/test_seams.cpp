@@ -86,6 +86,68 @@ TEST(Pieces, ASlitOpensTheSphereIntoOneDisk) {
   EXPECT_EQ(patch.boundary[0].size(), 2 * path.size());  // both sides of the slit
 }
 
+// A sphere is curved the same everywhere: two of its pieces that cannot
+// merge whole within h can with part of the seam between them left as a
+// dart, which opens a wedge in the flattening.
+TEST(SeamRemoval, DartsLetTwoPiecesOfASphereMergeThatCannotWhole) {
+  const TriMesh sphere = prepareMesh(shapes::icosphere(4), "sphere").mesh;
+  const MeshTopology topo = buildTopology(sphere);
+  const SkeletonField s = computeSkeleton(sphere);
+  std::vector<Eigen::Vector3d> axes;
+  for (const auto& b : s.bones.bones) axes.push_back(b.direction);
+  const EdgeWeightField w = computeEdgeWeights(sphere, topo, computeCurvature(sphere).mean, axes, s.weights);
+  PatternRequest r;
+  r.mesh = &sphere;
+  r.w.assign(w.w.data(), w.w.data() + w.w.size());
+  for (const auto& e : findExtremePoints(topo, computeConformalFactor(sphere))) r.extremePoints.push_back(e.vertex);
+  const PatternResult whole = makePattern(r);
+  r.removal.openDarts = true;
+  const PatternResult darted = makePattern(r);
+  EXPECT_EQ(whole.removal.dartsOpened, 0);
+  EXPECT_GT(darted.removal.dartsOpened, 0);
+  EXPECT_LT(darted.pattern.pieces.size(), whole.pattern.pieces.size());
+  EXPECT_LT(darted.pattern.seamLengthMm, 0.98 * whole.pattern.seamLengthMm);
+  EXPECT_LE(darted.pattern.maxAreaChange, 0.05);
+  EXPECT_LT(darted.pattern.maxSeamMismatch, 0.005);
+  int darts = 0;
+  for (const auto& seam : darted.pattern.seams) darts += seam.type == "dart";
+  EXPECT_GT(darts, 0);
+}
+
+TEST(SeamRemoval, ACutBetweenTwoRimVerticesHalvesAHemisphereThroughItsInside) {
+  const TriMesh sphere = shapes::uvSphere(16, 32);
+  const MeshTopology topo = buildTopology(sphere);
+  auto kinds = equator(sphere, topo);
+  const PieceSet halves = findPieces(topo, sphere.numTriangles(), kinds);
+  ASSERT_EQ(halves.count(), 2);
+  // Two opposite rim vertices: (1, 0, 0) and (-1, 0, 0).
+  int a = -1, b = -1;
+  for (int v = 0; v < sphere.numVertices(); ++v) {
+    if ((sphere.positions[v] - Eigen::Vector3d(1, 0, 0)).norm() < 1e-9) a = v;
+    if ((sphere.positions[v] - Eigen::Vector3d(-1, 0, 0)).norm() < 1e-9) b = v;
+  }
+  ASSERT_GE(a, 0);
+  ASSERT_GE(b, 0);
+  const auto& first = sphere.triangles[halves.faces[0][0]];
+  const int north = sphere.positions[first[0]].z() + sphere.positions[first[1]].z() + sphere.positions[first[2]].z() > 0 ? 0 : 1;
+  ASSERT_TRUE(addCutBetween(sphere, topo, halves.faces[north], a, b, kinds));
+  const PieceSet pieces = findPieces(topo, sphere.numTriangles(), kinds);
+  EXPECT_EQ(pieces.count(), 3);
+  double cut = 0;
+  for (int e = 0; e < topo.numEdges(); ++e) {
+    if (!(kinds[e] & kCut)) continue;
+    const Eigen::Vector3d p = sphere.positions[topo.edges[e][0]], q = sphere.positions[topo.edges[e][1]];
+    EXPECT_GE(p.z() + q.z(), 0.0);  // in the north half only
+    cut += (p - q).norm();
+  }
+  EXPECT_NEAR(cut, M_PI, 0.1 * M_PI);  // about half a great circle, over the pole
+  // An end in the other half: no path through this one.
+  int southPole = 0;
+  for (int v = 0; v < sphere.numVertices(); ++v)
+    if (sphere.positions[v].z() < sphere.positions[southPole].z()) southPole = v;
+  EXPECT_FALSE(addCutBetween(sphere, topo, halves.faces[north], a, southPole, kinds));
+}
+
 TEST(Pattern, HemispheresSewTogetherWithEqualSides) {
   const TriMesh sphere = shapes::uvSphere(16, 32);
   const MeshTopology topo = buildTopology(sphere);

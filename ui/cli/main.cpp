@@ -117,6 +117,9 @@ struct ParameterOptions {
                   "no shortest paths between extreme points as candidates (with --segmentation: part boundaries alone)");
     cmd->add_flag("--centre-seams", values.centreSeams,
                   "centre-front and centre-back seams on the mirror plane of a symmetric toy, kept (halves for pieces)");
+    cmd->add_flag("--darts", values.darts,
+                  "a seam the removal cannot take whole may go in part, the rest left as a dart (shorter seams, "
+                  "fewer pieces, slower)");
     cmd->add_flag("--no-smooth-seams", noSmoothSeams,
                   "leave the final seams on the mesh edges (no straightening, no refinement)");
     cmd->add_option("--segmentation-parts", values.segmentationClusters, "clusters of the SDF segmentation")
@@ -172,6 +175,7 @@ struct ParameterOptions {
     if (given("--paper")) p.paper = values.paper;
     if (given("--segmentation")) p.segmentation = values.segmentation;
     if (given("--no-smooth-seams")) p.smoothSeams = false;
+    if (given("--darts")) p.darts = values.darts;
     if (given("--centre-seams")) p.centreSeams = values.centreSeams;
     if (given("--no-structural-seams")) p.structuralSeams = false;
     if (given("--keep-part-boundaries")) p.keepPartBoundaries = values.keepPartBoundaries;
@@ -308,7 +312,7 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
     const plush::SeamRemovalStats& r = result.removal;
     std::cerr << "  removal: " << r.cutsAdded << " starting cuts, " << r.segmentsRemoved << " of "
               << r.segmentsTried << " segments removed in " << r.passes << " passes, " << r.pieceChecks
-              << " piece flattenings, " << r.crumbsAbsorbed << " crumbs absorbed, " << result.recutRounds
+              << " piece flattenings, " << r.dartsOpened << " opened into darts, " << r.crumbsAbsorbed << " crumbs absorbed, " << result.recutRounds
               << " recut rounds\n";
     for (const plush::SeamEditOutcome& edit : result.seamEdits)
       if (edit.applied) std::cerr << "  seam edit: " << edit.message << "\n";
