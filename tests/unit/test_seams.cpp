@@ -40,6 +40,21 @@ int farthestFrom(const TriMesh& m, int v) {
   return best;
 }
 
+// The request the pipeline makes for `mesh`: W from its curvature and
+// skeleton, and its extreme points.
+PatternRequest requestFor(const TriMesh& mesh) {
+  const MeshTopology topo = buildTopology(mesh);
+  const SkeletonField s = computeSkeleton(mesh);
+  std::vector<Eigen::Vector3d> axes;
+  for (const auto& b : s.bones.bones) axes.push_back(b.direction);
+  const EdgeWeightField w = computeEdgeWeights(mesh, topo, computeCurvature(mesh).mean, axes, s.weights);
+  PatternRequest r;
+  r.mesh = &mesh;
+  r.w.assign(w.w.data(), w.w.data() + w.w.size());
+  for (const auto& e : findExtremePoints(topo, computeConformalFactor(mesh))) r.extremePoints.push_back(e.vertex);
+  return r;
+}
+
 }  // namespace
 
 TEST(ShortestPaths, AntipodalPathIsAboutHalfAGreatCircle) {
@@ -91,15 +106,7 @@ TEST(Pieces, ASlitOpensTheSphereIntoOneDisk) {
 // dart, which opens a wedge in the flattening.
 TEST(SeamRemoval, DartsLetTwoPiecesOfASphereMergeThatCannotWhole) {
   const TriMesh sphere = prepareMesh(shapes::icosphere(4), "sphere").mesh;
-  const MeshTopology topo = buildTopology(sphere);
-  const SkeletonField s = computeSkeleton(sphere);
-  std::vector<Eigen::Vector3d> axes;
-  for (const auto& b : s.bones.bones) axes.push_back(b.direction);
-  const EdgeWeightField w = computeEdgeWeights(sphere, topo, computeCurvature(sphere).mean, axes, s.weights);
-  PatternRequest r;
-  r.mesh = &sphere;
-  r.w.assign(w.w.data(), w.w.data() + w.w.size());
-  for (const auto& e : findExtremePoints(topo, computeConformalFactor(sphere))) r.extremePoints.push_back(e.vertex);
+  PatternRequest r = requestFor(sphere);
   const PatternResult whole = makePattern(r);
   r.removal.openDarts = true;
   const PatternResult darted = makePattern(r);
@@ -207,15 +214,7 @@ TEST(Pattern, TrianglesBesideACurvedPieceTakeItsLengthsAndStayTriangles) {
 
 TEST(SeamRemoval, CapsuleEndsWithFewDevelopablePieces) {
   const TriMesh capsule = prepareMesh(shapes::capsule(1.2, 0.4, 0.06), "capsule").mesh;
-  const MeshTopology topo = buildTopology(capsule);
-  const SkeletonField s = computeSkeleton(capsule);
-  std::vector<Eigen::Vector3d> axes;
-  for (const auto& b : s.bones.bones) axes.push_back(b.direction);
-  const EdgeWeightField w = computeEdgeWeights(capsule, topo, computeCurvature(capsule).mean, axes, s.weights);
-  PatternRequest r;
-  r.mesh = &capsule;
-  r.w.assign(w.w.data(), w.w.data() + w.w.size());
-  for (const auto& e : findExtremePoints(topo, computeConformalFactor(capsule))) r.extremePoints.push_back(e.vertex);
+  const PatternRequest r = requestFor(capsule);
   ASSERT_GE(r.extremePoints.size(), 2u);
   const PatternResult result = makePattern(r);
   EXPECT_LE(result.pattern.pieces.size(), 3u);
