@@ -146,6 +146,22 @@ void BM_PipelinePattern(benchmark::State& state, const std::string& name) {
   }
 }
 
+// The same with --darts (seams the removal cannot take whole go in part):
+// what the dart pass costs.
+void BM_PipelinePatternWithDarts(benchmark::State& state, const std::string& name) {
+  if (!available(state, name)) return;
+  for (auto _ : state) {
+    PlushPipeline pipeline;
+    Parameters p = pipeline.parameters();
+    p.darts = true;
+    pipeline.setParameters(p);
+    const PatternResult result = patternSample(pipeline, name);
+    state.counters["pieces"] = static_cast<double>(result.pattern.pieces.size());
+    state.counters["removal_s"] = result.pattern.seconds.at("seam_removal");
+    state.counters["darts"] = result.removal.dartsOpened;
+  }
+}
+
 // New seams and pieces after alpha changes in a running pipeline (bar: bear
 // < 2 s): EdgeWeights and the pattern stage re-run, nothing upstream.
 void BM_PatternAfterAlphaChange(benchmark::State& state, const std::string& name) {
@@ -315,6 +331,8 @@ PLUSH_BENCH(BM_PipelineAllFields)
 PLUSH_BENCH(BM_PipelineAlphaChange)
 BENCHMARK_CAPTURE(BM_PipelinePattern, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_PipelinePattern, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_PipelinePatternWithDarts, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_PipelinePatternWithDarts, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PatternAfterAlphaChange, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_PatternAfterAlphaChange, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 
