@@ -22,9 +22,6 @@ constexpr int kMaxRecutRounds = 5;
 // A seam may come out this much longer or shorter than on the toy before the
 // piece is cut again (the removal allows 1 % when a piece closes alone).
 constexpr double kMaxStretch = 0.03;
-// The final seam smoothing lets a piece's mean area distortion go this
-// much (relative) over max_distortion; h stays as it is.
-constexpr double kSmoothingDistortionSlack = 0.05;
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
@@ -145,7 +142,7 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
   // with any change of the outline (the teddy's pieces at 0.100 come out at
   // 0.101-0.105 with their seams pulled taut): without some slack every seam
   // went back to its staircase of mesh edges.
-  smoothing.maxMeanDistortion = removal.maxMeanDistortion * (1.0 + kSmoothingDistortionSlack);
+  smoothing.maxMeanDistortion = removal.maxMeanDistortion * (1.0 + kFinalDistortionSlack);
   smoothing.threads = r.threads;
   out.seams = r.smoothSeams ? smoothSeams(candidates.mesh, candidates.topo, kept, candidates.w, r.extremePoints, smoothing)
                             : seamsOnEdges(candidates.mesh, candidates.topo, kept, candidates.w, r.extremePoints);

@@ -552,7 +552,8 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
       std::sort(byBorder.begin(), byBorder.end());
       std::vector<std::vector<int>> borders;
       for (const auto& [negBorder, neighbour] : byBorder) borders.push_back(shared[neighbour]);
-      if (pieceArea[p] < kSpeckArea * total)
+      const bool speck = pieceArea[p] < kSpeckArea * total;
+      if (speck)
         for (const auto& [negBorder, neighbour] : byBorder)
           if (shared[neighbour].size() > 1)
             for (int e : shared[neighbour]) borders.push_back({e});
@@ -563,7 +564,14 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
         if (!trial.valid) continue;
         verdicts.request(trial, kinds);
         verdicts.compute(stats.pieceChecks);
-        if (!verdicts.allPass(trial, kinds)) {
+        // A speck changes its neighbour's mean distortion by a hair, which
+        // may tip one at the bound over it (homer: 0.100049); the final
+        // smoothing allows its slack there anyway.
+        const bool joins = verdicts.allPass(trial, kinds) ||
+                           (speck && trial.pieces.size() == 1 &&
+                            checkPiece(mesh, topo, trial.pieces[0], kinds, options.maxAreaChange,
+                                       options.maxMeanDistortion * (1.0 + kFinalDistortionSlack)).ok);
+        if (!joins) {
           putBack(trial, kinds);
           continue;
         }

@@ -14,6 +14,11 @@
 
 namespace plush {
 
+/// The final seam smoothing lets a piece's mean area distortion go this much
+/// (relative) over max_distortion, h staying as it is; a speck joining a
+/// neighbour at the end of the removal is judged so too.
+constexpr double kFinalDistortionSlack = 0.05;
+
 struct SeamRemovalOptions {
   double maxAreaChange = 0.05;   // h: |A2D - A3D| / A3D of the whole piece (the seed's test)
   double maxMeanDistortion = 0.10;  // area-weighted mean |a2D / a3D - 1| over the piece's triangles

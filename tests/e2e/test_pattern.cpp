@@ -351,12 +351,12 @@ TEST(RecutPattern, PinionPiecesPushedOverHByTheClosingAreStiffenedNotCut) {
   EXPECT_LE(report.pieces, 13);
 }
 
-// A face where three seams meet used to ship as a piece of its own (the
-// triceratops' face 2032: 0.7 mm^2); such a speck now joins a neighbour.
-TEST(CrumbPattern, TriceratopsShipsNoSpeckOfAPiece) {
-  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/triceratops.off";
+// Patterns `sample` and expects no piece under 1e-4 of the surface, and a
+// pattern that passes the checker.
+void expectNoSpeck(const std::string& sample) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/" + sample;
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
-  const fs::path out = fs::temp_directory_path() / "plushlab-pattern-specks";
+  const fs::path out = fs::temp_directory_path() / ("plushlab-specks-" + sample);
   ASSERT_EQ(runPattern(mesh, out), 0) << readFile(out.string() + ".log");
   const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
   EXPECT_TRUE(plush::check::checkPattern(json, mesh).ok());
@@ -367,6 +367,15 @@ TEST(CrumbPattern, TriceratopsShipsNoSpeckOfAPiece) {
   }
   EXPECT_GT(smallest, 1e-4 * total);
 }
+
+// A face where three seams meet used to ship as a piece of its own (the
+// triceratops' face 2032: 0.7 mm^2); such a speck now joins a neighbour.
+TEST(CrumbPattern, TriceratopsShipsNoSpeckOfAPiece) { expectNoSpeck("triceratops.off"); }
+
+// Homer's face 1303 (3.4 mm^2) shipped alone: joining it put its neighbour's
+// mean distortion at 0.100049, a hair over the bound; a speck is judged with
+// the final smoothing's slack.
+TEST(CrumbPattern, HomerTriangleJoinsANeighbourAtItsBound) { expectNoSpeck("homer.off"); }
 
 // --darts: a seam the removal cannot take whole may go in part, the rest
 // left as a dart. On the pinion (gear teeth, curved everywhere) that gives
