@@ -217,10 +217,10 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
           stretch <= kMaxStretch && simple)
         continue;
       // From the last round on there is no doubt left: a piece whose outline
-      // meets itself is cut where it does (cutting it a corner at a time
-      // went on for ever on the pinion), any other falls into its triangles
-      // (which always pass), until no piece fails; a piece's neighbours can
-      // change after the closing is solved again.
+      // meets itself is cut where it does (the pinion's, trimmed a corner
+      // per round, fell into ~800 triangles that never nested), any other
+      // falls into its triangles (which always pass), until no piece fails;
+      // a piece's neighbours can change after the closing is solved again.
       if (!simple && round >= kMaxRecutRounds &&
           cutAtCrossing(seams.mesh, seams.topo, pieces.faces[p], outline, assembly.edgeKinds)) {
         recut = true;
