@@ -46,6 +46,7 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
   // pull its neighbours and may fold then.
   if (flat.maxBoundaryLengthChange > kMaxClosingChange) {
     v.reason = "closing change " + std::to_string(flat.maxBoundaryLengthChange);
+    v.overArea = true;
     return v;
   }
   // Only a failing piece lists its corners: the removal checks pieces by
@@ -61,6 +62,7 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
   if (q.areaChange > maxAreaChange || q.meanAreaDistortion > maxMeanDistortion) {
     v.reason = "area change " + std::to_string(q.areaChange) + ", mean distortion " +
                std::to_string(q.meanAreaDistortion);
+    v.overArea = true;
     return v;
   }
   std::vector<Eigen::Vector2d> outline;
@@ -397,8 +399,7 @@ class VerdictCache {
     parallelFor(static_cast<int>(pending_.size()), threads_, [&](int i) {
       const PieceVerdict v =
           checkPiece(mesh_, topo_, pending_[i].faces, pending_[i].kinds, maxAreaChange_, maxMeanDistortion_);
-      const bool overArea = v.reason.rfind("area change", 0) == 0 || v.reason.rfind("closing change", 0) == 0;
-      outcome[i] = v.ok ? Outcome::Passes : overArea ? Outcome::OverArea : Outcome::Refused;
+      outcome[i] = v.ok ? Outcome::Passes : v.overArea ? Outcome::OverArea : Outcome::Refused;
     });
     for (std::size_t i = 0; i < pending_.size(); ++i) verdicts_[pending_[i].key] = outcome[i];
     checks += static_cast<int>(pending_.size());

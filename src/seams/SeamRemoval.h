@@ -38,6 +38,7 @@ struct PieceVerdict {
   bool ok = false;
   std::string reason;            // "not a disk", "area change 0.081", "flipped", "outline not simple", ""
   double areaChange = 0.0;
+  bool overArea = false;         // failed only on the area bounds or the closing change (what a dart eases)
   std::vector<int> flippedCorners;  // with "flipped triangles": the flipped triangles' mesh vertices
 };
 
