@@ -472,6 +472,14 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
   std::vector<double> pieceArea(tracker.faces.size(), 0.0);
   for (std::size_t p = 0; p < tracker.faces.size(); ++p)
     for (int f : tracker.faces[p]) pieceArea[p] += faceArea[f];
+  // Takes a trial that passed: its pieces become one, with their areas summed.
+  auto join = [&](TrialRemoval& trial) {
+    double merged = 0;
+    for (int id : trial.pieceIds) merged += pieceArea[id], pieceArea[id] = 0;
+    pieceArea[trial.pieceIds.front()] = merged;
+    accept(trial, tracker);
+    ++stats.crumbsAbsorbed;
+  };
   // Segments stay valid while others go (no chain is pruned here), so one
   // list serves a pass; passes repeat while crumbs merge.
   for (bool changed = true; changed && !stats.timedOut;) {
@@ -510,12 +518,8 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
       verdicts.request(trial, kinds);
       verdicts.compute(stats.pieceChecks);
       if (verdicts.allPass(trial, kinds)) {
-        double merged = 0;
-        for (int id : trial.pieceIds) merged += pieceArea[id], pieceArea[id] = 0;
-        pieceArea[trial.pieceIds.front()] = merged;
-        accept(trial, tracker);
+        join(trial);
         ++stats.segmentsRemoved;
-        ++stats.crumbsAbsorbed;
         changed = true;
         continue;
       }
@@ -576,11 +580,7 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
           putBack(trial, kinds);
           continue;
         }
-        double merged = 0;
-        for (int id : trial.pieceIds) merged += pieceArea[id], pieceArea[id] = 0;
-        pieceArea[trial.pieceIds.front()] = merged;
-        accept(trial, tracker);
-        ++stats.crumbsAbsorbed;
+        join(trial);
         changed = true;
         break;
       }
