@@ -75,6 +75,23 @@ Eigen::VectorXd vertexAreas(const TriMesh& mesh) {
   return area;
 }
 
+CornerTable cornerTable(const TriMesh& mesh) {
+  CornerTable table;
+  table.angle.resize(mesh.triangles.size());
+  table.halfCotangent.resize(mesh.triangles.size());
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const auto& t = mesh.triangles[f];
+      // The same operations, in the same order, as FlatteningProblem's own.
+      const Eigen::Vector3d u = mesh.positions[t[k]] - mesh.positions[t[(k + 2) % 3]];
+      const Eigen::Vector3d v = mesh.positions[t[(k + 1) % 3]] - mesh.positions[t[(k + 2) % 3]];
+      const double sine = u.cross(v).norm(), cosine = u.dot(v);
+      table.angle[f][k] = std::atan2(sine, cosine);
+      table.halfCotangent[f][k] = 0.5 * cornerCotangent(sine, cosine);
+    }
+  return table;
+}
+
 Eigen::VectorXd angleDeficits(const TriMesh& mesh) {
   Eigen::VectorXd deficit = Eigen::VectorXd::Constant(mesh.numVertices(), 2.0 * M_PI);
   for (const auto& t : mesh.triangles)

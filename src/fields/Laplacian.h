@@ -27,6 +27,14 @@ double cornerCotangent(double sine, double cosine);
 
 Eigen::VectorXd vertexAreas(const TriMesh& mesh);
 
+/// Per triangle t and k: the angle and half the cotangent of the corner at
+/// t[(k + 2) % 3], opposite the edge t[k] t[(k + 1) % 3]. Made once per mesh
+/// for whoever flattens many pieces cut from its triangles (the seam removal).
+struct CornerTable {
+  std::vector<std::array<double, 3>> angle, halfCotangent;
+};
+CornerTable cornerTable(const TriMesh& mesh);
+
 /// Angle deficit 2*pi - sum of corner angles at each vertex (integrated
 /// Gaussian curvature; sums to 2*pi*chi on a closed mesh).
 Eigen::VectorXd angleDeficits(const TriMesh& mesh);

@@ -10,7 +10,7 @@
 
 namespace plush {
 
-FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>& loop)
+FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>& loop, CornerSource corners)
     : disk_(disk), loop_(loop) {
   const int n = disk.numVertices();
   const int nb = static_cast<int>(loop.size());
@@ -34,15 +34,24 @@ FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>
     else bi.emplace_back(boundaryIndex[r], interiorIndex_[c], value);
   };
   Eigen::VectorXd deficit = Eigen::VectorXd::Constant(n, 2.0 * M_PI);  // 2 pi - sum of angles
-  for (const auto& t : disk.triangles)
+  const bool lookUp = corners.table && corners.faces;
+  for (std::size_t f = 0; f < disk.triangles.size(); ++f)
     for (int k = 0; k < 3; ++k) {
       // The corner opposite edge ij is o.
+      const auto& t = disk.triangles[f];
       const int i = t[k], j = t[(k + 1) % 3], o = t[(k + 2) % 3];
-      const Eigen::Vector3d u = disk.positions[i] - disk.positions[o];
-      const Eigen::Vector3d v = disk.positions[j] - disk.positions[o];
-      const double sine = u.cross(v).norm(), cosine = u.dot(v);
-      deficit[o] -= std::atan2(sine, cosine);
-      const double w = 0.5 * cornerCotangent(sine, cosine);
+      double w;
+      if (lookUp) {
+        const int g = (*corners.faces)[f];
+        deficit[o] -= corners.table->angle[g][k];
+        w = corners.table->halfCotangent[g][k];
+      } else {
+        const Eigen::Vector3d u = disk.positions[i] - disk.positions[o];
+        const Eigen::Vector3d v = disk.positions[j] - disk.positions[o];
+        const double sine = u.cross(v).norm(), cosine = u.dot(v);
+        deficit[o] -= std::atan2(sine, cosine);
+        w = 0.5 * cornerCotangent(sine, cosine);
+      }
       add(i, j, -w);
       add(j, i, -w);
       add(i, i, w);
@@ -111,8 +120,8 @@ Eigen::VectorXd closeCurve(const Eigen::VectorXd& lengths, const Eigen::MatrixXd
   return lengths - n * (tangents.transpose() * gram.ldlt().solve(gap));
 }
 
-Flattening flattenLengthPreserving(const TriMesh& disk, const std::vector<int>& loop) {
-  const FlatteningProblem problem(disk, loop);
+Flattening flattenLengthPreserving(const TriMesh& disk, const std::vector<int>& loop, CornerSource corners) {
+  const FlatteningProblem problem(disk, loop, corners);
   return problem.extend(closeCurve(problem.boundaryLengths(), problem.boundaryTangents()));
 }
 

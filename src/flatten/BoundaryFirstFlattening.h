@@ -16,6 +16,7 @@
 // (pattern/JointClosing.h), and then calls FlatteningProblem::extend.
 #pragma once
 
+#include "fields/Laplacian.h"
 #include "mesh/TriMesh.h"
 
 #include <Eigen/Core>
@@ -31,6 +32,14 @@ struct Flattening {
   double maxBoundaryLengthChange = 0.0;
 };
 
+/// Where a disk's corner angles and cotangents can be looked up instead of
+/// computed: the CornerTable of the mesh it was cut from, and the mesh face
+/// of each disk triangle (Patch::globalFace; same corner order).
+struct CornerSource {
+  const CornerTable* table = nullptr;
+  const std::vector<int>* faces = nullptr;
+};
+
 /// One disk, factorised once: its boundary's flat turning, then any closed
 /// boundary lengths extended to the interior.
 class FlatteningProblem {
@@ -38,7 +47,7 @@ class FlatteningProblem {
   /// Input: a disk mesh (Patch::isDisk) and its boundary loop, counter-clockwise.
   /// Throws InvalidInput for a loop of fewer than 3 vertices, SolverFailure
   /// when the factorisation fails.
-  FlatteningProblem(const TriMesh& disk, const std::vector<int>& boundaryLoop);
+  FlatteningProblem(const TriMesh& disk, const std::vector<int>& boundaryLoop, CornerSource corners = {});
 
   /// 3D length of boundary edge k (loop[k] to loop[k+1]).
   const Eigen::VectorXd& boundaryLengths() const { return length_; }
@@ -66,6 +75,7 @@ class FlatteningProblem {
 Eigen::VectorXd closeCurve(const Eigen::VectorXd& lengths, const Eigen::MatrixXd& tangents);
 
 /// One piece on its own: FlatteningProblem + closeCurve + extend.
-Flattening flattenLengthPreserving(const TriMesh& disk, const std::vector<int>& boundaryLoop);
+Flattening flattenLengthPreserving(const TriMesh& disk, const std::vector<int>& boundaryLoop,
+                                   CornerSource corners = {});
 
 }  // namespace plush

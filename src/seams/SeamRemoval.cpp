@@ -25,7 +25,7 @@ constexpr double kMaxClosingChange = 0.01;
 
 PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
                         const std::vector<std::uint8_t>& seam, double maxAreaChange, double maxMeanDistortion,
-                        double minAreaRatio) {
+                        double minAreaRatio, const CornerTable* corners) {
   PieceVerdict v;
   const Patch patch = cutPiece(mesh, topo, faces, seam);
   if (!patch.isDisk()) {
@@ -34,7 +34,7 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
   }
   Flattening flat;
   try {
-    flat = flattenLengthPreserving(patch.mesh, patch.boundary[0]);
+    flat = flattenLengthPreserving(patch.mesh, patch.boundary[0], {corners, &patch.globalFace});
   } catch (const SolverFailure&) {
     v.reason = "flattening failed";
     return v;
@@ -77,7 +77,8 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
 
 std::vector<PieceVerdict> checkPieces(const TriMesh& mesh, const MeshTopology& topo, const PieceSet& pieces,
                                       const std::vector<std::uint8_t>& seam, double maxAreaChange,
-                                      double maxMeanDistortion, double minAreaRatio, int threads) {
+                                      double maxMeanDistortion, double minAreaRatio, int threads,
+                                      const CornerTable* corners) {
   std::vector<int> order(pieces.count());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
@@ -85,7 +86,8 @@ std::vector<PieceVerdict> checkPieces(const TriMesh& mesh, const MeshTopology& t
   std::vector<PieceVerdict> verdicts(pieces.count());
   parallelFor(pieces.count(), threads, [&](int k) {
     const int p = order[k];
-    verdicts[p] = checkPiece(mesh, topo, pieces.faces[p], seam, maxAreaChange, maxMeanDistortion, minAreaRatio);
+    verdicts[p] =
+        checkPiece(mesh, topo, pieces.faces[p], seam, maxAreaChange, maxMeanDistortion, minAreaRatio, corners);
   });
   return verdicts;
 }
@@ -236,6 +238,7 @@ bool addCutBetween(const TriMesh& mesh, const MeshTopology& topo, const std::vec
 int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                           std::vector<std::uint8_t>& kinds, const SeamRemovalOptions& options) {
   int cuts = 0;
+  const CornerTable corners = cornerTable(mesh);
   const auto start = std::chrono::steady_clock::now();
   auto outOfTime = [&] {
     return (options.stop && options.stop->load()) ||
@@ -246,14 +249,15 @@ int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const s
     // All pieces are judged at once, on all threads. A cut stays inside
     // its piece as a rule, but a path may run along a chord of a
     // neighbour; a piece one touched is judged again when its turn comes.
-    const std::vector<PieceVerdict> verdicts =
-        checkPieces(mesh, topo, pieces, kinds, options.maxAreaChange, options.maxMeanDistortion, 0.0, options.threads);
+    const std::vector<PieceVerdict> verdicts = checkPieces(mesh, topo, pieces, kinds, options.maxAreaChange,
+                                                           options.maxMeanDistortion, 0.0, options.threads, &corners);
     std::vector<char> faceTouched(mesh.numTriangles(), 0);
     bool added = false;
     for (int p = 0; p < pieces.count(); ++p) {
       const auto& faces = pieces.faces[p];
       const bool touched = std::any_of(faces.begin(), faces.end(), [&](int f) { return faceTouched[f] != 0; });
-      if (touched ? checkPiece(mesh, topo, faces, kinds, options.maxAreaChange, options.maxMeanDistortion).ok
+      if (touched ? checkPiece(mesh, topo, faces, kinds, options.maxAreaChange, options.maxMeanDistortion, 0.0,
+                               &corners).ok
                   : verdicts[p].ok)
         continue;
       const std::vector<std::uint8_t> before = kinds;
@@ -270,8 +274,8 @@ int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const s
   // always starts from developable pieces.
   // (Cutting a piece into its triangles touches no other piece.)
   const PieceSet pieces = findPieces(topo, mesh.numTriangles(), kinds);
-  const std::vector<PieceVerdict> verdicts =
-      checkPieces(mesh, topo, pieces, kinds, options.maxAreaChange, options.maxMeanDistortion, 0.0, options.threads);
+  const std::vector<PieceVerdict> verdicts = checkPieces(mesh, topo, pieces, kinds, options.maxAreaChange,
+                                                         options.maxMeanDistortion, 0.0, options.threads, &corners);
   for (int p = 0; p < pieces.count(); ++p)
     if (!verdicts[p].ok && addCutThrough(mesh, topo, w, pieces.faces[p], kinds, true)) ++cuts;
   return cuts;
@@ -376,7 +380,8 @@ class VerdictCache {
         topo_(topo),
         maxAreaChange_(maxAreaChange),
         maxMeanDistortion_(maxMeanDistortion),
-        threads_(std::max(1, threads)) {}
+        threads_(std::max(1, threads)),
+        corners_(cornerTable(mesh)) {}
 
   /// Queues the pieces of `trial` whose verdict is not known yet, as seen
   /// with the seams `kinds`.
@@ -397,8 +402,8 @@ class VerdictCache {
                      [](const Task& a, const Task& b) { return a.faces.size() > b.faces.size(); });
     std::vector<Outcome> outcome(pending_.size(), Outcome::Refused);
     parallelFor(static_cast<int>(pending_.size()), threads_, [&](int i) {
-      const PieceVerdict v =
-          checkPiece(mesh_, topo_, pending_[i].faces, pending_[i].kinds, maxAreaChange_, maxMeanDistortion_);
+      const PieceVerdict v = checkPiece(mesh_, topo_, pending_[i].faces, pending_[i].kinds, maxAreaChange_,
+                                        maxMeanDistortion_, 0.0, &corners_);
       outcome[i] = v.ok ? Outcome::Passes : v.overArea ? Outcome::OverArea : Outcome::Refused;
     });
     for (std::size_t i = 0; i < pending_.size(); ++i) verdicts_[pending_[i].key] = outcome[i];
@@ -442,6 +447,7 @@ class VerdictCache {
   double maxAreaChange_;
   double maxMeanDistortion_;
   int threads_;
+  CornerTable corners_;
   std::unordered_map<std::uint64_t, Outcome> verdicts_;
   std::vector<Task> pending_;
 };

@@ -4,6 +4,7 @@
 // <= h, no flipped triangle and a simple outline.
 #pragma once
 
+#include "fields/Laplacian.h"
 #include "seams/Pieces.h"
 #include "seams/SeamGraph.h"
 
@@ -47,15 +48,18 @@ struct PieceVerdict {
 /// triangle, changes the area by at most `maxAreaChange`, stretches its
 /// triangles by at most `maxMeanDistortion` on average and has a simple outline.
 /// A triangle keeping `minAreaRatio` of its area or less counts as flipped.
+/// `corners` (cornerTable(mesh)), when given, spares computing the corner
+/// angles again; the verdict is the same.
 PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
                         const std::vector<std::uint8_t>& seam, double maxAreaChange, double maxMeanDistortion,
-                        double minAreaRatio = 0.0);
+                        double minAreaRatio = 0.0, const CornerTable* corners = nullptr);
 
 /// checkPiece on every piece of `pieces`, spread over `threads`, largest
 /// piece first; verdicts by piece index.
 std::vector<PieceVerdict> checkPieces(const TriMesh& mesh, const MeshTopology& topo, const PieceSet& pieces,
                                       const std::vector<std::uint8_t>& seam, double maxAreaChange,
-                                      double maxMeanDistortion, double minAreaRatio, int threads);
+                                      double maxMeanDistortion, double minAreaRatio, int threads,
+                                      const CornerTable* corners = nullptr);
 
 /// Adds cut seams (kCut) until every piece passes checkPiece: closed pieces
 /// get a loop through two far vertices, pieces with several boundary loops a
