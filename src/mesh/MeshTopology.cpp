@@ -31,6 +31,12 @@ MeshTopology buildTopology(const TriMesh& mesh) {
       topo.vertexFaces[t[k]].push_back(f);
     }
   }
+  topo.faceAcross.resize(nf);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const std::vector<int>& faces = topo.edgeFaces[topo.faceEdges[f][k]];
+      topo.faceAcross[f][k] = faces.size() != 2 ? -1 : faces[0] == f ? faces[1] : faces[0];
+    }
   topo.vertexEdges.assign(nv, {});
   for (int i = 0; i < topo.numEdges(); ++i) {
     const auto& e = topo.edges[i];

@@ -13,6 +13,9 @@ struct MeshTopology {
   std::vector<std::array<int, 2>> edges;        // unique undirected edges, a < b
   std::vector<std::vector<int>> edgeFaces;      // faces incident to each edge
   std::vector<std::array<int, 3>> faceEdges;    // edge index of (v0v1, v1v2, v2v0)
+  // The other face on faceEdges[f][k], or -1 unless that edge has exactly two:
+  // a flat copy of edgeFaces for the walks that run in every piece check.
+  std::vector<std::array<int, 3>> faceAcross;
   std::vector<std::vector<int>> vertexNeighbours;  // 1-ring, sorted
   std::vector<std::vector<int>> vertexFaces;    // faces incident to each vertex
   std::vector<std::vector<int>> vertexEdges;    // edges incident to each vertex

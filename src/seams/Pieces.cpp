@@ -39,9 +39,10 @@ Patch cutPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<
     return 3 * local + (t[0] == v ? 0 : t[1] == v ? 1 : 2);
   };
   for (int i = 0; i < nf; ++i)
-    for (int e : topo.faceEdges[faces[i]]) {
-      if (seam[e] || topo.edgeFaces[e].size() != 2) continue;
-      const int g = topo.edgeFaces[e][0] == faces[i] ? topo.edgeFaces[e][1] : topo.edgeFaces[e][0];
+    for (int k = 0; k < 3; ++k) {
+      const int e = topo.faceEdges[faces[i]][k];
+      const int g = topo.faceAcross[faces[i]][k];
+      if (seam[e] || g < 0) continue;
       const int j = localFace(g);
       if (j < i) continue;
       for (int v : topo.edges[e]) corners.unite(cornerOf(i, v), cornerOf(j, v));
