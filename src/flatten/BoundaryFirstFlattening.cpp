@@ -5,12 +5,31 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
+#include <Eigen/OrderingMethods>
 
+#include <algorithm>
 #include <cmath>
 
 namespace plush {
+namespace {
+// From this many interior vertices on, a piece orders itself: the whole
+// mesh's order left 1.4 to 1.9 times the fill in the teddy's big pieces,
+// and factorising them costs more than ordering them.
+constexpr int kOwnOrderingFrom = 2000;
+}  // namespace
 
-FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>& loop, CornerSource corners)
+SourceMesh sourceMesh(const TriMesh& mesh) {
+  SourceMesh source;
+  source.corners = cornerTable(mesh);
+  SparseMatrix stiffness = cotanStiffness(mesh);
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> order;  // Eigen's orderings give P^-1
+  Eigen::AMDOrdering<int>()(stiffness, order);
+  const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> rank = order.inverse();
+  source.eliminationRank.assign(rank.indices().data(), rank.indices().data() + rank.size());
+  return source;
+}
+
+FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>& loop, CutFrom cut)
     : disk_(disk), loop_(loop) {
   const int n = disk.numVertices();
   const int nb = static_cast<int>(loop.size());
@@ -20,6 +39,15 @@ FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>
   for (int k = 0; k < nb; ++k) boundaryIndex[loop[k]] = k;
   for (int v = 0; v < n; ++v)
     if (boundaryIndex[v] < 0) interiorIndex_[v] = interiorCount_++;
+  usesSourceOrder_ = cut.source && cut.vertices && interiorCount_ < kOwnOrderingFrom;
+  if (usesSourceOrder_) {
+    std::vector<std::pair<int, int>> byRank;  // (rank in the mesh, disk vertex)
+    byRank.reserve(interiorCount_);
+    for (int v = 0; v < n; ++v)
+      if (boundaryIndex[v] < 0) byRank.push_back({cut.source->eliminationRank[(*cut.vertices)[v]], v});
+    std::sort(byRank.begin(), byRank.end());
+    for (int k = 0; k < interiorCount_; ++k) interiorIndex_[byRank[k].second] = k;
+  }
   const int ni = interiorCount_;
 
   // Blocks A_II and A_BI of the cotangent stiffness and the angle defects,
@@ -34,17 +62,17 @@ FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>
     else bi.emplace_back(boundaryIndex[r], interiorIndex_[c], value);
   };
   Eigen::VectorXd deficit = Eigen::VectorXd::Constant(n, 2.0 * M_PI);  // 2 pi - sum of angles
-  const bool lookUp = corners.table && corners.faces;
+  const CornerTable* corners = cut.source && cut.faces ? &cut.source->corners : nullptr;
   for (std::size_t f = 0; f < disk.triangles.size(); ++f)
     for (int k = 0; k < 3; ++k) {
       // The corner opposite edge ij is o.
       const auto& t = disk.triangles[f];
       const int i = t[k], j = t[(k + 1) % 3], o = t[(k + 2) % 3];
       double w;
-      if (lookUp) {
-        const int g = (*corners.faces)[f];
-        deficit[o] -= corners.table->angle[g][k];
-        w = corners.table->halfCotangent[g][k];
+      if (corners) {
+        const int g = (*cut.faces)[f];
+        deficit[o] -= corners->angle[g][k];
+        w = corners->halfCotangent[g][k];
       } else {
         const Eigen::Vector3d u = disk.positions[i] - disk.positions[o];
         const Eigen::Vector3d v = disk.positions[j] - disk.positions[o];
@@ -64,12 +92,13 @@ FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>
 
   Eigen::VectorXd h = Eigen::VectorXd::Zero(nb);
   if (ni > 0) {
-    solver_.compute(aII);
-    if (solver_.info() != Eigen::Success) throw SolverFailure("flattening: the Laplacian could not be factorised");
+    const bool factorised = usesSourceOrder_ ? (presorted_.compute(aII), presorted_.info() == Eigen::Success)
+                                             : (solver_.compute(aII), solver_.info() == Eigen::Success);
+    if (!factorised) throw SolverFailure("flattening: the Laplacian could not be factorised");
     Eigen::VectorXd omega(ni);
     for (int v = 0; v < n; ++v)
       if (interiorIndex_[v] >= 0) omega[interiorIndex_[v]] = deficit[v];
-    const Eigen::VectorXd uI = solver_.solve(-omega);
+    const Eigen::VectorXd uI = solveInterior(-omega).col(0);
     // Normal derivative of u at the boundary (u_B = 0).
     h = aBI_ * uI;
   }
@@ -102,13 +131,17 @@ Flattening FlatteningProblem::extend(const Eigen::VectorXd& lengths) const {
     Eigen::MatrixXd xB(nb, 2);
     for (int k = 0; k < nb; ++k) xB.row(k) = out.uv[loop_[k]].transpose();
     const Eigen::MatrixXd rhs = -(SparseMatrix(aBI_.transpose()) * xB);
-    const Eigen::MatrixXd xI = solver_.solve(rhs);
-    if (solver_.info() != Eigen::Success || !xI.allFinite())
+    const Eigen::MatrixXd xI = solveInterior(rhs);
+    if (!xI.allFinite())
       throw SolverFailure("flattening: the harmonic extension failed");
     for (int v = 0; v < n; ++v)
       if (interiorIndex_[v] >= 0) out.uv[v] = xI.row(interiorIndex_[v]).transpose();
   }
   return out;
+}
+
+Eigen::MatrixXd FlatteningProblem::solveInterior(const Eigen::MatrixXd& rhs) const {
+  return usesSourceOrder_ ? Eigen::MatrixXd(presorted_.solve(rhs)) : Eigen::MatrixXd(solver_.solve(rhs));
 }
 
 Eigen::VectorXd closeCurve(const Eigen::VectorXd& lengths, const Eigen::MatrixXd& tangents) {
@@ -120,8 +153,8 @@ Eigen::VectorXd closeCurve(const Eigen::VectorXd& lengths, const Eigen::MatrixXd
   return lengths - n * (tangents.transpose() * gram.ldlt().solve(gap));
 }
 
-Flattening flattenLengthPreserving(const TriMesh& disk, const std::vector<int>& loop, CornerSource corners) {
-  const FlatteningProblem problem(disk, loop, corners);
+Flattening flattenLengthPreserving(const TriMesh& disk, const std::vector<int>& loop, CutFrom cut) {
+  const FlatteningProblem problem(disk, loop, cut);
   return problem.extend(closeCurve(problem.boundaryLengths(), problem.boundaryTangents()));
 }
 

@@ -32,12 +32,24 @@ struct Flattening {
   double maxBoundaryLengthChange = 0.0;
 };
 
-/// Where a disk's corner angles and cotangents can be looked up instead of
-/// computed: the CornerTable of the mesh it was cut from, and the mesh face
-/// of each disk triangle (Patch::globalFace; same corner order).
-struct CornerSource {
-  const CornerTable* table = nullptr;
+/// What every piece cut from one mesh can share, made once for the seam
+/// removal, which flattens thousands of them: the corners' angles and
+/// cotangents, and an elimination order of the whole mesh's vertices (AMD on
+/// its Laplacian) that a small piece's interior follows instead of ordering
+/// itself, since ordering a small piece cost 3 times as much as factorising it.
+struct SourceMesh {
+  CornerTable corners;
+  std::vector<int> eliminationRank;  // per mesh vertex
+};
+SourceMesh sourceMesh(const TriMesh& mesh);
+
+/// A disk cut from a SourceMesh: the mesh face of each disk triangle (same
+/// corner order) and the mesh vertex of each disk vertex (Patch::globalFace,
+/// Patch::globalVertex). Empty: the disk stands alone.
+struct CutFrom {
+  const SourceMesh* source = nullptr;
   const std::vector<int>* faces = nullptr;
+  const std::vector<int>* vertices = nullptr;
 };
 
 /// One disk, factorised once: its boundary's flat turning, then any closed
@@ -47,7 +59,7 @@ class FlatteningProblem {
   /// Input: a disk mesh (Patch::isDisk) and its boundary loop, counter-clockwise.
   /// Throws InvalidInput for a loop of fewer than 3 vertices, SolverFailure
   /// when the factorisation fails.
-  FlatteningProblem(const TriMesh& disk, const std::vector<int>& boundaryLoop, CornerSource corners = {});
+  FlatteningProblem(const TriMesh& disk, const std::vector<int>& boundaryLoop, CutFrom cut = {});
 
   /// 3D length of boundary edge k (loop[k] to loop[k+1]).
   const Eigen::VectorXd& boundaryLengths() const { return length_; }
@@ -64,7 +76,11 @@ class FlatteningProblem {
   std::vector<int> loop_;
   std::vector<int> interiorIndex_;
   Eigen::SparseMatrix<double> aBI_;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
+  Eigen::MatrixXd solveInterior(const Eigen::MatrixXd& rhs) const;
+
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;  // orders the piece itself (AMD)
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> presorted_;
+  bool usesSourceOrder_ = false;  // interior indices follow SourceMesh::eliminationRank; presorted_ solves
   int interiorCount_ = 0;
   Eigen::VectorXd length_;
   Eigen::MatrixXd tangent_;  // 2 x boundary edges
@@ -76,6 +92,6 @@ Eigen::VectorXd closeCurve(const Eigen::VectorXd& lengths, const Eigen::MatrixXd
 
 /// One piece on its own: FlatteningProblem + closeCurve + extend.
 Flattening flattenLengthPreserving(const TriMesh& disk, const std::vector<int>& boundaryLoop,
-                                   CornerSource corners = {});
+                                   CutFrom cut = {});
 
 }  // namespace plush

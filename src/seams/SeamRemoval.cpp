@@ -25,7 +25,7 @@ constexpr double kMaxClosingChange = 0.01;
 
 PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
                         const std::vector<std::uint8_t>& seam, double maxAreaChange, double maxMeanDistortion,
-                        double minAreaRatio, const CornerTable* corners) {
+                        double minAreaRatio, const SourceMesh* source) {
   PieceVerdict v;
   const Patch patch = cutPiece(mesh, topo, faces, seam);
   if (!patch.isDisk()) {
@@ -34,7 +34,7 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
   }
   Flattening flat;
   try {
-    flat = flattenLengthPreserving(patch.mesh, patch.boundary[0], {corners, &patch.globalFace});
+    flat = flattenLengthPreserving(patch.mesh, patch.boundary[0], {source, &patch.globalFace, &patch.globalVertex});
   } catch (const SolverFailure&) {
     v.reason = "flattening failed";
     return v;
@@ -78,7 +78,7 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
 std::vector<PieceVerdict> checkPieces(const TriMesh& mesh, const MeshTopology& topo, const PieceSet& pieces,
                                       const std::vector<std::uint8_t>& seam, double maxAreaChange,
                                       double maxMeanDistortion, double minAreaRatio, int threads,
-                                      const CornerTable* corners) {
+                                      const SourceMesh* source) {
   std::vector<int> order(pieces.count());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
@@ -87,7 +87,7 @@ std::vector<PieceVerdict> checkPieces(const TriMesh& mesh, const MeshTopology& t
   parallelFor(pieces.count(), threads, [&](int k) {
     const int p = order[k];
     verdicts[p] =
-        checkPiece(mesh, topo, pieces.faces[p], seam, maxAreaChange, maxMeanDistortion, minAreaRatio, corners);
+        checkPiece(mesh, topo, pieces.faces[p], seam, maxAreaChange, maxMeanDistortion, minAreaRatio, source);
   });
   return verdicts;
 }
@@ -236,9 +236,12 @@ bool addCutBetween(const TriMesh& mesh, const MeshTopology& topo, const std::vec
 }
 
 int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
-                          std::vector<std::uint8_t>& kinds, const SeamRemovalOptions& options) {
+                          std::vector<std::uint8_t>& kinds, const SeamRemovalOptions& options,
+                          const SourceMesh* given) {
   int cuts = 0;
-  const CornerTable corners = cornerTable(mesh);
+  std::optional<SourceMesh> made;
+  if (!given) made = sourceMesh(mesh);
+  const SourceMesh& source = given ? *given : *made;
   const auto start = std::chrono::steady_clock::now();
   auto outOfTime = [&] {
     return (options.stop && options.stop->load()) ||
@@ -250,14 +253,14 @@ int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const s
     // its piece as a rule, but a path may run along a chord of a
     // neighbour; a piece one touched is judged again when its turn comes.
     const std::vector<PieceVerdict> verdicts = checkPieces(mesh, topo, pieces, kinds, options.maxAreaChange,
-                                                           options.maxMeanDistortion, 0.0, options.threads, &corners);
+                                                           options.maxMeanDistortion, 0.0, options.threads, &source);
     std::vector<char> faceTouched(mesh.numTriangles(), 0);
     bool added = false;
     for (int p = 0; p < pieces.count(); ++p) {
       const auto& faces = pieces.faces[p];
       const bool touched = std::any_of(faces.begin(), faces.end(), [&](int f) { return faceTouched[f] != 0; });
       if (touched ? checkPiece(mesh, topo, faces, kinds, options.maxAreaChange, options.maxMeanDistortion, 0.0,
-                               &corners).ok
+                               &source).ok
                   : verdicts[p].ok)
         continue;
       const std::vector<std::uint8_t> before = kinds;
@@ -275,7 +278,7 @@ int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const s
   // (Cutting a piece into its triangles touches no other piece.)
   const PieceSet pieces = findPieces(topo, mesh.numTriangles(), kinds);
   const std::vector<PieceVerdict> verdicts = checkPieces(mesh, topo, pieces, kinds, options.maxAreaChange,
-                                                         options.maxMeanDistortion, 0.0, options.threads, &corners);
+                                                         options.maxMeanDistortion, 0.0, options.threads, &source);
   for (int p = 0; p < pieces.count(); ++p)
     if (!verdicts[p].ok && addCutThrough(mesh, topo, w, pieces.faces[p], kinds, true)) ++cuts;
   return cuts;
@@ -374,14 +377,14 @@ class VerdictCache {
   enum class Outcome : std::uint8_t { Passes, OverArea, Refused };
 
  public:
-  VerdictCache(const TriMesh& mesh, const MeshTopology& topo, double maxAreaChange, double maxMeanDistortion,
-               int threads)
+  VerdictCache(const TriMesh& mesh, const MeshTopology& topo, const SourceMesh& source, double maxAreaChange,
+               double maxMeanDistortion, int threads)
       : mesh_(mesh),
         topo_(topo),
         maxAreaChange_(maxAreaChange),
         maxMeanDistortion_(maxMeanDistortion),
         threads_(std::max(1, threads)),
-        corners_(cornerTable(mesh)) {}
+        source_(source) {}
 
   /// Queues the pieces of `trial` whose verdict is not known yet, as seen
   /// with the seams `kinds`.
@@ -403,13 +406,16 @@ class VerdictCache {
     std::vector<Outcome> outcome(pending_.size(), Outcome::Refused);
     parallelFor(static_cast<int>(pending_.size()), threads_, [&](int i) {
       const PieceVerdict v = checkPiece(mesh_, topo_, pending_[i].faces, pending_[i].kinds, maxAreaChange_,
-                                        maxMeanDistortion_, 0.0, &corners_);
+                                        maxMeanDistortion_, 0.0, &source_);
       outcome[i] = v.ok ? Outcome::Passes : v.overArea ? Outcome::OverArea : Outcome::Refused;
     });
     for (std::size_t i = 0; i < pending_.size(); ++i) verdicts_[pending_[i].key] = outcome[i];
     checks += static_cast<int>(pending_.size());
     pending_.clear();
   }
+
+  /// Pieces queued and not computed yet.
+  std::size_t pending() const { return pending_.size(); }
 
   bool known(const TrialRemoval& trial, const std::vector<std::uint8_t>& kinds) const {
     for (const auto& piece : trial.pieces)
@@ -447,7 +453,7 @@ class VerdictCache {
   double maxAreaChange_;
   double maxMeanDistortion_;
   int threads_;
-  CornerTable corners_;
+  const SourceMesh& source_;
   std::unordered_map<std::uint64_t, Outcome> verdicts_;
   std::vector<Task> pending_;
 };
@@ -674,9 +680,10 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
                                      const std::vector<int>& nodes, std::vector<std::uint8_t>& kinds,
                                      const SeamRemovalOptions& options) {
   SeamRemovalStats stats;
-  VerdictCache verdicts(mesh, topo, options.maxAreaChange, options.maxMeanDistortion, options.threads);
+  const SourceMesh source = sourceMesh(mesh);
+  VerdictCache verdicts(mesh, topo, source, options.maxAreaChange, options.maxMeanDistortion, options.threads);
   if (options.pruneDarts) pruneDanglingSeams(topo, kinds);
-  stats.cutsAdded = makePiecesDevelopable(mesh, topo, w, kinds, options);
+  stats.cutsAdded = makePiecesDevelopable(mesh, topo, w, kinds, options, &source);
   PieceTracker tracker;
   {
     PieceSet start = findPieces(topo, mesh.numTriangles(), kinds);
@@ -726,6 +733,16 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
             busy.insert(busy.end(), next.pieceIds.begin(), next.pieceIds.end());
             ++taken;
           }
+          putBack(next, kinds);
+        }
+        // None apart (late in a pass, when few big pieces border every
+        // segment): the next trials are judged as if this one is refused,
+        // which most are; if it is accepted, their verdicts go unused.
+        for (std::size_t ahead = i + 1; verdicts.pending() + 1 < static_cast<std::size_t>(options.threads) &&
+                                        ahead < order.size() && ahead < i + kLookaheadScan;
+             ++ahead) {
+          const TrialRemoval next = removeForTrial(topo, segments[order[ahead]], options.pruneDarts, tracker, kinds);
+          if (next.valid) verdicts.request(next, kinds);
           putBack(next, kinds);
         }
         trial = removeForTrial(topo, segments[order[i]], options.pruneDarts, tracker, kinds);

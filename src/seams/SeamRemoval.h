@@ -4,7 +4,6 @@
 // <= h, no flipped triangle and a simple outline.
 #pragma once
 
-#include "fields/Laplacian.h"
 #include "seams/Pieces.h"
 #include "seams/SeamGraph.h"
 
@@ -14,6 +13,8 @@
 #include <vector>
 
 namespace plush {
+
+struct SourceMesh;
 
 /// The final seam smoothing lets a piece's mean area distortion go this much
 /// (relative) over max_distortion, h staying as it is; a speck joining a
@@ -48,27 +49,28 @@ struct PieceVerdict {
 /// triangle, changes the area by at most `maxAreaChange`, stretches its
 /// triangles by at most `maxMeanDistortion` on average and has a simple outline.
 /// A triangle keeping `minAreaRatio` of its area or less counts as flipped.
-/// `corners` (cornerTable(mesh)), when given, spares computing the corner
-/// angles again; the verdict is the same.
+/// `source` (sourceMesh(mesh)), when given, spares computing the corner
+/// angles and ordering a small piece again.
 PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
                         const std::vector<std::uint8_t>& seam, double maxAreaChange, double maxMeanDistortion,
-                        double minAreaRatio = 0.0, const CornerTable* corners = nullptr);
+                        double minAreaRatio = 0.0, const SourceMesh* source = nullptr);
 
 /// checkPiece on every piece of `pieces`, spread over `threads`, largest
 /// piece first; verdicts by piece index.
 std::vector<PieceVerdict> checkPieces(const TriMesh& mesh, const MeshTopology& topo, const PieceSet& pieces,
                                       const std::vector<std::uint8_t>& seam, double maxAreaChange,
                                       double maxMeanDistortion, double minAreaRatio, int threads,
-                                      const CornerTable* corners = nullptr);
+                                      const SourceMesh* source = nullptr);
 
 /// Adds cut seams (kCut) until every piece passes checkPiece: closed pieces
 /// get a loop through two far vertices, pieces with several boundary loops a
 /// path joining two loops, others a path across them between opposite
 /// boundary vertices (or through their most curved vertex). Paths follow the
 /// seam cost `w`; a piece no path can cut is cut into its triangles.
-/// Returns the cuts added.
+/// Returns the cuts added. `source`: sourceMesh(mesh), made here if not given.
 int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
-                          std::vector<std::uint8_t>& edgeKinds, const SeamRemovalOptions& options);
+                          std::vector<std::uint8_t>& edgeKinds, const SeamRemovalOptions& options,
+                          const SourceMesh* source = nullptr);
 
 /// Adds one cut (kCut) through the piece made of `faces`, as
 /// makePiecesDevelopable does, or with `intoTriangles` cuts it into its

@@ -59,3 +59,24 @@ TEST(Laplacian, StiffnessAnnihilatesConstantsAndIsSymmetric) {
   EXPECT_LT((c * ones).cwiseAbs().maxCoeff(), 1e-10);
   EXPECT_LT((SparseMatrix(c.transpose()) - c).norm(), 1e-10);
 }
+
+TEST(Laplacian, CornerTableSumsToTheAngleDeficitsAndTheStiffness) {
+  const TriMesh sphere = shapes::icosphere(3);
+  const CornerTable table = cornerTable(sphere);
+  ASSERT_EQ(table.angle.size(), sphere.triangles.size());
+  Eigen::VectorXd deficit = Eigen::VectorXd::Constant(sphere.numVertices(), 2.0 * M_PI);
+  Eigen::MatrixXd offDiagonal = Eigen::MatrixXd::Zero(sphere.numVertices(), sphere.numVertices());
+  for (std::size_t f = 0; f < sphere.triangles.size(); ++f) {
+    const auto& t = sphere.triangles[f];
+    EXPECT_NEAR(table.angle[f][0] + table.angle[f][1] + table.angle[f][2], M_PI, 1e-12);
+    for (int k = 0; k < 3; ++k) {
+      deficit[t[(k + 2) % 3]] -= table.angle[f][k];
+      offDiagonal(t[k], t[(k + 1) % 3]) -= table.halfCotangent[f][k];
+      offDiagonal(t[(k + 1) % 3], t[k]) -= table.halfCotangent[f][k];
+    }
+  }
+  EXPECT_LT((deficit - angleDeficits(sphere)).cwiseAbs().maxCoeff(), 1e-12);
+  Eigen::MatrixXd stiffness = Eigen::MatrixXd(cotanStiffness(sphere));
+  stiffness.diagonal().setZero();
+  EXPECT_LT((offDiagonal - stiffness).cwiseAbs().maxCoeff(), 1e-12);
+}

@@ -191,3 +191,38 @@ TEST(OverlapCheck, SimpleAndCrossingPolygons) {
   ASSERT_TRUE(fold);
   EXPECT_EQ(std::minmax(fold->first, fold->second), std::minmax(0, 1));
 }
+
+// The seam removal flattens its pieces with what their mesh shares
+// (sourceMesh): looked-up corner angles, and the whole mesh's elimination
+// order for a small piece. The flattening must be the one the piece gets
+// on its own, to rounding: a small cap takes the mesh's order, a big one
+// (past 2000 interior vertices) orders itself and comes out bit for bit.
+TEST(Flatten, APieceCutFromItsSourceMeshFlattensAsItDoesAlone) {
+  for (const int level : {4, 5}) {
+    const TriMesh sphere = shapes::icosphere(level);
+    const SourceMesh source = sourceMesh(sphere);
+    std::vector<int> rank = source.eliminationRank;
+    std::sort(rank.begin(), rank.end());
+    for (int v = 0; v < sphere.numVertices(); ++v) ASSERT_EQ(rank[v], v) << "not a permutation";
+    const Patch cap = shapes::facesWhere(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0.2; });
+    ASSERT_TRUE(cap.isDisk());
+    const int interior = cap.mesh.numVertices() - static_cast<int>(cap.boundary[0].size());
+    const Flattening alone = flattenLengthPreserving(cap.mesh, cap.boundary[0]);
+    const Flattening cut =
+        flattenLengthPreserving(cap.mesh, cap.boundary[0], {&source, &cap.globalFace, &cap.globalVertex});
+    double apart = 0, size = 0;
+    for (int v = 0; v < cap.mesh.numVertices(); ++v) {
+      apart = std::max(apart, (alone.uv[v] - cut.uv[v]).norm());
+      size = std::max(size, alone.uv[v].norm());
+    }
+    SCOPED_TRACE("level " + std::to_string(level) + ", " + std::to_string(interior) + " interior vertices");
+    EXPECT_GT(size, 0.5);
+    if (interior < 2000) {
+      EXPECT_LT(apart, 1e-12 * size);
+    } else {
+      EXPECT_EQ(apart, 0.0);
+      EXPECT_EQ(alone.maxBoundaryLengthChange, cut.maxBoundaryLengthChange);
+    }
+    EXPECT_NEAR(alone.maxBoundaryLengthChange, cut.maxBoundaryLengthChange, 1e-12);
+  }
+}

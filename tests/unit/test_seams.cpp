@@ -75,6 +75,27 @@ TEST(ShortestPaths, AntipodalPathIsAboutHalfAGreatCircle) {
   EXPECT_LE(length, M_PI * 1.15);
 }
 
+TEST(Pieces, FaceAcrossIsTheOtherFaceOfEachEdgeAndNoneOnTheBorder) {
+  const TriMesh tube = shapes::openTube(1.0, 2.0, 24, 6, 1.5 * M_PI);  // a rectangle of 24 x 6 quads
+  const MeshTopology topo = buildTopology(tube);
+  ASSERT_EQ(topo.faceAcross.size(), tube.triangles.size());
+  int border = 0;
+  for (int f = 0; f < tube.numTriangles(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const std::vector<int>& faces = topo.edgeFaces[topo.faceEdges[f][k]];
+      const int across = topo.faceAcross[f][k];
+      if (faces.size() == 1) {
+        EXPECT_EQ(across, -1);
+        ++border;
+        continue;
+      }
+      ASSERT_EQ(faces.size(), 2u);
+      EXPECT_NE(across, f);
+      EXPECT_TRUE(across == faces[0] || across == faces[1]);
+    }
+  EXPECT_EQ(border, 2 * (24 + 6));
+}
+
 TEST(Pieces, EquatorCutsTheSphereIntoTwoDisks) {
   const TriMesh sphere = shapes::uvSphere(16, 32);
   const MeshTopology topo = buildTopology(sphere);
