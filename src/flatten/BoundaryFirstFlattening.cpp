@@ -54,12 +54,15 @@ FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>
   // in one pass: a corner's cross and dot give both its cotangent and its
   // angle. (This runs for every piece the removal tries; the sums run in the
   // order of cotanStiffness and angleDeficits, so the numbers are theirs.)
+  // Of A_II only the triangle its solver reads is assembled.
   std::vector<Eigen::Triplet<double>> ii, bi;
-  ii.reserve(12 * disk.triangles.size());
+  ii.reserve(8 * disk.triangles.size());
   auto add = [&](int r, int c, double value) {
-    if (interiorIndex_[c] < 0) return;
-    if (interiorIndex_[r] >= 0) ii.emplace_back(interiorIndex_[r], interiorIndex_[c], value);
-    else bi.emplace_back(boundaryIndex[r], interiorIndex_[c], value);
+    const int ci = interiorIndex_[c];
+    if (ci < 0) return;
+    const int ri = interiorIndex_[r];
+    if (ri < 0) bi.emplace_back(boundaryIndex[r], ci, value);
+    else if (usesSourceOrder_ ? ri <= ci : ri >= ci) ii.emplace_back(ri, ci, value);
   };
   Eigen::VectorXd deficit = Eigen::VectorXd::Constant(n, 2.0 * M_PI);  // 2 pi - sum of angles
   const CornerTable* corners = cut.source && cut.faces ? &cut.source->corners : nullptr;

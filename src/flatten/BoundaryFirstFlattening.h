@@ -79,7 +79,8 @@ class FlatteningProblem {
   Eigen::MatrixXd solveInterior(const Eigen::MatrixXd& rhs) const;
 
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;  // orders the piece itself (AMD)
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> presorted_;
+  // Upper: a column-major upper triangle is factorised in place, with no copy.
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> presorted_;
   bool usesSourceOrder_ = false;  // interior indices follow SourceMesh::eliminationRank; presorted_ solves
   int interiorCount_ = 0;
   Eigen::VectorXd length_;
