@@ -414,6 +414,11 @@ class VerdictCache {
     pending_.clear();
   }
 
+  /// An empty cache for the same mesh that judges with another mean-distortion bound.
+  VerdictCache withMeanDistortion(double maxMeanDistortion) const {
+    return VerdictCache(mesh_, topo_, source_, maxAreaChange_, maxMeanDistortion, threads_);
+  }
+
   /// Pieces queued and not computed yet.
   std::size_t pending() const { return pending_.size(); }
 
@@ -544,6 +549,7 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
   // speck (a few triangles) that no neighbour takes whole is joined across
   // one edge, its other edges left as a dart.
   const std::vector<double> lengths = edgeLengths(mesh, topo);
+  VerdictCache slackVerdicts = verdicts.withMeanDistortion(options.maxMeanDistortion * (1.0 + kFinalDistortionSlack));
   for (bool changed = true; changed && !stats.timedOut;) {
     changed = false;
     for (std::size_t p = 0; p < tracker.faces.size(); ++p) {
@@ -574,20 +580,40 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
         for (const auto& [negBorder, neighbour] : byBorder)
           if (shared[neighbour].size() > 1)
             for (int e : shared[neighbour]) borders.push_back({e});
-      for (const std::vector<int>& edges : borders) {
+      auto borderTrial = [&](const std::vector<int>& edges) {
         SeamSegment border;
         border.edges = edges;
-        TrialRemoval trial = removeForTrial(topo, border, false, tracker, kinds);
+        return removeForTrial(topo, border, false, tracker, kinds);
+      };
+      // All of this crumb's joins are judged at once, on all threads; the
+      // first that passes, in order, is taken.
+      for (const std::vector<int>& edges : borders) {
+        const TrialRemoval trial = borderTrial(edges);
+        if (trial.valid) verdicts.request(trial, kinds);
+        putBack(trial, kinds);
+      }
+      verdicts.compute(stats.pieceChecks);
+      // A speck changes its neighbour's mean distortion by a hair, which
+      // may tip one at the bound over it (homer: 0.100049); the final
+      // smoothing allows its slack there anyway. The joins before the first
+      // that passes as it is are judged so, at once.
+      auto joinsWithSlack = [&](const TrialRemoval& trial) {
+        return speck && trial.pieces.size() == 1 && slackVerdicts.allPass(trial, kinds);
+      };
+      if (speck) {
+        for (const std::vector<int>& edges : borders) {  // up to the first that passes as it is
+          const TrialRemoval trial = borderTrial(edges);
+          const bool passes = trial.valid && verdicts.allPass(trial, kinds);
+          if (trial.valid && !passes && trial.pieces.size() == 1) slackVerdicts.request(trial, kinds);
+          putBack(trial, kinds);
+          if (passes) break;
+        }
+        slackVerdicts.compute(stats.pieceChecks);
+      }
+      for (const std::vector<int>& edges : borders) {
+        TrialRemoval trial = borderTrial(edges);
         if (!trial.valid) continue;
-        verdicts.request(trial, kinds);
-        verdicts.compute(stats.pieceChecks);
-        // A speck changes its neighbour's mean distortion by a hair, which
-        // may tip one at the bound over it (homer: 0.100049); the final
-        // smoothing allows its slack there anyway.
-        const bool joins = verdicts.allPass(trial, kinds) ||
-                           (speck && trial.pieces.size() == 1 &&
-                            checkPiece(mesh, topo, trial.pieces[0], kinds, options.maxAreaChange,
-                                       options.maxMeanDistortion * (1.0 + kFinalDistortionSlack)).ok);
+        const bool joins = verdicts.allPass(trial, kinds) || joinsWithSlack(trial);
         if (!joins) {
           putBack(trial, kinds);
           continue;
