@@ -58,7 +58,9 @@ class FlatteningProblem {
  public:
   /// Input: a disk mesh (Patch::isDisk) and its boundary loop, counter-clockwise.
   /// Throws InvalidInput for a loop of fewer than 3 vertices, SolverFailure
-  /// when the factorisation fails.
+  /// when the factorisation fails. With `cut`, the corners are looked up in
+  /// its SourceMesh, and a small piece's interior is eliminated in its order
+  /// (the same flattening to rounding; 1e-12 of the piece's size on a cap).
   FlatteningProblem(const TriMesh& disk, const std::vector<int>& boundaryLoop, CutFrom cut = {});
 
   /// 3D length of boundary edge k (loop[k] to loop[k+1]).

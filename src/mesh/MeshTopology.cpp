@@ -1,33 +1,45 @@
 #include "mesh/MeshTopology.h"
 
 #include <algorithm>
-#include <unordered_map>
 
 namespace plush {
 
 MeshTopology buildTopology(const TriMesh& mesh) {
+  // Every vector is sized before it is filled, and edges are found by
+  // their smaller end instead of in a hash map: this runs a dozen times per
+  // pattern (the teddy's took 0.34 s, mostly in allocations).
   MeshTopology topo;
   const int nv = mesh.numVertices();
   const int nf = mesh.numTriangles();
+  std::vector<int> corners(nv, 0);
+  for (const auto& t : mesh.triangles)
+    for (int v : t) ++corners[v];
+  topo.vertexFaces.resize(nv);
+  for (int v = 0; v < nv; ++v) topo.vertexFaces[v].reserve(corners[v]);
+  // The edges whose smaller end is v, as (other end, edge), in slots
+  // [first[v], first[v] + used[v]); a vertex is in at most 2 edges per corner.
+  std::vector<int> first(nv + 1, 0), used(nv, 0);
+  for (int v = 0; v < nv; ++v) first[v + 1] = first[v] + 2 * corners[v];
+  std::vector<std::pair<int, int>> slot(first[nv]);
   topo.faceEdges.resize(nf);
-  topo.vertexFaces.assign(nv, {});
-  topo.vertexNeighbours.assign(nv, {});
-  std::unordered_map<long long, int> edgeIndex;
-  edgeIndex.reserve(static_cast<std::size_t>(nf) * 2);
   topo.edges.reserve(static_cast<std::size_t>(nf) * 3 / 2 + 1);
+  topo.edgeFaces.reserve(static_cast<std::size_t>(nf) * 3 / 2 + 1);
   for (int f = 0; f < nf; ++f) {
     const auto& t = mesh.triangles[f];
     for (int k = 0; k < 3; ++k) {
       int a = t[k], b = t[(k + 1) % 3];
       if (a > b) std::swap(a, b);
-      const long long key = static_cast<long long>(a) * nv + b;
-      auto [it, inserted] = edgeIndex.emplace(key, topo.numEdges());
-      if (inserted) {
+      int edge = -1;
+      for (int s = first[a]; s < first[a] + used[a] && edge < 0; ++s)
+        if (slot[s].first == b) edge = slot[s].second;
+      if (edge < 0) {
+        edge = topo.numEdges();
+        slot[first[a] + used[a]++] = {b, edge};
         topo.edges.push_back({a, b});
-        topo.edgeFaces.emplace_back();
+        topo.edgeFaces.emplace_back().reserve(2);
       }
-      topo.edgeFaces[it->second].push_back(f);
-      topo.faceEdges[f][k] = it->second;
+      topo.edgeFaces[edge].push_back(f);
+      topo.faceEdges[f][k] = edge;
       topo.vertexFaces[t[k]].push_back(f);
     }
   }
@@ -37,7 +49,15 @@ MeshTopology buildTopology(const TriMesh& mesh) {
       const std::vector<int>& faces = topo.edgeFaces[topo.faceEdges[f][k]];
       topo.faceAcross[f][k] = faces.size() != 2 ? -1 : faces[0] == f ? faces[1] : faces[0];
     }
-  topo.vertexEdges.assign(nv, {});
+  std::vector<int> degree(nv, 0);
+  for (const auto& e : topo.edges)
+    if (e[0] != e[1]) ++degree[e[0]], ++degree[e[1]];
+  topo.vertexNeighbours.resize(nv);
+  topo.vertexEdges.resize(nv);
+  for (int v = 0; v < nv; ++v) {
+    topo.vertexNeighbours[v].reserve(degree[v]);
+    topo.vertexEdges[v].reserve(degree[v]);
+  }
   for (int i = 0; i < topo.numEdges(); ++i) {
     const auto& e = topo.edges[i];
     if (e[0] == e[1]) continue;
