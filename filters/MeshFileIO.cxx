@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <future>
 
 namespace fs = std::filesystem;
 
@@ -104,7 +105,14 @@ TriMesh readMeshFile(const std::string& path) {
 
 void writePolyDataFiles(const std::string& directory,
                         const std::vector<std::pair<std::string, vtkPolyData*>>& files,
-                        const std::vector<std::pair<std::string, std::string>>& textFiles) {
+                        const TextFiles& textFiles) {
+  writePolyDataFiles(directory, files, [&] { return textFiles; });
+}
+
+void writePolyDataFiles(const std::string& directory,
+                        const std::vector<std::pair<std::string, vtkPolyData*>>& files,
+                        const std::function<TextFiles()>& makeTexts) {
+  std::future<TextFiles> texts = std::async(std::launch::async, makeTexts);
   fs::create_directories(directory);
   std::vector<std::pair<fs::path, fs::path>> written;  // temporary, final
   auto discard = [&] {
@@ -124,6 +132,13 @@ void writePolyDataFiles(const std::string& directory,
       discard();
       throw std::runtime_error("cannot write " + final.string());
     }
+  }
+  TextFiles textFiles;
+  try {
+    textFiles = texts.get();
+  } catch (...) {
+    discard();
+    throw;
   }
   for (const auto& [name, text] : textFiles) {
     const fs::path final = fs::path(directory) / name;

@@ -5,6 +5,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,15 @@ const std::vector<std::string>& supportedMeshExtensions();
 /// every file goes to a temporary name first and all are renamed only when
 /// all were written, so a failure leaves no partial output. Throws
 /// std::runtime_error naming the file that could not be written.
+using TextFiles = std::vector<std::pair<std::string, std::string>>;
 void writePolyDataFiles(const std::string& directory,
                         const std::vector<std::pair<std::string, vtkPolyData*>>& files,
-                        const std::vector<std::pair<std::string, std::string>>& textFiles = {});
+                        const TextFiles& textFiles = {});
+/// The same, with the texts made by `makeTexts` on a second thread while
+/// the data files are written (the pattern's JSON and drawings take as long
+/// as its compressed .vtp files).
+void writePolyDataFiles(const std::string& directory,
+                        const std::vector<std::pair<std::string, vtkPolyData*>>& files,
+                        const std::function<TextFiles()>& makeTexts);
 
 }  // namespace plush

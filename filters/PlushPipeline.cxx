@@ -253,18 +253,19 @@ void PlushPipeline::writePattern(const std::string& directory, const PatternResu
   vtkPolyData* lines = layout_->GetOutput(1);
   vtkPolyData* seams = flatten_->GetOutput(2);
   vtkPolyData* candidates = candidates_->GetOutput(2);
-  std::vector<std::pair<std::string, std::string>> texts = {
-      {"pattern.json", patternToJson(pattern)},
-      {"pattern.svg", drawingToSvg(fabric)},
-      {"pattern.dxf", drawingToDxf(fabric)},
-      {"pattern.pdf", drawingToPdf(printDrawing(pattern), sewingSheet(pattern), paper, &pdfLayout_)}};
-  if (prepare_->GetUnitedComponents() > 0) {
-    // The pattern's faces are the union's: it goes beside them, a group per component.
-    const TriMesh& united = prepare_->GetUnionMesh();
-    std::vector<std::string> names;
-    for (int k = 0; k < prepare_->GetUnitedComponents(); ++k) names.push_back("component_" + std::to_string(k));
-    texts.push_back({"union.obj", objText(united, united.faceLabel, names, names)});
-  }
+  // The pattern's faces are the union's: it goes beside them, a group per component.
+  const TriMesh* united = prepare_->GetUnitedComponents() > 0 ? &prepare_->GetUnionMesh() : nullptr;
+  std::vector<std::string> componentNames;
+  for (int k = 0; k < prepare_->GetUnitedComponents(); ++k) componentNames.push_back("component_" + std::to_string(k));
+  // The texts are made on a second thread while the .vtp files are written.
+  auto texts = [&] {
+    TextFiles made = {{"pattern.json", patternToJson(pattern)},
+                      {"pattern.svg", drawingToSvg(fabric)},
+                      {"pattern.dxf", drawingToDxf(fabric)},
+                      {"pattern.pdf", drawingToPdf(printDrawing(pattern), sewingSheet(pattern), paper, &pdfLayout_)}};
+    if (united) made.push_back({"union.obj", objText(*united, united->faceLabel, componentNames, componentNames)});
+    return made;
+  };
   writePolyDataFiles(directory,
                      {{"seams.vtp", seams}, {"seam_candidates.vtp", candidates}, {"pieces.vtp", pieces},
                       {"pieces2d.vtp", flat}, {"pattern_lines.vtp", lines}},
