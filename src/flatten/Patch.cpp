@@ -44,6 +44,12 @@ void findBoundaryLoops(Patch& patch) {
       if (next[a] >= 0) patch.pinched = true;  // two boundary halfedges leave a
       next[a] = b;
     }
+  traceBoundaryLoops(patch, next);
+}
+
+void traceBoundaryLoops(Patch& patch, const std::vector<int>& next) {
+  patch.boundary.clear();
+  const int n = patch.mesh.numVertices();
   std::vector<char> visited(n, 0);
   for (int start = 0; start < n; ++start) {
     if (next[start] < 0 || visited[start]) continue;

@@ -26,6 +26,10 @@ struct Patch {
 /// Fills patch.boundary and patch.pinched from patch.mesh's triangles.
 void findBoundaryLoops(Patch& patch);
 
+/// Fills patch.boundary from its boundary halfedges, a -> next[a] (-1 where
+/// none leaves a), as findBoundaryLoops does once it has found them.
+void traceBoundaryLoops(Patch& patch, const std::vector<int>& next);
+
 /// The patch made of `faces` (triangle indices of `mesh`, each once).
 /// Precondition: `mesh` is an oriented manifold.
 Patch extractPatch(const TriMesh& mesh, const std::vector<int>& faces);

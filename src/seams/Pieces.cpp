@@ -64,8 +64,38 @@ Patch cutPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<
     patch.mesh.triangles.push_back(local);
     patch.globalFace.push_back(faces[i]);
   }
+  // The boundary halfedges, as findBoundaryLoops would find them: a face's
+  // halfedge a -> b is inner when the face across its mesh edge is in the
+  // piece and runs b -> a there. Only an edge with more than two faces
+  // needs findBoundaryLoops' search.
+  const int n = patch.mesh.numVertices();
+  std::vector<int> next(n, -1);
+  bool generic = false;
+  for (int i = 0; i < nf && !generic; ++i)
+    for (int k = 0; k < 3; ++k) {
+      const auto& t = patch.mesh.triangles[i];
+      const int a = t[k], b = t[(k + 1) % 3];
+      const int g = topo.faceAcross[faces[i]][k];
+      if (g < 0 && topo.edgeFaces[topo.faceEdges[faces[i]][k]].size() > 2) {
+        generic = true;
+        break;
+      }
+      const int j = g < 0 ? -1 : localOf[g];
+      bool inner = false;
+      if (j >= 0) {
+        const auto& u = patch.mesh.triangles[j];
+        for (int kk = 0; kk < 3; ++kk) inner |= u[kk] == b && u[(kk + 1) % 3] == a;
+      }
+      if (inner) continue;
+      if (next[a] >= 0) patch.pinched = true;  // two boundary halfedges leave a
+      next[a] = b;
+    }
   for (int f : faces) localOf[f] = -1;
-  findBoundaryLoops(patch);
+  if (generic) {
+    findBoundaryLoops(patch);
+  } else {
+    traceBoundaryLoops(patch, next);
+  }
   return patch;
 }
 

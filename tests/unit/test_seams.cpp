@@ -17,6 +17,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <cmath>
 
 using namespace plush;
@@ -94,6 +96,38 @@ TEST(Pieces, FaceAcrossIsTheOtherFaceOfEachEdgeAndNoneOnTheBorder) {
       EXPECT_TRUE(across == faces[0] || across == faces[1]);
     }
   EXPECT_EQ(border, 2 * (24 + 6));
+}
+
+// cutPiece traces the boundary from the mesh's faces across; it must be the
+// boundary findBoundaryLoops finds in the patch's triangles, slits, pinches
+// and dangling seam ends included (random seams make them).
+TEST(Pieces, CutPieceFindsTheBoundaryFindBoundaryLoopsFinds) {
+  const TriMesh sphere = shapes::icosphere(3);
+  const MeshTopology topo = buildTopology(sphere);
+  std::uint64_t state = 12345;
+  auto random = [&] { return (state = state * 6364136223846793005ull + 1442695040888963407ull) >> 33; };
+  int slit = 0, loops = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<std::uint8_t> kinds(topo.numEdges(), 0);
+    for (int e = 0; e < topo.numEdges(); ++e)
+      if (random() % 100 < 3 + trial) kinds[e] = kCut;
+    const PieceSet pieces = findPieces(topo, sphere.numTriangles(), kinds);
+    for (const auto& faces : pieces.faces) {
+      const Patch patch = cutPiece(sphere, topo, faces, kinds);
+      Patch searched = patch;
+      findBoundaryLoops(searched);
+      ASSERT_EQ(patch.boundary, searched.boundary);
+      ASSERT_EQ(patch.pinched, searched.pinched);
+      loops += static_cast<int>(patch.boundary.size());
+      for (const auto& loop : patch.boundary) {  // a seam inside the piece: its mesh vertices come twice
+        std::set<int> distinct;
+        for (int v : loop) distinct.insert(patch.globalVertex[v]);
+        slit += distinct.size() < loop.size();
+      }
+    }
+  }
+  EXPECT_GT(slit, 10);  // the cases the trace must get right were there
+  EXPECT_GT(loops, 100);
 }
 
 TEST(Pieces, EquatorCutsTheSphereIntoTwoDisks) {
