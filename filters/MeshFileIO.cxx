@@ -103,16 +103,12 @@ TriMesh readMeshFile(const std::string& path) {
   return mesh;
 }
 
-void writePolyDataFiles(const std::string& directory,
-                        const std::vector<std::pair<std::string, vtkPolyData*>>& files,
-                        const TextFiles& textFiles) {
-  writePolyDataFiles(directory, files, [&] { return textFiles; });
-}
+namespace {
 
-void writePolyDataFiles(const std::string& directory,
-                        const std::vector<std::pair<std::string, vtkPolyData*>>& files,
-                        const std::function<TextFiles()>& makeTexts) {
-  std::future<TextFiles> texts = std::async(std::launch::async, makeTexts);
+// Writes `files`, then the texts `texts()` gives once they are written
+// (a throw from it writes nothing), each to a temporary name first.
+void writeFiles(const std::string& directory, const std::vector<std::pair<std::string, vtkPolyData*>>& files,
+                const std::function<const TextFiles&()>& texts) {
   fs::create_directories(directory);
   std::vector<std::pair<fs::path, fs::path>> written;  // temporary, final
   auto discard = [&] {
@@ -133,14 +129,14 @@ void writePolyDataFiles(const std::string& directory,
       throw std::runtime_error("cannot write " + final.string());
     }
   }
-  TextFiles textFiles;
+  const TextFiles* textFiles = nullptr;
   try {
-    textFiles = texts.get();
+    textFiles = &texts();
   } catch (...) {
     discard();
     throw;
   }
-  for (const auto& [name, text] : textFiles) {
+  for (const auto& [name, text] : *textFiles) {
     const fs::path final = fs::path(directory) / name;
     const fs::path tmp = fs::path(directory) / ("." + name + ".partial");
     written.push_back({tmp, final});
@@ -153,6 +149,22 @@ void writePolyDataFiles(const std::string& directory,
     }
   }
   for (const auto& [tmp, final] : written) fs::rename(tmp, final);
+}
+
+}  // namespace
+
+void writePolyDataFiles(const std::string& directory,
+                        const std::vector<std::pair<std::string, vtkPolyData*>>& files,
+                        const TextFiles& textFiles) {
+  writeFiles(directory, files, [&]() -> const TextFiles& { return textFiles; });
+}
+
+void writePolyDataFiles(const std::string& directory,
+                        const std::vector<std::pair<std::string, vtkPolyData*>>& files,
+                        const std::function<TextFiles()>& makeTexts) {
+  std::future<TextFiles> pending = std::async(std::launch::async, makeTexts);
+  TextFiles made;
+  writeFiles(directory, files, [&]() -> const TextFiles& { return made = pending.get(); });
 }
 
 }  // namespace plush
