@@ -124,10 +124,12 @@ void PlushPipeline::applyParameters() {
   removal_->SetKeepPartBoundaries(p.keepPartBoundaries || p.method == "template");
   removal_->SetSmoothSeams(p.smoothSeams);
   removal_->SetDarts(p.darts);
+  removal_->SetBayCuts(p.bayCuts);
   removal_->SetCentreSeams(p.centreSeams);
   removal_->SetSeamEdits(p.seamEdits);
   flatten_->SetH(p.h);
   flatten_->SetMassSpring(p.flattener == "mass-spring");
+  flatten_->SetBayCuts(p.bayCuts);
   layout_->SetSizeMm(p.sizeMm);
   layout_->SetHeightMm(p.heightMm);
   const std::array<double, 3> up = axisDirection(p.upAxis, "parameter up_axis");

@@ -39,6 +39,7 @@ void vtkPlushFlatten::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   for (int f : seams.mesh.sourceFace) request.inputFaces = std::max(request.inputFaces, f + 1);
   request.removal.maxAreaChange = this->H;
   request.layout.massSpring = this->MassSpring;
+  request.removal.cutBays = this->BayCuts;
   this->Stage = plush::flattenPieces(seams, request);
   const auto pieces = plush::piecesOnMesh(seams.mesh, this->Stage.facePiece);
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(pieces);

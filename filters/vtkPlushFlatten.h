@@ -30,6 +30,10 @@ class vtkPlushFlatten : public vtkPlushAlgorithm {
   /// closing (the flattener "mass-spring"). Default off.
   vtkSetMacro(MassSpring, bool);
   vtkGetMacro(MassSpring, bool);
+  /// A piece whose outline crosses itself at a bay is cut from the bay
+  /// (seams/BayCut.h) before any other recut. Default off.
+  vtkSetMacro(BayCuts, bool);
+  vtkGetMacro(BayCuts, bool);
   /// What pattern.json calls the input, and its vertex count.
   /// (VTK's string macro would mark the filter modified on every call.)
   void SetMeshName(const std::string& name) {
@@ -54,6 +58,7 @@ class vtkPlushFlatten : public vtkPlushAlgorithm {
  private:
   double H = 0.05;
   bool MassSpring = false;
+  bool BayCuts = false;
   std::string MeshName = "mesh";
   int InputVertices = 0;
   plush::FlattenStage Stage;

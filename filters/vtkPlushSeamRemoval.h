@@ -39,6 +39,10 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   /// dart. Default off.
   vtkSetMacro(Darts, bool);
   vtkGetMacro(Darts, bool);
+  /// A segment whose removal leaves an outline crossing at a bay may go with
+  /// a shorter cut from the bay (seams/BayCut.h). Default off.
+  vtkSetMacro(BayCuts, bool);
+  vtkGetMacro(BayCuts, bool);
   /// Pull the kept seams taut again. Default on.
   vtkSetMacro(SmoothSeams, bool);
   vtkGetMacro(SmoothSeams, bool);
@@ -71,8 +75,9 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   bool CentreSeams = false;
   bool SmoothSeams = true;
   bool Darts = false;
+  bool BayCuts = false;
   int Threads = 2;
   std::vector<plush::SeamEdit> SeamEdits;
   plush::RemovalStage Stage;
-  std::array<double, 6> UneditedKey{};  // what Stage.unedited was removed from: inputs' time, H, MaxDistortion, KeepPartBoundaries, CentreSeams, Darts
+  std::array<double, 7> UneditedKey{};  // what Stage.unedited was removed from: inputs' time, H, MaxDistortion, KeepPartBoundaries, CentreSeams, Darts, BayCuts
 };

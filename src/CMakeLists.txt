@@ -58,6 +58,7 @@ add_library(plushcore STATIC
   seams/ShortestPaths.cpp
   seams/SeamCandidates.cpp
   seams/SeamRemoval.cpp
+  seams/BayCut.cpp
   seams/SeamEdit.cpp
   seams/ApplySeamEdits.cpp
   seams/SeamStraightening.cpp

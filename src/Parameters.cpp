@@ -29,6 +29,7 @@ void forEachParameter(Parameters& p, F&& f) {
   f("max_distortion", p.maxDistortion);
   f("smooth_seams", p.smoothSeams);
   f("darts", p.darts);
+  f("bay_cuts", p.bayCuts);
   f("centre_seams", p.centreSeams);
   f("structural_seams", p.structuralSeams);
   f("segmentation", p.segmentation);

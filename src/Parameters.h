@@ -51,6 +51,12 @@ struct Parameters {
   // Off by default: it shortened the seams of 36 of the 77 closed samples,
   // but costs the teddy about 0.5 s (over the 2 s bar after an alpha change).
   bool darts = false;
+  // A seam whose removal leaves a piece's outline crossing itself at a bay
+  // may go with a shorter cut from the bay (seams/BayCut), and a shipped
+  // piece crossing so is cut there. Off by default: on the 77 closed samples
+  // 18 patterns got shorter seams and 11 longer, two of them much (bull,
+  // pinion_small: pieces the last flattening refused fell into triangles).
+  bool bayCuts = false;
   bool centreSeams = false;             // centre-front and centre-back seams on a symmetric toy's mirror plane, kept
   double sizeMm = 300.0;                // largest extent of the sewn toy
   double heightMm = 0.0;                // > 0: the sewn toy's height along up_axis instead of size_mm

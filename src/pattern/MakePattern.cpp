@@ -7,6 +7,7 @@
 #include "parts/RefineSegmentation.h"
 #include "seams/ApplySeamEdits.h"
 #include "seams/CentreSeams.h"
+#include "seams/BayCut.h"
 #include "seams/Pieces.h"
 #include "seams/SeamCandidates.h"
 #include "seams/SegmentationParts.h"
@@ -221,6 +222,16 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
       // per round, fell into ~800 triangles that never nested), any other
       // falls into its triangles (which always pass), until no piece fails;
       // a piece's neighbours can change after the closing is solved again.
+      if (!simple && r.removal.cutBays) {
+        // An outline crossing at a bay is parted from the bay, in any round.
+        const std::vector<int> bay =
+            bayCut(seams.mesh, seams.topo, seams.w, pieces.faces[p], assembly.edgeKinds, outline);
+        for (int e : bay) assembly.edgeKinds[e] |= kCut;
+        if (!bay.empty()) {
+          recut = true;
+          continue;
+        }
+      }
       if (!simple && round >= kMaxRecutRounds &&
           cutAtCrossing(seams.mesh, seams.topo, pieces.faces[p], outline, assembly.edgeKinds)) {
         recut = true;

@@ -5,6 +5,8 @@
 #include "flatten/Distortion.h"
 #include "flatten/OverlapCheck.h"
 #include "mesh/Errors.h"
+#include "mesh/Normalize.h"
+#include "seams/BayCut.h"
 #include "seams/ShortestPaths.h"
 #include "util/ParallelFor.h"
 
@@ -69,6 +71,8 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
   for (int b : patch.boundary[0]) outline.push_back(flat.uv[b]);
   if (!isSimplePolygon(outline)) {
     v.reason = "outline not simple";
+    v.outlineCrosses = true;
+    v.crossedOutline = std::move(outline);
     return v;
   }
   v.ok = true;
@@ -374,7 +378,7 @@ void putBack(const TrialRemoval& trial, std::vector<std::uint8_t>& kinds) {
 // Verdicts are a pure function of a piece (its faces and inner seam edges),
 // so they can be computed ahead, in parallel, and kept by key.
 class VerdictCache {
-  enum class Outcome : std::uint8_t { Passes, OverArea, Refused };
+  enum class Outcome : std::uint8_t { Passes, OverArea, Crosses, Refused };
 
  public:
   VerdictCache(const TriMesh& mesh, const MeshTopology& topo, const SourceMesh& source, double maxAreaChange,
@@ -404,12 +408,20 @@ class VerdictCache {
     std::stable_sort(pending_.begin(), pending_.end(),
                      [](const Task& a, const Task& b) { return a.faces.size() > b.faces.size(); });
     std::vector<Outcome> outcome(pending_.size(), Outcome::Refused);
+    std::vector<std::vector<Eigen::Vector2d>> crossed(pending_.size());
     parallelFor(static_cast<int>(pending_.size()), threads_, [&](int i) {
-      const PieceVerdict v = checkPiece(mesh_, topo_, pending_[i].faces, pending_[i].kinds, maxAreaChange_,
-                                        maxMeanDistortion_, 0.0, &source_);
-      outcome[i] = v.ok ? Outcome::Passes : v.overArea ? Outcome::OverArea : Outcome::Refused;
+      PieceVerdict v = checkPiece(mesh_, topo_, pending_[i].faces, pending_[i].kinds, maxAreaChange_,
+                                  maxMeanDistortion_, 0.0, &source_);
+      crossed[i] = std::move(v.crossedOutline);
+      outcome[i] = v.ok               ? Outcome::Passes
+                   : v.overArea       ? Outcome::OverArea
+                   : v.outlineCrosses ? Outcome::Crosses
+                                      : Outcome::Refused;
     });
-    for (std::size_t i = 0; i < pending_.size(); ++i) verdicts_[pending_[i].key] = outcome[i];
+    for (std::size_t i = 0; i < pending_.size(); ++i) {
+      verdicts_[pending_[i].key] = outcome[i];
+      if (outcome[i] == Outcome::Crosses) crossedOutlines_[pending_[i].key] = std::move(crossed[i]);
+    }
     checks += static_cast<int>(pending_.size());
     pending_.clear();
   }
@@ -441,10 +453,29 @@ class VerdictCache {
     bool over = false;
     for (const auto& piece : trial.pieces) {
       const auto it = verdicts_.find(pieceKey(topo_, piece, kinds));
-      if (it == verdicts_.end() || it->second == Outcome::Refused) return false;
+      if (it == verdicts_.end() || it->second == Outcome::Refused || it->second == Outcome::Crosses) return false;
       over |= it->second == Outcome::OverArea;
     }
     return over;
+  }
+
+  /// The flat outline of a piece judged to cross itself, or null.
+  const std::vector<Eigen::Vector2d>* crossedOutline(const std::vector<int>& piece,
+                                                     const std::vector<std::uint8_t>& kinds) const {
+    const auto it = crossedOutlines_.find(pieceKey(topo_, piece, kinds));
+    return it == crossedOutlines_.end() ? nullptr : &it->second;
+  }
+
+  /// All pieces of `trial` are known, and those that fail do so only because
+  /// their flat outline meets itself.
+  bool failsOnlyOnOutline(const TrialRemoval& trial, const std::vector<std::uint8_t>& kinds) const {
+    bool crosses = false;
+    for (const auto& piece : trial.pieces) {
+      const auto it = verdicts_.find(pieceKey(topo_, piece, kinds));
+      if (it == verdicts_.end() || (it->second != Outcome::Passes && it->second != Outcome::Crosses)) return false;
+      crosses |= it->second == Outcome::Crosses;
+    }
+    return crosses;
   }
 
  private:
@@ -460,6 +491,7 @@ class VerdictCache {
   int threads_;
   const SourceMesh& source_;
   std::unordered_map<std::uint64_t, Outcome> verdicts_;
+  std::unordered_map<std::uint64_t, std::vector<Eigen::Vector2d>> crossedOutlines_;  // of the Crosses verdicts
   std::vector<Task> pending_;
 };
 
@@ -700,6 +732,94 @@ int openIntoDarts(const TriMesh& mesh, const MeshTopology& topo, const std::vect
   return opened;
 }
 
+
+// The faces of `faces` in groups joined across edges without seams.
+std::vector<std::vector<int>> splitAtSeams(const MeshTopology& topo, const std::vector<int>& faces,
+                                           const std::vector<std::uint8_t>& kinds, std::vector<int>& mark) {
+  for (int f : faces) mark[f] = -1;
+  std::vector<std::vector<int>> groups;
+  for (int seed : faces) {
+    if (mark[seed] != -1) continue;
+    const int id = static_cast<int>(groups.size());
+    groups.emplace_back();
+    std::vector<int> stack{seed};
+    mark[seed] = id;
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      groups[id].push_back(f);
+      for (int e : topo.faceEdges[f]) {
+        if (kinds[e]) continue;
+        for (int g : topo.edgeFaces[e])
+          if (mark[g] == -1) mark[g] = id, stack.push_back(g);
+      }
+    }
+    std::sort(groups[id].begin(), groups[id].end());
+  }
+  for (int f : faces) mark[f] = -2;
+  return groups;
+}
+
+// A segment whose removal is refused only because the merged piece's
+// outline crosses at a bay goes anyway when a cut from the bay
+// (bayCut) parts the merged piece into pieces that pass and is at most
+// kBayCutShare of what the removal took. The seams get shorter with every
+// such move, so the removal still ends. `trial` is applied to `kinds`; true:
+// it was taken with the cut, false: it was put back.
+constexpr double kBayCutShare = 0.8;
+// No part longer (half its outline's length in 3D) than this many of the
+// mesh's bounding-box diagonals: bands cut open around the rings of
+// mechanical parts came out up to 4.3 times the toy's size, wider than the
+// fabric (3.7 times by default).
+constexpr double kLongestBayPart = 2.0;
+
+bool removeWithBayCut(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                        const std::vector<double>& lengths, double meshDiagonal, std::vector<std::uint8_t>& kinds,
+                        TrialRemoval& trial, PieceTracker& tracker, VerdictCache& verdicts, std::vector<int>& mark,
+                        SeamRemovalStats& stats) {
+  double removed = 0;
+  for (auto [e, k] : trial.saved) removed += lengths[e];
+  const std::vector<Eigen::Vector2d>* outline = verdicts.crossedOutline(trial.pieces.front(), kinds);
+  const std::vector<int> path =
+      outline ? bayCut(mesh, topo, w, trial.pieces.front(), kinds, *outline) : std::vector<int>();
+  double added = 0;
+  for (int e : path) added += lengths[e];
+  if (path.empty() || added > kBayCutShare * removed) {
+    putBack(trial, kinds);
+    return false;
+  }
+  for (int e : path) kinds[e] |= kCut;
+  TrialRemoval parted;
+  parted.valid = true;
+  parted.pieces = splitAtSeams(topo, trial.pieces.front(), kinds, mark);
+  bool parts = parted.pieces.size() >= 2;
+  for (const auto& part : parted.pieces) {
+    double outlineLength = 0;
+    for (int f : part)
+      for (int e : topo.faceEdges[f])
+        if (kinds[e]) outlineLength += lengths[e];
+    parts &= outlineLength / 2 <= kLongestBayPart * meshDiagonal;
+  }
+  if (parts) {
+    verdicts.request(parted, kinds);
+    verdicts.compute(stats.pieceChecks);
+  }
+  if (!parts || !verdicts.allPass(parted, kinds)) {
+    for (int e : path) kinds[e] = 0;
+    putBack(trial, kinds);
+    return false;
+  }
+  accept(trial, tracker);
+  const int into = tracker.facePiece[parted.pieces.front().front()];
+  tracker.faces[into] = parted.pieces.front();
+  for (std::size_t k = 1; k < parted.pieces.size(); ++k) {
+    for (int f : parted.pieces[k]) tracker.facePiece[f] = static_cast<int>(tracker.faces.size());
+    tracker.faces.push_back(parted.pieces[k]);
+  }
+  ++stats.baysCut;
+  return true;
+}
+
 }  // namespace
 
 SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
@@ -723,6 +843,10 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
   };
   bool changed = true;
   bool dartPassDone = !options.openDarts;
+  // For the bay cuts.
+  const std::vector<double> lengths = options.cutBays ? edgeLengths(mesh, topo) : std::vector<double>();
+  std::vector<int> mark(options.cutBays ? mesh.numTriangles() : 0, -2);
+  const double meshDiagonal = options.cutBays ? boundingBoxDiagonal(mesh) : 0.0;
   while (changed && !stats.timedOut) {
     changed = false;
     ++stats.passes;
@@ -779,6 +903,11 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
         accept(trial, tracker);
         ++stats.segmentsRemoved;
         changed = true;
+      } else if (options.cutBays && verdicts.failsOnlyOnOutline(trial, kinds)) {
+        if (removeWithBayCut(mesh, topo, w, lengths, meshDiagonal, kinds, trial, tracker, verdicts, mark, stats)) {
+          ++stats.segmentsRemoved;
+          changed = true;
+        }
       } else {
         putBack(trial, kinds);
       }
@@ -790,6 +919,7 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
       stats.dartsOpened = openIntoDarts(mesh, topo, w, nodes, kinds, options, outOfTime, tracker, verdicts, stats);
       changed = stats.dartsOpened > 0;
     }
+
   }
   if (!stats.timedOut) absorbCrumbs(mesh, topo, w, nodes, kinds, options, outOfTime, tracker, verdicts, stats);
   return stats;

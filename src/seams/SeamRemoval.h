@@ -7,6 +7,8 @@
 #include "seams/Pieces.h"
 #include "seams/SeamGraph.h"
 
+#include <Eigen/Core>
+
 #include <atomic>
 #include <cstdint>
 #include <string>
@@ -27,6 +29,7 @@ struct SeamRemovalOptions {
   int maxCuts = 400;             // cuts added to make the starting pieces developable
   bool pruneDarts = true;        // a removal also takes away the seam chains it leaves dangling
   bool openDarts = false;        // at the fixed point, segments that cannot go whole go in part, leaving darts
+  bool cutBays = false;          // a removal whose piece's outline crosses at a bay may go with a shorter cut from the bay (seams/BayCut)
   double timeLimitSeconds = 30;  // the removal stops here (every piece is still developable then)
   const std::atomic<bool>* stop = nullptr;  // set from another thread: stop as at the time limit (a Cancel)
   int threads = 2;               // piece checks run ahead on this many threads (same result for any count)
@@ -41,6 +44,8 @@ struct PieceVerdict {
   std::string reason;            // "not a disk", "area change 0.081", "flipped", "outline not simple", ""
   double areaChange = 0.0;
   bool overArea = false;         // failed only on the area bounds or the closing change (what a dart eases)
+  bool outlineCrosses = false;   // passed all else, but the flat outline meets itself
+  std::vector<Eigen::Vector2d> crossedOutline;  // with outlineCrosses: the outline (cutPiece's boundary loop, flat)
   std::vector<int> flippedCorners;  // with "flipped triangles": the flipped triangles' mesh vertices
 };
 
@@ -93,6 +98,7 @@ struct SeamRemovalStats {
   int passes = 0;
   int pieceChecks = 0;
   int dartsOpened = 0;           // segments taken away in part, the rest left as a dart
+  int baysCut = 0;               // segments taken away with a shorter cut from the bay their piece's outline crossed at
   int crumbsAbsorbed = 0;        // tiny pieces merged into a neighbour at the end, leaving darts
   bool timedOut = false;         // stopped by timeLimitSeconds before the fixed point
 };

@@ -10,6 +10,8 @@
 #include "mesh/Prepare.h"
 #include "pattern/AssemblePattern.h"
 #include "pattern/MakePattern.h"
+#include "flatten/OverlapCheck.h"
+#include "seams/BayCut.h"
 #include "seams/Pieces.h"
 #include "seams/SeamGraph.h"
 #include "seams/SeamRemoval.h"
@@ -17,6 +19,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <numeric>
 #include <set>
 
 #include <cmath>
@@ -285,4 +289,73 @@ TEST(SeamRemoval, CapsuleEndsWithFewDevelopablePieces) {
     if (std::abs(d.normalized().z()) > 0.8) alongAxis += d.norm();
   }
   EXPECT_GT(alongAxis, 0.3 * total);
+}
+
+// A flat square piece (a 10 x 10 grid) with a made-up flat outline that
+// curls clockwise on its bottom side, as a saddle at a piece's edge makes
+// it: the cut starts at the middle of the curl's stretch of the outline and
+// parts the square in two through its inside. A simple outline, or one
+// whose loop turns with the piece, gets no cut.
+TEST(BayCut, PartsAPieceFromTheMiddleOfItsCurl) {
+  constexpr int n = 11;
+  TriMesh square;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) square.positions.push_back({double(x), double(y), 0.0});
+  for (int y = 0; y + 1 < n; ++y)
+    for (int x = 0; x + 1 < n; ++x) {
+      const int v = y * n + x;
+      square.triangles.push_back({v, v + 1, v + n + 1});
+      square.triangles.push_back({v, v + n + 1, v + n});
+    }
+  const MeshTopology topo = buildTopology(square);
+  std::vector<int> faces(square.numTriangles());
+  std::iota(faces.begin(), faces.end(), 0);
+  const std::vector<std::uint8_t> none(topo.numEdges(), 0);
+  const Patch patch = cutPiece(square, topo, faces, none);
+  ASSERT_TRUE(patch.isDisk());
+  const std::vector<int>& loop = patch.boundary[0];
+  std::vector<Eigen::Vector2d> flat;
+  for (int b : loop) flat.push_back(square.positions[patch.globalVertex[b]].head<2>());
+  ASSERT_GT(signedArea(flat), 0.0);
+  const std::vector<double> w = edgeLengths(square, topo);
+  EXPECT_TRUE(bayCut(square, topo, w, faces, none, flat).empty());
+
+  // The bottom side's vertices (x, 0) for x = 4..7 moved so that the outline
+  // runs on to (6, 0), curls down and back, and crosses itself at (4, 0).
+  auto curled = [&](const std::map<int, Eigen::Vector2d>& moved) {
+    std::vector<Eigen::Vector2d> outline = flat;
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      const auto it = moved.find(patch.globalVertex[loop[k]]);
+      if (it != moved.end()) outline[k] = it->second;
+    }
+    return outline;
+  };
+  const auto clockwise = curled({{4, {6, 0}}, {5, {6, -2}}, {6, {4, -2}}, {7, {4, 1}}});
+  ASSERT_FALSE(isSimplePolygon(clockwise));
+  const std::vector<int> cut = bayCut(square, topo, w, faces, none, clockwise);
+  ASSERT_FALSE(cut.empty());
+  std::map<int, int> degree;
+  for (int e : cut)
+    for (int v : topo.edges[e]) ++degree[v];
+  std::vector<int> ends;
+  for (auto [v, d] : degree) {
+    if (d == 1) ends.push_back(v);
+    else {
+      const int x = v % n, y = v / n;  // inner vertices of the path lie inside the square
+      EXPECT_TRUE(x > 0 && x < n - 1 && y > 0 && y < n - 1) << "vertex " << v;
+    }
+  }
+  ASSERT_EQ(ends.size(), 2u);
+  EXPECT_TRUE(ends[0] == 5 || ends[1] == 5);  // (5, 0): the middle of the curl's stretch, (4, 0) to (6, 0)
+  const int far = ends[0] == 5 ? ends[1] : ends[0];
+  EXPECT_GE(far / n, 5) << "the cut ends on the far half of the outline, not beside the curl";
+  std::vector<std::uint8_t> kinds = none;
+  for (int e : cut) kinds[e] = kCut;
+  EXPECT_EQ(findPieces(topo, square.numTriangles(), kinds).count(), 2);
+
+  // Crossing with a loop that turns as the piece does (counter-clockwise):
+  // no bay, no cut.
+  const auto counterClockwise = curled({{4, {6, 3}}, {5, {5, 5}}, {6, {4, 3}}});
+  ASSERT_FALSE(isSimplePolygon(counterClockwise));
+  EXPECT_TRUE(bayCut(square, topo, w, faces, none, counterClockwise).empty());
 }

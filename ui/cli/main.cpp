@@ -120,6 +120,9 @@ struct ParameterOptions {
     cmd->add_flag("--darts", values.darts,
                   "a seam the removal cannot take whole may go in part, the rest left as a dart (shorter seams, "
                   "fewer pieces, slower)");
+    cmd->add_flag("--bay-cuts", values.bayCuts,
+                  "a seam whose removal makes a piece's outline cross itself at a bay may go with a shorter cut from "
+                  "the bay (shorter seams on most meshes, longer on some)");
     cmd->add_flag("--no-smooth-seams", noSmoothSeams,
                   "leave the final seams on the mesh edges (no straightening, no refinement)");
     cmd->add_option("--segmentation-parts", values.segmentationClusters, "clusters of the SDF segmentation")
@@ -176,6 +179,7 @@ struct ParameterOptions {
     if (given("--segmentation")) p.segmentation = values.segmentation;
     if (given("--no-smooth-seams")) p.smoothSeams = false;
     if (given("--darts")) p.darts = values.darts;
+    if (given("--bay-cuts")) p.bayCuts = values.bayCuts;
     if (given("--centre-seams")) p.centreSeams = values.centreSeams;
     if (given("--no-structural-seams")) p.structuralSeams = false;
     if (given("--keep-part-boundaries")) p.keepPartBoundaries = values.keepPartBoundaries;
@@ -312,7 +316,7 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
     const plush::SeamRemovalStats& r = result.removal;
     std::cerr << "  removal: " << r.cutsAdded << " starting cuts, " << r.segmentsRemoved << " of "
               << r.segmentsTried << " segments removed in " << r.passes << " passes, " << r.pieceChecks
-              << " piece flattenings, " << r.dartsOpened << " opened into darts, " << r.crumbsAbsorbed << " crumbs absorbed, " << result.recutRounds
+              << " piece flattenings, " << r.dartsOpened << " opened into darts, " << r.baysCut << " bay cuts, " << r.crumbsAbsorbed << " crumbs absorbed, " << result.recutRounds
               << " recut rounds\n";
     for (const plush::SeamEditOutcome& edit : result.seamEdits)
       if (edit.applied) std::cerr << "  seam edit: " << edit.message << "\n";
