@@ -54,8 +54,8 @@ struct Parameters {
   // A seam whose removal leaves a piece's outline crossing itself at a bay
   // may go with a shorter cut from the bay (seams/BayCut), and a shipped
   // piece crossing so is cut there. Off by default: on the 77 closed samples
-  // 18 patterns got shorter seams and 11 longer, two of them much (bull,
-  // pinion_small: pieces the last flattening refused fell into triangles).
+  // 19 patterns got shorter seams and 10 longer, the bull much (19 -> 65
+  // pieces: pieces the last flattening refused were cut again and again).
   bool bayCuts = false;
   bool centreSeams = false;             // centre-front and centre-back seams on a symmetric toy's mirror plane, kept
   double sizeMm = 300.0;                // largest extent of the sewn toy

@@ -6,8 +6,8 @@
 #include "parts/EditPart.h"
 #include "parts/RefineSegmentation.h"
 #include "seams/ApplySeamEdits.h"
-#include "seams/CentreSeams.h"
 #include "seams/BayCut.h"
+#include "seams/CentreSeams.h"
 #include "seams/Pieces.h"
 #include "seams/SeamCandidates.h"
 #include "seams/SegmentationParts.h"
@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <set>
 
 namespace plush {
 namespace {
@@ -177,6 +178,28 @@ bool cutAtCrossing(const TriMesh& mesh, const MeshTopology& topo, const std::vec
   return a >= 0 && addCutBetween(mesh, topo, faces, a, b, kinds);
 }
 
+// Cuts the piece made of `faces` from the bay where its flat outline
+// `outline` crosses itself (bayCut), when each part then lies flat on its
+// own under h (this stage's bounds: no mean-distortion bound). Without that
+// check the cut parts of pinion_small's pieces failed again, round after
+// round, down to 54 pieces. False when there is no such cut.
+bool cutAtBay(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+              const std::vector<int>& faces, const std::vector<Eigen::Vector2d>& outline, double maxAreaChange,
+              std::vector<std::uint8_t>& kinds) {
+  const std::vector<int> cut = bayCut(mesh, topo, w, faces, kinds, outline);
+  if (cut.empty()) return false;
+  std::vector<std::uint8_t> parted = kinds;
+  for (int e : cut) parted[e] |= kCut;
+  const PieceSet pieces = findPieces(topo, mesh.numTriangles(), parted);
+  std::set<int> parts;
+  for (int f : faces) parts.insert(pieces.facePiece[f]);
+  for (int part : parts)
+    if (!checkPiece(mesh, topo, pieces.faces[part], parted, maxAreaChange, std::numeric_limits<double>::infinity()).ok)
+      return false;
+  kinds = std::move(parted);
+  return true;
+}
+
 }  // namespace
 
 FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& r) {
@@ -217,21 +240,19 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
       if (piece.closedJointly && piece.flippedTriangles == 0 && piece.areaChange <= r.removal.maxAreaChange &&
           stretch <= kMaxStretch && simple)
         continue;
+      // With bay cuts, an outline crossing itself at a bay is cut from the
+      // bay in any round, where its parts pass.
+      if (!simple && r.removal.cutBays &&
+          cutAtBay(seams.mesh, seams.topo, seams.w, pieces.faces[p], outline, r.removal.maxAreaChange,
+                   assembly.edgeKinds)) {
+        recut = true;
+        continue;
+      }
       // From the last round on there is no doubt left: a piece whose outline
       // meets itself is cut where it does (the pinion's, trimmed a corner
       // per round, fell into ~800 triangles that never nested), any other
       // falls into its triangles (which always pass), until no piece fails;
       // a piece's neighbours can change after the closing is solved again.
-      if (!simple && r.removal.cutBays) {
-        // An outline crossing at a bay is parted from the bay, in any round.
-        const std::vector<int> bay =
-            bayCut(seams.mesh, seams.topo, seams.w, pieces.faces[p], assembly.edgeKinds, outline);
-        for (int e : bay) assembly.edgeKinds[e] |= kCut;
-        if (!bay.empty()) {
-          recut = true;
-          continue;
-        }
-      }
       if (!simple && round >= kMaxRecutRounds &&
           cutAtCrossing(seams.mesh, seams.topo, pieces.faces[p], outline, assembly.edgeKinds)) {
         recut = true;

@@ -51,16 +51,8 @@ std::vector<int> bayCut(const TriMesh& mesh, const MeshTopology& topo, const std
   for (int b : loop) allowed[patch.globalVertex[b]] = 0;
   allowed[global(bay[apex])] = 1;
   for (int t : targets) allowed[t] = 1;
-  std::vector<char> inPiece(mesh.numTriangles(), 0);
-  for (int f : faces) inPiece[f] = 1;
-  std::vector<std::uint8_t> closed(topo.numEdges(), 1);
-  for (int f : faces)
-    for (int e : topo.faceEdges[f]) {
-      bool inside = !kinds[e];
-      for (int g : topo.edgeFaces[e]) inside &= inPiece[g] != 0;
-      closed[e] = inside ? 0 : 1;
-    }
-  return shortestPathBetweenSets(topo, w, {global(bay[apex])}, targets, allowed, closed);
+  return shortestPathBetweenSets(topo, w, {global(bay[apex])}, targets, allowed,
+                                 edgesOffPiece(topo, mesh.numTriangles(), faces, kinds));
 }
 
 }  // namespace plush

@@ -99,4 +99,18 @@ Patch cutPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<
   return patch;
 }
 
+std::vector<std::uint8_t> edgesOffPiece(const MeshTopology& topo, int numFaces, const std::vector<int>& faces,
+                                        const std::vector<std::uint8_t>& seam) {
+  std::vector<char> inPiece(numFaces, 0);
+  for (int f : faces) inPiece[f] = 1;
+  std::vector<std::uint8_t> off(topo.numEdges(), 1);
+  for (int f : faces)
+    for (int e : topo.faceEdges[f]) {
+      bool inside = !seam[e];
+      for (int g : topo.edgeFaces[e]) inside &= inPiece[g] != 0;
+      off[e] = inside ? 0 : 1;
+    }
+  return off;
+}
+
 }  // namespace plush

@@ -219,21 +219,14 @@ bool addCutThrough(const TriMesh& mesh, const MeshTopology& topo, const std::vec
 bool addCutBetween(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces, int a, int b,
                    std::vector<std::uint8_t>& kinds) {
   if (a == b) return false;
-  std::vector<char> inPiece(mesh.numTriangles(), 0);
-  for (int f : faces) inPiece[f] = 1;
   // On edges inside the piece (both faces in it, no seam): every such edge
   // between two boundary vertices parts the disk, so the path may touch the
   // boundary on its way (a spike of boundary vertices only is crossed so).
   std::vector<char> through(mesh.numVertices(), 0);
-  std::vector<std::uint8_t> closed(topo.numEdges(), 1);
   for (int f : faces)
-    for (int e : topo.faceEdges[f]) {
-      bool inside = !kinds[e];
-      for (int g : topo.edgeFaces[e]) inside &= inPiece[g] != 0;
-      closed[e] = inside ? 0 : 1;
-      for (int v : topo.edges[e]) through[v] = 1;
-    }
-  const std::vector<int> path = shortestPathBetweenSets(topo, edgeLengths(mesh, topo), {a}, {b}, through, closed);
+    for (int v : mesh.triangles[f]) through[v] = 1;
+  const std::vector<int> path = shortestPathBetweenSets(topo, edgeLengths(mesh, topo), {a}, {b}, through,
+                                                        edgesOffPiece(topo, mesh.numTriangles(), faces, kinds));
   if (path.empty()) return false;
   for (int e : path) kinds[e] |= kCut;
   return true;

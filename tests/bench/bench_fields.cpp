@@ -146,20 +146,32 @@ void BM_PipelinePattern(benchmark::State& state, const std::string& name) {
   }
 }
 
-// The same with --darts (seams the removal cannot take whole go in part):
-// what the dart pass costs.
-void BM_PipelinePatternWithDarts(benchmark::State& state, const std::string& name) {
+// The whole pattern with one option changed: what the option costs.
+void patternWithOption(benchmark::State& state, const std::string& name, bool Parameters::*option) {
   if (!available(state, name)) return;
   for (auto _ : state) {
     PlushPipeline pipeline;
     Parameters p = pipeline.parameters();
-    p.darts = true;
+    p.*option = true;
     pipeline.setParameters(p);
     const PatternResult result = patternSample(pipeline, name);
     state.counters["pieces"] = static_cast<double>(result.pattern.pieces.size());
     state.counters["removal_s"] = result.pattern.seconds.at("seam_removal");
     state.counters["darts"] = result.removal.dartsOpened;
+    state.counters["bay_cuts"] = result.removal.baysCut;
+    state.counters["recut_rounds"] = result.recutRounds;
   }
+}
+
+// --darts: seams the removal cannot take whole go in part.
+void BM_PipelinePatternWithDarts(benchmark::State& state, const std::string& name) {
+  patternWithOption(state, name, &Parameters::darts);
+}
+
+// --bay-cuts: a seam may go with a shorter cut from the bay where its
+// piece's outline would cross itself.
+void BM_PipelinePatternWithBayCuts(benchmark::State& state, const std::string& name) {
+  patternWithOption(state, name, &Parameters::bayCuts);
 }
 
 // New seams and pieces after alpha changes in a running pipeline (bar: bear
@@ -333,6 +345,8 @@ BENCHMARK_CAPTURE(BM_PipelinePattern, triceratops, std::string("triceratops.off"
 BENCHMARK_CAPTURE(BM_PipelinePattern, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PipelinePatternWithDarts, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_PipelinePatternWithDarts, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_PipelinePatternWithBayCuts, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_PipelinePatternWithBayCuts, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PatternAfterAlphaChange, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_PatternAfterAlphaChange, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 

@@ -400,6 +400,26 @@ TEST(DartPattern, PinionSeamsOpenedIntoDartsAreShorterAndCheck) {
   EXPECT_LT(withDarts["metrics"]["seam_length_mm"].get<double>(), 0.95 * without["metrics"]["seam_length_mm"].get<double>());
 }
 
+// --bay-cuts: on the knot (a tube, saddle-shaped on the inside of every
+// bend) merges whose outlines crossed at a bay go with shorter cuts from the
+// bay; the seams come out shorter (measured 17.2 against 22.2 times sqrt of
+// the area) and the pattern checks.
+TEST(BayCutPattern, KnotSeamsTradedForBayCutsAreShorterAndCheck) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/knot.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const fs::path bays = fs::temp_directory_path() / "plushlab-bay-cuts";
+  const fs::path plain = fs::temp_directory_path() / "plushlab-no-bay-cuts";
+  ASSERT_EQ(runPattern(mesh, bays, "--bay-cuts", false), 0) << readFile(bays.string() + ".log");
+  ASSERT_EQ(runPattern(mesh, plain, "", false), 0) << readFile(plain.string() + ".log");
+  EXPECT_EQ(readFile(bays.string() + ".log").find(" 0 bay cuts"), std::string::npos);
+  EXPECT_NE(readFile(plain.string() + ".log").find(" 0 bay cuts"), std::string::npos);
+  const auto withBays = nlohmann::json::parse(readFile(bays / "pattern.json"));
+  const auto without = nlohmann::json::parse(readFile(plain / "pattern.json"));
+  const auto report = plush::check::checkPattern(withBays, mesh);
+  EXPECT_TRUE(report.ok()) << (report.violations.empty() ? "" : report.violations.front());
+  EXPECT_LT(withBays["metrics"]["seam_length_mm"].get<double>(), 0.9 * without["metrics"]["seam_length_mm"].get<double>());
+}
+
 // --centre-seams: the teddy is cut along its mirror plane, so its pieces lie
 // on one side of it each (a piece's other side is only where the seam wanders
 // a few edges off the plane); a mesh with no mirror plane is patterned as
