@@ -10,8 +10,8 @@
 namespace plush {
 
 std::vector<int> bayCut(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
-                          const std::vector<int>& faces, const std::vector<std::uint8_t>& kinds,
-                          const std::vector<Eigen::Vector2d>& outline) {
+                        const std::vector<int>& faces, const std::vector<std::uint8_t>& kinds,
+                        const std::vector<Eigen::Vector2d>& outline) {
   const Patch patch = cutPiece(mesh, topo, faces, kinds);
   if (!patch.isDisk() || patch.boundary[0].size() != outline.size()) return {};
   const std::vector<int>& loop = patch.boundary[0];

@@ -24,7 +24,7 @@ namespace plush {
 /// bay (a lobe over a neighbour, or both loops turning with the piece), or
 /// no such path is there.
 std::vector<int> bayCut(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
-                          const std::vector<int>& faces, const std::vector<std::uint8_t>& kinds,
-                          const std::vector<Eigen::Vector2d>& outline);
+                        const std::vector<int>& faces, const std::vector<std::uint8_t>& kinds,
+                        const std::vector<Eigen::Vector2d>& outline);
 
 }  // namespace plush

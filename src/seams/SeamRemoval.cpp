@@ -374,13 +374,16 @@ class VerdictCache {
   enum class Outcome : std::uint8_t { Passes, OverArea, Crosses, Refused };
 
  public:
+  /// `keepCrossedOutlines`: keep the flat outline of every piece that fails
+  /// only on crossing itself (for the bay cuts).
   VerdictCache(const TriMesh& mesh, const MeshTopology& topo, const SourceMesh& source, double maxAreaChange,
-               double maxMeanDistortion, int threads)
+               double maxMeanDistortion, int threads, bool keepCrossedOutlines)
       : mesh_(mesh),
         topo_(topo),
         maxAreaChange_(maxAreaChange),
         maxMeanDistortion_(maxMeanDistortion),
         threads_(std::max(1, threads)),
+        keepCrossedOutlines_(keepCrossedOutlines),
         source_(source) {}
 
   /// Queues the pieces of `trial` whose verdict is not known yet, as seen
@@ -413,7 +416,8 @@ class VerdictCache {
     });
     for (std::size_t i = 0; i < pending_.size(); ++i) {
       verdicts_[pending_[i].key] = outcome[i];
-      if (outcome[i] == Outcome::Crosses) crossedOutlines_[pending_[i].key] = std::move(crossed[i]);
+      if (keepCrossedOutlines_ && outcome[i] == Outcome::Crosses)
+        crossedOutlines_[pending_[i].key] = std::move(crossed[i]);
     }
     checks += static_cast<int>(pending_.size());
     pending_.clear();
@@ -421,7 +425,7 @@ class VerdictCache {
 
   /// An empty cache for the same mesh that judges with another mean-distortion bound.
   VerdictCache withMeanDistortion(double maxMeanDistortion) const {
-    return VerdictCache(mesh_, topo_, source_, maxAreaChange_, maxMeanDistortion, threads_);
+    return VerdictCache(mesh_, topo_, source_, maxAreaChange_, maxMeanDistortion, threads_, false);
   }
 
   /// Pieces queued and not computed yet.
@@ -452,7 +456,8 @@ class VerdictCache {
     return over;
   }
 
-  /// The flat outline of a piece judged to cross itself, or null.
+  /// The flat outline of a piece judged to cross itself, or null (also
+  /// when the cache does not keep them).
   const std::vector<Eigen::Vector2d>* crossedOutline(const std::vector<int>& piece,
                                                      const std::vector<std::uint8_t>& kinds) const {
     const auto it = crossedOutlines_.find(pieceKey(topo_, piece, kinds));
@@ -482,6 +487,7 @@ class VerdictCache {
   double maxAreaChange_;
   double maxMeanDistortion_;
   int threads_;
+  bool keepCrossedOutlines_;
   const SourceMesh& source_;
   std::unordered_map<std::uint64_t, Outcome> verdicts_;
   std::unordered_map<std::uint64_t, std::vector<Eigen::Vector2d>> crossedOutlines_;  // of the Crosses verdicts
@@ -725,8 +731,8 @@ int openIntoDarts(const TriMesh& mesh, const MeshTopology& topo, const std::vect
   return opened;
 }
 
-
-// The faces of `faces` in groups joined across edges without seams.
+// The faces of `faces` in groups joined across edges without seams; `mark`
+// (per mesh face, -2 outside) is used on the way and left as it was.
 std::vector<std::vector<int>> splitAtSeams(const MeshTopology& topo, const std::vector<int>& faces,
                                            const std::vector<std::uint8_t>& kinds, std::vector<int>& mark) {
   for (int f : faces) mark[f] = -1;
@@ -753,12 +759,7 @@ std::vector<std::vector<int>> splitAtSeams(const MeshTopology& topo, const std::
   return groups;
 }
 
-// A segment whose removal is refused only because the merged piece's
-// outline crosses at a bay goes anyway when a cut from the bay
-// (bayCut) parts the merged piece into pieces that pass and is at most
-// kBayCutShare of what the removal took. The seams get shorter with every
-// such move, so the removal still ends. `trial` is applied to `kinds`; true:
-// it was taken with the cut, false: it was put back.
+// A bay cut is at most this share of the seams its removal takes.
 constexpr double kBayCutShare = 0.8;
 // No part longer (half its outline's length in 3D) than this many of the
 // mesh's bounding-box diagonals: bands cut open around the rings of
@@ -766,10 +767,16 @@ constexpr double kBayCutShare = 0.8;
 // fabric (3.7 times by default).
 constexpr double kLongestBayPart = 2.0;
 
+// A segment whose removal is refused only because the merged piece's
+// outline crosses at a bay goes anyway when a cut from the bay (bayCut)
+// parts the merged piece into pieces that pass and is at most kBayCutShare
+// of what the removal took. The seams get shorter with every such move, so
+// the removal still ends. `trial` is applied to `kinds`; true: it was taken
+// with the cut, false: it was put back. `mark`: -2 per face, as it is left.
 bool removeWithBayCut(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
-                        const std::vector<double>& lengths, double meshDiagonal, std::vector<std::uint8_t>& kinds,
-                        TrialRemoval& trial, PieceTracker& tracker, VerdictCache& verdicts, std::vector<int>& mark,
-                        SeamRemovalStats& stats) {
+                      const std::vector<double>& lengths, double meshDiagonal, std::vector<std::uint8_t>& kinds,
+                      TrialRemoval& trial, PieceTracker& tracker, VerdictCache& verdicts, std::vector<int>& mark,
+                      SeamRemovalStats& stats) {
   double removed = 0;
   for (auto [e, k] : trial.saved) removed += lengths[e];
   const std::vector<Eigen::Vector2d>* outline = verdicts.crossedOutline(trial.pieces.front(), kinds);
@@ -820,7 +827,8 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
                                      const SeamRemovalOptions& options) {
   SeamRemovalStats stats;
   const SourceMesh source = sourceMesh(mesh);
-  VerdictCache verdicts(mesh, topo, source, options.maxAreaChange, options.maxMeanDistortion, options.threads);
+  VerdictCache verdicts(mesh, topo, source, options.maxAreaChange, options.maxMeanDistortion, options.threads,
+                        options.cutBays);
   if (options.pruneDarts) pruneDanglingSeams(topo, kinds);
   stats.cutsAdded = makePiecesDevelopable(mesh, topo, w, kinds, options, &source);
   PieceTracker tracker;
@@ -912,7 +920,6 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
       stats.dartsOpened = openIntoDarts(mesh, topo, w, nodes, kinds, options, outOfTime, tracker, verdicts, stats);
       changed = stats.dartsOpened > 0;
     }
-
   }
   if (!stats.timedOut) absorbCrumbs(mesh, topo, w, nodes, kinds, options, outOfTime, tracker, verdicts, stats);
   return stats;
