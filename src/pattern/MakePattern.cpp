@@ -16,7 +16,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <set>
 
 namespace plush {
 namespace {
@@ -190,12 +189,8 @@ bool cutAtBay(const TriMesh& mesh, const MeshTopology& topo, const std::vector<d
   if (cut.empty()) return false;
   std::vector<std::uint8_t> parted = kinds;
   for (int e : cut) parted[e] |= kCut;
-  const PieceSet pieces = findPieces(topo, mesh.numTriangles(), parted);
-  std::set<int> parts;
-  for (int f : faces) parts.insert(pieces.facePiece[f]);
-  for (int part : parts)
-    if (!checkPiece(mesh, topo, pieces.faces[part], parted, maxAreaChange, std::numeric_limits<double>::infinity()).ok)
-      return false;
+  for (const std::vector<int>& part : splitPiece(topo, mesh.numTriangles(), faces, parted))
+    if (!checkPiece(mesh, topo, part, parted, maxAreaChange, std::numeric_limits<double>::infinity()).ok) return false;
   kinds = std::move(parted);
   return true;
 }

@@ -99,6 +99,35 @@ Patch cutPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<
   return patch;
 }
 
+std::vector<std::vector<int>> splitPiece(const MeshTopology& topo, int numFaces, const std::vector<int>& faces,
+                                         const std::vector<std::uint8_t>& seam) {
+  constexpr int kOutside = -2, kUnseen = -1;
+  std::vector<int> group(numFaces, kOutside);
+  for (int f : faces) group[f] = kUnseen;
+  std::vector<int> seeds = faces;
+  std::sort(seeds.begin(), seeds.end());
+  std::vector<std::vector<int>> groups;
+  for (int seed : seeds) {
+    if (group[seed] != kUnseen) continue;
+    const int id = static_cast<int>(groups.size());
+    groups.emplace_back();
+    std::vector<int> stack{seed};
+    group[seed] = id;
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      groups[id].push_back(f);
+      for (int e : topo.faceEdges[f]) {
+        if (seam[e]) continue;
+        for (int g : topo.edgeFaces[e])
+          if (group[g] == kUnseen) group[g] = id, stack.push_back(g);
+      }
+    }
+    std::sort(groups[id].begin(), groups[id].end());
+  }
+  return groups;
+}
+
 std::vector<std::uint8_t> edgesOffPiece(const MeshTopology& topo, int numFaces, const std::vector<int>& faces,
                                         const std::vector<std::uint8_t>& seam) {
   std::vector<char> inPiece(numFaces, 0);

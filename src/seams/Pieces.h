@@ -21,6 +21,11 @@ struct PieceSet {
 /// Pieces are numbered in order of their smallest face.
 PieceSet findPieces(const MeshTopology& topo, int numFaces, const std::vector<std::uint8_t>& seam);
 
+/// The face components of `faces` (a piece, or part of the mesh) over its
+/// non-seam edges, each ascending, in the order of their smallest face.
+std::vector<std::vector<int>> splitPiece(const MeshTopology& topo, int numFaces, const std::vector<int>& faces,
+                                         const std::vector<std::uint8_t>& seam);
+
 /// 1 for every edge a path inside the piece made of `faces` may not take:
 /// seam edges and edges with a face outside the piece; 0 for the rest.
 std::vector<std::uint8_t> edgesOffPiece(const MeshTopology& topo, int numFaces, const std::vector<int>& faces,

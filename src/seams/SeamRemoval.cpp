@@ -731,34 +731,6 @@ int openIntoDarts(const TriMesh& mesh, const MeshTopology& topo, const std::vect
   return opened;
 }
 
-// The faces of `faces` in groups joined across edges without seams; `mark`
-// (per mesh face, -2 outside) is used on the way and left as it was.
-std::vector<std::vector<int>> splitAtSeams(const MeshTopology& topo, const std::vector<int>& faces,
-                                           const std::vector<std::uint8_t>& kinds, std::vector<int>& mark) {
-  for (int f : faces) mark[f] = -1;
-  std::vector<std::vector<int>> groups;
-  for (int seed : faces) {
-    if (mark[seed] != -1) continue;
-    const int id = static_cast<int>(groups.size());
-    groups.emplace_back();
-    std::vector<int> stack{seed};
-    mark[seed] = id;
-    while (!stack.empty()) {
-      const int f = stack.back();
-      stack.pop_back();
-      groups[id].push_back(f);
-      for (int e : topo.faceEdges[f]) {
-        if (kinds[e]) continue;
-        for (int g : topo.edgeFaces[e])
-          if (mark[g] == -1) mark[g] = id, stack.push_back(g);
-      }
-    }
-    std::sort(groups[id].begin(), groups[id].end());
-  }
-  for (int f : faces) mark[f] = -2;
-  return groups;
-}
-
 // A bay cut is at most this share of the seams its removal takes.
 constexpr double kBayCutShare = 0.8;
 // No part longer (half its outline's length in 3D) than this many of the
@@ -772,11 +744,10 @@ constexpr double kLongestBayPart = 2.0;
 // parts the merged piece into pieces that pass and is at most kBayCutShare
 // of what the removal took. The seams get shorter with every such move, so
 // the removal still ends. `trial` is applied to `kinds`; true: it was taken
-// with the cut, false: it was put back. `mark`: -2 per face, as it is left.
+// with the cut, false: it was put back.
 bool removeWithBayCut(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                       const std::vector<double>& lengths, double meshDiagonal, std::vector<std::uint8_t>& kinds,
-                      TrialRemoval& trial, PieceTracker& tracker, VerdictCache& verdicts, std::vector<int>& mark,
-                      SeamRemovalStats& stats) {
+                      TrialRemoval& trial, PieceTracker& tracker, VerdictCache& verdicts, SeamRemovalStats& stats) {
   double removed = 0;
   for (auto [e, k] : trial.saved) removed += lengths[e];
   const std::vector<Eigen::Vector2d>* outline = verdicts.crossedOutline(trial.pieces.front(), kinds);
@@ -791,7 +762,7 @@ bool removeWithBayCut(const TriMesh& mesh, const MeshTopology& topo, const std::
   for (int e : path) kinds[e] |= kCut;
   TrialRemoval parted;
   parted.valid = true;
-  parted.pieces = splitAtSeams(topo, trial.pieces.front(), kinds, mark);
+  parted.pieces = splitPiece(topo, mesh.numTriangles(), trial.pieces.front(), kinds);
   bool parts = parted.pieces.size() >= 2;
   for (const auto& part : parted.pieces) {
     double outlineLength = 0;
@@ -846,7 +817,6 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
   bool dartPassDone = !options.openDarts;
   // For the bay cuts.
   const std::vector<double> lengths = options.cutBays ? edgeLengths(mesh, topo) : std::vector<double>();
-  std::vector<int> mark(options.cutBays ? mesh.numTriangles() : 0, -2);
   const double meshDiagonal = options.cutBays ? boundingBoxDiagonal(mesh) : 0.0;
   while (changed && !stats.timedOut) {
     changed = false;
@@ -905,7 +875,7 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
         ++stats.segmentsRemoved;
         changed = true;
       } else if (options.cutBays && verdicts.failsOnlyOnOutline(trial, kinds)) {
-        if (removeWithBayCut(mesh, topo, w, lengths, meshDiagonal, kinds, trial, tracker, verdicts, mark, stats)) {
+        if (removeWithBayCut(mesh, topo, w, lengths, meshDiagonal, kinds, trial, tracker, verdicts, stats)) {
           ++stats.segmentsRemoved;
           changed = true;
         }

@@ -351,7 +351,9 @@ TEST(BayCut, PartsAPieceFromTheMiddleOfItsCurl) {
   EXPECT_GE(far / n, 5) << "the cut ends on the far half of the outline, not beside the curl";
   std::vector<std::uint8_t> kinds = none;
   for (int e : cut) kinds[e] = kCut;
-  EXPECT_EQ(findPieces(topo, square.numTriangles(), kinds).count(), 2);
+  const PieceSet pieces = findPieces(topo, square.numTriangles(), kinds);
+  EXPECT_EQ(pieces.count(), 2);
+  EXPECT_EQ(splitPiece(topo, square.numTriangles(), faces, kinds), pieces.faces);  // the same parts, in the same order
 
   // Crossing with a loop that turns as the piece does (counter-clockwise):
   // no bay, no cut.
