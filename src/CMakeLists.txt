@@ -48,6 +48,7 @@ add_library(plushcore STATIC
   fields/Skeleton.cpp
   fields/EdgeWeights.cpp
   flatten/Patch.cpp
+  flatten/ArapRefine.cpp
   flatten/BoundaryFirstFlattening.cpp
   flatten/Unfolding.cpp
   flatten/Distortion.cpp

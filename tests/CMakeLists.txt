@@ -27,6 +27,7 @@ add_executable(unit_tests
   unit/test_parameters.cpp
   unit/test_samples.cpp
   unit/test_flatten.cpp
+  unit/test_arap.cpp
   unit/test_seams.cpp
   unit/test_pattern_check.cpp
   unit/test_segmentation.cpp

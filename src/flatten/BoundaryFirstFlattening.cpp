@@ -1,6 +1,7 @@
 #include "flatten/BoundaryFirstFlattening.h"
 
 #include "fields/Laplacian.h"
+#include "flatten/ArapRefine.h"
 #include "mesh/Errors.h"
 
 #include <Eigen/Dense>
@@ -66,6 +67,7 @@ FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>
   };
   Eigen::VectorXd deficit = Eigen::VectorXd::Constant(n, 2.0 * M_PI);  // 2 pi - sum of angles
   const CornerTable* corners = cut.source && cut.faces ? &cut.source->corners : nullptr;
+  halfCot_.resize(disk.triangles.size());
   for (std::size_t f = 0; f < disk.triangles.size(); ++f)
     for (int k = 0; k < 3; ++k) {
       // The corner opposite edge ij is o.
@@ -83,6 +85,7 @@ FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>
         deficit[o] -= std::atan2(sine, cosine);
         w = 0.5 * cornerCotangent(sine, cosine);
       }
+      halfCot_[f][k] = w;
       add(i, j, -w);
       add(j, i, -w);
       add(i, i, w);
@@ -141,6 +144,21 @@ Flattening FlatteningProblem::extend(const Eigen::VectorXd& lengths) const {
       if (interiorIndex_[v] >= 0) out.uv[v] = xI.row(interiorIndex_[v]).transpose();
   }
   return out;
+}
+
+void FlatteningProblem::relaxInterior(std::vector<Eigen::Vector2d>& uv, int iterations, const ArapDone& done) const {
+  if (interiorCount_ == 0) return;
+  const int nb = static_cast<int>(loop_.size());
+  InteriorSystem system;
+  system.interiorIndex = &interiorIndex_;
+  system.interiorCount = interiorCount_;
+  system.solve = [this](const Eigen::MatrixXd& rhs) { return solveInterior(rhs); };
+  system.boundaryTerm = [this, nb](const std::vector<Eigen::Vector2d>& at) {
+    Eigen::MatrixXd xB(nb, 2);
+    for (int k = 0; k < nb; ++k) xB.row(k) = at[loop_[k]].transpose();
+    return Eigen::MatrixXd(-(SparseMatrix(aBI_.transpose()) * xB));
+  };
+  arapRefine(disk_, halfCot_, system, uv, iterations, done);
 }
 
 Eigen::MatrixXd FlatteningProblem::solveInterior(const Eigen::MatrixXd& rhs) const {

@@ -17,6 +17,7 @@
 #pragma once
 
 #include "fields/Laplacian.h"
+#include "flatten/ArapRefine.h"
 #include "mesh/TriMesh.h"
 
 #include <Eigen/Core>
@@ -73,6 +74,11 @@ class FlatteningProblem {
   /// and extends harmonically inside. Throws SolverFailure on a non-positive length.
   Flattening extend(const Eigen::VectorXd& lengths) const;
 
+  /// Moves the interior of `uv` (a flattening of this disk) by `iterations`
+  /// ARAP steps with the boundary held (flatten/ArapRefine), through this
+  /// problem's factorisation; `done` may stop it sooner.
+  void relaxInterior(std::vector<Eigen::Vector2d>& uv, int iterations, const ArapDone& done = {}) const;
+
  private:
   const TriMesh& disk_;
   std::vector<int> loop_;
@@ -86,7 +92,8 @@ class FlatteningProblem {
   bool usesSourceOrder_ = false;  // interior indices follow SourceMesh::eliminationRank; presorted_ solves
   int interiorCount_ = 0;
   Eigen::VectorXd length_;
-  Eigen::MatrixXd tangent_;  // 2 x boundary edges
+  Eigen::MatrixXd tangent_;
+  HalfCotangents halfCot_;  // 2 x boundary edges
 };
 
 /// The smallest change of `lengths`, weighted by 1 / length, that closes the

@@ -31,6 +31,17 @@ std::string seamType(std::uint8_t kinds, bool dart) {
   return "structural";
 }
 
+// The closed lengths extended inside, then the interior relaxed (ARAP) as
+// the piece checks judge it, unless that folds more triangles.
+Flattening relaxedExtension(const FlatteningProblem& problem, const TriMesh& disk, const Eigen::VectorXd& lengths) {
+  Flattening flat = problem.extend(lengths);
+  Flattening relaxed = flat;
+  problem.relaxInterior(relaxed.uv, kArapIterations);
+  return measureFlattening(disk, relaxed.uv).flippedTriangles <= measureFlattening(disk, flat.uv).flippedTriangles
+             ? relaxed
+             : flat;
+}
+
 }  // namespace
 
 Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, PieceSet* piecesOut) {
@@ -112,7 +123,7 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
       closedLengths[p] = lengths;
       try {
         if (closing[p].rigid) flats[p].uv = unfoldFromLengths(patches[p]->mesh, patches[p]->boundary[0], lengths);
-        else if (ok) flats[p] = problems[p]->extend(lengths);
+        else if (ok) flats[p] = relaxedExtension(*problems[p], patches[p]->mesh, lengths);
       } catch (const SolverFailure&) {
         ok = false;  // a length closed to <= 0, or a triangle that cannot be made
       }
@@ -142,9 +153,10 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
     try {
       flats[p] = closing[p].rigid
                      ? Flattening{unfoldFromLengths(patches[p]->mesh, patches[p]->boundary[0], problem.boundaryLengths())}
-                     : problem.extend(closeCurve(problem.boundaryLengths(), problem.boundaryTangents()));
+                     : relaxedExtension(problem, patches[p]->mesh,
+                                        closeCurve(problem.boundaryLengths(), problem.boundaryTangents()));
     } catch (const SolverFailure&) {
-      flats[p] = problem.extend(problem.boundaryLengths());
+      flats[p] = relaxedExtension(problem, patches[p]->mesh, problem.boundaryLengths());
     }
     closedLengths[p] = problem.boundaryLengths();
   }

@@ -20,8 +20,8 @@ namespace {
 // staircase of the mesh edges.
 constexpr int kAnchorSpacing[] = {0, 32, 16, 8, 4};
 constexpr int kOnEdges = static_cast<int>(std::size(kAnchorSpacing));
-// Rounds of stepping failing pieces' seams to the next spacing; whatever
-// still fails is left to the pattern's recut.
+// Rounds of stepping failing pieces' seams to the next spacing; from then
+// on a failing piece's moved seams go straight back on their edges.
 constexpr int kMaxRounds = kOnEdges + 1;
 
 // Refinement along taut seams can leave slivers that flatten nearly flat;
@@ -198,7 +198,7 @@ SmoothedSeamMesh smoothSeams(const TriMesh& mesh, const MeshTopology& topo, cons
     out.structureLines = state.structureLines;
     for (bool moved : state.moved) out.straightened += moved ? 1 : 0;
     bool stepped = false;
-    if (smoothing.verifyPieces && round < kMaxRounds) {
+    if (smoothing.verifyPieces) {
       const PieceSet pieces = findPieces(state.topo, state.mesh.numTriangles(), out.kinds);
       const std::vector<PieceVerdict> verdicts =
           checkPieces(state.mesh, state.topo, pieces, out.kinds, smoothing.maxAreaChange, smoothing.maxMeanDistortion,
@@ -223,8 +223,12 @@ SmoothedSeamMesh smoothSeams(const TriMesh& mesh, const MeshTopology& topo, cons
         return failing;
       };
       auto stepUp = [&](std::size_t s) {
-        // The last check puts what still fails back on its edges.
-        levels[s] = round + 1 == kMaxRounds ? kOnEdges : levels[s] + 1;
+        // The last checks put what still fails back on its edges. A seam
+        // put back changes the piece on its other side as well, which was
+        // judged with it straightened: so the check runs until no piece
+        // fails for a seam that can still go back (each round puts one
+        // back at least; the removal judged all of them on their edges).
+        levels[s] = round + 1 >= kMaxRounds ? kOnEdges : levels[s] + 1;
         stepped = true;
       };
       std::vector<char> blamed(pieces.count(), 0);  // per failing piece: a seam of it was stepped
