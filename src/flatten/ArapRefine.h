@@ -6,8 +6,8 @@
 // the harmonic extension already factorised).
 //
 // Why: with the outline fixed, the harmonic extension is the conformal map,
-// which puts all of a curved piece's stretch into area change and can fold
-// triangles where the outline is not convex. The fabric inside a fixed
+// which piles a curved piece's stretch up where the curvature is and can
+// fold triangles where the outline is not convex. The fabric inside a fixed
 // outline behaves more like the as-rigid-as-possible map: it spreads the
 // stretch and unfolds those triangles. The outline (what is cut and sewn)
 // and so the piece's total flat area do not change.
@@ -23,8 +23,9 @@
 
 namespace plush {
 
-/// Local/global steps the piece checks and the pattern take: the teddy's
-/// and the triceratops' patterns did not change from 5 steps to 20.
+/// Local/global steps the piece checks and the pattern take at most: with
+/// every check relaxed, the teddy's and the triceratops' patterns were the
+/// same after 5 steps as after 10 and 20.
 constexpr int kArapIterations = 5;
 
 /// Per triangle, half the cotangent of the corner opposite edge t[k] t[k+1].
