@@ -21,8 +21,12 @@ namespace plush {
 namespace {
 constexpr int kMaxRecutRounds = 5;
 // A seam may come out this much longer or shorter than on the toy before the
-// piece is cut again (the removal allows 1 % when a piece closes alone).
-constexpr double kMaxStretch = 0.03;
+// piece is cut again: as much as a piece's area may change (h; the removal
+// allows 1 % when a piece closes alone). At 3 %, two small pieces of the man
+// with one seam at 3.03 % were cut again for 5 rounds, into 48 pieces instead
+// of 26; on the 77 closed samples the most a shipped seam edge now comes out
+// off is 3.1 % (4 of 76,690 outline edges over 3 %).
+constexpr double kMaxStretch = 0.05;
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
