@@ -31,8 +31,9 @@ std::string seamType(std::uint8_t kinds, bool dart) {
   return "structural";
 }
 
-// The closed lengths extended inside, then the interior relaxed (ARAP) as
-// the piece checks judge it, unless that folds more triangles.
+// The closed lengths extended inside, then the interior relaxed (ARAP, as
+// the piece checks judge a piece whose harmonic interior folds or
+// stretches), unless that folds more triangles.
 Flattening relaxedExtension(const FlatteningProblem& problem, const TriMesh& disk, const Eigen::VectorXd& lengths) {
   Flattening flat = problem.extend(lengths);
   Flattening relaxed = flat;
