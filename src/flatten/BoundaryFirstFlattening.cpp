@@ -134,10 +134,7 @@ Flattening FlatteningProblem::extend(const Eigen::VectorXd& lengths) const {
     p += lengths[k] * tangent_.col(k);
   }
   if (interiorCount_ > 0) {
-    Eigen::MatrixXd xB(nb, 2);
-    for (int k = 0; k < nb; ++k) xB.row(k) = out.uv[loop_[k]].transpose();
-    const Eigen::MatrixXd rhs = -(SparseMatrix(aBI_.transpose()) * xB);
-    const Eigen::MatrixXd xI = solveInterior(rhs);
+    const Eigen::MatrixXd xI = solveInterior(boundaryPull(out.uv));
     if (!xI.allFinite())
       throw SolverFailure("flattening: the harmonic extension failed");
     for (int v = 0; v < n; ++v)
@@ -148,17 +145,19 @@ Flattening FlatteningProblem::extend(const Eigen::VectorXd& lengths) const {
 
 void FlatteningProblem::relaxInterior(std::vector<Eigen::Vector2d>& uv, int iterations, const ArapDone& done) const {
   if (interiorCount_ == 0) return;
-  const int nb = static_cast<int>(loop_.size());
   InteriorSystem system;
   system.interiorIndex = &interiorIndex_;
   system.interiorCount = interiorCount_;
   system.solve = [this](const Eigen::MatrixXd& rhs) { return solveInterior(rhs); };
-  system.boundaryTerm = [this, nb](const std::vector<Eigen::Vector2d>& at) {
-    Eigen::MatrixXd xB(nb, 2);
-    for (int k = 0; k < nb; ++k) xB.row(k) = at[loop_[k]].transpose();
-    return Eigen::MatrixXd(-(SparseMatrix(aBI_.transpose()) * xB));
-  };
+  system.boundaryTerm = [this](const std::vector<Eigen::Vector2d>& at) { return boundaryPull(at); };
   arapRefine(disk_, halfCot_, system, uv, iterations, done);
+}
+
+Eigen::MatrixXd FlatteningProblem::boundaryPull(const std::vector<Eigen::Vector2d>& uv) const {
+  const int nb = static_cast<int>(loop_.size());
+  Eigen::MatrixXd xB(nb, 2);
+  for (int k = 0; k < nb; ++k) xB.row(k) = uv[loop_[k]].transpose();
+  return -(SparseMatrix(aBI_.transpose()) * xB);
 }
 
 Eigen::MatrixXd FlatteningProblem::solveInterior(const Eigen::MatrixXd& rhs) const {

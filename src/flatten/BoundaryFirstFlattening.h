@@ -85,6 +85,8 @@ class FlatteningProblem {
   std::vector<int> interiorIndex_;
   Eigen::SparseMatrix<double> aBI_;
   Eigen::MatrixXd solveInterior(const Eigen::MatrixXd& rhs) const;
+  /// -(A_IB x_B): the interior's right-hand side from the boundary of `uv`.
+  Eigen::MatrixXd boundaryPull(const std::vector<Eigen::Vector2d>& uv) const;
 
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;  // orders the piece itself (AMD)
   // Upper: a column-major upper triangle is factorised in place, with no copy.

@@ -40,8 +40,16 @@ struct InteriorQuality {
 // 1.5 times the bound without folds is left as it is: on the triceratops,
 // the teddy and homer, ARAP brought none of those under it (0 of 38) but
 // brought 445 of 575 closer ones under.
-void relaxWhereItHelps(const FlatteningProblem& problem, const TriMesh& disk, double maxMeanDistortion,
-                       double minAreaRatio, std::vector<Eigen::Vector2d>& uv) {
+// `harmonic`: measureFlattening of `uv` as it comes. True when `uv` moved.
+bool relaxWhereItHelps(const FlatteningProblem& problem, const TriMesh& disk, const FlatteningQuality& harmonic,
+                       double maxMeanDistortion, double minAreaRatio, std::vector<Eigen::Vector2d>& uv) {
+  InteriorQuality last;
+  last.meanDistortion = harmonic.meanAreaDistortion;
+  last.folded = static_cast<int>(std::count_if(harmonic.triangleAreaRatio.begin(), harmonic.triangleAreaRatio.end(),
+                                               [&](double ratio) { return !(ratio > minAreaRatio); }));
+  auto passes = [&](const InteriorQuality& q) { return q.folded == 0 && q.meanDistortion <= maxMeanDistortion; };
+  if (passes(last) || (last.folded == 0 && last.meanDistortion > 1.5 * maxMeanDistortion)) return false;
+  // The same sums as measureFlattening, with the 3D areas made once.
   std::vector<double> area3d(disk.numTriangles());
   for (int f = 0; f < disk.numTriangles(); ++f) area3d[f] = triangleArea(disk, f);
   auto judge = [&](const std::vector<Eigen::Vector2d>& at) {
@@ -58,15 +66,13 @@ void relaxWhereItHelps(const FlatteningProblem& problem, const TriMesh& disk, do
     if (total > 0) q.meanDistortion /= total;
     return q;
   };
-  InteriorQuality last = judge(uv);
-  auto passes = [&](const InteriorQuality& q) { return q.folded == 0 && q.meanDistortion <= maxMeanDistortion; };
-  if (passes(last) || (last.folded == 0 && last.meanDistortion > 1.5 * maxMeanDistortion)) return;
   problem.relaxInterior(uv, kArapIterations, [&](const std::vector<Eigen::Vector2d>& at) {
     const InteriorQuality now = judge(at);
     const bool stalled = now.folded >= last.folded && now.meanDistortion > 0.99 * last.meanDistortion;
     last = now;
     return passes(now) || stalled;
   });
+  return true;
 }
 
 }  // namespace
@@ -102,10 +108,8 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
   // The harmonic interior folds or stretches too much: the ARAP interior
   // (what the fabric inside the same outline does) is judged instead. The
   // outline, and so the area change, stay as they are.
-  if (q.areaChange <= maxAreaChange) {
-    relaxWhereItHelps(*problem, patch.mesh, maxMeanDistortion, minAreaRatio, flat.uv);
+  if (q.areaChange <= maxAreaChange && relaxWhereItHelps(*problem, patch.mesh, q, maxMeanDistortion, minAreaRatio, flat.uv))
     q = measureFlattening(patch.mesh, flat.uv);
-  }
   // Only a failing piece lists its corners: the removal checks pieces by
   // the thousand and most have no flipped triangle.
   if (q.flippedTriangles > 0 || minAreaRatio > 0)
