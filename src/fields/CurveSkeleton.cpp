@@ -43,9 +43,38 @@ class allocator<std::pair<CGAL::HalfedgeDS_in_place_list_halfedge<Base>, CGAL::H
 #include <cmath>
 
 namespace plush {
+namespace {
+using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<SurfaceMesh>;
 
-CurveSkeleton computeCurveSkeleton(const TriMesh& mesh) {
-  using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<SurfaceMesh>;
+// `sm` coarsened to at most `vertices` by collapsing its shortest edges (at
+// midpoints, with the flow's own collapse), and the input vertices each
+// coarse vertex stands for.
+SurfaceMesh coarsenForFlow(const SurfaceMesh& sm, int vertices, std::vector<std::vector<int>>& standsFor) {
+  Skeletonization collapse(sm);
+  const double diagonal = collapse.min_edge_length() / 0.002;  // the flow's default is 0.002 of it
+  double total = 0.0;
+  for (auto e : edges(sm)) total += std::sqrt(CGAL::squared_distance(sm.point(source(e, sm)), sm.point(target(e, sm))));
+  // Collapsing every edge under a length leaves far fewer vertices than
+  // the edges under it (a collapse shortens its neighbours), so the length
+  // grows in small steps from half the mean edge.
+  double length = 0.5 * total / static_cast<double>(num_edges(sm));
+  for (int round = 0; round < 40 && num_vertices(collapse.meso_skeleton()) > std::size_t(vertices); ++round) {
+    collapse.set_min_edge_length(std::min(length, 0.05 * diagonal));
+    collapse.remesh();
+    length *= 1.1;
+  }
+  SurfaceMesh coarse;
+  std::vector<std::pair<Skeletonization::Meso_skeleton::Vertex_const_handle, SurfaceMesh::Vertex_index>> copied;
+  CGAL::copy_face_graph(collapse.meso_skeleton(), coarse,
+                        CGAL::parameters::vertex_to_vertex_output_iterator(std::back_inserter(copied)));
+  standsFor.assign(num_vertices(coarse), {});
+  for (const auto& [from, to] : copied)
+    for (auto input : from->vertices) standsFor[to.idx()].push_back(static_cast<int>(input.idx()));
+  return coarse;
+}
+}  // namespace
+
+CurveSkeleton computeCurveSkeleton(const TriMesh& mesh, int flowVertices) {
   const SurfaceMesh sm = toSurfaceMesh(mesh);
   Skeletonization::Skeleton skeleton;
   // CGAL draws from its default random generator inside the flow; a fixed
@@ -56,7 +85,20 @@ CurveSkeleton computeCurveSkeleton(const TriMesh& mesh) {
   DeterministicArena arena((std::size_t(256) << 20) + std::size_t(8192) * mesh.numVertices());
   try {
     DeterministicArena::Scope scope(arena);
-    CGAL::extract_mean_curvature_flow_skeleton(sm, skeleton);
+    if (mesh.numVertices() > flowVertices) {
+      std::vector<std::vector<int>> standsFor;
+      const SurfaceMesh coarse = coarsenForFlow(sm, flowVertices, standsFor);
+      Skeletonization flow(coarse);
+      flow(skeleton);
+      for (auto node : CGAL::make_range(vertices(skeleton))) {
+        std::vector<SurfaceMesh::Vertex_index> inputs;
+        for (auto v : skeleton[node].vertices)
+          for (int input : standsFor[v.idx()]) inputs.emplace_back(input);
+        skeleton[node].vertices = std::move(inputs);
+      }
+    } else {
+      CGAL::extract_mean_curvature_flow_skeleton(sm, skeleton);
+    }
   } catch (const std::exception& e) {
     throw SolverFailure(std::string("mean curvature flow skeleton failed: ") + e.what());
   }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <numeric>
 
@@ -55,6 +56,37 @@ TEST(Skeleton, StarOfSixCapsulesHasSixLeaves) {
   EXPECT_EQ(arms, 6);
 }
 
+// A mesh over the flow's vertex budget is coarsened before the flow: the
+// same six arms come out, each vertex on a node of its own arm.
+TEST(CurveSkeleton, ACoarsenedFlowFindsTheSameArms) {
+  const TriMesh star = shapes::capsuleStar(0.8, 0.25, 0.07);
+  const int budget = star.numVertices() / 3;
+  const CurveSkeleton full = computeCurveSkeleton(star, star.numVertices());
+  const CurveSkeleton coarse = computeCurveSkeleton(star, budget);
+  const BoneSet fullBones = splitIntoBones(full, 0.01), coarseBones = splitIntoBones(coarse, 0.01);
+  ASSERT_EQ(fullBones.leaves.size(), 6u);
+  ASSERT_EQ(coarseBones.leaves.size(), 6u);
+  for (int leaf : coarseBones.leaves) {
+    double nearest = INFINITY;
+    for (int other : fullBones.leaves) nearest = std::min(nearest, (coarse.nodes[leaf] - full.nodes[other]).norm());
+    EXPECT_LT(nearest, 0.1) << "leaf at " << coarse.nodes[leaf].transpose();
+  }
+  // Each vertex's node lies on the axis of the arm the vertex is on (the
+  // largest coordinate picks the arm; the middle ball is left out).
+  int checked = 0;
+  for (int v = 0; v < star.numVertices(); ++v) {
+    ASSERT_GE(coarse.vertexNode[v], 0);
+    const Eigen::Vector3d& p = star.positions[v];
+    int axis = 0;
+    p.cwiseAbs().maxCoeff(&axis);
+    if (std::abs(p[axis]) < 0.5) continue;
+    const Eigen::Vector3d& node = coarse.nodes[coarse.vertexNode[v]];
+    EXPECT_GT(node[axis] * p[axis], 0.0) << "vertex " << v;
+    ++checked;
+  }
+  EXPECT_GT(checked, star.numVertices() / 3);
+}
+
 TEST(SkeletonBones, BentChainIsSplitAtTheBend) {
   // An L-shaped chain of 21 nodes: 10 steps along x, then 10 along y.
   CurveSkeleton c;
@@ -90,6 +122,17 @@ TEST(CurveSkeleton, DoesNotDependOnTheHeapLayout) {
     if (i % 2) kept.push_back(std::move(block));
   }
   const CurveSkeleton second = computeCurveSkeleton(star);
+  // And through the coarsening (its collapse keeps edges in sets by address too).
+  const CurveSkeleton coarseFirst = computeCurveSkeleton(star, star.numVertices() / 2);
+  kept.clear();
+  for (int i = 0; i < 20000; ++i) {
+    auto block = std::make_unique<char[]>(40 + (i * 53) % 300);
+    if (i % 3) kept.push_back(std::move(block));
+  }
+  const CurveSkeleton coarseSecond = computeCurveSkeleton(star, star.numVertices() / 2);
+  EXPECT_EQ(coarseFirst.vertexNode, coarseSecond.vertexNode);
+  ASSERT_EQ(coarseFirst.nodes.size(), coarseSecond.nodes.size());
+  for (std::size_t k = 0; k < coarseFirst.nodes.size(); ++k) EXPECT_EQ(coarseFirst.nodes[k], coarseSecond.nodes[k]);
   ASSERT_EQ(first.nodes.size(), second.nodes.size());
   for (std::size_t k = 0; k < first.nodes.size(); ++k) EXPECT_EQ(first.nodes[k], second.nodes[k]) << "node " << k;
   EXPECT_EQ(first.edges, second.edges);
