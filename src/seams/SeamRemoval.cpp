@@ -487,8 +487,13 @@ class VerdictCache {
     return VerdictCache(mesh_, topo_, source_, maxAreaChange_, maxMeanDistortion, threads_, false);
   }
 
-  /// Pieces queued and not computed yet.
+  /// Pieces queued and not computed yet, and their faces.
   std::size_t pending() const { return pending_.size(); }
+  std::size_t pendingFaces() const {
+    std::size_t faces = 0;
+    for (const auto& task : pending_) faces += task.faces.size();
+    return faces;
+  }
 
   bool known(const TrialRemoval& trial, const std::vector<std::uint8_t>& kinds) const {
     for (const auto& piece : trial.pieces)
@@ -915,10 +920,17 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
           }
           putBack(next, kinds);
         }
-        // None apart (late in a pass, when few big pieces border every
-        // segment): the next trials are judged as if this one is refused,
-        // which most are; if it is accepted, their verdicts go unused.
-        for (std::size_t ahead = i + 1; verdicts.pending() + 1 < static_cast<std::size_t>(options.threads) &&
+        // Too few apart to keep the other threads as busy as this trial
+        // keeps one (late in a pass, when few big pieces border every
+        // segment, or beside a big piece): the next trials are judged as if
+        // this one is refused, which most are; if it is accepted, their
+        // verdicts go unused. (Filling up by count alone left the teddy's
+        // second thread idle for most of each round: a piece of 13k-19k
+        // faces beside one or two of 4k-5k.)
+        std::size_t trialFaces = 0;
+        for (const auto& piece : trial.pieces) trialFaces += piece.size();
+        const std::size_t otherThreads = static_cast<std::size_t>(options.threads) - 1;
+        for (std::size_t ahead = i + 1; (verdicts.pending() < otherThreads || verdicts.pendingFaces() < otherThreads * trialFaces) &&
                                         ahead < order.size() && ahead < i + kLookaheadScan;
              ++ahead) {
           const TrialRemoval next = removeForTrial(topo, segments[order[ahead]], options.pruneDarts, tracker, kinds);
