@@ -187,6 +187,8 @@ void BM_PatternAfterAlphaChange(benchmark::State& state, const std::string& name
     pipeline.update();
     const PatternResult result = pipeline.makePattern();
     state.counters["pieces"] = static_cast<double>(result.pattern.pieces.size());
+    // The last alpha's stages, to see where the time goes.
+    for (const auto& [stage, seconds] : result.pattern.seconds) state.counters[stage + "_s"] = seconds;
   }
 }
 
