@@ -929,10 +929,11 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
         // faces beside one or two of 4k-5k.)
         std::size_t trialFaces = 0;
         for (const auto& piece : trial.pieces) trialFaces += piece.size();
-        const std::size_t otherThreads = static_cast<std::size_t>(options.threads) - 1;
-        for (std::size_t ahead = i + 1; (verdicts.pending() < otherThreads || verdicts.pendingFaces() < otherThreads * trialFaces) &&
-                                        ahead < order.size() && ahead < i + kLookaheadScan;
-             ++ahead) {
+        const auto otherThreads = static_cast<std::size_t>(std::max(1, options.threads) - 1);
+        auto othersIdle = [&] {
+          return verdicts.pending() < otherThreads || verdicts.pendingFaces() < otherThreads * trialFaces;
+        };
+        for (std::size_t ahead = i + 1; othersIdle() && ahead < order.size() && ahead < i + kLookaheadScan; ++ahead) {
           const TrialRemoval next = removeForTrial(topo, segments[order[ahead]], options.pruneDarts, tracker, kinds);
           if (next.valid) verdicts.request(next, kinds);
           putBack(next, kinds);
