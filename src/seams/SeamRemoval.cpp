@@ -564,6 +564,21 @@ class VerdictCache {
 constexpr int kLookahead = 4;
 constexpr std::size_t kLookaheadScan = 32;  // segments looked through for them
 
+// Queues later trials, judged as if `trial` (not queued) is refused, while
+// the other threads would have less to do than `trial` gives one: most
+// trials are refused, and if this one is accepted their verdicts go unused.
+// `queueNext` queues the next later trial, or returns false when none is
+// left. (Filling up by count alone left the teddy's second thread idle for
+// most of each round: a piece of 13k-19k faces beside one or two of 4k-5k.)
+void queueAsIfRefused(VerdictCache& verdicts, int threads, const TrialRemoval& trial,
+                      const std::function<bool()>& queueNext) {
+  std::size_t trialFaces = 0;
+  for (const auto& piece : trial.pieces) trialFaces += piece.size();
+  const auto otherThreads = static_cast<std::size_t>(std::max(1, threads) - 1);
+  while ((verdicts.pending() < otherThreads || verdicts.pendingFaces() < otherThreads * trialFaces) && queueNext()) {
+  }
+}
+
 // Pieces this small (of the whole surface) are crumbs no one wants to cut
 // out: typically triangles left where a piece had to fall into its triangles.
 constexpr double kCrumbArea = 0.01;
@@ -614,21 +629,36 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
       putBack(trial, kinds);
     }
     verdicts.compute(stats.pieceChecks);
-    for (const SeamSegment& segment : segments) {
+    for (std::size_t s = 0; s < segments.size(); ++s) {
       if (outOfTime()) {
         stats.timedOut = true;
         break;
       }
-      if (!bordersCrumb(segment)) continue;
-      TrialRemoval trial = removeForTrial(topo, segment, false, tracker, kinds);
+      if (!bordersCrumb(segments[s])) continue;
+      TrialRemoval trial = removeForTrial(topo, segments[s], false, tracker, kinds);
       if (!trial.valid) continue;
       ++stats.segmentsTried;
       if (trial.pieceIds.size() < 2) {  // a slit inside one piece: nothing merges
         putBack(trial, kinds);
         continue;
       }
-      verdicts.request(trial, kinds);
-      verdicts.compute(stats.pieceChecks);
+      if (!verdicts.known(trial, kinds)) {
+        // A join changed its piece: it is judged again, and the next trials
+        // beside it (most around one big piece, one after the other) with it.
+        putBack(trial, kinds);
+        std::size_t ahead = s + 1;
+        queueAsIfRefused(verdicts, options.threads, trial, [&] {
+          while (ahead < segments.size() && !bordersCrumb(segments[ahead])) ++ahead;
+          if (ahead >= segments.size() || ahead >= s + kLookaheadScan) return false;
+          const TrialRemoval next = removeForTrial(topo, segments[ahead++], false, tracker, kinds);
+          if (next.valid && next.pieceIds.size() >= 2) verdicts.request(next, kinds);
+          putBack(next, kinds);
+          return true;
+        });
+        trial = removeForTrial(topo, segments[s], false, tracker, kinds);
+        verdicts.request(trial, kinds);
+        verdicts.compute(stats.pieceChecks);
+      }
       if (verdicts.allPass(trial, kinds)) {
         join(trial);
         ++stats.segmentsRemoved;
@@ -920,24 +950,16 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
           }
           putBack(next, kinds);
         }
-        // Too few apart to keep the other threads as busy as this trial
-        // keeps one (late in a pass, when few big pieces border every
-        // segment, or beside a big piece): the next trials are judged as if
-        // this one is refused, which most are; if it is accepted, their
-        // verdicts go unused. (Filling up by count alone left the teddy's
-        // second thread idle for most of each round: a piece of 13k-19k
-        // faces beside one or two of 4k-5k.)
-        std::size_t trialFaces = 0;
-        for (const auto& piece : trial.pieces) trialFaces += piece.size();
-        const auto otherThreads = static_cast<std::size_t>(std::max(1, options.threads) - 1);
-        auto othersIdle = [&] {
-          return verdicts.pending() < otherThreads || verdicts.pendingFaces() < otherThreads * trialFaces;
-        };
-        for (std::size_t ahead = i + 1; othersIdle() && ahead < order.size() && ahead < i + kLookaheadScan; ++ahead) {
-          const TrialRemoval next = removeForTrial(topo, segments[order[ahead]], options.pruneDarts, tracker, kinds);
+        // Too few apart to keep the other threads as busy (late in a pass,
+        // when few big pieces border every segment, or beside a big piece).
+        std::size_t ahead = i + 1;
+        queueAsIfRefused(verdicts, options.threads, trial, [&] {
+          if (ahead >= order.size() || ahead >= i + kLookaheadScan) return false;
+          const TrialRemoval next = removeForTrial(topo, segments[order[ahead++]], options.pruneDarts, tracker, kinds);
           if (next.valid) verdicts.request(next, kinds);
           putBack(next, kinds);
-        }
+          return true;
+        });
         trial = removeForTrial(topo, segments[order[i]], options.pruneDarts, tracker, kinds);
         verdicts.request(trial, kinds);
         verdicts.compute(stats.pieceChecks);
