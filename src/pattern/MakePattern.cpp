@@ -20,6 +20,9 @@
 namespace plush {
 namespace {
 constexpr int kMaxRecutRounds = 5;
+// Up to this round, the triangles of a piece that fell into them are joined
+// again by the greedy removal; after it, they stay (and always pass).
+constexpr int kMaxRejoinRound = 2 * kMaxRecutRounds;
 // A seam may come out this much longer or shorter than on the toy before the
 // piece is cut again: as much as a piece's area may change (h; the removal
 // allows 1 % when a piece closes alone). At 3 %, two small pieces of the man
@@ -199,6 +202,29 @@ bool cutAtBay(const TriMesh& mesh, const MeshTopology& topo, const std::vector<d
   return true;
 }
 
+// The triangles of pieces that fell into them (`fallen`) are joined again as
+// the greedy removal joins pieces, with every other seam held: cuts across
+// such a piece can leave a part more curved than the whole (the man with
+// bay cuts: a piece at area change 0.050, cut across, left one at 0.089,
+// trimmed a little per round), and 2156 triangles are no pattern (its
+// neighbour fell too: 7392 pieces, which libnest2d did not nest in 500 s).
+void rejoinTriangles(const SmoothedSeamMesh& seams, const PatternRequest& r, const std::vector<int>& fallen,
+                     std::vector<std::uint8_t>& kinds) {
+  std::vector<char> inFallen(seams.mesh.numTriangles(), 0);
+  for (int f : fallen) inFallen[f] = 1;
+  std::vector<int> held;
+  for (int e = 0; e < seams.topo.numEdges(); ++e) {
+    if (!kinds[e] || (kinds[e] & kLocked)) continue;
+    bool inside = seams.topo.edgeFaces[e].size() == 2;
+    for (int f : seams.topo.edgeFaces[e]) inside &= inFallen[f] != 0;
+    if (!inside) kinds[e] |= kLocked, held.push_back(e);
+  }
+  SeamRemovalOptions options = r.removal;
+  options.keptKinds |= kLocked;
+  removeSeamsGreedily(seams.mesh, seams.topo, seams.w, r.extremePoints, kinds, options);
+  for (int e : held) kinds[e] &= static_cast<std::uint8_t>(~kLocked);
+}
+
 }  // namespace
 
 FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& r) {
@@ -225,6 +251,7 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
     PieceSet pieces;
     out.pattern = assemblePattern(assembly, assemblyOptions, &pieces);
     bool recut = false;
+    std::vector<int> fallen;  // faces of the pieces cut into their triangles
     for (std::size_t p = 0; p < out.pattern.pieces.size(); ++p) {
       const PatternPiece& piece = out.pattern.pieces[p];
       std::vector<Eigen::Vector2d> outline;
@@ -250,16 +277,19 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
       // From the last round on there is no doubt left: a piece whose outline
       // meets itself is cut where it does (the pinion's, trimmed a corner
       // per round, fell into ~800 triangles that never nested), any other
-      // falls into its triangles (which always pass), until no piece fails;
-      // a piece's neighbours can change after the closing is solved again.
+      // falls into its triangles (which always pass) and the removal joins
+      // them again (rejoinTriangles), until no piece fails; a piece's
+      // neighbours can change after the closing is solved again.
       if (!simple && round >= kMaxRecutRounds &&
           cutAtCrossing(seams.mesh, seams.topo, pieces.faces[p], outline, assembly.edgeKinds)) {
         recut = true;
         continue;
       }
-      recut |= addCutThrough(seams.mesh, seams.topo, seams.w, pieces.faces[p], assembly.edgeKinds,
-                             round >= kMaxRecutRounds);
+      const bool intoTriangles = round >= kMaxRecutRounds;
+      if (intoTriangles) fallen.insert(fallen.end(), pieces.faces[p].begin(), pieces.faces[p].end());
+      recut |= addCutThrough(seams.mesh, seams.topo, seams.w, pieces.faces[p], assembly.edgeKinds, intoTriangles);
     }
+    if (!fallen.empty() && round < kMaxRejoinRound) rejoinTriangles(seams, r, fallen, assembly.edgeKinds);
     if (!recut) {
       for (std::size_t p = 0; p < out.pattern.pieces.size(); ++p)
         if (!out.pattern.pieces[p].closedJointly)

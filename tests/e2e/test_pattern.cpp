@@ -351,6 +351,22 @@ TEST(RecutPattern, PinionPiecesPushedOverHByTheClosingAreStiffenedNotCut) {
   EXPECT_LE(report.pieces, 13);
 }
 
+// With bay cuts, one of the man's pieces (cut from a bay, then across) kept
+// failing h in the closing and fell into its 2156 triangles after 5 rounds,
+// and its neighbour (at 0.0500) into 5209: 7392 pieces, which the nesting
+// did not place in 500 s. The triangles of a piece that falls are now joined
+// again by the greedy removal (measured: 36 pieces, 17.1, in 14 s).
+TEST(RecutPattern, ManWithBayCutsTrianglesOfAFallenPieceAreJoinedAgain) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/man.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const fs::path out = fs::temp_directory_path() / "plushlab-pattern-man-bay-cuts";
+  ASSERT_EQ(runPattern(mesh, out, "--bay-cuts", false), 0) << readFile(out.string() + ".log");
+  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+  const auto report = plush::check::checkPattern(json, mesh);
+  EXPECT_TRUE(report.ok()) << (report.violations.empty() ? "" : report.violations.front());
+  EXPECT_LE(report.pieces, 60);
+}
+
 // Patterns `sample` and expects no piece under 1e-4 of the surface, and a
 // pattern that passes the checker.
 void expectNoSpeck(const std::string& sample) {
