@@ -274,13 +274,14 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
         recut = true;
         continue;
       }
-      // From the last round on there is no doubt left: a piece whose outline
-      // meets itself is cut where it does (the pinion's, trimmed a corner
-      // per round, fell into ~800 triangles that never nested), any other
-      // falls into its triangles (which always pass) and the removal joins
-      // them again (rejoinTriangles), until no piece fails; a piece's
-      // neighbours can change after the closing is solved again.
-      if (!simple && round >= kMaxRecutRounds &&
+      // A piece whose outline meets itself is cut where it does, in any
+      // round (only from the last one on, pinion_small's piece was cut
+      // across and trimmed a sliver per round for 5 rounds: 17 pieces /
+      // 14.36; now 10 / 12.83). Any other is cut across, and from the last
+      // round on falls into its triangles (which always pass), which the
+      // removal joins again (rejoinTriangles), until no piece fails; a
+      // piece's neighbours can change after the closing is solved again.
+      if (!simple &&
           cutAtCrossing(seams.mesh, seams.topo, pieces.faces[p], outline, assembly.edgeKinds)) {
         recut = true;
         continue;

@@ -351,11 +351,30 @@ TEST(RecutPattern, PinionPiecesPushedOverHByTheClosingAreStiffenedNotCut) {
   EXPECT_LE(report.pieces, 13);
 }
 
+// A piece whose flat outline meets itself in the joint closing is cut at
+// the crossing at once. pinion_small's was cut across instead, and then a
+// sliver off per round for 5 rounds (17 pieces, 14.36; now 10, 12.83).
+TEST(RecutPattern, PinionSmallOutlineMeetingItselfIsCutAtTheCrossing) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/pinion_small.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const fs::path out = fs::temp_directory_path() / "plushlab-pattern-pinion-small";
+  ASSERT_EQ(runPattern(mesh, out, "", false), 0) << readFile(out.string() + ".log");
+  const std::string log = readFile(out.string() + ".log");
+  std::smatch rounds;
+  ASSERT_TRUE(std::regex_search(log, rounds, std::regex("([0-9]+) recut rounds"))) << log;
+  EXPECT_LE(std::stoi(rounds[1]), 2);
+  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+  const auto report = plush::check::checkPattern(json, mesh);
+  EXPECT_TRUE(report.ok()) << (report.violations.empty() ? "" : report.violations.front());
+  EXPECT_LE(report.pieces, 12);
+}
+
 // With bay cuts, one of the man's pieces (cut from a bay, then across) kept
 // failing h in the closing and fell into its 2156 triangles after 5 rounds,
 // and its neighbour (at 0.0500) into 5209: 7392 pieces, which the nesting
 // did not place in 500 s. The triangles of a piece that falls are now joined
-// again by the greedy removal (measured: 36 pieces, 17.1, in 14 s).
+// again by the greedy removal (measured: 36 pieces, 17.1, in 14 s; 42,
+// 16.8 since outlines meeting themselves are cut at the crossing at once).
 TEST(RecutPattern, ManWithBayCutsTrianglesOfAFallenPieceAreJoinedAgain) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/man.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
