@@ -331,6 +331,26 @@ TEST(EditedPattern, ProjectSeamEditsApplyAndThePatternPassesTheCheck) {
   EXPECT_FALSE(fs::exists(bad / "pattern.json"));
 }
 
+// Patterns `mesh` with `options` (the CLI's summary printed), checks the
+// pattern, and reads the recut rounds from the summary (-1: not printed).
+struct CheckedRun {
+  plush::check::PatternReport report;
+  int recutRounds = -1;
+};
+CheckedRun patternWithSummary(const std::string& mesh, const std::string& name, const std::string& options = "") {
+  CheckedRun run;
+  const fs::path out = fs::temp_directory_path() / ("plushlab-pattern-" + name);
+  const int code = runPattern(mesh, out, options, false);
+  const std::string log = readFile(out.string() + ".log");
+  EXPECT_EQ(code, 0) << log;
+  if (code != 0) return run;
+  std::smatch rounds;
+  if (std::regex_search(log, rounds, std::regex("([0-9]+) recut rounds"))) run.recutRounds = std::stoi(rounds[1]);
+  run.report = plush::check::checkPattern(nlohmann::json::parse(readFile(out / "pattern.json")), mesh);
+  EXPECT_TRUE(run.report.ok()) << (run.report.violations.empty() ? "" : run.report.violations.front());
+  return run;
+}
+
 // A piece the removal passed on its own lengths can come out of the joint
 // closing just over h. The closing first gives such a piece stiffer seam
 // edges; before, the pinion's pieces were cut again instead, in 4 rounds
@@ -338,17 +358,11 @@ TEST(EditedPattern, ProjectSeamEditsApplyAndThePatternPassesTheCheck) {
 TEST(RecutPattern, PinionPiecesPushedOverHByTheClosingAreStiffenedNotCut) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/pinion.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
-  const fs::path out = fs::temp_directory_path() / "plushlab-pattern-pinion";
-  ASSERT_EQ(runPattern(mesh, out, "", false), 0) << readFile(out.string() + ".log");
-  const std::string log = readFile(out.string() + ".log");
-  std::smatch rounds;
-  ASSERT_TRUE(std::regex_search(log, rounds, std::regex("([0-9]+) recut rounds"))) << log;
-  EXPECT_LE(std::stoi(rounds[1]), 1);
-  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
-  const auto report = plush::check::checkPattern(json, mesh);
-  EXPECT_TRUE(report.ok()) << (report.violations.empty() ? "" : report.violations.front());
-  EXPECT_LE(report.maxAreaChange, 0.05 + 1e-9);
-  EXPECT_LE(report.pieces, 13);
+  const CheckedRun run = patternWithSummary(mesh, "pinion");
+  EXPECT_GE(run.recutRounds, 0);
+  EXPECT_LE(run.recutRounds, 1);
+  EXPECT_LE(run.report.maxAreaChange, 0.05 + 1e-9);
+  EXPECT_LE(run.report.pieces, 13);
 }
 
 // A piece whose flat outline meets itself in the joint closing is cut at
@@ -357,16 +371,11 @@ TEST(RecutPattern, PinionPiecesPushedOverHByTheClosingAreStiffenedNotCut) {
 TEST(RecutPattern, PinionSmallOutlineMeetingItselfIsCutAtTheCrossing) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/pinion_small.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
-  const fs::path out = fs::temp_directory_path() / "plushlab-pattern-pinion-small";
-  ASSERT_EQ(runPattern(mesh, out, "", false), 0) << readFile(out.string() + ".log");
-  const std::string log = readFile(out.string() + ".log");
-  std::smatch rounds;
-  ASSERT_TRUE(std::regex_search(log, rounds, std::regex("([0-9]+) recut rounds"))) << log;
-  EXPECT_LE(std::stoi(rounds[1]), 2);
-  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
-  const auto report = plush::check::checkPattern(json, mesh);
-  EXPECT_TRUE(report.ok()) << (report.violations.empty() ? "" : report.violations.front());
-  EXPECT_LE(report.pieces, 12);
+  const CheckedRun run = patternWithSummary(mesh, "pinion-small");
+  EXPECT_GE(run.recutRounds, 0);
+  EXPECT_LE(run.recutRounds, 2);
+  EXPECT_GT(run.report.pieces, 0);
+  EXPECT_LE(run.report.pieces, 12);
 }
 
 // With bay cuts, one of the man's pieces (cut from a bay, then across) kept
@@ -378,12 +387,9 @@ TEST(RecutPattern, PinionSmallOutlineMeetingItselfIsCutAtTheCrossing) {
 TEST(RecutPattern, ManWithBayCutsTrianglesOfAFallenPieceAreJoinedAgain) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/man.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
-  const fs::path out = fs::temp_directory_path() / "plushlab-pattern-man-bay-cuts";
-  ASSERT_EQ(runPattern(mesh, out, "--bay-cuts", false), 0) << readFile(out.string() + ".log");
-  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
-  const auto report = plush::check::checkPattern(json, mesh);
-  EXPECT_TRUE(report.ok()) << (report.violations.empty() ? "" : report.violations.front());
-  EXPECT_LE(report.pieces, 60);
+  const CheckedRun run = patternWithSummary(mesh, "man-bay-cuts", "--bay-cuts");
+  EXPECT_GT(run.report.pieces, 0);
+  EXPECT_LE(run.report.pieces, 60);
 }
 
 // Patterns `sample` and expects no piece under 1e-4 of the surface, and a
