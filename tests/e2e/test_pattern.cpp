@@ -52,21 +52,33 @@ using plush::testing::readFile;
 
 void writeOff(const plush::TriMesh& m, const fs::path& p) { std::ofstream(p) << plush::offText(m); }
 
-// Runs the CLI on `mesh`, checks the pattern and prints the figures of the note.
-plush::check::PatternReport patternAndCheck(const std::string& mesh, const std::string& name) {
+// A pattern run and its check: the checker's report, and the recut rounds
+// from the CLI's summary (-1: not printed).
+struct CheckedRun {
+  plush::check::PatternReport report;
+  int recutRounds = -1;
+};
+
+// Runs the CLI on `mesh` with `options`, checks the pattern and prints the
+// figures of the note.
+CheckedRun patternAndCheck(const std::string& mesh, const std::string& name, const std::string& options = "") {
+  CheckedRun run;
   const fs::path out = fs::temp_directory_path() / ("plushlab-pattern-" + name);
-  const int code = runPattern(mesh, out);
-  EXPECT_EQ(code, 0) << readFile(out.string() + ".log");
-  if (code != 0) return {};
+  const int code = runPattern(mesh, out, options, false);
+  const std::string log = readFile(out.string() + ".log");
+  EXPECT_EQ(code, 0) << log;
+  if (code != 0) return run;
+  std::smatch rounds;
+  if (std::regex_search(log, rounds, std::regex("([0-9]+) recut rounds"))) run.recutRounds = std::stoi(rounds[1]);
   const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
-  const plush::check::PatternReport r = plush::check::checkPattern(json, mesh);
+  const plush::check::PatternReport& r = run.report = plush::check::checkPattern(json, mesh);
   for (std::size_t i = 0; i < r.violations.size() && i < 10; ++i) ADD_FAILURE() << name << ": " << r.violations[i];
   const double meanW = json["metrics"].value("mean_seam_w", 0.0);
   std::printf("[ figures  ] %s: pieces %d, seam length / sqrt(area) %.2f, mean W %.3f, max area change %.4f, "
               "max seam mismatch %.5f\n",
               name.c_str(), r.pieces, r.seamLengthMm / std::sqrt(r.surfaceAreaMm2), meanW, r.maxAreaChange,
               r.maxSeamMismatch);
-  return r;
+  return run;
 }
 
 class SamplePattern : public ::testing::TestWithParam<const char*> {};
@@ -76,7 +88,7 @@ class SamplePattern : public ::testing::TestWithParam<const char*> {};
 TEST_P(SamplePattern, PassesTheIndependentCheck) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/" + GetParam() + ".off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
-  const auto r = patternAndCheck(mesh, GetParam());
+  const auto r = patternAndCheck(mesh, GetParam()).report;
   EXPECT_TRUE(r.ok());
   EXPECT_LE(r.maxAreaChange, 0.05 + 1e-9);
   EXPECT_LE(r.maxSeamMismatch, 0.005);
@@ -97,7 +109,7 @@ TEST(ShapePattern, CapsuleSphereCubeTorus) {
   for (const auto& [name, mesh] : shapes) {
     const fs::path file = dir / (name + ".off");
     writeOff(mesh, file);
-    const auto r = patternAndCheck(file.string(), name);
+    const auto r = patternAndCheck(file.string(), name).report;
     EXPECT_TRUE(r.ok()) << name;
     if (name == "capsule") {
       EXPECT_LE(r.pieces, 3);
@@ -331,26 +343,6 @@ TEST(EditedPattern, ProjectSeamEditsApplyAndThePatternPassesTheCheck) {
   EXPECT_FALSE(fs::exists(bad / "pattern.json"));
 }
 
-// Patterns `mesh` with `options` (the CLI's summary printed), checks the
-// pattern, and reads the recut rounds from the summary (-1: not printed).
-struct CheckedRun {
-  plush::check::PatternReport report;
-  int recutRounds = -1;
-};
-CheckedRun patternWithSummary(const std::string& mesh, const std::string& name, const std::string& options = "") {
-  CheckedRun run;
-  const fs::path out = fs::temp_directory_path() / ("plushlab-pattern-" + name);
-  const int code = runPattern(mesh, out, options, false);
-  const std::string log = readFile(out.string() + ".log");
-  EXPECT_EQ(code, 0) << log;
-  if (code != 0) return run;
-  std::smatch rounds;
-  if (std::regex_search(log, rounds, std::regex("([0-9]+) recut rounds"))) run.recutRounds = std::stoi(rounds[1]);
-  run.report = plush::check::checkPattern(nlohmann::json::parse(readFile(out / "pattern.json")), mesh);
-  EXPECT_TRUE(run.report.ok()) << (run.report.violations.empty() ? "" : run.report.violations.front());
-  return run;
-}
-
 // A piece the removal passed on its own lengths can come out of the joint
 // closing just over h. The closing first gives such a piece stiffer seam
 // edges; before, the pinion's pieces were cut again instead, in 4 rounds
@@ -358,7 +350,7 @@ CheckedRun patternWithSummary(const std::string& mesh, const std::string& name, 
 TEST(RecutPattern, PinionPiecesPushedOverHByTheClosingAreStiffenedNotCut) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/pinion.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
-  const CheckedRun run = patternWithSummary(mesh, "pinion");
+  const CheckedRun run = patternAndCheck(mesh, "pinion");
   EXPECT_GE(run.recutRounds, 0);
   EXPECT_LE(run.recutRounds, 1);
   EXPECT_LE(run.report.maxAreaChange, 0.05 + 1e-9);
@@ -371,7 +363,7 @@ TEST(RecutPattern, PinionPiecesPushedOverHByTheClosingAreStiffenedNotCut) {
 TEST(RecutPattern, PinionSmallOutlineMeetingItselfIsCutAtTheCrossing) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/pinion_small.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
-  const CheckedRun run = patternWithSummary(mesh, "pinion-small");
+  const CheckedRun run = patternAndCheck(mesh, "pinion-small");
   EXPECT_GE(run.recutRounds, 0);
   EXPECT_LE(run.recutRounds, 2);
   EXPECT_GT(run.report.pieces, 0);
@@ -387,7 +379,7 @@ TEST(RecutPattern, PinionSmallOutlineMeetingItselfIsCutAtTheCrossing) {
 TEST(RecutPattern, ManWithBayCutsTrianglesOfAFallenPieceAreJoinedAgain) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/man.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
-  const CheckedRun run = patternWithSummary(mesh, "man-bay-cuts", "--bay-cuts");
+  const CheckedRun run = patternAndCheck(mesh, "man-bay-cuts", "--bay-cuts");
   EXPECT_GT(run.report.pieces, 0);
   EXPECT_LE(run.report.pieces, 60);
 }
