@@ -50,6 +50,7 @@ add_library(plushcore STATIC
   flatten/Patch.cpp
   flatten/ArapRefine.cpp
   flatten/BoundaryFirstFlattening.cpp
+  flatten/PrefixLdlt.cpp
   flatten/Unfolding.cpp
   flatten/Distortion.cpp
   flatten/OverlapCheck.cpp

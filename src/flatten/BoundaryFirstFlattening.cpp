@@ -12,12 +12,6 @@
 #include <cmath>
 
 namespace plush {
-namespace {
-// From this many interior vertices on, a piece orders itself: the whole
-// mesh's order left 1.4 to 1.9 times the fill in the teddy's big pieces,
-// and factorising them costs more than ordering them.
-constexpr int kOwnOrderingFrom = 2000;
-}  // namespace
 
 SourceMesh sourceMesh(const TriMesh& mesh) {
   SourceMesh source;
@@ -40,16 +34,50 @@ FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>
   for (int k = 0; k < nb; ++k) boundaryIndex[loop[k]] = k;
   for (int v = 0; v < n; ++v)
     if (boundaryIndex[v] < 0) interiorIndex_[v] = interiorCount_++;
-  usesSourceOrder_ = cut.source && cut.vertices && interiorCount_ < kOwnOrderingFrom;
-  if (usesSourceOrder_) {
-    std::vector<std::pair<int, int>> byRank;  // (rank in the mesh, disk vertex)
-    byRank.reserve(interiorCount_);
+  const bool cutFromSource = cut.source && cut.vertices;
+  // The inside piece's interior first, in its order; the rest after it in the mesh's order.
+  int insideCount = 0;
+  if (cutFromSource && interiorCount_ >= kOwnOrderingFrom && cut.inside) {
     for (int v = 0; v < n; ++v)
-      if (boundaryIndex[v] < 0) byRank.push_back({cut.source->eliminationRank[(*cut.vertices)[v]], v});
+      if (boundaryIndex[v] < 0) insideCount += cut.inside->row[(*cut.vertices)[v]] >= 0;
+    // Past half the interior outside the inside piece, the rest (in the
+    // mesh's order) and its rim cost more than ordering the disk afresh:
+    // joining a 3k-vertex strip along a whole ring of a capsule took 14.8 ms
+    // against 12.4 ms (BM_CheckPieceFromInside).
+    if (insideCount != cut.inside->ldlt.size() || 2 * insideCount < interiorCount_) insideCount = 0;
+  }
+  if (cutFromSource && interiorCount_ < kOwnOrderingFrom) elimination_ = Elimination::SourceOrder;
+  else if (insideCount > 0) elimination_ = Elimination::AfterInside;
+  else if (cutFromSource && cut.keepsFactor) elimination_ = Elimination::OwnOrderKept;
+  if (elimination_ == Elimination::AfterInside || elimination_ == Elimination::OwnOrderKept)
+    factor_ = std::make_shared<InteriorFactor>();
+  if (elimination_ == Elimination::SourceOrder || elimination_ == Elimination::AfterInside) {
+    // The vertices around the inside piece's interior (the seams removed
+    // around it) go last: they separate it from the rest, which then fills
+    // nothing into its rows.
+    std::vector<char> rim(insideCount > 0 ? n : 0, 0);
+    if (insideCount > 0)
+      for (const auto& t : disk.triangles)
+        for (int k = 0; k < 3; ++k)
+          if (cut.inside->row[(*cut.vertices)[t[k]]] >= 0) rim[t[(k + 1) % 3]] = rim[t[(k + 2) % 3]] = 1;
+    const long long meshVertices = static_cast<long long>(cut.source->eliminationRank.size());
+    std::vector<std::pair<long long, int>> byRank;  // (rank in the mesh, the rim after the rest; disk vertex)
+    byRank.reserve(interiorCount_ - insideCount);
+    for (int v = 0; v < n; ++v) {
+      if (boundaryIndex[v] >= 0) continue;
+      const int g = (*cut.vertices)[v];
+      const int inside = insideCount > 0 ? cut.inside->row[g] : -1;
+      if (inside >= 0) interiorIndex_[v] = inside;
+      else byRank.push_back({cut.source->eliminationRank[g] + (insideCount > 0 && rim[v] ? meshVertices : 0), v});
+    }
     std::sort(byRank.begin(), byRank.end());
-    for (int k = 0; k < interiorCount_; ++k) interiorIndex_[byRank[k].second] = k;
+    for (std::size_t k = 0; k < byRank.size(); ++k)
+      interiorIndex_[byRank[k].second] = insideCount + static_cast<int>(k);
   }
   const int ni = interiorCount_;
+  // The presorted solvers read the upper triangle; the extended one only its
+  // columns after the inside piece's.
+  const bool upper = elimination_ == Elimination::SourceOrder || elimination_ == Elimination::AfterInside;
 
   // Blocks A_II and A_BI of the cotangent stiffness and the angle defects,
   // in one pass: a corner's cross and dot give both its cotangent and its
@@ -63,7 +91,7 @@ FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>
     if (ci < 0) return;
     const int ri = interiorIndex_[r];
     if (ri < 0) bi.emplace_back(boundaryIndex[r], ci, value);
-    else if (usesSourceOrder_ ? ri <= ci : ri >= ci) ii.emplace_back(ri, ci, value);
+    else if (upper ? ri <= ci && ci >= insideCount : ri >= ci) ii.emplace_back(ri, ci, value);
   };
   Eigen::VectorXd deficit = Eigen::VectorXd::Constant(n, 2.0 * M_PI);  // 2 pi - sum of angles
   const CornerTable* corners = cut.source && cut.faces ? &cut.source->corners : nullptr;
@@ -93,14 +121,30 @@ FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>
     }
   SparseMatrix aII(ni, ni);
   aII.setFromTriplets(ii.begin(), ii.end());
+  if (elimination_ == Elimination::OwnOrderKept && ni > 0) renumberByOwnOrder(aII, ii, bi);
+  keepsFactor_ = factor_ && cut.keepsFactor;
+  if (keepsFactor_) {
+    factor_->row.assign(cut.source->eliminationRank.size(), -1);
+    for (int v = 0; v < n; ++v)
+      if (interiorIndex_[v] >= 0) factor_->row[(*cut.vertices)[v]] = interiorIndex_[v];
+  }
   aBI_.resize(nb, ni);
   aBI_.setFromTriplets(bi.begin(), bi.end());
 
   Eigen::VectorXd h = Eigen::VectorXd::Zero(nb);
   if (ni > 0) {
-    const bool factorised = usesSourceOrder_ ? (presorted_.compute(aII), presorted_.info() == Eigen::Success)
-                                             : (solver_.compute(aII), solver_.info() == Eigen::Success);
+    bool factorised = false;
+    switch (elimination_) {
+      case Elimination::OwnOrder: factorised = (solver_.compute(aII), solver_.info() == Eigen::Success); break;
+      case Elimination::SourceOrder: factorised = (presorted_.compute(aII), presorted_.info() == Eigen::Success); break;
+      case Elimination::AfterInside: factorised = factor_->ldlt.factorize(aII, &cut.inside->ldlt); break;
+      case Elimination::OwnOrderKept: factorised = factor_->ldlt.factorize(aII); break;
+    }
     if (!factorised) throw SolverFailure("flattening: the Laplacian could not be factorised");
+    if (factor_)
+      factor_->ownOrderFill = elimination_ == Elimination::AfterInside
+                                  ? cut.inside->ownOrderFill
+                                  : static_cast<double>(factor_->ldlt.nonZeros()) / factor_->ldlt.size();
     Eigen::VectorXd omega(ni);
     for (int v = 0; v < n; ++v)
       if (interiorIndex_[v] >= 0) omega[interiorIndex_[v]] = deficit[v];
@@ -161,7 +205,32 @@ Eigen::MatrixXd FlatteningProblem::boundaryPull(const std::vector<Eigen::Vector2
 }
 
 Eigen::MatrixXd FlatteningProblem::solveInterior(const Eigen::MatrixXd& rhs) const {
-  return usesSourceOrder_ ? Eigen::MatrixXd(presorted_.solve(rhs)) : Eigen::MatrixXd(solver_.solve(rhs));
+  switch (elimination_) {
+    case Elimination::SourceOrder: return presorted_.solve(rhs);
+    case Elimination::AfterInside:
+    case Elimination::OwnOrderKept: return factor_->ldlt.solve(rhs);
+    case Elimination::OwnOrder: break;
+  }
+  return solver_.solve(rhs);
+}
+
+void FlatteningProblem::renumberByOwnOrder(SparseMatrix& aII, std::vector<Eigen::Triplet<double>>& ii,
+                                           std::vector<Eigen::Triplet<double>>& bi) {
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> order;  // Eigen's orderings give P^-1
+  Eigen::AMDOrdering<int>()(SparseMatrix(aII.selfadjointView<Eigen::Lower>()), order);
+  const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> rank = order.inverse();
+  const int* to = rank.indices().data();
+  // A_II was assembled as its lower triangle: each pair once, so the
+  // renumbered pair is its upper one.
+  for (auto& t : ii) {
+    const int a = to[t.row()], b = to[t.col()];
+    t = Eigen::Triplet<double>(std::min(a, b), std::max(a, b), t.value());
+  }
+  for (auto& t : bi) t = Eigen::Triplet<double>(t.row(), to[t.col()], t.value());
+  aII.setZero();
+  aII.setFromTriplets(ii.begin(), ii.end());
+  for (int& index : interiorIndex_)
+    if (index >= 0) index = to[index];
 }
 
 Eigen::VectorXd closeCurve(const Eigen::VectorXd& lengths, const Eigen::MatrixXd& tangents) {

@@ -18,11 +18,13 @@
 
 #include "fields/Laplacian.h"
 #include "flatten/ArapRefine.h"
+#include "flatten/PrefixLdlt.h"
 #include "mesh/TriMesh.h"
 
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
 
+#include <memory>
 #include <vector>
 
 namespace plush {
@@ -44,6 +46,24 @@ struct SourceMesh {
 };
 SourceMesh sourceMesh(const TriMesh& mesh);
 
+/// From this many interior vertices on, a piece cut from a SourceMesh orders
+/// itself (AMD) instead of following the mesh's order: the whole mesh's
+/// order left 1.4 to 1.9 times the fill in the teddy's big pieces, and
+/// factorising them costs more than ordering them.
+constexpr int kOwnOrderingFrom = 2000;
+
+/// A big piece's interior stiffness A_II factorised, in the order it was
+/// eliminated in, for the bigger pieces that contain it: their factorisation
+/// starts from it (PrefixLdlt).
+struct InteriorFactor {
+  PrefixLdlt ldlt;
+  std::vector<int> row;  // per mesh vertex: its row in ldlt, -1 off the piece's interior
+  /// Entries of L per row in the factor this one started from at first, the
+  /// one that ordered itself: a factor started from factors again and again
+  /// fills in, and is best made afresh when it has filled in much more.
+  double ownOrderFill = 0.0;
+};
+
 /// A disk cut from a SourceMesh: the mesh face of each disk triangle (same
 /// corner order) and the mesh vertex of each disk vertex (Patch::globalFace,
 /// Patch::globalVertex). Empty: the disk stands alone.
@@ -51,6 +71,13 @@ struct CutFrom {
   const SourceMesh* source = nullptr;
   const std::vector<int>* faces = nullptr;
   const std::vector<int>* vertices = nullptr;
+  /// A piece inside this disk whose interior is all interior here: a disk
+  /// that orders itself puts that interior first, in its order, and starts
+  /// from its factor. The same flattening to rounding.
+  const InteriorFactor* inside = nullptr;
+  /// A disk that orders itself (or starts from `inside`) keeps its factor
+  /// for interiorFactor(), so that a bigger disk can start from it.
+  bool keepsFactor = false;
 };
 
 /// One disk, factorised once: its boundary's flat turning, then any closed
@@ -79,19 +106,31 @@ class FlatteningProblem {
   /// problem's factorisation; `done` may stop it sooner.
   void relaxInterior(std::vector<Eigen::Vector2d>& uv, int iterations, const ArapDone& done = {}) const;
 
+  /// With CutFrom::keepsFactor, the factorised interior (null when the disk
+  /// followed the mesh's order).
+  std::shared_ptr<const InteriorFactor> interiorFactor() const { return keepsFactor_ ? factor_ : nullptr; }
+
  private:
   const TriMesh& disk_;
   std::vector<int> loop_;
   std::vector<int> interiorIndex_;
   Eigen::SparseMatrix<double> aBI_;
   Eigen::MatrixXd solveInterior(const Eigen::MatrixXd& rhs) const;
+  /// Numbers the interior in its AMD order (A_II assembled as its lower
+  /// triangle becomes the upper one).
+  void renumberByOwnOrder(Eigen::SparseMatrix<double>& aII, std::vector<Eigen::Triplet<double>>& ii,
+                          std::vector<Eigen::Triplet<double>>& bi);
   /// -(A_IB x_B): the interior's right-hand side from the boundary of `uv`.
   Eigen::MatrixXd boundaryPull(const std::vector<Eigen::Vector2d>& uv) const;
 
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;  // orders the piece itself (AMD)
   // Upper: a column-major upper triangle is factorised in place, with no copy.
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> presorted_;
-  bool usesSourceOrder_ = false;  // interior indices follow SourceMesh::eliminationRank; presorted_ solves
+  std::shared_ptr<InteriorFactor> factor_;  // AfterInside, OwnOrderKept
+  bool keepsFactor_ = false;                // factor_ has its rows by mesh vertex
+  // How the interior is numbered and which solver holds its factor.
+  enum class Elimination { OwnOrder, SourceOrder, AfterInside, OwnOrderKept };
+  Elimination elimination_ = Elimination::OwnOrder;
   int interiorCount_ = 0;
   Eigen::VectorXd length_;
   Eigen::MatrixXd tangent_;

@@ -79,7 +79,8 @@ bool relaxWhereItHelps(const FlatteningProblem& problem, const TriMesh& disk, co
 
 PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
                         const std::vector<std::uint8_t>& seam, double maxAreaChange, double maxMeanDistortion,
-                        double minAreaRatio, const SourceMesh* source) {
+                        double minAreaRatio, const SourceMesh* source, const InteriorFactor* inside,
+                        bool keepFactor) {
   PieceVerdict v;
   const Patch patch = cutPiece(mesh, topo, faces, seam);
   if (!patch.isDisk()) {
@@ -89,7 +90,8 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
   Flattening flat;
   std::optional<FlatteningProblem> problem;
   try {
-    problem.emplace(patch.mesh, patch.boundary[0], CutFrom{source, &patch.globalFace, &patch.globalVertex});
+    problem.emplace(patch.mesh, patch.boundary[0],
+                    CutFrom{source, &patch.globalFace, &patch.globalVertex, inside, keepFactor});
     flat = problem->extend(closeCurve(problem->boundaryLengths(), problem->boundaryTangents()));
   } catch (const SolverFailure&) {
     v.reason = "flattening failed";
@@ -135,6 +137,7 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
     return v;
   }
   v.ok = true;
+  if (keepFactor) v.factor = problem->interiorFactor();
   return v;
 }
 
@@ -344,13 +347,22 @@ namespace {
 
 // A piece is its faces plus the seam edges inside it (darts and slits); the
 // same piece comes up again and again across passes, so verdicts are kept.
-std::uint64_t pieceKey(const MeshTopology& topo, const std::vector<int>& faces, const std::vector<std::uint8_t>& kinds) {
+// The key also takes the seam edges around the piece, unless `innerOnly`
+// (then it is the same for every trial that removes a seam around the
+// piece; `faces` ascending).
+std::uint64_t pieceKey(const MeshTopology& topo, const std::vector<int>& faces, const std::vector<std::uint8_t>& kinds,
+                       bool innerOnly = false) {
   std::uint64_t h = 1469598103934665603ull;
   auto mix = [&h](std::uint64_t x) { h = (h ^ (x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2))) * 1099511628211ull; };
+  auto inner = [&](int e) {
+    for (int g : topo.edgeFaces[e])
+      if (!std::binary_search(faces.begin(), faces.end(), g)) return false;
+    return true;
+  };
   for (int f : faces) {
     mix(static_cast<std::uint64_t>(f));
     for (int e : topo.faceEdges[f])
-      if (kinds[e]) mix(0x100000000ull + static_cast<std::uint64_t>(e));
+      if (kinds[e] && (!innerOnly || inner(e))) mix(0x100000000ull + static_cast<std::uint64_t>(e));
   }
   return h;
 }
@@ -373,6 +385,7 @@ struct TrialRemoval {
   std::vector<std::pair<int, std::uint8_t>> saved;
   std::vector<int> pieceIds;            // the pieces it merges
   std::vector<std::vector<int>> pieces;  // the merged piece
+  const std::vector<int>* largestMerged = nullptr;  // faces of the largest of them, while the tracker stays
 };
 
 TrialRemoval removeForTrial(const MeshTopology& topo, const SeamSegment& segment, bool pruneDarts,
@@ -404,6 +417,8 @@ TrialRemoval removeForTrial(const MeshTopology& topo, const SeamSegment& segment
   trial.pieceIds.erase(std::unique(trial.pieceIds.begin(), trial.pieceIds.end()), trial.pieceIds.end());
   std::vector<int> merged;
   for (int id : trial.pieceIds) {
+    if (trial.pieceIds.size() >= 2 && (!trial.largestMerged || tracker.faces[id].size() > trial.largestMerged->size()))
+      trial.largestMerged = &tracker.faces[id];
     std::vector<int> next;
     next.reserve(merged.size() + tracker.faces[id].size());
     std::merge(merged.begin(), merged.end(), tracker.faces[id].begin(), tracker.faces[id].end(),
@@ -453,7 +468,11 @@ class VerdictCache {
       if (verdicts_.count(key)) continue;
       bool queued = false;
       for (const auto& task : pending_) queued |= task.key == key;
-      if (!queued) pending_.push_back({key, piece, kinds});
+      if (!queued) {
+        pending_.push_back({key, piece, kinds, {}});
+        if (trial.largestMerged && piece.size() >= kInsideFromFaces && trial.largestMerged->size() >= kInsideFromFaces)
+          pending_.back().inside = *trial.largestMerged;
+      }
     }
   }
 
@@ -462,12 +481,16 @@ class VerdictCache {
     // Largest pieces first, so that no thread is left with a big one at the end.
     std::stable_sort(pending_.begin(), pending_.end(),
                      [](const Task& a, const Task& b) { return a.faces.size() > b.faces.size(); });
+    const std::vector<const InteriorFactor*> inside = insideFactors();
     std::vector<Outcome> outcome(pending_.size(), Outcome::Refused);
     std::vector<std::vector<Eigen::Vector2d>> crossed(pending_.size());
+    std::vector<std::shared_ptr<const InteriorFactor>> factors(pending_.size());
     parallelFor(static_cast<int>(pending_.size()), threads_, [&](int i) {
+      const bool big = pending_[i].faces.size() >= kInsideFromFaces;
       PieceVerdict v = checkPiece(mesh_, topo_, pending_[i].faces, pending_[i].kinds, maxAreaChange_,
-                                  maxMeanDistortion_, 0.0, &source_);
+                                  maxMeanDistortion_, 0.0, &source_, inside[i], big);
       crossed[i] = std::move(v.crossedOutline);
+      factors[i] = std::move(v.factor);
       outcome[i] = v.ok               ? Outcome::Passes
                    : v.overArea       ? Outcome::OverArea
                    : v.outlineCrosses ? Outcome::Crosses
@@ -475,6 +498,9 @@ class VerdictCache {
     });
     for (std::size_t i = 0; i < pending_.size(); ++i) {
       verdicts_[pending_[i].key] = outcome[i];
+      const InteriorFactor* factor = factors[i].get();
+      if (factor && factor->ldlt.nonZeros() <= kMostFillGrowth * factor->ownOrderFill * factor->ldlt.size())
+        insides_[pieceKey(topo_, pending_[i].faces, pending_[i].kinds, true)] = {std::move(factors[i]), batch_};
       if (keepCrossedOutlines_ && outcome[i] == Outcome::Crosses)
         crossedOutlines_[pending_[i].key] = std::move(crossed[i]);
     }
@@ -541,10 +567,43 @@ class VerdictCache {
   }
 
  private:
+  // A trial of this many faces or more, whose largest merged piece has as
+  // many, starts from that piece's factor: about kOwnOrderingFrom interior
+  // vertices, where a piece orders itself.
+  static constexpr std::size_t kInsideFromFaces = 2 * kOwnOrderingFrom;
+  // A factor filled in to more than this many times InteriorFactor::ownOrderFill
+  // is not started from: the next trial orders itself afresh.
+  static constexpr double kMostFillGrowth = 2.0;
+  static constexpr int kBatchesKept = 4;
+
   struct Task {
     std::uint64_t key;
     std::vector<int> faces;
     std::vector<std::uint8_t> kinds;  // the seams as the trial saw them
+    std::vector<int> inside;          // the largest piece it merges, for a big trial
+  };
+
+  /// Per pending task, the factor of its inside piece (kept when that piece
+  /// passed as a trial) or null. A factor not used for kBatchesKept batches
+  /// is dropped: the piece it was made for has changed, or was not taken.
+  std::vector<const InteriorFactor*> insideFactors() {
+    ++batch_;
+    std::vector<const InteriorFactor*> inside(pending_.size(), nullptr);
+    for (std::size_t i = 0; i < pending_.size(); ++i) {
+      if (pending_[i].inside.empty()) continue;
+      const auto it = insides_.find(pieceKey(topo_, pending_[i].inside, pending_[i].kinds, true));
+      if (it == insides_.end()) continue;
+      it->second.usedIn = batch_;
+      inside[i] = it->second.factor.get();
+    }
+    for (auto it = insides_.begin(); it != insides_.end();)
+      it = it->second.usedIn + kBatchesKept < batch_ ? insides_.erase(it) : std::next(it);
+    return inside;
+  }
+
+  struct KeptFactor {
+    std::shared_ptr<const InteriorFactor> factor;
+    int usedIn = 0;  // batch
   };
   const TriMesh& mesh_;
   const MeshTopology& topo_;
@@ -556,6 +615,8 @@ class VerdictCache {
   std::unordered_map<std::uint64_t, Outcome> verdicts_;
   std::unordered_map<std::uint64_t, std::vector<Eigen::Vector2d>> crossedOutlines_;  // of the Crosses verdicts
   std::vector<Task> pending_;
+  std::unordered_map<std::uint64_t, KeptFactor> insides_;  // by pieceKey(..., innerOnly)
+  int batch_ = 0;
 };
 
 // Trials judged ahead per thread in the greedy removal: enough for the

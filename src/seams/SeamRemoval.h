@@ -11,12 +11,14 @@
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace plush {
 
 struct SourceMesh;
+struct InteriorFactor;
 
 /// The final seam smoothing lets a piece's mean area distortion go this much
 /// (relative) over max_distortion, h staying as it is; a speck joining a
@@ -47,6 +49,7 @@ struct PieceVerdict {
   bool outlineCrosses = false;   // passed all else, but the flat outline meets itself
   std::vector<Eigen::Vector2d> crossedOutline;  // with outlineCrosses: the outline (cutPiece's boundary loop, flat)
   std::vector<int> flippedCorners;  // with "flipped triangles": the flipped triangles' mesh vertices
+  std::shared_ptr<const InteriorFactor> factor;  // with keepFactor: the passing piece's factorised interior
 };
 
 /// The developability test of one piece: a disk whose length-preserving
@@ -55,10 +58,13 @@ struct PieceVerdict {
 /// triangles by at most `maxMeanDistortion` on average and has a simple outline.
 /// A triangle keeping `minAreaRatio` of its area or less counts as flipped.
 /// `source` (sourceMesh(mesh)), when given, spares computing the corner
-/// angles and ordering a small piece again.
+/// angles and ordering a small piece again; `inside` (PieceVerdict::factor
+/// of a piece within `faces`), ordering and factorising that piece again.
+/// With `keepFactor`, a piece that passes and orders itself keeps its factor.
 PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
                         const std::vector<std::uint8_t>& seam, double maxAreaChange, double maxMeanDistortion,
-                        double minAreaRatio = 0.0, const SourceMesh* source = nullptr);
+                        double minAreaRatio = 0.0, const SourceMesh* source = nullptr,
+                        const InteriorFactor* inside = nullptr, bool keepFactor = false);
 
 /// checkPiece on every piece of `pieces`, spread over `threads`, largest
 /// piece first; verdicts by piece index.

@@ -226,3 +226,102 @@ TEST(Flatten, APieceCutFromItsSourceMeshFlattensAsItDoesAlone) {
     EXPECT_NEAR(alone.maxBoundaryLengthChange, cut.maxBoundaryLengthChange, 1e-12);
   }
 }
+
+namespace {
+
+// The stiffness of an n x n grid of unknowns with a fixed rim, plus a
+// little on the diagonal: symmetric positive definite, with fill.
+Eigen::SparseMatrix<double> gridUpper(int n) {
+  std::vector<Eigen::Triplet<double>> t;
+  auto id = [n](int i, int j) { return i * n + j; };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      t.emplace_back(id(i, j), id(i, j), 4.0 + 0.01 * ((i * 7 + j * 3) % 5));
+      if (i + 1 < n) t.emplace_back(id(i, j), id(i + 1, j), -1.0);
+      if (j + 1 < n) t.emplace_back(id(i, j), id(i, j + 1), -1.0 - 0.1 * (i % 3));
+    }
+  Eigen::SparseMatrix<double> upper(n * n, n * n);
+  upper.setFromTriplets(t.begin(), t.end());
+  return upper;
+}
+
+}  // namespace
+
+// PrefixLdlt solves as Eigen's LDL^T does, and started from its leading
+// block's factor it computes the same factor, bit for bit, without reading
+// that block's columns.
+TEST(PrefixLdlt, StartedFromItsLeadingBlockItFactorisesAsFromScratch) {
+  const int n = 30, m = 12 * n;  // the first 12 grid rows are the leading block
+  const Eigen::SparseMatrix<double> upper = gridUpper(n);
+  Eigen::MatrixXd rhs(n * n, 2);
+  for (int k = 0; k < n * n; ++k) rhs.row(k) << std::sin(0.1 * k), 1.0 + (k % 7);
+
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> eigen(upper);
+  ASSERT_EQ(eigen.info(), Eigen::Success);
+  const Eigen::MatrixXd expected = eigen.solve(rhs);
+
+  PrefixLdlt whole;
+  ASSERT_TRUE(whole.factorize(upper));
+  const Eigen::MatrixXd fromScratch = whole.solve(rhs);
+  EXPECT_LT((fromScratch - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff());
+  EXPECT_EQ(whole.nonZeros(), eigen.matrixL().nestedExpression().nonZeros());
+
+  PrefixLdlt block;
+  ASSERT_TRUE(block.factorize(upper.topLeftCorner(m, m)));
+  ASSERT_EQ(block.size(), m);
+  Eigen::SparseMatrix<double> rest = upper;  // NaN in the leading block's columns: they must not be read
+  for (int c = 0; c < m; ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(rest, c); it; ++it) it.valueRef() = std::nan("");
+  PrefixLdlt extended;
+  ASSERT_TRUE(extended.factorize(rest, &block));
+  EXPECT_EQ(extended.nonZeros(), whole.nonZeros());
+  EXPECT_EQ((extended.solve(rhs) - fromScratch).cwiseAbs().maxCoeff(), 0.0);
+
+  // A matrix that is not positive definite has a zero pivot somewhere: refused, not solved.
+  Eigen::SparseMatrix<double> singular(2, 2);
+  singular.insert(0, 0) = 1.0;
+  singular.insert(0, 1) = 1.0;
+  singular.insert(1, 1) = 1.0;
+  PrefixLdlt refused;
+  EXPECT_FALSE(refused.factorize(singular));
+}
+
+// The seam removal tries a big piece's neighbours joined to it: such a trial
+// starts from the big piece's factor (CutFrom::inside) and flattens as it
+// does on its own, to rounding; its own factor is kept for the next trial.
+TEST(Flatten, ADiskStartedFromTheFactorOfAPieceInsideItFlattensAsItDoesAlone) {
+  const TriMesh sphere = shapes::icosphere(5);
+  const SourceMesh source = sourceMesh(sphere);
+  const Patch inner = shapes::facesWhere(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0.5; });
+  const Patch outer = shapes::facesWhere(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0.2; });
+  ASSERT_TRUE(inner.isDisk());
+  ASSERT_TRUE(outer.isDisk());
+  const int innerInterior = inner.mesh.numVertices() - static_cast<int>(inner.boundary[0].size());
+  const int outerInterior = outer.mesh.numVertices() - static_cast<int>(outer.boundary[0].size());
+  ASSERT_GE(innerInterior, kOwnOrderingFrom) << "the inside piece must order itself";
+
+  const FlatteningProblem innerProblem(inner.mesh, inner.boundary[0],
+                                       {&source, &inner.globalFace, &inner.globalVertex, nullptr, true});
+  const std::shared_ptr<const InteriorFactor> innerFactor = innerProblem.interiorFactor();
+  ASSERT_TRUE(innerFactor);
+  EXPECT_EQ(innerFactor->ldlt.size(), innerInterior);
+
+  const Flattening alone = flattenLengthPreserving(outer.mesh, outer.boundary[0]);
+  const FlatteningProblem started(outer.mesh, outer.boundary[0],
+                                  {&source, &outer.globalFace, &outer.globalVertex, innerFactor.get(), true});
+  const Flattening cut = started.extend(closeCurve(started.boundaryLengths(), started.boundaryTangents()));
+  double apart = 0, size = 0;
+  for (int v = 0; v < outer.mesh.numVertices(); ++v) {
+    apart = std::max(apart, (alone.uv[v] - cut.uv[v]).norm());
+    size = std::max(size, alone.uv[v].norm());
+  }
+  EXPECT_GT(size, 0.5);
+  EXPECT_LT(apart, 1e-10 * size);
+  EXPECT_NEAR(alone.maxBoundaryLengthChange, cut.maxBoundaryLengthChange, 1e-12);
+  const std::shared_ptr<const InteriorFactor> kept = started.interiorFactor();
+  ASSERT_TRUE(kept);
+  EXPECT_EQ(kept->ldlt.size(), outerInterior);
+  // It did start from the inside piece: the inside's vertices keep their rows.
+  for (int v = 0; v < sphere.numVertices(); ++v)
+    if (innerFactor->row[v] >= 0) ASSERT_EQ(kept->row[v], innerFactor->row[v]) << "vertex " << v;
+}
