@@ -36,16 +36,18 @@ bool PrefixLdlt::factorize(const Eigen::SparseMatrix<double>& upper, const Prefi
   }
   columnStart_.assign(n + 1, 0);
   for (int j = 0; j < n; ++j) columnStart_[j + 1] = columnStart_[j] + count[j];
-  rows_.resize(columnStart_[n]);
-  values_.resize(columnStart_[n]);
+  // Left uninitialised: every entry is written below (a zero fill of the
+  // teddy's big trials' factors cost 2 % of a pattern).
+  rows_.reset(new int[columnStart_[n]]);
+  values_.reset(new double[columnStart_[n]]);
   diagonal_.assign(n, 0.0);
 
   // Numeric: the prefix's columns copied; `filled` counts each column's rows so far.
   std::vector<long long> filled(n, 0);
   for (int j = 0; j < m; ++j) {
     const long long from = prefix->columnStart_[j], length = prefix->columnStart_[j + 1] - from;
-    std::copy_n(prefix->rows_.begin() + from, length, rows_.begin() + columnStart_[j]);
-    std::copy_n(prefix->values_.begin() + from, length, values_.begin() + columnStart_[j]);
+    std::copy_n(prefix->rows_.get() + from, length, rows_.get() + columnStart_[j]);
+    std::copy_n(prefix->values_.get() + from, length, values_.get() + columnStart_[j]);
     filled[j] = length;
     diagonal_[j] = prefix->diagonal_[j];
   }
@@ -89,7 +91,35 @@ bool PrefixLdlt::factorize(const Eigen::SparseMatrix<double>& upper, const Prefi
 Eigen::MatrixXd PrefixLdlt::solve(const Eigen::MatrixXd& rhs) const {
   const int n = size();
   Eigen::MatrixXd x = rhs;
-  for (int c = 0; c < x.cols(); ++c) {
+  // Two columns (the extension and the ARAP steps) in one pass over L, which
+  // is read from memory three times per solve; any other count one by one.
+  int c = 0;
+  for (; c + 1 < x.cols(); c += 2) {
+    double* a = x.col(c).data();
+    double* b = x.col(c + 1).data();
+    for (int j = 0; j < n; ++j) {
+      const double aj = a[j], bj = b[j];
+      for (long long p = columnStart_[j]; p < columnStart_[j + 1]; ++p) {
+        const int i = rows_[p];
+        a[i] -= values_[p] * aj;
+        b[i] -= values_[p] * bj;
+      }
+    }
+    for (int j = 0; j < n; ++j) {
+      a[j] /= diagonal_[j];
+      b[j] /= diagonal_[j];
+    }
+    for (int j = n - 1; j >= 0; --j) {
+      double aj = a[j], bj = b[j];
+      for (long long p = columnStart_[j]; p < columnStart_[j + 1]; ++p) {
+        aj -= values_[p] * a[rows_[p]];
+        bj -= values_[p] * b[rows_[p]];
+      }
+      a[j] = aj;
+      b[j] = bj;
+    }
+  }
+  for (; c < x.cols(); ++c) {
     double* v = x.col(c).data();
     for (int j = 0; j < n; ++j) {
       const double vj = v[j];

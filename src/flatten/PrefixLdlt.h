@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include <memory>
 #include <vector>
 
 namespace plush {
@@ -32,8 +33,8 @@ class PrefixLdlt {
  private:
   std::vector<int> parent_;       // elimination tree, -1 at a root
   std::vector<long long> columnStart_;  // L in compressed columns, rows below the diagonal
-  std::vector<int> rows_;
-  std::vector<double> values_;
+  std::unique_ptr<int[]> rows_;
+  std::unique_ptr<double[]> values_;
   std::vector<double> diagonal_;
 };
 
