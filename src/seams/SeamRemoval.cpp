@@ -574,7 +574,10 @@ class VerdictCache {
   // A factor filled in to more than this many times InteriorFactor::ownOrderFill
   // is not started from: the next trial orders itself afresh.
   static constexpr double kMostFillGrowth = 2.0;
-  static constexpr int kBatchesKept = 4;
+  // Batches a kept factor waits for its next use. A passing trial taken is
+  // started from in the next batch; keeping factors for 4 batches brought the
+  // teddy at 118k vertices to 796 MB at peak instead of 671, no faster.
+  static constexpr int kBatchesKept = 1;
 
   struct Task {
     std::uint64_t key;
