@@ -11,6 +11,7 @@ namespace plush {
 bool PrefixLdlt::factorize(const Eigen::SparseMatrix<double>& upper, const PrefixLdlt* prefix) {
   const int n = static_cast<int>(upper.cols());
   const int m = prefix ? prefix->size() : 0;
+  if (m > n) return false;
   const int* ap = upper.outerIndexPtr();
   const int* ai = upper.innerIndexPtr();
   const double* ax = upper.valuePtr();

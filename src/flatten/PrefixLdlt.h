@@ -20,10 +20,11 @@ class PrefixLdlt {
   /// (column k holds rows <= k), in the order of its rows. With `prefix`,
   /// the leading prefix->size() rows and columns are taken to be the
   /// matrix `prefix` factorised, and `upper`'s first prefix->size()
-  /// columns are not read. False on a zero pivot.
+  /// columns are not read. False on a zero pivot or a prefix bigger than
+  /// the matrix; the factor is then not to be used.
   bool factorize(const Eigen::SparseMatrix<double>& upper, const PrefixLdlt* prefix = nullptr);
 
-  /// Solves A x = rhs, column by column.
+  /// Solves A x = rhs.
   Eigen::MatrixXd solve(const Eigen::MatrixXd& rhs) const;
 
   int size() const { return static_cast<int>(diagonal_.size()); }
@@ -31,7 +32,7 @@ class PrefixLdlt {
   long long nonZeros() const { return columnStart_.empty() ? 0 : columnStart_.back(); }
 
  private:
-  std::vector<int> parent_;       // elimination tree, -1 at a root
+  std::vector<int> parent_;             // elimination tree, -1 at a root
   std::vector<long long> columnStart_;  // L in compressed columns, rows below the diagonal
   std::unique_ptr<int[]> rows_;
   std::unique_ptr<double[]> values_;
