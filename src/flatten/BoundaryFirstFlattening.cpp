@@ -40,11 +40,11 @@ FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>
   if (cutFromSource && interiorCount_ >= kOwnOrderingFrom && cut.inside) {
     for (int v = 0; v < n; ++v)
       if (boundaryIndex[v] < 0) insideCount += cut.inside->row[(*cut.vertices)[v]] >= 0;
-    // Past half the interior outside the inside piece, the rest (in the
-    // mesh's order) and its rim cost more than ordering the disk afresh:
-    // joining a 3k-vertex strip along a whole ring of a capsule took 14.8 ms
-    // against 12.4 ms (BM_CheckPieceFromInside).
-    if (insideCount != cut.inside->ldlt.size() || 2 * insideCount < interiorCount_) insideCount = 0;
+    // Past a third of the interior outside the inside piece, the rest (in
+    // the mesh's order) and its rim cost more than ordering the disk afresh:
+    // joining a strip along a whole ring of a capsule, the inside piece 53 %
+    // of the trial, took 27.3 ms against 20.1 ms (BM_CheckPieceFromInside).
+    if (insideCount != cut.inside->ldlt.size() || 3 * insideCount < 2 * interiorCount_) insideCount = 0;
   }
   if (cutFromSource && interiorCount_ < kOwnOrderingFrom) elimination_ = Elimination::SourceOrder;
   else if (insideCount > 0) elimination_ = Elimination::AfterInside;

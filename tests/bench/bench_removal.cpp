@@ -57,7 +57,10 @@ void BM_CheckPiece(benchmark::State& state) {
 // The half capsule as a trial that joins a neighbour to the big piece it
 // starts from (CutFrom::inside): range(1) 0, a disk of radius 0.15 on the
 // half's rim (a short seam, as a limb or a crumb joins the body); 1, the
-// strip 0 < x <= 0.3 (a whole ring of seam).
+// strip 0 < x <= 0.3 (a whole ring of seam). In case 1 the big piece is
+// about half of the trial, which then orders itself afresh, as in
+// BM_CheckPiece: started from the factor it took 14.8 and 27.3 ms against
+// 12.4 and 20.1 ms.
 void BM_CheckPieceFromInside(benchmark::State& state) {
   const HalfCapsule half(static_cast<int>(state.range(0)));
   const bool ring = state.range(1) == 1;
