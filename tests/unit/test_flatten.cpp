@@ -289,16 +289,18 @@ TEST(PrefixLdlt, StartedFromItsLeadingBlockItFactorisesAsFromScratch) {
 // The seam removal tries a big piece's neighbours joined to it: such a trial
 // starts from the big piece's factor (CutFrom::inside) and flattens as it
 // does on its own, to rounding; its own factor is kept for the next trial.
+// A trial whose inside piece is under two thirds of it orders itself afresh.
 TEST(Flatten, ADiskStartedFromTheFactorOfAPieceInsideItFlattensAsItDoesAlone) {
   const TriMesh sphere = shapes::icosphere(5);
   const SourceMesh source = sourceMesh(sphere);
-  const Patch inner = shapes::facesWhere(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0.5; });
+  const Patch inner = shapes::facesWhere(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0.3; });
   const Patch outer = shapes::facesWhere(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0.2; });
   ASSERT_TRUE(inner.isDisk());
   ASSERT_TRUE(outer.isDisk());
   const int innerInterior = inner.mesh.numVertices() - static_cast<int>(inner.boundary[0].size());
   const int outerInterior = outer.mesh.numVertices() - static_cast<int>(outer.boundary[0].size());
   ASSERT_GE(innerInterior, kOwnOrderingFrom) << "the inside piece must order itself";
+  ASSERT_GE(3 * innerInterior, 2 * outerInterior) << "the inside piece must be two thirds of the disk";
 
   const FlatteningProblem innerProblem(inner.mesh, inner.boundary[0],
                                        {&source, &inner.globalFace, &inner.globalVertex, nullptr, true});
@@ -324,4 +326,24 @@ TEST(Flatten, ADiskStartedFromTheFactorOfAPieceInsideItFlattensAsItDoesAlone) {
   // It did start from the inside piece: the inside's vertices keep their rows.
   for (int v = 0; v < sphere.numVertices(); ++v)
     if (innerFactor->row[v] >= 0) ASSERT_EQ(kept->row[v], innerFactor->row[v]) << "vertex " << v;
+
+  // A smaller cap (z > 0.5, 60 % of the disk) is not started from.
+  const Patch small = shapes::facesWhere(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0.5; });
+  const int smallInterior = small.mesh.numVertices() - static_cast<int>(small.boundary[0].size());
+  ASSERT_GE(smallInterior, kOwnOrderingFrom);
+  ASSERT_LT(3 * smallInterior, 2 * outerInterior);
+  const FlatteningProblem smallProblem(small.mesh, small.boundary[0],
+                                       {&source, &small.globalFace, &small.globalVertex, nullptr, true});
+  const FlatteningProblem afresh(outer.mesh, outer.boundary[0],
+                                 {&source, &outer.globalFace, &outer.globalVertex,
+                                  smallProblem.interiorFactor().get(), true});
+  const std::shared_ptr<const InteriorFactor> own = afresh.interiorFactor();
+  ASSERT_TRUE(own);
+  int sameRow = 0, smallRows = 0;
+  for (int v = 0; v < sphere.numVertices(); ++v)
+    if (smallProblem.interiorFactor()->row[v] >= 0) {
+      ++smallRows;
+      sameRow += own->row[v] == smallProblem.interiorFactor()->row[v];
+    }
+  EXPECT_LT(sameRow, smallRows / 2) << "the disk took the small cap's order";
 }
