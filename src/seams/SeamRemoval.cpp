@@ -469,9 +469,9 @@ class VerdictCache {
       bool queued = false;
       for (const auto& task : pending_) queued |= task.key == key;
       if (!queued) {
-        pending_.push_back({key, piece, kinds, {}});
+        pending_.push_back({key, piece, kinds, std::nullopt});
         if (trial.largestMerged && piece.size() >= kInsideFromFaces && trial.largestMerged->size() >= kInsideFromFaces)
-          pending_.back().inside = *trial.largestMerged;
+          pending_.back().insideKey = pieceKey(topo_, *trial.largestMerged, kinds, true);
       }
     }
   }
@@ -583,7 +583,7 @@ class VerdictCache {
     std::uint64_t key;
     std::vector<int> faces;
     std::vector<std::uint8_t> kinds;  // the seams as the trial saw them
-    std::vector<int> inside;          // the largest piece it merges, for a big trial
+    std::optional<std::uint64_t> insideKey;  // of the largest piece it merges (innerOnly), for a big trial
   };
 
   /// Per pending task, the factor of its inside piece (kept when that piece
@@ -593,8 +593,8 @@ class VerdictCache {
     ++batch_;
     std::vector<const InteriorFactor*> inside(pending_.size(), nullptr);
     for (std::size_t i = 0; i < pending_.size(); ++i) {
-      if (pending_[i].inside.empty()) continue;
-      const auto it = insides_.find(pieceKey(topo_, pending_[i].inside, pending_[i].kinds, true));
+      if (!pending_[i].insideKey) continue;
+      const auto it = insides_.find(*pending_[i].insideKey);
       if (it == insides_.end()) continue;
       it->second.usedIn = batch_;
       inside[i] = it->second.factor.get();
