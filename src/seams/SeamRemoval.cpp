@@ -160,9 +160,28 @@ std::vector<PieceVerdict> checkPieces(const TriMesh& mesh, const MeshTopology& t
 
 namespace {
 
+// The share of `faces` in the smaller parts when `path` parts them (0 when
+// it does not), by area.
+double smallerShare(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
+                    const std::vector<std::uint8_t>& seam, const std::vector<int>& path) {
+  std::vector<std::uint8_t> parted = seam;
+  for (int e : path) parted[e] = kCut;
+  double total = 0, largest = 0;
+  for (const std::vector<int>& part : splitPiece(topo, mesh.numTriangles(), faces, parted)) {
+    double area = 0;
+    for (int f : part) area += triangleArea(mesh, f);
+    total += area;
+    largest = std::max(largest, area);
+  }
+  return total > 0 ? (total - largest) / total : 0.0;
+}
+
 // A cut through `piece` that makes it closer to developable, or empty.
+// Across a disk, the first path found between opposite boundary vertices,
+// or with `balanced` the one of the 8 tried with the largest smaller part
+// per cost under W (see addCutThrough).
 std::vector<int> cutFor(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
-                        const std::vector<int>& faces, const std::vector<std::uint8_t>& seam) {
+                        const std::vector<int>& faces, const std::vector<std::uint8_t>& seam, bool balanced) {
   const Patch patch = cutPiece(mesh, topo, faces, seam);
   std::vector<char> allowed(mesh.numVertices(), 0);
   for (int g : patch.globalVertex) allowed[g] = 1;
@@ -216,14 +235,22 @@ std::vector<int> cutFor(const TriMesh& mesh, const MeshTopology& topo, const std
   std::vector<char> interior = allowed;
   for (int g : loopGlobal0) interior[g] = 0;
   const int n = static_cast<int>(loopGlobal0.size());
+  std::vector<int> best;
+  double bestScore = 0.0;
   for (int offset = 0; offset < n; offset += std::max(1, n / 8)) {
     const int a = loopGlobal0[offset], b = loopGlobal0[(offset + n / 2) % n];
     if (a == b) continue;
     std::vector<char> through = interior;
     through[a] = through[b] = 1;
     const std::vector<int> path = shortestPathBetweenSets(topo, w, {a}, {b}, through, seam);
-    if (path.size() >= 2) return path;
+    if (path.size() < 2) continue;
+    if (!balanced) return path;
+    double cost = 0;
+    for (int e : path) cost += w[e];
+    const double score = smallerShare(mesh, topo, faces, seam, path) / std::max(cost, 1e-300);
+    if (score > bestScore) bestScore = score, best = path;
   }
+  if (!best.empty()) return best;
   // Too small to cross between opposite boundary vertices: cut through the
   // interior vertex with the most curvature instead.
   const Eigen::VectorXd deficit = angleDeficits(patch.mesh);
@@ -264,8 +291,8 @@ std::vector<int> cutFor(const TriMesh& mesh, const MeshTopology& topo, const std
 }  // namespace
 
 bool addCutThrough(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
-                   const std::vector<int>& faces, std::vector<std::uint8_t>& kinds, bool intoTriangles) {
-  std::vector<int> cut = intoTriangles ? std::vector<int>() : cutFor(mesh, topo, w, faces, kinds);
+                   const std::vector<int>& faces, std::vector<std::uint8_t>& kinds, bool intoTriangles, bool balanced) {
+  std::vector<int> cut = intoTriangles ? std::vector<int>() : cutFor(mesh, topo, w, faces, kinds, balanced);
   if (cut.empty()) {
     // No path does it (a coarse piece, all of its vertices on seams): cut it
     // into its triangles; the greedy removal joins what it can.
@@ -323,7 +350,7 @@ int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const s
                   : verdicts[p].ok)
         continue;
       const std::vector<std::uint8_t> before = kinds;
-      if (!addCutThrough(mesh, topo, w, faces, kinds)) continue;
+      if (!addCutThrough(mesh, topo, w, faces, kinds, false, /*balanced=*/true)) continue;
       for (int e = 0; e < topo.numEdges(); ++e)
         if (kinds[e] != before[e])
           for (int f : topo.edgeFaces[e]) faceTouched[f] = 1;

@@ -75,20 +75,25 @@ std::vector<PieceVerdict> checkPieces(const TriMesh& mesh, const MeshTopology& t
 
 /// Adds cut seams (kCut) until every piece passes checkPiece: closed pieces
 /// get a loop through two far vertices, pieces with several boundary loops a
-/// path joining two loops, others a path across them between opposite
-/// boundary vertices (or through their most curved vertex). Paths follow the
-/// seam cost `w`; a piece no path can cut is cut into its triangles.
+/// path joining two loops, others a balanced path across them between
+/// opposite boundary vertices (see addCutThrough; or through their most
+/// curved vertex). Paths follow the seam cost `w`; a piece no path can cut
+/// is cut into its triangles.
 /// Returns the cuts added. `source`: sourceMesh(mesh), made here if not given.
 int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                           std::vector<std::uint8_t>& edgeKinds, const SeamRemovalOptions& options,
                           const SourceMesh* source = nullptr);
 
-/// Adds one cut (kCut) through the piece made of `faces`, as
-/// makePiecesDevelopable does, or with `intoTriangles` cuts it into its
-/// triangles (always developable). Returns false when nothing could be cut.
+/// Adds one cut (kCut) through the piece made of `faces`, or with
+/// `intoTriangles` cuts it into its triangles (always developable). A disk
+/// is cut across, between boundary vertices half-way round its outline,
+/// along the cheapest path under `w`: the first such path found, or with
+/// `balanced` (as makePiecesDevelopable does) the one of 8 tried whose
+/// smaller part is largest per cost. The first path often ran beside the
+/// outline and trimmed a sliver. Returns false when nothing could be cut.
 bool addCutThrough(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                    const std::vector<int>& faces, std::vector<std::uint8_t>& edgeKinds,
-                   bool intoTriangles = false);
+                   bool intoTriangles = false, bool balanced = false);
 
 /// Adds a cut (kCut) from mesh vertex `a` to `b`, both on the boundary of
 /// the piece made of `faces`, along the shortest path of edges inside the

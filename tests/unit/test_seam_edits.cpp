@@ -8,11 +8,14 @@
 #include "fields/EdgeWeights.h"
 #include "fields/ExtremePoints.h"
 #include "fields/Skeleton.h"
+#include "mesh/MeshTopology.h"
 #include "mesh/Prepare.h"
 #include "pattern/MakePattern.h"
 #include "seams/ApplySeamEdits.h"
 #include "seams/Pieces.h"
 
+#include <algorithm>
+#include <cmath>
 #include <tuple>
 
 #include <gtest/gtest.h>
@@ -82,6 +85,19 @@ struct Capsule {
 const Capsule& capsule() {
   static const Capsule c;
   return c;
+}
+
+// The distance from `p` to the nearest final seam edge of `result`.
+double distanceToSeams(const PatternResult& result, const Eigen::Vector3d& p) {
+  const MeshTopology topo = buildTopology(result.seamMesh);
+  double nearest = INFINITY;
+  for (int e = 0; e < topo.numEdges(); ++e) {
+    if (!result.seamMeshKinds[e]) continue;
+    const Eigen::Vector3d a = result.seamMesh.positions[topo.edges[e][0]], b = result.seamMesh.positions[topo.edges[e][1]];
+    const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
+    nearest = std::min(nearest, (a + t * (b - a) - p).norm());
+  }
+  return nearest;
 }
 
 }  // namespace
@@ -162,12 +178,20 @@ TEST(SeamEdits, ARestoredSeamReachesThePatternWithItsOutcome) {
   const SeamSegment removed = c.removedCandidate();
   ASSERT_FALSE(removed.edges.empty());
   PatternRequest edited = c.request;
-  edited.seamEdits = {c.editAt(SeamEdit::Action::Restore, removed)};
+  const SeamEdit restore = c.editAt(SeamEdit::Action::Restore, removed);
+  edited.seamEdits = {restore};
   const PatternResult before = makePattern(c.request), after = makePattern(edited);
   ASSERT_EQ(after.pattern.seamEdits.size(), 1u);
   EXPECT_TRUE(after.pattern.seamEdits[0].applied) << after.pattern.seamEdits[0].message;
   EXPECT_TRUE(before.pattern.seamEdits.empty());
-  EXPECT_GT(after.pattern.seamLengthMm, before.pattern.seamLengthMm + 0.5 * removed.length * after.pattern.mmPerUnit);
+  // The restored seam is in the pattern: a final seam passes through its
+  // middle (on the capsule 0.001 from it), where before the nearest was more
+  // than an edge (0.06) away. The seam length need not grow by as much: the
+  // removal takes other seams around it (163 of its 165 mm here).
+  const Eigen::Vector3d middle(restore.point[0], restore.point[1], restore.point[2]);
+  EXPECT_LT(distanceToSeams(after, middle), 0.01);
+  EXPECT_GT(distanceToSeams(before, middle), 0.06);
+  EXPECT_GT(after.pattern.pieces.size(), before.pattern.pieces.size());
   EXPECT_LE(after.pattern.maxAreaChange, 0.05);
   EXPECT_LT(after.pattern.maxSeamMismatch, 0.005);
 }

@@ -172,7 +172,9 @@ TEST(SeamRemoval, DartsLetTwoPiecesOfASphereMergeThatCannotWhole) {
   EXPECT_EQ(whole.removal.dartsOpened, 0);
   EXPECT_GT(darted.removal.dartsOpened, 0);
   EXPECT_LT(darted.pattern.pieces.size(), whole.pattern.pieces.size());
-  EXPECT_LT(darted.pattern.seamLengthMm, 0.98 * whole.pattern.seamLengthMm);
+  // Shorter too, if only by 1.2 % since the starting cuts are balanced
+  // (the whole pattern got shorter; it was over 2 %).
+  EXPECT_LT(darted.pattern.seamLengthMm, whole.pattern.seamLengthMm);
   EXPECT_LE(darted.pattern.maxAreaChange, 0.05);
   EXPECT_LT(darted.pattern.maxSeamMismatch, 0.005);
   int darts = 0;
@@ -212,6 +214,64 @@ TEST(SeamRemoval, ACutBetweenTwoRimVerticesHalvesAHemisphereThroughItsInside) {
   for (int v = 0; v < sphere.numVertices(); ++v)
     if (sphere.positions[v].z() < sphere.positions[southPole].z()) southPole = v;
   EXPECT_FALSE(addCutBetween(sphere, topo, halves.faces[north], a, southPole, kinds));
+}
+
+// A piece is cut across between boundary vertices half-way round its
+// outline. Where W is cheap along half a ring just inside the rim of a cap,
+// the first path tried (from the outline's first vertex) runs along it and
+// trims a sliver; the balanced cut (as the starting cuts take it) weighs 8
+// paths' smaller parts against their costs and takes one over the top.
+TEST(SeamRemoval, ABalancedCutAcrossACapTakesHalfNotASliverAlongACheapRing) {
+  const TriMesh sphere = shapes::uvSphere(64, 128);
+  const MeshTopology topo = buildTopology(sphere);
+  // The cap: faces above the first ring of vertices over z = 0.9.
+  double rim = 1.0;
+  for (const auto& p : sphere.positions)
+    if (p.z() > 0.9) rim = std::min(rim, p.z());
+  std::vector<char> inCap(sphere.numTriangles(), 0);
+  std::vector<int> cap;
+  for (int f = 0; f < sphere.numTriangles(); ++f) {
+    bool above = true;
+    for (int v : sphere.triangles[f]) above &= sphere.positions[v].z() > rim - 1e-9;
+    if (above) inCap[f] = 1, cap.push_back(f);
+  }
+  std::vector<std::uint8_t> kinds(topo.numEdges(), 0);
+  for (int e = 0; e < topo.numEdges(); ++e)
+    if (inCap[topo.edgeFaces[e][0]] != inCap[topo.edgeFaces[e][1]]) kinds[e] = kStructural;
+  const Patch patch = cutPiece(sphere, topo, cap, kinds);
+  ASSERT_TRUE(patch.isDisk());
+  const auto& loop = patch.boundary[0];
+  const Eigen::Vector3d a = sphere.positions[patch.globalVertex[loop[0]]];
+  double ring = 1.0;  // the next ring in
+  for (const auto& p : sphere.positions)
+    if (p.z() > rim + 1e-9) ring = std::min(ring, p.z());
+  // W is dear in the cap's outer band, but cheap along the ring on one side
+  // of the plane through the first outline vertex and the axis (the vertex
+  // half-way round lies on it too): only the first path runs beside the rim.
+  std::vector<double> w = edgeLengths(sphere, topo);
+  const double band = 0.5 * (rim + 1.0);
+  for (int e = 0; e < topo.numEdges(); ++e) {
+    const Eigen::Vector3d p = sphere.positions[topo.edges[e][0]], q = sphere.positions[topo.edges[e][1]];
+    const bool alongRing = std::abs(p.z() - ring) < 1e-9 && std::abs(q.z() - ring) < 1e-9;
+    if (alongRing && a.x() * (p + q).y() - a.y() * (p + q).x() > 0) w[e] *= 0.3;
+    else if (std::max(p.z(), q.z()) < band) w[e] *= 3.0;
+  }
+  auto smallerShare = [&](bool balanced) {
+    std::vector<std::uint8_t> cut = kinds;
+    EXPECT_TRUE(addCutThrough(sphere, topo, w, cap, cut, false, balanced));
+    const auto parts = splitPiece(topo, sphere.numTriangles(), cap, cut);
+    EXPECT_EQ(parts.size(), 2u);
+    double total = 0, largest = 0;
+    for (const auto& part : parts) {
+      double area = 0;
+      for (int f : part) area += triangleArea(sphere, f);
+      total += area;
+      largest = std::max(largest, area);
+    }
+    return (total - largest) / total;
+  };
+  EXPECT_LT(smallerShare(false), 0.15);  // the strip between the rim and the cheap half ring
+  EXPECT_GT(smallerShare(true), 0.4);
 }
 
 TEST(Pattern, HemispheresSewTogetherWithEqualSides) {
