@@ -416,8 +416,8 @@ TEST(CrumbPattern, HomerTriangleJoinsANeighbourAtItsBound) { expectNoSpeck("home
 std::pair<nlohmann::json, nlohmann::json> withAndWithout(const std::string& sample, const std::string& option,
                                                          const std::string& counter) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/" + sample;
-  const fs::path with = fs::temp_directory_path() / ("plushlab-with" + option);
-  const fs::path without = fs::temp_directory_path() / ("plushlab-without" + option);
+  const fs::path with = fs::temp_directory_path() / ("plushlab-" + sample + option);
+  const fs::path without = fs::temp_directory_path() / ("plushlab-" + sample + "-without" + option);
   EXPECT_EQ(runPattern(mesh, with, option, false), 0) << readFile(with.string() + ".log");
   EXPECT_EQ(runPattern(mesh, without, "", false), 0) << readFile(without.string() + ".log");
   EXPECT_EQ(readFile(with.string() + ".log").find(" 0 " + counter), std::string::npos);
