@@ -11,6 +11,8 @@
 #define LIBNEST2D_THREADING_std
 #include <libnest2d/libnest2d.hpp>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -138,9 +140,63 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
   }
   // Rounding may put a piece a micrometre left of the fabric's edge.
   for (auto& placement : result.placements) placement.y -= lowest, placement.x -= std::min(left, 0.0);
+  if (moveOverlapsApart(shapes, result.placements, options.widthMm, options.gapMm) > 0) {
+    highest = -std::numeric_limits<double>::infinity(), lowest = 0.0;
+    for (std::size_t i = 0; i < shapes.size(); ++i)
+      for (const auto& p : shapes[i])
+        highest = std::max(highest, (rotated(p, result.placements[i].rotationDeg * M_PI / 180.0) +
+                                     Eigen::Vector2d(result.placements[i].x, result.placements[i].y)).y());
+  }
   result.lengthMm = highest - lowest;
   result.use = totalArea / (options.widthMm * result.lengthMm);
   return result;
+}
+
+int moveOverlapsApart(const std::vector<std::vector<Eigen::Vector2d>>& shapes, std::vector<NestPlacement>& placements,
+                      double widthMm, double gapMm) {
+  const std::size_t n = shapes.size();
+  std::vector<std::vector<Eigen::Vector2d>> placed(n);
+  std::vector<Eigen::AlignedBox2d> box(n);
+  std::vector<ClipperLib::Path> path(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const auto& p : shapes[i]) {
+      placed[i].push_back(rotated(p, placements[i].rotationDeg * M_PI / 180.0) +
+                          Eigen::Vector2d(placements[i].x, placements[i].y));
+      box[i].extend(placed[i].back());
+      path[i].push_back(toInt(placed[i].back()));
+    }
+  }
+  auto overlap = [&](std::size_t a, std::size_t b) {
+    if (!box[a].intersects(box[b])) return false;
+    ClipperLib::Clipper clipper;
+    clipper.AddPath(path[a], ClipperLib::ptSubject, true);
+    clipper.AddPath(path[b], ClipperLib::ptClip, true);
+    ClipperLib::Paths common;
+    clipper.Execute(ClipperLib::ctIntersection, common, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    double area = 0.0;
+    for (const auto& c : common) area += std::abs(ClipperLib::Area(c));
+    return area > 1.0;  // square micrometres: more than rounding
+  };
+  std::vector<std::size_t> kept, moved;
+  for (std::size_t i = 0; i < n; ++i) {
+    bool clear = true;
+    for (std::size_t j : kept) clear = clear && !overlap(i, j);
+    (clear ? kept : moved).push_back(i);
+  }
+  if (moved.empty()) return 0;
+  double far = -std::numeric_limits<double>::infinity();
+  for (std::size_t j : kept) far = std::max(far, box[j].max().y());
+  // Rows past the far end, left to right, each as deep as its deepest shape.
+  double rowStart = (kept.empty() ? 0.0 : far + gapMm), x = 0.0, rowDepth = 0.0;
+  for (std::size_t i : moved) {
+    const Eigen::Vector2d size = box[i].sizes();
+    if (x > 0.0 && x + size.x() > widthMm) rowStart += rowDepth + gapMm, x = 0.0, rowDepth = 0.0;
+    placements[i].x += x - box[i].min().x();
+    placements[i].y += rowStart - box[i].min().y();
+    x += size.x() + gapMm;
+    rowDepth = std::max(rowDepth, size.y());
+  }
+  return static_cast<int>(moved.size());
 }
 
 }  // namespace plush

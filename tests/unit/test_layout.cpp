@@ -246,6 +246,37 @@ TEST(Nesting, PiecesNeverOverlapAndStayOnTheFabric) {
   }
 }
 
+// Shapes placed over one another (as libnest2d once placed two of the
+// cheese's 127 pieces) are moved past the others, in rows, keeping their
+// rotations; shapes clear of all before them stay.
+TEST(Nesting, OverlappingShapesAreMovedPastTheOthers) {
+  const std::vector<Eigen::Vector2d> square = {{0, 0}, {50, 0}, {50, 50}, {0, 50}};
+  const std::vector<std::vector<Eigen::Vector2d>> shapes(4, square);
+  // 0 and 1 apart; 2 over 0 (turned 45 degrees); 3 over 1.
+  std::vector<NestPlacement> placements = {{0, 0, 0}, {100, 0, 0}, {25, 25, 45}, {120, 10, 0}};
+  const std::vector<NestPlacement> before = placements;
+  EXPECT_EQ(moveOverlapsApart(shapes, placements, 200, 3), 2);
+  for (int i : {0, 1}) {
+    EXPECT_EQ(placements[i].x, before[i].x);
+    EXPECT_EQ(placements[i].y, before[i].y);
+  }
+  std::vector<std::vector<Eigen::Vector2d>> placed;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    EXPECT_EQ(placements[i].rotationDeg, before[i].rotationDeg) << i;
+    placed.push_back(transformed(shapes[i], placements[i].rotationDeg, {placements[i].x, placements[i].y}, false));
+  }
+  for (std::size_t i = 2; i < placed.size(); ++i)
+    for (const auto& q : placed[i]) {
+      EXPECT_GE(q.y(), 50 + 3 - 1e-9) << i;  // past the far end of 0 and 1, by the gap
+      EXPECT_GE(q.x(), -1e-9) << i;
+      EXPECT_LE(q.x(), 200 + 1e-9) << i;
+      for (std::size_t j = 0; j < placed.size(); ++j) {
+        if (j != i) EXPECT_FALSE(insidePolygon(placed[j], q)) << i << " in " << j;
+      }
+    }
+  EXPECT_EQ(moveOverlapsApart(shapes, placements, 200, 3), 0);  // nothing left to move
+}
+
 // The first (largest) piece starts in the middle of the bin: a piece taller
 // than all the others together once left them no room ("nesting could not
 // place piece 2": the teddy in two pieces, cube.off, fandisk.off and nine
