@@ -181,7 +181,8 @@ double smallerShare(const TriMesh& mesh, const MeshTopology& topo, const std::ve
 // or with `balanced` the one of the 8 tried with the largest smaller part
 // per cost under W (see addCutThrough).
 std::vector<int> cutFor(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
-                        const std::vector<int>& faces, const std::vector<std::uint8_t>& seam, bool balanced) {
+                        const std::vector<int>& faces, const std::vector<std::uint8_t>& seam, bool balanced,
+                        int threads) {
   const Patch patch = cutPiece(mesh, topo, faces, seam);
   std::vector<char> allowed(mesh.numVertices(), 0);
   for (int g : patch.globalVertex) allowed[g] = 1;
@@ -235,21 +236,33 @@ std::vector<int> cutFor(const TriMesh& mesh, const MeshTopology& topo, const std
   std::vector<char> interior = allowed;
   for (int g : loopGlobal0) interior[g] = 0;
   const int n = static_cast<int>(loopGlobal0.size());
-  std::vector<int> best;
-  double bestScore = 0.0;
-  for (int offset = 0; offset < n; offset += std::max(1, n / 8)) {
+  std::vector<int> offsets;
+  for (int offset = 0; offset < n; offset += std::max(1, n / 8))
+    if (loopGlobal0[offset] != loopGlobal0[(offset + n / 2) % n]) offsets.push_back(offset);
+  auto pathFrom = [&](int offset) {
     const int a = loopGlobal0[offset], b = loopGlobal0[(offset + n / 2) % n];
-    if (a == b) continue;
     std::vector<char> through = interior;
     through[a] = through[b] = 1;
-    const std::vector<int> path = shortestPathBetweenSets(topo, w, {a}, {b}, through, seam);
-    if (path.size() < 2) continue;
-    if (!balanced) return path;
+    return shortestPathBetweenSets(topo, w, {a}, {b}, through, seam);
+  };
+  if (!balanced)
+    for (int offset : offsets)
+      if (std::vector<int> path = pathFrom(offset); path.size() >= 2) return path;
+  // Balanced: every path (on big pieces each crosses most of the piece, so
+  // they are found on all threads), then the best in offset order.
+  std::vector<std::vector<int>> paths(balanced ? offsets.size() : 0);
+  std::vector<double> score(paths.size(), 0.0);
+  parallelFor(static_cast<int>(paths.size()), threads, [&](int k) {
+    paths[k] = pathFrom(offsets[k]);
+    if (paths[k].size() < 2) return;
     double cost = 0;
-    for (int e : path) cost += w[e];
-    const double score = smallerShare(mesh, topo, faces, seam, path) / std::max(cost, 1e-300);
-    if (score > bestScore) bestScore = score, best = path;
-  }
+    for (int e : paths[k]) cost += w[e];
+    score[k] = smallerShare(mesh, topo, faces, seam, paths[k]) / std::max(cost, 1e-300);
+  });
+  std::vector<int> best;
+  double bestScore = 0.0;
+  for (std::size_t k = 0; k < paths.size(); ++k)
+    if (score[k] > bestScore) bestScore = score[k], best = paths[k];
   if (!best.empty()) return best;
   // Too small to cross between opposite boundary vertices: cut through the
   // interior vertex with the most curvature instead.
@@ -291,8 +304,9 @@ std::vector<int> cutFor(const TriMesh& mesh, const MeshTopology& topo, const std
 }  // namespace
 
 bool addCutThrough(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
-                   const std::vector<int>& faces, std::vector<std::uint8_t>& kinds, bool intoTriangles, bool balanced) {
-  std::vector<int> cut = intoTriangles ? std::vector<int>() : cutFor(mesh, topo, w, faces, kinds, balanced);
+                   const std::vector<int>& faces, std::vector<std::uint8_t>& kinds, bool intoTriangles, bool balanced,
+                   int threads) {
+  std::vector<int> cut = intoTriangles ? std::vector<int>() : cutFor(mesh, topo, w, faces, kinds, balanced, threads);
   if (cut.empty()) {
     // No path does it (a coarse piece, all of its vertices on seams): cut it
     // into its triangles; the greedy removal joins what it can.
@@ -350,7 +364,7 @@ int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const s
                   : verdicts[p].ok)
         continue;
       const std::vector<std::uint8_t> before = kinds;
-      if (!addCutThrough(mesh, topo, w, faces, kinds, false, /*balanced=*/true)) continue;
+      if (!addCutThrough(mesh, topo, w, faces, kinds, false, /*balanced=*/true, options.threads)) continue;
       for (int e = 0; e < topo.numEdges(); ++e)
         if (kinds[e] != before[e])
           for (int f : topo.edgeFaces[e]) faceTouched[f] = 1;

@@ -89,11 +89,12 @@ int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const s
 /// is cut across, between boundary vertices half-way round its outline,
 /// along the cheapest path under `w`: the first such path found, or with
 /// `balanced` (as makePiecesDevelopable does) the one of 8 tried whose
-/// smaller part is largest per cost. The first path often ran beside the
-/// outline and trimmed a sliver. Returns false when nothing could be cut.
+/// smaller part is largest per cost (the 8 found on `threads`). The first
+/// path often ran beside the outline and trimmed a sliver. Returns false
+/// when nothing could be cut.
 bool addCutThrough(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                    const std::vector<int>& faces, std::vector<std::uint8_t>& edgeKinds,
-                   bool intoTriangles = false, bool balanced = false);
+                   bool intoTriangles = false, bool balanced = false, int threads = 1);
 
 /// Adds a cut (kCut) from mesh vertex `a` to `b`, both on the boundary of
 /// the piece made of `faces`, along the shortest path of edges inside the
