@@ -141,11 +141,15 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
   // Rounding may put a piece a micrometre left of the fabric's edge.
   for (auto& placement : result.placements) placement.y -= lowest, placement.x -= std::min(left, 0.0);
   if (moveOverlapsApart(shapes, result.placements, options.widthMm, options.gapMm) > 0) {
-    highest = -std::numeric_limits<double>::infinity(), lowest = 0.0;
+    // A moved piece may have been the nearest one: the strip starts at y = 0 again.
+    lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
     for (std::size_t i = 0; i < shapes.size(); ++i)
-      for (const auto& p : shapes[i])
-        highest = std::max(highest, (rotated(p, result.placements[i].rotationDeg * M_PI / 180.0) +
-                                     Eigen::Vector2d(result.placements[i].x, result.placements[i].y)).y());
+      for (const auto& p : shapes[i]) {
+        const double y = (rotated(p, result.placements[i].rotationDeg * M_PI / 180.0)).y() + result.placements[i].y;
+        lowest = std::min(lowest, y), highest = std::max(highest, y);
+      }
+    for (auto& placement : result.placements) placement.y -= lowest;
+    highest -= lowest, lowest = 0.0;
   }
   result.lengthMm = highest - lowest;
   result.use = totalArea / (options.widthMm * result.lengthMm);
