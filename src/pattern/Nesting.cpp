@@ -123,16 +123,20 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
   };
   nest(items, bin, static_cast<ClipperLib::cInt>(options.gapMm * kScale), config, NestControl{});
 
-  double lowest = std::numeric_limits<double>::infinity(), highest = -lowest, left = lowest;
   for (std::size_t i = 0; i < items.size(); ++i) {
     if (items[i].binId() != 0)
       throw SolverFailure("nesting could not place piece " + std::to_string(i + 1) + " on the fabric");
-    const double radians = static_cast<double>(items[i].rotation());
     const auto t = items[i].translation();
     NestPlacement& placement = result.placements[i];
-    placement.rotationDeg = std::fmod(radians * 180.0 / M_PI + 360.0, 360.0);
+    placement.rotationDeg = std::fmod(static_cast<double>(items[i].rotation()) * 180.0 / M_PI + 360.0, 360.0);
     placement.x = static_cast<double>(getX(t)) / kScale;
     placement.y = static_cast<double>(getY(t)) / kScale;
+  }
+  moveOverlapsApart(shapes, result.placements, options.widthMm, options.gapMm);
+  double lowest = std::numeric_limits<double>::infinity(), highest = -lowest, left = lowest;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const double radians = static_cast<double>(items[i].rotation());
+    const NestPlacement& placement = result.placements[i];
     for (const auto& p : shapes[i]) {
       const Eigen::Vector2d q = rotated(p, radians) + Eigen::Vector2d(placement.x, placement.y);
       lowest = std::min(lowest, q.y()), highest = std::max(highest, q.y()), left = std::min(left, q.x());
@@ -140,17 +144,6 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
   }
   // Rounding may put a piece a micrometre left of the fabric's edge.
   for (auto& placement : result.placements) placement.y -= lowest, placement.x -= std::min(left, 0.0);
-  if (moveOverlapsApart(shapes, result.placements, options.widthMm, options.gapMm) > 0) {
-    // A moved piece may have been the nearest one: the strip starts at y = 0 again.
-    lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
-    for (std::size_t i = 0; i < shapes.size(); ++i)
-      for (const auto& p : shapes[i]) {
-        const double y = (rotated(p, result.placements[i].rotationDeg * M_PI / 180.0)).y() + result.placements[i].y;
-        lowest = std::min(lowest, y), highest = std::max(highest, y);
-      }
-    for (auto& placement : result.placements) placement.y -= lowest;
-    highest -= lowest, lowest = 0.0;
-  }
   result.lengthMm = highest - lowest;
   result.use = totalArea / (options.widthMm * result.lengthMm);
   return result;
@@ -159,17 +152,15 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
 int moveOverlapsApart(const std::vector<std::vector<Eigen::Vector2d>>& shapes, std::vector<NestPlacement>& placements,
                       double widthMm, double gapMm) {
   const std::size_t n = shapes.size();
-  std::vector<std::vector<Eigen::Vector2d>> placed(n);
   std::vector<Eigen::AlignedBox2d> box(n);
   std::vector<ClipperLib::Path> path(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n; ++i)
     for (const auto& p : shapes[i]) {
-      placed[i].push_back(rotated(p, placements[i].rotationDeg * M_PI / 180.0) +
-                          Eigen::Vector2d(placements[i].x, placements[i].y));
-      box[i].extend(placed[i].back());
-      path[i].push_back(toInt(placed[i].back()));
+      const Eigen::Vector2d q =
+          rotated(p, placements[i].rotationDeg * M_PI / 180.0) + Eigen::Vector2d(placements[i].x, placements[i].y);
+      box[i].extend(q);
+      path[i].push_back(toInt(q));
     }
-  }
   auto overlap = [&](std::size_t a, std::size_t b) {
     if (!box[a].intersects(box[b])) return false;
     ClipperLib::Clipper clipper;

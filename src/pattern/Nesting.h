@@ -45,8 +45,9 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
 /// Moves every placed shape that overlaps one before it (in `placements`'
 /// order) to rows of its own past the far end (largest y) of the others,
 /// `gapMm` apart and from x = 0 across `widthMm`, keeping its rotation.
-/// Returns how many it moved. nestShapes ends with it: libnest2d once put
-/// two small pieces of a 127-piece layout over each other.
+/// Returns how many it moved. nestShapes runs it on libnest2d's placements,
+/// before the strip is moved to y = 0: libnest2d once put two small pieces
+/// of a 127-piece layout over each other.
 int moveOverlapsApart(const std::vector<std::vector<Eigen::Vector2d>>& shapes, std::vector<NestPlacement>& placements,
                       double widthMm, double gapMm);
 
