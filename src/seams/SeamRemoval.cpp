@@ -245,25 +245,24 @@ std::vector<int> cutFor(const TriMesh& mesh, const MeshTopology& topo, const std
     through[a] = through[b] = 1;
     return shortestPathBetweenSets(topo, w, {a}, {b}, through, seam);
   };
-  if (!balanced)
+  if (!balanced) {
     for (int offset : offsets)
       if (std::vector<int> path = pathFrom(offset); path.size() >= 2) return path;
-  // Balanced: every path (on big pieces each crosses most of the piece, so
-  // they are found on all threads), then the best in offset order.
-  std::vector<std::vector<int>> paths(balanced ? offsets.size() : 0);
-  std::vector<double> score(paths.size(), 0.0);
-  parallelFor(static_cast<int>(paths.size()), threads, [&](int k) {
-    paths[k] = pathFrom(offsets[k]);
-    if (paths[k].size() < 2) return;
-    double cost = 0;
-    for (int e : paths[k]) cost += w[e];
-    score[k] = smallerShare(mesh, topo, faces, seam, paths[k]) / std::max(cost, 1e-300);
-  });
-  std::vector<int> best;
-  double bestScore = 0.0;
-  for (std::size_t k = 0; k < paths.size(); ++k)
-    if (score[k] > bestScore) bestScore = score[k], best = paths[k];
-  if (!best.empty()) return best;
+  } else {
+    // Every path (on big pieces each crosses most of the piece, so they are
+    // found on all threads), then the best in offset order.
+    std::vector<std::vector<int>> paths(offsets.size());
+    std::vector<double> score(paths.size(), 0.0);
+    parallelFor(static_cast<int>(paths.size()), threads, [&](int k) {
+      paths[k] = pathFrom(offsets[k]);
+      if (paths[k].size() < 2) return;
+      double cost = 0;
+      for (int e : paths[k]) cost += w[e];
+      score[k] = smallerShare(mesh, topo, faces, seam, paths[k]) / std::max(cost, 1e-300);
+    });
+    const auto best = std::max_element(score.begin(), score.end());  // the first of equals
+    if (best != score.end() && *best > 0.0) return paths[best - score.begin()];
+  }
   // Too small to cross between opposite boundary vertices: cut through the
   // interior vertex with the most curvature instead.
   const Eigen::VectorXd deficit = angleDeficits(patch.mesh);
