@@ -44,6 +44,7 @@ add_executable(unit_tests
   unit/test_spherical_map.cpp
   unit/test_templates.cpp
   unit/test_mass_spring.cpp
+  unit/test_joint_closing.cpp
 )
 target_link_libraries(unit_tests PRIVATE plushshapes plushpatterncheck plushcore GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE

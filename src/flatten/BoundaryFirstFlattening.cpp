@@ -165,7 +165,7 @@ FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>
   }
 }
 
-Flattening FlatteningProblem::extend(const Eigen::VectorXd& lengths) const {
+Flattening FlatteningProblem::extend(const Eigen::VectorXd& lengths, const Eigen::MatrixXd& tangents) const {
   const int n = disk_.numVertices();
   const int nb = static_cast<int>(loop_.size());
   Flattening out;
@@ -175,7 +175,7 @@ Flattening FlatteningProblem::extend(const Eigen::VectorXd& lengths) const {
     if (!(lengths[k] > 0)) throw SolverFailure("flattening: closing the boundary needs a non-positive edge length");
     out.maxBoundaryLengthChange = std::max(out.maxBoundaryLengthChange, std::abs(lengths[k] - length_[k]) / length_[k]);
     out.uv[loop_[k]] = p;
-    p += lengths[k] * tangent_.col(k);
+    p += lengths[k] * tangents.col(k);
   }
   if (interiorCount_ > 0) {
     const Eigen::MatrixXd xI = solveInterior(boundaryPull(out.uv));

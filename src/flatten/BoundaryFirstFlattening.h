@@ -99,7 +99,10 @@ class FlatteningProblem {
   /// Lays the boundary edges with the given lengths along the tangents
   /// (they should close: sum l_k T_k = 0; any gap is left at the last edge)
   /// and extends harmonically inside. Throws SolverFailure on a non-positive length.
-  Flattening extend(const Eigen::VectorXd& lengths) const;
+  Flattening extend(const Eigen::VectorXd& lengths) const { return extend(lengths, tangent_); }
+  /// The same along other directions (2 x boundary edges; the joint closing
+  /// turns them a little).
+  Flattening extend(const Eigen::VectorXd& lengths, const Eigen::MatrixXd& tangents) const;
 
   /// Moves the interior of `uv` (a flattening of this disk) by `iterations`
   /// ARAP steps with the boundary held (flatten/ArapRefine), through this

@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 
@@ -34,13 +35,25 @@ std::string seamType(std::uint8_t kinds, bool dart) {
 // The closed lengths extended inside, then the interior relaxed (ARAP, as
 // the piece checks judge a piece whose harmonic interior folds or
 // stretches), unless that folds more triangles.
-Flattening relaxedExtension(const FlatteningProblem& problem, const TriMesh& disk, const Eigen::VectorXd& lengths) {
-  Flattening flat = problem.extend(lengths);
+Flattening relaxedExtension(const FlatteningProblem& problem, const TriMesh& disk, const Eigen::VectorXd& lengths,
+                            const Eigen::MatrixXd& tangents) {
+  Flattening flat = problem.extend(lengths, tangents);
   Flattening relaxed = flat;
   problem.relaxInterior(relaxed.uv, kArapIterations);
   return measureFlattening(disk, relaxed.uv).flippedTriangles <= measureFlattening(disk, flat.uv).flippedTriangles
              ? relaxed
              : flat;
+}
+
+// Largest relative difference of a boundary edge of `uv` from `lengths`.
+double largestLengthChange(const std::vector<Eigen::Vector2d>& uv, const std::vector<int>& loop,
+                           const Eigen::VectorXd& lengths) {
+  double largest = 0.0;
+  for (std::size_t k = 0; k < loop.size(); ++k) {
+    const double l = lengths[static_cast<Eigen::Index>(k)];
+    largest = std::max(largest, std::abs((uv[loop[(k + 1) % loop.size()]] - uv[loop[k]]).norm() - l) / l);
+  }
+  return largest;
 }
 
 }  // namespace
@@ -108,23 +121,26 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
     rest[c] = (mesh.positions[e[0]] - mesh.positions[e[1]]).norm();
   }
   // Close jointly; a piece that folds (a small one pulled by its
-  // neighbours) or goes over the area bound gets stiffer edges and the
-  // closing is solved again.
+  // neighbours) or goes over the area bound gets stiffer edges and turns
+  // less, and the closing is solved again.
   Eigen::VectorXd stiffness = Eigen::VectorXd::Ones(rest.size());
+  Eigen::VectorXd turnStiffness = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(patches.size()));
   std::vector<Flattening> flats(patches.size());
   std::vector<Eigen::VectorXd> closedLengths(patches.size());
   std::vector<char> closedJointly(patches.size(), 0);  // in the last attempt
   for (int attempt = 0; attempt < 6; ++attempt) {
-    const Eigen::VectorXd closed = closeJointly(closing, rest, stiffness);
+    const JointClosure closure = closeJointly(closing, rest, stiffness, turnStiffness);
+    const Eigen::VectorXd& closed = closure.lengths;
     bool folded = false;
     for (std::size_t p = 0; p < patches.size(); ++p) {
       Eigen::VectorXd lengths(closing[p].edge.size());
       for (std::size_t k = 0; k < closing[p].edge.size(); ++k) lengths[k] = closed[closing[p].edge[k]];
-      bool ok = closing[p].rigid || closingGap(closing[p], closed) <= kMaxClosingGap;
+      const Eigen::MatrixXd& tangents = closure.tangents[p];
+      bool ok = closing[p].rigid || closingGap(closing[p], tangents, closed) <= kMaxClosingGap;
       closedLengths[p] = lengths;
       try {
         if (closing[p].rigid) flats[p].uv = unfoldFromLengths(patches[p]->mesh, patches[p]->boundary[0], lengths);
-        else if (ok) flats[p] = relaxedExtension(*problems[p], patches[p]->mesh, lengths);
+        else if (ok) flats[p] = relaxedExtension(*problems[p], patches[p]->mesh, lengths, tangents);
       } catch (const SolverFailure&) {
         ok = false;  // a length closed to <= 0, or a triangle that cannot be made
       }
@@ -133,14 +149,20 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
       if (ok)
         for (int b : patches[p]->boundary[0]) outline.push_back(flats[p].uv[b]);
       bool overBound = false;
+      // A rigid piece's sliver (collinear in 3D) whose two outline edges
+      // the closing shortened keeps its 3D height, and so not their
+      // lengths (mpi_triang: 0.16 mm apart from the other side).
+      if (ok && closing[p].rigid)
+        overBound = largestLengthChange(flats[p].uv, patches[p]->boundary[0], lengths) > kMaxClosingGap;
       if (ok) {
         const FlatteningQuality q = measureFlattening(patches[p]->mesh, flats[p].uv);
         ok = q.flippedTriangles == 0;
-        overBound = options.maxAreaChange > 0 && q.areaChange > options.maxAreaChange;
+        overBound |= options.maxAreaChange > 0 && q.areaChange > options.maxAreaChange;
       }
       if (!ok || overBound || !isSimplePolygon(outline)) {
         folded = true;
         for (int c : closing[p].edge) stiffness[c] *= 30.0;
+        turnStiffness[static_cast<Eigen::Index>(p)] *= 30.0;
       }
     }
     if (!folded) break;
@@ -155,9 +177,10 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
       flats[p] = closing[p].rigid
                      ? Flattening{unfoldFromLengths(patches[p]->mesh, patches[p]->boundary[0], problem.boundaryLengths())}
                      : relaxedExtension(problem, patches[p]->mesh,
-                                        closeCurve(problem.boundaryLengths(), problem.boundaryTangents()));
+                                        closeCurve(problem.boundaryLengths(), problem.boundaryTangents()),
+                                        problem.boundaryTangents());
     } catch (const SolverFailure&) {
-      flats[p] = relaxedExtension(problem, patches[p]->mesh, problem.boundaryLengths());
+      flats[p] = relaxedExtension(problem, patches[p]->mesh, problem.boundaryLengths(), problem.boundaryTangents());
     }
     closedLengths[p] = problem.boundaryLengths();
   }
