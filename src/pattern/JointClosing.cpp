@@ -94,7 +94,8 @@ JointClosure closeJointly(const std::vector<ClosingPiece>& pieces, const Eigen::
   Sparse system = cd * Sparse(c.transpose());
   for (std::size_t p = 0; p < pieces.size(); ++p) {
     if (rowOf[p] < 0) continue;
-    turns[p] = turning(pieces[p], rest, turnStiffness.size() == static_cast<Eigen::Index>(pieces.size()) ? turnStiffness[p] : 1.0);
+    const bool given = turnStiffness.size() == static_cast<Eigen::Index>(pieces.size());
+    turns[p] = turning(pieces[p], rest, given ? turnStiffness[static_cast<Eigen::Index>(p)] : 1.0);
     for (int r = 0; r < 2; ++r)
       for (int s = 0; s < 2; ++s) system.coeffRef(rowOf[p] + r, rowOf[p] + s) += turns[p].schur(r, s);
   }
@@ -112,21 +113,25 @@ JointClosure closeJointly(const std::vector<ClosingPiece>& pieces, const Eigen::
     if (rowOf[p] < 0) continue;
     const ClosingPiece& piece = pieces[p];
     Eigen::VectorXd theta = -turns[p].x * lambda.segment<2>(rowOf[p]);
+    // A piece whose turning did not solve keeps its directions; the
+    // closing gap then tells (closingGap), and the pattern cuts it again.
+    if (!theta.allFinite()) continue;
     // The turns were solved for linearised: what the rotations leave open
     // (their second order, 3e-6 of the perimeter on mpi_triang) is closed
     // by further turns, Newton steps with the same X.
     const Eigen::LDLT<Eigen::Matrix2d> schur(turns[p].schur);
     for (int step = 0;; ++step) {
-      if (!theta.allFinite()) throw SolverFailure("joint closing: no finite turning");
       Eigen::Vector2d open = Eigen::Vector2d::Zero();
       double perimeter = 0.0;
       for (Eigen::Index k = 0; k < theta.size(); ++k) {
         out.tangents[p].col(k) = Eigen::Rotation2Dd(theta[k]) * piece.tangents.col(k);
         open += out.lengths[piece.edge[k]] * out.tangents[p].col(k);
-        perimeter += out.lengths[piece.edge[k]];
+        perimeter += std::abs(out.lengths[piece.edge[k]]);
       }
-      if (step == 3 || open.norm() <= 1e-13 * perimeter || schur.info() != Eigen::Success) break;
-      theta -= turns[p].x * schur.solve(open);
+      if (step == 3 || open.norm() <= 1e-13 * perimeter) break;
+      const Eigen::VectorXd next = theta - turns[p].x * schur.solve(open);
+      if (!next.allFinite()) break;
+      theta = next;
     }
   }
   return out;
