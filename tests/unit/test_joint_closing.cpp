@@ -35,7 +35,8 @@ TEST(JointClosing, APieceSewnToItselfClosesByTurningNotByShrinkingItsSeam) {
   // The two sides of each seam run antiparallel, so lengths close almost
   // nothing: only the 0.01 rad turn of the right side leaves the curve
   // 0.1 open (of 40), and lengths alone could only shrink that seam to
-  // nothing. Turning the directions by about 0.01 closes it.
+  // nothing. Turning the directions by about 0.01 closes it, exactly
+  // after the Newton steps.
   const int n = 10;
   const ClosingPiece piece = squareSewnToItself(n, 0.01);
   const Eigen::VectorXd rest = Eigen::VectorXd::Ones(2 * n);
@@ -43,7 +44,7 @@ TEST(JointClosing, APieceSewnToItselfClosesByTurningNotByShrinkingItsSeam) {
 
   const JointClosure closed = closeJointly({piece}, rest);
   EXPECT_LT(largestStretch(closed.lengths, rest), 0.01);
-  EXPECT_LT(closingGap(piece, closed.tangents[0], closed.lengths), 1e-5);
+  EXPECT_LT(closingGap(piece, closed.tangents[0], closed.lengths), 1e-12);  // the Newton steps close it
   double largestTurn = 0.0;
   for (int k = 0; k < 4 * n; ++k) {
     const Eigen::Vector2d a = piece.tangents.col(k), b = closed.tangents[0].col(k);
