@@ -52,6 +52,7 @@ add_library(plushcore STATIC
   flatten/BoundaryFirstFlattening.cpp
   flatten/PrefixLdlt.cpp
   flatten/Unfolding.cpp
+  flatten/Untangle.cpp
   flatten/Distortion.cpp
   flatten/OverlapCheck.cpp
   flatten/MassSpringFlattening.cpp

@@ -5,6 +5,7 @@
 #include "flatten/MassSpringFlattening.h"
 #include "flatten/OverlapCheck.h"
 #include "flatten/Unfolding.h"
+#include "flatten/Untangle.h"
 #include "mesh/Errors.h"
 #include "pattern/JointClosing.h"
 #include "seams/Pieces.h"
@@ -34,15 +35,18 @@ std::string seamType(std::uint8_t kinds, bool dart) {
 
 // The closed lengths extended inside, then the interior relaxed (ARAP, as
 // the piece checks judge a piece whose harmonic interior folds or
-// stretches), unless that folds more triangles.
-Flattening relaxedExtension(const FlatteningProblem& problem, const TriMesh& disk, const Eigen::VectorXd& lengths,
-                            const Eigen::MatrixXd& tangents) {
+// stretches), unless that folds more triangles; what still folds is
+// untangled (flatten/Untangle.h).
+Flattening relaxedExtension(const FlatteningProblem& problem, const TriMesh& disk, const std::vector<int>& loop,
+                            const Eigen::VectorXd& lengths, const Eigen::MatrixXd& tangents) {
   Flattening flat = problem.extend(lengths, tangents);
   Flattening relaxed = flat;
   problem.relaxInterior(relaxed.uv, kArapIterations);
-  return measureFlattening(disk, relaxed.uv).flippedTriangles <= measureFlattening(disk, flat.uv).flippedTriangles
-             ? relaxed
-             : flat;
+  const int relaxedFlips = measureFlattening(disk, relaxed.uv).flippedTriangles;
+  const int flatFlips = measureFlattening(disk, flat.uv).flippedTriangles;
+  Flattening& best = relaxedFlips <= flatFlips ? relaxed : flat;
+  if (std::min(relaxedFlips, flatFlips) > 0) untangleFlips(disk, loop, best.uv);
+  return best;
 }
 
 // Largest relative difference of a boundary edge of `uv` from `lengths`.
@@ -140,7 +144,8 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
       closedLengths[p] = lengths;
       try {
         if (closing[p].rigid) flats[p].uv = unfoldFromLengths(patches[p]->mesh, patches[p]->boundary[0], lengths);
-        else if (ok) flats[p] = relaxedExtension(*problems[p], patches[p]->mesh, lengths, tangents);
+        else if (ok)
+          flats[p] = relaxedExtension(*problems[p], patches[p]->mesh, patches[p]->boundary[0], lengths, tangents);
       } catch (const SolverFailure&) {
         ok = false;  // a length closed to <= 0, or a triangle that cannot be made
       }
@@ -176,11 +181,12 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
     try {
       flats[p] = closing[p].rigid
                      ? Flattening{unfoldFromLengths(patches[p]->mesh, patches[p]->boundary[0], problem.boundaryLengths())}
-                     : relaxedExtension(problem, patches[p]->mesh,
+                     : relaxedExtension(problem, patches[p]->mesh, patches[p]->boundary[0],
                                         closeCurve(problem.boundaryLengths(), problem.boundaryTangents()),
                                         problem.boundaryTangents());
     } catch (const SolverFailure&) {
-      flats[p] = relaxedExtension(problem, patches[p]->mesh, problem.boundaryLengths(), problem.boundaryTangents());
+      flats[p] = relaxedExtension(problem, patches[p]->mesh, patches[p]->boundary[0], problem.boundaryLengths(),
+                                  problem.boundaryTangents());
     }
     closedLengths[p] = problem.boundaryLengths();
   }

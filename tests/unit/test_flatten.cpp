@@ -5,6 +5,7 @@
 #include "flatten/OverlapCheck.h"
 #include "flatten/Patch.h"
 #include "flatten/Unfolding.h"
+#include "flatten/Untangle.h"
 #include "mesh/Errors.h"
 
 #include <gtest/gtest.h>
@@ -131,6 +132,31 @@ TEST(Unfolding, ASliverPushedJustPastFlatKeepsItsHeight) {
   const FlatteningQuality q = measureFlattening(sliver, uv);
   EXPECT_EQ(q.flippedTriangles, 0);
   EXPECT_NEAR(q.area2d, 0.5e-7, 1e-9);
+}
+
+// A fan of 8 triangles in a unit square whose middle vertex was laid just
+// past the right side, folding the two triangles there (as the harmonic
+// extension folds a sliver): moved towards its neighbours it unfolds them,
+// and the outline does not move.
+TEST(Untangle, AFoldedFanUnfoldsWithItsOutlineHeld) {
+  TriMesh fan;
+  const double ring[8][2] = {{0, 0}, {0.5, 0}, {1, 0}, {1, 0.5}, {1, 1}, {0.5, 1}, {0, 1}, {0, 0.5}};
+  std::vector<int> loop;
+  for (const auto& p : ring) {
+    loop.push_back(static_cast<int>(fan.positions.size()));
+    fan.positions.emplace_back(p[0], p[1], 0.0);
+  }
+  fan.positions.emplace_back(0.5, 0.5, 0.0);
+  for (int k = 0; k < 8; ++k) fan.triangles.push_back({8, k, (k + 1) % 8});
+  std::vector<Eigen::Vector2d> uv;
+  for (const auto& p : fan.positions) uv.emplace_back(p.x(), p.y());
+  uv[8] = Eigen::Vector2d(1.05, 0.5);
+  ASSERT_EQ(measureFlattening(fan, uv).flippedTriangles, 2);
+  const std::vector<Eigen::Vector2d> before = uv;
+  EXPECT_EQ(untangleFlips(fan, loop, uv), 0);
+  EXPECT_EQ(measureFlattening(fan, uv).flippedTriangles, 0);
+  for (int b : loop) EXPECT_EQ(uv[b], before[b]);
+  EXPECT_LT((uv[8] - Eigen::Vector2d(0.5, 0.5)).norm(), 0.5);
 }
 
 TEST(Flatten, HemisphereBecomesTheStereographicDisk) {
