@@ -62,6 +62,7 @@ add_library(plushcore STATIC
   seams/SeamCandidates.cpp
   seams/SeamRemoval.cpp
   seams/BayCut.cpp
+  seams/ClosedSlit.cpp
   seams/SeamEdit.cpp
   seams/ApplySeamEdits.cpp
   seams/SeamStraightening.cpp

@@ -8,6 +8,7 @@
 #include "seams/ApplySeamEdits.h"
 #include "seams/BayCut.h"
 #include "seams/CentreSeams.h"
+#include "seams/ClosedSlit.h"
 #include "seams/Pieces.h"
 #include "seams/SeamCandidates.h"
 #include "seams/SegmentationParts.h"
@@ -271,6 +272,12 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
       if (!simple && r.removal.cutBays &&
           cutAtBay(seams.mesh, seams.topo, seams.w, pieces.faces[p], outline, r.removal.maxAreaChange,
                    assembly.edgeKinds)) {
+        recut = true;
+        continue;
+      }
+      // A slit lying closed is sewn up (seams/ClosedSlit.h).
+      if (!simple && sewUpClosedSlit(seams.mesh, seams.topo, pieces.faces[p], outline, r.removal.maxAreaChange,
+                                     r.removal.keptKinds, assembly.edgeKinds)) {
         recut = true;
         continue;
       }

@@ -12,6 +12,7 @@
 #include "pattern/MakePattern.h"
 #include "flatten/OverlapCheck.h"
 #include "seams/BayCut.h"
+#include "seams/ClosedSlit.h"
 #include "seams/Pieces.h"
 #include "seams/SeamGraph.h"
 #include "seams/SeamRemoval.h"
@@ -351,13 +352,10 @@ TEST(SeamRemoval, CapsuleEndsWithFewDevelopablePieces) {
   EXPECT_GT(alongAxis, 0.3 * total);
 }
 
-// A flat square piece (a 10 x 10 grid) with a made-up flat outline that
-// curls clockwise on its bottom side, as a saddle at a piece's edge makes
-// it: the cut starts at the middle of the curl's stretch of the outline and
-// parts the square in two through its inside. A simple outline, or one
-// whose loop turns with the piece, gets no cut.
-TEST(BayCut, PartsAPieceFromTheMiddleOfItsCurl) {
-  constexpr int n = 11;
+namespace {
+// A flat square of n x n vertices (x, y, 0), x and y from 0 to n - 1,
+// vertex y * n + x, two triangles per cell.
+TriMesh flatGridSquare(int n) {
   TriMesh square;
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) square.positions.push_back({double(x), double(y), 0.0});
@@ -367,6 +365,52 @@ TEST(BayCut, PartsAPieceFromTheMiddleOfItsCurl) {
       square.triangles.push_back({v, v + 1, v + n + 1});
       square.triangles.push_back({v, v + n + 1, v + n});
     }
+  return square;
+}
+}  // namespace
+
+// A flat square with a slit from the middle of its left side to its
+// centre: flat, the slit's two sides lie over each other, so the outline
+// meets itself there, and the slit is sewn up (its edges leave the seams,
+// no other edge does). A kept slit, or a square without one, stays.
+TEST(ClosedSlit, ASlitLyingClosedInAFlatSquareIsSewnUp) {
+  constexpr int n = 7;
+  const TriMesh square = flatGridSquare(n);
+  const MeshTopology topo = buildTopology(square);
+  std::vector<int> faces(square.numTriangles());
+  std::iota(faces.begin(), faces.end(), 0);
+  std::vector<std::uint8_t> kinds(topo.numEdges(), 0);
+  std::vector<int> slit;
+  for (int x = 0; x < 3; ++x) slit.push_back(edgeBetween(topo, 3 * n + x, 3 * n + x + 1));  // (0, 3) to (3, 3)
+  for (int e : slit) kinds[e] = kCut;
+  auto flatOutline = [&](const std::vector<std::uint8_t>& seams) {
+    const Patch patch = cutPiece(square, topo, faces, seams);
+    std::vector<Eigen::Vector2d> outline;
+    for (int b : patch.boundary[0]) outline.push_back(patch.mesh.positions[b].head<2>());
+    return outline;
+  };
+  const std::vector<Eigen::Vector2d> outline = flatOutline(kinds);
+  ASSERT_EQ(outline.size(), 4u * (n - 1) + 6u);  // the square's sides and the slit's two
+  ASSERT_FALSE(isSimplePolygon(outline));
+
+  std::vector<std::uint8_t> kept = kinds;
+  for (int e : slit) kept[e] |= kLocked;
+  EXPECT_FALSE(sewUpClosedSlit(square, topo, faces, outline, 0.05, kLocked, kept));
+
+  ASSERT_TRUE(sewUpClosedSlit(square, topo, faces, outline, 0.05, kLocked, kinds));
+  EXPECT_EQ(std::count(kinds.begin(), kinds.end(), 0), topo.numEdges());
+  EXPECT_TRUE(isSimplePolygon(flatOutline(kinds)));
+  EXPECT_FALSE(sewUpClosedSlit(square, topo, faces, flatOutline(kinds), 0.05, kLocked, kinds));
+}
+
+// A flat square piece (a 10 x 10 grid) with a made-up flat outline that
+// curls clockwise on its bottom side, as a saddle at a piece's edge makes
+// it: the cut starts at the middle of the curl's stretch of the outline and
+// parts the square in two through its inside. A simple outline, or one
+// whose loop turns with the piece, gets no cut.
+TEST(BayCut, PartsAPieceFromTheMiddleOfItsCurl) {
+  constexpr int n = 11;
+  const TriMesh square = flatGridSquare(n);
   const MeshTopology topo = buildTopology(square);
   std::vector<int> faces(square.numTriangles());
   std::iota(faces.begin(), faces.end(), 0);

@@ -1,0 +1,29 @@
+// A slit (a seam that ends inside its piece, both sides on the piece) whose
+// two sides lie over each other in the flat: it opens nothing, and the
+// piece's outline meets itself there. Sewn up again, the piece is one
+// outline without it. Cutting across there instead trimmed a few faces off
+// turbine's piece per round, for 6 rounds (25 pieces / 18.4; 21 / 17.9 now).
+#pragma once
+
+#include "mesh/MeshTopology.h"
+#include "mesh/TriMesh.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace plush {
+
+/// `outline`: the flat positions of the boundary loop of
+/// cutPiece(mesh, topo, faces, kinds), in its order. Where it first meets
+/// itself on the two sides of one seam edge, the slit's seam edges (from its
+/// tip out to where its sides part) are removed from `kinds`, when no kept
+/// kind (`keptKinds`) is among them and the piece then lies flat on its own
+/// under `maxAreaChange` (its outline may meet itself elsewhere, which the
+/// pattern cuts). False, and `kinds` untouched, when there is no such slit.
+bool sewUpClosedSlit(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
+                     const std::vector<Eigen::Vector2d>& outline, double maxAreaChange, std::uint8_t keptKinds,
+                     std::vector<std::uint8_t>& kinds);
+
+}  // namespace plush
