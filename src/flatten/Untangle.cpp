@@ -32,7 +32,7 @@ int untangleFlips(const TriMesh& disk, const std::vector<int>& loop, std::vector
     int count = 0;
     for (int t : around[v])
       for (int u : disk.triangles[t])
-        if (u != v) centroid += uv[u], ++count;  // each neighbour twice inside, once on a fan's ends
+        if (u != v) centroid += uv[u], ++count;  // each neighbour twice: the two triangles at its edge
     if (count == 0) continue;
     centroid /= count;
     const Eigen::Vector2d from = uv[v];
