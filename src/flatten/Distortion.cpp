@@ -12,8 +12,7 @@ FlatteningQuality measureFlattening(const TriMesh& mesh, const std::vector<Eigen
   for (int f = 0; f < mesh.numTriangles(); ++f) {
     const auto& t = mesh.triangles[f];
     const double a3 = triangleArea(mesh, f);
-    const Eigen::Vector2d e1 = uv[t[1]] - uv[t[0]], e2 = uv[t[2]] - uv[t[0]];
-    const double a2 = 0.5 * (e1.x() * e2.y() - e1.y() * e2.x());
+    const double a2 = flatTriangleArea(uv, t);
     if (!(a2 > 0)) ++q.flippedTriangles;
     q.area3d += a3;
     q.area2d += a2;

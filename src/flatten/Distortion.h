@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <vector>
 
 namespace plush {
@@ -18,6 +19,12 @@ struct FlatteningQuality {
   int flippedTriangles = 0;      // signed 2D area <= 0
   std::vector<double> triangleAreaRatio;  // A2D / A3D per triangle (AreaDistortion)
 };
+
+/// Signed area of triangle `t` under `uv` (positive: counter-clockwise).
+inline double flatTriangleArea(const std::vector<Eigen::Vector2d>& uv, const std::array<int, 3>& t) {
+  const Eigen::Vector2d e1 = uv[t[1]] - uv[t[0]], e2 = uv[t[2]] - uv[t[0]];
+  return 0.5 * (e1.x() * e2.y() - e1.y() * e2.x());
+}
 
 FlatteningQuality measureFlattening(const TriMesh& mesh, const std::vector<Eigen::Vector2d>& uv);
 

@@ -1,16 +1,10 @@
 #include "flatten/Untangle.h"
 
+#include "flatten/Distortion.h"
+
 #include <algorithm>
 
 namespace plush {
-namespace {
-
-double signedArea(const std::vector<Eigen::Vector2d>& uv, const std::array<int, 3>& t) {
-  const Eigen::Vector2d e1 = uv[t[1]] - uv[t[0]], e2 = uv[t[2]] - uv[t[0]];
-  return 0.5 * (e1.x() * e2.y() - e1.y() * e2.x());
-}
-
-}  // namespace
 
 int untangleFlips(const TriMesh& disk, const std::vector<int>& loop, std::vector<Eigen::Vector2d>& uv) {
   const int n = disk.numVertices();
@@ -19,7 +13,7 @@ int untangleFlips(const TriMesh& disk, const std::vector<int>& loop, std::vector
   std::vector<std::vector<int>> around(n);  // triangles at each vertex
   for (int t = 0; t < disk.numTriangles(); ++t)
     for (int v : disk.triangles[t]) around[v].push_back(t);
-  auto flipped = [&](int t) { return !(signedArea(uv, disk.triangles[t]) > 0); };
+  auto flipped = [&](int t) { return !(flatTriangleArea(uv, disk.triangles[t]) > 0); };
   std::vector<int> corners;
   for (int t = 0; t < disk.numTriangles(); ++t)
     if (flipped(t))
@@ -42,8 +36,7 @@ int untangleFlips(const TriMesh& disk, const std::vector<int>& loop, std::vector
       uv[v] = from;
     }
   }
-  return static_cast<int>(std::count_if(disk.triangles.begin(), disk.triangles.end(),
-                                        [&](const std::array<int, 3>& t) { return !(signedArea(uv, t) > 0); }));
+  return measureFlattening(disk, uv).flippedTriangles;
 }
 
 }  // namespace plush

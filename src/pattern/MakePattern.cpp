@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace plush {
 namespace {
@@ -162,22 +163,19 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
 
 namespace {
 
-// Cuts the piece made of `faces` where its flat outline `outline` (the
-// patch's boundary loop) first meets itself: between the nearest corners of
-// the two edges that meet, straight through the piece, which mostly parts a
-// neck or a lobe laid over its neighbour. False when there is no such cut.
+// Cuts the piece made of `faces` where its flat outline first meets itself
+// (`crossing`): between the nearest corners of the two edges that meet,
+// straight through the piece, which mostly parts a neck or a lobe laid
+// over its neighbour. False when there is no such cut.
 bool cutAtCrossing(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
-                   const std::vector<Eigen::Vector2d>& outline, std::vector<std::uint8_t>& kinds) {
-  const auto crossing = firstSelfCrossing(outline);
-  if (!crossing) return false;
-  const Patch patch = cutPiece(mesh, topo, faces, kinds);
-  if (patch.boundary.size() != 1 || patch.boundary[0].size() != outline.size()) return false;
+                   const OutlineCrossing& crossing, std::vector<std::uint8_t>& kinds) {
+  const Patch& patch = crossing.patch;
   const std::vector<int>& loop = patch.boundary[0];
   const int n = static_cast<int>(loop.size());
   int a = -1, b = -1;
   double nearest = std::numeric_limits<double>::infinity();
-  for (int i : {crossing->first, (crossing->first + 1) % n})
-    for (int j : {crossing->second, (crossing->second + 1) % n}) {
+  for (int i : {crossing.first, (crossing.first + 1) % n})
+    for (int j : {crossing.second, (crossing.second + 1) % n}) {
       const int u = patch.globalVertex[loop[i]], v = patch.globalVertex[loop[j]];
       const double d = (mesh.positions[u] - mesh.positions[v]).norm();
       if (u != v && d < nearest) nearest = d, a = u, b = v;
@@ -275,9 +273,14 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
         recut = true;
         continue;
       }
+      // Where the outline meets itself (found once, for both steps below;
+      // the bay cut leaves the seams as they were when it does not cut).
+      const std::optional<OutlineCrossing> crossing =
+          simple ? std::nullopt
+                 : findOutlineCrossing(seams.mesh, seams.topo, pieces.faces[p], assembly.edgeKinds, outline);
       // A slit lying closed is sewn up (seams/ClosedSlit.h).
-      if (!simple && sewUpClosedSlit(seams.mesh, seams.topo, pieces.faces[p], outline, r.removal.maxAreaChange,
-                                     r.removal.keptKinds, assembly.edgeKinds)) {
+      if (crossing && sewUpClosedSlit(seams.mesh, seams.topo, pieces.faces[p], *crossing, r.removal.maxAreaChange,
+                                      r.removal.keptKinds, assembly.edgeKinds)) {
         recut = true;
         continue;
       }
@@ -288,8 +291,7 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
       // round on falls into its triangles (which always pass), which the
       // removal joins again (rejoinTriangles), until no piece fails; a
       // piece's neighbours can change after the closing is solved again.
-      if (!simple &&
-          cutAtCrossing(seams.mesh, seams.topo, pieces.faces[p], outline, assembly.edgeKinds)) {
+      if (crossing && cutAtCrossing(seams.mesh, seams.topo, pieces.faces[p], *crossing, assembly.edgeKinds)) {
         recut = true;
         continue;
       }

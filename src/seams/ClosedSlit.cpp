@@ -1,7 +1,5 @@
 #include "seams/ClosedSlit.h"
 
-#include "flatten/OverlapCheck.h"
-#include "flatten/Patch.h"
 #include "seams/SeamRemoval.h"
 
 #include <limits>
@@ -9,12 +7,9 @@
 namespace plush {
 
 bool sewUpClosedSlit(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
-                     const std::vector<Eigen::Vector2d>& outline, double maxAreaChange, std::uint8_t keptKinds,
+                     const OutlineCrossing& crossing, double maxAreaChange, std::uint8_t keptKinds,
                      std::vector<std::uint8_t>& kinds) {
-  const auto crossing = firstSelfCrossing(outline);
-  if (!crossing) return false;
-  const Patch patch = cutPiece(mesh, topo, faces, kinds);
-  if (patch.boundary.size() != 1 || patch.boundary[0].size() != outline.size()) return false;
+  const Patch& patch = crossing.patch;
   const std::vector<int>& loop = patch.boundary[0];
   const int n = static_cast<int>(loop.size());
   auto edgeAt = [&](int k) {
@@ -26,8 +21,8 @@ bool sewUpClosedSlit(const TriMesh& mesh, const MeshTopology& topo, const std::v
   int i = -1, j = -1;
   for (int a = -1; a <= 1 && i < 0; ++a)
     for (int b = -1; b <= 1 && i < 0; ++b)
-      if (edgeAt(crossing->first + a) >= 0 && edgeAt(crossing->first + a) == edgeAt(crossing->second + b))
-        i = crossing->first + a, j = crossing->second + b;
+      if (edgeAt(crossing.first + a) >= 0 && edgeAt(crossing.first + a) == edgeAt(crossing.second + b))
+        i = crossing.first + a, j = crossing.second + b;
   if (i < 0) return false;
   // The sides run from the mouth to the tip on one and back on the other:
   // edges i + k and j - k are one seam edge, out to where they part.

@@ -7,23 +7,22 @@
 
 #include "mesh/MeshTopology.h"
 #include "mesh/TriMesh.h"
-
-#include <Eigen/Core>
+#include "seams/Pieces.h"
 
 #include <cstdint>
 #include <vector>
 
 namespace plush {
 
-/// `outline`: the flat positions of the boundary loop of
-/// cutPiece(mesh, topo, faces, kinds), in its order. Where it first meets
-/// itself on the two sides of one seam edge, the slit's seam edges (from its
+/// `crossing`: where the piece's flat outline first meets itself
+/// (findOutlineCrossing with these `kinds`). Where that is on the two
+/// sides of one seam edge, the slit's seam edges (from its
 /// tip out to where its sides part) are removed from `kinds`, when no kept
 /// kind (`keptKinds`) is among them and the piece then lies flat on its own
 /// under `maxAreaChange` (its outline may meet itself elsewhere, which the
 /// pattern cuts). False, and `kinds` untouched, when there is no such slit.
 bool sewUpClosedSlit(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
-                     const std::vector<Eigen::Vector2d>& outline, double maxAreaChange, std::uint8_t keptKinds,
+                     const OutlineCrossing& crossing, double maxAreaChange, std::uint8_t keptKinds,
                      std::vector<std::uint8_t>& kinds);
 
 }  // namespace plush

@@ -1,5 +1,6 @@
 #include "seams/Pieces.h"
 
+#include "flatten/OverlapCheck.h"
 #include "mesh/UnionFind.h"
 
 #include <algorithm>
@@ -140,6 +141,20 @@ std::vector<std::uint8_t> edgesOffPiece(const MeshTopology& topo, int numFaces, 
       off[e] = inside ? 0 : 1;
     }
   return off;
+}
+
+std::optional<OutlineCrossing> findOutlineCrossing(const TriMesh& mesh, const MeshTopology& topo,
+                                                   const std::vector<int>& faces,
+                                                   const std::vector<std::uint8_t>& seam,
+                                                   const std::vector<Eigen::Vector2d>& outline) {
+  const auto crossing = firstSelfCrossing(outline);
+  if (!crossing) return std::nullopt;
+  OutlineCrossing out;
+  out.patch = cutPiece(mesh, topo, faces, seam);
+  if (out.patch.boundary.size() != 1 || out.patch.boundary[0].size() != outline.size()) return std::nullopt;
+  out.first = crossing->first;
+  out.second = crossing->second;
+  return out;
 }
 
 }  // namespace plush

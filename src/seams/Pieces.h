@@ -6,7 +6,10 @@
 #include "flatten/Patch.h"
 #include "mesh/MeshTopology.h"
 
+#include <Eigen/Core>
+
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace plush {
@@ -36,5 +39,20 @@ std::vector<std::uint8_t> edgesOffPiece(const MeshTopology& topo, int numFaces, 
 /// globalVertex maps each copy back to the mesh vertex.
 Patch cutPiece(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
                const std::vector<std::uint8_t>& seam);
+
+/// Where a piece's flat outline first meets itself: edges `first` and
+/// `second` (firstSelfCrossing) of the boundary loop of `patch`.
+struct OutlineCrossing {
+  Patch patch;  // cutPiece of the piece, one boundary loop
+  int first = -1, second = -1;
+};
+
+/// `outline`: the flat positions of the boundary loop of
+/// cutPiece(mesh, topo, faces, seam), in its order. None when the outline is
+/// simple or is not that piece's one loop.
+std::optional<OutlineCrossing> findOutlineCrossing(const TriMesh& mesh, const MeshTopology& topo,
+                                                   const std::vector<int>& faces,
+                                                   const std::vector<std::uint8_t>& seam,
+                                                   const std::vector<Eigen::Vector2d>& outline);
 
 }  // namespace plush

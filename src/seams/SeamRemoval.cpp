@@ -56,9 +56,7 @@ bool relaxWhereItHelps(const FlatteningProblem& problem, const TriMesh& disk, co
     InteriorQuality q;
     double total = 0.0;
     for (int f = 0; f < disk.numTriangles(); ++f) {
-      const auto& t = disk.triangles[f];
-      const Eigen::Vector2d e1 = at[t[1]] - at[t[0]], e2 = at[t[2]] - at[t[0]];
-      const double ratio = area3d[f] > 0 ? 0.5 * (e1.x() * e2.y() - e1.y() * e2.x()) / area3d[f] : 0.0;
+      const double ratio = area3d[f] > 0 ? flatTriangleArea(at, disk.triangles[f]) / area3d[f] : 0.0;
       if (!(ratio > minAreaRatio)) ++q.folded;
       q.meanDistortion += area3d[f] * std::abs(ratio - 1.0);
       total += area3d[f];

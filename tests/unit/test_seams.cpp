@@ -395,12 +395,14 @@ TEST(ClosedSlit, ASlitLyingClosedInAFlatSquareIsSewnUp) {
 
   std::vector<std::uint8_t> kept = kinds;
   for (int e : slit) kept[e] |= kLocked;
-  EXPECT_FALSE(sewUpClosedSlit(square, topo, faces, outline, 0.05, kLocked, kept));
+  const std::optional<OutlineCrossing> crossing = findOutlineCrossing(square, topo, faces, kinds, outline);
+  ASSERT_TRUE(crossing);
+  EXPECT_FALSE(sewUpClosedSlit(square, topo, faces, *crossing, 0.05, kLocked, kept));
 
-  ASSERT_TRUE(sewUpClosedSlit(square, topo, faces, outline, 0.05, kLocked, kinds));
+  ASSERT_TRUE(sewUpClosedSlit(square, topo, faces, *crossing, 0.05, kLocked, kinds));
   EXPECT_EQ(std::count(kinds.begin(), kinds.end(), 0), topo.numEdges());
   EXPECT_TRUE(isSimplePolygon(flatOutline(kinds)));
-  EXPECT_FALSE(sewUpClosedSlit(square, topo, faces, flatOutline(kinds), 0.05, kLocked, kinds));
+  EXPECT_FALSE(findOutlineCrossing(square, topo, faces, kinds, flatOutline(kinds)));  // a square without a slit
 }
 
 // A flat square piece (a 10 x 10 grid) with a made-up flat outline that
