@@ -5,10 +5,14 @@
 
 // libnest2d is header-only and configured by macros; without a threading
 // macro its parallel loop runs nothing and every no-fit polygon is empty
-// ("Error while merging geometries").
+// ("Error while merging geometries"). The OpenMP one, in a file compiled
+// without -fopenmp, runs its loops in order on this thread. The std one
+// starts a thread per piece for every no-fit polygon, whatever the config
+// says, and starting threads took longer than the nesting's own work (a
+// third of a 59-piece layout).
 #define LIBNEST2D_GEOMETRIES_clipper
 #define LIBNEST2D_OPTIMIZER_nlopt
-#define LIBNEST2D_THREADING_std
+#define LIBNEST2D_THREADING_omp
 #include <libnest2d/libnest2d.hpp>
 
 #include <Eigen/Geometry>
