@@ -107,7 +107,7 @@ case "$cmd" in
   test)
     build
     cd "$BUILD"
-    xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure "$@"
+    xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j2 "$@"
     ;;
   bench)
     build

@@ -2,7 +2,9 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace plush {
 
@@ -35,6 +37,20 @@ Eigen::Vector2d grainDirection(const PatternPiece& piece, const Eigen::Vector3d&
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(spread);
   Eigen::Vector2d longAxis = solver.eigenvectors().col(1);
   return longAxis.norm() > 0 ? longAxis.normalized() : Eigen::Vector2d::UnitY();
+}
+
+double grainTurnToFit(const std::vector<Eigen::Vector2d>& outline, const Eigen::Vector2d& grain, double widthMm) {
+  auto widthAcross = [&](double degrees) {
+    const double a = std::atan2(grain.y(), grain.x()) + degrees * M_PI / 180.0;
+    const Eigen::Vector2d across(-std::sin(a), std::cos(a));
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& p : outline) lo = std::min(lo, p.dot(across)), hi = std::max(hi, p.dot(across));
+    return hi - lo;
+  };
+  for (int step = 0; step <= 90; ++step)
+    for (const int sign : {1, -1})
+      if (widthAcross(sign * step) <= widthMm) return sign * step;
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace plush

@@ -14,4 +14,10 @@ namespace plush {
 /// piece (a foot sole for "down"), the piece's long axis instead.
 Eigen::Vector2d grainDirection(const PatternPiece& piece, const Eigen::Vector3d& axis);
 
+/// The signed angle in degrees (counter-clockwise, at most 90 either way,
+/// the smallest that does) by which `grain` turns so that `outline` is at
+/// most `widthMm` across it, in whole degrees: 0 when it already is. NaN
+/// when no turn makes it fit.
+double grainTurnToFit(const std::vector<Eigen::Vector2d>& outline, const Eigen::Vector2d& grain, double widthMm);
+
 }  // namespace plush

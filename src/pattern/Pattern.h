@@ -34,6 +34,7 @@ struct PatternPiece {
   PatternPlacement placement;                 // on the fabric
   PatternPlacement printPlacement;            // on the paper canvas; unused for a mirror image (not printed)
   Eigen::Vector2d grain = Eigen::Vector2d::UnitY();  // unit grain (pile) direction, piece coordinates
+  double grainTurnDeg = 0.0;                  // the grain turned off the model's direction so the piece fits the fabric
   Eigen::Vector2d labelAt = Eigen::Vector2d::Zero(); // where the name and grain arrow go, inside the piece
   double areaMm2 = 0.0;                       // of the sew outline
   double areaChange = 0.0;                    // |A2D - A3D| / A3D

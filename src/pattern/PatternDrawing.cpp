@@ -167,6 +167,8 @@ DrawnPiece drawPiece(const Pattern& pattern, int index, const PatternPlacement& 
   text(piece.name, kPieceTextMm, 1.2 * kPieceTextMm, "piece");
   text(quantity, kSmallTextMm, -1.4 * kSmallTextMm, "quantity");
   text(format("%.1f cm2", piece.areaMm2 / 100.0), kSmallTextMm, -2.9 * kSmallTextMm, "area");
+  if (piece.grainTurnDeg != 0)
+    text(format("grain turned %.0f deg to fit the fabric", piece.grainTurnDeg), kSmallTextMm, -4.4 * kSmallTextMm, "note");
 
   out.lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   out.hi = -out.lo;

@@ -68,6 +68,7 @@ std::string patternToJson(const Pattern& pattern) {
     piece["print_placement"] = p.mirrorOf.empty() ? placement(p.printPlacement) : json(nullptr);
     piece["area_mm2"] = round6(p.areaMm2);
     piece["grain"] = point(p.grain);
+    piece["grain_turn_deg"] = p.grainTurnDeg;
     piece["label_at"] = point(p.labelAt);
     pieces.push_back(piece);
   }

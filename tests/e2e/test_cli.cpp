@@ -172,6 +172,28 @@ TEST(Cli, FillHolesMakesAnOpenMeshUsable) {
   EXPECT_TRUE(fs::exists(out / "fields.vtp"));
 }
 
+// The spool (a closed sample) flattens into a piece 1415 mm across its grain
+// at 300 mm: its grain is turned so it lies on the 1100 mm fabric, with a
+// warning, instead of no layout at all.
+TEST(Cli, APieceWiderThanTheFabricAcrossItsGrainIsLaidWithItsGrainTurned) {
+  const std::string mesh = sample("spool.off");
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
+  const fs::path out = freshDir("grain-turned");
+  const CliRun r = run("pattern " + mesh + " -o " + out.string() + " -q");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("grain is turned"), std::string::npos) << r.output;
+  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+  int turned = 0;
+  for (const auto& piece : json["pieces"]) turned += piece["grain_turn_deg"].get<double>() != 0.0;
+  EXPECT_GE(turned, 1);
+  const plush::check::PatternReport report = plush::check::checkPattern(json, mesh);
+  EXPECT_TRUE(report.ok()) << (report.violations.empty() ? "" : report.violations[0]);
+  // A fabric wide enough needs no turn.
+  const CliRun wide = run("pattern " + mesh + " -o " + out.string() + " -q --fabric-width 2000");
+  ASSERT_EQ(wide.exitCode, 0) << wide.output;
+  EXPECT_EQ(wide.output.find("grain is turned"), std::string::npos) << wide.output;
+}
+
 TEST(Cli, OtherFormatsRead) {
   for (const char* f : {"tetra.obj", "tetra_ascii.ply", "tetra_binary.ply", "tetra_ascii.stl", "tetra_binary.stl"}) {
     const CliRun r = run("info " + data(f));

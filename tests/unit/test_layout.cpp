@@ -3,6 +3,7 @@
 // follow the model's down, nesting never overlaps and stays on the fabric.
 #include "mesh/Errors.h"
 #include "pattern/GrainLine.h"
+#include "pattern/Layout.h"
 #include "pattern/MergeSeams.h"
 #include "pattern/MirrorPairs.h"
 #include "pattern/Nesting.h"
@@ -187,6 +188,51 @@ TEST(GrainLine, FollowsTheModelsDownAndFallsBackToTheLongAxis) {
   // Lying flat (a foot sole): down is its normal; the grain runs along its 200 mm.
   PatternPiece sole = makePiece("P3", rectangle, [](const Eigen::Vector2d& q) { return Eigen::Vector3d(q.x(), 0, q.y()); });
   EXPECT_NEAR(std::abs(grainDirection(sole, down).x()), 1.0, 1e-9);
+}
+
+// The width of a w x t rectangle across a grain turned by `degrees` from its short side.
+double rectangleAcross(double w, double t, double degrees) {
+  const double a = degrees * M_PI / 180.0;
+  return w * std::abs(std::cos(a)) + t * std::abs(std::sin(a));
+}
+
+TEST(GrainLine, AWidePieceTurnsItsGrainByTheLeastAngleThatFitsTheFabric) {
+  const std::vector<Eigen::Vector2d> strip{{0, 0}, {1000, 0}, {1000, 100}, {0, 100}};
+  const Eigen::Vector2d down(0, -1);  // across it: the strip's 1000 mm
+  const double turn = grainTurnToFit(strip, down, 800.0);
+  ASSERT_TRUE(std::isfinite(turn));
+  EXPECT_LE(rectangleAcross(1000, 100, turn), 800.0);
+  EXPECT_GT(rectangleAcross(1000, 100, std::abs(turn) - 1), 800.0);  // one degree less does not fit
+  EXPECT_GT(std::abs(turn), 30.0);
+  EXPECT_EQ(grainTurnToFit(strip, down, 1000.0), 0.0);                 // fits as it is
+  EXPECT_TRUE(std::isnan(grainTurnToFit({{0, 0}, {1000, 0}, {1000, 1000}, {0, 1000}}, down, 800.0)));
+}
+
+TEST(Layout, APieceWiderThanTheFabricAcrossItsGrainIsLaidOnItWithItsGrainTurned) {
+  Pattern pattern;
+  pattern.pieces.push_back(makePiece("P1", {{0, 0}, {1000, 0}, {1000, 100}, {0, 100}},
+                                     [](const Eigen::Vector2d& q) { return Eigen::Vector3d(q.x(), q.y(), 0); }));
+  LayoutOptions options;
+  options.sizeMm = 1000.0;  // no scaling
+  options.allowanceMm = 0.0;
+  options.fabricWidthMm = 800.0;
+  ASSERT_NO_THROW(layoutPattern(pattern, options));
+  const PatternPiece& piece = pattern.pieces[0];
+  EXPECT_NE(piece.grainTurnDeg, 0.0);
+  EXPECT_NEAR(piece.grain.norm(), 1.0, 1e-12);
+  const double a = piece.placement.rotationDeg * M_PI / 180.0;
+  for (const auto& p : piece.vertices2d) {
+    const double x = std::cos(a) * p.x() - std::sin(a) * p.y() + piece.placement.x;
+    EXPECT_GE(x, -1e-6);
+    EXPECT_LE(x, 800.0 + 1e-6);
+  }
+  // The grain arrow points down the fabric (-y) as placed.
+  EXPECT_NEAR(std::sin(a) * piece.grain.x() + std::cos(a) * piece.grain.y(), -1.0, 1e-6);
+  // Too wide at any turn: refused, as before.
+  Pattern square;
+  square.pieces.push_back(makePiece("P1", {{0, 0}, {1000, 0}, {1000, 1000}, {0, 1000}},
+                                    [](const Eigen::Vector2d& q) { return Eigen::Vector3d(q.x(), q.y(), 0); }));
+  EXPECT_THROW(layoutPattern(square, options), InvalidInput);
 }
 
 TEST(Nesting, PiecesNeverOverlapAndStayOnTheFabric) {
