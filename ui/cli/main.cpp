@@ -29,6 +29,7 @@
 #include <nlohmann/json.hpp>
 #include <vtkObject.h>
 
+#include <cmath>
 #include <chrono>
 #include <malloc.h>
 #include <filesystem>
@@ -330,8 +331,8 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
   for (const plush::PatternPiece& piece : result.pattern.pieces)
     if (piece.grainTurnDeg != 0)
       std::cerr << "plushlab: warning: " << piece.id << " is wider across its grain than the "
-                << result.pattern.layout.fabricWidthMm << " mm fabric: its grain is turned " << piece.grainTurnDeg
-                << " degrees from the model's (a pile strokes that much off on it)\n";
+                << std::lround(result.pattern.layout.fabricWidthMm) << " mm fabric: its grain is turned "
+                << std::lround(piece.grainTurnDeg) << " degrees from the model's (a pile strokes that much off on it)\n";
   if (result.removal.timedOut)
     std::cerr << "plushlab: warning: seam removal stopped at its time limit; the pattern is valid but has more "
                  "seams than it would with more time\n";
