@@ -29,8 +29,8 @@
 #include <nlohmann/json.hpp>
 #include <vtkObject.h>
 
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <malloc.h>
 #include <filesystem>
 #include <fstream>
