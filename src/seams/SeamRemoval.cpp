@@ -853,6 +853,17 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
   }
 }
 
+// The greedy removal's order: worst first, by the segment's mean W (how
+// badly it is placed) times its length to the power 1.5, so a long badly
+// placed seam goes before a short one. By mean W alone (the seed's "least
+// important first"), short costly segments went first and the pieces they
+// joined then blocked the long ones: on the 85 closed samples, seam length /
+// sqrt(area) summed to 672.7 with 557 pieces (74 under 12); times length
+// 622.0 and 620 (77; the cheese 186 pieces), times length^1.5 613.3 and 464
+// (78), times length^2 578.5 and 442 without the cheese, which then had a
+// piece wider than the fabric (79 of 84). The mean W along the seams rose 2 %.
+double removalPriority(const SeamSegment& segment) { return segment.cost * std::pow(segment.length, 1.5); }
+
 // A segment between two pieces that cannot go whole may go in part: the
 // part left at one end becomes a dart into the merged piece, where its
 // flattening can open a wedge (what a plush designer does at a curved
@@ -1022,7 +1033,7 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
     for (int s = 0; s < static_cast<int>(segments.size()); ++s)
       if (!(segments[s].kinds & options.keptKinds)) order.push_back(s);
     std::stable_sort(order.begin(), order.end(),
-                     [&](int a, int b) { return segments[a].cost > segments[b].cost; });
+                     [&](int a, int b) { return removalPriority(segments[a]) > removalPriority(segments[b]); });
     for (std::size_t i = 0; i < order.size(); ++i) {
       if (outOfTime()) {
         stats.timedOut = true;
