@@ -16,6 +16,16 @@ double round6(double v) {
 }
 
 json point(const Eigen::Vector2d& p) { return json::array({round6(p.x()), round6(p.y())}); }
+
+// A flat vertex to a picometre: a sliver of the input (a corner near 180
+// degrees) flattens to a triangle so thin that rounding its corners to a
+// micrometre could turn it over (the triceratops cut along its part
+// boundaries alone: 2e-5 mm^2 in 3D, -6e-7 mm^2 in the JSON).
+double round9(double v) {
+  const double r = std::round(v * 1e9) / 1e9;
+  return r == 0.0 ? 0.0 : r;
+}
+json flatVertex(const Eigen::Vector2d& p) { return json::array({round9(p.x()), round9(p.y())}); }
 json point(const Eigen::Vector3d& p) { return json::array({round6(p.x()), round6(p.y()), round6(p.z())}); }
 
 json placement(const PatternPlacement& p) {
@@ -53,7 +63,7 @@ std::string patternToJson(const Pattern& pattern) {
     piece["mirror_of"] = p.mirrorOf.empty() ? json(nullptr) : json(p.mirrorOf);
     piece["faces"] = p.faces;
     json v2 = json::array(), v3 = json::array(), tris = json::array(), cut = json::array();
-    for (const auto& x : p.vertices2d) v2.push_back(point(x));
+    for (const auto& x : p.vertices2d) v2.push_back(flatVertex(x));
     for (const auto& x : p.vertices3d) v3.push_back(point(x));
     for (const auto& t : p.triangles) tris.push_back(json::array({t[0], t[1], t[2]}));
     for (const auto& x : p.cutOutline) cut.push_back(point(x));

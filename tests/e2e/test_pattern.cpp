@@ -129,15 +129,20 @@ TEST(PatternDeterminism, SameInputSameBytes) {
   EXPECT_EQ(readFile(a / "pattern.json"), readFile(b / "pattern.json"));
 }
 
+// With the part boundaries alone, a sliver of the triceratops (a corner near
+// 180 degrees, 2e-5 mm^2) once came out clockwise in the JSON: its flat
+// corners were rounded to a micrometre.
 TEST(SegmentationPattern, TriceratopsWithPartBoundariesPassesTheCheck) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/triceratops.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
-  const fs::path out = fs::temp_directory_path() / "plushlab-pattern-segmentation";
-  ASSERT_EQ(runPattern(mesh, out, "--segmentation"), 0) << readFile(out.string() + ".log");
-  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
-  const auto r = plush::check::checkPattern(json, mesh);
-  for (const auto& v : r.violations) ADD_FAILURE() << v;
-  EXPECT_TRUE(json["parameters"].is_object());
+  for (const std::string options : {"--segmentation", "--segmentation --no-structural-seams"}) {
+    const fs::path out = fs::temp_directory_path() / "plushlab-pattern-segmentation";
+    ASSERT_EQ(runPattern(mesh, out, options), 0) << options << ": " << readFile(out.string() + ".log");
+    const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+    const auto r = plush::check::checkPattern(json, mesh);
+    for (const auto& v : r.violations) ADD_FAILURE() << options << ": " << v;
+    EXPECT_TRUE(json["parameters"].is_object());
+  }
 }
 
 // Smoothing: on the teddy, the seams pulled taut on the surface are shorter
