@@ -9,24 +9,23 @@ namespace {
 
 using nlohmann::json;
 
-// Millimetres to a micrometre: enough for cutting, stable across runs.
-double round6(double v) {
-  const double r = std::round(v * 1e6) / 1e6;
-  return r == 0.0 ? 0.0 : r;  // no "-0.0"
+// Rounded to 1 / `steps` mm; no "-0.0".
+double rounded(double v, double steps) {
+  const double r = std::round(v * steps) / steps;
+  return r == 0.0 ? 0.0 : r;
 }
 
+// Millimetres to a micrometre: enough for cutting, stable across runs.
+double round6(double v) { return rounded(v, 1e6); }
+
 json point(const Eigen::Vector2d& p) { return json::array({round6(p.x()), round6(p.y())}); }
+json point(const Eigen::Vector3d& p) { return json::array({round6(p.x()), round6(p.y()), round6(p.z())}); }
 
 // A flat vertex to a picometre: a sliver of the input (a corner near 180
 // degrees) flattens to a triangle so thin that rounding its corners to a
 // micrometre could turn it over (the triceratops cut along its part
 // boundaries alone: 2e-5 mm^2 in 3D, -6e-7 mm^2 in the JSON).
-double round9(double v) {
-  const double r = std::round(v * 1e9) / 1e9;
-  return r == 0.0 ? 0.0 : r;
-}
-json flatVertex(const Eigen::Vector2d& p) { return json::array({round9(p.x()), round9(p.y())}); }
-json point(const Eigen::Vector3d& p) { return json::array({round6(p.x()), round6(p.y()), round6(p.z())}); }
+json flatVertex(const Eigen::Vector2d& p) { return json::array({rounded(p.x(), 1e9), rounded(p.y(), 1e9)}); }
 
 json placement(const PatternPlacement& p) {
   return {{"sheet", p.sheet}, {"x", round6(p.x)}, {"y", round6(p.y)}, {"rotation_deg", round6(p.rotationDeg)}};
