@@ -265,9 +265,15 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
       if (piece.closedJointly && piece.flippedTriangles == 0 && piece.areaChange <= r.removal.maxAreaChange &&
           stretch <= kMaxStretch && simple)
         continue;
+      // The steps below that take seams away (a bay cut takes the seams it
+      // replaces; a slit is sewn up) run only in the rounds before pieces
+      // fall into triangles, so the rounds end: with bay cuts, a 65-face
+      // piece of mpi_triang lost a face to the cut at its crossing and got
+      // it back with a sewn-up slit in the next round, without end.
+      const bool mayTakeSeams = round < kMaxRecutRounds;
       // With bay cuts, an outline crossing itself at a bay is cut from the
-      // bay in any round, where its parts pass.
-      if (!simple && r.removal.cutBays &&
+      // bay, where its parts pass.
+      if (!simple && r.removal.cutBays && mayTakeSeams &&
           cutAtBay(seams.mesh, seams.topo, seams.w, pieces.faces[p], outline, r.removal.maxAreaChange,
                    assembly.edgeKinds)) {
         recut = true;
@@ -279,8 +285,9 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
           simple ? std::nullopt
                  : findOutlineCrossing(seams.mesh, seams.topo, pieces.faces[p], assembly.edgeKinds, outline);
       // A slit lying closed is sewn up (seams/ClosedSlit.h).
-      if (crossing && sewUpClosedSlit(seams.mesh, seams.topo, pieces.faces[p], *crossing, r.removal.maxAreaChange,
-                                      r.removal.keptKinds, assembly.edgeKinds)) {
+      if (crossing && mayTakeSeams &&
+          sewUpClosedSlit(seams.mesh, seams.topo, pieces.faces[p], *crossing, r.removal.maxAreaChange,
+                          r.removal.keptKinds, assembly.edgeKinds)) {
         recut = true;
         continue;
       }

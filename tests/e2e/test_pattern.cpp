@@ -389,6 +389,18 @@ TEST(RecutPattern, ManWithBayCutsTrianglesOfAFallenPieceAreJoinedAgain) {
   EXPECT_LE(run.report.pieces, 60);
 }
 
+// With bay cuts, a 65-face piece of mpi_triang lost a face to the cut at its
+// crossing and got it back with a sewn-up slit in the next round, without
+// end. Seams are now taken away only in the rounds before pieces fall into
+// triangles: 13 pieces after 6 rounds.
+TEST(RecutPattern, MpiTriangWithBayCutsEnds) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/mpi_triang.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const CheckedRun run = patternAndCheck(mesh, "mpi-triang-bay-cuts", "--bay-cuts");
+  EXPECT_TRUE(run.report.ok());
+  EXPECT_GT(run.recutRounds, 0);
+}
+
 // Patterns `sample` and expects no piece under 1e-4 of the surface, and a
 // pattern that passes the checker.
 void expectNoSpeck(const std::string& sample) {
