@@ -11,7 +11,7 @@ using namespace plush;
 
 namespace {
 
-// `count` star-shaped outlines of 5 to 12 lobes, 40 to 140 mm across, the
+// `count` star-shaped outlines of 5 to 12 lobes, 50 to 175 mm across, the
 // same every run.
 std::vector<std::vector<Eigen::Vector2d>> lobedShapes(int count) {
   std::vector<std::vector<Eigen::Vector2d>> shapes;
