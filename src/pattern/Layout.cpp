@@ -72,21 +72,21 @@ void layoutPattern(Pattern& pattern, const LayoutOptions& options) {
     piece.areaMm2 = polygonArea(sew);
     piece.labelAt = deepestPoint(piece);
     piece.grain = grainDirection(piece, options.grainAxis);
+    piece.grainTurnDeg = 0.0;
     piece.cutOutline = options.allowanceMm > 0 ? offsetOutline(sew, options.allowanceMm) : std::vector<Eigen::Vector2d>{};
     piece.mirrorOf.clear();
-  }
-  // A piece wider across its grain than the fabric gets its grain turned by
-  // the least angle that lets it fit: at 300 mm, a sprawling piece of itemb
-  // (a sphere) was 1247 mm across and the spool's 1415 mm, and there was no
-  // layout at all. Its pile then strokes a little off the model's down.
-  if (options.rotations == NestRotations::Fixed)
-    for (auto& piece : pattern.pieces) {
-      std::vector<Eigen::Vector2d> sew;
-      const double turn = grainTurnToFit(cutOrSew(piece, sew), piece.grain, options.fabricWidthMm - options.gapMm);
-      if (!std::isfinite(turn) || turn == 0) continue;
+    // A piece wider across its grain than the fabric gets its grain turned
+    // by the least angle that lets it fit: at 300 mm, a sprawling piece of
+    // itemb (a sphere) was 1247 mm across and the spool's 1415 mm, and there
+    // was no layout at all. Its pile then strokes a little off the model's down.
+    if (options.rotations != NestRotations::Fixed) continue;
+    const double turn = grainTurnToFit(piece.cutOutline.empty() ? sew : piece.cutOutline, piece.grain,
+                                       options.fabricWidthMm - options.gapMm);
+    if (std::isfinite(turn) && turn != 0) {
       piece.grain = Eigen::Rotation2Dd(turn * M_PI / 180.0) * piece.grain;
       piece.grainTurnDeg = turn;
     }
+  }
   mergeConsecutiveSeams(pattern);
   placeNotches(pattern, options.notchSpacingMm);
   findMirrorPairs(pattern, options.mirrorToleranceMm);

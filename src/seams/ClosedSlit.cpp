@@ -26,11 +26,14 @@ bool sewUpClosedSlit(const TriMesh& mesh, const MeshTopology& topo, const std::v
   if (i < 0) return false;
   // The sides run from the mouth to the tip on one and back on the other:
   // edges i + k and j - k are one seam edge, out to where they part.
+  std::vector<int> slit;
+  for (int k = 0; k < n / 2 && edgeAt(i + k) == edgeAt(j - k); ++k) slit.push_back(edgeAt(i + k));
+  for (int k = 1; k < n / 2 && edgeAt(i - k) == edgeAt(j + k); ++k) slit.push_back(edgeAt(i - k));
   std::vector<std::uint8_t> sewn = kinds;
-  for (int k = 0; k < n / 2 && edgeAt(i + k) == edgeAt(j - k); ++k) sewn[edgeAt(i + k)] = 0;
-  for (int k = 1; k < n / 2 && edgeAt(i - k) == edgeAt(j + k); ++k) sewn[edgeAt(i - k)] = 0;
-  for (std::size_t e = 0; e < kinds.size(); ++e)
-    if (sewn[e] != kinds[e] && (kinds[e] & keptKinds)) return false;
+  for (int e : slit) {
+    if (kinds[e] & keptKinds) return false;
+    sewn[e] = 0;
+  }
   const PieceVerdict sewnUp =
       checkPiece(mesh, topo, faces, sewn, maxAreaChange, std::numeric_limits<double>::infinity());
   if (!sewnUp.ok && !sewnUp.outlineCrosses) return false;
