@@ -112,13 +112,10 @@ struct SeamRemovalStats {
   int dartsOpened = 0;           // segments taken away in part, the rest left as a dart
   int baysCut = 0;               // segments taken away with a shorter cut from the bay their piece's outline crossed at
   int crumbsAbsorbed = 0;        // tiny pieces merged into a neighbour at the end, leaving darts
-  int seamsRerouted = 0;         // seams that opened a tube moved to a cheaper path between its ends' loops
   bool timedOut = false;         // stopped by timeLimitSeconds before the fixed point
 };
 
-/// Runs makePiecesDevelopable, then the greedy removal to a fixed point;
-/// then a long seam that opens a tube of its piece moves to a path between
-/// the tube's loops that costs less under W, where the piece still passes.
+/// Runs makePiecesDevelopable, then the greedy removal to a fixed point.
 /// Segments with kinds in options.keptKinds (texture seams) are never
 /// removed. `nodes`: vertices that always end
 /// segments (the extreme points). Deterministic.

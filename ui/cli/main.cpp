@@ -317,7 +317,7 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
     const plush::SeamRemovalStats& r = result.removal;
     std::cerr << "  removal: " << r.cutsAdded << " starting cuts, " << r.segmentsRemoved << " of "
               << r.segmentsTried << " segments removed in " << r.passes << " passes, " << r.pieceChecks
-              << " piece flattenings, " << r.dartsOpened << " opened into darts, " << r.baysCut << " bay cuts, " << r.crumbsAbsorbed << " crumbs absorbed, " << r.seamsRerouted << " seams rerouted, " << result.recutRounds
+              << " piece flattenings, " << r.dartsOpened << " opened into darts, " << r.baysCut << " bay cuts, " << r.crumbsAbsorbed << " crumbs absorbed, " << result.recutRounds
               << " recut rounds\n";
     for (const plush::SeamEditOutcome& edit : result.seamEdits)
       if (edit.applied) std::cerr << "  seam edit: " << edit.message << "\n";
