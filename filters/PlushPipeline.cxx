@@ -125,6 +125,7 @@ void PlushPipeline::applyParameters() {
   removal_->SetSmoothSeams(p.smoothSeams);
   removal_->SetDarts(p.darts);
   removal_->SetBayCuts(p.bayCuts);
+  removal_->SetRerouteSeams(p.rerouteSeams);
   removal_->SetCentreSeams(p.centreSeams);
   removal_->SetSeamEdits(p.seamEdits);
   flatten_->SetH(p.h);

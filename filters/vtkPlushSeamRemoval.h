@@ -43,6 +43,10 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   /// a shorter cut from the bay (seams/BayCut.h). Default off.
   vtkSetMacro(BayCuts, bool);
   vtkGetMacro(BayCuts, bool);
+  /// After the removal, a long seam that opens a tube of its piece may move
+  /// to a cheaper path between the tube's loops. Default off.
+  vtkSetMacro(RerouteSeams, bool);
+  vtkGetMacro(RerouteSeams, bool);
   /// Pull the kept seams taut again. Default on.
   vtkSetMacro(SmoothSeams, bool);
   vtkGetMacro(SmoothSeams, bool);
@@ -76,8 +80,9 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   bool SmoothSeams = true;
   bool Darts = false;
   bool BayCuts = false;
+  bool RerouteSeams = false;
   int Threads = 2;
   std::vector<plush::SeamEdit> SeamEdits;
   plush::RemovalStage Stage;
-  std::array<double, 7> UneditedKey{};  // what Stage.unedited was removed from: inputs' time, H, MaxDistortion, KeepPartBoundaries, CentreSeams, Darts, BayCuts
+  std::array<double, 8> UneditedKey{};  // what Stage.unedited was removed from: inputs' time, H, MaxDistortion, KeepPartBoundaries, CentreSeams, Darts, BayCuts, RerouteSeams
 };

@@ -30,6 +30,7 @@ void forEachParameter(Parameters& p, F&& f) {
   f("smooth_seams", p.smoothSeams);
   f("darts", p.darts);
   f("bay_cuts", p.bayCuts);
+  f("reroute_seams", p.rerouteSeams);
   f("centre_seams", p.centreSeams);
   f("structural_seams", p.structuralSeams);
   f("segmentation", p.segmentation);

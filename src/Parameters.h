@@ -57,6 +57,11 @@ struct Parameters {
   // 19 patterns got shorter seams and 10 longer, the bull much (19 -> 65
   // pieces: pieces the last flattening refused were cut again and again).
   bool bayCuts = false;
+  // After the removal, a long seam that opens a tube of its piece (a limb,
+  // a body) may move to a path between the tube's two loops that costs less
+  // under W. Off by default: on the 85 closed samples seams 1.2 % shorter,
+  // 3 % fewer pieces, but 0.2-0.4 s more for the teddy after an alpha change.
+  bool rerouteSeams = false;
   bool centreSeams = false;             // centre-front and centre-back seams on a symmetric toy's mirror plane, kept
   double sizeMm = 300.0;                // largest extent of the sewn toy
   double heightMm = 0.0;                // > 0: the sewn toy's height along up_axis instead of size_mm

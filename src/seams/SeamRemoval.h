@@ -32,6 +32,7 @@ struct SeamRemovalOptions {
   bool pruneDarts = true;        // a removal also takes away the seam chains it leaves dangling
   bool openDarts = false;        // at the fixed point, segments that cannot go whole go in part, leaving darts
   bool cutBays = false;          // a removal whose piece's outline crosses at a bay may go with a shorter cut from the bay (seams/BayCut)
+  bool rerouteTubeSeams = false; // at the end, a long seam opening a tube of its piece may move to a path between the tube's loops cheaper under W
   double timeLimitSeconds = 30;  // the removal stops here (every piece is still developable then)
   const std::atomic<bool>* stop = nullptr;  // set from another thread: stop as at the time limit (a Cancel)
   int threads = 2;               // piece checks run ahead on this many threads (same result for any count)
@@ -112,10 +113,14 @@ struct SeamRemovalStats {
   int dartsOpened = 0;           // segments taken away in part, the rest left as a dart
   int baysCut = 0;               // segments taken away with a shorter cut from the bay their piece's outline crossed at
   int crumbsAbsorbed = 0;        // tiny pieces merged into a neighbour at the end, leaving darts
+  int seamsRerouted = 0;         // seams that opened a tube moved to a cheaper path between its ends' loops
   bool timedOut = false;         // stopped by timeLimitSeconds before the fixed point
 };
 
-/// Runs makePiecesDevelopable, then the greedy removal to a fixed point.
+/// Runs makePiecesDevelopable, then the greedy removal to a fixed point;
+/// then, with options.rerouteTubeSeams, a long seam that opens a tube of its
+/// piece moves to a path between the tube's loops that costs less under W,
+/// where the piece still passes.
 /// Segments with kinds in options.keptKinds (texture seams) are never
 /// removed. `nodes`: vertices that always end
 /// segments (the extreme points). Deterministic.

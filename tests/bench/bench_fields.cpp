@@ -159,6 +159,7 @@ void patternWithOption(benchmark::State& state, const std::string& name, bool Pa
     state.counters["removal_s"] = result.pattern.seconds.at("seam_removal");
     state.counters["darts"] = result.removal.dartsOpened;
     state.counters["bay_cuts"] = result.removal.baysCut;
+    state.counters["rerouted"] = result.removal.seamsRerouted;
     state.counters["recut_rounds"] = result.recutRounds;
   }
 }
@@ -172,6 +173,11 @@ void BM_PipelinePatternWithDarts(benchmark::State& state, const std::string& nam
 // piece's outline would cross itself.
 void BM_PipelinePatternWithBayCuts(benchmark::State& state, const std::string& name) {
   patternWithOption(state, name, &Parameters::bayCuts);
+}
+
+// --reroute-seams: seams that open a tube move to cheaper paths along it.
+void BM_PipelinePatternWithRerouteSeams(benchmark::State& state, const std::string& name) {
+  patternWithOption(state, name, &Parameters::rerouteSeams);
 }
 
 // New seams and pieces after alpha changes in a running pipeline (bar: bear
@@ -349,6 +355,8 @@ BENCHMARK_CAPTURE(BM_PipelinePatternWithDarts, triceratops, std::string("tricera
 BENCHMARK_CAPTURE(BM_PipelinePatternWithDarts, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PipelinePatternWithBayCuts, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_PipelinePatternWithBayCuts, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_PipelinePatternWithRerouteSeams, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_PipelinePatternWithRerouteSeams, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(BM_PatternAfterAlphaChange, triceratops, std::string("triceratops.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_PatternAfterAlphaChange, bear, std::string("bear.off"))->Unit(benchmark::kMillisecond)->Iterations(2);
 

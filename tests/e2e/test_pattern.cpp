@@ -480,6 +480,16 @@ TEST(BayCutPattern, KnotSeamsTradedForBayCutsAreShorterAndCheck) {
   EXPECT_LT(seamLength(withBays), 0.97 * seamLength(without));
 }
 
+// --reroute-seams: on the helmet, seams that open a tube of their piece move
+// to paths along the tube that cost less under W; the pieces still pass and
+// the seams come out shorter (measured 4 / 6.44 times sqrt of the area,
+// against 7 / 7.00).
+TEST(RerouteSeamsPattern, HelmetTubeSeamsMovedAreShorterAndCheck) {
+  if (!fs::exists(std::string(PLUSH_SAMPLES_DIR) + "/helmet.off")) GTEST_SKIP() << "samples missing";
+  const auto [rerouted, without] = withAndWithout("helmet.off", "--reroute-seams", "seams rerouted");
+  EXPECT_LT(seamLength(rerouted), 0.95 * seamLength(without));
+}
+
 // --centre-seams: the teddy is cut along its mirror plane, so its pieces lie
 // on one side of it each (a piece's other side is only where the seam wanders
 // a few edges off the plane); a mesh with no mirror plane is patterned as

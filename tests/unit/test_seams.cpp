@@ -22,6 +22,7 @@
 
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 
 #include <cmath>
@@ -333,7 +334,13 @@ TEST(Pattern, TrianglesBesideACurvedPieceTakeItsLengthsAndStayTriangles) {
 }
 
 TEST(SeamRemoval, CapsuleEndsWithFewDevelopablePieces) {
-  const TriMesh capsule = prepareMesh(shapes::capsule(1.2, 0.4, 0.06), "capsule").mesh;
+  // A can: a tube of radius 0.4 between flat ends at z = +-1.2, all of it
+  // developable but the two rims.
+  const auto can = [](const Eigen::Vector3d& p) {
+    const Eigen::Vector2d q(p.head<2>().norm() - 0.4, std::abs(p.z()) - 1.2);
+    return std::min(q.maxCoeff(), 0.0) + q.cwiseMax(0.0).norm();
+  };
+  const TriMesh capsule = prepareMesh(shapes::starShaped(can, 2 * 1.3, 0.06), "can").mesh;
   const PatternRequest r = requestFor(capsule);
   ASSERT_GE(r.extremePoints.size(), 2u);
   const PatternResult result = makePattern(r);
@@ -350,6 +357,102 @@ TEST(SeamRemoval, CapsuleEndsWithFewDevelopablePieces) {
     if (std::abs(d.normalized().z()) > 0.8) alongAxis += d.norm();
   }
   EXPECT_GT(alongAxis, 0.3 * total);
+}
+
+namespace {
+int nearestVertex(const TriMesh& m, const Eigen::Vector3d& p) {
+  int best = 0;
+  for (int v = 1; v < m.numVertices(); ++v)
+    if ((m.positions[v] - p).squaredNorm() < (m.positions[best] - p).squaredNorm()) best = v;
+  return best;
+}
+
+// Marks `kind` on the shortest paths (by length, off the seams marked so
+// far) from each of `vertices` to the next. Returns the edges marked.
+std::vector<int> markPathThrough(const TriMesh& m, const MeshTopology& topo, const std::vector<int>& vertices,
+                                 std::vector<std::uint8_t>& kinds) {
+  const std::vector<double> lengths = edgeLengths(m, topo);
+  const std::vector<char> anywhere(m.numVertices(), 1);
+  const std::vector<std::uint8_t> before = kinds;
+  std::vector<int> marked;
+  for (std::size_t k = 0; k + 1 < vertices.size(); ++k)
+    for (int e : shortestPathBetweenSets(topo, lengths, {vertices[k]}, {vertices[k + 1]}, anywhere, before)) {
+      kinds[e] = kStructural;
+      marked.push_back(e);
+    }
+  return marked;
+}
+}  // namespace
+
+// A can's tube, between rings round its two flat ends, opened by a seam
+// that turns half-way round the tube on its way: without it the tube is no
+// disk, so no removal can take it, but a straight seam along the tube
+// opens it as well for less. The removal moves it there.
+TEST(SeamRemoval, AHelixOpeningATubeIsRerouted) {
+  // A can: a tube of radius 0.4 between flat ends at z = +-1.2, all of it
+  // developable but the two rims.
+  const auto canDistance = [](const Eigen::Vector3d& p) {
+    const Eigen::Vector2d q(p.head<2>().norm() - 0.4, std::abs(p.z()) - 1.2);
+    return std::min(q.maxCoeff(), 0.0) + q.cwiseMax(0.0).norm();
+  };
+  const TriMesh can = prepareMesh(shapes::starShaped(canDistance, 2 * 1.3, 0.06), "can").mesh;
+  const MeshTopology topo = buildTopology(can);
+  std::vector<std::uint8_t> kinds(topo.numEdges(), 0);
+  constexpr double kPi = 3.14159265358979323846;
+  // The mesh is scaled on preparing it: radius and tube from its vertices.
+  double radius = 0, tube = 0;  // half the tube's length
+  for (const Eigen::Vector3d& p : can.positions) {
+    radius = std::max(radius, p.head<2>().norm());
+    tube = std::max(tube, p.z());
+  }
+  ASSERT_NEAR(tube / radius, 3.0, 0.1);
+  auto around = [&](double z, double angle) {
+    return nearestVertex(can, {radius * std::cos(angle), radius * std::sin(angle), z});
+  };
+  for (double z : {-tube, tube}) {
+    std::vector<int> ring;
+    for (int k = 0; k <= 12; ++k) ring.push_back(around(z, 2 * kPi * k / 12));
+    ASSERT_FALSE(markPathThrough(can, topo, ring, kinds).empty());
+  }
+  std::vector<int> turns;
+  for (int k = 0; k <= 8; ++k) turns.push_back(around(-tube + 2 * tube * k / 8, kPi * k / 8));
+  const std::vector<int> helix = markPathThrough(can, topo, turns, kinds);
+  const std::vector<double> lengths = edgeLengths(can, topo);
+  double helixLength = 0;
+  for (int e : helix) helixLength += lengths[e];
+  ASSERT_GT(helixLength, 0.98 * std::hypot(2 * tube, kPi * radius));  // the straight tube: 2 * tube
+
+  SeamRemovalOptions options;
+  options.threads = 1;
+  {
+    std::vector<std::uint8_t> byDefault = kinds;
+    EXPECT_EQ(removeSeamsGreedily(can, topo, lengths, {}, byDefault, options).seamsRerouted, 0);
+    for (int e : helix) EXPECT_TRUE(byDefault[e]);  // off by default: the helix stays
+  }
+  options.rerouteTubeSeams = true;
+  const SeamRemovalStats stats = removeSeamsGreedily(can, topo, lengths, {}, kinds, options);
+  EXPECT_GE(stats.seamsRerouted, 1) << stats.segmentsRemoved << " removed, " << stats.cutsAdded << " cuts, " << findPieces(topo, can.numTriangles(), kinds).count() << " pieces";
+  // What runs along the tube now (between the rings, off them) is about as
+  // long as the tube and turns little round it.
+  double along = 0;
+  double lowest = INFINITY, highest = -INFINITY;
+  std::optional<double> first;  // angles are taken from the first vertex's, so none wraps round
+  for (int e = 0; e < topo.numEdges(); ++e) {
+    const Eigen::Vector3d a = can.positions[topo.edges[e][0]], b = can.positions[topo.edges[e][1]];
+    if (!kinds[e] || std::abs(a.z()) > 0.9 * tube || std::abs(b.z()) > 0.9 * tube) continue;
+    along += lengths[e];
+    for (const Eigen::Vector3d& p : {a, b}) {
+      if (!first) first = std::atan2(p.y(), p.x());
+      const double turn = std::remainder(std::atan2(p.y(), p.x()) - *first, 2 * kPi);
+      lowest = std::min(lowest, turn);
+      highest = std::max(highest, turn);
+    }
+  }
+  EXPECT_GT(along, 0.9 * 1.8 * tube);
+  EXPECT_LT(along, 1.1 * 1.8 * tube);
+  EXPECT_LT(highest - lowest, 0.5);  // radians round the tube (the helix: pi)
+  for (const std::vector<int>& piece : findPieces(topo, can.numTriangles(), kinds).faces)
+    EXPECT_TRUE(checkPiece(can, topo, piece, kinds, options.maxAreaChange, options.maxMeanDistortion).ok);
 }
 
 namespace {

@@ -124,6 +124,9 @@ struct ParameterOptions {
     cmd->add_flag("--bay-cuts", values.bayCuts,
                   "a seam whose removal makes a piece's outline cross itself at a bay may go with a shorter cut from "
                   "the bay (shorter seams on most meshes, longer on some)");
+    cmd->add_flag("--reroute-seams", values.rerouteSeams,
+                  "after the removal, a long seam that opens a tube (a limb, a body) may move to a cheaper path "
+                  "along the tube (shorter seams on most meshes, slower)");
     cmd->add_flag("--no-smooth-seams", noSmoothSeams,
                   "leave the final seams on the mesh edges (no straightening, no refinement)");
     cmd->add_option("--segmentation-parts", values.segmentationClusters, "clusters of the SDF segmentation")
@@ -181,6 +184,7 @@ struct ParameterOptions {
     if (given("--no-smooth-seams")) p.smoothSeams = false;
     if (given("--darts")) p.darts = values.darts;
     if (given("--bay-cuts")) p.bayCuts = values.bayCuts;
+    if (given("--reroute-seams")) p.rerouteSeams = values.rerouteSeams;
     if (given("--centre-seams")) p.centreSeams = values.centreSeams;
     if (given("--no-structural-seams")) p.structuralSeams = false;
     if (given("--keep-part-boundaries")) p.keepPartBoundaries = values.keepPartBoundaries;
@@ -317,7 +321,7 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
     const plush::SeamRemovalStats& r = result.removal;
     std::cerr << "  removal: " << r.cutsAdded << " starting cuts, " << r.segmentsRemoved << " of "
               << r.segmentsTried << " segments removed in " << r.passes << " passes, " << r.pieceChecks
-              << " piece flattenings, " << r.dartsOpened << " opened into darts, " << r.baysCut << " bay cuts, " << r.crumbsAbsorbed << " crumbs absorbed, " << result.recutRounds
+              << " piece flattenings, " << r.dartsOpened << " opened into darts, " << r.baysCut << " bay cuts, " << r.crumbsAbsorbed << " crumbs absorbed, " << r.seamsRerouted << " seams rerouted, " << result.recutRounds
               << " recut rounds\n";
     for (const plush::SeamEditOutcome& edit : result.seamEdits)
       if (edit.applied) std::cerr << "  seam edit: " << edit.message << "\n";
