@@ -1065,16 +1065,15 @@ std::vector<std::vector<int>> pathsBetweenLoops(const TriMesh& mesh, const MeshT
 // opens a tube (a limb, a body) or a handle. The one the candidates gave
 // may run where no one would cut it; a path between the two loops the
 // piece has without it (pathsBetweenLoops) opens the same tube, and takes
-// its place when it costs less under W and the piece still passes. Off by
-// default: the judging of the big pieces costs the teddy 0.2-0.4 s after an
-// alpha change (1.6 s before, against the bar of 2 s). Run once, after the
-// greedy removal: rerouting inside it let more seams go
-// (man 12.64 -> 11.99, 15 samples 177.6 -> 171.5 summed) but each reroute
-// made the next pass judge every trial beside its big piece again (the
-// triceratops' removal 0.35 -> 0.51 s, the bull's whole pattern 3.7 ->
-// 4.5 s); at the end it takes 0.04 s on the triceratops and keeps most of
-// the gain (173.3). The teddy's diagonal across its belly stays: the cheaper paths
-// tried left its body over the bounds.
+// its place when it costs less under W and the piece still passes.
+// Only with options.rerouteTubeSeams: judging the big pieces costs the
+// teddy 0.2-0.4 s after an alpha change (1.6 s without, the bar is 2 s).
+// It runs once, after the greedy removal. Rerouting inside the removal let
+// more seams go (man 12.64 -> 11.99; 15 samples summed 177.6 -> 171.5,
+// against 173.3 so) but every reroute made the next pass judge the trials
+// beside its big piece again (the triceratops' removal 0.35 -> 0.51 s,
+// against 0.04 s more so). The teddy's seam across its belly stays: the
+// cheaper paths tried left its body over the bounds.
 // Returns the number of seams rerouted.
 int rerouteSelfSeams(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                      const std::vector<int>& nodes, std::vector<std::uint8_t>& kinds, const SeamRemovalOptions& options,

@@ -29,6 +29,15 @@ TriMesh capsule(double h, double radius, double edgeLength) {
                     2 * (h + radius), edgeLength);
 }
 
+TriMesh can(double h, double radius, double edgeLength) {
+  return starShaped(
+      [&](const Eigen::Vector3d& p) {
+        const Eigen::Vector2d q(p.head<2>().norm() - radius, std::abs(p.z()) - h);
+        return std::min(q.maxCoeff(), 0.0) + q.cwiseMax(0.0).norm();
+      },
+      2 * (h + radius), edgeLength);
+}
+
 TriMesh capsuleStar(double armLength, double radius, double edgeLength) {
   const Eigen::Vector3d axes[6] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
                                    Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY(),

@@ -25,6 +25,10 @@ TriMesh starShaped(const std::function<double(const Eigen::Vector3d&)>& signedDi
 /// hemispherical caps (total length 2h + 2 radius).
 TriMesh capsule(double halfLength, double radius, double edgeLength);
 
+/// A can around the z axis: a tube of `radius` from z = -h to z = h with
+/// flat ends.
+TriMesh can(double halfLength, double radius, double edgeLength);
+
 /// Six capsules from the origin along +-x, +-y, +-z, tips at distance
 /// `armLength` + `radius` from the origin.
 TriMesh capsuleStar(double armLength, double radius, double edgeLength);

@@ -334,13 +334,7 @@ TEST(Pattern, TrianglesBesideACurvedPieceTakeItsLengthsAndStayTriangles) {
 }
 
 TEST(SeamRemoval, CapsuleEndsWithFewDevelopablePieces) {
-  // A can: a tube of radius 0.4 between flat ends at z = +-1.2, all of it
-  // developable but the two rims.
-  const auto can = [](const Eigen::Vector3d& p) {
-    const Eigen::Vector2d q(p.head<2>().norm() - 0.4, std::abs(p.z()) - 1.2);
-    return std::min(q.maxCoeff(), 0.0) + q.cwiseMax(0.0).norm();
-  };
-  const TriMesh capsule = prepareMesh(shapes::starShaped(can, 2 * 1.3, 0.06), "can").mesh;
+  const TriMesh capsule = prepareMesh(shapes::capsule(1.2, 0.4, 0.06), "capsule").mesh;
   const PatternRequest r = requestFor(capsule);
   ASSERT_GE(r.extremePoints.size(), 2u);
   const PatternResult result = makePattern(r);
@@ -389,13 +383,8 @@ std::vector<int> markPathThrough(const TriMesh& m, const MeshTopology& topo, con
 // disk, so no removal can take it, but a straight seam along the tube
 // opens it as well for less. The removal moves it there.
 TEST(SeamRemoval, AHelixOpeningATubeIsRerouted) {
-  // A can: a tube of radius 0.4 between flat ends at z = +-1.2, all of it
-  // developable but the two rims.
-  const auto canDistance = [](const Eigen::Vector3d& p) {
-    const Eigen::Vector2d q(p.head<2>().norm() - 0.4, std::abs(p.z()) - 1.2);
-    return std::min(q.maxCoeff(), 0.0) + q.cwiseMax(0.0).norm();
-  };
-  const TriMesh can = prepareMesh(shapes::starShaped(canDistance, 2 * 1.3, 0.06), "can").mesh;
+  // All of it developable but the two rims.
+  const TriMesh can = prepareMesh(shapes::can(1.2, 0.4, 0.06), "can").mesh;
   const MeshTopology topo = buildTopology(can);
   std::vector<std::uint8_t> kinds(topo.numEdges(), 0);
   constexpr double kPi = 3.14159265358979323846;
