@@ -210,8 +210,9 @@ class WorkbenchTest : public QObject {
     bool read = false;
     for (int dx = -40; dx <= 40 && !read; dx += 4) {
       QTest::mouseMove(fields, QPoint(fields->width() / 2 + dx, fields->height() / 2));
-      // Under load (ctest -j2) the hover may take a while to be drawn and read.
-      read = QTest::qWaitFor([&] { return w.readoutText().contains("Wg") && w.readoutText().contains(" W "); }, 300);
+      // Under load (ctest -j2) the hover may take a while to be drawn and
+      // read: 300 ms was too short in a clean-clone CI run that took 15 min.
+      read = QTest::qWaitFor([&] { return w.readoutText().contains("Wg") && w.readoutText().contains(" W "); }, 1000);
     }
     QVERIFY2(read, qPrintable(w.readoutText()));
     // The weight of the bone under the cursor: moving across the model
