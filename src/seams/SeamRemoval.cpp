@@ -1017,8 +1017,6 @@ std::vector<std::vector<int>> pathsBetweenLoops(const TriMesh& mesh, const MeshT
                                                 const std::vector<int>& faces, const std::vector<std::uint8_t>& kinds,
                                                 double most, int threads) {
   constexpr int kStartsPerLoop = 8;
-  std::vector<char> allowed(mesh.numVertices(), 0);
-  for (int g : patch.globalVertex) allowed[g] = 1;
   const std::vector<std::uint8_t> forbidden = edgesOffPiece(topo, mesh.numTriangles(), faces, kinds);
   std::vector<std::vector<char>> onLoop(2, std::vector<char>(mesh.numVertices(), 0));
   for (int l = 0; l < 2; ++l)
@@ -1036,7 +1034,8 @@ std::vector<std::vector<int>> pathsBetweenLoops(const TriMesh& mesh, const MeshT
     }
   }
   // Through the inside only, or the path would touch its own loop and pinch the piece.
-  std::vector<char> inside = allowed;
+  std::vector<char> inside(mesh.numVertices(), 0);
+  for (int g : patch.globalVertex) inside[g] = 1;
   for (int l = 0; l < 2; ++l)
     for (int b : patch.boundary[l]) inside[patch.globalVertex[b]] = 0;
   std::vector<std::vector<int>> paths(tasks.size());
@@ -1094,16 +1093,17 @@ int rerouteSelfSeams(const TriMesh& mesh, const MeshTopology& topo, const std::v
       if (kinds[e])
         for (int v : topo.edges[e]) ++seamDegree[v];
   };
-  auto opensTube = [&](const SeamSegment& segment) {
+  // The piece on both sides of `segment` when it opens a tube of it, or -1.
+  auto tubeOpened = [&](const SeamSegment& segment) {
     if ((segment.kinds & options.keptKinds) || segment.length < shortest ||
         segment.vertices.front() == segment.vertices.back())
-      return false;
+      return -1;
     const int piece = tracker.facePiece[topo.edgeFaces[segment.edges.front()].front()];
     for (int e : segment.edges)
       for (int f : topo.edgeFaces[e])
-        if (tracker.facePiece[f] != piece) return false;
+        if (tracker.facePiece[f] != piece) return -1;
     // Both ends on other seams: not a dart.
-    return seamDegree[segment.vertices.front()] > 1 && seamDegree[segment.vertices.back()] > 1;
+    return seamDegree[segment.vertices.front()] > 1 && seamDegree[segment.vertices.back()] > 1 ? piece : -1;
   };
   // A segment a reroute ran into or took edges from is no segment any more.
   auto stillWhole = [&](const SeamSegment& segment) {
@@ -1127,9 +1127,9 @@ int rerouteSelfSeams(const TriMesh& mesh, const MeshTopology& topo, const std::v
         again = true;
         continue;
       }
-      if (!opensTube(segment)) continue;
-      const std::vector<int>& around = tracker.faces[tracker.facePiece[topo.edgeFaces[segment.edges.front()].front()]];
-      const std::uint64_t key = pieceKey(topo, around, kinds) ^ (0x9e3779b97f4a7c15ull * (segment.edges.front() + 1));
+      const int piece = tubeOpened(segment);
+      if (piece < 0) continue;
+      const std::uint64_t key = pieceKey(topo, tracker.faces[piece], kinds) ^ (0x9e3779b97f4a7c15ull * (segment.edges.front() + 1));
       if (refused.count(key)) continue;
       TrialRemoval trial = removeForTrial(topo, segment, false, tracker, kinds);
       if (!trial.valid) continue;
@@ -1148,7 +1148,7 @@ int rerouteSelfSeams(const TriMesh& mesh, const MeshTopology& topo, const std::v
         for (int e : path) kinds[e] = 0;
       }
       verdicts.compute(stats.pieceChecks);
-      stats.segmentsTried += static_cast<int>(paths.size());
+      if (!paths.empty()) ++stats.segmentsTried;
       const std::vector<int>* taken = nullptr;
       for (const auto& path : paths) {
         for (int e : path) kinds[e] = kCut;

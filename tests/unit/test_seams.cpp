@@ -361,8 +361,8 @@ int nearestVertex(const TriMesh& m, const Eigen::Vector3d& p) {
   return best;
 }
 
-// Marks `kind` on the shortest paths (by length, off the seams marked so
-// far) from each of `vertices` to the next. Returns the edges marked.
+// Marks structural seams on the shortest paths (by length, off the seams
+// marked so far) from each of `vertices` to the next. Returns the edges marked.
 std::vector<int> markPathThrough(const TriMesh& m, const MeshTopology& topo, const std::vector<int>& vertices,
                                  std::vector<std::uint8_t>& kinds) {
   const std::vector<double> lengths = edgeLengths(m, topo);
@@ -420,7 +420,8 @@ TEST(SeamRemoval, AHelixOpeningATubeIsRerouted) {
   }
   options.rerouteTubeSeams = true;
   const SeamRemovalStats stats = removeSeamsGreedily(can, topo, lengths, {}, kinds, options);
-  EXPECT_GE(stats.seamsRerouted, 1) << stats.segmentsRemoved << " removed, " << stats.cutsAdded << " cuts, " << findPieces(topo, can.numTriangles(), kinds).count() << " pieces";
+  EXPECT_GE(stats.seamsRerouted, 1) << stats.segmentsRemoved << " removed, " << stats.cutsAdded << " cuts, "
+                                    << findPieces(topo, can.numTriangles(), kinds).count() << " pieces";
   // What runs along the tube now (between the rings, off them) is about as
   // long as the tube and turns little round it.
   double along = 0;
