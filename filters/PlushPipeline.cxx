@@ -126,7 +126,9 @@ void PlushPipeline::applyParameters() {
   removal_->SetDarts(p.darts);
   removal_->SetBayCuts(p.bayCuts);
   removal_->SetRerouteSeams(p.rerouteSeams);
-  removal_->SetCentreSeams(p.centreSeams);
+  plush::CentreSeamMode centreSeams = plush::CentreSeamMode::Bilateral;
+  plush::centreSeamModeFromName(p.centreSeams, centreSeams);  // validated with the parameters
+  removal_->SetCentreSeams(static_cast<int>(centreSeams));
   removal_->SetSeamEdits(p.seamEdits);
   flatten_->SetH(p.h);
   flatten_->SetMassSpring(p.flattener == "mass-spring");

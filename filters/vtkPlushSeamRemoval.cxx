@@ -43,7 +43,7 @@ void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outp
   plush::PatternRequest request;
   request.extremePoints = plush::extremePointVertices(this->GetInputPolyData(2));
   request.smoothSeams = this->SmoothSeams;
-  request.centreSeams = this->CentreSeams;
+  request.centreSeams = static_cast<plush::CentreSeamMode>(this->CentreSeams);
   request.threads = this->Threads;
   request.removal.threads = this->Threads;
   request.removal.maxAreaChange = this->H;
@@ -59,7 +59,7 @@ void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outp
   // is the last one's when the candidates and the bounds are the same.
   const std::array<double, 8> key = {static_cast<double>(std::max(input->GetMTime(), this->GetInputPolyData(1)->GetMTime())),
                                      this->H, this->MaxDistortion, this->KeepPartBoundaries ? 1.0 : 0.0,
-                                     this->CentreSeams ? 1.0 : 0.0, this->Darts ? 1.0 : 0.0,
+                                     static_cast<double>(this->CentreSeams), this->Darts ? 1.0 : 0.0,
                                      this->BayCuts ? 1.0 : 0.0, this->RerouteSeams ? 1.0 : 0.0};
   const bool same = key == this->UneditedKey && !this->Stage.unedited.empty();
   this->Stage = plush::removeSeams(candidates, request, same ? &this->Stage : nullptr);

@@ -32,9 +32,11 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   vtkSetMacro(KeepPartBoundaries, bool);
   vtkGetMacro(KeepPartBoundaries, bool);
   // Centre-front and centre-back seams on a symmetric toy's mirror plane,
-  // kept by the removal (seams/CentreSeams); none on a toy without one.
-  vtkSetMacro(CentreSeams, bool);
-  vtkGetMacro(CentreSeams, bool);
+  // kept by the removal (seams/CentreSeams): a plush::CentreSeamMode as an
+  // int (0 off, 1 bilateral: only a toy with one mirror plane, 2 any plane).
+  // Default bilateral.
+  vtkSetClampMacro(CentreSeams, int, 0, 2);
+  vtkGetMacro(CentreSeams, int);
   /// A segment that cannot go whole may go in part, the rest left as a
   /// dart. Default off.
   vtkSetMacro(Darts, bool);
@@ -76,7 +78,7 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   double H = 0.05;
   double MaxDistortion = 0.10;
   bool KeepPartBoundaries = false;
-  bool CentreSeams = false;
+  int CentreSeams = static_cast<int>(plush::CentreSeamMode::Bilateral);
   bool SmoothSeams = true;
   bool Darts = false;
   bool BayCuts = false;

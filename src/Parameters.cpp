@@ -102,6 +102,9 @@ Parameters parametersFromJson(const std::string& text, const std::string& source
     throw InvalidInput(sourceName + ": not a JSON object of parameters");
   std::map<std::string, bool> known{{"seam_edits", true}};
   if (j.contains("seam_edits")) base.seamEdits = seamEditsFromJson(j["seam_edits"], sourceName);
+  // centre_seams was a switch before it had the bilateral default.
+  if (j.contains("centre_seams") && j["centre_seams"].is_boolean())
+    j["centre_seams"] = j["centre_seams"].get<bool>() ? "on" : "off";
   forEachParameter(base, [&](const char* key, auto& value) {
     known[key] = true;
     if (!j.contains(key)) return;
@@ -144,6 +147,8 @@ void validateParameters(const Parameters& p, const std::string& sourceName) {
   require(p.rotations == "grain" || p.rotations == "90" || p.rotations == "free",
           "rotations must be \"grain\", \"90\" or \"free\"");
   require(p.paper == "A4" || p.paper == "letter", "paper must be \"A4\" or \"letter\"");
+  require(p.centreSeams == "bilateral" || p.centreSeams == "on" || p.centreSeams == "off",
+          "centre_seams must be \"bilateral\", \"on\" or \"off\" (or true or false)");
   require(p.method == "appearance" || p.method == "template", "method must be \"appearance\" or \"template\"");
   require(p.flattener == "length-preserving" || p.flattener == "mass-spring",
           "flattener must be \"length-preserving\" or \"mass-spring\"");

@@ -62,7 +62,11 @@ struct Parameters {
   // under W. Off by default: on the 85 closed samples seams 1.2 % shorter,
   // 3 % fewer pieces, but 0.2-0.4 s more for the teddy after an alpha change.
   bool rerouteSeams = false;
-  bool centreSeams = false;             // centre-front and centre-back seams on a symmetric toy's mirror plane, kept
+  // Centre-front and centre-back seams on a symmetric toy's mirror plane,
+  // kept: "bilateral" (only when the model has exactly one mirror plane, an
+  // animal's left to right), "on" (its best mirror plane, whatever it has)
+  // or "off". true and false read as "on" and "off".
+  std::string centreSeams = "bilateral";
   double sizeMm = 300.0;                // largest extent of the sewn toy
   double heightMm = 0.0;                // > 0: the sewn toy's height along up_axis instead of size_mm
   std::string upAxis = "+y";            // the model's up: +x, -x, +y, -y, +z, -z

@@ -7,13 +7,17 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <cmath>
 
 namespace plush {
+namespace {
+constexpr double kSamePlaneAngle = 0.175;  // radians (10 degrees)
+}  // namespace
 
-std::optional<MirrorPlane> findMirrorPlane(const TriMesh& mesh, double maxMeanError) {
-  if (mesh.numVertices() < 4 || mesh.numTriangles() == 0) return std::nullopt;
+std::vector<MirrorPlane> findMirrorPlanes(const TriMesh& mesh, double maxMeanError) {
+  if (mesh.numVertices() < 4 || mesh.numTriangles() == 0) return {};
   const double diagonal = boundingBoxDiagonal(mesh);
-  if (!(diagonal > 0)) return std::nullopt;
+  if (!(diagonal > 0)) return {};
   const Eigen::Vector3d centroid = areaCentroid(mesh);
   Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
   for (int f = 0; f < mesh.numTriangles(); ++f) {
@@ -49,7 +53,7 @@ std::optional<MirrorPlane> findMirrorPlane(const TriMesh& mesh, double maxMeanEr
     return sum / mesh.numVertices() / diagonal;
   };
 
-  std::optional<MirrorPlane> best;
+  std::vector<MirrorPlane> planes;
   for (int axis = 0; axis < 3; ++axis) {
     MirrorPlane plane;
     plane.point = centroid;
@@ -79,10 +83,25 @@ std::optional<MirrorPlane> findMirrorPlane(const TriMesh& mesh, double maxMeanEr
       plane = next;
       match.swap(nextMatch);
     }
-    if (!best || plane.meanError < best->meanError) best = plane;
+    if (plane.meanError > maxMeanError) continue;
+    // Two axes refined onto one plane count once (the better of them).
+    auto same = std::find_if(planes.begin(), planes.end(), [&](const MirrorPlane& other) {
+      return std::abs(other.normal.dot(plane.normal)) > std::cos(kSamePlaneAngle);
+    });
+    if (same == planes.end())
+      planes.push_back(plane);
+    else if (plane.meanError < same->meanError)
+      *same = plane;
   }
-  if (best->meanError > maxMeanError) return std::nullopt;
-  return best;
+  std::sort(planes.begin(), planes.end(),
+            [](const MirrorPlane& a, const MirrorPlane& b) { return a.meanError < b.meanError; });
+  return planes;
+}
+
+std::optional<MirrorPlane> findMirrorPlane(const TriMesh& mesh, double maxMeanError) {
+  const std::vector<MirrorPlane> planes = findMirrorPlanes(mesh, maxMeanError);
+  if (planes.empty()) return std::nullopt;
+  return planes.front();
 }
 
 }  // namespace plush

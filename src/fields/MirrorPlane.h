@@ -5,6 +5,7 @@
 #include "mesh/TriMesh.h"
 
 #include <optional>
+#include <vector>
 
 namespace plush {
 
@@ -24,5 +25,9 @@ struct MirrorPlane {
 /// its mirror image; none when even the best one leaves a mean error above
 /// `maxMeanError` (a fraction of the bounding-box diagonal).
 std::optional<MirrorPlane> findMirrorPlane(const TriMesh& mesh, double maxMeanError = 0.015);
+
+/// Every distinct mirror plane found so (at most three, one per principal
+/// axis), the best first.
+std::vector<MirrorPlane> findMirrorPlanes(const TriMesh& mesh, double maxMeanError = 0.015);
 
 }  // namespace plush

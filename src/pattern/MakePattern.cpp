@@ -36,6 +36,11 @@ constexpr double kMaxStretch = 0.05;
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
+// Centre seams are structural seams the removal keeps (as a lock).
+std::vector<std::uint8_t> withCentreSeams(std::vector<std::uint8_t> kinds, const std::vector<int>& centreEdges) {
+  for (int e : centreEdges) kinds[e] |= kStructural | kLocked;
+  return kinds;
+}
 }  // namespace
 
 CandidateStage findSeamCandidates(const PatternRequest& r) {
@@ -108,22 +113,20 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
   if (previous && previous->unedited.size() == c.kinds.size()) {
     out.unedited = previous->unedited;
     out.uneditedStats = previous->uneditedStats;
+    out.centreEdges = previous->centreEdges;
     out.centreSeamShare = previous->centreSeamShare;
+    out.mirrorPlanes = previous->mirrorPlanes;
   } else {
-    out.unedited = c.kinds;
-    // Centre seams are structural seams the removal keeps (as a lock).
-    std::vector<int> centre;
-    if (r.centreSeams)
-      if (const std::optional<MirrorPlane> plane = findMirrorPlane(c.mesh))
-        centre = centreSeamEdges(c.mesh, c.topo, c.w, *plane);
-    for (int e : centre) out.unedited[e] |= kStructural | kLocked;
+    if (const std::optional<MirrorPlane> plane = centreSeamPlane(c.mesh, r.centreSeams, &out.mirrorPlanes))
+      out.centreEdges = centreSeamEdges(c.mesh, c.topo, c.w, *plane);
+    out.unedited = withCentreSeams(c.kinds, out.centreEdges);
     out.uneditedStats = removeSeamsGreedily(c.mesh, c.topo, c.w, r.extremePoints, out.unedited, removal);
-    if (!centre.empty()) {
+    if (!out.centreEdges.empty()) {
       const std::vector<double> lengths = edgeLengths(c.mesh, c.topo);
       double all = 0, centreLength = 0;
       for (int e = 0; e < c.topo.numEdges(); ++e)
         if (out.unedited[e]) all += lengths[e];
-      for (int e : centre) centreLength += lengths[e];
+      for (int e : out.centreEdges) centreLength += lengths[e];
       out.centreSeamShare = all > 0 ? centreLength / all : 0.0;
     }
   }
@@ -132,8 +135,9 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
   if (!r.seamEdits.empty()) {
     // The edits mean seams as the unedited removal leaves them (what the
     // user saw and clicked); the removal runs again from the edited start.
-    SeamEditPlan plan = planSeamEdits(c.mesh, c.topo, c.w, r.extremePoints, c.kinds, out.unedited, r.seamEdits,
-                                      removal.keptKinds);
+    // The edited removal starts from the same candidates, centre seams and all.
+    SeamEditPlan plan = planSeamEdits(c.mesh, c.topo, c.w, r.extremePoints, withCentreSeams(c.kinds, out.centreEdges),
+                                      out.unedited, r.seamEdits, removal.keptKinds);
     kept = plan.kinds;
     out.stats = removeSeamsGreedily(c.mesh, c.topo, plan.w, r.extremePoints, kept, removal);
     judgeSeamRemovals(c.mesh, c.topo, out.unedited, kept, removal, plan);
@@ -330,6 +334,7 @@ PatternResult combineStages(const CandidateStage& candidates, const RemovalStage
   result.recutRounds = flat.recutRounds;
   result.structureLines = removal.seams.structureLines;
   result.centreSeamShare = removal.centreSeamShare;
+  result.mirrorPlanes = removal.mirrorPlanes;
   result.templateParts = candidates.templateParts;
   result.pattern.templates = candidates.templateUses;
   result.pattern.method = candidates.byTemplate ? "template" : "appearance";

@@ -8,6 +8,7 @@
 #include "pattern/AssemblePattern.h"
 #include "pattern/Layout.h"
 #include "pattern/Pattern.h"
+#include "seams/CentreSeams.h"
 #include "seams/SeamEdit.h"
 #include "seams/SeamRemoval.h"
 #include "seams/SmoothSeams.h"
@@ -42,9 +43,9 @@ struct PatternRequest {
   int inputVertices = 0, inputFaces = 0;
   bool smoothSeams = true;             // straighten the final seams, refine the mesh along them
   // A mirror-symmetric toy gets centre-front and centre-back seams on its
-  // mirror plane, kept by the removal (seams/CentreSeams); a toy with no
-  // mirror plane (findMirrorPlane) is patterned without them.
-  bool centreSeams = false;
+  // mirror plane, kept by the removal (seams/CentreSeams); by default only a
+  // toy with exactly one mirror plane (centreSeamPlane).
+  CentreSeamMode centreSeams = CentreSeamMode::Bilateral;
   SeamRemovalOptions removal;
   std::vector<SeamEdit> seamEdits;     // by hand: locks before the removal, removes and restores after it
   PatternOptions layout;
@@ -64,6 +65,7 @@ struct PatternResult {
   int recutRounds = 0;                       // assemblies redone after cutting failing pieces
   int structureLines = 0;                    // final seam segments that are part boundaries drawn as structure lines
   double centreSeamShare = 0.0;              // centre seams' share of the seams the removal kept; 0: none
+  int mirrorPlanes = 0;                      // mirror planes the mesh has (found only when centre seams were asked for)
   std::vector<PartTemplate> templateParts;   // the template method: what each part was given
 };
 
@@ -94,7 +96,9 @@ struct RemovalStage {
   // The removal without edits, on the candidates' mesh (what edits mean).
   std::vector<std::uint8_t> unedited;
   SeamRemovalStats uneditedStats;
+  std::vector<int> centreEdges;  // the centre seams' edges (kept by the removal, edited or not); empty: none
   double centreSeamShare = 0.0;  // centre seams' share of the seam length the removal kept; 0: none (not asked for, or no mirror plane)
+  int mirrorPlanes = 0;          // mirror planes the mesh has (found only when centre seams were asked for)
 };
 /// `previous`: an earlier stage of the same candidates and removal options,
 /// whose removal without edits is taken instead of run again (an edit and

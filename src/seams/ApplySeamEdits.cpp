@@ -149,8 +149,13 @@ SeamEditPlan planSeamEdits(const TriMesh& mesh, const MeshTopology& topo, const 
         continue;
       }
       if (kind & keptKinds) {
-        outcome.message = "the " + kindName(kind) + " seam" + where + " stays (" +
-                          (kind & kTexture ? "texture seams are never removed" : "part boundaries are kept") + ")";
+        // Before the edits, only centre seams are locked.
+        outcome.message = "the " + std::string(kind & kLocked ? "centre" : kindName(kind)) + " seam" + where +
+                          " stays (" +
+                          (kind & kLocked    ? "centre seams are kept; pattern with centre seams off to remove it"
+                           : kind & kTexture ? "texture seams are never removed"
+                                             : "part boundaries are kept") +
+                          ")";
         continue;
       }
       for (int e : edges) removed[e] = 1, locked[e] = 0;

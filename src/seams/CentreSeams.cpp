@@ -6,6 +6,45 @@
 #include <cmath>
 
 namespace plush {
+namespace {
+constexpr double kExactMirrorError = 0.006;  // mean mirror error (of the diagonal) of a plane as good as exact
+constexpr double kRivalMirrorRatio = 1.25;   // a plane within this factor of the best's error is as good
+}  // namespace
+
+const char* centreSeamModeName(CentreSeamMode mode) {
+  switch (mode) {
+    case CentreSeamMode::Off: return "off";
+    case CentreSeamMode::Bilateral: return "bilateral";
+    case CentreSeamMode::AnyPlane: return "on";
+  }
+  return "bilateral";
+}
+
+bool centreSeamModeFromName(const std::string& name, CentreSeamMode& mode) {
+  for (CentreSeamMode m : {CentreSeamMode::Off, CentreSeamMode::Bilateral, CentreSeamMode::AnyPlane})
+    if (name == centreSeamModeName(m)) {
+      mode = m;
+      return true;
+    }
+  return false;
+}
+
+std::optional<MirrorPlane> centreSeamPlane(const TriMesh& mesh, CentreSeamMode mode, int* planesFound) {
+  if (planesFound) *planesFound = 0;
+  if (mode == CentreSeamMode::Off) return std::nullopt;
+  const std::vector<MirrorPlane> planes = findMirrorPlanes(mesh);
+  if (planes.empty()) return std::nullopt;
+  // Planes as good as the best: exact ones, or within a quarter of its
+  // error. The samples' boxes, spheres, pipes and gears have two or three
+  // at under 0.006; the animals one (the teddy's next is 1.37 times its
+  // best, an oblong plate's 1.2 times).
+  const double rival = std::max(kExactMirrorError, kRivalMirrorRatio * planes.front().meanError);
+  const int good = static_cast<int>(std::count_if(planes.begin(), planes.end(),
+                                                  [&](const MirrorPlane& p) { return p.meanError <= rival; }));
+  if (planesFound) *planesFound = good;
+  if (mode == CentreSeamMode::Bilateral && good != 1) return std::nullopt;
+  return planes.front();
+}
 
 std::vector<int> centreSeamEdges(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                                  const MirrorPlane& plane) {

@@ -7,9 +7,26 @@
 #include "mesh/MeshTopology.h"
 #include "fields/MirrorPlane.h"
 
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace plush {
+
+// When a toy gets centre seams. Bilateral (the default): only a shape with
+// one mirror plane better than the others, an animal's left to right. A
+// sphere, a box or a capsule has two or three as good, and none of them is
+// where a designer would cut.
+enum class CentreSeamMode { Off, Bilateral, AnyPlane };
+
+/// "off", "bilateral", "on" (AnyPlane); fromName returns false on any other name.
+const char* centreSeamModeName(CentreSeamMode mode);
+bool centreSeamModeFromName(const std::string& name, CentreSeamMode& mode);
+
+/// The plane `mode` puts centre seams on, if any; `planesFound` (if given)
+/// gets the number of the mesh's mirror planes (findMirrorPlanes) that are
+/// as good as its best one (0 when it has none, or mode is Off).
+std::optional<MirrorPlane> centreSeamPlane(const TriMesh& mesh, CentreSeamMode mode, int* planesFound = nullptr);
 
 /// A loop of edges along the plane's longest section through the mesh: the
 /// W-shortest paths between points of the section about every 1/24 of it,

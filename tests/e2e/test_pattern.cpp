@@ -302,6 +302,35 @@ TEST(SegmentationPattern, EveryPartBoundaryOfAToyIsASeam) {
   EXPECT_GT(nearSeam, 0.9 * boundary);
 }
 
+// The pieces of `json` (patterned from `mesh`) that lie on either side of
+// the mesh's mirror plane, and the most of a piece's area on its other side
+// (a fraction of the piece's).
+struct SidesOfThePlane {
+  std::array<int, 2> pieces{0, 0};
+  double mostAcross = 0;
+};
+SidesOfThePlane piecesBySide(const nlohmann::json& json, const std::string& mesh) {
+  SidesOfThePlane sides;
+  const auto plane = plush::findMirrorPlane(plush::readMesh(mesh));
+  EXPECT_TRUE(plane.has_value());
+  if (!plane) return sides;
+  const double mmPerUnit = json["source"]["mm_per_unit"];
+  for (const auto& piece : json["pieces"]) {
+    std::array<double, 2> area{0, 0};
+    const auto& v = piece["vertices_3d"];
+    for (const auto& t : piece["triangles"]) {
+      Eigen::Vector3d p[3];
+      for (int k = 0; k < 3; ++k)
+        for (int c = 0; c < 3; ++c) p[k][c] = v[t[k].get<int>()][c].get<double>() / mmPerUnit;
+      area[plane->signedDistance((p[0] + p[1] + p[2]) / 3.0) > 0] += 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
+    }
+    const int side = area[1] > area[0];
+    sides.mostAcross = std::max(sides.mostAcross, area[1 - side] / (area[0] + area[1]));
+    ++sides.pieces[side];
+  }
+  return sides;
+}
+
 // Seam edits from a workbench project: the CLI applies them, says which did
 // not stand, writes them into pattern.json, and the pattern passes the check.
 TEST(EditedPattern, ProjectSeamEditsApplyAndThePatternPassesTheCheck) {
@@ -427,16 +456,17 @@ TEST(CrumbPattern, TriceratopsShipsNoSpeckOfAPiece) { expectNoSpeck("triceratops
 // the final smoothing's slack.
 TEST(CrumbPattern, HomerTriangleJoinsANeighbourAtItsBound) { expectNoSpeck("homer.off"); }
 
-// `sample` patterned with `option` and without; the run with it opened
-// darts (or cut bays, by the summary's `counter`) and the other did not, and
-// the pattern with it checks. Returns {with, without}.
+// `sample` patterned with `option` and without (both with the options
+// `common`); the run with it opened darts (or cut bays, by the summary's
+// `counter`) and the other did not, and the pattern with it checks.
+// Returns {with, without}.
 std::pair<nlohmann::json, nlohmann::json> withAndWithout(const std::string& sample, const std::string& option,
-                                                         const std::string& counter) {
+                                                         const std::string& counter, const std::string& common = "") {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/" + sample;
   const fs::path with = fs::temp_directory_path() / ("plushlab-" + sample + option);
   const fs::path without = fs::temp_directory_path() / ("plushlab-" + sample + "-without" + option);
-  EXPECT_EQ(runPattern(mesh, with, option, false), 0) << readFile(with.string() + ".log");
-  EXPECT_EQ(runPattern(mesh, without, "", false), 0) << readFile(without.string() + ".log");
+  EXPECT_EQ(runPattern(mesh, with, option + " " + common, false), 0) << readFile(with.string() + ".log");
+  EXPECT_EQ(runPattern(mesh, without, common, false), 0) << readFile(without.string() + ".log");
   EXPECT_EQ(readFile(with.string() + ".log").find(" 0 " + counter), std::string::npos);
   EXPECT_NE(readFile(without.string() + ".log").find(" 0 " + counter), std::string::npos);
   auto withJson = nlohmann::json::parse(readFile(with / "pattern.json"));
@@ -458,12 +488,13 @@ TEST(DartPattern, PinionSeamsOpenedIntoDartsCheck) {
 }
 
 // On the camel darts give fewer pieces and shorter seams (measured 7 / 9.83
-// against 9 / 10.57). Homer was the case here (7 / 9.9 against 11 / 10.8)
-// until the removal went through long costly segments first: 9 / 9.87
-// without darts, 9 / 9.85 with.
+// against 9 / 10.57, without centre seams: with them, its default since they
+// became one, darts make them longer, 3228 mm against 3114). Homer was the
+// case here (7 / 9.9 against 11 / 10.8) until the removal went through long
+// costly segments first: 9 / 9.87 without darts, 9 / 9.85 with.
 TEST(DartPattern, CamelSeamsOpenedIntoDartsAreShorter) {
   if (!fs::exists(std::string(PLUSH_SAMPLES_DIR) + "/camel.off")) GTEST_SKIP() << "samples missing";
-  const auto [withDarts, without] = withAndWithout("camel.off", "--darts", "opened into darts");
+  const auto [withDarts, without] = withAndWithout("camel.off", "--darts", "opened into darts", "--no-centre-seams");
   EXPECT_LT(withDarts["pieces"].size(), without["pieces"].size());
   EXPECT_LT(seamLength(withDarts), 0.95 * seamLength(without));
 }
@@ -483,42 +514,55 @@ TEST(BayCutPattern, KnotSeamsTradedForBayCutsAreShorterAndCheck) {
 // --reroute-seams: on the helmet, seams that open a tube of their piece move
 // to paths along the tube that cost less under W; the pieces still pass and
 // the seams come out shorter (measured 4 / 6.44 times sqrt of the area,
-// against 7 / 7.00).
+// against 7 / 7.00, without centre seams: its default centre seams leave
+// it 5 / 7.05 with or without the option).
 TEST(RerouteSeamsPattern, HelmetTubeSeamsMovedAreShorterAndCheck) {
   if (!fs::exists(std::string(PLUSH_SAMPLES_DIR) + "/helmet.off")) GTEST_SKIP() << "samples missing";
-  const auto [rerouted, without] = withAndWithout("helmet.off", "--reroute-seams", "seams rerouted");
+  const auto [rerouted, without] =
+      withAndWithout("helmet.off", "--reroute-seams", "seams rerouted", "--no-centre-seams");
   EXPECT_LT(seamLength(rerouted), 0.95 * seamLength(without));
 }
 
-// --centre-seams: the teddy is cut along its mirror plane, so its pieces lie
-// on one side of it each (a piece's other side is only where the seam wanders
-// a few edges off the plane); a mesh with no mirror plane is patterned as
-// without the option.
-TEST(CentreSeamsPattern, TeddyPiecesLieOnOneSideOfItsMirrorPlane) {
+// Centre seams, by default on a toy with one mirror plane: the teddy is cut
+// along it, so its pieces lie on one side of it each (a piece's other side is
+// only where the seam wanders a few edges off the plane). With
+// --no-centre-seams its body piece lies across it (the seam across the belly).
+TEST(CentreSeamsPattern, TeddyPiecesLieOnOneSideOfItsMirrorPlaneByDefault) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/bear.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
   const fs::path out = fs::temp_directory_path() / "plushlab-centre-seams";
-  ASSERT_EQ(runPattern(mesh, out, "--centre-seams"), 0) << readFile(out.string() + ".log");
+  ASSERT_EQ(runPattern(mesh, out, "", false), 0) << readFile(out.string() + ".log");
+  EXPECT_NE(readFile(out.string() + ".log").find("centre seams on the mirror plane"), std::string::npos);
   const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
   const auto report = plush::check::checkPattern(json, mesh);
   EXPECT_TRUE(report.ok()) << (report.violations.empty() ? "" : report.violations.front());
-  const auto plane = plush::findMirrorPlane(plush::readMesh(mesh));
-  ASSERT_TRUE(plane.has_value());
-  const double mmPerUnit = json["source"]["mm_per_unit"];
-  std::array<int, 2> piecesOnSide{0, 0};
-  for (const auto& piece : json["pieces"]) {
-    std::array<double, 2> area{0, 0};
-    const auto& v = piece["vertices_3d"];
-    for (const auto& t : piece["triangles"]) {
-      Eigen::Vector3d p[3];
-      for (int k = 0; k < 3; ++k)
-        for (int c = 0; c < 3; ++c) p[k][c] = v[t[k].get<int>()][c].get<double>() / mmPerUnit;
-      area[plane->signedDistance((p[0] + p[1] + p[2]) / 3.0) > 0] += 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
-    }
-    const int side = area[1] > area[0];
-    EXPECT_LT(area[1 - side], 0.05 * (area[0] + area[1])) << "piece " << piece["id"] << " lies across the plane";
-    ++piecesOnSide[side];
-  }
-  EXPECT_GE(piecesOnSide[0], 2);
-  EXPECT_GE(piecesOnSide[1], 2);
+  const SidesOfThePlane sides = piecesBySide(json, mesh);
+  EXPECT_LT(sides.mostAcross, 0.05);
+  EXPECT_GE(sides.pieces[0], 2);
+  EXPECT_GE(sides.pieces[1], 2);
+  // A seam edit runs the removal again from the candidates: the centre
+  // seams hold through it (they once went, and the belly seam came back).
+  auto read = [](const fs::path& file) {
+    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    reader->SetFileName(file.string().c_str());
+    reader->Update();
+    return reader;
+  };
+  auto candidates = read(out / "seam_candidates.vtp"), seams = read(out / "seams.vtp");
+  const nlohmann::json project = {
+      {"mesh", mesh},
+      {"parameters",
+       {{"seam_edits",
+         {{{"action", "restore"},
+           {"point", plush::testing::removedCandidatePoint(candidates->GetOutput(), seams->GetOutput())}}}}}}};
+  const fs::path projectFile = fs::temp_directory_path() / "plushlab-centre-seams-edit.project.json";
+  std::ofstream(projectFile) << project.dump(2);
+  const fs::path edited = fs::temp_directory_path() / "plushlab-centre-seams-edit";
+  ASSERT_EQ(runPattern(mesh, edited, "--params " + projectFile.string()), 0) << readFile(edited.string() + ".log");
+  const auto editedJson = nlohmann::json::parse(readFile(edited / "pattern.json"));
+  EXPECT_TRUE(editedJson["seam_edits"][0]["applied"].get<bool>()) << editedJson["seam_edits"][0];
+  EXPECT_LT(piecesBySide(editedJson, mesh).mostAcross, 0.05);
+  const fs::path off = fs::temp_directory_path() / "plushlab-no-centre-seams";
+  ASSERT_EQ(runPattern(mesh, off, "--no-centre-seams"), 0) << readFile(off.string() + ".log");
+  EXPECT_GT(piecesBySide(nlohmann::json::parse(readFile(off / "pattern.json")), mesh).mostAcross, 0.3);
 }

@@ -361,7 +361,8 @@ class WorkbenchTest : public QObject {
     QVERIFY(done.wait(120000));
     QVERIFY(patternText() == restored);
     // Remove a seam: it goes (undo brings back the pattern before), or the
-    // removal is refused with a dialog and the edit is off the stack.
+    // removal is refused (or the seam is a centre seam, which stays) with a
+    // dialog and the edit is off the stack.
     const std::array<double, 3> seam = plush::testing::seamPointFarFrom(w.shown().seams, candidate);
     QVERIFY(edit(plush::SeamEdit::Action::Remove, seam));
     if (w.running()) QVERIFY(done.wait(120000));  // a refused edit runs again without it
@@ -371,7 +372,9 @@ class WorkbenchTest : public QObject {
       w.undoStack()->undo();
       QVERIFY(done.wait(120000));
     } else {
-      QVERIFY(w.errorDialog() && w.errorDialog()->text().contains("refused"));
+      QVERIFY(w.errorDialog());
+      QVERIFY2(w.errorDialog()->text().contains("refused") || w.errorDialog()->text().contains("centre seam"),
+               qPrintable(w.errorDialog()->text()));
     }
     QCOMPARE(w.undoStack()->index(), 1);
     QVERIFY(patternText() == restored);

@@ -68,6 +68,30 @@ TEST(MirrorPlane, AShapeWithArmsEveryWhichWayMatchesItsBestPlaneFarWorse) {
   EXPECT_FALSE(findMirrorPlane(arms, bound).has_value());
 }
 
+TEST(MirrorPlane, RoundShapesHaveThreePlanes) {
+  EXPECT_EQ(findMirrorPlanes(shapes::capsule(0.6, 0.5, 0.08)).size(), 3u);
+  EXPECT_EQ(findMirrorPlanes(shapes::ellipsoid(3, 1.0, 0.7, 0.5)).size(), 3u);
+  EXPECT_EQ(findMirrorPlanes(shapes::icosphere(3)).size(), 3u);
+}
+
+TEST(CentreSeams, ByDefaultOnlyAShapeWithOneMirrorPlaneGetsThem) {
+  int planes = -1;
+  const auto nose = centreSeamPlane(capsuleWithNose(), CentreSeamMode::Bilateral, &planes);
+  ASSERT_TRUE(nose.has_value());
+  EXPECT_EQ(planes, 1);
+  EXPECT_GT(std::abs(nose->normal.x()), 0.999);
+  const TriMesh capsule = shapes::capsule(0.6, 0.5, 0.08);
+  EXPECT_FALSE(centreSeamPlane(capsule, CentreSeamMode::Bilateral, &planes).has_value());
+  EXPECT_EQ(planes, 3);
+  EXPECT_TRUE(centreSeamPlane(capsule, CentreSeamMode::AnyPlane).has_value());
+  EXPECT_FALSE(centreSeamPlane(capsuleWithNose(), CentreSeamMode::Off, &planes).has_value());
+  EXPECT_EQ(planes, 0);
+  CentreSeamMode mode = CentreSeamMode::Off;
+  EXPECT_TRUE(centreSeamModeFromName("on", mode));
+  EXPECT_EQ(mode, CentreSeamMode::AnyPlane);
+  EXPECT_FALSE(centreSeamModeFromName("yes", mode));
+}
+
 TEST(CentreSeams, ALoopOnThePlaneCutsTheShapeIntoEqualHalves) {
   const TriMesh& mesh = capsuleWithNose();
   const MeshTopology topo = buildTopology(mesh);

@@ -85,3 +85,15 @@ TEST(Parameters, SheetSettingsRoundTripAndAreChecked) {
   EXPECT_TRUE(refused(R"({"rotations": 90})", "\"rotations\" has the wrong type"));
   EXPECT_TRUE(refused(R"({"height_mm": 5})", "height_mm must be 0 or in [10, 10000]"));
 }
+
+TEST(Parameters, CentreSeamsAreBilateralByDefaultAndReadOldSwitches) {
+  EXPECT_EQ(Parameters{}.centreSeams, "bilateral");
+  // Files written when centre_seams was a switch still read.
+  EXPECT_EQ(parametersFromJson(R"({"centre_seams": true})", "p.json").centreSeams, "on");
+  EXPECT_EQ(parametersFromJson(R"({"centre_seams": false})", "p.json").centreSeams, "off");
+  Parameters p;
+  p.centreSeams = "off";
+  EXPECT_EQ(parametersFromJson(parametersToJson(p), "p.json").centreSeams, "off");
+  EXPECT_NE(refusal(R"({"centre_seams": "both"})").find("centre_seams must be"), std::string::npos);
+  EXPECT_NE(refusal(R"({"centre_seams": 1})").find("centre_seams"), std::string::npos);
+}

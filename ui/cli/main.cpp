@@ -57,6 +57,8 @@ struct ParameterOptions {
   plush::Parameters values;
   bool noSmoothSeams = false;
   bool noStructuralSeams = false;
+  bool centreSeamsOnAnyPlane = false;
+  bool noCentreSeams = false;
   std::vector<std::string> templateChoices;
 
   void addTo(CLI::App* cmd) {
@@ -116,8 +118,11 @@ struct ParameterOptions {
                   "with --segmentation: part boundaries are never removed, so every part gets pieces of its own");
     cmd->add_flag("--no-structural-seams", noStructuralSeams,
                   "no shortest paths between extreme points as candidates (with --segmentation: part boundaries alone)");
-    cmd->add_flag("--centre-seams", values.centreSeams,
-                  "centre-front and centre-back seams on the mirror plane of a symmetric toy, kept (halves for pieces)");
+    cmd->add_flag("--centre-seams", centreSeamsOnAnyPlane,
+                  "centre-front and centre-back seams on the best mirror plane of any symmetric model, kept (by "
+                  "default only a model with exactly one mirror plane, an animal's left to right, gets them)");
+    cmd->add_flag("--no-centre-seams", noCentreSeams, "no centre seams, not even on a toy with one mirror plane")
+        ->excludes("--centre-seams");
     cmd->add_flag("--darts", values.darts,
                   "a seam the removal cannot take whole may go in part, the rest left as a dart (shorter seams, "
                   "fewer pieces, slower)");
@@ -185,7 +190,8 @@ struct ParameterOptions {
     if (given("--darts")) p.darts = values.darts;
     if (given("--bay-cuts")) p.bayCuts = values.bayCuts;
     if (given("--reroute-seams")) p.rerouteSeams = values.rerouteSeams;
-    if (given("--centre-seams")) p.centreSeams = values.centreSeams;
+    if (given("--centre-seams")) p.centreSeams = "on";
+    if (given("--no-centre-seams")) p.centreSeams = "off";
     if (given("--no-structural-seams")) p.structuralSeams = false;
     if (given("--keep-part-boundaries")) p.keepPartBoundaries = values.keepPartBoundaries;
     if (given("--segmentation-parts")) p.segmentationClusters = values.segmentationClusters;
@@ -305,12 +311,17 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
               << ", seams shipped " << p.zigZagRatio;
     if (result.structureLines > 0) std::cerr << "; " << result.structureLines << " part boundaries as structure lines";
     std::cerr << "\n";
-    if (params.centreSeams) {
+    if (params.centreSeams != "off") {
       if (result.centreSeamShare > 0)
         std::cerr << "  centre seams on the mirror plane: " << std::setprecision(0) << 100.0 * result.centreSeamShare
                   << " % of the seam length\n" << std::setprecision(3);
+      else if (result.mirrorPlanes == 0)
+        std::cerr << "  no centre seams: the model has no mirror plane\n";
+      else if (params.centreSeams == "bilateral" && result.mirrorPlanes > 1)
+        std::cerr << "  no centre seams: the model has " << result.mirrorPlanes
+                  << " mirror planes, not one (--centre-seams puts them on the best)\n";
       else
-        std::cerr << "  no centre seams: the model has no mirror plane (or the plane cuts it in no closed loop)\n";
+        std::cerr << "  no centre seams: the mirror plane cuts the model in no closed loop\n";
     }
     int pairs = 0;
     for (const auto& piece : p.pieces) pairs += piece.mirrorOf.empty() ? 0 : 1;
