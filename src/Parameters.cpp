@@ -1,6 +1,7 @@
 #include "Parameters.h"
 
 #include "mesh/Errors.h"
+#include "seams/CentreSeams.h"
 
 #include <nlohmann/json.hpp>
 
@@ -147,7 +148,8 @@ void validateParameters(const Parameters& p, const std::string& sourceName) {
   require(p.rotations == "grain" || p.rotations == "90" || p.rotations == "free",
           "rotations must be \"grain\", \"90\" or \"free\"");
   require(p.paper == "A4" || p.paper == "letter", "paper must be \"A4\" or \"letter\"");
-  require(p.centreSeams == "bilateral" || p.centreSeams == "on" || p.centreSeams == "off",
+  CentreSeamMode centreSeams;
+  require(centreSeamModeFromName(p.centreSeams, centreSeams),
           "centre_seams must be \"bilateral\", \"on\" or \"off\" (or true or false)");
   require(p.method == "appearance" || p.method == "template", "method must be \"appearance\" or \"template\"");
   require(p.flattener == "length-preserving" || p.flattener == "mass-spring",

@@ -63,9 +63,9 @@ struct Parameters {
   // 3 % fewer pieces, but 0.2-0.4 s more for the teddy after an alpha change.
   bool rerouteSeams = false;
   // Centre-front and centre-back seams on a symmetric toy's mirror plane,
-  // kept: "bilateral" (only when the model has exactly one mirror plane, an
-  // animal's left to right), "on" (its best mirror plane, whatever it has)
-  // or "off". true and false read as "on" and "off".
+  // kept: "bilateral" (only when the model has one mirror plane better than
+  // the others, an animal's left to right), "on" (its best mirror plane,
+  // whatever it has) or "off". true and false read as "on" and "off".
   std::string centreSeams = "bilateral";
   double sizeMm = 300.0;                // largest extent of the sewn toy
   double heightMm = 0.0;                // > 0: the sewn toy's height along up_axis instead of size_mm

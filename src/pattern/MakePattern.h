@@ -44,7 +44,7 @@ struct PatternRequest {
   bool smoothSeams = true;             // straighten the final seams, refine the mesh along them
   // A mirror-symmetric toy gets centre-front and centre-back seams on its
   // mirror plane, kept by the removal (seams/CentreSeams); by default only a
-  // toy with exactly one mirror plane (centreSeamPlane).
+  // toy with one mirror plane better than the others (centreSeamPlane).
   CentreSeamMode centreSeams = CentreSeamMode::Bilateral;
   SeamRemovalOptions removal;
   std::vector<SeamEdit> seamEdits;     // by hand: locks before the removal, removes and restores after it
@@ -65,7 +65,7 @@ struct PatternResult {
   int recutRounds = 0;                       // assemblies redone after cutting failing pieces
   int structureLines = 0;                    // final seam segments that are part boundaries drawn as structure lines
   double centreSeamShare = 0.0;              // centre seams' share of the seams the removal kept; 0: none
-  int mirrorPlanes = 0;                      // mirror planes the mesh has (found only when centre seams were asked for)
+  int mirrorPlanes = 0;                      // the mesh's mirror planes as good as its best (centreSeamPlane; 0 with centre seams off)
   std::vector<PartTemplate> templateParts;   // the template method: what each part was given
 };
 
@@ -98,7 +98,7 @@ struct RemovalStage {
   SeamRemovalStats uneditedStats;
   std::vector<int> centreEdges;  // the centre seams' edges (kept by the removal, edited or not); empty: none
   double centreSeamShare = 0.0;  // centre seams' share of the seam length the removal kept; 0: none (not asked for, or no mirror plane)
-  int mirrorPlanes = 0;          // mirror planes the mesh has (found only when centre seams were asked for)
+  int mirrorPlanes = 0;          // the mesh's mirror planes as good as its best (centreSeamPlane; 0 with centre seams off)
 };
 /// `previous`: an earlier stage of the same candidates and removal options,
 /// whose removal without edits is taken instead of run again (an edit and

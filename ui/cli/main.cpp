@@ -319,7 +319,8 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
         std::cerr << "  no centre seams: the model has no mirror plane\n";
       else if (params.centreSeams == "bilateral" && result.mirrorPlanes > 1)
         std::cerr << "  no centre seams: the model has " << result.mirrorPlanes
-                  << " mirror planes, not one (--centre-seams puts them on the best)\n";
+                  << " mirror planes as good as each other, not one left to right (--centre-seams puts them on the "
+                     "best)\n";
       else
         std::cerr << "  no centre seams: the mirror plane cuts the model in no closed loop\n";
     }
