@@ -87,7 +87,7 @@ foreach(test opensRunsAndEveryViewShowsTheMesh alphaReRunsOnlyTheEdgeWeightsAndC
         cancelKeepsThePreviousResult badFileShowsTheErrorAndKeepsTheMesh
         clickSelectsAPieceInBothViewsAndHoverReadsEdgeWeights seamEditsRunAndUndoGivesBackTheSamePattern
         scriptedScreenshotWritesAPictureAndQuits aPartMovedIsMergedBackAndUndoGivesTheModelBack
-        templateMethodRunsAndAChosenTemplateIsUsed)
+        templateMethodRunsAndAChosenTemplateIsUsed centreSeamsChoiceRerunsTheRemovalOnly)
   add_test(NAME Workbench.${test} COMMAND ui_tests ${test})
 endforeach()
 

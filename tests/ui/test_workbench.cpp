@@ -7,6 +7,8 @@
 #include "Workbench.h"
 #include "vtkPlushConformalFactor.h"
 #include "vtkPlushEdgeWeights.h"
+#include "vtkPlushSeamCandidates.h"
+#include "vtkPlushSeamRemoval.h"
 #include "vtkPlushSkeleton.h"
 #include "PartEditDialog.h"
 #include "mesh/MeshWriter.h"
@@ -136,6 +138,31 @@ class WorkbenchTest : public QObject {
     int changed = 0;
     for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i) changed += a->GetTuple1(i) != b->GetTuple1(i);
     QVERIFY2(changed > a->GetNumberOfTuples() / 2, qPrintable(QString("%1 edges changed").arg(changed)));
+  }
+
+  // The centre seams chosen in the panel: only the removal and what follows
+  // it run again. The triceratops has one mirror plane, so its default
+  // pattern is cut in halves (14 pieces) and without them it is not (8).
+  void centreSeamsChoiceRerunsTheRemovalOnly() {
+    if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
+    Workbench w;
+    w.show();
+    openAndWait(w, kSample);
+    plush::PlushPipeline& pipeline = w.runner()->pipeline();
+    const int candidates = pipeline.seamCandidatesFilter()->GetExecutionCount();
+    const int removals = pipeline.seamRemovalFilter()->GetExecutionCount();
+    const std::size_t halves = w.shown().pattern.pieces.size();
+    auto* centre = w.panel()->findChild<QComboBox*>("centreSeams");
+    QVERIFY(centre);
+    QCOMPARE(centre->currentText(), QString("bilateral"));
+    QSignalSpy done(&w, &Workbench::runFinished);
+    centre->setCurrentText("off");
+    QVERIFY2(done.wait(120000), qPrintable(w.statusText()));
+    QCOMPARE(QString::fromStdString(w.shown().parameters.centreSeams), QString("off"));
+    QCOMPARE(pipeline.seamCandidatesFilter()->GetExecutionCount(), candidates);
+    QCOMPARE(pipeline.seamRemovalFilter()->GetExecutionCount(), removals + 1);
+    QVERIFY2(w.shown().pattern.pieces.size() < halves,
+             qPrintable(QString("%1 pieces with centre seams, %2 without").arg(halves).arg(w.shown().pattern.pieces.size())));
   }
 
   void cancelKeepsThePreviousResult() {

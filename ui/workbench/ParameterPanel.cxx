@@ -74,6 +74,11 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
                       "mass-spring model");
   flattener_->setObjectName("flattener");
   form->addRow("flattener", flattener_);
+  centreSeams_ = choice({"bilateral", "on", "off"},
+                        "centre-front and centre-back seams on the mirror plane, kept: bilateral on a toy with one "
+                        "mirror plane better than the others (an animal's left to right), on for any mirror plane, off");
+  centreSeams_->setObjectName("centreSeams");
+  form->addRow("centre seams", centreSeams_);
   size_ = number(10, 10000, 10, 0, "largest extent of the sewn toy, mm");
   size_->setSuffix(" mm");
   form->addRow("size", size_);
@@ -116,6 +121,7 @@ Parameters ParameterPanel::parameters() const {
   p.segmentationClusters = parts_->value();
   p.method = method_->currentText().toStdString();
   p.flattener = flattener_->currentText().toStdString();
+  p.centreSeams = centreSeams_->currentText().toStdString();
   p.sizeMm = size_->value();
   p.allowanceMm = allowance_->value();
   return p;
@@ -124,7 +130,8 @@ Parameters ParameterPanel::parameters() const {
 void ParameterPanel::setParameters(const Parameters& p) {
   base_ = p;
   for (QWidget* w : std::initializer_list<QWidget*>{alpha_, beta_, gamma_, alphaSlider_, betaSlider_, gammaSlider_, h_,
-                                                    extremePoints_, segmentation_, parts_, method_, flattener_, size_, allowance_})
+                                                    extremePoints_, segmentation_, parts_, method_, flattener_, centreSeams_, size_,
+                                                    allowance_})
     w->blockSignals(true);
   alpha_->setValue(p.alpha), alphaSlider_->setValue(static_cast<int>(std::lround(p.alpha * 100)));
   beta_->setValue(p.beta), betaSlider_->setValue(static_cast<int>(std::lround(p.beta * 100)));
@@ -135,10 +142,12 @@ void ParameterPanel::setParameters(const Parameters& p) {
   parts_->setValue(p.segmentationClusters);
   method_->setCurrentText(QString::fromStdString(p.method));
   flattener_->setCurrentText(QString::fromStdString(p.flattener));
+  centreSeams_->setCurrentText(QString::fromStdString(p.centreSeams));
   size_->setValue(p.sizeMm);
   allowance_->setValue(p.allowanceMm);
   for (QWidget* w : std::initializer_list<QWidget*>{alpha_, beta_, gamma_, alphaSlider_, betaSlider_, gammaSlider_, h_,
-                                                    extremePoints_, segmentation_, parts_, method_, flattener_, size_, allowance_})
+                                                    extremePoints_, segmentation_, parts_, method_, flattener_, centreSeams_, size_,
+                                                    allowance_})
     w->blockSignals(false);
 }
 

@@ -1,6 +1,6 @@
 // ParameterPanel: the parameters a person tunes while looking (alpha, beta,
 // gamma as slider and spin box, h, the extreme-point limit, segmentation,
-// the seam method and the flattener, size, allowance). It only edits a Parameters value; the workbench runs it.
+// the seam method, the flattener and the centre seams, size, allowance). It only edits a Parameters value; the workbench runs it.
 #pragma once
 
 #include "Parameters.h"
@@ -40,7 +40,7 @@ class ParameterPanel : public QWidget {
   QDoubleSpinBox *h_ = nullptr, *size_ = nullptr, *allowance_ = nullptr;
   QSpinBox *extremePoints_ = nullptr, *parts_ = nullptr;
   QCheckBox* segmentation_ = nullptr;
-  QComboBox *method_ = nullptr, *flattener_ = nullptr;
+  QComboBox *method_ = nullptr, *flattener_ = nullptr, *centreSeams_ = nullptr;
   QTimer* pause_ = nullptr;
 };
 
