@@ -83,6 +83,14 @@ CheckedRun patternAndCheck(const std::string& mesh, const std::string& name, con
 
 class SamplePattern : public ::testing::TestWithParam<const char*> {};
 
+// The reader of a .vtp file, updated (its output lives as long as it does).
+vtkSmartPointer<vtkXMLPolyDataReader> readPolyData(const fs::path& file) {
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName(file.string().c_str());
+  reader->Update();
+  return reader;
+}
+
 }  // namespace
 
 TEST_P(SamplePattern, PassesTheIndependentCheck) {
@@ -261,9 +269,7 @@ TEST(SegmentationPattern, EveryPartBoundaryOfAToyIsASeam) {
   const auto r = plush::check::checkPattern(nlohmann::json::parse(readFile(out / "pattern.json")), mesh.string());
   for (const auto& v : r.violations) ADD_FAILURE() << v;
   // The part-boundary seams, in the frame of seams.vtp (the prepared mesh: centred, unit diagonal).
-  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-  reader->SetFileName((out / "seams.vtp").string().c_str());
-  reader->Update();
+  const auto reader = readPolyData(out / "seams.vtp");
   vtkPolyData* seams = reader->GetOutput();
   vtkDataArray* kind = seams->GetCellData()->GetArray("SeamType");
   ASSERT_TRUE(kind);
@@ -338,13 +344,7 @@ TEST(EditedPattern, ProjectSeamEditsApplyAndThePatternPassesTheCheck) {
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
   const fs::path plain = fs::temp_directory_path() / "plushlab-edit-plain";
   ASSERT_EQ(runPattern(mesh, plain), 0) << readFile(plain.string() + ".log");
-  auto read = [](const fs::path& file) {
-    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    reader->SetFileName(file.string().c_str());
-    reader->Update();
-    return reader;
-  };
-  auto candidates = read(plain / "seam_candidates.vtp"), seams = read(plain / "seams.vtp");
+  auto candidates = readPolyData(plain / "seam_candidates.vtp"), seams = readPolyData(plain / "seams.vtp");
   const auto restore = plush::testing::removedCandidatePoint(candidates->GetOutput(), seams->GetOutput());
   nlohmann::json project = {
       {"mesh", mesh},
@@ -542,13 +542,7 @@ TEST(CentreSeamsPattern, TeddyPiecesLieOnOneSideOfItsMirrorPlaneByDefault) {
   EXPECT_GE(sides.pieces[1], 2);
   // A seam edit runs the removal again from the candidates: the centre
   // seams hold through it (they once went, and the belly seam came back).
-  auto read = [](const fs::path& file) {
-    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    reader->SetFileName(file.string().c_str());
-    reader->Update();
-    return reader;
-  };
-  auto candidates = read(out / "seam_candidates.vtp"), seams = read(out / "seams.vtp");
+  auto candidates = readPolyData(out / "seam_candidates.vtp"), seams = readPolyData(out / "seams.vtp");
   const nlohmann::json project = {
       {"mesh", mesh},
       {"parameters",
