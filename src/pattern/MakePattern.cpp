@@ -308,6 +308,11 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
       }
       const bool intoTriangles = round >= kMaxRecutRounds;
       if (intoTriangles) fallen.insert(fallen.end(), pieces.faces[p].begin(), pieces.faces[p].end());
+      if (!intoTriangles && addCutThroughWherePartsPass(seams.mesh, seams.topo, seams.w, pieces.faces[p],
+                                                        r.removal.maxAreaChange, assembly.edgeKinds, r.threads)) {
+        recut = true;
+        continue;
+      }
       recut |= addCutThrough(seams.mesh, seams.topo, seams.w, pieces.faces[p], assembly.edgeKinds, intoTriangles);
     }
     if (!fallen.empty() && round < kMaxRejoinRound) rejoinTriangles(seams, r, fallen, assembly.edgeKinds);

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -192,6 +193,42 @@ std::vector<int> pathJoiningLoops(const MeshTopology& topo, const std::vector<do
   return shortestPathBetweenSets(topo, w, loopGlobal0, others, allowed, forbidden);
 }
 
+// Paths across a disk with one boundary loop: from a boundary vertex to the
+// one half-way round the loop, through interior vertices only, so the piece
+// falls in two; from 8 vertices about evenly round the loop.
+struct PathsAcross {
+  std::vector<int> loop;        // the boundary loop's mesh vertices
+  std::vector<char> interior;   // the piece's vertices off the loop
+  std::vector<int> offsets;     // where on the loop the paths start
+  const MeshTopology& topo;
+  const std::vector<double>& w;
+  const std::vector<std::uint8_t>& seam;
+
+  PathsAcross(const MeshTopology& t, const std::vector<double>& weights, const Patch& patch,
+              const std::vector<char>& allowed, const std::vector<std::uint8_t>& seams)
+      : interior(allowed), topo(t), w(weights), seam(seams) {
+    for (int b : patch.boundary[0]) loop.push_back(patch.globalVertex[b]);
+    for (int g : loop) interior[g] = 0;
+    const int n = static_cast<int>(loop.size());
+    for (int offset = 0; offset < n; offset += std::max(1, n / 8))
+      if (loop[offset] != loop[(offset + n / 2) % n]) offsets.push_back(offset);
+  }
+  std::vector<int> path(std::size_t k) const {
+    const int n = static_cast<int>(loop.size());
+    const int a = loop[offsets[k]], b = loop[(offsets[k] + n / 2) % n];
+    std::vector<char> through = interior;
+    through[a] = through[b] = 1;
+    return shortestPathBetweenSets(topo, w, {a}, {b}, through, seam);
+  }
+  // Every path, in offset order (on big pieces each crosses most of the
+  // piece, so they are found on all threads).
+  std::vector<std::vector<int>> all(int threads) const {
+    std::vector<std::vector<int>> paths(offsets.size());
+    parallelFor(static_cast<int>(paths.size()), threads, [&](int k) { paths[k] = path(k); });
+    return paths;
+  }
+};
+
 // A cut through `piece` that makes it closer to developable, or empty.
 // Across a disk, the first path found between opposite boundary vertices,
 // or with `balanced` the one of the 8 tried with the largest smaller part
@@ -235,32 +272,16 @@ std::vector<int> cutFor(const TriMesh& mesh, const MeshTopology& topo, const std
     return cut;
   }
   if (patch.boundary.size() > 1) return pathJoiningLoops(topo, w, patch, allowed, seam);
-  std::vector<int> loopGlobal0;
-  for (int b : patch.boundary[0]) loopGlobal0.push_back(patch.globalVertex[b]);
-  // Across the piece: from a boundary vertex to the one half-way round the
-  // loop, through interior vertices only, so the piece falls in two.
-  std::vector<char> interior = allowed;
-  for (int g : loopGlobal0) interior[g] = 0;
-  const int n = static_cast<int>(loopGlobal0.size());
-  std::vector<int> offsets;
-  for (int offset = 0; offset < n; offset += std::max(1, n / 8))
-    if (loopGlobal0[offset] != loopGlobal0[(offset + n / 2) % n]) offsets.push_back(offset);
-  auto pathFrom = [&](int offset) {
-    const int a = loopGlobal0[offset], b = loopGlobal0[(offset + n / 2) % n];
-    std::vector<char> through = interior;
-    through[a] = through[b] = 1;
-    return shortestPathBetweenSets(topo, w, {a}, {b}, through, seam);
-  };
+  const PathsAcross across(topo, w, patch, allowed, seam);
+  const std::vector<char>& interior = across.interior;
+  const std::vector<int>& loopGlobal0 = across.loop;
   if (!balanced) {
-    for (int offset : offsets)
-      if (std::vector<int> path = pathFrom(offset); path.size() >= 2) return path;
+    for (std::size_t k = 0; k < across.offsets.size(); ++k)
+      if (std::vector<int> path = across.path(k); path.size() >= 2) return path;
   } else {
-    // Every path (on big pieces each crosses most of the piece, so they are
-    // found on all threads), then the best in offset order.
-    std::vector<std::vector<int>> paths(offsets.size());
+    const std::vector<std::vector<int>> paths = across.all(threads);
     std::vector<double> score(paths.size(), 0.0);
     parallelFor(static_cast<int>(paths.size()), threads, [&](int k) {
-      paths[k] = pathFrom(offsets[k]);
       if (paths[k].size() < 2) return;
       double cost = 0;
       for (int e : paths[k]) cost += w[e];
@@ -322,6 +343,33 @@ bool addCutThrough(const TriMesh& mesh, const MeshTopology& topo, const std::vec
   }
   for (int e : cut) kinds[e] |= kCut;
   return true;
+}
+
+bool addCutThroughWherePartsPass(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                                 const std::vector<int>& faces, double maxAreaChange, std::vector<std::uint8_t>& kinds,
+                                 int threads) {
+  const Patch patch = cutPiece(mesh, topo, faces, kinds);
+  if (patch.boundary.size() != 1) return false;
+  std::vector<char> allowed(mesh.numVertices(), 0);
+  for (int g : patch.globalVertex) allowed[g] = 1;
+  const std::vector<std::vector<int>> paths = PathsAcross(topo, w, patch, allowed, kinds).all(threads);
+  // Judged in offset order on all threads; the first that passes is taken.
+  std::vector<char> passes(paths.size(), 0);
+  parallelFor(static_cast<int>(paths.size()), threads, [&](int k) {
+    if (paths[k].size() < 2) return;
+    std::vector<std::uint8_t> parted = kinds;
+    for (int e : paths[k]) parted[e] |= kCut;
+    const std::vector<std::vector<int>> parts = splitPiece(topo, mesh.numTriangles(), faces, parted);
+    passes[k] = parts.size() >= 2 && std::all_of(parts.begin(), parts.end(), [&](const std::vector<int>& part) {
+                  return checkPiece(mesh, topo, part, parted, maxAreaChange, std::numeric_limits<double>::infinity()).ok;
+                });
+  });
+  for (std::size_t k = 0; k < paths.size(); ++k)
+    if (passes[k]) {
+      for (int e : paths[k]) kinds[e] |= kCut;
+      return true;
+    }
+  return false;
 }
 
 bool addCutBetween(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces, int a, int b,

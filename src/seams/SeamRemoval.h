@@ -97,6 +97,17 @@ bool addCutThrough(const TriMesh& mesh, const MeshTopology& topo, const std::vec
                    const std::vector<int>& faces, std::vector<std::uint8_t>& edgeKinds,
                    bool intoTriangles = false, bool balanced = false, int threads = 1);
 
+/// For a piece the last flattening refused: of the 8 paths across it that
+/// addCutThrough's balanced choice tries, the first (in order round its
+/// outline) whose parts each pass checkPiece under `maxAreaChange` (any mean
+/// distortion), added as a cut (kCut). The first path alone cut the
+/// couplingdown's piece at area change 0.0505 into two that crossed
+/// themselves, one at 0.0965. False, and nothing added, when none passes or
+/// the piece is not a disk with one boundary loop.
+bool addCutThroughWherePartsPass(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                                 const std::vector<int>& faces, double maxAreaChange,
+                                 std::vector<std::uint8_t>& edgeKinds, int threads = 1);
+
 /// Adds a cut (kCut) from mesh vertex `a` to `b`, both on the boundary of
 /// the piece made of `faces`, along the shortest path of edges inside the
 /// piece, so the piece falls apart there. Returns false when there is no

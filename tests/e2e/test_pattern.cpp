@@ -456,6 +456,24 @@ TEST(CrumbPattern, TriceratopsShipsNoSpeckOfAPiece) { expectNoSpeck("triceratops
 // the final smoothing's slack.
 TEST(CrumbPattern, HomerTriangleJoinsANeighbourAtItsBound) { expectNoSpeck("homer.off"); }
 
+// A piece the last flattening refuses is cut across where both parts pass.
+// At --max-distortion 0.125 the couplingdown's 4056-face piece came out of
+// the joint closing at area change 0.0505; the first path across cut it into
+// two whose outlines crossed, one at 0.0965, and 6 rounds of recuts left 29
+// pieces (15.4 times sqrt of the area). Measured now: 4 pieces, 1 round.
+TEST(RecutPattern, CouplingdownPieceOverHIsCutWhereItsPartsPass) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/couplingdown.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const fs::path out = fs::temp_directory_path() / "plushlab-recut";
+  ASSERT_EQ(runPattern(mesh, out, "--max-distortion 0.125", false), 0) << readFile(out.string() + ".log");
+  const std::string log = readFile(out.string() + ".log");
+  EXPECT_NE(log.find(" 1 recut rounds"), std::string::npos) << log;
+  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+  EXPECT_LE(json["pieces"].size(), 6u);
+  const auto report = plush::check::checkPattern(json, mesh);
+  EXPECT_TRUE(report.ok()) << (report.violations.empty() ? "" : report.violations.front());
+}
+
 // `sample` patterned with `option` and without (both with the options
 // `common`); the run with it opened darts (or cut bays, by the summary's
 // `counter`) and the other did not, and the pattern with it checks.
