@@ -105,7 +105,7 @@ Parameters parametersFromJson(const std::string& text, const std::string& source
   if (j.contains("seam_edits")) base.seamEdits = seamEditsFromJson(j["seam_edits"], sourceName);
   // centre_seams was a switch before it had the bilateral default.
   if (j.contains("centre_seams") && j["centre_seams"].is_boolean())
-    j["centre_seams"] = j["centre_seams"].get<bool>() ? "on" : "off";
+    j["centre_seams"] = centreSeamModeName(j["centre_seams"].get<bool>() ? CentreSeamMode::AnyPlane : CentreSeamMode::Off);
   forEachParameter(base, [&](const char* key, auto& value) {
     known[key] = true;
     if (!j.contains(key)) return;

@@ -197,11 +197,8 @@ bool cutAtBay(const TriMesh& mesh, const MeshTopology& topo, const std::vector<d
               std::vector<std::uint8_t>& kinds) {
   const std::vector<int> cut = bayCut(mesh, topo, w, faces, kinds, outline);
   if (cut.empty()) return false;
-  std::vector<std::uint8_t> parted = kinds;
-  for (int e : cut) parted[e] |= kCut;
-  for (const std::vector<int>& part : splitPiece(topo, mesh.numTriangles(), faces, parted))
-    if (!checkPiece(mesh, topo, part, parted, maxAreaChange, std::numeric_limits<double>::infinity()).ok) return false;
-  kinds = std::move(parted);
+  if (!partsLieFlat(mesh, topo, faces, kinds, cut, maxAreaChange)) return false;
+  for (int e : cut) kinds[e] |= kCut;
   return true;
 }
 

@@ -345,6 +345,15 @@ bool addCutThrough(const TriMesh& mesh, const MeshTopology& topo, const std::vec
   return true;
 }
 
+bool partsLieFlat(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
+                  const std::vector<std::uint8_t>& kinds, const std::vector<int>& cut, double maxAreaChange) {
+  std::vector<std::uint8_t> parted = kinds;
+  for (int e : cut) parted[e] |= kCut;
+  for (const std::vector<int>& part : splitPiece(topo, mesh.numTriangles(), faces, parted))
+    if (!checkPiece(mesh, topo, part, parted, maxAreaChange, std::numeric_limits<double>::infinity()).ok) return false;
+  return true;
+}
+
 bool addCutThroughWherePartsPass(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                                  const std::vector<int>& faces, double maxAreaChange, std::vector<std::uint8_t>& kinds,
                                  int threads) {
@@ -353,16 +362,11 @@ bool addCutThroughWherePartsPass(const TriMesh& mesh, const MeshTopology& topo, 
   std::vector<char> allowed(mesh.numVertices(), 0);
   for (int g : patch.globalVertex) allowed[g] = 1;
   const std::vector<std::vector<int>> paths = PathsAcross(topo, w, patch, allowed, kinds).all(threads);
-  // Judged in offset order on all threads; the first that passes is taken.
+  // Judged on all threads; the first in offset order that passes is taken.
+  // (A path between two outline vertices through the inside parts a disk.)
   std::vector<char> passes(paths.size(), 0);
   parallelFor(static_cast<int>(paths.size()), threads, [&](int k) {
-    if (paths[k].size() < 2) return;
-    std::vector<std::uint8_t> parted = kinds;
-    for (int e : paths[k]) parted[e] |= kCut;
-    const std::vector<std::vector<int>> parts = splitPiece(topo, mesh.numTriangles(), faces, parted);
-    passes[k] = parts.size() >= 2 && std::all_of(parts.begin(), parts.end(), [&](const std::vector<int>& part) {
-                  return checkPiece(mesh, topo, part, parted, maxAreaChange, std::numeric_limits<double>::infinity()).ok;
-                });
+    passes[k] = paths[k].size() >= 2 && partsLieFlat(mesh, topo, faces, kinds, paths[k], maxAreaChange);
   });
   for (std::size_t k = 0; k < paths.size(); ++k)
     if (passes[k]) {

@@ -97,6 +97,12 @@ bool addCutThrough(const TriMesh& mesh, const MeshTopology& topo, const std::vec
                    const std::vector<int>& faces, std::vector<std::uint8_t>& edgeKinds,
                    bool intoTriangles = false, bool balanced = false, int threads = 1);
 
+/// Whether each part the piece made of `faces` falls into with `cut` added
+/// to its seams `edgeKinds` passes checkPiece under `maxAreaChange`, with
+/// any mean distortion (what a recut must give after the last flattening).
+bool partsLieFlat(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
+                  const std::vector<std::uint8_t>& edgeKinds, const std::vector<int>& cut, double maxAreaChange);
+
 /// For a piece the last flattening refused: of the 8 paths across it that
 /// addCutThrough's balanced choice tries, the first (in order round its
 /// outline) whose parts each pass checkPiece under `maxAreaChange` (any mean

@@ -18,6 +18,7 @@
 #include "mesh/MeshWriter.h"
 #include "parts/EditPart.h"
 #include "parts/MakeToy.h"
+#include "seams/CentreSeams.h"
 #include "templates/MakeTemplates.h"
 #include "templates/TemplateSeams.h"
 #include "mesh/MeshReader.h"
@@ -120,7 +121,8 @@ struct ParameterOptions {
                   "no shortest paths between extreme points as candidates (with --segmentation: part boundaries alone)");
     cmd->add_flag("--centre-seams", centreSeamsOnAnyPlane,
                   "centre-front and centre-back seams on the best mirror plane of any symmetric model, kept (by "
-                  "default only a model with exactly one mirror plane, an animal's left to right, gets them)");
+                  "default only a model with one mirror plane better than the others, an animal's left to right, "
+                  "gets them)");
     cmd->add_flag("--no-centre-seams", noCentreSeams, "no centre seams, not even on a toy with one mirror plane")
         ->excludes("--centre-seams");
     cmd->add_flag("--darts", values.darts,
@@ -190,8 +192,8 @@ struct ParameterOptions {
     if (given("--darts")) p.darts = values.darts;
     if (given("--bay-cuts")) p.bayCuts = values.bayCuts;
     if (given("--reroute-seams")) p.rerouteSeams = values.rerouteSeams;
-    if (given("--centre-seams")) p.centreSeams = "on";
-    if (given("--no-centre-seams")) p.centreSeams = "off";
+    if (given("--centre-seams")) p.centreSeams = plush::centreSeamModeName(plush::CentreSeamMode::AnyPlane);
+    if (given("--no-centre-seams")) p.centreSeams = plush::centreSeamModeName(plush::CentreSeamMode::Off);
     if (given("--no-structural-seams")) p.structuralSeams = false;
     if (given("--keep-part-boundaries")) p.keepPartBoundaries = values.keepPartBoundaries;
     if (given("--segmentation-parts")) p.segmentationClusters = values.segmentationClusters;
@@ -311,13 +313,14 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
               << ", seams shipped " << p.zigZagRatio;
     if (result.structureLines > 0) std::cerr << "; " << result.structureLines << " part boundaries as structure lines";
     std::cerr << "\n";
-    if (params.centreSeams != "off") {
+    if (params.centreSeams != plush::centreSeamModeName(plush::CentreSeamMode::Off)) {
       if (result.centreSeamShare > 0)
         std::cerr << "  centre seams on the mirror plane: " << std::setprecision(0) << 100.0 * result.centreSeamShare
                   << " % of the seam length\n" << std::setprecision(3);
       else if (result.mirrorPlanes == 0)
         std::cerr << "  no centre seams: the model has no mirror plane\n";
-      else if (params.centreSeams == "bilateral" && result.mirrorPlanes > 1)
+      else if (params.centreSeams == plush::centreSeamModeName(plush::CentreSeamMode::Bilateral) &&
+               result.mirrorPlanes > 1)
         std::cerr << "  no centre seams: the model has " << result.mirrorPlanes
                   << " mirror planes as good as each other, not one left to right (--centre-seams puts them on the "
                      "best)\n";
