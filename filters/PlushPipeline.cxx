@@ -147,6 +147,8 @@ void PlushPipeline::applyParameters() {
   PdfOptions paper;
   paper.paper = p.paper;
   layout_->SetPageWidthMm(printableWidthMm(paper));
+  removal_->SetSheets(layout_->GetOptions());
+  flatten_->SetSheets(layout_->GetOptions());
 }
 
 #define PLUSH_SETTER(Name, field, Type)   \

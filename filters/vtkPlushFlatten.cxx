@@ -24,6 +24,12 @@ void vtkPlushFlatten::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "InputVertices: " << this->InputVertices << "\n";
 }
 
+void vtkPlushFlatten::SetSheets(const plush::LayoutOptions& sheets) {
+  const bool same = plush::fitsAlike(sheets, this->Sheets);
+  this->Sheets = sheets;
+  if (!same) this->Modified();
+}
+
 void vtkPlushFlatten::Execute(vtkPolyData* input, vtkInformationVector* outputVector) {
   const plush::SmoothedSeamMesh seams = plush::seamMeshFromPolyData(input, this->GetInputPolyData(1), "vtkPlushFlatten");
   plush::PatternRequest request;
@@ -40,6 +46,7 @@ void vtkPlushFlatten::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   request.removal.maxAreaChange = this->H;
   request.layout.massSpring = this->MassSpring;
   request.removal.cutBays = this->BayCuts;
+  request.sheets = this->Sheets;
   this->Stage = plush::flattenPieces(seams, request);
   const auto pieces = plush::piecesOnMesh(seams.mesh, this->Stage.facePiece);
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(pieces);

@@ -34,6 +34,12 @@ class vtkPlushFlatten : public vtkPlushAlgorithm {
   /// (seams/BayCut.h) before any other recut. Default off.
   vtkSetMacro(BayCuts, bool);
   vtkGetMacro(BayCuts, bool);
+  /// The sheets the pattern is laid out on (vtkPlushLayout::GetOptions()): a
+  /// piece too wide for their fabric is cut here. Marks the filter modified
+  /// only when what decides the fit changes (size, up, grain, allowance,
+  /// fabric width, gap, rotations).
+  void SetSheets(const plush::LayoutOptions& sheets);
+  const plush::LayoutOptions& GetSheets() const { return this->Sheets; }
   /// What pattern.json calls the input, and its vertex count.
   /// (VTK's string macro would mark the filter modified on every call.)
   void SetMeshName(const std::string& name) {
@@ -61,5 +67,6 @@ class vtkPlushFlatten : public vtkPlushAlgorithm {
   bool BayCuts = false;
   std::string MeshName = "mesh";
   int InputVertices = 0;
+  plush::LayoutOptions Sheets;
   plush::FlattenStage Stage;
 };

@@ -85,11 +85,7 @@ vtkSmartPointer<vtkPolyData> drawingTexts(const plush::PatternDrawing& drawing) 
 
 }  // namespace
 
-void vtkPlushLayout::Execute(vtkPolyData*, vtkInformationVector* outputVector) {
-  // The document travels beside the data: it is the producer's stage.
-  auto* flatten = vtkPlushFlatten::SafeDownCast(this->GetInputAlgorithm(0, 0));
-  if (!flatten) throw plush::SolverFailure("vtkPlushLayout: input 0 must come from vtkPlushFlatten");
-  plush::Pattern pattern = flatten->GetStage().pattern;
+plush::LayoutOptions vtkPlushLayout::GetOptions() const {
   plush::LayoutOptions options;
   options.sizeMm = this->SizeMm;
   options.heightMm = this->HeightMm;
@@ -100,7 +96,15 @@ void vtkPlushLayout::Execute(vtkPolyData*, vtkInformationVector* outputVector) {
   options.fabricWidthMm = this->FabricWidthMm;
   options.rotations = static_cast<plush::NestRotations>(this->Rotations);
   options.pageWidthMm = this->PageWidthMm;
-  plush::layoutPattern(pattern, options);
+  return options;
+}
+
+void vtkPlushLayout::Execute(vtkPolyData*, vtkInformationVector* outputVector) {
+  // The document travels beside the data: it is the producer's stage.
+  auto* flatten = vtkPlushFlatten::SafeDownCast(this->GetInputAlgorithm(0, 0));
+  if (!flatten) throw plush::SolverFailure("vtkPlushLayout: input 0 must come from vtkPlushFlatten");
+  plush::Pattern pattern = flatten->GetStage().pattern;
+  plush::layoutPattern(pattern, this->GetOptions());
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(plush::placedPieces(pattern));
   const plush::PatternDrawing drawing = plush::fabricDrawing(pattern);
   vtkPolyData::GetData(outputVector, 1)->ShallowCopy(drawingLines(drawing));

@@ -51,6 +51,9 @@ class vtkPlushLayout : public vtkPlushAlgorithm {
   vtkSetClampMacro(PageWidthMm, double, 50.0, 2000.0);
   vtkGetMacro(PageWidthMm, double);
 
+  /// The properties above as the core's layout options.
+  plush::LayoutOptions GetOptions() const;
+
   /// The last successful execution's pattern.
   const plush::Pattern& GetPattern() const { return this->Pattern; }
 

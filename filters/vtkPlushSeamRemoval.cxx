@@ -37,6 +37,12 @@ void vtkPlushSeamRemoval::SetSeamEdits(const std::vector<plush::SeamEdit>& edits
   this->Modified();
 }
 
+void vtkPlushSeamRemoval::SetSheets(const plush::LayoutOptions& sheets) {
+  const bool same = plush::fitsAlike(sheets, this->Sheets);
+  this->Sheets = sheets;
+  if (!same) this->Modified();
+}
+
 void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outputVector) {
   const plush::SmoothedSeamMesh candidates =
       plush::seamMeshFromPolyData(input, this->GetInputPolyData(1), "vtkPlushSeamRemoval");
@@ -55,12 +61,14 @@ void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outp
   // A Cancel stops the greedy removal within a trial or two; its result is not kept.
   request.removal.stop = this->GetCancelFlag();
   request.seamEdits = this->SeamEdits;
+  request.sheets = this->Sheets;
   // An edit or its undo changes only the edits: the removal without them
   // is the last one's when the candidates and the bounds are the same.
-  const std::array<double, 8> key = {static_cast<double>(std::max(input->GetMTime(), this->GetInputPolyData(1)->GetMTime())),
+  const std::array<double, 9> key = {static_cast<double>(std::max(input->GetMTime(), this->GetInputPolyData(1)->GetMTime())),
                                      this->H, this->MaxDistortion, this->KeepPartBoundaries ? 1.0 : 0.0,
                                      static_cast<double>(this->CentreSeams), this->Darts ? 1.0 : 0.0,
-                                     this->BayCuts ? 1.0 : 0.0, this->RerouteSeams ? 1.0 : 0.0};
+                                     this->BayCuts ? 1.0 : 0.0, this->RerouteSeams ? 1.0 : 0.0,
+                                     plush::fabricRoomAcross(candidates.mesh.positions, this->Sheets)};
   const bool same = key == this->UneditedKey && !this->Stage.unedited.empty();
   this->Stage = plush::removeSeams(candidates, request, same ? &this->Stage : nullptr);
   this->UneditedKey = key;

@@ -61,6 +61,12 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   void SetSeamEdits(const std::vector<plush::SeamEdit>& edits);
   const std::vector<plush::SeamEdit>& GetSeamEdits() const { return this->SeamEdits; }
 
+  /// The sheets the pattern is laid out on (vtkPlushLayout::GetOptions()): no
+  /// piece is left wider than their fabric takes (SeamRemovalOptions::
+  /// maxPieceWidth). Modified only when the fit changes (layout fitsAlike).
+  void SetSheets(const plush::LayoutOptions& sheets);
+  const plush::LayoutOptions& GetSheets() const { return this->Sheets; }
+
   /// The last successful execution: statistics, what became of each seam
   /// edit, zig-zag, seconds.
   const plush::RemovalStage& GetStage() const { return this->Stage; }
@@ -85,6 +91,10 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   bool RerouteSeams = false;
   int Threads = 2;
   std::vector<plush::SeamEdit> SeamEdits;
+  plush::LayoutOptions Sheets;
   plush::RemovalStage Stage;
-  std::array<double, 8> UneditedKey{};  // what Stage.unedited was removed from: inputs' time, H, MaxDistortion, KeepPartBoundaries, CentreSeams, Darts, BayCuts, RerouteSeams
+  // What Stage.unedited was removed from: inputs' time, H, MaxDistortion,
+  // KeepPartBoundaries, CentreSeams, Darts, BayCuts, RerouteSeams, the
+  // fabric's room across.
+  std::array<double, 9> UneditedKey{};
 };

@@ -55,6 +55,7 @@ add_library(plushcore STATIC
   flatten/Untangle.cpp
   flatten/Distortion.cpp
   flatten/OverlapCheck.cpp
+  flatten/PolygonWidth.cpp
   flatten/MassSpringFlattening.cpp
   seams/SeamGraph.cpp
   seams/Pieces.cpp

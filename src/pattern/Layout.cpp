@@ -41,6 +41,19 @@ double extentAlong(const Pattern& pattern, const Eigen::Vector3d& axis) {
   return hi > lo ? hi - lo : 0.0;
 }
 
+double largestExtent(const Pattern& pattern) {
+  double extent = 0.0;
+  for (int axis = 0; axis < 3; ++axis) extent = std::max(extent, extentAlong(pattern, Eigen::Vector3d::Unit(axis)));
+  return extent;
+}
+
+// mm per model unit: the largest extent (or the extent along up) to the
+// options' size (height).
+double mmPerUnit(double largest, double alongUp, const LayoutOptions& options) {
+  const double extent = options.heightMm > 0 ? alongUp : largest;
+  return extent > 0 ? (options.heightMm > 0 ? options.heightMm : options.sizeMm) / extent : 1.0;
+}
+
 const std::vector<Eigen::Vector2d>& cutOrSew(const PatternPiece& piece, std::vector<Eigen::Vector2d>& sew) {
   if (!piece.cutOutline.empty()) return piece.cutOutline;
   sew = outlinePoints(piece);
@@ -49,16 +62,54 @@ const std::vector<Eigen::Vector2d>& cutOrSew(const PatternPiece& piece, std::vec
 
 }  // namespace
 
-void layoutPattern(Pattern& pattern, const LayoutOptions& options) {
+double layoutScale(const Pattern& pattern, const LayoutOptions& options) {
   // Size: the largest extent of the model (its bounding box is axis-aligned
   // in input coordinates), or its height along up.
-  double extent = 0.0;
-  if (options.heightMm > 0) {
-    extent = extentAlong(pattern, options.up.normalized());
-  } else {
-    for (int axis = 0; axis < 3; ++axis) extent = std::max(extent, extentAlong(pattern, Eigen::Vector3d::Unit(axis)));
+  return mmPerUnit(largestExtent(pattern), extentAlong(pattern, options.up.normalized()), options);
+}
+
+double fabricRoomAcross(const std::vector<Eigen::Vector3d>& positions, const LayoutOptions& options) {
+  Eigen::AlignedBox3d box;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& p : positions) {
+    box.extend(p);
+    lo = std::min(lo, p.dot(options.up.normalized())), hi = std::max(hi, p.dot(options.up.normalized()));
   }
-  if (extent > 0) scalePattern(pattern, (options.heightMm > 0 ? options.heightMm : options.sizeMm) / extent);
+  if (positions.empty()) return std::numeric_limits<double>::infinity();
+  const double largest = box.sizes().maxCoeff();
+  const double scale = mmPerUnit(largest, hi - lo, options);
+  const double room = options.fabricWidthMm - options.gapMm - 2.0 * options.allowanceMm;
+  if (largest * scale > room) return std::numeric_limits<double>::infinity();
+  return room / scale;
+}
+
+bool fitsAlike(const LayoutOptions& a, const LayoutOptions& b) {
+  return a.sizeMm == b.sizeMm && a.heightMm == b.heightMm && a.up == b.up && a.grainAxis == b.grainAxis &&
+         a.allowanceMm == b.allowanceMm && a.fabricWidthMm == b.fabricWidthMm && a.gapMm == b.gapMm &&
+         a.rotations == b.rotations;
+}
+
+bool fitsAcrossFabric(const PatternPiece& piece, double scale, const LayoutOptions& options) {
+  std::vector<Eigen::Vector2d> outline = outlinePoints(piece);
+  for (auto& p : outline) p *= scale;
+  if (options.allowanceMm > 0) outline = offsetOutline(outline, options.allowanceMm);
+  const double room = options.fabricWidthMm - options.gapMm;
+  if (options.rotations == NestRotations::Fixed)
+    return std::isfinite(grainTurnToFit(outline, grainDirection(piece, options.grainAxis), room));
+  const int steps = nestRotationSteps(options.rotations);
+  for (int k = 0; k < steps; ++k) {
+    const double a = 2.0 * M_PI * k / steps;
+    const Eigen::Vector2d across(std::cos(a), -std::sin(a));  // x after turning by a
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& p : outline) lo = std::min(lo, p.dot(across)), hi = std::max(hi, p.dot(across));
+    if (hi - lo <= room) return true;
+  }
+  return false;
+}
+
+void layoutPattern(Pattern& pattern, const LayoutOptions& options) {
+  const double scale = layoutScale(pattern, options);
+  if (scale != 1.0) scalePattern(pattern, scale);
 
   pattern.layout.heightMm = extentAlong(pattern, options.up.normalized());
   pattern.layout.sizeMm = 0.0;

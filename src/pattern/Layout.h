@@ -29,6 +29,27 @@ struct LayoutOptions {
 /// piece does not fit across the fabric.
 void layoutPattern(Pattern& pattern, const LayoutOptions& options);
 
+/// The factor layoutPattern scales `pattern` by: its largest extent (or its
+/// height along up) to options.sizeMm (heightMm).
+double layoutScale(const Pattern& pattern, const LayoutOptions& options);
+
+/// Whether `piece`, scaled by `scale`, fits across the fabric as
+/// layoutPattern lays it: with its allowance, in a grain turn that fits
+/// (Fixed) or in one of the nesting's rotations. layoutPattern refuses a
+/// pattern with a piece that does not; the flattening cuts it first.
+bool fitsAcrossFabric(const PatternPiece& piece, double scale, const LayoutOptions& options);
+
+/// The narrowest width (in the units of `positions`, the model's points) a
+/// flat piece of the model may have to fit across the fabric once laid out
+/// at the options' size, with its allowance and the gap. Infinite when the
+/// fabric does not take the toy's largest extent across: a piece too wide
+/// for it is the user's setting (layoutPattern refuses it), not a piece to cut.
+double fabricRoomAcross(const std::vector<Eigen::Vector3d>& positions, const LayoutOptions& options);
+
+/// Whether a piece fits across the fabric alike under both (the same size,
+/// up, grain, allowance, fabric width, gap and rotations).
+bool fitsAlike(const LayoutOptions& a, const LayoutOptions& b);
+
 /// Multiplies every length of the pattern by `factor` (outlines, 3D
 /// positions, seam lengths, mm_per_unit).
 void scalePattern(Pattern& pattern, double factor);

@@ -33,6 +33,14 @@ constexpr int kMaxRejoinRound = 2 * kMaxRecutRounds;
 // off is 3.1 % (4 of 76,690 outline edges over 3 %).
 constexpr double kMaxStretch = 0.05;
 
+// The removal keeps pieces this much narrower than the fabric's room: the
+// joint closing moves each a little from the flattening the removal judged.
+constexpr double kFabricRoomMargin = 0.97;
+
+double pieceWidthBound(const TriMesh& mesh, const LayoutOptions& sheets) {
+  return kFabricRoomMargin * fabricRoomAcross(mesh.positions, sheets);
+}
+
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
@@ -110,6 +118,7 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
   const SmoothedSeamMesh& c = candidates;
   SeamRemovalOptions removal = r.removal;  // the template method keeps its parts' boundaries
   if (r.method == SeamMethod::Template) removal.keptKinds |= kSegmentation | kTemplate;
+  removal.maxPieceWidth = pieceWidthBound(c.mesh, r.sheets);
   if (previous && previous->unedited.size() == c.kinds.size()) {
     out.unedited = previous->unedited;
     out.uneditedStats = previous->uneditedStats;
@@ -221,6 +230,7 @@ void rejoinTriangles(const SmoothedSeamMesh& seams, const PatternRequest& r, con
   }
   SeamRemovalOptions options = r.removal;
   options.keptKinds |= kLocked;
+  options.maxPieceWidth = pieceWidthBound(seams.mesh, r.sheets);
   removeSeamsGreedily(seams.mesh, seams.topo, seams.w, r.extremePoints, kinds, options);
   for (int e : held) kinds[e] &= static_cast<std::uint8_t>(~kLocked);
 }
@@ -252,6 +262,11 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
     out.pattern = assemblePattern(assembly, assemblyOptions, &pieces);
     bool recut = false;
     std::vector<int> fallen;  // faces of the pieces cut into their triangles
+    // A piece too wide for a fabric that takes the toy across (the removal
+    // keeps pieces narrower, but the closing moves them a little) is cut
+    // like a failing one.
+    const double sheetScale = layoutScale(out.pattern, r.sheets);
+    const bool cutsToFit = std::isfinite(fabricRoomAcross(seams.mesh.positions, r.sheets));
     for (std::size_t p = 0; p < out.pattern.pieces.size(); ++p) {
       const PatternPiece& piece = out.pattern.pieces[p];
       std::vector<Eigen::Vector2d> outline;
@@ -264,8 +279,10 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
       }
       const bool simple = isSimplePolygon(outline);
       if (piece.closedJointly && piece.flippedTriangles == 0 && piece.areaChange <= r.removal.maxAreaChange &&
-          stretch <= kMaxStretch && simple)
-        continue;
+          stretch <= kMaxStretch && simple) {
+        if (!cutsToFit || fitsAcrossFabric(piece, sheetScale, r.sheets)) continue;
+        ++out.cutToFitFabric;
+      }
       // The steps below that take seams away (a bay cut takes the seams it
       // replaces; a slit is sewn up) run only in the rounds before pieces
       // fall into triangles, so the rounds end: with bay cuts, a 65-face
@@ -334,6 +351,7 @@ PatternResult combineStages(const CandidateStage& candidates, const RemovalStage
   result.seamEdits = removal.edits;
   result.pattern.seamEdits = removal.edits;
   result.recutRounds = flat.recutRounds;
+  result.cutToFitFabric = flat.cutToFitFabric;
   result.structureLines = removal.seams.structureLines;
   result.centreSeamShare = removal.centreSeamShare;
   result.mirrorPlanes = removal.mirrorPlanes;

@@ -63,6 +63,7 @@ struct PatternResult {
   SeamRemovalStats removal;
   std::vector<SeamEditOutcome> seamEdits;    // what became of each of the request's seam edits
   int recutRounds = 0;                       // assemblies redone after cutting failing pieces
+  int cutToFitFabric = 0;                    // pieces among them cut for being wider than the fabric
   int structureLines = 0;                    // final seam segments that are part boundaries drawn as structure lines
   double centreSeamShare = 0.0;              // centre seams' share of the seams the removal kept; 0: none
   int mirrorPlanes = 0;                      // the mesh's mirror planes as good as its best (centreSeamPlane; 0 with centre seams off)
@@ -114,6 +115,7 @@ struct FlattenStage {
   std::vector<std::uint8_t> kinds;  // per edge of seams.mesh: the final seams, recuts included
   std::vector<int> facePiece;       // per triangle of seams.mesh
   int recutRounds = 0;
+  int cutToFitFabric = 0;           // pieces cut because the sheets' fabric was too narrow for them
   std::map<std::string, double> seconds;
 };
 FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& request);

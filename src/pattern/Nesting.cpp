@@ -39,6 +39,10 @@ Eigen::Vector2d rotated(const Eigen::Vector2d& p, double radians) {
 
 }  // namespace
 
+int nestRotationSteps(NestRotations rotations) {
+  return rotations == NestRotations::Fixed ? 1 : rotations == NestRotations::Free ? 24 : 4;
+}
+
 NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, const NestOptions& options) {
   using namespace libnest2d;
   const bool fixed = options.rotations == NestRotations::Fixed;
@@ -46,13 +50,14 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
     throw std::invalid_argument("nestShapes: Fixed rotations need one rotation per shape");
   // Rotations the placer tries, added to each item's start rotation.
   std::vector<double> rotations;
-  const int steps = fixed ? 1 : options.rotations == NestRotations::Free ? 24 : 4;
+  const int steps = nestRotationSteps(options.rotations);
   for (int k = 0; k < steps; ++k) rotations.push_back(2.0 * M_PI * k / steps);
 
   NestResult result;
   result.placements.resize(shapes.size());
   if (shapes.empty()) return result;
   std::vector<Item> items;
+  std::vector<double> startRotation;  // per shape: the one that fits across (radians)
   double totalArea = 0.0, stripLength = 0.0;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     // libnest2d wants clockwise, closed contours.
@@ -85,6 +90,7 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
     // The placer tries the rotations only from the second piece on: the
     // first (largest) one keeps its start, the shortest that fits.
     item.rotation(start);
+    startRotation.push_back(start);
     items.push_back(std::move(item));
   }
 
@@ -127,19 +133,24 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
   };
   nest(items, bin, static_cast<ClipperLib::cInt>(options.gapMm * kScale), config, NestControl{});
 
+  // A piece the placer found no room for (on fabric not much wider than the
+  // pieces it missed the narrow band beside the pile: a 300 mm cube on
+  // 340 mm fabric) goes to a row of its own past the others, turned as it fits.
+  std::vector<char> unplaced(items.size(), 0);
   for (std::size_t i = 0; i < items.size(); ++i) {
-    if (items[i].binId() != 0)
-      throw SolverFailure("nesting could not place piece " + std::to_string(i + 1) + " on the fabric");
+    unplaced[i] = items[i].binId() != 0;
+    result.unplaced += unplaced[i];
     const auto t = items[i].translation();
     NestPlacement& placement = result.placements[i];
-    placement.rotationDeg = std::fmod(static_cast<double>(items[i].rotation()) * 180.0 / M_PI + 360.0, 360.0);
-    placement.x = static_cast<double>(getX(t)) / kScale;
-    placement.y = static_cast<double>(getY(t)) / kScale;
+    const double radians = unplaced[i] ? startRotation[i] : static_cast<double>(items[i].rotation());
+    placement.rotationDeg = std::fmod(radians * 180.0 / M_PI + 360.0, 360.0);
+    placement.x = unplaced[i] ? 0.0 : static_cast<double>(getX(t)) / kScale;
+    placement.y = unplaced[i] ? 0.0 : static_cast<double>(getY(t)) / kScale;
   }
-  moveOverlapsApart(shapes, result.placements, options.widthMm, options.gapMm);
+  moveOverlapsApart(shapes, result.placements, options.widthMm, options.gapMm, &unplaced);
   double lowest = std::numeric_limits<double>::infinity(), highest = -lowest, left = lowest;
   for (std::size_t i = 0; i < items.size(); ++i) {
-    const double radians = static_cast<double>(items[i].rotation());
+    const double radians = unplaced[i] ? startRotation[i] : static_cast<double>(items[i].rotation());
     const NestPlacement& placement = result.placements[i];
     for (const auto& p : shapes[i]) {
       const Eigen::Vector2d q = rotated(p, radians) + Eigen::Vector2d(placement.x, placement.y);
@@ -154,7 +165,7 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
 }
 
 int moveOverlapsApart(const std::vector<std::vector<Eigen::Vector2d>>& shapes, std::vector<NestPlacement>& placements,
-                      double widthMm, double gapMm) {
+                      double widthMm, double gapMm, const std::vector<char>* unplaced) {
   const std::size_t n = shapes.size();
   std::vector<Eigen::AlignedBox2d> box(n);
   std::vector<ClipperLib::Path> path(n);
@@ -178,7 +189,7 @@ int moveOverlapsApart(const std::vector<std::vector<Eigen::Vector2d>>& shapes, s
   };
   std::vector<std::size_t> kept, moved;
   for (std::size_t i = 0; i < n; ++i) {
-    bool clear = true;
+    bool clear = !(unplaced && (*unplaced)[i]);
     for (std::size_t j : kept) clear = clear && !overlap(i, j);
     (clear ? kept : moved).push_back(i);
   }

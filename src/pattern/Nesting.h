@@ -16,6 +16,10 @@ enum class NestRotations {
   Free,     // steps of 15 degrees
 };
 
+/// How many rotations, evenly spaced round the circle, the placer tries
+/// (from each shape's start): 1 for Fixed, 4 for Quarter, 24 for Free.
+int nestRotationSteps(NestRotations rotations);
+
 struct NestOptions {
   double widthMm = 1100.0;         // fabric width (x); the length (y) is what nesting minimises
   double gapMm = 3.0;              // between any two cut lines
@@ -32,6 +36,7 @@ struct NestResult {
   std::vector<NestPlacement> placements;  // per shape, same order
   double lengthMm = 0.0;                  // of the strip used, from y = 0
   double use = 0.0;                       // shapes' area / (width * length)
+  int unplaced = 0;                       // shapes the placer found no room for, laid in rows past the others
 };
 
 /// Places every shape (counter-clockwise polygons, mm) in [0, width] x
@@ -47,8 +52,9 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
 /// `gapMm` apart and from x = 0 across `widthMm`, keeping its rotation.
 /// Returns how many it moved. nestShapes runs it on libnest2d's placements,
 /// before the strip is moved to y = 0: libnest2d once put two small pieces
-/// of a 127-piece layout over each other.
+/// of a 127-piece layout over each other. Shapes flagged in `unplaced` (the
+/// placer found no room for them) go to those rows too.
 int moveOverlapsApart(const std::vector<std::vector<Eigen::Vector2d>>& shapes, std::vector<NestPlacement>& placements,
-                      double widthMm, double gapMm);
+                      double widthMm, double gapMm, const std::vector<char>* unplaced = nullptr);
 
 }  // namespace plush

@@ -4,6 +4,7 @@
 #include "flatten/BoundaryFirstFlattening.h"
 #include "flatten/Distortion.h"
 #include "flatten/OverlapCheck.h"
+#include "flatten/PolygonWidth.h"
 #include "mesh/Errors.h"
 #include "mesh/Normalize.h"
 #include "seams/BayCut.h"
@@ -137,6 +138,7 @@ PieceVerdict checkPiece(const TriMesh& mesh, const MeshTopology& topo, const std
     return v;
   }
   v.ok = true;
+  v.width = narrowestWidth(outline);
   if (keepFactor) v.factor = problem->interiorFactor();
   return v;
 }
@@ -549,11 +551,12 @@ class VerdictCache {
   /// `keepCrossedOutlines`: keep the flat outline of every piece that fails
   /// only on crossing itself (for the bay cuts).
   VerdictCache(const TriMesh& mesh, const MeshTopology& topo, const SourceMesh& source, double maxAreaChange,
-               double maxMeanDistortion, int threads, bool keepCrossedOutlines)
+               double maxMeanDistortion, double maxWidth, int threads, bool keepCrossedOutlines)
       : mesh_(mesh),
         topo_(topo),
         maxAreaChange_(maxAreaChange),
         maxMeanDistortion_(maxMeanDistortion),
+        maxWidth_(maxWidth),
         threads_(std::max(1, threads)),
         keepCrossedOutlines_(keepCrossedOutlines),
         source_(source) {}
@@ -589,7 +592,8 @@ class VerdictCache {
                                   maxMeanDistortion_, 0.0, &source_, inside[i], big);
       crossed[i] = std::move(v.crossedOutline);
       factors[i] = std::move(v.factor);
-      outcome[i] = v.ok               ? Outcome::Passes
+      outcome[i] = v.ok && v.width > maxWidth_ ? Outcome::Refused
+                   : v.ok             ? Outcome::Passes
                    : v.overArea       ? Outcome::OverArea
                    : v.outlineCrosses ? Outcome::Crosses
                                       : Outcome::Refused;
@@ -608,7 +612,7 @@ class VerdictCache {
 
   /// An empty cache for the same mesh that judges with another mean-distortion bound.
   VerdictCache withMeanDistortion(double maxMeanDistortion) const {
-    return VerdictCache(mesh_, topo_, source_, maxAreaChange_, maxMeanDistortion, threads_, false);
+    return VerdictCache(mesh_, topo_, source_, maxAreaChange_, maxMeanDistortion, maxWidth_, threads_, false);
   }
 
   /// Pieces queued and not computed yet, and their faces.
@@ -710,6 +714,7 @@ class VerdictCache {
   const MeshTopology& topo_;
   double maxAreaChange_;
   double maxMeanDistortion_;
+  double maxWidth_;
   int threads_;
   bool keepCrossedOutlines_;
   const SourceMesh& source_;
@@ -1232,8 +1237,8 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
                                      const SeamRemovalOptions& options) {
   SeamRemovalStats stats;
   const SourceMesh source = sourceMesh(mesh);
-  VerdictCache verdicts(mesh, topo, source, options.maxAreaChange, options.maxMeanDistortion, options.threads,
-                        options.cutBays);
+  VerdictCache verdicts(mesh, topo, source, options.maxAreaChange, options.maxMeanDistortion, options.maxPieceWidth,
+                        options.threads, options.cutBays);
   if (options.pruneDarts) pruneDanglingSeams(topo, kinds);
   stats.cutsAdded = makePiecesDevelopable(mesh, topo, w, kinds, options, &source);
   PieceTracker tracker;

@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,6 +37,10 @@ struct SeamRemovalOptions {
   double timeLimitSeconds = 30;  // the removal stops here (every piece is still developable then)
   const std::atomic<bool>* stop = nullptr;  // set from another thread: stop as at the time limit (a Cancel)
   int threads = 2;               // piece checks run ahead on this many threads (same result for any count)
+  // A removal that leaves a piece wider than this (narrowestWidth of its flat
+  // outline, mesh units) is refused: the fabric's room across at the sheets'
+  // size (fabricRoomAcross), so the pieces fit on the fabric.
+  double maxPieceWidth = std::numeric_limits<double>::infinity();
   // Segments with any of these kinds are never removed: texture seams and
   // the user's locks always; part boundaries too when the user wants the
   // parts kept as pieces.
@@ -51,6 +56,7 @@ struct PieceVerdict {
   std::vector<Eigen::Vector2d> crossedOutline;  // with outlineCrosses: the outline (cutPiece's boundary loop, flat)
   std::vector<int> flippedCorners;  // with "flipped triangles": the flipped triangles' mesh vertices
   std::shared_ptr<const InteriorFactor> factor;  // with keepFactor: the passing piece's factorised interior
+  double width = 0.0;            // a passing piece: narrowestWidth of its flat outline
 };
 
 /// The developability test of one piece: a disk whose length-preserving

@@ -4,10 +4,12 @@
 #include "flatten/Distortion.h"
 #include "flatten/OverlapCheck.h"
 #include "flatten/Patch.h"
+#include "flatten/PolygonWidth.h"
 #include "flatten/Unfolding.h"
 #include "flatten/Untangle.h"
 #include "mesh/Errors.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -372,4 +374,23 @@ TEST(Flatten, ADiskStartedFromTheFactorOfAPieceInsideItFlattensAsItDoesAlone) {
       sameRow += own->row[v] == smallProblem.interiorFactor()->row[v];
     }
   EXPECT_LT(sameRow, smallRows / 2) << "the disk took the small cap's order";
+}
+
+// The narrowest width of a shape is its least strip across, whatever its turn.
+TEST(PolygonWidth, NarrowestWidthIsTheLeastStripAcross) {
+  const double turn = 0.5;  // radians
+  const Eigen::Rotation2Dd rotation(turn);
+  std::vector<Eigen::Vector2d> strip;
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(0, 0), Eigen::Vector2d(1000, 0), Eigen::Vector2d(1000, 100),
+                                   Eigen::Vector2d(500, 40), Eigen::Vector2d(0, 100)})  // a notch inside
+    strip.push_back(rotation * p + Eigen::Vector2d(7, -3));
+  EXPECT_NEAR(narrowestWidth(strip), 100.0, 1e-9);
+  // An equilateral triangle of side 2: its height, sqrt(3).
+  EXPECT_NEAR(narrowestWidth({{0, 0}, {2, 0}, {1, std::sqrt(3.0)}}), std::sqrt(3.0), 1e-12);
+  // A regular 60-gon of radius 1: between 2 cos(pi / 60) and 2.
+  std::vector<Eigen::Vector2d> round;
+  for (int k = 0; k < 60; ++k) round.emplace_back(std::cos(k * M_PI / 30), std::sin(k * M_PI / 30));
+  EXPECT_NEAR(narrowestWidth(round), 2.0 * std::cos(M_PI / 60), 1e-9);
+  EXPECT_EQ(narrowestWidth({{0, 0}, {1, 1}, {2, 2}}), 0.0);
+  EXPECT_EQ(narrowestWidth({{0, 0}, {1, 1}}), 0.0);
 }

@@ -12,6 +12,7 @@
 #include "pattern/SewingOrder.h"
 #include "pattern/PieceShape.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -233,6 +234,72 @@ TEST(Layout, APieceWiderThanTheFabricAcrossItsGrainIsLaidOnItWithItsGrainTurned)
   square.pieces.push_back(makePiece("P1", {{0, 0}, {1000, 0}, {1000, 1000}, {0, 1000}},
                                     [](const Eigen::Vector2d& q) { return Eigen::Vector3d(q.x(), q.y(), 0); }));
   EXPECT_THROW(layoutPattern(square, options), InvalidInput);
+}
+
+// The fabric's room in model units: at 300 mm a 2-unit model is 150 mm a
+// unit, and 1100 mm fabric less the gap and twice the allowance leaves
+// 1085 mm; by height, the extent along up sets the scale. A fabric narrower
+// than the toy has no room to cut pieces for.
+TEST(Layout, FabricRoomAcrossIsTheFabricInModelUnitsWhenItTakesTheToy) {
+  const std::vector<Eigen::Vector3d> box = {{0, 0, 0}, {2, 0.5, 0}, {1, 0.25, 1}};
+  LayoutOptions options;  // 300 mm, 1100 mm fabric, 6 mm allowance, 3 mm gap
+  EXPECT_NEAR(fabricRoomAcross(box, options), 1085.0 / 150.0, 1e-12);
+  options.heightMm = 100.0;  // 0.5 units up: 200 mm a unit, 400 mm long
+  EXPECT_NEAR(fabricRoomAcross(box, options), 1085.0 / 200.0, 1e-12);
+  options.fabricWidthMm = 400.0;  // 385 mm of room, less than the 400 mm toy
+  EXPECT_TRUE(std::isinf(fabricRoomAcross(box, options)));
+  options.heightMm = 0.0;  // 300 mm toy
+  EXPECT_NEAR(fabricRoomAcross(box, options), 385.0 / 150.0, 1e-12);
+}
+
+// A piece fits when its cut outline, in a grain turn, leaves the gap; a
+// square too wide at every turn does not; without a pile, only the nesting's
+// own rotations count.
+TEST(Layout, APieceFitsAcrossTheFabricInSomeTurnOrNot) {
+  const auto flat = [](const Eigen::Vector2d& q) { return Eigen::Vector3d(q.x(), q.y(), 0); };
+  const PatternPiece strip = makePiece("P1", {{0, 0}, {1000, 0}, {1000, 100}, {0, 100}}, flat);
+  const PatternPiece square = makePiece("P2", {{0, 0}, {500, 0}, {500, 500}, {0, 500}}, flat);
+  LayoutOptions options;
+  options.allowanceMm = 10.0;
+  options.fabricWidthMm = 600.0;
+  EXPECT_TRUE(fitsAcrossFabric(strip, 1.0, options));    // turned: 120 mm with its allowance
+  EXPECT_TRUE(fitsAcrossFabric(square, 1.0, options));   // 520 + 3 <= 600
+  EXPECT_FALSE(fitsAcrossFabric(square, 1.2, options));  // 620 mm
+  options.rotations = NestRotations::Quarter;
+  const PatternPiece diamond = makePiece("P3", {{0, -300}, {300, 0}, {0, 300}, {-300, 0}}, flat);
+  options.fabricWidthMm = 560.0;  // the diamond is 600 mm across at 0 and 90 degrees, 424 turned by 45
+  EXPECT_FALSE(fitsAcrossFabric(diamond, 1.0, options));
+  options.rotations = NestRotations::Free;  // 45 degrees is one of its 15-degree steps
+  EXPECT_TRUE(fitsAcrossFabric(diamond, 1.0, options));
+}
+
+// Squares hardly narrower than the fabric: libnest2d's placer finds no room
+// for all but the first beside the pile (it threw "could not place piece",
+// an internal failure, for a 300 mm cube on 340 mm fabric). They go in rows
+// past it, on the fabric and apart.
+TEST(Nesting, PiecesThePlacerFindsNoRoomForGoInRowsPastTheOthers) {
+  std::vector<std::vector<Eigen::Vector2d>> shapes;
+  const std::vector<double> sides = {310.0, 300.0, 300.0, 200.0};
+  for (double side : sides) shapes.push_back({{0, 0}, {side, 0}, {side, side}, {0, side}});
+  NestOptions options;
+  options.widthMm = 340.0;
+  options.rotations = NestRotations::Fixed;
+  options.fixedRotationDeg = {0, 0, 0, 0};
+  NestResult result;
+  ASSERT_NO_THROW(result = nestShapes(shapes, options));
+  EXPECT_GT(result.unplaced, 0);  // what this test is about: the placer's misses
+  std::vector<Eigen::AlignedBox2d> boxes;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const NestPlacement& p = result.placements[i];
+    EXPECT_NEAR(p.rotationDeg, 0.0, 1e-9);
+    Eigen::AlignedBox2d box(Eigen::Vector2d(p.x, p.y), Eigen::Vector2d(p.x + sides[i], p.y + sides[i]));
+    EXPECT_GE(box.min().x(), -1e-6);
+    EXPECT_LE(box.max().x(), options.widthMm + 1e-6);
+    EXPECT_GE(box.min().y(), -1e-6);
+    EXPECT_LE(box.max().y(), result.lengthMm + 1e-6);
+    for (const auto& other : boxes) EXPECT_FALSE(box.intersection(other).volume() > 0) << i;
+    boxes.push_back(box);
+  }
 }
 
 TEST(Nesting, PiecesNeverOverlapAndStayOnTheFabric) {

@@ -353,6 +353,26 @@ TEST(SeamRemoval, CapsuleEndsWithFewDevelopablePieces) {
   EXPECT_GT(alongAxis, 0.3 * total);
 }
 
+// A 300 mm ball's pieces on 1100 mm fabric are wider than a 320 mm fabric
+// takes; on that one (it takes the toy) the removal leaves them narrower, and
+// the pattern is laid out, where before it was refused with a piece's width.
+TEST(SeamRemoval, PiecesOfABallAreKeptNarrowerThanANarrowFabric) {
+  const TriMesh ball = prepareMesh(shapes::icosphere(4), "ball").mesh;
+  PatternRequest r = requestFor(ball);
+  const PatternResult wide = makePattern(r);
+  r.sheets.fabricWidthMm = 320.0;
+  int tooWide = 0;
+  for (const PatternPiece& piece : wide.pattern.pieces) tooWide += fitsAcrossFabric(piece, 1.0, r.sheets) ? 0 : 1;
+  EXPECT_GT(tooWide, 0);
+  PatternResult narrow;
+  ASSERT_NO_THROW(narrow = makePattern(r));
+  EXPECT_GT(narrow.pattern.pieces.size(), wide.pattern.pieces.size());
+  for (const PatternPiece& piece : narrow.pattern.pieces) EXPECT_TRUE(fitsAcrossFabric(piece, 1.0, r.sheets)) << piece.id;
+  EXPECT_EQ(narrow.cutToFitFabric, 0);  // the removal kept them narrow; the flattening had none to cut
+  EXPECT_LE(narrow.pattern.maxAreaChange, 0.05);
+  EXPECT_LT(narrow.pattern.maxSeamMismatch, 0.005);
+}
+
 namespace {
 int nearestVertex(const TriMesh& m, const Eigen::Vector3d& p) {
   int best = 0;

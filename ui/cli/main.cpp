@@ -337,7 +337,11 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
     std::cerr << "  removal: " << r.cutsAdded << " starting cuts, " << r.segmentsRemoved << " of "
               << r.segmentsTried << " segments removed in " << r.passes << " passes, " << r.pieceChecks
               << " piece flattenings, " << r.dartsOpened << " opened into darts, " << r.baysCut << " bay cuts, " << r.crumbsAbsorbed << " crumbs absorbed, " << r.seamsRerouted << " seams rerouted, " << result.recutRounds
-              << " recut rounds\n";
+              << " recut rounds";
+    if (result.cutToFitFabric > 0)
+      std::cerr << " (" << result.cutToFitFabric << " cuts of a piece wider than the " << std::setprecision(0)
+                << p.layout.fabricWidthMm << " mm fabric)" << std::setprecision(3);
+    std::cerr << "\n";
     for (const plush::SeamEditOutcome& edit : result.seamEdits)
       if (edit.applied) std::cerr << "  seam edit: " << edit.message << "\n";
     printTemplateParts(result, params);
