@@ -25,9 +25,11 @@ void vtkPlushFlatten::PrintSelf(ostream& os, vtkIndent indent) {
 }
 
 void vtkPlushFlatten::SetSheets(const plush::LayoutOptions& sheets) {
-  const bool same = plush::fitsAlike(sheets, this->Sheets);
+  // Only when a piece was cut to fit or would be (see vtkPlushSeamRemoval).
+  const bool rerun = !plush::fitsAlike(sheets, this->Sheets) && !this->Stage.pattern.pieces.empty() &&
+                     plush::flatteningDependsOnSheets(this->Stage, sheets);
   this->Sheets = sheets;
-  if (!same) this->Modified();
+  if (rerun) this->Modified();
 }
 
 void vtkPlushFlatten::Execute(vtkPolyData* input, vtkInformationVector* outputVector) {

@@ -38,9 +38,12 @@ void vtkPlushSeamRemoval::SetSeamEdits(const std::vector<plush::SeamEdit>& edits
 }
 
 void vtkPlushSeamRemoval::SetSheets(const plush::LayoutOptions& sheets) {
-  const bool same = plush::fitsAlike(sheets, this->Sheets);
+  // A new size or fabric reruns the removal only when its width bound
+  // mattered or would: the workbench's size changes stay the layout's.
+  const bool rerun = !plush::fitsAlike(sheets, this->Sheets) && !this->Stage.seams.mesh.positions.empty() &&
+                     plush::removalDependsOnSheets(this->Stage, sheets);
   this->Sheets = sheets;
-  if (!same) this->Modified();
+  if (rerun) this->Modified();
 }
 
 void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outputVector) {

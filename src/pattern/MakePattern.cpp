@@ -37,10 +37,6 @@ constexpr double kMaxStretch = 0.05;
 // joint closing moves each a little from the flattening the removal judged.
 constexpr double kFabricRoomMargin = 0.97;
 
-double pieceWidthBound(const TriMesh& mesh, const LayoutOptions& sheets) {
-  return kFabricRoomMargin * fabricRoomAcross(mesh.positions, sheets);
-}
-
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
@@ -236,6 +232,29 @@ void rejoinTriangles(const SmoothedSeamMesh& seams, const PatternRequest& r, con
 }
 
 }  // namespace
+
+double pieceWidthBound(const TriMesh& mesh, const LayoutOptions& sheets) {
+  return kFabricRoomMargin * fabricRoomAcross(mesh.positions, sheets);
+}
+
+bool removalDependsOnSheets(const RemovalStage& stage, const LayoutOptions& sheets) {
+  const double bound = pieceWidthBound(stage.seams.mesh, sheets);
+  for (const SeamRemovalStats* s : {&stage.uneditedStats, &stage.stats})
+    if (s->widthRefusals > 0 || s->widestPassing > bound) return true;
+  return false;
+}
+
+bool flatteningDependsOnSheets(const FlattenStage& stage, const LayoutOptions& sheets) {
+  if (stage.cutToFitFabric > 0) return true;
+  std::vector<Eigen::Vector3d> points;  // the toy, from its pieces
+  for (const PatternPiece& piece : stage.pattern.pieces)
+    points.insert(points.end(), piece.vertices3d.begin(), piece.vertices3d.end());
+  if (!std::isfinite(fabricRoomAcross(points, sheets))) return false;  // no cut to fit: refused at the layout
+  const double scale = layoutScale(stage.pattern, sheets);
+  for (const PatternPiece& piece : stage.pattern.pieces)
+    if (!fitsAcrossFabric(piece, scale, sheets)) return true;
+  return false;
+}
 
 FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& r) {
   const auto t = Clock::now();

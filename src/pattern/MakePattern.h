@@ -107,6 +107,16 @@ struct RemovalStage {
 RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternRequest& request,
                          const RemovalStage* previous = nullptr);
 
+/// The widest flat piece the removal leaves for the sheets' fabric
+/// (SeamRemovalOptions::maxPieceWidth), in the units of `mesh`: a little
+/// under fabricRoomAcross, for the joint closing moves pieces.
+double pieceWidthBound(const TriMesh& mesh, const LayoutOptions& sheets);
+
+/// Whether removing seams for `sheets` instead of the sheets `stage` was
+/// made for could give another result: the width bound refused a piece, or
+/// the new one is narrower than a piece that passed.
+bool removalDependsOnSheets(const RemovalStage& stage, const LayoutOptions& sheets);
+
 /// Stage 3: every piece flattened, closed jointly, laid out; pieces that fail
 /// after the joint closing are cut again. Uses the request's transform,
 /// names, layout and h, not its mesh.
@@ -119,6 +129,10 @@ struct FlattenStage {
   std::map<std::string, double> seconds;
 };
 FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& request);
+
+/// Whether flattening for `sheets` could give another pattern than `stage`:
+/// it cut a piece to fit, or one of its pieces does not fit them.
+bool flatteningDependsOnSheets(const FlattenStage& stage, const LayoutOptions& sheets);
 
 /// The pattern with everything its outputs need, from the three stages.
 PatternResult combineStages(const CandidateStage& candidates, const RemovalStage& removal, const FlattenStage& flat);

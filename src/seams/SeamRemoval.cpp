@@ -557,6 +557,7 @@ class VerdictCache {
         maxAreaChange_(maxAreaChange),
         maxMeanDistortion_(maxMeanDistortion),
         maxWidth_(maxWidth),
+        widths_(std::make_shared<WidthTally>()),
         threads_(std::max(1, threads)),
         keepCrossedOutlines_(keepCrossedOutlines),
         source_(source) {}
@@ -586,11 +587,13 @@ class VerdictCache {
     std::vector<Outcome> outcome(pending_.size(), Outcome::Refused);
     std::vector<std::vector<Eigen::Vector2d>> crossed(pending_.size());
     std::vector<std::shared_ptr<const InteriorFactor>> factors(pending_.size());
+    std::vector<double> widths(pending_.size(), 0.0);
     parallelFor(static_cast<int>(pending_.size()), threads_, [&](int i) {
       const bool big = pending_[i].faces.size() >= kInsideFromFaces;
       PieceVerdict v = checkPiece(mesh_, topo_, pending_[i].faces, pending_[i].kinds, maxAreaChange_,
                                   maxMeanDistortion_, 0.0, &source_, inside[i], big);
       crossed[i] = std::move(v.crossedOutline);
+      widths[i] = v.ok ? v.width : 0.0;
       factors[i] = std::move(v.factor);
       outcome[i] = v.ok && v.width > maxWidth_ ? Outcome::Refused
                    : v.ok             ? Outcome::Passes
@@ -600,6 +603,8 @@ class VerdictCache {
     });
     for (std::size_t i = 0; i < pending_.size(); ++i) {
       verdicts_[pending_[i].key] = outcome[i];
+      if (widths[i] > maxWidth_) ++widths_->refusals;
+      else widths_->widestPassing = std::max(widths_->widestPassing, widths[i]);
       const InteriorFactor* factor = factors[i].get();
       if (factor && factor->ldlt.nonZeros() <= kMostFillGrowth * factor->ownOrderFill * factor->ldlt.size())
         insides_[pieceKey(topo_, pending_[i].faces, pending_[i].kinds, true)] = {std::move(factors[i]), batch_};
@@ -612,7 +617,16 @@ class VerdictCache {
 
   /// An empty cache for the same mesh that judges with another mean-distortion bound.
   VerdictCache withMeanDistortion(double maxMeanDistortion) const {
-    return VerdictCache(mesh_, topo_, source_, maxAreaChange_, maxMeanDistortion, maxWidth_, threads_, false);
+    VerdictCache other(mesh_, topo_, source_, maxAreaChange_, maxMeanDistortion, maxWidth_, threads_, false);
+    other.widths_ = widths_;  // one tally
+    return other;
+  }
+
+  /// The width bound's refusals and the widest piece passing, in this cache
+  /// and those made from it.
+  void tallyWidths(SeamRemovalStats& stats) const {
+    stats.widthRefusals = widths_->refusals;
+    stats.widestPassing = widths_->widestPassing;
   }
 
   /// Pieces queued and not computed yet, and their faces.
@@ -715,6 +729,11 @@ class VerdictCache {
   double maxAreaChange_;
   double maxMeanDistortion_;
   double maxWidth_;
+  struct WidthTally {
+    int refusals = 0;
+    double widestPassing = 0.0;
+  };
+  std::shared_ptr<WidthTally> widths_;
   int threads_;
   bool keepCrossedOutlines_;
   const SourceMesh& source_;
@@ -1333,6 +1352,7 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
   if (options.rerouteTubeSeams && !stats.timedOut)
     stats.seamsRerouted = rerouteSelfSeams(mesh, topo, w, nodes, kinds, options, outOfTime, tracker, verdicts, stats);
   if (!stats.timedOut) absorbCrumbs(mesh, topo, w, nodes, kinds, options, outOfTime, tracker, verdicts, stats);
+  verdicts.tallyWidths(stats);
   return stats;
 }
 

@@ -28,7 +28,7 @@ constexpr double kFinalDistortionSlack = 0.05;
 
 struct SeamRemovalOptions {
   double maxAreaChange = 0.05;   // h: |A2D - A3D| / A3D of the whole piece (the seed's test)
-  double maxMeanDistortion = 0.10;  // area-weighted mean |a2D / a3D - 1| over the piece's triangles
+  double maxMeanDistortion = 0.125;  // area-weighted mean |a2D / a3D - 1| over the piece's triangles
   int maxCuts = 400;             // cuts added to make the starting pieces developable
   bool pruneDarts = true;        // a removal also takes away the seam chains it leaves dangling
   bool openDarts = false;        // at the fixed point, segments that cannot go whole go in part, leaving darts
@@ -138,6 +138,11 @@ struct SeamRemovalStats {
   int crumbsAbsorbed = 0;        // tiny pieces merged into a neighbour at the end, leaving darts
   int seamsRerouted = 0;         // seams that opened a tube moved to a cheaper path between its ends' loops
   bool timedOut = false;         // stopped by timeLimitSeconds before the fixed point
+  // The width bound (SeamRemovalOptions::maxPieceWidth): pieces it refused,
+  // and the widest piece that passed. No refusal and a bound at least that
+  // wide give the same removal.
+  int widthRefusals = 0;
+  double widestPassing = 0.0;
 };
 
 /// Runs makePiecesDevelopable, then the greedy removal to a fixed point;

@@ -506,13 +506,14 @@ TEST(DartPattern, PinionSeamsOpenedIntoDartsCheck) {
 }
 
 // On the camel darts give fewer pieces and shorter seams (measured 7 / 9.83
-// against 9 / 10.57, without centre seams: with them, its default since they
-// became one, darts make them longer, 3228 mm against 3114). Homer was the
+// against 9 / 10.57, without centre seams and at the mean-distortion bound
+// of 0.10: with centre seams, darts make them longer, 3228 mm against 3114,
+// and at 0.125, the default since, 3122 against 2974). Homer was the
 // case here (7 / 9.9 against 11 / 10.8) until the removal went through long
 // costly segments first: 9 / 9.87 without darts, 9 / 9.85 with.
 TEST(DartPattern, CamelSeamsOpenedIntoDartsAreShorter) {
   if (!fs::exists(std::string(PLUSH_SAMPLES_DIR) + "/camel.off")) GTEST_SKIP() << "samples missing";
-  const auto [withDarts, without] = withAndWithout("camel.off", "--darts", "opened into darts", "--no-centre-seams");
+  const auto [withDarts, without] = withAndWithout("camel.off", "--darts", "opened into darts", "--no-centre-seams --max-distortion 0.10");
   EXPECT_LT(withDarts["pieces"].size(), without["pieces"].size());
   EXPECT_LT(seamLength(withDarts), 0.95 * seamLength(without));
 }

@@ -186,6 +186,10 @@ TEST_F(Pipeline, SeamStagesRerunOnlyWhatDependsOnAChange) {
   change([](Parameters& p) { p.alpha = 0.6; });
   EXPECT_EQ(runs(), (std::array<int, 4>{2, 3, 3, 5}));
   EXPECT_EQ(counts(pipeline), (Counts{1, 1, 1, 1, 2}));
+  // A narrower fabric that still takes every piece (the capsule's are under
+  // 250 mm across with their allowance): the layout's alone too.
+  change([](Parameters& p) { p.fabricWidthMm = 330; });
+  EXPECT_EQ(runs(), (std::array<int, 4>{2, 3, 3, 6}));
 }
 
 // A seam edit is the removal's parameter: the candidates are not sought again.
