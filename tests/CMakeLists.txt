@@ -87,7 +87,8 @@ foreach(test opensRunsAndEveryViewShowsTheMesh alphaReRunsOnlyTheEdgeWeightsAndC
         cancelKeepsThePreviousResult badFileShowsTheErrorAndKeepsTheMesh
         clickSelectsAPieceInBothViewsAndHoverReadsEdgeWeights seamEditsRunAndUndoGivesBackTheSamePattern
         scriptedScreenshotWritesAPictureAndQuits aPartMovedIsMergedBackAndUndoGivesTheModelBack
-        templateMethodRunsAndAChosenTemplateIsUsed centreSeamsChoiceRerunsTheRemovalOnly)
+        templateMethodRunsAndAChosenTemplateIsUsed centreSeamsChoiceRerunsTheRemovalOnly
+        maxDistortionRerunsTheRemovalAndFabricWidthOnlyTheLayout)
   add_test(NAME Workbench.${test} COMMAND ui_tests ${test})
 endforeach()
 

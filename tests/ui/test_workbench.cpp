@@ -7,6 +7,8 @@
 #include "Workbench.h"
 #include "vtkPlushConformalFactor.h"
 #include "vtkPlushEdgeWeights.h"
+#include "vtkPlushFlatten.h"
+#include "vtkPlushLayout.h"
 #include "vtkPlushSeamCandidates.h"
 #include "vtkPlushSeamRemoval.h"
 #include "vtkPlushSkeleton.h"
@@ -163,6 +165,39 @@ class WorkbenchTest : public QObject {
     QCOMPARE(pipeline.seamRemovalFilter()->GetExecutionCount(), removals + 1);
     QVERIFY2(w.shown().pattern.pieces.size() < halves,
              qPrintable(QString("%1 pieces with centre seams, %2 without").arg(halves).arg(w.shown().pattern.pieces.size())));
+  }
+
+  // The mean-distortion bound is the removal's (the triceratops is 11
+  // pieces at 0.125, 14 at 0.10); the fabric width, when every piece fits
+  // it, the layout's alone.
+  void maxDistortionRerunsTheRemovalAndFabricWidthOnlyTheLayout() {
+    if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
+    Workbench w;
+    w.show();
+    openAndWait(w, kSample);
+    plush::PlushPipeline& pipeline = w.runner()->pipeline();
+    const int candidates = pipeline.seamCandidatesFilter()->GetExecutionCount();
+    const int removals = pipeline.seamRemovalFilter()->GetExecutionCount();
+    QCOMPARE(w.shown().pattern.pieces.size(), std::size_t{11});
+    auto* distortion = w.panel()->findChild<QDoubleSpinBox*>("maxDistortion");
+    auto* fabric = w.panel()->findChild<QDoubleSpinBox*>("fabricWidth");
+    QVERIFY(distortion && fabric);
+    QCOMPARE(distortion->value(), 0.125);
+    QCOMPARE(fabric->value(), 1100.0);
+    QSignalSpy done(&w, &Workbench::runFinished);
+    distortion->setValue(0.10);
+    QVERIFY2(done.wait(120000), qPrintable(w.statusText()));
+    QCOMPARE(w.shown().parameters.maxDistortion, 0.10);
+    QCOMPARE(pipeline.seamCandidatesFilter()->GetExecutionCount(), candidates);
+    QCOMPARE(pipeline.seamRemovalFilter()->GetExecutionCount(), removals + 1);
+    QCOMPARE(w.shown().pattern.pieces.size(), std::size_t{14});
+    const int layouts = pipeline.layoutFilter()->GetExecutionCount();
+    fabric->setValue(900.0);
+    QVERIFY2(done.wait(120000), qPrintable(w.statusText()));
+    QCOMPARE(w.shown().pattern.layout.fabricWidthMm, 900.0);
+    QCOMPARE(pipeline.seamRemovalFilter()->GetExecutionCount(), removals + 1);
+    QCOMPARE(pipeline.flattenFilter()->GetExecutionCount(), pipeline.seamRemovalFilter()->GetExecutionCount());
+    QCOMPARE(pipeline.layoutFilter()->GetExecutionCount(), layouts + 1);
   }
 
   void cancelKeepsThePreviousResult() {

@@ -44,6 +44,11 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   };
   h_ = number(0.005, 0.3, 0.005, 3, "largest area change |A2D - A3D| / A3D of a piece");
   form->addRow("h", h_);
+  maxDistortion_ = number(0.01, 0.5, 0.005, 3,
+                          "largest area-weighted mean |a2D / a3D - 1| over a piece's triangles: the local stretch "
+                          "the fabric takes up (higher: fewer, larger pieces)");
+  maxDistortion_->setObjectName("maxDistortion");
+  form->addRow("max distortion", maxDistortion_);
   extremePoints_ = new QSpinBox;
   extremePoints_->setRange(0, 48);
   extremePoints_->setSpecialValueText("sqrt(V)");
@@ -85,6 +90,12 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   allowance_ = number(0, 50, 1, 1, "seam allowance, mm (0: none)");
   allowance_->setSuffix(" mm");
   form->addRow("allowance", allowance_);
+  fabricWidth_ = number(100, 10000, 10, 0,
+                        "fabric width the pieces are nested on, mm; when it takes the toy across, no piece is left "
+                        "wider than it");
+  fabricWidth_->setSuffix(" mm");
+  fabricWidth_->setObjectName("fabricWidth");
+  form->addRow("fabric width", fabricWidth_);
   setParameters(Parameters{});
 }
 
@@ -116,6 +127,7 @@ Parameters ParameterPanel::parameters() const {
   p.beta = beta_->value();
   p.gamma = gamma_->value();
   p.h = h_->value();
+  p.maxDistortion = maxDistortion_->value();
   p.maxExtremePoints = extremePoints_->value();
   p.segmentation = segmentation_->isChecked();
   p.segmentationClusters = parts_->value();
@@ -124,15 +136,17 @@ Parameters ParameterPanel::parameters() const {
   p.centreSeams = centreSeams_->currentText().toStdString();
   p.sizeMm = size_->value();
   p.allowanceMm = allowance_->value();
+  p.fabricWidthMm = fabricWidth_->value();
   return p;
 }
 
 void ParameterPanel::setParameters(const Parameters& p) {
   base_ = p;
-  for (QWidget* w : std::initializer_list<QWidget*>{alpha_, beta_, gamma_, alphaSlider_, betaSlider_, gammaSlider_, h_,
-                                                    extremePoints_, segmentation_, parts_, method_, flattener_, centreSeams_, size_,
-                                                    allowance_})
-    w->blockSignals(true);
+  const std::initializer_list<QWidget*> inputs = {alpha_,         beta_,       gamma_,        alphaSlider_, betaSlider_,
+                                                  gammaSlider_,   h_,          maxDistortion_, extremePoints_,
+                                                  segmentation_, parts_,      method_,       flattener_,   centreSeams_,
+                                                  size_,          allowance_,  fabricWidth_};
+  for (QWidget* w : inputs) w->blockSignals(true);
   alpha_->setValue(p.alpha), alphaSlider_->setValue(static_cast<int>(std::lround(p.alpha * 100)));
   beta_->setValue(p.beta), betaSlider_->setValue(static_cast<int>(std::lround(p.beta * 100)));
   gamma_->setValue(p.gamma), gammaSlider_->setValue(static_cast<int>(std::lround(p.gamma * 100)));
@@ -145,10 +159,9 @@ void ParameterPanel::setParameters(const Parameters& p) {
   centreSeams_->setCurrentText(QString::fromStdString(p.centreSeams));
   size_->setValue(p.sizeMm);
   allowance_->setValue(p.allowanceMm);
-  for (QWidget* w : std::initializer_list<QWidget*>{alpha_, beta_, gamma_, alphaSlider_, betaSlider_, gammaSlider_, h_,
-                                                    extremePoints_, segmentation_, parts_, method_, flattener_, centreSeams_, size_,
-                                                    allowance_})
-    w->blockSignals(false);
+  maxDistortion_->setValue(p.maxDistortion);
+  fabricWidth_->setValue(p.fabricWidthMm);
+  for (QWidget* w : inputs) w->blockSignals(false);
 }
 
 }  // namespace plush

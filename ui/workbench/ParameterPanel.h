@@ -37,7 +37,8 @@ class ParameterPanel : public QWidget {
   Parameters base_;
   QDoubleSpinBox *alpha_ = nullptr, *beta_ = nullptr, *gamma_ = nullptr;
   QSlider *alphaSlider_ = nullptr, *betaSlider_ = nullptr, *gammaSlider_ = nullptr;
-  QDoubleSpinBox *h_ = nullptr, *size_ = nullptr, *allowance_ = nullptr;
+  QDoubleSpinBox *h_ = nullptr, *maxDistortion_ = nullptr, *size_ = nullptr, *allowance_ = nullptr,
+                 *fabricWidth_ = nullptr;
   QSpinBox *extremePoints_ = nullptr, *parts_ = nullptr;
   QCheckBox* segmentation_ = nullptr;
   QComboBox *method_ = nullptr, *flattener_ = nullptr, *centreSeams_ = nullptr;
