@@ -70,11 +70,9 @@ double layoutScale(const Pattern& pattern, const LayoutOptions& options) {
 
 double fabricRoomAcross(const std::vector<Eigen::Vector3d>& positions, const LayoutOptions& options) {
   Eigen::AlignedBox3d box;
+  const Eigen::Vector3d up = options.up.normalized();
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const auto& p : positions) {
-    box.extend(p);
-    lo = std::min(lo, p.dot(options.up.normalized())), hi = std::max(hi, p.dot(options.up.normalized()));
-  }
+  for (const auto& p : positions) box.extend(p), lo = std::min(lo, p.dot(up)), hi = std::max(hi, p.dot(up));
   if (positions.empty()) return std::numeric_limits<double>::infinity();
   const double largest = box.sizes().maxCoeff();
   const double scale = mmPerUnit(largest, hi - lo, options);
