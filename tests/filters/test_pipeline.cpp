@@ -138,6 +138,34 @@ TEST(PipelineErrors, RefusedMeshThrowsInvalidInputWithTheName) {
   EXPECT_GT(pipeline.fields()->GetNumberOfPoints(), open.numVertices() - 1);
 }
 
+// A fabric narrower than some piece (but wide enough for the toy) is the
+// removal's business: a 300 mm ball's pieces are wider than 320 mm fabric
+// takes, so the removal and the flattening run again and every piece fits;
+// back on 1100 mm fabric they run again too (the bound had refused pieces).
+TEST(PipelineSheets, AFabricNarrowerThanAPieceRerunsTheRemovalAndEveryPieceFits) {
+  PlushPipeline pipeline;
+  pipeline.setInputMesh(toPolyData(shapes::icosphere(4)), "ball");
+  pipeline.update();
+  const PatternResult wide = pipeline.makePattern();
+  const int removals = pipeline.seamRemovalFilter()->GetExecutionCount();
+  Parameters p = pipeline.parameters();
+  p.fabricWidthMm = 320;
+  pipeline.setParameters(p);
+  PatternResult narrow;
+  ASSERT_NO_THROW(narrow = pipeline.makePattern());
+  EXPECT_EQ(pipeline.seamRemovalFilter()->GetExecutionCount(), removals + 1);
+  EXPECT_EQ(pipeline.flattenFilter()->GetExecutionCount(), removals + 1);
+  EXPECT_GT(narrow.pattern.pieces.size(), wide.pattern.pieces.size());
+  EXPECT_GT(narrow.removal.widthRefusals, 0);
+  const LayoutOptions sheets = pipeline.layoutFilter()->GetOptions();
+  for (const PatternPiece& piece : narrow.pattern.pieces) EXPECT_TRUE(fitsAcrossFabric(piece, 1.0, sheets)) << piece.id;
+  p.fabricWidthMm = 1100;
+  pipeline.setParameters(p);
+  const PatternResult again = pipeline.makePattern();
+  EXPECT_EQ(pipeline.seamRemovalFilter()->GetExecutionCount(), removals + 2);
+  EXPECT_EQ(again.pattern.pieces.size(), wide.pattern.pieces.size());
+}
+
 TEST(PipelineErrors, NoInputIsAClearError) {
   PlushPipeline pipeline;
   EXPECT_THROW(pipeline.update(), InvalidInput);
