@@ -43,7 +43,7 @@ void vtkPlushSeamRemoval::SetSheets(const plush::LayoutOptions& sheets) {
   const bool rerun = !plush::fitsAlike(sheets, this->Sheets) && !this->Stage.seams.mesh.positions.empty() &&
                      plush::removalDependsOnSheets(this->Stage, sheets);
   this->Sheets = sheets;
-  if (rerun) this->Modified();
+  if (rerun) ++this->SheetsThatMatter, this->Modified();
 }
 
 void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outputVector) {
@@ -71,7 +71,7 @@ void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outp
                                      this->H, this->MaxDistortion, this->KeepPartBoundaries ? 1.0 : 0.0,
                                      static_cast<double>(this->CentreSeams), this->Darts ? 1.0 : 0.0,
                                      this->BayCuts ? 1.0 : 0.0, this->RerouteSeams ? 1.0 : 0.0,
-                                     plush::fabricRoomAcross(candidates.mesh.positions, this->Sheets)};
+                                     static_cast<double>(this->SheetsThatMatter)};
   const bool same = key == this->UneditedKey && !this->Stage.unedited.empty();
   this->Stage = plush::removeSeams(candidates, request, same ? &this->Stage : nullptr);
   this->UneditedKey = key;

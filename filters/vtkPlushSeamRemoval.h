@@ -93,8 +93,11 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   std::vector<plush::SeamEdit> SeamEdits;
   plush::LayoutOptions Sheets;
   plush::RemovalStage Stage;
+  // Counts the sheets that could change the removal (SetSheets); others
+  // leave the unedited removal as it is.
+  int SheetsThatMatter = 0;
   // What Stage.unedited was removed from: inputs' time, H, MaxDistortion,
-  // KeepPartBoundaries, CentreSeams, Darts, BayCuts, RerouteSeams, the
-  // fabric's room across.
+  // KeepPartBoundaries, CentreSeams, Darts, BayCuts, RerouteSeams,
+  // SheetsThatMatter.
   std::array<double, 9> UneditedKey{};
 };
