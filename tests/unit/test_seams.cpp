@@ -373,6 +373,22 @@ TEST(SeamRemoval, PiecesOfABallAreKeptNarrowerThanANarrowFabric) {
   EXPECT_LT(narrow.pattern.maxSeamMismatch, 0.005);
 }
 
+// The flattening's cut to fit, the removal's backstop: pieces the removal
+// left for 1100 mm fabric, flattened for 320 mm, are cut until each fits.
+TEST(SeamRemoval, PiecesTooWideAfterTheRemovalAreCutInTheFlattening) {
+  const TriMesh ball = prepareMesh(shapes::icosphere(4), "ball").mesh;
+  PatternRequest r = requestFor(ball);
+  const CandidateStage candidates = findSeamCandidates(r);
+  const RemovalStage removal = removeSeams(candidates.seams, r);  // 1100 mm fabric
+  r.sheets.fabricWidthMm = 320.0;
+  FlattenStage flat = flattenPieces(removal.seams, r);
+  EXPECT_GT(flat.cutToFitFabric, 0);
+  EXPECT_GT(flat.recutRounds, 0);
+  ASSERT_NO_THROW(layoutPattern(flat.pattern, r.sheets));
+  for (const PatternPiece& piece : flat.pattern.pieces) EXPECT_TRUE(fitsAcrossFabric(piece, 1.0, r.sheets)) << piece.id;
+  EXPECT_LE(flat.pattern.maxAreaChange, 0.05);
+}
+
 namespace {
 int nearestVertex(const TriMesh& m, const Eigen::Vector3d& p) {
   int best = 0;
