@@ -144,7 +144,7 @@ class WorkbenchTest : public QObject {
 
   // The centre seams chosen in the panel: only the removal and what follows
   // it run again. The triceratops has one mirror plane, so its default
-  // pattern is cut in halves (14 pieces) and without them it is not (8).
+  // pattern is cut in halves (11 pieces) and without them it is not (5).
   void centreSeamsChoiceRerunsTheRemovalOnly() {
     if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
     Workbench w;
