@@ -36,8 +36,8 @@ class vtkPlushFlatten : public vtkPlushAlgorithm {
   vtkGetMacro(BayCuts, bool);
   /// The sheets the pattern is laid out on (vtkPlushLayout::GetOptions()): a
   /// piece too wide for their fabric is cut here. Marks the filter modified
-  /// only when what decides the fit changes (size, up, grain, allowance,
-  /// fabric width, gap, rotations).
+  /// only when the new sheets could change the pattern: a piece was cut to
+  /// fit, or one would not fit them (flatteningDependsOnSheets).
   void SetSheets(const plush::LayoutOptions& sheets);
   const plush::LayoutOptions& GetSheets() const { return this->Sheets; }
   /// What pattern.json calls the input, and its vertex count.

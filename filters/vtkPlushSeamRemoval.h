@@ -63,7 +63,8 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
 
   /// The sheets the pattern is laid out on (vtkPlushLayout::GetOptions()): no
   /// piece is left wider than their fabric takes (SeamRemovalOptions::
-  /// maxPieceWidth). Modified only when the fit changes (layout fitsAlike).
+  /// maxPieceWidth). Modified only when the new sheets could change the
+  /// removal (removalDependsOnSheets).
   void SetSheets(const plush::LayoutOptions& sheets);
   const plush::LayoutOptions& GetSheets() const { return this->Sheets; }
 

@@ -33,6 +33,12 @@ std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p) {
 
 }  // namespace
 
+double widthAlong(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& direction) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& p : points) lo = std::min(lo, p.dot(direction)), hi = std::max(hi, p.dot(direction));
+  return hi > lo ? hi - lo : 0.0;
+}
+
 double narrowestWidth(const std::vector<Eigen::Vector2d>& points) {
   const std::vector<Eigen::Vector2d> hull = convexHull(points);
   const std::size_t n = hull.size();

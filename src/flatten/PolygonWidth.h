@@ -13,4 +13,8 @@ namespace plush {
 /// than three points or points on a line.
 double narrowestWidth(const std::vector<Eigen::Vector2d>& points);
 
+/// The extent of `points` along `direction` (a unit vector): the width of
+/// the least strip across it that holds them.
+double widthAlong(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& direction);
+
 }  // namespace plush

@@ -1,5 +1,7 @@
 #include "pattern/GrainLine.h"
 
+#include "flatten/PolygonWidth.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -42,10 +44,7 @@ Eigen::Vector2d grainDirection(const PatternPiece& piece, const Eigen::Vector3d&
 double grainTurnToFit(const std::vector<Eigen::Vector2d>& outline, const Eigen::Vector2d& grain, double widthMm) {
   auto widthAcross = [&](double degrees) {
     const double a = std::atan2(grain.y(), grain.x()) + degrees * M_PI / 180.0;
-    const Eigen::Vector2d across(-std::sin(a), std::cos(a));
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const auto& p : outline) lo = std::min(lo, p.dot(across)), hi = std::max(hi, p.dot(across));
-    return hi - lo;
+    return widthAlong(outline, Eigen::Vector2d(-std::sin(a), std::cos(a)));
   };
   for (int step = 0; step <= 90; ++step)
     for (const int sign : {1, -1})

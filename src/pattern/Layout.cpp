@@ -1,5 +1,6 @@
 #include "pattern/Layout.h"
 
+#include "flatten/PolygonWidth.h"
 #include "mesh/Errors.h"
 #include "pattern/GrainLine.h"
 #include "pattern/MergeSeams.h"
@@ -97,10 +98,7 @@ bool fitsAcrossFabric(const PatternPiece& piece, double scale, const LayoutOptio
   const int steps = nestRotationSteps(options.rotations);
   for (int k = 0; k < steps; ++k) {
     const double a = 2.0 * M_PI * k / steps;
-    const Eigen::Vector2d across(std::cos(a), -std::sin(a));  // x after turning by a
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const auto& p : outline) lo = std::min(lo, p.dot(across)), hi = std::max(hi, p.dot(across));
-    if (hi - lo <= room) return true;
+    if (widthAlong(outline, Eigen::Vector2d(std::cos(a), -std::sin(a))) <= room) return true;  // x after turning by a
   }
   return false;
 }

@@ -276,16 +276,16 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
   // pattern is assembled again.
   PatternOptions assemblyOptions = r.layout;
   assemblyOptions.maxAreaChange = r.removal.maxAreaChange;
+  // A piece too wide for a fabric that takes the toy across (the removal
+  // keeps pieces narrower, but the closing moves them a little) is cut
+  // like a failing one.
+  const bool cutsToFit = std::isfinite(fabricRoomAcross(seams.mesh.positions, r.sheets));
   for (int round = 0;; ++round) {
     PieceSet pieces;
     out.pattern = assemblePattern(assembly, assemblyOptions, &pieces);
     bool recut = false;
     std::vector<int> fallen;  // faces of the pieces cut into their triangles
-    // A piece too wide for a fabric that takes the toy across (the removal
-    // keeps pieces narrower, but the closing moves them a little) is cut
-    // like a failing one.
     const double sheetScale = layoutScale(out.pattern, r.sheets);
-    const bool cutsToFit = std::isfinite(fabricRoomAcross(seams.mesh.positions, r.sheets));
     for (std::size_t p = 0; p < out.pattern.pieces.size(); ++p) {
       const PatternPiece& piece = out.pattern.pieces[p];
       std::vector<Eigen::Vector2d> outline;
