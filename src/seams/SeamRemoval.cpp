@@ -946,7 +946,11 @@ void absorbCrumbs(const TriMesh& mesh, const MeshTopology& topo, const std::vect
 // 622.0 and 620 (77; the cheese 186 pieces), times length^1.5 613.3 and 464
 // (78), times length^2 578.5 and 442 without the cheese, which then had a
 // piece wider than the fabric (79 of 84). The mean W along the seams rose 2 %.
-double removalPriority(const SeamSegment& segment) { return segment.cost * std::pow(segment.length, 1.5); }
+// The exponent is SeamRemovalOptions::lengthExponents' (1.5 and 3 by default,
+// see there).
+double removalPriority(const SeamSegment& segment, double lengthExponent) {
+  return segment.cost * std::pow(segment.length, lengthExponent);
+}
 
 // A segment between two pieces that cannot go whole may go in part: the
 // part left at one end becomes a dart into the merged piece, where its
@@ -1249,17 +1253,16 @@ int rerouteSelfSeams(const TriMesh& mesh, const MeshTopology& topo, const std::v
   return rerouted;
 }
 
-}  // namespace
-
-SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
-                                     const std::vector<int>& nodes, std::vector<std::uint8_t>& kinds,
-                                     const SeamRemovalOptions& options) {
+// The greedy removal to a fixed point from developable pieces, segments
+// taken in the order of removalPriority with `lengthExponent`, then the
+// passes after it (reroutes, crumbs).
+SeamRemovalStats removeInOrder(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                               const std::vector<int>& nodes, std::vector<std::uint8_t>& kinds,
+                               const SeamRemovalOptions& options, const SourceMesh& source, double lengthExponent) {
   SeamRemovalStats stats;
-  const SourceMesh source = sourceMesh(mesh);
+  stats.lengthExponent = lengthExponent;
   VerdictCache verdicts(mesh, topo, source, options.maxAreaChange, options.maxMeanDistortion, options.maxPieceWidth,
                         options.threads, options.cutBays);
-  if (options.pruneDarts) pruneDanglingSeams(topo, kinds);
-  stats.cutsAdded = makePiecesDevelopable(mesh, topo, w, kinds, options, &source);
   PieceTracker tracker;
   {
     PieceSet start = findPieces(topo, mesh.numTriangles(), kinds);
@@ -1284,7 +1287,9 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
     for (int s = 0; s < static_cast<int>(segments.size()); ++s)
       if (!(segments[s].kinds & options.keptKinds)) order.push_back(s);
     std::stable_sort(order.begin(), order.end(),
-                     [&](int a, int b) { return removalPriority(segments[a]) > removalPriority(segments[b]); });
+                     [&](int a, int b) {
+                       return removalPriority(segments[a], lengthExponent) > removalPriority(segments[b], lengthExponent);
+                     });
     for (std::size_t i = 0; i < order.size(); ++i) {
       if (outOfTime()) {
         stats.timedOut = true;
@@ -1354,6 +1359,49 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
   if (!stats.timedOut) absorbCrumbs(mesh, topo, w, nodes, kinds, options, outOfTime, tracker, verdicts, stats);
   verdicts.tallyWidths(stats);
   return stats;
+}
+
+double seamLength(const std::vector<double>& lengths, const std::vector<std::uint8_t>& kinds) {
+  double length = 0;
+  for (std::size_t e = 0; e < kinds.size(); ++e)
+    if (kinds[e]) length += lengths[e];
+  return length;
+}
+
+}  // namespace
+
+SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                                     const std::vector<int>& nodes, std::vector<std::uint8_t>& kinds,
+                                     const SeamRemovalOptions& options) {
+  const SourceMesh source = sourceMesh(mesh);
+  if (options.pruneDarts) pruneDanglingSeams(topo, kinds);
+  const int cutsAdded = makePiecesDevelopable(mesh, topo, w, kinds, options, &source);
+  // One removal per order, side by side on the threads (each removal alone
+  // keeps fewer than 2 threads busy: it judges ahead what it may not need),
+  // and the one with the shortest seams is kept; the first on a tie.
+  std::vector<double> exponents = options.lengthExponents.empty() ? std::vector<double>{1.5} : options.lengthExponents;
+  if (mesh.numTriangles() > options.moreOrdersUpToTriangles) exponents.resize(1);
+  const int orders = static_cast<int>(exponents.size());
+  std::vector<std::vector<std::uint8_t>> results(orders, kinds);
+  std::vector<SeamRemovalStats> stats(orders);
+  SeamRemovalOptions each = options;
+  each.threads = std::max(1, options.threads / orders);
+  parallelFor(orders, options.threads, [&](int k) {
+    stats[k] = removeInOrder(mesh, topo, w, nodes, results[k], each, source, exponents[k]);
+  });
+  int best = 0;
+  if (orders > 1) {
+    const std::vector<double> lengths = edgeLengths(mesh, topo);
+    for (int k = 1; k < orders; ++k)
+      if (seamLength(lengths, results[k]) < seamLength(lengths, results[best])) best = k;
+  }
+  kinds = std::move(results[best]);
+  SeamRemovalStats chosen = stats[best];
+  chosen.cutsAdded = cutsAdded;
+  chosen.ordersTried = orders;
+  chosen.pieceChecks = 0;
+  for (const SeamRemovalStats& s : stats) chosen.pieceChecks += s.pieceChecks;
+  return chosen;
 }
 
 }  // namespace plush

@@ -37,6 +37,19 @@ struct SeamRemovalOptions {
   double timeLimitSeconds = 30;  // the removal stops here (every piece is still developable then)
   const std::atomic<bool>* stop = nullptr;  // set from another thread: stop as at the time limit (a Cancel)
   int threads = 2;               // piece checks run ahead on this many threads (same result for any count)
+  // The greedy removal takes segments worst first, by mean W times length to
+  // the power p, and runs once per p given here, side by side on the
+  // threads; the result with the shortest seams is kept. The greedy ends in
+  // one of many fixed points, and which depends on the order: on the 85
+  // closed samples, p = 1.5 alone gave seam length / sqrt(area) summed to
+  // 597.2 with 471 pieces (81 under 12), p = 3 alone 598.0 and 532 (81),
+  // the shorter of the two 585.8 and 460 (82).
+  std::vector<double> lengthExponents = {1.5, 3.0};
+  // On meshes with more triangles only the first order runs: there the
+  // removal alone keeps both threads busy, so a second one costs as much
+  // again (bunny00, 75k triangles: 11.2 s to 18.7 s, seams unchanged),
+  // where on the teddy (28k) it costs 0.3 s.
+  int moreOrdersUpToTriangles = 40000;
   // A removal that leaves a piece wider than this (narrowestWidth of its flat
   // outline, mesh units) is refused: the fabric's room across at the sheets'
   // size (fabricRoomAcross), so the pieces fit on the fabric.
@@ -141,11 +154,14 @@ struct SeamRemovalStats {
   // The width bound (SeamRemovalOptions::maxPieceWidth): pieces it refused,
   // and the widest piece that passed. No refusal and a bound at least that
   // wide give the same removal.
+  double lengthExponent = 1.5;    // of the removal order kept (SeamRemovalOptions::lengthExponents)
+  int ordersTried = 1;
   int widthRefusals = 0;
   double widestPassing = 0.0;
 };
 
-/// Runs makePiecesDevelopable, then the greedy removal to a fixed point;
+/// Runs makePiecesDevelopable, then the greedy removal to a fixed point
+/// (once per options.lengthExponents, keeping the shortest seams);
 /// then, with options.rerouteTubeSeams, a long seam that opens a tube of its
 /// piece moves to a path between the tube's loops that costs less under W,
 /// where the piece still passes.

@@ -596,3 +596,38 @@ TEST(BayCut, PartsAPieceFromTheMiddleOfItsCurl) {
   ASSERT_FALSE(isSimplePolygon(counterClockwise));
   EXPECT_TRUE(bayCut(square, topo, w, faces, none, counterClockwise).empty());
 }
+
+// The greedy removal ends in one of many fixed points, and which depends on
+// the order it takes the segments in. With two orders it keeps the one with
+// the shorter seams, and the result does not depend on the threads.
+TEST(SeamRemoval, OfTwoOrdersTheOneWithTheShorterSeamsIsKept) {
+  const TriMesh star = prepareMesh(shapes::capsuleStar(1.0, 0.35, 0.1), "star").mesh;
+  const PatternRequest r = requestFor(star);
+  const CandidateStage candidates = findSeamCandidates(r);
+  const SmoothedSeamMesh& c = candidates.seams;
+  const std::vector<double> edgeLength = edgeLengths(c.mesh, c.topo);
+  auto removal = [&](std::vector<double> exponents, int threads, SeamRemovalStats* stats = nullptr) {
+    std::vector<std::uint8_t> kinds = c.kinds;
+    SeamRemovalOptions options = r.removal;
+    options.lengthExponents = std::move(exponents);
+    options.threads = threads;
+    const SeamRemovalStats s = removeSeamsGreedily(c.mesh, c.topo, c.w, r.extremePoints, kinds, options);
+    if (stats) *stats = s;
+    return kinds;
+  };
+  auto length = [&](const std::vector<std::uint8_t>& kinds) {
+    double sum = 0;
+    for (std::size_t e = 0; e < kinds.size(); ++e) sum += kinds[e] ? edgeLength[e] : 0.0;
+    return sum;
+  };
+  const std::vector<std::uint8_t> gentle = removal({1.5}, 2), steep = removal({3.0}, 2);
+  ASSERT_NE(gentle, steep);  // the two orders end apart on this shape (measured 6.09 and 6.26)
+  SeamRemovalStats stats;
+  const std::vector<std::uint8_t> both = removal({1.5, 3.0}, 2, &stats);
+  const bool steepShorter = length(steep) < length(gentle);
+  EXPECT_EQ(both, steepShorter ? steep : gentle);
+  EXPECT_EQ(stats.lengthExponent, steepShorter ? 3.0 : 1.5);
+  EXPECT_EQ(stats.ordersTried, 2);
+  EXPECT_EQ(removal({1.5, 3.0}, 1), both);
+  EXPECT_EQ(removal({3.0, 1.5}, 2), both);
+}

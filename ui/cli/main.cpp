@@ -335,8 +335,13 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
               << std::setprecision(3);
     const plush::SeamRemovalStats& r = result.removal;
     std::cerr << "  removal: " << r.cutsAdded << " starting cuts, " << r.segmentsRemoved << " of "
-              << r.segmentsTried << " segments removed in " << r.passes << " passes, " << r.pieceChecks
-              << " piece flattenings, " << r.dartsOpened << " opened into darts, " << r.baysCut << " bay cuts, " << r.crumbsAbsorbed << " crumbs absorbed, " << r.seamsRerouted << " seams rerouted, " << result.recutRounds
+              << r.segmentsTried << " segments removed in " << r.passes << " passes";
+    if (r.ordersTried > 1)
+      std::cerr << " (of " << r.ordersTried << " removal orders, length^" << std::setprecision(1) << r.lengthExponent
+                << " left the shortest seams)" << std::setprecision(3);
+    else
+      std::cerr << " (one removal order: the mesh is too large for a second)";
+    std::cerr << ", " << r.pieceChecks << " piece flattenings, " << r.dartsOpened << " opened into darts, " << r.baysCut << " bay cuts, " << r.crumbsAbsorbed << " crumbs absorbed, " << r.seamsRerouted << " seams rerouted, " << result.recutRounds
               << " recut rounds";
     if (result.cutToFitFabric > 0)
       std::cerr << " (" << result.cutToFitFabric << " cuts of a piece wider than the " << std::setprecision(0)
