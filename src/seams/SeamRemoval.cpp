@@ -615,6 +615,8 @@ class VerdictCache {
     pending_.clear();
   }
 
+  void setThreads(int threads) { threads_ = std::max(1, threads); }
+
   /// An empty cache for the same mesh that judges with another mean-distortion bound.
   VerdictCache withMeanDistortion(double maxMeanDistortion) const {
     VerdictCache other(mesh_, topo_, source_, maxAreaChange_, maxMeanDistortion, maxWidth_, threads_, false);
@@ -1086,6 +1088,113 @@ bool removeWithBayCut(const TriMesh& mesh, const MeshTopology& topo, const std::
   return true;
 }
 
+// A cut across the merged piece is taken in place of the segment removed
+// when it is at most this share of the segment's length.
+constexpr double kMovedCutShare = 0.9;
+
+// At the fixed point, no segment between two pieces can go. Its removal
+// with a cut elsewhere across the merged piece may: where the cut is
+// shorter than the segment and parts the merged piece into pieces that
+// pass, the seam moves there (a neck, a ring round a tube instead of a seam
+// along it). Longest segments first; cuts from PathsAcross, cheapest under
+// W and shortest (each alone found fewer moves: on the 85 closed samples
+// 579.2 and 578.1 summed seam length / sqrt(area), both 574.5, with the
+// moves in each removal order), shortest cut first. Every move shortens
+// the seams, so the removal still ends. Returns the number of seams moved.
+int moveSeamsToShorterCuts(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                           const std::vector<int>& nodes, std::vector<std::uint8_t>& kinds,
+                           const SeamRemovalOptions& options, const std::function<bool()>& outOfTime,
+                           PieceTracker& tracker, VerdictCache& verdicts, SeamRemovalStats& stats) {
+  const std::vector<double> lengths = edgeLengths(mesh, topo);
+  std::vector<SeamSegment> segments = seamSegments(mesh, topo, kinds, w, nodes);
+  std::stable_sort(segments.begin(), segments.end(),
+                   [](const SeamSegment& a, const SeamSegment& b) { return a.length > b.length; });
+  int moved = 0;
+  for (const SeamSegment& segment : segments) {
+    if (outOfTime()) {
+      stats.timedOut = true;
+      break;
+    }
+    if ((segment.kinds & options.keptKinds) || segment.vertices.front() == segment.vertices.back()) continue;
+    TrialRemoval trial = removeForTrial(topo, segment, options.pruneDarts, tracker, kinds);
+    if (!trial.valid || trial.pieceIds.size() < 2) {
+      putBack(trial, kinds);
+      continue;
+    }
+    double removed = 0;
+    for (auto [e, k] : trial.saved) removed += lengths[e];
+    const std::vector<int>& merged = trial.pieces.front();
+    const Patch patch = cutPiece(mesh, topo, merged, kinds);
+    if (patch.boundary.size() != 1) {
+      putBack(trial, kinds);
+      continue;
+    }
+    std::vector<char> allowed(mesh.numVertices(), 0);
+    for (int g : patch.globalVertex) allowed[g] = 1;
+    std::vector<std::pair<double, std::vector<int>>> cuts;
+    for (const std::vector<double>* weights : {&w, &lengths})
+      for (std::vector<int>& path : PathsAcross(topo, *weights, patch, allowed, kinds).all(options.threads)) {
+        double length = 0;
+        for (int e : path) length += lengths[e];
+        const bool found = std::any_of(cuts.begin(), cuts.end(), [&](const auto& cut) { return cut.second == path; });
+        if (path.size() >= 2 && length <= kMovedCutShare * removed && !found) cuts.push_back({length, std::move(path)});
+      }
+    std::stable_sort(cuts.begin(), cuts.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    // Each cut's parts, largest first. The largest parts of all the cuts are
+    // judged at once, on the threads: most fail, and then the other parts
+    // need no flattening.
+    auto setCut = [&](const std::vector<int>& path, bool on) {
+      for (int e : path) kinds[e] = on ? kinds[e] | kCut : kinds[e] & static_cast<std::uint8_t>(~kCut);
+    };
+    auto judged = [](std::vector<std::vector<int>> pieces) {
+      TrialRemoval parts;
+      parts.valid = true;
+      parts.pieces = std::move(pieces);
+      return parts;
+    };
+    std::vector<TrialRemoval> parted(cuts.size());
+    parallelFor(static_cast<int>(cuts.size()), options.threads, [&](int c) {
+      std::vector<std::uint8_t> withCut = kinds;
+      for (int e : cuts[c].second) withCut[e] |= kCut;
+      parted[c] = judged(splitPiece(topo, mesh.numTriangles(), merged, withCut));
+      std::stable_sort(parted[c].pieces.begin(), parted[c].pieces.end(),
+                       [](const auto& a, const auto& b) { return a.size() > b.size(); });
+    });
+    for (std::size_t c = 0; c < cuts.size(); ++c) {
+      if (parted[c].pieces.size() < 2) continue;
+      setCut(cuts[c].second, true);
+      verdicts.request(judged({parted[c].pieces.front()}), kinds);
+      setCut(cuts[c].second, false);
+    }
+    verdicts.compute(stats.pieceChecks);
+    bool taken = false;
+    for (std::size_t c = 0; c < cuts.size() && !taken; ++c) {
+      if (parted[c].pieces.size() < 2) continue;
+      setCut(cuts[c].second, true);
+      if (verdicts.allPass(judged({parted[c].pieces.front()}), kinds)) {
+        verdicts.request(parted[c], kinds);
+        verdicts.compute(stats.pieceChecks);
+        taken = verdicts.allPass(parted[c], kinds);
+      }
+      if (!taken) {
+        setCut(cuts[c].second, false);
+        continue;
+      }
+      const std::vector<std::vector<int>>& pieces = parted[c].pieces;
+      accept(trial, tracker);
+      const int into = tracker.facePiece[pieces.front().front()];
+      tracker.faces[into] = pieces.front();
+      for (std::size_t k = 1; k < pieces.size(); ++k) {
+        for (int f : pieces[k]) tracker.facePiece[f] = static_cast<int>(tracker.faces.size());
+        tracker.faces.push_back(pieces[k]);
+      }
+    }
+    if (taken) ++moved;
+    else putBack(trial, kinds);
+  }
+  return moved;
+}
+
 // Paths from either boundary loop of the two-loop `patch` (the piece made
 // of `faces`) to the other, cheapest under `w` from each of a few evenly
 // spaced vertices of the loop, each costing less than `most`; cheapest
@@ -1253,36 +1362,102 @@ int rerouteSelfSeams(const TriMesh& mesh, const MeshTopology& topo, const std::v
   return rerouted;
 }
 
-// The greedy removal to a fixed point from developable pieces, segments
-// taken in the order of removalPriority with `lengthExponent`, then the
-// passes after it (reroutes, crumbs).
-SeamRemovalStats removeInOrder(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
-                               const std::vector<int>& nodes, std::vector<std::uint8_t>& kinds,
-                               const SeamRemovalOptions& options, const SourceMesh& source, double lengthExponent) {
-  SeamRemovalStats stats;
-  stats.lengthExponent = lengthExponent;
-  VerdictCache verdicts(mesh, topo, source, options.maxAreaChange, options.maxMeanDistortion, options.maxPieceWidth,
-                        options.threads, options.cutBays);
-  PieceTracker tracker;
-  {
-    PieceSet start = findPieces(topo, mesh.numTriangles(), kinds);
-    tracker.facePiece = std::move(start.facePiece);
-    tracker.faces = std::move(start.faces);
+// One greedy removal from developable pieces, segments taken in the order
+// of removalPriority with `lengthExponent`: its seams, pieces, verdicts and
+// figures, kept from step to step (the orders run to their fixed points side
+// by side, and the one kept goes on from there).
+class GreedyRemoval {
+ public:
+  GreedyRemoval(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                const std::vector<int>& nodes, std::vector<std::uint8_t> startKinds, const SeamRemovalOptions& options,
+                const SourceMesh& source, double lengthExponent)
+      : kinds(std::move(startKinds)),
+        mesh_(mesh),
+        topo_(topo),
+        w_(w),
+        nodes_(nodes),
+        options_(options),
+        lengthExponent_(lengthExponent),
+        verdicts_(mesh, topo, source, options.maxAreaChange, options.maxMeanDistortion, options.maxPieceWidth,
+                  options.threads, options.cutBays),
+        start_(std::chrono::steady_clock::now()) {
+    stats.lengthExponent = lengthExponent;
+    PieceSet pieces = findPieces(topo, mesh.numTriangles(), kinds);
+    tracker_.facePiece = std::move(pieces.facePiece);
+    tracker_.faces = std::move(pieces.faces);
   }
-  const auto start = std::chrono::steady_clock::now();
-  auto outOfTime = [&] {
-    return (options.stop && options.stop->load()) ||
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.timeLimitSeconds;
-  };
+
+  void setThreads(int threads) {
+    options_.threads = threads;
+    verdicts_.setThreads(threads);
+  }
+
+  /// Greedy passes until none removes a segment; at the fixed point, once,
+  /// the dart pass (options.openDarts), and with `moveSeams` the seam moves,
+  /// each followed by more passes when it changed anything.
+  void toFixedPoint(bool moveSeams);
+
+  /// The passes after the fixed point: reroutes (options.rerouteTubeSeams)
+  /// and crumbs.
+  void finish() {
+    if (options_.rerouteTubeSeams && !stats.timedOut)
+      stats.seamsRerouted =
+          rerouteSelfSeams(mesh_, topo_, w_, nodes_, kinds, options_, outOfTime(), tracker_, verdicts_, stats);
+    if (!stats.timedOut) absorbCrumbs(mesh_, topo_, w_, nodes_, kinds, options_, outOfTime(), tracker_, verdicts_, stats);
+    verdicts_.tallyWidths(stats);
+  }
+
+  std::vector<std::uint8_t> kinds;
+  SeamRemovalStats stats;
+
+ private:
+  std::function<bool()> outOfTime() const {
+    return [this] {
+      return (options_.stop && options_.stop->load()) ||
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >
+                 options_.timeLimitSeconds;
+    };
+  }
+
+  const TriMesh& mesh_;
+  const MeshTopology& topo_;
+  const std::vector<double>& w_;
+  const std::vector<int>& nodes_;
+  SeamRemovalOptions options_;
+  double lengthExponent_;
+  VerdictCache verdicts_;
+  PieceTracker tracker_;
+  std::chrono::steady_clock::time_point start_;
+  bool dartPassDone_ = false;
+  bool atFixedPoint_ = false;  // toFixedPoint ran (and finish may have run since)
+};
+
+void GreedyRemoval::toFixedPoint(bool moveSeams) {
+  const TriMesh& mesh = mesh_;
+  const MeshTopology& topo = topo_;
+  const std::vector<double>& w = w_;
+  const std::vector<int>& nodes = nodes_;
+  const SeamRemovalOptions& options = options_;
+  const double lengthExponent = lengthExponent_;
+  VerdictCache& verdicts = verdicts_;
+  PieceTracker& tracker = tracker_;
+  const std::function<bool()> outOfTime = this->outOfTime();
   bool changed = true;
-  bool dartPassDone = !options.openDarts;
+  bool& dartPassDone = dartPassDone_;
+  if (!options.openDarts) dartPassDone = true;
   // For the bay cuts.
   const std::vector<double> lengths = options.cutBays ? edgeLengths(mesh, topo) : std::vector<double>();
   const double meshDiagonal = options.cutBays ? boundingBoxDiagonal(mesh) : 0.0;
+  // From a fixed point reached before, the moves come first.
+  bool greedyPass = !atFixedPoint_;
   while (changed && !stats.timedOut) {
     changed = false;
-    ++stats.passes;
-    std::vector<SeamSegment> segments = seamSegments(mesh, topo, kinds, w, nodes);
+    std::vector<SeamSegment> segments;
+    if (greedyPass) {
+      ++stats.passes;
+      segments = seamSegments(mesh, topo, kinds, w, nodes);
+    }
+    greedyPass = true;
     std::vector<int> order;
     for (int s = 0; s < static_cast<int>(segments.size()); ++s)
       if (!(segments[s].kinds & options.keptKinds)) order.push_back(s);
@@ -1353,12 +1528,15 @@ SeamRemovalStats removeInOrder(const TriMesh& mesh, const MeshTopology& topo, co
       stats.dartsOpened = openIntoDarts(mesh, topo, w, nodes, kinds, options, outOfTime, tracker, verdicts, stats);
       changed = stats.dartsOpened > 0;
     }
+    // Then seams move to shorter cuts, and the pieces they part may let more
+    // segments go; again at the next fixed point, while any moves.
+    if (!changed && moveSeams && !stats.timedOut) {
+      const int moved = moveSeamsToShorterCuts(mesh, topo, w, nodes, kinds, options, outOfTime, tracker, verdicts, stats);
+      stats.seamsMoved += moved;
+      changed = moved > 0;
+    }
   }
-  if (options.rerouteTubeSeams && !stats.timedOut)
-    stats.seamsRerouted = rerouteSelfSeams(mesh, topo, w, nodes, kinds, options, outOfTime, tracker, verdicts, stats);
-  if (!stats.timedOut) absorbCrumbs(mesh, topo, w, nodes, kinds, options, outOfTime, tracker, verdicts, stats);
-  verdicts.tallyWidths(stats);
-  return stats;
+  atFixedPoint_ = true;
 }
 
 double seamLength(const std::vector<double>& lengths, const std::vector<std::uint8_t>& kinds) {
@@ -1382,25 +1560,36 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
   std::vector<double> exponents = options.lengthExponents.empty() ? std::vector<double>{1.5} : options.lengthExponents;
   if (mesh.numTriangles() > options.moreOrdersUpToTriangles) exponents.resize(1);
   const int orders = static_cast<int>(exponents.size());
-  std::vector<std::vector<std::uint8_t>> results(orders, kinds);
-  std::vector<SeamRemovalStats> stats(orders);
   SeamRemovalOptions each = options;
   each.threads = std::max(1, options.threads / orders);
+  std::vector<std::unique_ptr<GreedyRemoval>> runs(orders);
   parallelFor(orders, options.threads, [&](int k) {
-    stats[k] = removeInOrder(mesh, topo, w, nodes, results[k], each, source, exponents[k]);
+    runs[k] = std::make_unique<GreedyRemoval>(mesh, topo, w, nodes, kinds, each, source, exponents[k]);
+    runs[k]->toFixedPoint(false);
+    runs[k]->finish();
   });
   int best = 0;
   if (orders > 1) {
     const std::vector<double> lengths = edgeLengths(mesh, topo);
     for (int k = 1; k < orders; ++k)
-      if (seamLength(lengths, results[k]) < seamLength(lengths, results[best])) best = k;
+      if (seamLength(lengths, runs[k]->kinds) < seamLength(lengths, runs[best]->kinds)) best = k;
   }
-  kinds = std::move(results[best]);
-  SeamRemovalStats chosen = stats[best];
+  // The seam moves go on from the one kept, on all the threads (run in
+  // each order, one thread each, they cost the teddy 0.6 s, and it has none
+  // to move; so 0.25 s). Then the crumbs again, where seams moved.
+  GreedyRemoval& kept = *runs[best];
+  kept.setThreads(options.threads);
+  if (options.moveSeams && !kept.stats.timedOut) {
+    const int before = kept.stats.seamsMoved;
+    kept.toFixedPoint(true);
+    if (kept.stats.seamsMoved > before) kept.finish();
+  }
+  kinds = std::move(kept.kinds);
+  SeamRemovalStats chosen = kept.stats;
   chosen.cutsAdded = cutsAdded;
   chosen.ordersTried = orders;
   chosen.pieceChecks = 0;
-  for (const SeamRemovalStats& s : stats) chosen.pieceChecks += s.pieceChecks;
+  for (const auto& run : runs) chosen.pieceChecks += run->stats.pieceChecks;
   return chosen;
 }
 

@@ -34,6 +34,11 @@ struct SeamRemovalOptions {
   bool openDarts = false;        // at the fixed point, segments that cannot go whole go in part, leaving darts
   bool cutBays = false;          // a removal whose piece's outline crosses at a bay may go with a shorter cut from the bay (seams/BayCut)
   bool rerouteTubeSeams = false; // at the end, a long seam opening a tube of its piece may move to a path between the tube's loops cheaper under W
+  // At the fixed point, a segment between two pieces may go with a shorter
+  // cut across their merged piece (of the order kept). On the 85 closed
+  // samples summed seam length / sqrt(area) 587.2 -> 575.6, 459 -> 442
+  // pieces, 18 shorter and none longer; 0.25 s more for the teddy.
+  bool moveSeams = true;
   double timeLimitSeconds = 30;  // the removal stops here (every piece is still developable then)
   const std::atomic<bool>* stop = nullptr;  // set from another thread: stop as at the time limit (a Cancel)
   int threads = 2;               // piece checks run ahead on this many threads (same result for any count)
@@ -150,6 +155,7 @@ struct SeamRemovalStats {
   int baysCut = 0;               // segments taken away with a shorter cut from the bay their piece's outline crossed at
   int crumbsAbsorbed = 0;        // tiny pieces merged into a neighbour at the end, leaving darts
   int seamsRerouted = 0;         // seams that opened a tube moved to a cheaper path between its ends' loops
+  int seamsMoved = 0;            // segments between two pieces taken away with a shorter cut across the merged piece
   bool timedOut = false;         // stopped by timeLimitSeconds before the fixed point
   // The width bound (SeamRemovalOptions::maxPieceWidth): pieces it refused,
   // and the widest piece that passed. No refusal and a bound at least that

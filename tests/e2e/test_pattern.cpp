@@ -505,9 +505,10 @@ TEST(DartPattern, PinionSeamsOpenedIntoDartsCheck) {
   withAndWithout("pinion.off", "--darts", "opened into darts");
 }
 
-// On the camel darts give fewer pieces and shorter seams (measured 7 / 9.83
-// against 9 / 10.57, without centre seams and at the mean-distortion bound
-// of 0.10: with centre seams, darts make them longer, 3228 mm against 3114,
+// On the camel darts give fewer pieces and shorter seams (measured 7 / 9.82
+// against 8 / 10.13, without centre seams and at the mean-distortion bound
+// of 0.10; 7 / 9.83 against 9 / 10.57 before seams moved to shorter cuts:
+// with centre seams, darts make them longer, 3228 mm against 3114,
 // and at 0.125, the default since, 3122 against 2974). Homer was the
 // case here (7 / 9.9 against 11 / 10.8) until the removal went through long
 // costly segments first: 9 / 9.87 without darts, 9 / 9.85 with.
@@ -515,7 +516,7 @@ TEST(DartPattern, CamelSeamsOpenedIntoDartsAreShorter) {
   if (!fs::exists(std::string(PLUSH_SAMPLES_DIR) + "/camel.off")) GTEST_SKIP() << "samples missing";
   const auto [withDarts, without] = withAndWithout("camel.off", "--darts", "opened into darts", "--no-centre-seams --max-distortion 0.10");
   EXPECT_LT(withDarts["pieces"].size(), without["pieces"].size());
-  EXPECT_LT(seamLength(withDarts), 0.95 * seamLength(without));
+  EXPECT_LT(seamLength(withDarts), 0.98 * seamLength(without));
 }
 
 // --bay-cuts: merges whose outlines crossed at a bay go with shorter cuts

@@ -144,7 +144,7 @@ class WorkbenchTest : public QObject {
 
   // The centre seams chosen in the panel: only the removal and what follows
   // it run again. The triceratops has one mirror plane, so its default
-  // pattern is cut in halves (10 pieces) and without them it is not (5).
+  // pattern is cut in halves (7 pieces) and without them it is not (5).
   void centreSeamsChoiceRerunsTheRemovalOnly() {
     if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
     Workbench w;
@@ -167,8 +167,8 @@ class WorkbenchTest : public QObject {
              qPrintable(QString("%1 pieces with centre seams, %2 without").arg(halves).arg(w.shown().pattern.pieces.size())));
   }
 
-  // The mean-distortion bound is the removal's (the triceratops is 10
-  // pieces at 0.125, 13 at 0.10); the fabric width, when every piece fits
+  // The mean-distortion bound is the removal's (the triceratops is 7
+  // pieces at 0.125, 11 at 0.10); the fabric width, when every piece fits
   // it, the layout's alone.
   void maxDistortionRerunsTheRemovalAndFabricWidthOnlyTheLayout() {
     if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
@@ -178,7 +178,7 @@ class WorkbenchTest : public QObject {
     plush::PlushPipeline& pipeline = w.runner()->pipeline();
     const int candidates = pipeline.seamCandidatesFilter()->GetExecutionCount();
     const int removals = pipeline.seamRemovalFilter()->GetExecutionCount();
-    QCOMPARE(w.shown().pattern.pieces.size(), std::size_t{10});
+    QCOMPARE(w.shown().pattern.pieces.size(), std::size_t{7});
     auto* distortion = w.panel()->findChild<QDoubleSpinBox*>("maxDistortion");
     auto* fabric = w.panel()->findChild<QDoubleSpinBox*>("fabricWidth");
     QVERIFY(distortion && fabric);
@@ -190,7 +190,7 @@ class WorkbenchTest : public QObject {
     QCOMPARE(w.shown().parameters.maxDistortion, 0.10);
     QCOMPARE(pipeline.seamCandidatesFilter()->GetExecutionCount(), candidates);
     QCOMPARE(pipeline.seamRemovalFilter()->GetExecutionCount(), removals + 1);
-    QCOMPARE(w.shown().pattern.pieces.size(), std::size_t{13});
+    QCOMPARE(w.shown().pattern.pieces.size(), std::size_t{11});
     const int layouts = pipeline.layoutFilter()->GetExecutionCount();
     fabric->setValue(900.0);
     QVERIFY2(done.wait(120000), qPrintable(w.statusText()));

@@ -6,6 +6,7 @@
 #include "fields/EdgeWeights.h"
 #include "fields/ExtremePoints.h"
 #include "fields/Skeleton.h"
+#include "mesh/MeshReader.h"
 #include "mesh/MeshTopology.h"
 #include "mesh/Prepare.h"
 #include "pattern/AssemblePattern.h"
@@ -26,6 +27,7 @@
 #include <set>
 
 #include <cmath>
+#include <filesystem>
 
 using namespace plush;
 
@@ -611,6 +613,7 @@ TEST(SeamRemoval, OfTwoOrdersTheOneWithTheShorterSeamsIsKept) {
     SeamRemovalOptions options = r.removal;
     options.lengthExponents = std::move(exponents);
     options.threads = threads;
+    options.moveSeams = false;  // they go on from the order kept (SeamsMovedToShorterCuts...)
     const SeamRemovalStats s = removeSeamsGreedily(c.mesh, c.topo, c.w, r.extremePoints, kinds, options);
     if (stats) *stats = s;
     return kinds;
@@ -630,4 +633,38 @@ TEST(SeamRemoval, OfTwoOrdersTheOneWithTheShorterSeamsIsKept) {
   EXPECT_EQ(stats.ordersTried, 2);
   EXPECT_EQ(removal({1.5, 3.0}, 1), both);
   EXPECT_EQ(removal({3.0, 1.5}, 2), both);
+}
+
+// At the fixed point a segment between two pieces may go with a shorter cut
+// across the piece they merge into. On the triceratops (made shapes here
+// have no such segment) some seams move, the seams come out shorter
+// (measured 6.53 against 7.13 mesh units), and every piece still passes the
+// removal's test.
+TEST(SeamRemoval, SeamsMovedToShorterCutsLeaveShorterSeamsAndPiecesThatPass) {
+  const std::string path = std::string(PLUSH_SAMPLES_DIR) + "/triceratops.off";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "samples missing";
+  const TriMesh mesh = prepareMesh(readMesh(path), "triceratops").mesh;
+  const PatternRequest r = requestFor(mesh);
+  const CandidateStage candidates = findSeamCandidates(r);
+  const SmoothedSeamMesh& c = candidates.seams;
+  const std::vector<double> edgeLength = edgeLengths(c.mesh, c.topo);
+  auto length = [&](const std::vector<std::uint8_t>& kinds) {
+    double sum = 0;
+    for (std::size_t e = 0; e < kinds.size(); ++e) sum += kinds[e] ? edgeLength[e] : 0.0;
+    return sum;
+  };
+  PatternRequest r2 = r;  // the removal stage: with the triceratops' centre seams, as a pattern has them
+  r2.removal.moveSeams = false;
+  const RemovalStage without = removeSeams(c, r2);
+  r2.removal.moveSeams = true;
+  const RemovalStage with = removeSeams(c, r2);
+  const std::vector<std::uint8_t>&fixed = without.unedited, &moved = with.unedited;
+  EXPECT_EQ(without.stats.seamsMoved, 0);
+  EXPECT_GT(with.stats.seamsMoved, 0);
+  EXPECT_LT(length(moved), 0.97 * length(fixed)) << length(moved) << " against " << length(fixed);
+  const SeamRemovalOptions& options = r2.removal;
+  const PieceSet pieces = findPieces(c.topo, c.mesh.numTriangles(), moved);
+  for (const PieceVerdict& v : checkPieces(c.mesh, c.topo, pieces, moved, options.maxAreaChange,
+                                           options.maxMeanDistortion * (1.0 + kFinalDistortionSlack), 0.0, 2))
+    EXPECT_TRUE(v.ok);
 }

@@ -341,7 +341,7 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
                 << " left the shortest seams)" << std::setprecision(3);
     else
       std::cerr << " (one removal order: the mesh is too large for a second)";
-    std::cerr << ", " << r.pieceChecks << " piece flattenings, " << r.dartsOpened << " opened into darts, " << r.baysCut << " bay cuts, " << r.crumbsAbsorbed << " crumbs absorbed, " << r.seamsRerouted << " seams rerouted, " << result.recutRounds
+    std::cerr << ", " << r.pieceChecks << " piece flattenings, " << r.dartsOpened << " opened into darts, " << r.baysCut << " bay cuts, " << r.crumbsAbsorbed << " crumbs absorbed, " << r.seamsRerouted << " seams rerouted, " << r.seamsMoved << " seams moved to shorter cuts, " << result.recutRounds
               << " recut rounds";
     if (result.cutToFitFabric > 0)
       std::cerr << " (" << result.cutToFitFabric << " cuts of a piece wider than the " << std::setprecision(0)
