@@ -1401,7 +1401,7 @@ class GreedyRemoval {
   /// and crumbs.
   void finish() {
     if (options_.rerouteTubeSeams && !stats.timedOut)
-      stats.seamsRerouted =
+      stats.seamsRerouted +=
           rerouteSelfSeams(mesh_, topo_, w_, nodes_, kinds, options_, outOfTime(), tracker_, verdicts_, stats);
     if (!stats.timedOut) absorbCrumbs(mesh_, topo_, w_, nodes_, kinds, options_, outOfTime(), tracker_, verdicts_, stats);
     verdicts_.tallyWidths(stats);
@@ -1574,9 +1574,9 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
     for (int k = 1; k < orders; ++k)
       if (seamLength(lengths, runs[k]->kinds) < seamLength(lengths, runs[best]->kinds)) best = k;
   }
-  // The seam moves go on from the one kept, on all the threads (run in
-  // each order, one thread each, they cost the teddy 0.6 s, and it has none
-  // to move; so 0.25 s). Then the crumbs again, where seams moved.
+  // The seam moves go on from the one kept, on all the threads: run in each
+  // order, one thread each, they cost the teddy 0.6 s (it has none to
+  // move), so 0.25 s. Then the crumbs again, where seams moved.
   GreedyRemoval& kept = *runs[best];
   kept.setThreads(options.threads);
   if (options.moveSeams && !kept.stats.timedOut) {

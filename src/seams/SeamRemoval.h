@@ -157,17 +157,18 @@ struct SeamRemovalStats {
   int seamsRerouted = 0;         // seams that opened a tube moved to a cheaper path between its ends' loops
   int seamsMoved = 0;            // segments between two pieces taken away with a shorter cut across the merged piece
   bool timedOut = false;         // stopped by timeLimitSeconds before the fixed point
+  double lengthExponent = 1.5;   // of the removal order kept (SeamRemovalOptions::lengthExponents)
+  int ordersTried = 1;
   // The width bound (SeamRemovalOptions::maxPieceWidth): pieces it refused,
   // and the widest piece that passed. No refusal and a bound at least that
   // wide give the same removal.
-  double lengthExponent = 1.5;    // of the removal order kept (SeamRemovalOptions::lengthExponents)
-  int ordersTried = 1;
   int widthRefusals = 0;
   double widestPassing = 0.0;
 };
 
 /// Runs makePiecesDevelopable, then the greedy removal to a fixed point
-/// (once per options.lengthExponents, keeping the shortest seams);
+/// (once per options.lengthExponents, keeping the shortest seams; then, with
+/// options.moveSeams, seams moved to shorter cuts and more passes);
 /// then, with options.rerouteTubeSeams, a long seam that opens a tube of its
 /// piece moves to a path between the tube's loops that costs less under W,
 /// where the piece still passes.
