@@ -11,6 +11,7 @@
 #include "seams/ClosedSlit.h"
 #include "seams/Pieces.h"
 #include "seams/SeamCandidates.h"
+#include "seams/SeamGraph.h"
 #include "seams/SegmentationParts.h"
 
 #include <algorithm>
@@ -128,9 +129,8 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
     out.uneditedStats = removeSeamsGreedily(c.mesh, c.topo, c.w, r.extremePoints, out.unedited, removal);
     if (!out.centreEdges.empty()) {
       const std::vector<double> lengths = edgeLengths(c.mesh, c.topo);
-      double all = 0, centreLength = 0;
-      for (int e = 0; e < c.topo.numEdges(); ++e)
-        if (out.unedited[e]) all += lengths[e];
+      const double all = seamLength(lengths, out.unedited);
+      double centreLength = 0;
       for (int e : out.centreEdges) centreLength += lengths[e];
       out.centreSeamShare = all > 0 ? centreLength / all : 0.0;
     }

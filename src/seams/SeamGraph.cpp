@@ -102,4 +102,11 @@ int pruneDanglingSeams(const MeshTopology& topo, std::vector<std::uint8_t>& kind
   return count;
 }
 
+double seamLength(const std::vector<double>& edgeLength, const std::vector<std::uint8_t>& edgeKinds) {
+  double length = 0;
+  for (std::size_t e = 0; e < edgeKinds.size(); ++e)
+    if (edgeKinds[e]) length += edgeLength[e];
+  return length;
+}
+
 }  // namespace plush

@@ -39,6 +39,10 @@ std::vector<SeamSegment> seamSegments(const TriMesh& mesh, const MeshTopology& t
                                       const std::vector<double>& w,
                                       const std::vector<int>& extraNodes);
 
+/// The summed length of the seam edges (`edgeKinds[e]` != 0), from the
+/// lengths per edge (edgeLengths).
+double seamLength(const std::vector<double>& edgeLength, const std::vector<std::uint8_t>& edgeKinds);
+
 /// Removes seam chains with a free end (darts), repeatedly, so every seam
 /// edge lies on a path between two junctions or on a loop. Texture and
 /// locked seams stay.

@@ -1539,13 +1539,6 @@ void GreedyRemoval::toFixedPoint(bool moveSeams) {
   atFixedPoint_ = true;
 }
 
-double seamLength(const std::vector<double>& lengths, const std::vector<std::uint8_t>& kinds) {
-  double length = 0;
-  for (std::size_t e = 0; e < kinds.size(); ++e)
-    if (kinds[e]) length += lengths[e];
-  return length;
-}
-
 }  // namespace
 
 SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,

@@ -269,9 +269,7 @@ SmoothedSeamMesh seamsOnEdges(const TriMesh& mesh, const MeshTopology& topo, con
   out.topo = topo;
   out.kinds = kinds;
   out.w = w;
-  const std::vector<double> lengths = edgeLengths(mesh, topo);
-  for (int e = 0; e < topo.numEdges(); ++e)
-    if (kinds[e]) out.lengthOnEdges += lengths[e];
+  out.lengthOnEdges = seamLength(edgeLengths(mesh, topo), kinds);
   out.lengthShipped = out.lengthOnEdges;
   out.lengthTaut = straightenSeams(mesh, topo, seamSegments(mesh, topo, kinds, w, nodes)).lengthAfter;
   return out;

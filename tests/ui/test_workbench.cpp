@@ -68,6 +68,15 @@ class WorkbenchTest : public QObject {
     w.openMesh(path);
     QVERIFY2(done.wait(120000), qPrintable(w.statusText()));
   }
+  // Opens the sample in `w`, shown, and returns how often the seam candidates
+  // and the removal have run by then (a test changes one setting and counts
+  // again).
+  std::pair<int, int> openSampleCountingSeamRuns(Workbench& w) {
+    w.show();
+    openAndWait(w, kSample);
+    plush::PlushPipeline& pipeline = w.runner()->pipeline();
+    return {pipeline.seamCandidatesFilter()->GetExecutionCount(), pipeline.seamRemovalFilter()->GetExecutionCount()};
+  }
   // The window at its usual size, on screen, with `path` run.
   void showAndOpen(Workbench& w, const QString& path) {
     w.resize(1500, 700);
@@ -148,11 +157,8 @@ class WorkbenchTest : public QObject {
   void centreSeamsChoiceRerunsTheRemovalOnly() {
     if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
     Workbench w;
-    w.show();
-    openAndWait(w, kSample);
+    const auto [candidates, removals] = openSampleCountingSeamRuns(w);
     plush::PlushPipeline& pipeline = w.runner()->pipeline();
-    const int candidates = pipeline.seamCandidatesFilter()->GetExecutionCount();
-    const int removals = pipeline.seamRemovalFilter()->GetExecutionCount();
     const std::size_t halves = w.shown().pattern.pieces.size();
     auto* centre = w.panel()->findChild<QComboBox*>("centreSeams");
     QVERIFY(centre);
@@ -173,11 +179,8 @@ class WorkbenchTest : public QObject {
   void maxDistortionRerunsTheRemovalAndFabricWidthOnlyTheLayout() {
     if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
     Workbench w;
-    w.show();
-    openAndWait(w, kSample);
+    const auto [candidates, removals] = openSampleCountingSeamRuns(w);
     plush::PlushPipeline& pipeline = w.runner()->pipeline();
-    const int candidates = pipeline.seamCandidatesFilter()->GetExecutionCount();
-    const int removals = pipeline.seamRemovalFilter()->GetExecutionCount();
     QCOMPARE(w.shown().pattern.pieces.size(), std::size_t{7});
     auto* distortion = w.panel()->findChild<QDoubleSpinBox*>("maxDistortion");
     auto* fabric = w.panel()->findChild<QDoubleSpinBox*>("fabricWidth");

@@ -618,11 +618,7 @@ TEST(SeamRemoval, OfTwoOrdersTheOneWithTheShorterSeamsIsKept) {
     if (stats) *stats = s;
     return kinds;
   };
-  auto length = [&](const std::vector<std::uint8_t>& kinds) {
-    double sum = 0;
-    for (std::size_t e = 0; e < kinds.size(); ++e) sum += kinds[e] ? edgeLength[e] : 0.0;
-    return sum;
-  };
+  auto length = [&](const std::vector<std::uint8_t>& kinds) { return seamLength(edgeLength, kinds); };
   const std::vector<std::uint8_t> gentle = removal({1.5}, 2), steep = removal({3.0}, 2);
   ASSERT_NE(gentle, steep);  // the two orders end apart on this shape (measured 6.09 and 6.26)
   SeamRemovalStats stats;
@@ -648,11 +644,7 @@ TEST(SeamRemoval, SeamsMovedToShorterCutsLeaveShorterSeamsAndPiecesThatPass) {
   const CandidateStage candidates = findSeamCandidates(r);
   const SmoothedSeamMesh& c = candidates.seams;
   const std::vector<double> edgeLength = edgeLengths(c.mesh, c.topo);
-  auto length = [&](const std::vector<std::uint8_t>& kinds) {
-    double sum = 0;
-    for (std::size_t e = 0; e < kinds.size(); ++e) sum += kinds[e] ? edgeLength[e] : 0.0;
-    return sum;
-  };
+  auto length = [&](const std::vector<std::uint8_t>& kinds) { return seamLength(edgeLength, kinds); };
   PatternRequest r2 = r;  // the removal stage: with the triceratops' centre seams, as a pattern has them
   r2.removal.moveSeams = false;
   const RemovalStage without = removeSeams(c, r2);
