@@ -126,6 +126,7 @@ void PlushPipeline::applyParameters() {
   removal_->SetDarts(p.darts);
   removal_->SetBayCuts(p.bayCuts);
   removal_->SetRerouteSeams(p.rerouteSeams);
+  removal_->SetSecondRemoval(p.secondRemoval);
   plush::CentreSeamMode centreSeams = plush::CentreSeamMode::Bilateral;
   plush::centreSeamModeFromName(p.centreSeams, centreSeams);  // validated with the parameters
   removal_->SetCentreSeams(static_cast<int>(centreSeams));

@@ -27,6 +27,7 @@ void vtkPlushSeamRemoval::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "Darts: " << this->Darts << "\n";
   os << indent << "BayCuts: " << this->BayCuts << "\n";
   os << indent << "RerouteSeams: " << this->RerouteSeams << "\n";
+  os << indent << "SecondRemoval: " << this->SecondRemoval << "\n";
   os << indent << "Threads: " << this->Threads << "\n";
   os << indent << "SeamEdits: " << this->SeamEdits.size() << "\n";
 }
@@ -60,6 +61,7 @@ void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outp
   request.removal.openDarts = this->Darts;
   request.removal.cutBays = this->BayCuts;
   request.removal.rerouteTubeSeams = this->RerouteSeams;
+  request.secondRemoval = this->SecondRemoval;
   if (this->KeepPartBoundaries) request.removal.keptKinds |= plush::kSegmentation;
   // A Cancel stops the greedy removal within a trial or two; its result is not kept.
   request.removal.stop = this->GetCancelFlag();
@@ -67,11 +69,11 @@ void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outp
   request.sheets = this->Sheets;
   // An edit or its undo changes only the edits: the removal without them
   // is the last one's when the candidates and the bounds are the same.
-  const std::array<double, 9> key = {static_cast<double>(std::max(input->GetMTime(), this->GetInputPolyData(1)->GetMTime())),
-                                     this->H, this->MaxDistortion, this->KeepPartBoundaries ? 1.0 : 0.0,
-                                     static_cast<double>(this->CentreSeams), this->Darts ? 1.0 : 0.0,
-                                     this->BayCuts ? 1.0 : 0.0, this->RerouteSeams ? 1.0 : 0.0,
-                                     static_cast<double>(this->SheetsThatMatter)};
+  const std::array<double, 10> key = {static_cast<double>(std::max(input->GetMTime(), this->GetInputPolyData(1)->GetMTime())),
+                                      this->H, this->MaxDistortion, this->KeepPartBoundaries ? 1.0 : 0.0,
+                                      static_cast<double>(this->CentreSeams), this->Darts ? 1.0 : 0.0,
+                                      this->BayCuts ? 1.0 : 0.0, this->RerouteSeams ? 1.0 : 0.0,
+                                      this->SecondRemoval ? 1.0 : 0.0, static_cast<double>(this->SheetsThatMatter)};
   const bool same = key == this->UneditedKey && !this->Stage.unedited.empty();
   this->Stage = plush::removeSeams(candidates, request, same ? &this->Stage : nullptr);
   this->UneditedKey = key;

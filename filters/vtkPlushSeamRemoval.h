@@ -49,6 +49,10 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   /// to a cheaper path between the tube's loops. Default off.
   vtkSetMacro(RerouteSeams, bool);
   vtkGetMacro(RerouteSeams, bool);
+  /// Where the kept seams ship longer than pulled taut, run the removal again
+  /// from the taut seams and keep the shorter (seams/SecondRemoval.h). Default on.
+  vtkSetMacro(SecondRemoval, bool);
+  vtkGetMacro(SecondRemoval, bool);
   /// Pull the kept seams taut again. Default on.
   vtkSetMacro(SmoothSeams, bool);
   vtkGetMacro(SmoothSeams, bool);
@@ -90,6 +94,7 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   bool Darts = false;
   bool BayCuts = false;
   bool RerouteSeams = false;
+  bool SecondRemoval = true;
   int Threads = 2;
   std::vector<plush::SeamEdit> SeamEdits;
   plush::LayoutOptions Sheets;
@@ -99,6 +104,6 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   int SheetsThatMatter = 0;
   // What Stage.unedited was removed from: inputs' time, H, MaxDistortion,
   // KeepPartBoundaries, CentreSeams, Darts, BayCuts, RerouteSeams,
-  // SheetsThatMatter.
-  std::array<double, 9> UneditedKey{};
+  // SecondRemoval, SheetsThatMatter.
+  std::array<double, 10> UneditedKey{};
 };

@@ -68,6 +68,7 @@ add_library(plushcore STATIC
   seams/ApplySeamEdits.cpp
   seams/SeamStraightening.cpp
   seams/SmoothSeams.cpp
+  seams/SecondRemoval.cpp
   seams/CentreSeams.cpp
   pattern/JointClosing.cpp
   pattern/AssemblePattern.cpp

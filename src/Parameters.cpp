@@ -32,6 +32,7 @@ void forEachParameter(Parameters& p, F&& f) {
   f("darts", p.darts);
   f("bay_cuts", p.bayCuts);
   f("reroute_seams", p.rerouteSeams);
+  f("second_removal", p.secondRemoval);
   f("centre_seams", p.centreSeams);
   f("structural_seams", p.structuralSeams);
   f("segmentation", p.segmentation);

@@ -62,6 +62,11 @@ struct Parameters {
   // under W. Off by default: on the 85 closed samples seams 1.2 % shorter,
   // 3 % fewer pieces, but 0.2-0.4 s more for the teddy after an alpha change.
   bool rerouteSeams = false;
+  // Where the removal's seams ship longer than pulled taut (pieces failed
+  // when they were pulled), it runs again from the taut seams and the
+  // shorter seams are kept (seams/SecondRemoval). On by default: on the 85
+  // closed samples seam length / sqrt(area) summed 575.6 -> 553.6.
+  bool secondRemoval = true;
   // Centre-front and centre-back seams on a symmetric toy's mirror plane,
   // kept: "bilateral" (only when the model has one mirror plane better than
   // the others, an animal's left to right), "on" (its best mirror plane,

@@ -12,6 +12,7 @@
 #include "seams/Pieces.h"
 #include "seams/SeamCandidates.h"
 #include "seams/SeamGraph.h"
+#include "seams/SecondRemoval.h"
 #include "seams/SegmentationParts.h"
 
 #include <algorithm>
@@ -165,8 +166,17 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
   smoothing.threads = r.threads;
   out.seams = r.smoothSeams ? smoothSeams(candidates.mesh, candidates.topo, kept, candidates.w, r.extremePoints, smoothing)
                             : seamsOnEdges(candidates.mesh, candidates.topo, kept, candidates.w, r.extremePoints);
-  out.zigZagRatio = out.seams.lengthTaut > 0 ? out.seams.lengthShipped / out.seams.lengthTaut : 1.0;
   out.seconds["final_seam_smoothing"] = secondsSince(t);
+  // Seam edits mean seams of the removal on the candidates' mesh (what
+  // `unedited` holds), so with edits the removal runs once.
+  if (r.smoothSeams && r.secondRemoval && r.seamEdits.empty()) {
+    t = Clock::now();
+    out.second = removeAgainOnTautSeams(candidates, kept, out.seams, r.extremePoints, removal, smoothing);
+    if (out.second.taken) out.seams = std::move(out.second.seams);
+    out.second.seams = {};
+    if (out.second.tried) out.seconds["second_removal"] = secondsSince(t);
+  }
+  out.zigZagRatio = out.seams.lengthTaut > 0 ? out.seams.lengthShipped / out.seams.lengthTaut : 1.0;
   return out;
 }
 
@@ -239,7 +249,7 @@ double pieceWidthBound(const TriMesh& mesh, const LayoutOptions& sheets) {
 
 bool removalDependsOnSheets(const RemovalStage& stage, const LayoutOptions& sheets) {
   const double bound = pieceWidthBound(stage.seams.mesh, sheets);
-  for (const SeamRemovalStats* s : {&stage.uneditedStats, &stage.stats})
+  for (const SeamRemovalStats* s : {&stage.uneditedStats, &stage.stats, &stage.second.stats})
     if (s->widthRefusals > 0 || s->widestPassing > bound) return true;
   return false;
 }
@@ -367,6 +377,7 @@ PatternResult combineStages(const CandidateStage& candidates, const RemovalStage
   PatternResult result;
   result.pattern = flat.pattern;
   result.removal = removal.stats;
+  result.secondRemoval = removal.second;
   result.seamEdits = removal.edits;
   result.pattern.seamEdits = removal.edits;
   result.recutRounds = flat.recutRounds;

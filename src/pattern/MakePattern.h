@@ -11,6 +11,7 @@
 #include "seams/CentreSeams.h"
 #include "seams/SeamEdit.h"
 #include "seams/SeamRemoval.h"
+#include "seams/SecondRemoval.h"
 #include "seams/SmoothSeams.h"
 #include "templates/TemplateSeams.h"
 
@@ -47,6 +48,10 @@ struct PatternRequest {
   // toy with one mirror plane better than the others (centreSeamPlane).
   CentreSeamMode centreSeams = CentreSeamMode::Bilateral;
   SeamRemovalOptions removal;
+  // The removal runs again from its seams pulled taut, where they shipped
+  // longer than taut, and the shorter seams are kept (seams/SecondRemoval);
+  // not with seam edits, nor without smoothSeams.
+  bool secondRemoval = true;
   std::vector<SeamEdit> seamEdits;     // by hand: locks before the removal, removes and restores after it
   PatternOptions layout;
   LayoutOptions sheets;                // makePattern: the layout of the sheets
@@ -61,6 +66,7 @@ struct PatternResult {
   TriMesh seamMesh;
   std::vector<std::uint8_t> seamMeshKinds;
   SeamRemovalStats removal;
+  SecondRemoval secondRemoval;               // the removal again on the taut seams (its seams not held here)
   std::vector<SeamEditOutcome> seamEdits;    // what became of each of the request's seam edits
   int recutRounds = 0;                       // assemblies redone after cutting failing pieces
   int cutToFitFabric = 0;                    // pieces among them cut for being wider than the fabric
@@ -100,6 +106,7 @@ struct RemovalStage {
   std::vector<int> centreEdges;  // the centre seams' edges (kept by the removal, edited or not); empty: none
   double centreSeamShare = 0.0;  // centre seams' share of the seam length the removal kept; 0: none (not asked for, or no mirror plane)
   int mirrorPlanes = 0;          // the mesh's mirror planes as good as its best (centreSeamPlane; 0 with centre seams off)
+  SecondRemoval second;          // the removal again on the taut seams; its seams are in `seams` when taken
 };
 /// `previous`: an earlier stage of the same candidates and removal options,
 /// whose removal without edits is taken instead of run again (an edit and

@@ -660,3 +660,35 @@ TEST(SeamRemoval, SeamsMovedToShorterCutsLeaveShorterSeamsAndPiecesThatPass) {
                                            options.maxMeanDistortion * (1.0 + kFinalDistortionSlack), 0.0, 2))
     EXPECT_TRUE(v.ok);
 }
+
+// The removal run again from its seams pulled taut (seams/SecondRemoval):
+// the cow's seams ship 11 % longer than taut after one removal (pieces fail
+// when their seams are pulled, and those go back on their edges); the second
+// removal, judging pieces as they will be cut, leaves seams that ship
+// shorter (measured 0.82 of the first's), and they are what the stage
+// ships, every piece passing the removal's test on the mesh they are cut from.
+TEST(SeamRemoval, SecondRemovalOnTheTautSeamsShipsShorterSeamsAndPiecesThatPass) {
+  const std::string path = std::string(PLUSH_SAMPLES_DIR) + "/cow.off";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "samples missing";
+  const TriMesh mesh = prepareMesh(readMesh(path), "cow").mesh;
+  PatternRequest r = requestFor(mesh);
+  const CandidateStage candidates = findSeamCandidates(r);
+  r.secondRemoval = false;
+  const RemovalStage once = removeSeams(candidates.seams, r);
+  EXPECT_FALSE(once.second.tried);
+  EXPECT_GT(once.seams.lengthShipped, kSecondRemovalOverTaut * once.seams.lengthTaut);
+  r.secondRemoval = true;
+  const RemovalStage twice = removeSeams(candidates.seams, r);
+  ASSERT_TRUE(twice.second.tried);
+  EXPECT_TRUE(twice.second.taken);
+  EXPECT_DOUBLE_EQ(twice.second.lengthFirst, once.seams.lengthShipped);
+  EXPECT_DOUBLE_EQ(twice.seams.lengthShipped, twice.second.lengthSecond);
+  EXPECT_LT(twice.second.lengthSecond, 0.9 * twice.second.lengthFirst)
+      << twice.second.lengthSecond << " against " << twice.second.lengthFirst;
+  EXPECT_GT(twice.second.stats.segmentsRemoved, 0);
+  const SmoothedSeamMesh& s = twice.seams;
+  const PieceSet pieces = findPieces(s.topo, s.mesh.numTriangles(), s.kinds);
+  for (const PieceVerdict& v : checkPieces(s.mesh, s.topo, pieces, s.kinds, r.removal.maxAreaChange,
+                                           r.removal.maxMeanDistortion * (1.0 + kFinalDistortionSlack), 0.0, 2))
+    EXPECT_TRUE(v.ok) << v.reason;
+}

@@ -57,6 +57,7 @@ struct ParameterOptions {
   std::string paramsFile;
   plush::Parameters values;
   bool noSmoothSeams = false;
+  bool noSecondRemoval = false;
   bool noStructuralSeams = false;
   bool centreSeamsOnAnyPlane = false;
   bool noCentreSeams = false;
@@ -134,6 +135,8 @@ struct ParameterOptions {
     cmd->add_flag("--reroute-seams", values.rerouteSeams,
                   "after the removal, a long seam that opens a tube (a limb, a body) may move to a cheaper path "
                   "along the tube (shorter seams on most meshes, slower)");
+    cmd->add_flag("--no-second-removal", noSecondRemoval,
+                  "the removal runs once: not again from its seams pulled taut where they shipped longer than taut");
     cmd->add_flag("--no-smooth-seams", noSmoothSeams,
                   "leave the final seams on the mesh edges (no straightening, no refinement)");
     cmd->add_option("--segmentation-parts", values.segmentationClusters, "clusters of the SDF segmentation")
@@ -192,6 +195,7 @@ struct ParameterOptions {
     if (given("--darts")) p.darts = values.darts;
     if (given("--bay-cuts")) p.bayCuts = values.bayCuts;
     if (given("--reroute-seams")) p.rerouteSeams = values.rerouteSeams;
+    if (given("--no-second-removal")) p.secondRemoval = false;
     if (given("--centre-seams")) p.centreSeams = plush::centreSeamModeName(plush::CentreSeamMode::AnyPlane);
     if (given("--no-centre-seams")) p.centreSeams = plush::centreSeamModeName(plush::CentreSeamMode::Off);
     if (given("--no-structural-seams")) p.structuralSeams = false;
@@ -347,6 +351,13 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
       std::cerr << " (" << result.cutToFitFabric << " cuts of a piece wider than the " << std::setprecision(0)
                 << p.layout.fabricWidthMm << " mm fabric)" << std::setprecision(3);
     std::cerr << "\n";
+    if (const plush::SecondRemoval& second = result.secondRemoval; second.tried && second.lengthFirst > 0) {
+      const double change = 100.0 * (second.lengthSecond / second.lengthFirst - 1.0);
+      std::cerr << "  second removal on the taut seams: " << second.stats.cutsAdded << " starting cuts, "
+                << second.stats.segmentsRemoved << " of " << second.stats.segmentsTried << " segments removed; seams "
+                << std::setprecision(1) << std::fabs(change) << (change < 0 ? " % shorter, kept" : " % longer, not kept")
+                << std::setprecision(3) << "\n";
+    }
     for (const plush::SeamEditOutcome& edit : result.seamEdits)
       if (edit.applied) std::cerr << "  seam edit: " << edit.message << "\n";
     printTemplateParts(result, params);

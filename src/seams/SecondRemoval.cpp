@@ -1,0 +1,28 @@
+#include "seams/SecondRemoval.h"
+
+namespace plush {
+
+SecondRemoval removeAgainOnTautSeams(const SmoothedSeamMesh& candidates, const std::vector<std::uint8_t>& kept,
+                                     const SmoothedSeamMesh& shipped, const std::vector<int>& nodes,
+                                     const SeamRemovalOptions& removal, const SmoothSeamsOptions& smoothing) {
+  SecondRemoval out;
+  out.lengthFirst = shipped.lengthShipped;
+  if (shipped.lengthShipped <= kSecondRemovalOverTaut * shipped.lengthTaut ||
+      candidates.mesh.numTriangles() > kSecondRemovalUpToTriangles)
+    return out;
+  out.tried = true;
+  // The first removal's seams pulled taut, every one, on the mesh refined along them.
+  SmoothSeamsOptions unchecked = smoothing;
+  unchecked.verifyPieces = false;
+  const SmoothedSeamMesh taut = smoothSeams(candidates.mesh, candidates.topo, kept, candidates.w, nodes, unchecked);
+  std::vector<std::uint8_t> kinds = taut.kinds;
+  SeamRemovalOptions again = removal;
+  again.moveSeams = false;
+  out.stats = removeSeamsGreedily(taut.mesh, taut.topo, taut.w, nodes, kinds, again);
+  out.seams = smoothSeams(taut.mesh, taut.topo, kinds, taut.w, nodes, smoothing);
+  out.lengthSecond = out.seams.lengthShipped;
+  out.taken = out.lengthSecond < out.lengthFirst;
+  return out;
+}
+
+}  // namespace plush

@@ -1,0 +1,51 @@
+// The greedy removal run a second time, from its own seams pulled taut.
+//
+// The removal judges its pieces on the mesh refined along the candidates.
+// Pulled taut at the end, a seam that the removal joined at a kink, or one
+// across a coarse mesh's faces, takes curvature from one piece to the next;
+// pieces fail the check and their seams go back on their mesh edges (the
+// elk's seams shipped 15 % longer than taut, the turbine's 12 %). Run again
+// on the mesh refined along the taut seams, the removal cuts the pieces that
+// fail there and takes away what it can, judging the pieces as they will be
+// cut. Its seams are kept when they come out shorter.
+#pragma once
+
+#include "seams/SeamRemoval.h"
+#include "seams/SmoothSeams.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace plush {
+
+/// The second removal runs when the first one's seams shipped at least this
+/// much longer than pulled taut: below it there is little to take back, and
+/// the teddy, whose seams ship taut (1.000), would pay a whole removal.
+constexpr double kSecondRemovalOverTaut = 1.02;
+
+/// ... and on meshes of at most this many triangles (the candidates' mesh):
+/// it is a whole removal again, and on the large samples (armadillo,
+/// bunny00, diplodocus, refined_elephant) it gave no shorter seams.
+constexpr int kSecondRemovalUpToTriangles = 40000;
+
+struct SecondRemoval {
+  bool tried = false;        // it ran (the first's seams were long enough over taut, the mesh small enough)
+  bool taken = false;        // its seams came out shorter: `seams` holds them
+  SmoothedSeamMesh seams;    // with tried: its seams, smoothed and checked as the first's were
+  SeamRemovalStats stats;    // with tried: the second removal's
+  double lengthFirst = 0.0;  // seam length as shipped (mesh units): the first removal's
+  double lengthSecond = 0.0; // and the second's (with tried)
+};
+
+/// `candidates`: the mesh the first removal ran on; `kept`: the seams it
+/// kept there (per edge of candidates.topo); `shipped`: those smoothed with
+/// the piece check, by `smoothing` (verifyPieces on). `removal`: the first
+/// removal's options; the second takes the same, with no seam moves (with
+/// them the 85 closed samples summed 553.6 instead of 555.0, and the
+/// triceratops, which keeps its first removal, took 0.08 s more of its 1 s).
+/// `nodes`: the extreme points.
+SecondRemoval removeAgainOnTautSeams(const SmoothedSeamMesh& candidates, const std::vector<std::uint8_t>& kept,
+                                     const SmoothedSeamMesh& shipped, const std::vector<int>& nodes,
+                                     const SeamRemovalOptions& removal, const SmoothSeamsOptions& smoothing);
+
+}  // namespace plush
