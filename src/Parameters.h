@@ -65,7 +65,7 @@ struct Parameters {
   // Where the removal's seams ship longer than pulled taut (pieces failed
   // when they were pulled), it runs again from the taut seams and the
   // shorter seams are kept (seams/SecondRemoval). On by default: on the 85
-  // closed samples seam length / sqrt(area) summed 575.6 -> 553.6.
+  // closed samples seam length / sqrt(area) summed 575.6 -> 555.0.
   bool secondRemoval = true;
   // Centre-front and centre-back seams on a symmetric toy's mirror plane,
   // kept: "bilateral" (only when the model has one mirror plane better than

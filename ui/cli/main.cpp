@@ -372,7 +372,7 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
       std::cerr << "plushlab: warning: " << piece.id << " is wider across its grain than the "
                 << std::lround(result.pattern.layout.fabricWidthMm) << " mm fabric: its grain is turned "
                 << std::lround(piece.grainTurnDeg) << " degrees from the model's (a pile strokes that much off on it)\n";
-  if (result.removal.timedOut)
+  if (result.removal.timedOut || (result.secondRemoval.taken && result.secondRemoval.stats.timedOut))
     std::cerr << "plushlab: warning: seam removal stopped at its time limit; the pattern is valid but has more "
                  "seams than it would with more time\n";
   return kDone;
