@@ -137,6 +137,7 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
     }
   }
   std::vector<std::uint8_t> kept = out.unedited;
+  std::vector<double> editedW;  // with edits: the seam cost the edited removal cut under
   out.stats = out.uneditedStats;
   if (!r.seamEdits.empty()) {
     // The edits mean seams as the unedited removal leaves them (what the
@@ -148,6 +149,7 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
     out.stats = removeSeamsGreedily(c.mesh, c.topo, plan.w, r.extremePoints, kept, removal);
     judgeSeamRemovals(c.mesh, c.topo, out.unedited, kept, removal, plan);
     out.edits = std::move(plan.outcomes);
+    editedW = std::move(plan.w);
   }
   out.seconds["seam_removal"] = secondsSince(t);
 
@@ -167,11 +169,14 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
   out.seams = r.smoothSeams ? smoothSeams(candidates.mesh, candidates.topo, kept, candidates.w, r.extremePoints, smoothing)
                             : seamsOnEdges(candidates.mesh, candidates.topo, kept, candidates.w, r.extremePoints);
   out.seconds["final_seam_smoothing"] = secondsSince(t);
-  // Seam edits mean seams of the removal on the candidates' mesh (what
-  // `unedited` holds), so with edits the removal runs once.
-  if (r.smoothSeams && r.secondRemoval && r.seamEdits.empty()) {
+  // With edits it runs from the edited removal's seams, under the edited
+  // cost (cuts keep off removed seams); locks and restores are locked seams
+  // and stay. The edits themselves mean seams of the first removal on the
+  // candidates' mesh (`unedited`): the second's lie on another mesh.
+  if (r.smoothSeams && r.secondRemoval) {
     t = Clock::now();
-    out.second = removeAgainOnTautSeams(candidates, kept, out.seams, r.extremePoints, removal, smoothing);
+    out.second = removeAgainOnTautSeams(c.mesh, c.topo, editedW.empty() ? c.w : editedW, kept, out.seams,
+                                        r.extremePoints, removal, smoothing);
     if (out.second.taken) out.seams = std::move(out.second.seams);
     out.second.seams = {};
     if (out.second.tried) out.seconds["second_removal"] = secondsSince(t);

@@ -50,7 +50,7 @@ struct PatternRequest {
   SeamRemovalOptions removal;
   // The removal runs again from its seams pulled taut, where they shipped
   // longer than taut, and the shorter seams are kept (seams/SecondRemoval);
-  // not with seam edits, nor without smoothSeams.
+  // not without smoothSeams.
   bool secondRemoval = true;
   std::vector<SeamEdit> seamEdits;     // by hand: locks before the removal, removes and restores after it
   PatternOptions layout;

@@ -2,19 +2,20 @@
 
 namespace plush {
 
-SecondRemoval removeAgainOnTautSeams(const SmoothedSeamMesh& candidates, const std::vector<std::uint8_t>& kept,
-                                     const SmoothedSeamMesh& shipped, const std::vector<int>& nodes,
-                                     const SeamRemovalOptions& removal, const SmoothSeamsOptions& smoothing) {
+SecondRemoval removeAgainOnTautSeams(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                                     const std::vector<std::uint8_t>& kept, const SmoothedSeamMesh& shipped,
+                                     const std::vector<int>& nodes, const SeamRemovalOptions& removal,
+                                     const SmoothSeamsOptions& smoothing) {
   SecondRemoval out;
   out.lengthFirst = shipped.lengthShipped;
   if (shipped.lengthShipped <= kSecondRemovalOverTaut * shipped.lengthTaut ||
-      candidates.mesh.numTriangles() > kSecondRemovalUpToTriangles)
+      mesh.numTriangles() > kSecondRemovalUpToTriangles)
     return out;
   out.tried = true;
   // The first removal's seams pulled taut, every one, on the mesh refined along them.
   SmoothSeamsOptions unchecked = smoothing;
   unchecked.verifyPieces = false;
-  const SmoothedSeamMesh taut = smoothSeams(candidates.mesh, candidates.topo, kept, candidates.w, nodes, unchecked);
+  const SmoothedSeamMesh taut = smoothSeams(mesh, topo, kept, w, nodes, unchecked);
   std::vector<std::uint8_t> kinds = taut.kinds;
   SeamRemovalOptions again = removal;
   again.moveSeams = false;

@@ -37,15 +37,17 @@ struct SecondRemoval {
   double lengthSecond = 0.0; // and the second's (with tried)
 };
 
-/// `candidates`: the mesh the first removal ran on; `kept`: the seams it
-/// kept there (per edge of candidates.topo); `shipped`: those smoothed with
-/// the piece check, by `smoothing` (verifyPieces on). `removal`: the first
+/// `mesh`, `topo`: the mesh the first removal ran on, `w` the seam cost it
+/// used; `kept`: the seams it kept there (per edge of `topo`); `shipped`:
+/// those smoothed with the piece check, by `smoothing` (verifyPieces on),
+/// what would ship without a second removal. `removal`: the first
 /// removal's options; the second takes the same, with no seam moves (with
 /// them the 85 closed samples summed 553.6 instead of 555.0, and the
 /// triceratops, which keeps its first removal, took 0.08 s more of its 1 s).
 /// `nodes`: the extreme points.
-SecondRemoval removeAgainOnTautSeams(const SmoothedSeamMesh& candidates, const std::vector<std::uint8_t>& kept,
-                                     const SmoothedSeamMesh& shipped, const std::vector<int>& nodes,
-                                     const SeamRemovalOptions& removal, const SmoothSeamsOptions& smoothing);
+SecondRemoval removeAgainOnTautSeams(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+                                     const std::vector<std::uint8_t>& kept, const SmoothedSeamMesh& shipped,
+                                     const std::vector<int>& nodes, const SeamRemovalOptions& removal,
+                                     const SmoothSeamsOptions& smoothing);
 
 }  // namespace plush
