@@ -21,6 +21,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -691,4 +692,50 @@ TEST(SeamRemoval, SecondRemovalOnTheTautSeamsShipsShorterSeamsAndPiecesThatPass)
   for (const PieceVerdict& v : checkPieces(s.mesh, s.topo, pieces, s.kinds, r.removal.maxAreaChange,
                                            r.removal.maxMeanDistortion * (1.0 + kFinalDistortionSlack), 0.0, 2))
     EXPECT_TRUE(v.ok) << v.reason;
+}
+
+// The distance from `p` to the nearest seam edge of `seams`.
+double distanceToSeamEdges(const SmoothedSeamMesh& seams, const Eigen::Vector3d& p) {
+  double nearest = INFINITY;
+  for (int e = 0; e < seams.topo.numEdges(); ++e) {
+    if (!seams.kinds[e]) continue;
+    const Eigen::Vector3d a = seams.mesh.positions[seams.topo.edges[e][0]], b = seams.mesh.positions[seams.topo.edges[e][1]];
+    const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
+    nearest = std::min(nearest, (a + t * (b - a) - p).norm());
+  }
+  return nearest;
+}
+
+// With a seam edit the second removal runs too, from the edited removal's
+// seams: on the cow, a seam of the first removal that the second takes away
+// (none of its seams within 0.03 of the seam's middle), locked, is still
+// there (within 0.01), and the second removal is still kept.
+TEST(SeamRemoval, SecondRemovalKeepsASeamLockedByHand) {
+  const std::string path = std::string(PLUSH_SAMPLES_DIR) + "/cow.off";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "samples missing";
+  const TriMesh mesh = prepareMesh(readMesh(path), "cow").mesh;
+  PatternRequest r = requestFor(mesh);
+  const CandidateStage candidates = findSeamCandidates(r);
+  const SmoothedSeamMesh& c = candidates.seams;
+  const RemovalStage plain = removeSeams(c, r);
+  ASSERT_TRUE(plain.second.taken);
+  // The longest seam of the first removal with no seam of the second near its middle.
+  SeamEdit lock{SeamEdit::Action::Lock, {0.0, 0.0, 0.0}};
+  double longest = 0.0;
+  for (const SeamSegment& s : seamSegments(c.mesh, c.topo, plain.unedited, c.w, r.extremePoints)) {
+    if ((s.kinds & kLocked) || s.vertices.size() < 3 || s.length <= longest) continue;
+    const std::size_t k = (s.vertices.size() - 2) / 2;
+    const Eigen::Vector3d p = 0.5 * (c.mesh.positions[s.vertices[k]] + c.mesh.positions[s.vertices[k + 1]]);
+    if (distanceToSeamEdges(plain.seams, p) < 0.03) continue;
+    longest = s.length;
+    lock.point = {p.x(), p.y(), p.z()};
+  }
+  ASSERT_GT(longest, 0.0) << "the second removal took no seam of the first away";
+  r.seamEdits = {lock};
+  const RemovalStage locked = removeSeams(c, r, &plain);
+  ASSERT_EQ(locked.edits.size(), 1u);
+  EXPECT_TRUE(locked.edits[0].applied) << locked.edits[0].message;
+  EXPECT_TRUE(locked.second.tried);
+  EXPECT_TRUE(locked.second.taken);
+  EXPECT_LT(distanceToSeamEdges(locked.seams, Eigen::Vector3d(lock.point[0], lock.point[1], lock.point[2])), 0.01);
 }
