@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <set>
@@ -662,6 +663,31 @@ TEST(SeamRemoval, SeamsMovedToShorterCutsLeaveShorterSeamsAndPiecesThatPass) {
     EXPECT_TRUE(v.ok);
 }
 
+namespace {
+
+// The cow sample's seam candidates, made once for the tests of the second
+// removal (the cow's seams ship 11 % over taut after one removal); null
+// when the samples are missing.
+struct CowCandidates {
+  TriMesh mesh;
+  PatternRequest request;
+  CandidateStage candidates;
+};
+const CowCandidates* cowCandidates() {
+  static const std::unique_ptr<CowCandidates> cow = []() -> std::unique_ptr<CowCandidates> {
+    const std::string path = std::string(PLUSH_SAMPLES_DIR) + "/cow.off";
+    if (!std::filesystem::exists(path)) return nullptr;
+    auto c = std::make_unique<CowCandidates>();
+    c->mesh = prepareMesh(readMesh(path), "cow").mesh;
+    c->request = requestFor(c->mesh);
+    c->candidates = findSeamCandidates(c->request);
+    return c;
+  }();
+  return cow.get();
+}
+
+}  // namespace
+
 // The removal run again from its seams pulled taut (seams/SecondRemoval):
 // the cow's seams ship 11 % longer than taut after one removal (pieces fail
 // when their seams are pulled, and those go back on their edges); the second
@@ -669,11 +695,10 @@ TEST(SeamRemoval, SeamsMovedToShorterCutsLeaveShorterSeamsAndPiecesThatPass) {
 // shorter (measured 0.82 of the first's), and they are what the stage
 // ships, every piece passing the removal's test on the mesh they are cut from.
 TEST(SeamRemoval, SecondRemovalOnTheTautSeamsShipsShorterSeamsAndPiecesThatPass) {
-  const std::string path = std::string(PLUSH_SAMPLES_DIR) + "/cow.off";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "samples missing";
-  const TriMesh mesh = prepareMesh(readMesh(path), "cow").mesh;
-  PatternRequest r = requestFor(mesh);
-  const CandidateStage candidates = findSeamCandidates(r);
+  const CowCandidates* cow = cowCandidates();
+  if (!cow) GTEST_SKIP() << "samples missing";
+  PatternRequest r = cow->request;
+  const CandidateStage& candidates = cow->candidates;
   r.secondRemoval = false;
   const RemovalStage once = removeSeams(candidates.seams, r);
   EXPECT_FALSE(once.second.tried);
@@ -694,6 +719,8 @@ TEST(SeamRemoval, SecondRemovalOnTheTautSeamsShipsShorterSeamsAndPiecesThatPass)
     EXPECT_TRUE(v.ok) << v.reason;
 }
 
+namespace {
+
 // The distance from `p` to the nearest seam edge of `seams`.
 double distanceToSeamEdges(const SmoothedSeamMesh& seams, const Eigen::Vector3d& p) {
   double nearest = INFINITY;
@@ -706,17 +733,17 @@ double distanceToSeamEdges(const SmoothedSeamMesh& seams, const Eigen::Vector3d&
   return nearest;
 }
 
+}  // namespace
+
 // With a seam edit the second removal runs too, from the edited removal's
 // seams: on the cow, a seam of the first removal that the second takes away
 // (none of its seams within 0.03 of the seam's middle), locked, is still
 // there (within 0.01), and the second removal is still kept.
 TEST(SeamRemoval, SecondRemovalKeepsASeamLockedByHand) {
-  const std::string path = std::string(PLUSH_SAMPLES_DIR) + "/cow.off";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "samples missing";
-  const TriMesh mesh = prepareMesh(readMesh(path), "cow").mesh;
-  PatternRequest r = requestFor(mesh);
-  const CandidateStage candidates = findSeamCandidates(r);
-  const SmoothedSeamMesh& c = candidates.seams;
+  const CowCandidates* cow = cowCandidates();
+  if (!cow) GTEST_SKIP() << "samples missing";
+  PatternRequest r = cow->request;
+  const SmoothedSeamMesh& c = cow->candidates.seams;
   const RemovalStage plain = removeSeams(c, r);
   ASSERT_TRUE(plain.second.taken);
   // The longest seam of the first removal with no seam of the second near its middle.
