@@ -538,6 +538,18 @@ void accept(TrialRemoval& trial, PieceTracker& tracker) {
   tracker.faces[into] = std::move(trial.pieces.front());
 }
 
+// Takes `trial` with a cut that parts its merged piece into `parts`: the
+// first part keeps the merged piece's id, the others get new ones.
+void acceptParted(TrialRemoval& trial, const std::vector<std::vector<int>>& parts, PieceTracker& tracker) {
+  accept(trial, tracker);
+  const int into = tracker.facePiece[parts.front().front()];
+  tracker.faces[into] = parts.front();
+  for (std::size_t k = 1; k < parts.size(); ++k) {
+    for (int f : parts[k]) tracker.facePiece[f] = static_cast<int>(tracker.faces.size());
+    tracker.faces.push_back(parts[k]);
+  }
+}
+
 void putBack(const TrialRemoval& trial, std::vector<std::uint8_t>& kinds) {
   for (auto [e, k] : trial.saved) kinds[e] = k;
 }
@@ -1077,13 +1089,7 @@ bool removeWithBayCut(const TriMesh& mesh, const MeshTopology& topo, const std::
     putBack(trial, kinds);
     return false;
   }
-  accept(trial, tracker);
-  const int into = tracker.facePiece[parted.pieces.front().front()];
-  tracker.faces[into] = parted.pieces.front();
-  for (std::size_t k = 1; k < parted.pieces.size(); ++k) {
-    for (int f : parted.pieces[k]) tracker.facePiece[f] = static_cast<int>(tracker.faces.size());
-    tracker.faces.push_back(parted.pieces[k]);
-  }
+  acceptParted(trial, parted.pieces, tracker);
   ++stats.baysCut;
   return true;
 }
@@ -1180,14 +1186,7 @@ int moveSeamsToShorterCuts(const TriMesh& mesh, const MeshTopology& topo, const 
         setCut(cuts[c].second, false);
         continue;
       }
-      const std::vector<std::vector<int>>& pieces = parted[c].pieces;
-      accept(trial, tracker);
-      const int into = tracker.facePiece[pieces.front().front()];
-      tracker.faces[into] = pieces.front();
-      for (std::size_t k = 1; k < pieces.size(); ++k) {
-        for (int f : pieces[k]) tracker.facePiece[f] = static_cast<int>(tracker.faces.size());
-        tracker.faces.push_back(pieces[k]);
-      }
+      acceptParted(trial, parted[c].pieces, tracker);
     }
     if (taken) ++moved;
     else putBack(trial, kinds);

@@ -2,6 +2,7 @@
 // removed one is gone or the removal is refused with the reason, the last
 // edit on a seam wins, edits far from any seam do nothing, and the pieces
 // are developable whatever the edits.
+#include "SeamDistance.h"
 #include "Shapes.h"
 #include "fields/ConformalFactor.h"
 #include "fields/Curvature.h"
@@ -89,15 +90,7 @@ const Capsule& capsule() {
 
 // The distance from `p` to the nearest final seam edge of `result`.
 double distanceToSeams(const PatternResult& result, const Eigen::Vector3d& p) {
-  const MeshTopology topo = buildTopology(result.seamMesh);
-  double nearest = INFINITY;
-  for (int e = 0; e < topo.numEdges(); ++e) {
-    if (!result.seamMeshKinds[e]) continue;
-    const Eigen::Vector3d a = result.seamMesh.positions[topo.edges[e][0]], b = result.seamMesh.positions[topo.edges[e][1]];
-    const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
-    nearest = std::min(nearest, (a + t * (b - a) - p).norm());
-  }
-  return nearest;
+  return plush::testing::distanceToSeamEdges(result.seamMesh, buildTopology(result.seamMesh), result.seamMeshKinds, p);
 }
 
 }  // namespace

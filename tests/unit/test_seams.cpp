@@ -1,5 +1,6 @@
 // Seam graph, pieces, shortest paths, greedy removal and pattern assembly on
 // shapes whose answers are known.
+#include "SeamDistance.h"
 #include "Shapes.h"
 #include "fields/ConformalFactor.h"
 #include "fields/Curvature.h"
@@ -719,22 +720,6 @@ TEST(SeamRemoval, SecondRemovalOnTheTautSeamsShipsShorterSeamsAndPiecesThatPass)
     EXPECT_TRUE(v.ok) << v.reason;
 }
 
-namespace {
-
-// The distance from `p` to the nearest seam edge of `seams`.
-double distanceToSeamEdges(const SmoothedSeamMesh& seams, const Eigen::Vector3d& p) {
-  double nearest = INFINITY;
-  for (int e = 0; e < seams.topo.numEdges(); ++e) {
-    if (!seams.kinds[e]) continue;
-    const Eigen::Vector3d a = seams.mesh.positions[seams.topo.edges[e][0]], b = seams.mesh.positions[seams.topo.edges[e][1]];
-    const double t = std::clamp((p - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
-    nearest = std::min(nearest, (a + t * (b - a) - p).norm());
-  }
-  return nearest;
-}
-
-}  // namespace
-
 // With a seam edit the second removal runs too, from the edited removal's
 // seams: on the cow, a seam of the first removal that the second takes away
 // (none of its seams within 0.03 of the seam's middle), locked, is still
@@ -753,7 +738,7 @@ TEST(SeamRemoval, SecondRemovalKeepsASeamLockedByHand) {
     if ((s.kinds & kLocked) || s.vertices.size() < 3 || s.length <= longest) continue;
     const std::size_t k = (s.vertices.size() - 2) / 2;
     const Eigen::Vector3d p = 0.5 * (c.mesh.positions[s.vertices[k]] + c.mesh.positions[s.vertices[k + 1]]);
-    if (distanceToSeamEdges(plain.seams, p) < 0.03) continue;
+    if (plush::testing::distanceToSeamEdges(plain.seams.mesh, plain.seams.topo, plain.seams.kinds, p) < 0.03) continue;
     longest = s.length;
     lock.point = {p.x(), p.y(), p.z()};
   }
@@ -764,5 +749,6 @@ TEST(SeamRemoval, SecondRemovalKeepsASeamLockedByHand) {
   EXPECT_TRUE(locked.edits[0].applied) << locked.edits[0].message;
   EXPECT_TRUE(locked.second.tried);
   EXPECT_TRUE(locked.second.taken);
-  EXPECT_LT(distanceToSeamEdges(locked.seams, Eigen::Vector3d(lock.point[0], lock.point[1], lock.point[2])), 0.01);
+  EXPECT_LT(plush::testing::distanceToSeamEdges(locked.seams.mesh, locked.seams.topo, locked.seams.kinds,
+                                         Eigen::Vector3d(lock.point[0], lock.point[1], lock.point[2])), 0.01);
 }
