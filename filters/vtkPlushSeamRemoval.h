@@ -25,7 +25,7 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   /// Largest area change |A2D - A3D| / A3D of a piece. Default 0.05.
   vtkSetClampMacro(H, double, 1e-3, 0.5);
   vtkGetMacro(H, double);
-  /// Largest mean local area distortion of a piece. Default 0.125.
+  /// Largest mean local area distortion of a piece. Default 0.175.
   vtkSetClampMacro(MaxDistortion, double, 1e-3, 0.5);
   vtkGetMacro(MaxDistortion, double);
   /// Part boundaries (SeamType bit 2) are never removed. Default off.
@@ -87,7 +87,7 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
 
  private:
   double H = 0.05;
-  double MaxDistortion = 0.125;
+  double MaxDistortion = 0.175;
   bool KeepPartBoundaries = false;
   int CentreSeams = static_cast<int>(plush::CentreSeamMode::Bilateral);
   bool SmoothSeams = true;

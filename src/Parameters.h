@@ -45,7 +45,7 @@ struct Parameters {
   std::string flattener = "length-preserving";
   // Seam removal and pattern
   double h = 0.05;                      // largest area change |A2D - A3D| / A3D of a piece
-  double maxDistortion = 0.125;         // largest mean local area distortion of a piece (area-weighted mean |a2D/a3D - 1|)
+  double maxDistortion = 0.175;         // largest mean local area distortion of a piece (area-weighted mean |a2D/a3D - 1|)
   bool smoothSeams = true;              // straighten the final seams on the surface, refine the mesh along them
   // A seam that cannot go whole may go in part, the rest left as a dart.
   // Off by default: it shortened the seams of 36 of the 77 closed samples,

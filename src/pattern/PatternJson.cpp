@@ -21,11 +21,15 @@ double round6(double v) { return rounded(v, 1e6); }
 json point(const Eigen::Vector2d& p) { return json::array({round6(p.x()), round6(p.y())}); }
 json point(const Eigen::Vector3d& p) { return json::array({round6(p.x()), round6(p.y()), round6(p.z())}); }
 
-// A flat vertex to a picometre: a sliver of the input (a corner near 180
-// degrees) flattens to a triangle so thin that rounding its corners to a
-// micrometre could turn it over (the triceratops cut along its part
-// boundaries alone: 2e-5 mm^2 in 3D, -6e-7 mm^2 in the JSON).
-json flatVertex(const Eigen::Vector2d& p) { return json::array({rounded(p.x(), 1e9), rounded(p.y(), 1e9)}); }
+// A piece's vertex to a picometre, flat and in 3D: a sliver of the input (a
+// corner near 180 degrees) flattens to a triangle so thin that rounding its
+// corners to a micrometre could turn it over (the triceratops cut along its
+// part boundaries alone: 2e-5 mm^2 in 3D, -6e-7 mm^2 in the JSON), and a
+// sliver piece's 3D corners 1.2e-5 mm apart, rounded to a micrometre, read
+// 8 % off its area (the same cut at --max-distortion 0.175).
+double round9(double v) { return rounded(v, 1e9); }
+json pieceVertex(const Eigen::Vector2d& p) { return json::array({round9(p.x()), round9(p.y())}); }
+json pieceVertex(const Eigen::Vector3d& p) { return json::array({round9(p.x()), round9(p.y()), round9(p.z())}); }
 
 json placement(const PatternPlacement& p) {
   return {{"sheet", p.sheet}, {"x", round6(p.x)}, {"y", round6(p.y)}, {"rotation_deg", round6(p.rotationDeg)}};
@@ -62,8 +66,8 @@ std::string patternToJson(const Pattern& pattern) {
     piece["mirror_of"] = p.mirrorOf.empty() ? json(nullptr) : json(p.mirrorOf);
     piece["faces"] = p.faces;
     json v2 = json::array(), v3 = json::array(), tris = json::array(), cut = json::array();
-    for (const auto& x : p.vertices2d) v2.push_back(flatVertex(x));
-    for (const auto& x : p.vertices3d) v3.push_back(point(x));
+    for (const auto& x : p.vertices2d) v2.push_back(pieceVertex(x));
+    for (const auto& x : p.vertices3d) v3.push_back(pieceVertex(x));
     for (const auto& t : p.triangles) tris.push_back(json::array({t[0], t[1], t[2]}));
     for (const auto& x : p.cutOutline) cut.push_back(point(x));
     piece["vertices_2d"] = v2;

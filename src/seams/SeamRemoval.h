@@ -28,7 +28,7 @@ constexpr double kFinalDistortionSlack = 0.05;
 
 struct SeamRemovalOptions {
   double maxAreaChange = 0.05;   // h: |A2D - A3D| / A3D of the whole piece (the seed's test)
-  double maxMeanDistortion = 0.125;  // area-weighted mean |a2D / a3D - 1| over the piece's triangles
+  double maxMeanDistortion = 0.175;  // area-weighted mean |a2D / a3D - 1| over the piece's triangles
   int maxCuts = 400;             // cuts added to make the starting pieces developable
   bool pruneDarts = true;        // a removal also takes away the seam chains it leaves dangling
   bool openDarts = false;        // at the fixed point, segments that cannot go whole go in part, leaving darts

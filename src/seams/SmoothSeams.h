@@ -31,7 +31,7 @@ struct SmoothSeamsOptions {
   // (the candidates need no check: the removal checks what it keeps).
   bool verifyPieces = false;
   double maxAreaChange = 0.05;  // h, for the check
-  double maxMeanDistortion = 0.125;
+  double maxMeanDistortion = 0.175;
   int threads = 2;
   // Part boundaries (segmentation seams) become structure lines, splines
   // along the boundary (parts/StructureLine), not taut strings.

@@ -421,11 +421,12 @@ TEST(RecutPattern, ManWithBayCutsTrianglesOfAFallenPieceAreJoinedAgain) {
 // With bay cuts, a 65-face piece of mpi_triang lost a face to the cut at its
 // crossing and got it back with a sewn-up slit in the next round, without
 // end. Seams are now taken away only in the rounds before pieces fall into
-// triangles: 13 pieces after 6 rounds.
+// triangles: 13 pieces after 6 rounds. At --max-distortion 0.125: at the
+// default of 0.175 its pieces pass without a recut (11 pieces).
 TEST(RecutPattern, MpiTriangWithBayCutsEnds) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/mpi_triang.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
-  const CheckedRun run = patternAndCheck(mesh, "mpi-triang-bay-cuts", "--bay-cuts");
+  const CheckedRun run = patternAndCheck(mesh, "mpi-triang-bay-cuts", "--bay-cuts --max-distortion 0.125");
   EXPECT_TRUE(run.report.ok());
   EXPECT_GT(run.recutRounds, 0);
 }

@@ -174,7 +174,7 @@ class WorkbenchTest : public QObject {
   }
 
   // The mean-distortion bound is the removal's (the triceratops is 7
-  // pieces at 0.125, 11 at 0.10); the fabric width, when every piece fits
+  // pieces at 0.175 and at 0.125, 11 at 0.10); the fabric width, when every piece fits
   // it, the layout's alone.
   void maxDistortionRerunsTheRemovalAndFabricWidthOnlyTheLayout() {
     if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
@@ -185,7 +185,7 @@ class WorkbenchTest : public QObject {
     auto* distortion = w.panel()->findChild<QDoubleSpinBox*>("maxDistortion");
     auto* fabric = w.panel()->findChild<QDoubleSpinBox*>("fabricWidth");
     QVERIFY(distortion && fabric);
-    QCOMPARE(distortion->value(), 0.125);
+    QCOMPARE(distortion->value(), 0.175);
     QCOMPARE(fabric->value(), 1100.0);
     QSignalSpy done(&w, &Workbench::runFinished);
     distortion->setValue(0.10);

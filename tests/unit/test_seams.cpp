@@ -121,7 +121,7 @@ TEST(Pieces, CutPieceFindsTheBoundaryFindBoundaryLoopsFinds) {
   for (int trial = 0; trial < 20; ++trial) {
     std::vector<std::uint8_t> kinds(topo.numEdges(), 0);
     for (int e = 0; e < topo.numEdges(); ++e)
-      if (random() % 100 < 3 + trial) kinds[e] = kCut;
+      if (random() % 100 < static_cast<unsigned long long>(3 + trial)) kinds[e] = kCut;
     const PieceSet pieces = findPieces(topo, sphere.numTriangles(), kinds);
     for (const auto& faces : pieces.faces) {
       const Patch patch = cutPiece(sphere, topo, faces, kinds);
@@ -334,7 +334,9 @@ TEST(Pattern, TrianglesBesideACurvedPieceTakeItsLengthsAndStayTriangles) {
   for (const auto& piece : p.pieces) {
     EXPECT_TRUE(piece.closedJointly);
     EXPECT_EQ(piece.flippedTriangles, 0);
-    if (piece.triangles.size() == 1) EXPECT_LT(piece.areaChange, 0.01);
+    if (piece.triangles.size() == 1) {
+      EXPECT_LT(piece.areaChange, 0.01);
+    }
   }
 }
 
@@ -695,10 +697,14 @@ const CowCandidates* cowCandidates() {
 // removal, judging pieces as they will be cut, leaves seams that ship
 // shorter (measured 0.82 of the first's), and they are what the stage
 // ships, every piece passing the removal's test on the mesh they are cut from.
+// At the mean-distortion bound of 0.125: at the default of 0.175 the cow's
+// first removal leaves less to take back (the second's seams measured 0.96
+// of the first's).
 TEST(SeamRemoval, SecondRemovalOnTheTautSeamsShipsShorterSeamsAndPiecesThatPass) {
   const CowCandidates* cow = cowCandidates();
   if (!cow) GTEST_SKIP() << "samples missing";
   PatternRequest r = cow->request;
+  r.removal.maxMeanDistortion = 0.125;
   const CandidateStage& candidates = cow->candidates;
   r.secondRemoval = false;
   const RemovalStage once = removeSeams(candidates.seams, r);
