@@ -377,6 +377,19 @@ TEST(EditedPattern, ProjectSeamEditsApplyAndThePatternPassesTheCheck) {
   EXPECT_FALSE(fs::exists(bad / "pattern.json"));
 }
 
+// The elk (a pull toy on four coarse ball wheels, 1645 vertices) was the
+// last animal over the bar of 12 times the root of its area: 17 pieces /
+// 13.10 at the mean-distortion bound of 0.125, 15 / 11.59 at 0.175, the
+// default since; its wheels' flat facets make every piece's stretch high.
+TEST(SamplePatternBar, ElkSeamsAtMostTwelveTimesTheRootOfItsArea) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/elk.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  const CheckedRun run = patternAndCheck(mesh, "elk");
+  EXPECT_TRUE(run.report.ok());
+  EXPECT_LE(run.report.seamLengthMm / std::sqrt(run.report.surfaceAreaMm2), 12.0);
+  EXPECT_LE(run.report.maxAreaChange, 0.05 + 1e-9);
+}
+
 // A piece the removal passed on its own lengths can come out of the joint
 // closing just over h. The closing first gives such a piece stiffer seam
 // edges; before, the pinion's pieces were cut again instead, in 4 rounds
