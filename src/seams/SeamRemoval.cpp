@@ -782,8 +782,14 @@ void queueAsIfRefused(VerdictCache& verdicts, int threads, const TrialRemoval& t
 // Pieces this small (of the whole surface) are crumbs no one wants to cut
 // out: typically triangles left where a piece had to fall into its triangles.
 constexpr double kCrumbArea = 0.01;
-// Crumbs this small (a few triangles of the teddy's 28k) may hang on by one edge.
-constexpr double kSpeckArea = 0.0002;
+// Crumbs this small (a few triangles of the teddy's 28k) may hang on by one
+// edge. At 0.0002 the hand shipped two single triangles (2.2e-4 and 2.5e-4
+// of its area) that its big piece, at h already, took only as a flap; at
+// 0.0006 the 85 closed samples ship 40 pieces under 200 mm^2 instead of 49
+// and 385 pieces instead of 394 (the hand 6 to 3), the seams summing to 538.2
+// against 537.9 (rotor_small 5.48 to 6.01 by another removal path); at
+// 0.0015 the triceratops and the hand came out longer (9.01, 6.43).
+constexpr double kSpeckArea = 0.0006;
 
 // Crumbs get a second chance: a segment around one is removed without taking
 // the seam chains it leaves dangling (they stay as darts). The greedy pass

@@ -444,9 +444,9 @@ TEST(RecutPattern, MpiTriangWithBayCutsEnds) {
   EXPECT_GT(run.recutRounds, 0);
 }
 
-// Patterns `sample` and expects no piece under 1e-4 of the surface, and a
-// pattern that passes the checker.
-void expectNoSpeck(const std::string& sample) {
+// Patterns `sample` and expects no piece under `smallest` of the surface,
+// and a pattern that passes the checker.
+void expectNoSpeck(const std::string& sample, double smallestShare = 1e-4) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/" + sample;
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
   const fs::path out = fs::temp_directory_path() / ("plushlab-specks-" + sample);
@@ -458,7 +458,7 @@ void expectNoSpeck(const std::string& sample) {
     total += piece["area_mm2"].get<double>();
     smallest = std::min(smallest, piece["area_mm2"].get<double>());
   }
-  EXPECT_GT(smallest, 1e-4 * total);
+  EXPECT_GT(smallest, smallestShare * total) << smallest << " mm^2 of " << total;
 }
 
 // A face where three seams meet used to ship as a piece of its own (the
@@ -469,6 +469,12 @@ TEST(CrumbPattern, TriceratopsShipsNoSpeckOfAPiece) { expectNoSpeck("triceratops
 // mean distortion at 0.100049, a hair over the bound; a speck is judged with
 // the final smoothing's slack.
 TEST(CrumbPattern, HomerTriangleJoinsANeighbourAtItsBound) { expectNoSpeck("homer.off"); }
+
+// The hand shipped two single triangles (50 and 58 mm^2 at 300 mm, 2.2e-4
+// and 2.5e-4 of its area) that its big piece, at h already, took only as a
+// flap, one edge joined and the other two left as a dart: they are specks
+// now (measured: 3 pieces, the smallest 567 mm^2, 2.6e-3 of the area).
+TEST(CrumbPattern, HandShipsNoSingleTrianglePiece) { expectNoSpeck("hand.off", 1e-3); }
 
 // A piece the last flattening refuses is cut across where both parts pass.
 // At --max-distortion 0.125 the couplingdown's 4056-face piece came out of
