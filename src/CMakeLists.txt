@@ -81,6 +81,7 @@ add_library(plushcore STATIC
   pattern/MirrorPairs.cpp
   pattern/GrainLine.cpp
   pattern/PieceShape.cpp
+  pattern/NarrowPieces.cpp
   pattern/Nesting.cpp
   pattern/SewingOrder.cpp
   pattern/PatternDrawing.cpp

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <regex>
 #include <set>
 #include <string>
 #include <sys/wait.h>
@@ -192,6 +193,33 @@ TEST(Cli, APieceWiderThanTheFabricAcrossItsGrainIsLaidWithItsGrainTurned) {
   const CliRun wide = run("pattern " + mesh + " -o " + out.string() + " -q --fabric-width 2000");
   ASSERT_EQ(wide.exitCode, 0) << wide.output;
   EXPECT_EQ(wide.output.find("grain is turned"), std::string::npos) << wide.output;
+}
+
+// The elk at 300 mm keeps a piece of two triangles, 3 mm across: the CLI
+// names it as too narrow to sew (under twice the 6 mm allowance), and it
+// is the pattern's smallest piece; at 1500 mm every piece is wide enough
+// and there is no such warning.
+TEST(Cli, APieceTooNarrowToSewIsNamedUntilTheSizeMakesItWideEnough) {
+  const std::string mesh = sample("elk.off");
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
+  const fs::path out = freshDir("narrow");
+  const CliRun r = run("pattern " + mesh + " -o " + out.string() + " -q");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::smatch named;
+  ASSERT_TRUE(std::regex_search(r.output, named,
+                                std::regex("too narrow to sew at this size \\(under 12.0 mm across, twice the seam "
+                                           "allowance\\): (P[0-9]+) \\(([0-9.]+) mm across")))
+      << r.output;
+  EXPECT_LT(std::stod(named[2]), 12.0);
+  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+  std::string smallest;
+  double least = INFINITY;
+  for (const auto& piece : json["pieces"])
+    if (piece["area_mm2"].get<double>() < least) least = piece["area_mm2"], smallest = piece["id"];
+  EXPECT_EQ(named[1].str(), smallest);
+  const CliRun large = run("pattern " + mesh + " -o " + out.string() + " -q --size 1500 --fabric-width 3000");
+  ASSERT_EQ(large.exitCode, 0) << large.output;
+  EXPECT_EQ(large.output.find("too narrow to sew"), std::string::npos) << large.output;
 }
 
 TEST(Cli, OtherFormatsRead) {

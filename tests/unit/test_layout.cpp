@@ -6,6 +6,7 @@
 #include "pattern/Layout.h"
 #include "pattern/MergeSeams.h"
 #include "pattern/MirrorPairs.h"
+#include "pattern/NarrowPieces.h"
 #include "pattern/Nesting.h"
 #include "pattern/Notches.h"
 #include "pattern/PatternDrawing.h"
@@ -384,7 +385,9 @@ TEST(Nesting, OverlappingShapesAreMovedPastTheOthers) {
       EXPECT_GE(q.x(), -1e-9) << i;
       EXPECT_LE(q.x(), 200 + 1e-9) << i;
       for (std::size_t j = 0; j < placed.size(); ++j) {
-        if (j != i) EXPECT_FALSE(insidePolygon(placed[j], q)) << i << " in " << j;
+        if (j != i) {
+          EXPECT_FALSE(insidePolygon(placed[j], q)) << i << " in " << j;
+        }
       }
     }
   EXPECT_EQ(moveOverlapsApart(shapes, placements, 200, 3), 0);  // nothing left to move
@@ -412,6 +415,42 @@ TEST(Nesting, AFirstPieceTallerThanTheRestLeavesRoomForThem) {
     for (const auto& q : a) EXPECT_FALSE(insidePolygon(b, q)) << turn;
     EXPECT_LE(r.lengthMm, 700 + 410 + options.gapMm + 1e-6) << turn;
   }
+}
+
+// A piece narrower than twice its seam allowance cannot be sewn: of a
+// 100 mm square and strips 8 mm and 4 mm wide (40 mm long, turned 30
+// degrees so the narrowest width is not along an axis), at a 6 mm allowance
+// both strips are named, the narrower first, with their widths; at 3 mm
+// (6 mm across) only the 4 mm one; with no allowance, still the 4 mm one
+// (under kNarrowestSewnMm).
+TEST(NarrowPieces, StripsNarrowerThanTwiceTheAllowanceAreNamedNarrowestFirst) {
+  auto rectangle = [](double w, double h) {
+    const Eigen::Rotation2Dd turn(M_PI / 6);
+    return std::vector<Eigen::Vector2d>{turn * Eigen::Vector2d(0, 0), turn * Eigen::Vector2d(w, 0),
+                                        turn * Eigen::Vector2d(w, h), turn * Eigen::Vector2d(0, h)};
+  };
+  auto flat = [](const Eigen::Vector2d& p) { return Eigen::Vector3d(p.x(), p.y(), 0.0); };
+  Pattern p;
+  p.pieces.push_back(makePiece("P1", rectangle(100, 100), flat));
+  p.pieces.push_back(makePiece("P2", rectangle(8, 40), flat));
+  p.pieces.push_back(makePiece("P3", rectangle(40, 4), flat));
+  p.pieces[2].areaMm2 = 160;
+  p.layout.allowanceMm = 6;
+  std::vector<NarrowPiece> narrow = piecesTooNarrowToSew(p);
+  ASSERT_EQ(narrow.size(), 2u);
+  EXPECT_EQ(narrow[0].id, "P3");
+  EXPECT_NEAR(narrow[0].widthMm, 4.0, 1e-9);
+  EXPECT_DOUBLE_EQ(narrow[0].areaMm2, 160.0);
+  EXPECT_EQ(narrow[1].id, "P2");
+  EXPECT_NEAR(narrow[1].widthMm, 8.0, 1e-9);
+  p.layout.allowanceMm = 3;
+  narrow = piecesTooNarrowToSew(p);
+  ASSERT_EQ(narrow.size(), 1u);
+  EXPECT_EQ(narrow[0].id, "P3");
+  p.layout.allowanceMm = 0;
+  narrow = piecesTooNarrowToSew(p);
+  ASSERT_EQ(narrow.size(), 1u);
+  EXPECT_EQ(narrow[0].id, "P3");
 }
 
 }  // namespace

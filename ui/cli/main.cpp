@@ -25,6 +25,7 @@
 #include "mesh/Prepare.h"
 #include "mesh/Errors.h"
 #include "mesh/MeshCheck.h"
+#include "pattern/NarrowPieces.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -295,6 +296,28 @@ int runMakeTemplates(const std::string& outDir, bool quiet) {
   return kDone;
 }
 
+// Names the pieces too narrow to sew (pattern/NarrowPieces.h), the
+// narrowest first, a few of them.
+void printNarrowPieces(const plush::Pattern& pattern) {
+  const std::vector<plush::NarrowPiece> narrow = plush::piecesTooNarrowToSew(pattern);
+  if (narrow.empty()) return;
+  constexpr std::size_t kNamed = 4;
+  const double allowance = pattern.layout.allowanceMm;
+  std::ostringstream line;
+  line << std::fixed << std::setprecision(1) << "plushlab: warning: " << narrow.size()
+       << (narrow.size() == 1 ? " piece is" : " pieces are") << " too narrow to sew at this size (under ";
+  if (2.0 * allowance >= plush::kNarrowestSewnMm)
+    line << 2.0 * allowance << " mm across, twice the seam allowance): ";
+  else
+    line << plush::kNarrowestSewnMm << " mm across): ";
+  for (std::size_t k = 0; k < narrow.size() && k < kNamed; ++k)
+    line << (k ? ", " : "") << narrow[k].id << " (" << narrow[k].widthMm << " mm across, " << std::setprecision(0)
+         << narrow[k].areaMm2 << " mm^2)" << std::setprecision(1);
+  if (narrow.size() > kNamed) line << ", and " << narrow.size() - kNamed << " more";
+  line << "; a larger --size makes every piece larger\n";
+  std::cerr << line.str();
+}
+
 int runPattern(const std::string& mesh, const std::string& outDir, const plush::Parameters& params,
                bool quiet, bool timings) {
   const auto start = std::chrono::steady_clock::now();
@@ -372,6 +395,7 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
       std::cerr << "plushlab: warning: " << piece.id << " is wider across its grain than the "
                 << std::lround(result.pattern.layout.fabricWidthMm) << " mm fabric: its grain is turned "
                 << std::lround(piece.grainTurnDeg) << " degrees from the model's (a pile strokes that much off on it)\n";
+  printNarrowPieces(result.pattern);
   if (result.removal.timedOut || (result.secondRemoval.taken && result.secondRemoval.stats.timedOut))
     std::cerr << "plushlab: warning: seam removal stopped at its time limit; the pattern is valid but has more "
                  "seams than it would with more time\n";
