@@ -88,7 +88,7 @@ foreach(test opensRunsAndEveryViewShowsTheMesh alphaReRunsOnlyTheEdgeWeightsAndC
         clickSelectsAPieceInBothViewsAndHoverReadsEdgeWeights seamEditsRunAndUndoGivesBackTheSamePattern
         scriptedScreenshotWritesAPictureAndQuits aPartMovedIsMergedBackAndUndoGivesTheModelBack
         templateMethodRunsAndAChosenTemplateIsUsed centreSeamsChoiceRerunsTheRemovalOnly
-        maxDistortionRerunsTheRemovalAndFabricWidthOnlyTheLayout)
+        maxDistortionRerunsTheRemovalAndFabricWidthOnlyTheLayout piecesTooNarrowToSewAreNamedInTheStatusBar)
   add_test(NAME Workbench.${test} COMMAND ui_tests ${test})
 endforeach()
 

@@ -479,6 +479,20 @@ class WorkbenchTest : public QObject {
     QVERIFY2(text.contains("id=\"seam-edits\"") && text.contains("restored the"), qPrintable(text.left(400)));
   }
 
+  // The status bar names the pieces too narrow to sew (pattern/NarrowPieces):
+  // the elk at 300 mm keeps one of two triangles, 3 mm across; the
+  // triceratops has none.
+  void piecesTooNarrowToSewAreNamedInTheStatusBar() {
+    const QString elk = QString(PLUSH_SAMPLES_DIR) + "/elk.off";
+    if (!haveSample() || !QFile::exists(elk)) QSKIP("samples missing: run ./run.sh samples");
+    Workbench w;
+    w.show();
+    openAndWait(w, kSample);
+    QVERIFY2(!w.statusText().contains("too narrow"), qPrintable(w.statusText()));
+    openAndWait(w, elk);
+    QVERIFY2(w.statusText().contains("1 piece too narrow to sew: P"), qPrintable(w.statusText()));
+  }
+
   void scriptedScreenshotWritesAPictureAndQuits() {
     if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
     QTemporaryDir dir;

@@ -12,6 +12,7 @@
 #include "ViewImage.h"
 #include "mesh/Errors.h"
 #include "mesh/MeshWriter.h"
+#include "pattern/NarrowPieces.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCallbackCommand.h>
@@ -365,6 +366,15 @@ void Workbench::onFinished(int runId, const RunOutputs& outputs) {
   text += QString(" | %1 s in all:").arg(total, 0, 'f', 2);
   for (const auto& [stage, seconds] : outputs.seconds)
     if (seconds >= 0.005) text += QString(" %1 %2").arg(QString::fromStdString(stage)).arg(seconds, 0, 'f', 2);
+  // Pieces too narrow to sew at this size, as the CLI warns of them.
+  const std::vector<plush::NarrowPiece> narrow = plush::piecesTooNarrowToSew(outputs.pattern);
+  if (!narrow.empty()) {
+    constexpr std::size_t kNamed = 3;
+    text += QString(" | %1 too narrow to sew:").arg(narrow.size() == 1 ? QString("1 piece") : QString("%1 pieces").arg(narrow.size()));
+    for (std::size_t k = 0; k < narrow.size() && k < kNamed; ++k)
+      text += QString(" %1 (%2 mm)").arg(QString::fromStdString(narrow[k].id)).arg(narrow[k].widthMm, 0, 'f', 1);
+    if (narrow.size() > kNamed) text += " ...";
+  }
   // The edit just made: said in the status bar, or refused, taken back off
   // the stack and run again without it.
   const auto& outcomes = outputs.pattern.seamEdits;
