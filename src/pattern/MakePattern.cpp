@@ -181,6 +181,17 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
     out.second.seams = {};
     if (out.second.tried) out.seconds["second_removal"] = secondsSince(t);
   }
+  // The centre seams' share of the seams as shipped, pulled taut and, where
+  // it was kept, from the second removal (without edits the centre seams
+  // are the only locks; with them hand locks are locks too, and the share
+  // stays the one of the removal's seams on the candidates' mesh).
+  if (!out.centreEdges.empty() && r.seamEdits.empty()) {
+    std::vector<std::uint8_t> centre(out.seams.kinds.size(), 0);
+    for (std::size_t e = 0; e < centre.size(); ++e) centre[e] = out.seams.kinds[e] & kLocked;
+    const std::vector<double> lengths = edgeLengths(out.seams.mesh, out.seams.topo);
+    const double all = seamLength(lengths, out.seams.kinds);
+    out.centreSeamShare = all > 0 ? seamLength(lengths, centre) / all : 0.0;
+  }
   out.zigZagRatio = out.seams.lengthTaut > 0 ? out.seams.lengthShipped / out.seams.lengthTaut : 1.0;
   return out;
 }

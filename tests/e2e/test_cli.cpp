@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkMath.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
@@ -220,6 +222,40 @@ TEST(Cli, APieceTooNarrowToSewIsNamedUntilTheSizeMakesItWideEnough) {
   const CliRun large = run("pattern " + mesh + " -o " + out.string() + " -q --size 1500 --fabric-width 3000");
   ASSERT_EQ(large.exitCode, 0) << large.output;
   EXPECT_EQ(large.output.find("too narrow to sew"), std::string::npos) << large.output;
+}
+
+// The centre seams' share the CLI prints is of the seams as shipped: on
+// the elk, whose second removal is kept (its seams 14 % shorter), the
+// locked lines of seams.vtp (SeamType bit 16: the centre seams, there being
+// no edits) are 20 % of all its lines' length; the share of the first
+// removal's seams, printed before, was 17 %.
+TEST(Cli, CentreSeamShareIsOfTheSeamsShipped) {
+  const std::string mesh = sample("elk.off");
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
+  const fs::path out = freshDir("centre-share");
+  const CliRun r = run("pattern " + mesh + " -o " + out.string() + " --no-timings");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  ASSERT_NE(r.output.find("kept"), std::string::npos) << r.output;  // the second removal's seams ship
+  std::smatch printed;
+  ASSERT_TRUE(std::regex_search(r.output, printed, std::regex("centre seams on the mirror plane: ([0-9]+) %"))) << r.output;
+  const auto seams = readVtp(out / "seams.vtp");
+  vtkDataArray* kind = seams->GetCellData()->GetArray("SeamType");
+  ASSERT_TRUE(kind);
+  double locked = 0, all = 0;
+  for (vtkIdType c = 0; c < seams->GetNumberOfCells(); ++c) {
+    vtkIdList* ids = seams->GetCell(c)->GetPointIds();
+    double length = 0;
+    for (vtkIdType k = 0; k + 1 < ids->GetNumberOfIds(); ++k) {
+      double a[3], b[3];
+      seams->GetPoint(ids->GetId(k), a);
+      seams->GetPoint(ids->GetId(k + 1), b);
+      length += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+    }
+    all += length;
+    if (static_cast<int>(kind->GetComponent(c, 0)) & 16) locked += length;
+  }
+  ASSERT_GT(all, 0);
+  EXPECT_NEAR(std::stod(printed[1]), 100.0 * locked / all, 0.6) << locked << " of " << all;
 }
 
 TEST(Cli, OtherFormatsRead) {
