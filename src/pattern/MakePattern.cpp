@@ -181,17 +181,6 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
     out.second.seams = {};
     if (out.second.tried) out.seconds["second_removal"] = secondsSince(t);
   }
-  // The centre seams' share of the seams as shipped, pulled taut and, where
-  // it was kept, from the second removal (without edits the centre seams
-  // are the only locks; with them hand locks are locks too, and the share
-  // stays the one of the removal's seams on the candidates' mesh).
-  if (!out.centreEdges.empty() && r.seamEdits.empty()) {
-    std::vector<std::uint8_t> centre(out.seams.kinds.size(), 0);
-    for (std::size_t e = 0; e < centre.size(); ++e) centre[e] = out.seams.kinds[e] & kLocked;
-    const std::vector<double> lengths = edgeLengths(out.seams.mesh, out.seams.topo);
-    const double all = seamLength(lengths, out.seams.kinds);
-    out.centreSeamShare = all > 0 ? seamLength(lengths, centre) / all : 0.0;
-  }
   out.zigZagRatio = out.seams.lengthTaut > 0 ? out.seams.lengthShipped / out.seams.lengthTaut : 1.0;
   return out;
 }
@@ -416,6 +405,17 @@ PatternResult combineStages(const CandidateStage& candidates, const RemovalStage
     length += l;
   }
   result.pattern.meanSeamCost = length > 0 ? weighted / length : 0.0;
+  // The centre seams' share of the seams as shipped (pulled taut, from the
+  // second removal where it was kept, with the pattern stage's cuts). Without
+  // edits the centre seams are the only locks; with them hand locks are too,
+  // and the share stays the unedited removal's on the candidates' mesh.
+  if (removal.centreSeamShare > 0 && removal.edits.empty() && length > 0) {
+    double centre = 0;
+    for (int e = 0; e < seams.topo.numEdges(); ++e)
+      if (flat.kinds[e] & kLocked)
+        centre += (seams.mesh.positions[seams.topo.edges[e][0]] - seams.mesh.positions[seams.topo.edges[e][1]]).norm();
+    result.centreSeamShare = centre / length;
+  }
   result.pattern.candidateZigZagRatio = candidates.zigZagRatio;
   result.pattern.zigZagRatio = removal.zigZagRatio;
   for (const auto& seconds : {candidates.seconds, removal.seconds, flat.seconds})

@@ -71,7 +71,7 @@ struct PatternResult {
   int recutRounds = 0;                       // assemblies redone after cutting failing pieces
   int cutToFitFabric = 0;                    // pieces among them cut for being wider than the fabric
   int structureLines = 0;                    // final seam segments that are part boundaries drawn as structure lines
-  double centreSeamShare = 0.0;              // centre seams' share of the seams shipped (with edits: the removal kept); 0: none
+  double centreSeamShare = 0.0;              // centre seams' share of the seams shipped (with edits: of the unedited removal's); 0: none
   int mirrorPlanes = 0;                      // the mesh's mirror planes as good as its best (centreSeamPlane; 0 with centre seams off)
   std::vector<PartTemplate> templateParts;   // the template method: what each part was given
 };
@@ -104,7 +104,7 @@ struct RemovalStage {
   std::vector<std::uint8_t> unedited;
   SeamRemovalStats uneditedStats;
   std::vector<int> centreEdges;  // the centre seams' edges (kept by the removal, edited or not); empty: none
-  double centreSeamShare = 0.0;  // centre seams' share of the seam length shipped (with edits: the removal kept); 0: none (not asked for, or no mirror plane)
+  double centreSeamShare = 0.0;  // centre seams' share of the unedited removal's seams on the candidates' mesh; 0: none (not asked for, or no mirror plane)
   int mirrorPlanes = 0;          // the mesh's mirror planes as good as its best (centreSeamPlane; 0 with centre seams off)
   SecondRemoval second;          // the removal again on the taut seams; its seams are in `seams` when taken
 };

@@ -1,29 +1,42 @@
-// Pieces too narrow to sew: a piece narrower (at its narrowest, across its
-// sew outline) than twice its seam allowance has its two allowances meet
-// inside it once sewn, and cannot be turned right side out. The removal
-// leaves a few (a triangle between three seams, a small part of a small
-// model); the CLI names them, so the maker can choose a larger --size.
+// Pieces too narrow to sew: a piece with no place as wide as twice its seam
+// allowance (its largest inscribed circle smaller) has its two allowances
+// meet everywhere inside it once sewn, and cannot be turned right side out.
+// The removal leaves a few (a triangle between three seams, a small part of
+// a small model); the CLI and the workbench name them, so the maker can
+// choose a larger --size. A piece narrow in one place only (a neck) is not
+// named.
 #pragma once
 
 #include "pattern/Pattern.h"
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace plush {
 
-/// Without a seam allowance, pieces narrower than this are still named:
-/// nobody cuts fabric finer.
+/// With a seam allowance under half of this (or none), pieces nowhere this
+/// wide are still named: nobody cuts fabric finer.
 constexpr double kNarrowestSewnMm = 5.0;
 
 struct NarrowPiece {
   std::string id;
-  double widthMm = 0.0;  // narrowest width of the sew outline
+  double widestMm = 0.0;  // diameter of the largest circle inside its sew outline (to 0.01 mm)
   double areaMm2 = 0.0;
 };
 
-/// The pieces of `pattern` narrower than max(2 * allowance, kNarrowestSewnMm)
-/// (the allowance of `pattern.layout`), narrowest first.
+/// How wide a piece of the laid-out `pattern` must be somewhere:
+/// max(2 * allowance, kNarrowestSewnMm).
+double narrowestSewableMm(const Pattern& pattern);
+
+/// The pieces of the laid-out `pattern` (in mm, with its allowance) nowhere
+/// narrowestSewableMm wide, narrowest first.
 std::vector<NarrowPiece> piecesTooNarrowToSew(const Pattern& pattern);
+
+/// One line for a maker, naming up to `named` of `narrow` (from
+/// piecesTooNarrowToSew(pattern)): "1 piece is too narrow to sew at this
+/// size (nowhere 12.0 mm across, twice the seam allowance): P15 (3.0 mm at
+/// its widest, 16 mm^2)". Empty when `narrow` is.
+std::string describeNarrowPieces(const Pattern& pattern, const std::vector<NarrowPiece>& narrow, std::size_t named);
 
 }  // namespace plush

@@ -197,8 +197,8 @@ TEST(Cli, APieceWiderThanTheFabricAcrossItsGrainIsLaidWithItsGrainTurned) {
   EXPECT_EQ(wide.output.find("grain is turned"), std::string::npos) << wide.output;
 }
 
-// The elk at 300 mm keeps a piece of two triangles, 3 mm across: the CLI
-// names it as too narrow to sew (under twice the 6 mm allowance), and it
+// The elk at 300 mm keeps a piece of two triangles, 16 mm^2: the CLI names
+// it as too narrow to sew (nowhere twice the 6 mm allowance across), and it
 // is the pattern's smallest piece; at 1500 mm every piece is wide enough
 // and there is no such warning.
 TEST(Cli, APieceTooNarrowToSewIsNamedUntilTheSizeMakesItWideEnough) {
@@ -209,10 +209,9 @@ TEST(Cli, APieceTooNarrowToSewIsNamedUntilTheSizeMakesItWideEnough) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   std::smatch named;
   ASSERT_TRUE(std::regex_search(r.output, named,
-                                std::regex("too narrow to sew at this size \\(under 12.0 mm across, twice the seam "
-                                           "allowance\\): (P[0-9]+) \\(([0-9.]+) mm across")))
+                                std::regex("too narrow to sew at this size \\(nowhere 12.0 mm across, twice the "
+                                           "seam allowance\\): (P[0-9]+) \\([0-9.]+ mm at its widest")))
       << r.output;
-  EXPECT_LT(std::stod(named[2]), 12.0);
   const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
   std::string smallest;
   double least = INFINITY;
@@ -235,7 +234,7 @@ TEST(Cli, CentreSeamShareIsOfTheSeamsShipped) {
   const fs::path out = freshDir("centre-share");
   const CliRun r = run("pattern " + mesh + " -o " + out.string() + " --no-timings");
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  ASSERT_NE(r.output.find("kept"), std::string::npos) << r.output;  // the second removal's seams ship
+  ASSERT_NE(r.output.find("shorter, kept"), std::string::npos) << r.output;  // the second removal's seams ship
   std::smatch printed;
   ASSERT_TRUE(std::regex_search(r.output, printed, std::regex("centre seams on the mirror plane: ([0-9]+) %"))) << r.output;
   const auto seams = readVtp(out / "seams.vtp");

@@ -444,7 +444,7 @@ TEST(RecutPattern, MpiTriangWithBayCutsEnds) {
   EXPECT_GT(run.recutRounds, 0);
 }
 
-// Patterns `sample` and expects no piece under `smallest` of the surface,
+// Patterns `sample` and expects no piece under `smallestShare` of the surface,
 // and a pattern that passes the checker.
 void expectNoSpeck(const std::string& sample, double smallestShare = 1e-4) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/" + sample;
@@ -474,7 +474,7 @@ TEST(CrumbPattern, HomerTriangleJoinsANeighbourAtItsBound) { expectNoSpeck("home
 // and 2.5e-4 of its area) that its big piece, at h already, took only as a
 // flap, one edge joined and the other two left as a dart: they are specks
 // now (measured: 3 pieces, the smallest 567 mm^2, 2.6e-3 of the area).
-TEST(CrumbPattern, HandShipsNoSingleTrianglePiece) { expectNoSpeck("hand.off", 1e-3); }
+TEST(CrumbPattern, HandShipsNoPieceUnderAThousandthOfItsArea) { expectNoSpeck("hand.off", 1e-3); }
 
 // A piece the last flattening refuses is cut across where both parts pass.
 // At --max-distortion 0.125 the couplingdown's 4056-face piece came out of
@@ -529,7 +529,7 @@ TEST(DartPattern, PinionSeamsOpenedIntoDartsCheck) {
 // against 8 / 10.13, without centre seams and at the mean-distortion bound
 // of 0.10; 7 / 9.83 against 9 / 10.57 before seams moved to shorter cuts:
 // with centre seams, darts make them longer, 3228 mm against 3114,
-// and at 0.125, the default since, 3122 against 2974). Homer was the
+// and at 0.125, the default then, 3122 against 2974). Homer was the
 // case here (7 / 9.9 against 11 / 10.8) until the removal went through long
 // costly segments first: 9 / 9.87 without darts, 9 / 9.85 with.
 TEST(DartPattern, CamelSeamsOpenedIntoDartsAreShorter) {

@@ -480,7 +480,7 @@ class WorkbenchTest : public QObject {
   }
 
   // The status bar names the pieces too narrow to sew (pattern/NarrowPieces):
-  // the elk at 300 mm keeps one of two triangles, 3 mm across; the
+  // the elk at 300 mm keeps one of two triangles, 16 mm^2; the
   // triceratops has none.
   void piecesTooNarrowToSewAreNamedInTheStatusBar() {
     const QString elk = QString(PLUSH_SAMPLES_DIR) + "/elk.off";
@@ -490,7 +490,7 @@ class WorkbenchTest : public QObject {
     openAndWait(w, kSample);
     QVERIFY2(!w.statusText().contains("too narrow"), qPrintable(w.statusText()));
     openAndWait(w, elk);
-    QVERIFY2(w.statusText().contains("1 piece too narrow to sew: P"), qPrintable(w.statusText()));
+    QVERIFY2(w.statusText().contains("1 piece is too narrow to sew at this size"), qPrintable(w.statusText()));
   }
 
   void scriptedScreenshotWritesAPictureAndQuits() {

@@ -417,33 +417,35 @@ TEST(Nesting, AFirstPieceTallerThanTheRestLeavesRoomForThem) {
   }
 }
 
-// A piece narrower than twice its seam allowance cannot be sewn: of a
-// 100 mm square and strips 8 mm and 4 mm wide (40 mm long, turned 30
-// degrees so the narrowest width is not along an axis), at a 6 mm allowance
-// both strips are named, the narrower first, with their widths; at 3 mm
-// (6 mm across) only the 4 mm one; with no allowance, still the 4 mm one
-// (under kNarrowestSewnMm).
-TEST(NarrowPieces, StripsNarrowerThanTwiceTheAllowanceAreNamedNarrowestFirst) {
-  auto rectangle = [](double w, double h) {
-    const Eigen::Rotation2Dd turn(M_PI / 6);
-    return std::vector<Eigen::Vector2d>{turn * Eigen::Vector2d(0, 0), turn * Eigen::Vector2d(w, 0),
-                                        turn * Eigen::Vector2d(w, h), turn * Eigen::Vector2d(0, h)};
+// A piece nowhere twice its seam allowance across cannot be sewn: of a
+// 100 mm square and strips 8, 5.5 and 4 mm wide (turned 30 degrees, so no
+// width lies along an axis), at a 6 mm allowance the three strips are
+// named, the narrowest first, with their widths; at 2.6 mm (5.2 mm across)
+// only the 4 mm one; with no allowance the 5 mm floor names it too; and an
+// L of two 4 mm arms 60 mm long, whose hull is wide, is named as well.
+TEST(NarrowPieces, PiecesNowhereTwiceTheAllowanceAcrossAreNamedNarrowestFirst) {
+  const Eigen::Rotation2Dd turn(M_PI / 6);
+  auto polygon = [&](std::vector<Eigen::Vector2d> points) {
+    for (auto& p : points) p = turn * p;
+    return points;
   };
+  auto rectangle = [&](double w, double h) { return polygon({{0, 0}, {w, 0}, {w, h}, {0, h}}); };
   auto flat = [](const Eigen::Vector2d& p) { return Eigen::Vector3d(p.x(), p.y(), 0.0); };
   Pattern p;
   p.pieces.push_back(makePiece("P1", rectangle(100, 100), flat));
   p.pieces.push_back(makePiece("P2", rectangle(8, 40), flat));
   p.pieces.push_back(makePiece("P3", rectangle(40, 4), flat));
-  p.pieces[2].areaMm2 = 160;
+  p.pieces.push_back(makePiece("P4", rectangle(5.5, 40), flat));
   p.layout.allowanceMm = 6;
   std::vector<NarrowPiece> narrow = piecesTooNarrowToSew(p);
-  ASSERT_EQ(narrow.size(), 2u);
+  ASSERT_EQ(narrow.size(), 3u);
   EXPECT_EQ(narrow[0].id, "P3");
-  EXPECT_NEAR(narrow[0].widthMm, 4.0, 1e-9);
-  EXPECT_DOUBLE_EQ(narrow[0].areaMm2, 160.0);
-  EXPECT_EQ(narrow[1].id, "P2");
-  EXPECT_NEAR(narrow[1].widthMm, 8.0, 1e-9);
-  p.layout.allowanceMm = 3;
+  EXPECT_NEAR(narrow[0].widestMm, 4.0, 0.02);
+  EXPECT_EQ(narrow[1].id, "P4");
+  EXPECT_NEAR(narrow[1].widestMm, 5.5, 0.02);
+  EXPECT_EQ(narrow[2].id, "P2");
+  EXPECT_NEAR(narrow[2].widestMm, 8.0, 0.02);
+  p.layout.allowanceMm = 2.6;
   narrow = piecesTooNarrowToSew(p);
   ASSERT_EQ(narrow.size(), 1u);
   EXPECT_EQ(narrow[0].id, "P3");
@@ -451,7 +453,13 @@ TEST(NarrowPieces, StripsNarrowerThanTwiceTheAllowanceAreNamedNarrowestFirst) {
   narrow = piecesTooNarrowToSew(p);
   ASSERT_EQ(narrow.size(), 1u);
   EXPECT_EQ(narrow[0].id, "P3");
+  p.pieces = {makePiece("L", polygon({{0, 0}, {60, 0}, {60, 4}, {4, 4}, {4, 60}, {0, 60}}), flat)};
+  p.layout.allowanceMm = 6;
+  narrow = piecesTooNarrowToSew(p);
+  ASSERT_EQ(narrow.size(), 1u);
+  EXPECT_LT(narrow[0].widestMm, 6.0);  // the corner square's diagonal circle, at most 4 * (2 - sqrt 2) * 2
 }
+
 
 }  // namespace
 }  // namespace plush

@@ -299,23 +299,8 @@ int runMakeTemplates(const std::string& outDir, bool quiet) {
 // Names the pieces too narrow to sew (pattern/NarrowPieces.h), the
 // narrowest first, a few of them.
 void printNarrowPieces(const plush::Pattern& pattern) {
-  const std::vector<plush::NarrowPiece> narrow = plush::piecesTooNarrowToSew(pattern);
-  if (narrow.empty()) return;
-  constexpr std::size_t kNamed = 4;
-  const double allowance = pattern.layout.allowanceMm;
-  std::ostringstream line;
-  line << std::fixed << std::setprecision(1) << "plushlab: warning: " << narrow.size()
-       << (narrow.size() == 1 ? " piece is" : " pieces are") << " too narrow to sew at this size (under ";
-  if (2.0 * allowance >= plush::kNarrowestSewnMm)
-    line << 2.0 * allowance << " mm across, twice the seam allowance): ";
-  else
-    line << plush::kNarrowestSewnMm << " mm across): ";
-  for (std::size_t k = 0; k < narrow.size() && k < kNamed; ++k)
-    line << (k ? ", " : "") << narrow[k].id << " (" << narrow[k].widthMm << " mm across, " << std::setprecision(0)
-         << narrow[k].areaMm2 << " mm^2)" << std::setprecision(1);
-  if (narrow.size() > kNamed) line << ", and " << narrow.size() - kNamed << " more";
-  line << "; a larger --size makes every piece larger\n";
-  std::cerr << line.str();
+  const std::string narrow = plush::describeNarrowPieces(pattern, plush::piecesTooNarrowToSew(pattern), 4);
+  if (!narrow.empty()) std::cerr << "plushlab: warning: " << narrow << "; a larger --size makes every piece larger\n";
 }
 
 int runPattern(const std::string& mesh, const std::string& outDir, const plush::Parameters& params,

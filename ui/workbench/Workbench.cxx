@@ -367,14 +367,8 @@ void Workbench::onFinished(int runId, const RunOutputs& outputs) {
   for (const auto& [stage, seconds] : outputs.seconds)
     if (seconds >= 0.005) text += QString(" %1 %2").arg(QString::fromStdString(stage)).arg(seconds, 0, 'f', 2);
   // Pieces too narrow to sew at this size, as the CLI warns of them.
-  const std::vector<plush::NarrowPiece> narrow = plush::piecesTooNarrowToSew(outputs.pattern);
-  if (!narrow.empty()) {
-    constexpr std::size_t kNamed = 3;
-    text += QString(" | %1 too narrow to sew:").arg(narrow.size() == 1 ? QString("1 piece") : QString("%1 pieces").arg(narrow.size()));
-    for (std::size_t k = 0; k < narrow.size() && k < kNamed; ++k)
-      text += QString(" %1 (%2 mm)").arg(QString::fromStdString(narrow[k].id)).arg(narrow[k].widthMm, 0, 'f', 1);
-    if (narrow.size() > kNamed) text += " ...";
-  }
+  const std::string narrow = plush::describeNarrowPieces(outputs.pattern, plush::piecesTooNarrowToSew(outputs.pattern), 3);
+  if (!narrow.empty()) text += " | " + QString::fromStdString(narrow);
   // The edit just made: said in the status bar, or refused, taken back off
   // the stack and run again without it.
   const auto& outcomes = outputs.pattern.seamEdits;
