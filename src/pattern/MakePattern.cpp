@@ -395,27 +395,23 @@ PatternResult combineStages(const CandidateStage& candidates, const RemovalStage
   result.pattern.method = candidates.byTemplate ? "template" : "appearance";
   result.seamMesh = removal.seams.mesh;
   result.seamMeshKinds = flat.kinds;
-  // Mean W along the final seams, weighted by length (lower: better placed).
-  double weighted = 0, length = 0;
+  // Mean W along the final seams, weighted by length (lower: better placed),
+  // and the length of the locked ones among them.
+  double weighted = 0, length = 0, locked = 0;
   const SmoothedSeamMesh& seams = removal.seams;
   for (int e = 0; e < seams.topo.numEdges(); ++e) {
     if (!flat.kinds[e]) continue;
     const double l = (seams.mesh.positions[seams.topo.edges[e][0]] - seams.mesh.positions[seams.topo.edges[e][1]]).norm();
     weighted += l * seams.w[e];
     length += l;
+    if (flat.kinds[e] & kLocked) locked += l;
   }
   result.pattern.meanSeamCost = length > 0 ? weighted / length : 0.0;
   // The centre seams' share of the seams as shipped (pulled taut, from the
   // second removal where it was kept, with the pattern stage's cuts). Without
   // edits the centre seams are the only locks; with them hand locks are too,
   // and the share stays the unedited removal's on the candidates' mesh.
-  if (removal.centreSeamShare > 0 && removal.edits.empty() && length > 0) {
-    double centre = 0;
-    for (int e = 0; e < seams.topo.numEdges(); ++e)
-      if (flat.kinds[e] & kLocked)
-        centre += (seams.mesh.positions[seams.topo.edges[e][0]] - seams.mesh.positions[seams.topo.edges[e][1]]).norm();
-    result.centreSeamShare = centre / length;
-  }
+  if (removal.centreSeamShare > 0 && removal.edits.empty() && length > 0) result.centreSeamShare = locked / length;
   result.pattern.candidateZigZagRatio = candidates.zigZagRatio;
   result.pattern.zigZagRatio = removal.zigZagRatio;
   for (const auto& seconds : {candidates.seconds, removal.seconds, flat.seconds})
