@@ -1,5 +1,6 @@
 #include "pattern/PatternDrawing.h"
 
+#include "pattern/NarrowPieces.h"
 #include "pattern/Notches.h"
 #include "pattern/Pattern.h"
 #include "pattern/PieceShape.h"
@@ -52,7 +53,9 @@ double reach(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d&
   return t;
 }
 
-DrawnPiece drawPiece(const Pattern& pattern, int index, const PatternPlacement& placement, bool printing) {
+// `narrow`: piecesTooNarrowToSew(pattern), so the sheet says it too.
+DrawnPiece drawPiece(const Pattern& pattern, int index, const PatternPlacement& placement, bool printing,
+                     const std::vector<NarrowPiece>& narrow) {
   const PatternPiece& piece = pattern.pieces[index];
   const Placer place{placement};
   DrawnPiece out;
@@ -167,8 +170,14 @@ DrawnPiece drawPiece(const Pattern& pattern, int index, const PatternPlacement& 
   text(piece.name, kPieceTextMm, 1.2 * kPieceTextMm, "piece");
   text(quantity, kSmallTextMm, -1.4 * kSmallTextMm, "quantity");
   text(format("%.1f cm2", piece.areaMm2 / 100.0), kSmallTextMm, -2.9 * kSmallTextMm, "area");
-  if (piece.grainTurnDeg != 0)
-    text(format("grain turned %.0f deg to fit the fabric", piece.grainTurnDeg), kSmallTextMm, -4.4 * kSmallTextMm, "note");
+  double noteOffset = -4.4 * kSmallTextMm;
+  if (piece.grainTurnDeg != 0) {
+    text(format("grain turned %.0f deg to fit the fabric", piece.grainTurnDeg), kSmallTextMm, noteOffset, "note");
+    noteOffset -= 1.5 * kSmallTextMm;
+  }
+  for (const NarrowPiece& n : narrow)
+    if (n.id == piece.id)
+      text(format("too narrow to sew: %.1f mm at its widest", n.widestMm), kSmallTextMm, noteOffset, "note");
 
   out.lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   out.hi = -out.lo;
@@ -187,8 +196,9 @@ std::string title(const Pattern& pattern, std::size_t shown) {
 
 PatternDrawing fabricDrawing(const Pattern& pattern) {
   PatternDrawing drawing;
+  const std::vector<NarrowPiece> narrow = piecesTooNarrowToSew(pattern);
   for (std::size_t i = 0; i < pattern.pieces.size(); ++i)
-    drawing.pieces.push_back(drawPiece(pattern, static_cast<int>(i), pattern.pieces[i].placement, false));
+    drawing.pieces.push_back(drawPiece(pattern, static_cast<int>(i), pattern.pieces[i].placement, false, narrow));
   drawing.widthMm = pattern.layout.fabricWidthMm;
   drawing.heightMm = pattern.layout.fabricLengthMm;
   drawing.title = title(pattern, drawing.pieces.size()) +
@@ -198,9 +208,10 @@ PatternDrawing fabricDrawing(const Pattern& pattern) {
 
 PatternDrawing printDrawing(const Pattern& pattern) {
   PatternDrawing drawing;
+  const std::vector<NarrowPiece> narrow = piecesTooNarrowToSew(pattern);
   for (std::size_t i = 0; i < pattern.pieces.size(); ++i)
     if (pattern.pieces[i].mirrorOf.empty())
-      drawing.pieces.push_back(drawPiece(pattern, static_cast<int>(i), pattern.pieces[i].printPlacement, true));
+      drawing.pieces.push_back(drawPiece(pattern, static_cast<int>(i), pattern.pieces[i].printPlacement, true, narrow));
   drawing.widthMm = pattern.layout.printWidthMm;
   drawing.heightMm = pattern.layout.printHeightMm;
   drawing.title = title(pattern, drawing.pieces.size());

@@ -1,6 +1,7 @@
 #include "pattern/SewingOrder.h"
 
 #include "mesh/UnionFind.h"
+#include "pattern/NarrowPieces.h"
 #include "pattern/PieceShape.h"
 
 #include <algorithm>
@@ -134,11 +135,15 @@ std::vector<std::string> sewingSheet(const Pattern& pattern) {
   lines.push_back("Sewing order: " + pattern.meshName);
   lines.push_back("");
   lines.push_back("Cut (right sides of the fabric up, pile along the grain arrows):");
+  const std::vector<NarrowPiece> narrow = piecesTooNarrowToSew(pattern);
   for (const auto& piece : pattern.pieces) {
     if (!piece.mirrorOf.empty()) continue;
     bool pair = false;
     for (const auto& other : pattern.pieces) pair = pair || other.mirrorOf == piece.id;
-    lines.push_back("  " + piece.id + (pair ? ": cut 2, one mirrored" : ": cut 1") + format(", %.1f cm2", piece.areaMm2 / 100.0));
+    std::string line = "  " + piece.id + (pair ? ": cut 2, one mirrored" : ": cut 1") + format(", %.1f cm2", piece.areaMm2 / 100.0);
+    for (const NarrowPiece& n : narrow)
+      if (n.id == piece.id) line += format("; too narrow to sew at this size (%.1f mm at its widest)", n.widestMm);
+    lines.push_back(line);
   }
   lines.push_back("Slit every dart along its centre line (grey, dashed) up to its tip.");
   lines.push_back("");

@@ -460,6 +460,39 @@ TEST(NarrowPieces, PiecesNowhereTwiceTheAllowanceAcrossAreNamedNarrowestFirst) {
   EXPECT_LT(narrow[0].widestMm, 6.0);  // the corner square's diagonal circle, at most 4 * (2 - sqrt 2) * 2
 }
 
+// The sheets say it on the piece too: a maker cutting from the printout
+// may never see the CLI's warning.
+TEST(NarrowPieces, TheSheetsMarkThePiecesTooNarrowToSew) {
+  auto flat = [](const Eigen::Vector2d& q) { return Eigen::Vector3d(q.x(), q.y(), 0.0); };
+  Pattern p;
+  p.pieces.push_back(makePiece("P1", {{0, 0}, {100, 0}, {100, 100}, {0, 100}}, flat));
+  p.pieces.push_back(makePiece("P2", {{0, 0}, {40, 0}, {40, 4}, {0, 4}}, flat));
+  p.layout.allowanceMm = 6;
+  for (const PatternDrawing& d : {fabricDrawing(p), printDrawing(p)}) {
+    ASSERT_EQ(d.pieces.size(), 2u);
+    for (const DrawnPiece& piece : d.pieces) {
+      std::vector<std::string> notes;
+      for (const DrawText& t : piece.texts)
+        if (t.kind == "note") notes.push_back(t.text);
+      if (piece.id == "P2") {
+        ASSERT_EQ(notes.size(), 1u);
+        EXPECT_EQ(notes[0], "too narrow to sew: 4.0 mm at its widest");
+      } else {
+        EXPECT_TRUE(notes.empty());
+      }
+    }
+  }
+  const std::vector<std::string> sheet = sewingSheet(p);
+  EXPECT_NE(std::find(sheet.begin(), sheet.end(),
+                      "  P2: cut 1, 0.0 cm2; too narrow to sew at this size (4.0 mm at its widest)"),
+            sheet.end());
+  EXPECT_NE(std::find(sheet.begin(), sheet.end(), "  P1: cut 1, 0.0 cm2"), sheet.end());
+  p.layout.allowanceMm = 1;  // 5 mm is the least anyone cuts: still too narrow
+  EXPECT_EQ(fabricDrawing(p).pieces[1].texts.back().text, "too narrow to sew: 4.0 mm at its widest");
+  p.pieces[1] = makePiece("P2", {{0, 0}, {40, 0}, {40, 6}, {0, 6}}, flat);
+  for (const DrawText& t : fabricDrawing(p).pieces[1].texts) EXPECT_NE(t.kind, "note");
+}
+
 
 }  // namespace
 }  // namespace plush
