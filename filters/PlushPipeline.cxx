@@ -221,10 +221,14 @@ std::vector<std::pair<std::string, double>> PlushPipeline::stageSeconds() const 
 PatternResult PlushPipeline::makePattern() {
   if (preparedMesh()->GetNumberOfPoints() == 0) throw SolverFailure("makePattern: run update() first");
   // After a union of components the pattern's faces and vertices are the
-  // union's, written beside it as union.obj.
+  // union's, written beside it as union.obj; after hole filling, the closed
+  // surface's, as filled.obj.
   const bool united = prepare_->GetUnitedComponents() > 0;
-  flatten_->SetMeshName(united ? std::string("union.obj") : inputName_);
-  flatten_->SetInputVertices(united ? prepare_->GetUnionMesh().numVertices() : checkReport().vertices);
+  const bool filled = !prepare_->GetFilledFaces().empty();
+  flatten_->SetMeshName(filled ? std::string("filled.obj") : united ? std::string("union.obj") : inputName_);
+  flatten_->SetInputVertices(filled   ? static_cast<int>(prepare_->GetFilledPositions().size())
+                             : united ? prepare_->GetUnionMesh().numVertices()
+                                      : checkReport().vertices);
   layout_->Update();
   throwIfCancelled(allStages());
   for (vtkPlushAlgorithm* stage : std::initializer_list<vtkPlushAlgorithm*>{candidates_, removal_, flatten_, layout_}) {
@@ -271,7 +275,10 @@ void PlushPipeline::writePattern(const std::string& directory, const PatternResu
                       {"pattern.svg", drawingToSvg(fabric)},
                       {"pattern.dxf", drawingToDxf(fabric)},
                       {"pattern.pdf", drawingToPdf(printDrawing(pattern), sewingSheet(pattern), paper, &pdfLayout_)}};
-    if (united) made.push_back({"union.obj", objText(*united, united->faceLabel, componentNames, componentNames)});
+    if (!prepare_->GetFilledFaces().empty())
+      made.push_back({"filled.obj", polygonObjText(prepare_->GetFilledPositions(), prepare_->GetFilledFaces())});
+    else if (united)
+      made.push_back({"union.obj", objText(*united, united->faceLabel, componentNames, componentNames)});
     return made;
   };
   writePolyDataFiles(directory,

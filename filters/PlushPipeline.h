@@ -96,7 +96,8 @@ class PlushPipeline {
 
   /// Writes pattern.json, pattern.svg, seams.vtp, seam_candidates.vtp, pieces.vtp and
   /// pieces2d.vtp into `directory`, all or none, and union.obj when the input's
-  /// components were unioned (the pattern's faces are its faces); `result` is this pipeline's
+  /// components were unioned, filled.obj when its holes were filled (the pattern's faces
+  /// are that file's faces); `result` is this pipeline's
   /// last makePattern(). `timings`: keep the per-stage
   /// seconds in pattern.json (they make two runs differ byte for byte).
   void writePattern(const std::string& directory, const PatternResult& result, bool timings);

@@ -27,6 +27,8 @@ void vtkPlushPrepare::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   this->Holes = {};
   this->UnitedComponents = 0;
   this->UnionMesh = {};
+  this->FilledPositions.clear();
+  this->FilledFaces.clear();
   this->Flipped = 0;
   plush::PreparedMesh prepared;
   try {
@@ -40,6 +42,8 @@ void vtkPlushPrepare::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   this->Flipped = prepared.flippedTriangles;
   this->UnitedComponents = prepared.unitedComponents;
   this->UnionMesh = std::move(prepared.unionMesh);
+  this->FilledPositions = std::move(prepared.filledPositions);
+  this->FilledFaces = std::move(prepared.filledFaces);
 
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->ShallowCopy(plush::toPolyData(prepared.mesh));

@@ -4,7 +4,7 @@
 // Input: polygons as read (cell array SourceFace optional, FaceLabel optional).
 // Output: triangles with
 //   cell data  SourceFace (int, input face id), FaceLabel (int, texture/material id)
-//   point data SourceVertex (int, input vertex id, -1 for vertices added by hole filling)
+//   point data SourceVertex (int, input vertex id; after hole filling the patches' number on, see GetFilledFaces)
 //   field data NormalizeCenter (3 doubles, input units), NormalizeScale (1 double):
 //              mesh = (input - center) * scale.
 // A model of several closed components is unioned first (UnionComponents).
@@ -48,6 +48,11 @@ class vtkPlushPrepare : public vtkPlushAlgorithm {
   /// coordinates (what the pattern's faces refer to); else 0 and empty.
   int GetUnitedComponents() const { return this->UnitedComponents; }
   const plush::TriMesh& GetUnionMesh() const { return this->UnionMesh; }
+  /// After hole filling: the closed surface in input coordinates, the
+  /// input's vertices and faces, then the patches' (what the pattern's faces
+  /// and vertices refer to, as filled.obj); else empty.
+  const std::vector<Eigen::Vector3d>& GetFilledPositions() const { return this->FilledPositions; }
+  const std::vector<std::vector<int>>& GetFilledFaces() const { return this->FilledFaces; }
 
   vtkPlushPrepare(const vtkPlushPrepare&) = delete;
   void operator=(const vtkPlushPrepare&) = delete;
@@ -64,6 +69,8 @@ class vtkPlushPrepare : public vtkPlushAlgorithm {
   bool UnionComponents = true;
   int UnitedComponents = 0;
   plush::TriMesh UnionMesh;
+  std::vector<Eigen::Vector3d> FilledPositions;
+  std::vector<std::vector<int>> FilledFaces;
   std::string SourceName = "mesh";
   plush::MeshCheckReport Report;
   plush::HoleFillResult Holes;

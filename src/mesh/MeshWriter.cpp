@@ -5,8 +5,8 @@
 
 namespace plush {
 namespace {
-void writeVertices(std::ostringstream& out, const TriMesh& mesh, const char* prefix) {
-  for (const auto& p : mesh.positions) out << prefix << p.x() << " " << p.y() << " " << p.z() << "\n";
+void writeVertices(std::ostringstream& out, const std::vector<Eigen::Vector3d>& positions, const char* prefix) {
+  for (const auto& p : positions) out << prefix << p.x() << " " << p.y() << " " << p.z() << "\n";
 }
 }  // namespace
 
@@ -14,7 +14,7 @@ std::string offText(const TriMesh& mesh) {
   std::ostringstream out;
   out.precision(17);
   out << "OFF\n" << mesh.numVertices() << " " << mesh.numTriangles() << " 0\n";
-  writeVertices(out, mesh, "");
+  writeVertices(out, mesh.positions, "");
   for (const auto& t : mesh.triangles) out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
   return out.str();
 }
@@ -23,7 +23,7 @@ std::string objText(const TriMesh& mesh, const std::vector<int>& faceGroup, cons
                     const std::vector<std::string>& materials) {
   std::ostringstream out;
   out.precision(17);
-  writeVertices(out, mesh, "v ");
+  writeVertices(out, mesh.positions, "v ");
   int current = -1;
   for (int f = 0; f < mesh.numTriangles(); ++f) {
     const int g = f < static_cast<int>(faceGroup.size()) ? faceGroup[f] : 0;
@@ -33,6 +33,18 @@ std::string objText(const TriMesh& mesh, const std::vector<int>& faceGroup, cons
     }
     const auto& t = mesh.triangles[f];
     out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  }
+  return out.str();
+}
+
+std::string polygonObjText(const std::vector<Eigen::Vector3d>& positions, const std::vector<std::vector<int>>& faces) {
+  std::ostringstream out;
+  out.precision(17);
+  writeVertices(out, positions, "v ");
+  for (const auto& face : faces) {
+    out << "f";
+    for (int v : face) out << " " << v + 1;
+    out << "\n";
   }
   return out.str();
 }

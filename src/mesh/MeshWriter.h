@@ -17,6 +17,9 @@ std::string offText(const TriMesh& mesh);
 std::string objText(const TriMesh& mesh, const std::vector<int>& faceGroup, const std::vector<std::string>& groups,
                     const std::vector<std::string>& materials);
 
+/// OBJ of polygons: `faces` index `positions` (from 0; written from 1).
+std::string polygonObjText(const std::vector<Eigen::Vector3d>& positions, const std::vector<std::vector<int>>& faces);
+
 /// OBJ with a group and a material "part_<label>" per face label.
 std::string labelledObjText(const TriMesh& mesh);
 

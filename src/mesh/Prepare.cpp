@@ -6,6 +6,8 @@
 #include "parts/MeshUnion.h"
 
 #include <algorithm>
+#include <map>
+#include <utility>
 
 namespace plush {
 namespace {
@@ -70,6 +72,54 @@ std::vector<TriMesh> splitComponents(const TriMesh& mesh, const std::string& sou
   return parts;
 }
 
+// The closed surface as `base` (the mesh the sources refer to) plus the
+// patches: base's vertices and faces in their order (a polygon from the
+// outline of its fan of triangles, as oriented now), then the patches'
+// vertices and triangles, which get the ids that follow as their sources.
+void describeFilledSurface(const TriMesh& base, PreparedMesh& out) {
+  TriMesh& mesh = out.mesh;
+  out.filledPositions = base.positions;
+  for (int v = 0; v < mesh.numVertices(); ++v)
+    if (mesh.sourceVertex[v] < 0) {
+      mesh.sourceVertex[v] = static_cast<int>(out.filledPositions.size());
+      out.filledPositions.push_back(mesh.positions[v]);
+    }
+  int baseFaces = 0;
+  for (int s : mesh.sourceFace) baseFaces = std::max(baseFaces, s + 1);
+  // Each base face's outline: its triangles' edges not shared inside it.
+  std::vector<std::vector<std::pair<int, int>>> edges(baseFaces);
+  std::vector<int> first(baseFaces, -1);  // the fan's corner: the first vertex of its first triangle
+  for (int f = 0; f < mesh.numTriangles(); ++f)
+    if (mesh.sourceFace[f] >= 0) {
+      if (first[mesh.sourceFace[f]] < 0) first[mesh.sourceFace[f]] = mesh.sourceVertex[mesh.triangles[f][0]];
+      for (int k = 0; k < 3; ++k)
+        edges[mesh.sourceFace[f]].push_back({mesh.sourceVertex[mesh.triangles[f][k]],
+                                             mesh.sourceVertex[mesh.triangles[f][(k + 1) % 3]]});
+    }
+  out.filledFaces.assign(baseFaces, {});
+  for (int face = 0; face < baseFaces; ++face) {
+    std::map<int, int> next;
+    for (auto [a, b] : edges[face]) {
+      const bool inner = std::find(edges[face].begin(), edges[face].end(), std::make_pair(b, a)) != edges[face].end();
+      if (!inner) next[a] = b;
+    }
+    std::vector<int>& polygon = out.filledFaces[face];
+    // From the fan's corner, so a reader fans the polygon as the input's was
+    // (a polygon that is not flat has another area fanned from elsewhere).
+    for (auto at = next.find(first[face]); at != next.end() && polygon.size() < next.size();
+         at = next.find(at->second)) {
+      polygon.push_back(at->first);
+      if (at->second == polygon.front()) break;
+    }
+  }
+  for (int f = 0; f < mesh.numTriangles(); ++f)
+    if (mesh.sourceFace[f] < 0) {
+      mesh.sourceFace[f] = static_cast<int>(out.filledFaces.size());
+      out.filledFaces.push_back({mesh.sourceVertex[mesh.triangles[f][0]], mesh.sourceVertex[mesh.triangles[f][1]],
+                                 mesh.sourceVertex[mesh.triangles[f][2]]});
+    }
+}
+
 }  // namespace
 
 PreparedMesh prepareMesh(const TriMesh& input, const std::string& sourceName,
@@ -120,6 +170,7 @@ PreparedMesh prepareMesh(const TriMesh& input, const std::string& sourceName,
       throw InvalidInput(sourceName + ": hole filling did not give a closed manifold surface: " +
                          after.refusal());
     out.flippedTriangles += orientOutward(out.mesh, sourceName);
+    if (out.holes.addedTriangles > 0) describeFilledSurface(out.unitedComponents > 0 ? out.unionMesh : input, out);
   }
   out.transform = normalizeToUnitDiagonal(out.mesh);
   return out;

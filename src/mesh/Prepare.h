@@ -32,6 +32,12 @@ struct PreparedMesh {
   // faces are sourceFace and its FaceLabel the component), and how many.
   TriMesh unionMesh;
   int unitedComponents = 0;
+  // With fillHoles, when holes were closed: the closed surface in input
+  // coordinates, the input's (or the union's) vertices and faces as they
+  // were, then the patches' (what the pattern refers to, as filled.obj: the
+  // patches' faces and vertices number on from the input's).
+  std::vector<Eigen::Vector3d> filledPositions;
+  std::vector<std::vector<int>> filledFaces;
 };
 
 /// Input: a mesh as read (sourceFace may be empty: then 0..F-1).

@@ -175,6 +175,29 @@ TEST(Cli, FillHolesMakesAnOpenMeshUsable) {
   EXPECT_TRUE(fs::exists(out / "fields.vtp"));
 }
 
+// A pattern of a filled mesh refers to the closed surface, written beside it
+// as filled.obj (the input's vertices and faces, then the patches'): the
+// checker passes against it, as it could not against the open input.
+TEST(Cli, APatternOfAFilledMeshChecksAgainstFilledObj) {
+  const fs::path out = freshDir("filled-pattern");
+  const CliRun r = run("pattern " + data("bad/open.off") + " -o " + out.string() + " --no-timings --fill-holes");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("closed: the pattern's faces and vertices are those of filled.obj"), std::string::npos)
+      << r.output;
+  ASSERT_TRUE(fs::exists(out / "filled.obj"));
+  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+  EXPECT_EQ(json["source"]["mesh"], "filled.obj");
+  const auto report = plush::check::checkPattern(json, (out / "filled.obj").string());
+  EXPECT_TRUE(report.ok()) << (report.violations.empty() ? "" : report.violations[0]);
+  const auto open = plush::check::checkPattern(json, data("bad/open.off"));
+  EXPECT_FALSE(open.ok());  // the patches' faces are not the input's
+  // filled.obj starts with the input's vertices, as they were.
+  const plush::TriMesh input = plush::readMesh(data("bad/open.off"));
+  const plush::TriMesh filled = plush::readMesh((out / "filled.obj").string());
+  ASSERT_GE(filled.numVertices(), input.numVertices());
+  for (int v = 0; v < input.numVertices(); ++v) EXPECT_EQ(filled.positions[v], input.positions[v]) << v;
+}
+
 // The spool (a closed sample) flattens into a piece 1415 mm across its grain
 // at 300 mm: its grain is turned so it lies on the 1100 mm fabric, with a
 // warning, instead of no layout at all.

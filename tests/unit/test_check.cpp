@@ -9,6 +9,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace plush;
 
 namespace {
@@ -179,18 +181,44 @@ TEST(Prepare, RefusalNamesTheFileAndTheProblem) {
 
 TEST(Prepare, FillHolesClosesTheSurface) {
   TriMesh m = shapes::icosphere(3);
-  m.triangles.erase(m.triangles.begin() + 10);
+  // A cap off: a hole wide enough that its patch gets vertices of its own.
+  m.triangles.erase(std::remove_if(m.triangles.begin(), m.triangles.end(),
+                                   [&](const std::array<int, 3>& t) {
+                                     return m.positions[t[0]].z() > 0.8 || m.positions[t[1]].z() > 0.8 ||
+                                            m.positions[t[2]].z() > 0.8;
+                                   }),
+                    m.triangles.end());
   PrepareOptions options;
   options.fillHoles = true;
   const PreparedMesh prepared = prepareMesh(m, "open.off", options);
   EXPECT_EQ(prepared.holes.holes, 1);
+  EXPECT_GT(prepared.holes.addedVertices, 0);
   const MeshCheckReport after = checkMesh(prepared.mesh, "filled");
   EXPECT_FALSE(after.hasFatal()) << after.text();
   EXPECT_EQ(after.boundaryEdges, 0);
+  // The patches' faces and vertices number on from the input's, as in the
+  // closed surface the pattern refers to (filled.obj).
+  const int inputFaces = static_cast<int>(m.triangles.size());
   int added = 0;
-  for (int s : prepared.mesh.sourceFace) added += s < 0;
+  for (int s : prepared.mesh.sourceFace) added += s >= inputFaces;
   EXPECT_EQ(added, prepared.holes.addedTriangles);
   EXPECT_GE(added, 1);
+  ASSERT_EQ(prepared.filledFaces.size(), m.triangles.size() + added);
+  ASSERT_EQ(prepared.filledPositions.size(), m.positions.size() + prepared.holes.addedVertices);
+  for (int f = 0; f < inputFaces; ++f) {  // the input's faces as they were (orientation outward)
+    std::vector<int> a = prepared.filledFaces[f];
+    std::vector<int> b(m.triangles[f].begin(), m.triangles[f].end());
+    std::sort(a.begin(), a.end()), std::sort(b.begin(), b.end());
+    EXPECT_EQ(a, b) << f;
+  }
+  for (int t = 0; t < prepared.mesh.numTriangles(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int v = prepared.mesh.sourceVertex[prepared.mesh.triangles[t][k]];
+      ASSERT_GE(v, 0);
+      EXPECT_NEAR((prepared.filledPositions[v] -
+                   prepared.transform.toOriginal(prepared.mesh.positions[prepared.mesh.triangles[t][k]])).norm(),
+                  0.0, 1e-9);
+    }
 }
 
 TEST(Prepare, DropsUnreferencedVerticesAndKeepsSourceVertex) {

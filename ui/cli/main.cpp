@@ -318,7 +318,11 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
     std::cerr << "  pieces " << p.pieces.size() << ", seams " << p.seams.size() << ", seam length "
               << std::fixed << std::setprecision(0) << p.seamLengthMm << " mm, largest area change "
               << std::setprecision(3) << p.maxAreaChange << ", largest seam mismatch " << p.maxSeamMismatch << "\n";
-    if (const int united = pipeline.prepareFilter()->GetUnitedComponents())
+    if (const plush::HoleFillResult& holes = pipeline.prepareFilter()->GetHoleFill(); holes.addedTriangles > 0)
+      std::cerr << "  " << holes.holes << (holes.holes == 1 ? " hole was" : " holes were")
+                << " closed: the pattern's faces and vertices are those of filled.obj (the input's, then "
+                << holes.addedTriangles << " patch triangles and " << holes.addedVertices << " vertices)\n";
+    else if (const int united = pipeline.prepareFilter()->GetUnitedComponents())
       std::cerr << "  the input's " << united << " closed components were unioned into one surface: the pattern's faces "
                    "are those of union.obj (a group per component), and every intersection curve is a seam\n";
     std::cerr << "  zig-zag (length / pulled taut): candidates on the mesh edges " << p.candidateZigZagRatio
