@@ -8,6 +8,7 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 
+#include <exception>
 #include <limits>
 #include <memory>
 
@@ -32,7 +33,16 @@ TriMesh meshUnion(const std::vector<TriMesh>& components) {
   for (std::size_t k = 1; k < components.size(); ++k) {
     SurfaceMesh next = toSurfaceMesh(components[k]);
     SurfaceMesh out;
-    if (!PMP::corefine_and_compute_union(result, next, out))
+    bool united = false;
+    try {
+      united = PMP::corefine_and_compute_union(result, next, out);
+    } catch (const std::exception& e) {
+      // CGAL throws on some inputs rather than returning false (ALSTOM_TEST4's
+      // components, holes filled: "Unauthorized intersections of constraints").
+      throw SolverFailure("mesh union: component " + std::to_string(k) + " could not be added (CGAL corefinement: " +
+                          e.what() + ")");
+    }
+    if (!united)
       throw SolverFailure("mesh union: component " + std::to_string(k) + " could not be added (CGAL corefinement)");
     result = std::move(out);
     result.collect_garbage();
