@@ -302,10 +302,16 @@ void PlushPipeline::writeFields(const std::string& directory) {
   json->InsertNextValue(parametersToJson(parameters_));
   fieldData->AddArray(json);
   withParameters->SetFieldData(fieldData);
-  writePolyDataFiles(directory, {{"fields.vtp", withParameters},
-                                 {"edges.vtp", edges()},
-                                 {"skeleton.vtp", skeleton()},
-                                 {"extreme_points.vtp", extremePoints()}});
+  // After hole filling the fields' SourceFace and SourceVertex are the closed surface's.
+  TextFiles texts;
+  if (!prepare_->GetFilledFaces().empty())
+    texts.push_back({"filled.obj", polygonObjText(prepare_->GetFilledPositions(), prepare_->GetFilledFaces())});
+  writePolyDataFiles(directory,
+                     {{"fields.vtp", withParameters},
+                      {"edges.vtp", edges()},
+                      {"skeleton.vtp", skeleton()},
+                      {"extreme_points.vtp", extremePoints()}},
+                     texts);
 }
 
 }  // namespace plush

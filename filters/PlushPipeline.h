@@ -84,7 +84,8 @@ class PlushPipeline {
   void clearCancel() { cancel_ = false; }
 
   /// Writes fields.vtp, edges.vtp, skeleton.vtp and extreme_points.vtp into
-  /// `directory`, all or none (see writePolyDataFiles). fields.vtp carries the
+  /// `directory`, all or none (see writePolyDataFiles), and filled.obj when the
+  /// input's holes were filled (what SourceFace and SourceVertex refer to then). fields.vtp carries the
   /// parameters as JSON in the field array PlushParameters. Call update() first.
   void writeFields(const std::string& directory);
 

@@ -3,7 +3,7 @@
 //
 // Input: polygons as read (cell array SourceFace optional, FaceLabel optional).
 // Output: triangles with
-//   cell data  SourceFace (int, input face id), FaceLabel (int, texture/material id)
+//   cell data  SourceFace (int, input face id; after hole filling see GetFilledFaces), FaceLabel (int, texture/material id)
 //   point data SourceVertex (int, input vertex id; after hole filling the patches' number on, see GetFilledFaces)
 //   field data NormalizeCenter (3 doubles, input units), NormalizeScale (1 double):
 //              mesh = (input - center) * scale.

@@ -6,8 +6,6 @@
 #include "parts/MeshUnion.h"
 
 #include <algorithm>
-#include <map>
-#include <utility>
 
 namespace plush {
 namespace {
@@ -72,46 +70,65 @@ std::vector<TriMesh> splitComponents(const TriMesh& mesh, const std::string& sou
   return parts;
 }
 
+// Each face of `mesh` by its source id (sourceFace >= 0) as the polygon the
+// reader fanned into its triangles, corner first and in their orientation
+// now (orientOutward swaps a triangle's last two corners, so the corner
+// stays first); ids are sourceVertex. Empty when a face is no such fan (a
+// VTK file's polygons are ear-cut, its vertex and line cells have ids too).
+std::vector<std::vector<int>> fannedPolygons(const TriMesh& mesh, int faces) {
+  std::vector<std::vector<int>> triangles(faces);
+  for (int f = 0; f < mesh.numTriangles(); ++f)
+    if (mesh.sourceFace[f] >= 0) triangles[mesh.sourceFace[f]].push_back(f);
+  std::vector<std::vector<int>> polygons(faces);
+  for (int face = 0; face < faces; ++face) {
+    const std::vector<int>& fan = triangles[face];
+    if (fan.empty()) return {};
+    auto corner = [&](int k, int c) { return mesh.sourceVertex[mesh.triangles[fan[k]][c]]; };
+    // Unflipped, triangle k is (c, v_k+1, v_k+2); flipped, (c, v_k+2, v_k+1).
+    const bool flipped = fan.size() > 1 && corner(0, 1) == corner(1, 2);
+    std::vector<int>& polygon = polygons[face];
+    polygon = {corner(0, 0), corner(0, flipped ? 2 : 1)};
+    for (std::size_t k = 0; k < fan.size(); ++k) {
+      if (fan[k] != fan[0] + static_cast<int>(k) || corner(k, 0) != polygon.front() ||
+          corner(k, flipped ? 2 : 1) != polygon.back())
+        return {};
+      polygon.push_back(corner(k, flipped ? 1 : 2));
+    }
+    if (flipped) std::reverse(polygon.begin() + 1, polygon.end());
+  }
+  return polygons;
+}
+
 // The closed surface as `base` (the mesh the sources refer to) plus the
-// patches: base's vertices and faces in their order (a polygon from the
-// outline of its fan of triangles, as oriented now), then the patches'
-// vertices and triangles, which get the ids that follow as their sources.
+// patches: base's vertices and faces in their order (a polygon as read,
+// turned where the surface was turned outward), then the patches' vertices
+// and triangles, which get the ids that follow as their sources. Where the
+// sources do not describe base so (a VTK file's cells, its own source
+// arrays), the surface is the mesh's own vertices and triangles instead,
+// and the sources are renumbered to them.
 void describeFilledSurface(const TriMesh& base, PreparedMesh& out) {
   TriMesh& mesh = out.mesh;
-  out.filledPositions = base.positions;
-  for (int v = 0; v < mesh.numVertices(); ++v)
-    if (mesh.sourceVertex[v] < 0) {
-      mesh.sourceVertex[v] = static_cast<int>(out.filledPositions.size());
-      out.filledPositions.push_back(mesh.positions[v]);
-    }
+  bool vertexIds = true;
+  for (int v = 0; v < mesh.numVertices() && vertexIds; ++v) {
+    const int s = mesh.sourceVertex[v];
+    vertexIds = s < 0 || (s < base.numVertices() && base.positions[s] == mesh.positions[v]);
+  }
+  if (vertexIds) {
+    out.filledPositions = base.positions;
+    for (int v = 0; v < mesh.numVertices(); ++v)
+      if (mesh.sourceVertex[v] < 0) {
+        mesh.sourceVertex[v] = static_cast<int>(out.filledPositions.size());
+        out.filledPositions.push_back(mesh.positions[v]);
+      }
+  } else {
+    out.filledPositions = mesh.positions;
+    for (int v = 0; v < mesh.numVertices(); ++v) mesh.sourceVertex[v] = v;
+  }
   int baseFaces = 0;
   for (int s : mesh.sourceFace) baseFaces = std::max(baseFaces, s + 1);
-  // Each base face's outline: its triangles' edges not shared inside it.
-  std::vector<std::vector<std::pair<int, int>>> edges(baseFaces);
-  std::vector<int> first(baseFaces, -1);  // the fan's corner: the first vertex of its first triangle
-  for (int f = 0; f < mesh.numTriangles(); ++f)
-    if (mesh.sourceFace[f] >= 0) {
-      if (first[mesh.sourceFace[f]] < 0) first[mesh.sourceFace[f]] = mesh.sourceVertex[mesh.triangles[f][0]];
-      for (int k = 0; k < 3; ++k)
-        edges[mesh.sourceFace[f]].push_back({mesh.sourceVertex[mesh.triangles[f][k]],
-                                             mesh.sourceVertex[mesh.triangles[f][(k + 1) % 3]]});
-    }
-  out.filledFaces.assign(baseFaces, {});
-  for (int face = 0; face < baseFaces; ++face) {
-    std::map<int, int> next;
-    for (auto [a, b] : edges[face]) {
-      const bool inner = std::find(edges[face].begin(), edges[face].end(), std::make_pair(b, a)) != edges[face].end();
-      if (!inner) next[a] = b;
-    }
-    std::vector<int>& polygon = out.filledFaces[face];
-    // From the fan's corner, so a reader fans the polygon as the input's was
-    // (a polygon that is not flat has another area fanned from elsewhere).
-    for (auto at = next.find(first[face]); at != next.end() && polygon.size() < next.size();
-         at = next.find(at->second)) {
-      polygon.push_back(at->first);
-      if (at->second == polygon.front()) break;
-    }
-  }
+  out.filledFaces = vertexIds ? fannedPolygons(mesh, baseFaces) : std::vector<std::vector<int>>();
+  if (out.filledFaces.empty() && baseFaces > 0)
+    for (int f = 0; f < mesh.numTriangles(); ++f) mesh.sourceFace[f] = -1;  // every triangle a face of its own
   for (int f = 0; f < mesh.numTriangles(); ++f)
     if (mesh.sourceFace[f] < 0) {
       mesh.sourceFace[f] = static_cast<int>(out.filledFaces.size());

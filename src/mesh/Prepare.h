@@ -21,7 +21,7 @@ struct PrepareOptions {
 };
 
 struct PreparedMesh {
-  TriMesh mesh;                  // oriented outward, unit diagonal, sourceFace/sourceVertex kept
+  TriMesh mesh;                  // oriented outward, unit diagonal, sourceFace/sourceVertex kept (after hole filling: filled*'s)
   NormalizeTransform transform;  // from input coordinates to mesh coordinates
   MeshCheckReport report;        // the check of the input as read
   HoleFillResult holes;
@@ -33,9 +33,10 @@ struct PreparedMesh {
   TriMesh unionMesh;
   int unitedComponents = 0;
   // With fillHoles, when holes were closed: the closed surface in input
-  // coordinates, the input's (or the union's) vertices and faces as they
-  // were, then the patches' (what the pattern refers to, as filled.obj: the
-  // patches' faces and vertices number on from the input's).
+  // coordinates, the input's (or the union's) vertices and faces (turned
+  // outward), then the patches' (what the pattern refers to, as filled.obj:
+  // the patches' faces and vertices number on from the input's; see
+  // describeFilledSurface in Prepare.cpp for inputs whose ids cannot).
   std::vector<Eigen::Vector3d> filledPositions;
   std::vector<std::vector<int>> filledFaces;
 };

@@ -11,6 +11,7 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <new>
 
 #include <string>
 
@@ -33,17 +34,20 @@ TriMesh meshUnion(const std::vector<TriMesh>& components) {
   for (std::size_t k = 1; k < components.size(); ++k) {
     SurfaceMesh next = toSurfaceMesh(components[k]);
     SurfaceMesh out;
+    const std::string refused = "mesh union: component " + std::to_string(k) + " could not be added (CGAL corefinement";
     bool united = false;
     try {
       united = PMP::corefine_and_compute_union(result, next, out);
+    } catch (const std::bad_alloc&) {
+      throw;
     } catch (const std::exception& e) {
       // CGAL throws on some inputs rather than returning false (ALSTOM_TEST4's
-      // components, holes filled: "Unauthorized intersections of constraints").
-      throw SolverFailure("mesh union: component " + std::to_string(k) + " could not be added (CGAL corefinement: " +
-                          e.what() + ")");
+      // components, holes filled: "Unauthorized intersections of constraints");
+      // its own failures say where in CGAL on the lines after the first.
+      const std::string what = e.what();
+      throw SolverFailure(refused + ": " + what.substr(0, what.find('\n')) + ")");
     }
-    if (!united)
-      throw SolverFailure("mesh union: component " + std::to_string(k) + " could not be added (CGAL corefinement)");
+    if (!united) throw SolverFailure(refused + ")");
     result = std::move(out);
     result.collect_garbage();
   }

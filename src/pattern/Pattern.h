@@ -23,9 +23,9 @@ struct PatternPlacement {
 struct PatternPiece {
   std::string id, name;
   std::string mirrorOf;                       // id of the piece this one is the mirror image of; empty: none
-  std::vector<int> faces;                     // input face ids
+  std::vector<int> faces;                     // input face ids (of union.obj / filled.obj when the input was unioned / filled)
   std::vector<Eigen::Vector2d> vertices2d;    // mm
-  std::vector<int> vertexSource;              // input vertex id, -1 for added vertices
+  std::vector<int> vertexSource;              // input vertex id (as faces), -1 for vertices added on seams
   std::vector<Eigen::Vector3d> vertices3d;    // input position * mm_per_unit
   std::vector<std::array<int, 3>> triangles;  // counter-clockwise in 2D
   std::vector<int> triangleFaces;             // per triangle: the input face it lies in

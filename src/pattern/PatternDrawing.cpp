@@ -177,7 +177,7 @@ DrawnPiece drawPiece(const Pattern& pattern, int index, const PatternPlacement& 
   }
   for (const NarrowPiece& n : narrow)
     if (n.id == piece.id)
-      text(format("too narrow to sew: %.1f mm at its widest", n.widestMm), kSmallTextMm, noteOffset, "note");
+      text(format("too narrow to sew (%.1f mm)", n.widestMm), kSmallTextMm, noteOffset, "note");
 
   out.lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   out.hi = -out.lo;

@@ -221,6 +221,25 @@ TEST(Prepare, FillHolesClosesTheSurface) {
     }
 }
 
+// filled.obj gives each polygon as read, from the corner the reader fanned
+// it from (a quad that is not flat fanned from another corner has another
+// area), turned outward where the input was turned in.
+TEST(Prepare, FilledSurfaceKeepsThePolygonsFromTheirFansCorner) {
+  const std::string off =
+      "OFF\n8 5 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1.3\n"
+      // a box open at x = 1, every face turned in; vertex 7 lifted, so two quads are not flat
+      "4 0 1 3 2\n4 4 6 7 5\n4 0 4 5 1\n4 2 3 7 6\n4 0 2 6 4\n";
+  const TriMesh m = readMeshFromMemory(off, "off", "box.off");
+  PrepareOptions options;
+  options.fillHoles = true;
+  const PreparedMesh prepared = prepareMesh(m, "box.off", options);
+  ASSERT_GE(prepared.filledFaces.size(), 6u);
+  const std::vector<std::vector<int>> outward = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}};
+  for (int f = 0; f < 5; ++f) EXPECT_EQ(prepared.filledFaces[f], outward[f]) << f;
+  for (std::size_t f = 5; f < prepared.filledFaces.size(); ++f) EXPECT_EQ(prepared.filledFaces[f].size(), 3u);
+  EXPECT_EQ(prepared.filledPositions.size(), 8u + prepared.holes.addedVertices);
+}
+
 TEST(Prepare, DropsUnreferencedVerticesAndKeepsSourceVertex) {
   TriMesh m = shapes::icosphere(2);
   m.positions.insert(m.positions.begin(), Eigen::Vector3d(9, 9, 9));

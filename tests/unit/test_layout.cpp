@@ -476,7 +476,7 @@ TEST(NarrowPieces, TheSheetsMarkThePiecesTooNarrowToSew) {
         if (t.kind == "note") notes.push_back(t.text);
       if (piece.id == "P2") {
         ASSERT_EQ(notes.size(), 1u);
-        EXPECT_EQ(notes[0], "too narrow to sew: 4.0 mm at its widest");
+        EXPECT_EQ(notes[0], "too narrow to sew (4.0 mm)");
       } else {
         EXPECT_TRUE(notes.empty());
       }
@@ -487,8 +487,18 @@ TEST(NarrowPieces, TheSheetsMarkThePiecesTooNarrowToSew) {
                       "  P2: cut 1, 0.0 cm2; too narrow to sew at this size (4.0 mm at its widest)"),
             sheet.end());
   EXPECT_NE(std::find(sheet.begin(), sheet.end(), "  P1: cut 1, 0.0 cm2"), sheet.end());
+  p.pieces[1].grainTurnDeg = 90;  // both notes, one under the other
+  std::vector<const DrawText*> notes;
+  const PatternDrawing turned = fabricDrawing(p);
+  for (const DrawText& t : turned.pieces[1].texts)
+    if (t.kind == "note") notes.push_back(&t);
+  ASSERT_EQ(notes.size(), 2u);
+  EXPECT_EQ(notes[0]->text, "grain turned 90 deg to fit the fabric");
+  EXPECT_EQ(notes[1]->text, "too narrow to sew (4.0 mm)");
+  EXPECT_GT((notes[0]->at - notes[1]->at).norm(), 1.2 * notes[0]->heightMm);
+  p.pieces[1].grainTurnDeg = 0;
   p.layout.allowanceMm = 1;  // 5 mm is the least anyone cuts: still too narrow
-  EXPECT_EQ(fabricDrawing(p).pieces[1].texts.back().text, "too narrow to sew: 4.0 mm at its widest");
+  EXPECT_EQ(fabricDrawing(p).pieces[1].texts.back().text, "too narrow to sew (4.0 mm)");
   p.pieces[1] = makePiece("P2", {{0, 0}, {40, 0}, {40, 6}, {0, 6}}, flat);
   for (const DrawText& t : fabricDrawing(p).pieces[1].texts) EXPECT_NE(t.kind, "note");
 }

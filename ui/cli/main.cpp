@@ -250,7 +250,9 @@ int runFields(const std::string& mesh, const std::string& outDir, const plush::P
   pipeline.writeFields(outDir);
   if (!quiet) {
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cerr << "plushlab: wrote fields.vtp, edges.vtp, skeleton.vtp, extreme_points.vtp to " << outDir << "\n";
+    const bool filled = !pipeline.prepareFilter()->GetFilledFaces().empty();
+    std::cerr << "plushlab: wrote fields.vtp, edges.vtp, skeleton.vtp, extreme_points.vtp"
+              << (filled ? ", filled.obj (the closed surface the sources refer to)" : "") << " to " << outDir << "\n";
     std::cerr << std::fixed << std::setprecision(3);
     for (const auto& [stage, seconds] : pipeline.stageSeconds())
       std::cerr << "  " << std::setw(22) << std::left << stage << seconds << " s\n";
@@ -318,7 +320,8 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
     std::cerr << "  pieces " << p.pieces.size() << ", seams " << p.seams.size() << ", seam length "
               << std::fixed << std::setprecision(0) << p.seamLengthMm << " mm, largest area change "
               << std::setprecision(3) << p.maxAreaChange << ", largest seam mismatch " << p.maxSeamMismatch << "\n";
-    if (const plush::HoleFillResult& holes = pipeline.prepareFilter()->GetHoleFill(); holes.addedTriangles > 0)
+    if (const plush::HoleFillResult& holes = pipeline.prepareFilter()->GetHoleFill();
+        !pipeline.prepareFilter()->GetFilledFaces().empty())
       std::cerr << "  " << holes.holes << (holes.holes == 1 ? " hole was" : " holes were")
                 << " closed: the pattern's faces and vertices are those of filled.obj (the input's, then "
                 << holes.addedTriangles << " patch triangles and " << holes.addedVertices << " vertices)\n";
