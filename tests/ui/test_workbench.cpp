@@ -295,7 +295,9 @@ class WorkbenchTest : public QObject {
         firstBone = w.shownBone();
         firstImage = w.viewImage(Workbench::FieldsView);
       } else if (w.shownBone() != firstBone) {
-        followed = w.viewImage(Workbench::FieldsView) != firstImage;
+        // The readout comes before the picture: under load (a clean-clone CI
+        // run, ctest -j2) the view was read before it had been drawn again.
+        followed = QTest::qWaitFor([&] { return w.viewImage(Workbench::FieldsView) != firstImage; }, 1000);
       }
     }
     QVERIFY2(firstBone >= 0, qPrintable(w.readoutText()));
