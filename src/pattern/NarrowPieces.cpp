@@ -41,6 +41,11 @@ std::vector<NarrowPiece> piecesTooNarrowToSew(const Pattern& pattern) {
   return out;
 }
 
+const NarrowPiece* findNarrowPiece(const std::vector<NarrowPiece>& narrow, const std::string& id) {
+  const auto at = std::find_if(narrow.begin(), narrow.end(), [&](const NarrowPiece& n) { return n.id == id; });
+  return at == narrow.end() ? nullptr : &*at;
+}
+
 std::string describeNarrowPieces(const Pattern& pattern, const std::vector<NarrowPiece>& narrow, std::size_t named) {
   if (narrow.empty()) return "";
   const double least = narrowestSewableMm(pattern);

@@ -33,6 +33,9 @@ double narrowestSewableMm(const Pattern& pattern);
 /// narrowestSewableMm wide, narrowest first.
 std::vector<NarrowPiece> piecesTooNarrowToSew(const Pattern& pattern);
 
+/// The entry of piece `id` in `narrow`, or null when that piece is wide enough.
+const NarrowPiece* findNarrowPiece(const std::vector<NarrowPiece>& narrow, const std::string& id);
+
 /// One line for a maker, naming up to `named` of `narrow` (from
 /// piecesTooNarrowToSew(pattern)): "1 piece is too narrow to sew at this
 /// size (nowhere 12.0 mm across, twice the seam allowance): P15 (3.0 mm at

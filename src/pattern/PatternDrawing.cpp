@@ -175,9 +175,8 @@ DrawnPiece drawPiece(const Pattern& pattern, int index, const PatternPlacement& 
     text(format("grain turned %.0f deg to fit the fabric", piece.grainTurnDeg), kSmallTextMm, noteOffset, "note");
     noteOffset -= 1.5 * kSmallTextMm;
   }
-  for (const NarrowPiece& n : narrow)
-    if (n.id == piece.id)
-      text(format("too narrow to sew (%.1f mm)", n.widestMm), kSmallTextMm, noteOffset, "note");
+  if (const NarrowPiece* n = findNarrowPiece(narrow, piece.id))
+    text(format("too narrow to sew (%.1f mm)", n->widestMm), kSmallTextMm, noteOffset, "note");
 
   out.lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   out.hi = -out.lo;

@@ -141,8 +141,8 @@ std::vector<std::string> sewingSheet(const Pattern& pattern) {
     bool pair = false;
     for (const auto& other : pattern.pieces) pair = pair || other.mirrorOf == piece.id;
     std::string line = "  " + piece.id + (pair ? ": cut 2, one mirrored" : ": cut 1") + format(", %.1f cm2", piece.areaMm2 / 100.0);
-    for (const NarrowPiece& n : narrow)
-      if (n.id == piece.id) line += format("; too narrow to sew at this size (%.1f mm at its widest)", n.widestMm);
+    if (const NarrowPiece* n = findNarrowPiece(narrow, piece.id))
+      line += format("; too narrow to sew at this size (%.1f mm at its widest)", n->widestMm);
     lines.push_back(line);
   }
   lines.push_back("Slit every dart along its centre line (grey, dashed) up to its tip.");
