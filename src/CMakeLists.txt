@@ -61,7 +61,17 @@ add_library(plushcore STATIC
   seams/Pieces.cpp
   seams/ShortestPaths.cpp
   seams/SeamCandidates.cpp
+  seams/PieceCheck.cpp
+  seams/DevelopableCuts.cpp
   seams/SeamRemoval.cpp
+  seams/removal/TrialRemoval.cpp
+  seams/removal/VerdictCache.cpp
+  seams/removal/GreedyRemoval.cpp
+  seams/removal/DartOpening.cpp
+  seams/removal/BayCutRemoval.cpp
+  seams/removal/SeamMoves.cpp
+  seams/removal/TubeSeamReroute.cpp
+  seams/removal/CrumbAbsorption.cpp
   seams/BayCut.cpp
   seams/ClosedSlit.cpp
   seams/SeamEdit.cpp

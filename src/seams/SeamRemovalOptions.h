@@ -1,0 +1,79 @@
+// What the greedy seam removal is asked to do (SeamRemovalOptions) and what
+// it reports (SeamRemovalStats).
+#pragma once
+
+#include "seams/SeamGraph.h"
+
+#include <atomic>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace plush {
+
+/// The final seam smoothing lets a piece's mean area distortion go this much
+/// (relative) over max_distortion, h staying as it is; a speck joining a
+/// neighbour at the end of the removal is judged so too.
+constexpr double kFinalDistortionSlack = 0.05;
+
+struct SeamRemovalOptions {
+  double maxAreaChange = 0.05;   // h: |A2D - A3D| / A3D of the whole piece (the seed's test)
+  double maxMeanDistortion = 0.175;  // area-weighted mean |a2D / a3D - 1| over the piece's triangles
+  int maxCuts = 400;             // cuts added to make the starting pieces developable
+  bool pruneDarts = true;        // a removal also takes away the seam chains it leaves dangling
+  bool openDarts = false;        // at the fixed point, segments that cannot go whole go in part, leaving darts
+  bool cutBays = false;          // a removal whose piece's outline crosses at a bay may go with a shorter cut from the bay (seams/BayCut)
+  bool rerouteTubeSeams = false; // at the end, a long seam opening a tube of its piece may move to a path between the tube's loops cheaper under W
+  // At the fixed point, a segment between two pieces may go with a shorter
+  // cut across their merged piece (of the order kept). On the 85 closed
+  // samples summed seam length / sqrt(area) 587.2 -> 575.6, 459 -> 442
+  // pieces, 18 shorter and none longer; 0.25 s more for the teddy.
+  bool moveSeams = true;
+  double timeLimitSeconds = 30;  // the removal stops here (every piece is still developable then)
+  const std::atomic<bool>* stop = nullptr;  // set from another thread: stop as at the time limit (a Cancel)
+  int threads = 2;               // piece checks run ahead on this many threads (same result for any count)
+  // The greedy removal takes segments worst first, by mean W times length to
+  // the power p, and runs once per p given here, side by side on the
+  // threads; the result with the shortest seams is kept. The greedy ends in
+  // one of many fixed points, and which depends on the order: on the 85
+  // closed samples, p = 1.5 alone gave seam length / sqrt(area) summed to
+  // 597.2 with 471 pieces (81 under 12), p = 3 alone 598.0 and 532 (81),
+  // the shorter of the two 585.8 and 460 (82).
+  std::vector<double> lengthExponents = {1.5, 3.0};
+  // On meshes with more triangles only the first order runs: there the
+  // removal alone keeps both threads busy, so a second one costs as much
+  // again (bunny00, 75k triangles: 11.2 s to 18.7 s, seams unchanged),
+  // where on the teddy (28k) it costs 0.3 s.
+  int moreOrdersUpToTriangles = 40000;
+  // A removal that leaves a piece wider than this (narrowestWidth of its flat
+  // outline, mesh units) is refused: the fabric's room across at the sheets'
+  // size (fabricRoomAcross), so the pieces fit on the fabric.
+  double maxPieceWidth = std::numeric_limits<double>::infinity();
+  // Segments with any of these kinds are never removed: texture seams and
+  // the user's locks always; part boundaries too when the user wants the
+  // parts kept as pieces.
+  std::uint8_t keptKinds = kTexture | kLocked | kTemplate;
+};
+
+struct SeamRemovalStats {
+  int cutsAdded = 0;
+  int segmentsTried = 0;
+  int segmentsRemoved = 0;
+  int passes = 0;
+  int pieceChecks = 0;
+  int dartsOpened = 0;           // segments taken away in part, the rest left as a dart
+  int baysCut = 0;               // segments taken away with a shorter cut from the bay their piece's outline crossed at
+  int crumbsAbsorbed = 0;        // tiny pieces merged into a neighbour at the end, leaving darts
+  int seamsRerouted = 0;         // seams that opened a tube moved to a cheaper path between its ends' loops
+  int seamsMoved = 0;            // segments between two pieces taken away with a shorter cut across the merged piece
+  bool timedOut = false;         // stopped by timeLimitSeconds before the fixed point
+  double lengthExponent = 1.5;   // of the removal order kept (SeamRemovalOptions::lengthExponents)
+  int ordersTried = 1;
+  // The width bound (SeamRemovalOptions::maxPieceWidth): pieces it refused,
+  // and the widest piece that passed. No refusal and a bound at least that
+  // wide give the same removal.
+  int widthRefusals = 0;
+  double widestPassing = 0.0;
+};
+
+}  // namespace plush
