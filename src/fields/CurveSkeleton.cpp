@@ -80,8 +80,8 @@ CurveSkeleton computeCurveSkeleton(const TriMesh& mesh, int flowVertices) {
   // CGAL draws from its default random generator inside the flow; a fixed
   // seed makes the skeleton a function of the mesh alone.
   CGAL::get_default_random() = CGAL::Random(0);
-  // Address space for the flow's mesh elements (the teddy's 14k vertices use
-  // 8.5 MB); pages are committed only as they are used.
+  // Address space for the flow's mesh elements, far more than they need:
+  // pages are committed only as they are used, so reserving costs nothing.
   DeterministicArena arena((std::size_t(256) << 20) + std::size_t(8192) * mesh.numVertices());
   try {
     DeterministicArena::Scope scope(arena);

@@ -13,9 +13,8 @@
 namespace plush {
 
 // A toy has a few dozen tips worth a seam (limbs, fingers, ears, horns,
-// tail); a bumpy 26k-vertex armadillo has 161 strict extrema, and all pairs
-// of them make a candidate graph the removal cannot thin out in time
-// (armadillo 103 pieces at the 30 s limit; with 48: 23 pieces in 13 s).
+// tail); a bumpy mesh has many more strict extrema, and all pairs of them
+// make a candidate graph the removal cannot thin out within its time limit.
 constexpr int kDefaultMaxExtremePoints = 48;
 
 struct ExtremePoint {

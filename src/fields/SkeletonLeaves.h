@@ -14,9 +14,9 @@ namespace plush {
 /// d = unit(leaf - J) and reach = max (p - J) . d over the mesh vertices that
 /// collapsed onto the chain: how far the limb sticks out of J along its own
 /// direction. The chain is a spur when reach < minReach * r(J), r(J) being
-/// J's distance to the nearest mesh vertex. Real limbs reach more than twice
-/// the radius of the body they leave (bear: ears 2.1, feet 2.2; triceratops
-/// horns 4.7); a heel reaches 1.7. The chain's vertices go to J; nodes are
+/// J's distance to the nearest mesh vertex. Real limbs (ears, feet, horns)
+/// reach more than twice the radius of the body they leave, a heel a little
+/// less; the default lies between. The chain's vertices go to J; nodes are
 /// renumbered. Returns the number of chains removed.
 int pruneSpurs(CurveSkeleton& skeleton, const TriMesh& mesh, double minReach = 1.8);
 

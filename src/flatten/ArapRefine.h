@@ -24,8 +24,7 @@
 namespace plush {
 
 /// Local/global steps the piece checks and the pattern take at most: with
-/// every check relaxed, the teddy's and the triceratops' patterns were the
-/// same after 5 steps as after 10 and 20.
+/// every check relaxed, more steps gave the same patterns.
 constexpr int kArapIterations = 5;
 
 /// Per triangle, half the cotangent of the corner opposite edge t[k] t[k+1].

@@ -41,9 +41,8 @@ FlatteningProblem::FlatteningProblem(const TriMesh& disk, const std::vector<int>
     for (int v = 0; v < n; ++v)
       if (boundaryIndex[v] < 0) insideCount += cut.inside->row[(*cut.vertices)[v]] >= 0;
     // Past a third of the interior outside the inside piece, the rest (in
-    // the mesh's order) and its rim cost more than ordering the disk afresh:
-    // joining a strip along a whole ring of a capsule, the inside piece 53 %
-    // of the trial, took 27.3 ms against 20.1 ms (BM_CheckPieceFromInside).
+    // the mesh's order) and its rim cost more than ordering the disk afresh
+    // (a strip joined along a whole ring, the inside piece about half).
     if (insideCount != cut.inside->ldlt.size() || 3 * insideCount < 2 * interiorCount_) insideCount = 0;
   }
   if (cutFromSource && interiorCount_ < kOwnOrderingFrom) elimination_ = Elimination::SourceOrder;

@@ -10,9 +10,9 @@
 // length-weighted change of its edge lengths; the interior is the harmonic
 // extension of the boundary (the coordinates of a conformal map are harmonic).
 //
-// Closing one piece on its own changes its boundary lengths a little (0.5 %
-// on a hemisphere), so the two sides of a seam could drift apart; the pattern
-// closes all pieces together instead, with one length per seam edge
+// Closing one piece on its own changes its boundary lengths a little, so
+// the two sides of a seam could drift apart; the pattern closes all pieces
+// together instead, with one length per seam edge
 // (pattern/JointClosing.h), and then calls FlatteningProblem::extend.
 #pragma once
 
@@ -39,7 +39,7 @@ struct Flattening {
 /// removal, which flattens thousands of them: the corners' angles and
 /// cotangents, and an elimination order of the whole mesh's vertices (AMD on
 /// its Laplacian) that a small piece's interior follows instead of ordering
-/// itself, since ordering a small piece cost 3 times as much as factorising it.
+/// itself, since ordering a small piece costs more than factorising it.
 struct SourceMesh {
   CornerTable corners;
   std::vector<int> eliminationRank;  // per mesh vertex
@@ -47,9 +47,9 @@ struct SourceMesh {
 SourceMesh sourceMesh(const TriMesh& mesh);
 
 /// From this many interior vertices on, a piece cut from a SourceMesh orders
-/// itself (AMD) instead of following the mesh's order: the whole mesh's
-/// order left 1.4 to 1.9 times the fill in the teddy's big pieces, and
-/// factorising them costs more than ordering them.
+/// itself (AMD) instead of following the mesh's order: in a big piece the
+/// whole mesh's order leaves much more fill, and factorising that costs
+/// more than ordering the piece.
 constexpr int kOwnOrderingFrom = 2000;
 
 /// A big piece's interior stiffness A_II factorised, in the order it was
@@ -88,7 +88,7 @@ class FlatteningProblem {
   /// Throws InvalidInput for a loop of fewer than 3 vertices, SolverFailure
   /// when the factorisation fails. With `cut`, the corners are looked up in
   /// its SourceMesh, and a small piece's interior is eliminated in its order
-  /// (the same flattening to rounding; 1e-12 of the piece's size on a cap).
+  /// (the same flattening, to rounding).
   FlatteningProblem(const TriMesh& disk, const std::vector<int>& boundaryLoop, CutFrom cut = {});
 
   /// 3D length of boundary edge k (loop[k] to loop[k+1]).

@@ -37,8 +37,8 @@ bool PrefixLdlt::factorize(const Eigen::SparseMatrix<double>& upper, const Prefi
   }
   columnStart_.assign(n + 1, 0);
   for (int j = 0; j < n; ++j) columnStart_[j + 1] = columnStart_[j] + count[j];
-  // Left uninitialised: every entry is written below (a zero fill of the
-  // teddy's big trials' factors cost 2 % of a pattern).
+  // Left uninitialised: every entry is written below, and zero-filling the
+  // big trials' factors would cost a noticeable share of a pattern.
   rows_.reset(new int[columnStart_[n]]);
   values_.reset(new double[columnStart_[n]]);
   diagonal_.assign(n, 0.0);

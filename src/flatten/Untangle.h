@@ -3,9 +3,9 @@
 //
 // The harmonic extension's cotangent weights turn negative across an angle
 // over 90 degrees, so it is not bound to keep triangles the right way round:
-// a sliver of the input (the man's: angles 174.9, 3.8 and 1.2 degrees, its
-// obtuse corner on the outline) folds under the slightest change of its
-// piece's outline, and ARAP, held by the same neighbours, keeps it folded.
+// a sliver of the input (a corner near 180 degrees, on the outline) folds
+// under the slightest change of its piece's outline, and ARAP, held by the
+// same neighbours, keeps it folded.
 // Moving the fold's interior corner towards the middle of its neighbours
 // mends it without touching the outline, so both sides of every seam stay.
 #pragma once

@@ -7,7 +7,8 @@ namespace plush {
 MeshTopology buildTopology(const TriMesh& mesh) {
   // Every vector is sized before it is filled, and edges are found by
   // their smaller end instead of in a hash map: this runs a dozen times per
-  // pattern (the teddy's took 0.34 s, mostly in allocations).
+  // pattern, and with growing vectors and a hash map its time went mostly
+  // into allocations.
   MeshTopology topo;
   const int nv = mesh.numVertices();
   const int nf = mesh.numTriangles();

@@ -41,7 +41,7 @@ TriMesh meshUnion(const std::vector<TriMesh>& components) {
     } catch (const std::bad_alloc&) {
       throw;
     } catch (const std::exception& e) {
-      // CGAL throws on some inputs rather than returning false (ALSTOM_TEST4's
+      // CGAL throws on some inputs rather than returning false (a CAD mesh's
       // components, holes filled: "Unauthorized intersections of constraints");
       // its own failures say where in CGAL on the lines after the first.
       const std::string what = e.what();

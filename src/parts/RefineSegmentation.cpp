@@ -82,7 +82,7 @@ std::vector<int> refinePartBoundaries(const TriMesh& mesh, const MeshTopology& t
 std::vector<int> refineParts(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& facePart) {
   // A second, finer pass finds the small protrusions (ears, snouts) whose
   // tips the first pass's five ends missed: more ends, smaller seed discs,
-  // a stricter crease share (toys 1-20: 163 -> 184 of 190 parts found).
+  // a stricter crease share.
   CreaseSplitOptions fine;
   fine.ends = 20;
   fine.seedFraction = 0.03;

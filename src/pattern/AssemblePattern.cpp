@@ -156,7 +156,7 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
       bool overBound = false;
       // A rigid piece's sliver (collinear in 3D) whose two outline edges
       // the closing shortened keeps its 3D height, and so not their
-      // lengths (mpi_triang: 0.16 mm apart from the other side).
+      // lengths: its seams would not match their other sides.
       if (ok && closing[p].rigid)
         overBound = largestLengthChange(flats[p].uv, patches[p]->boundary[0], lengths) > kMaxClosingGap;
       if (ok) {

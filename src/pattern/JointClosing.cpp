@@ -117,8 +117,8 @@ JointClosure closeJointly(const std::vector<ClosingPiece>& pieces, const Eigen::
     // closing gap then tells (closingGap), and the pattern cuts it again.
     if (!theta.allFinite()) continue;
     // The turns were solved for linearised: what the rotations leave open
-    // (their second order, 3e-6 of the perimeter on mpi_triang) is closed
-    // by further turns, Newton steps with the same X.
+    // (their second order) is closed by further turns, Newton steps with
+    // the same X.
     const Eigen::LDLT<Eigen::Matrix2d> schur(turns[p].schur);
     for (int step = 0;; ++step) {
       Eigen::Vector2d open = Eigen::Vector2d::Zero();

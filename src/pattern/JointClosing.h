@@ -11,14 +11,14 @@
 // length at the vertex between): with lengths alone, a piece whose outline
 // is mostly seams with itself (a handle's piece, a cut's two sides lie
 // antiparallel and close nothing) put its whole gap into the few edges it
-// shares with others, 13 % longer beside a 13-face piece, and was cut
-// again, round after round. Turning adds a 2 x 2 block per piece.
+// shares with others, which came out much longer than on the toy, and
+// was cut again, round after round. Turning adds a 2 x 2 block per piece.
 //
 // A piece without interior vertices (a triangle, a strip) adds no rows: it
 // is laid out from its edge lengths (flatten/Unfolding.h) and closes at any
 // lengths. With rows, a triangle could only change its size, so triangles
 // beside a curved piece whose curve needed other lengths shrank as one web
-// (to half their size on man.off, to nothing on an ellipsoid's cap).
+// (to a fraction of their size, or to nothing).
 #pragma once
 
 #include <Eigen/Core>

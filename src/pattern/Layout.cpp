@@ -123,9 +123,9 @@ void layoutPattern(Pattern& pattern, const LayoutOptions& options) {
     piece.cutOutline = options.allowanceMm > 0 ? offsetOutline(sew, options.allowanceMm) : std::vector<Eigen::Vector2d>{};
     piece.mirrorOf.clear();
     // A piece wider across its grain than the fabric gets its grain turned
-    // by the least angle that lets it fit: at 300 mm, a sprawling piece of
-    // itemb (a sphere) was 1247 mm across and the spool's 1415 mm, and there
-    // was no layout at all. Its pile then strokes a little off the model's down.
+    // by the least angle that lets it fit: a sprawling piece would otherwise
+    // leave no layout at all. Its pile then strokes a little off the model's
+    // down.
     if (options.rotations != NestRotations::Fixed) continue;
     const double turn = grainTurnToFit(piece.cutOutline.empty() ? sew : piece.cutOutline, piece.grain,
                                        options.fabricWidthMm - options.gapMm);

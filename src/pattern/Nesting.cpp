@@ -8,8 +8,7 @@
 // ("Error while merging geometries"). The OpenMP one, in a file compiled
 // without -fopenmp, runs its loops in order on this thread. The std one
 // starts a thread per piece for every no-fit polygon, whatever the config
-// says, and starting threads took longer than the nesting's own work (a
-// third of a 59-piece layout).
+// says, and starting threads took longer than the nesting's own work.
 #define LIBNEST2D_GEOMETRIES_clipper
 #define LIBNEST2D_OPTIMIZER_nlopt
 #define LIBNEST2D_THREADING_omp
@@ -134,8 +133,8 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
   nest(items, bin, static_cast<ClipperLib::cInt>(options.gapMm * kScale), config, NestControl{});
 
   // A piece the placer found no room for (on fabric not much wider than the
-  // pieces it missed the narrow band beside the pile: a 300 mm cube on
-  // 340 mm fabric) goes to a row of its own past the others, turned as it fits.
+  // pieces it can miss the narrow band beside the pile) goes to a row of its
+  // own past the others, turned as it fits.
   std::vector<char> unplaced(items.size(), 0);
   for (std::size_t i = 0; i < items.size(); ++i) {
     unplaced[i] = items[i].binId() != 0;

@@ -51,8 +51,8 @@ NestResult nestShapes(const std::vector<std::vector<Eigen::Vector2d>>& shapes, c
 /// order) to rows of its own past the far end (largest y) of the others,
 /// `gapMm` apart and from x = 0 across `widthMm`, keeping its rotation.
 /// Returns how many it moved. nestShapes runs it on libnest2d's placements,
-/// before the strip is moved to y = 0: libnest2d once put two small pieces
-/// of a 127-piece layout over each other. Shapes flagged in `unplaced` (the
+/// before the strip is moved to y = 0: libnest2d can put two small pieces
+/// of a big layout over each other. Shapes flagged in `unplaced` (the
 /// placer found no room for them) go to those rows too.
 int moveOverlapsApart(const std::vector<std::vector<Eigen::Vector2d>>& shapes, std::vector<NestPlacement>& placements,
                       double widthMm, double gapMm, const std::vector<char>* unplaced = nullptr);

@@ -23,10 +23,8 @@ json point(const Eigen::Vector3d& p) { return json::array({round6(p.x()), round6
 
 // A piece's vertex to a picometre, flat and in 3D: a sliver of the input (a
 // corner near 180 degrees) flattens to a triangle so thin that rounding its
-// corners to a micrometre could turn it over (the triceratops cut along its
-// part boundaries alone: 2e-5 mm^2 in 3D, -6e-7 mm^2 in the JSON), and a
-// sliver piece's 3D corners 1.2e-5 mm apart, rounded to a micrometre, read
-// 8 % off its area (the same cut at --max-distortion 0.175).
+// corners to a micrometre could turn it over, and a sliver piece whose 3D
+// corners lie closer together than a micrometre would read its area wrong.
 double round9(double v) { return rounded(v, 1e9); }
 json pieceVertex(const Eigen::Vector2d& p) { return json::array({round9(p.x()), round9(p.y())}); }
 json pieceVertex(const Eigen::Vector3d& p) { return json::array({round9(p.x()), round9(p.y()), round9(p.z())}); }

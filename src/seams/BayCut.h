@@ -1,8 +1,8 @@
 // The cut that lets a piece lie flat whose flat outline crosses itself at a
 // bay: an inward notch of the outline whose two sides overlap at its mouth,
 // because the surface around it has more angle than the plane can take (a
-// saddle at the piece's edge; 39 of 40 crossings that refused homer's merges
-// were such). Parted from the bay's innermost point across to the far side
+// saddle at the piece's edge, where most crossings that refuse a merge
+// are). Parted from the bay's innermost point across to the far side
 // of the outline, each side of the bay turns on its own.
 #pragma once
 

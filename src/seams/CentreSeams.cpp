@@ -35,9 +35,8 @@ std::optional<MirrorPlane> centreSeamPlane(const TriMesh& mesh, CentreSeamMode m
   const std::vector<MirrorPlane> planes = findMirrorPlanes(mesh);
   if (planes.empty()) return std::nullopt;
   // Planes as good as the best: exact ones, or within a quarter of its
-  // error. The samples' boxes, spheres, pipes and gears have two or three
-  // at under 0.006; the animals one (the teddy's next is 1.37 times its
-  // best, an oblong plate's 1.2 times).
+  // error. Boxes, spheres, pipes and gears have two or three exact ones and
+  // a plate two close ones; an animal has one, its next plane clearly worse.
   const double rival = std::max(kExactMirrorError, kRivalMirrorRatio * planes.front().meanError);
   const int good = static_cast<int>(std::count_if(planes.begin(), planes.end(),
                                                   [&](const MirrorPlane& p) { return p.meanError <= rival; }));

@@ -1,8 +1,8 @@
 // A slit (a seam that ends inside its piece, both sides on the piece) whose
 // two sides lie over each other in the flat: it opens nothing, and the
 // piece's outline meets itself there. Sewn up again, the piece is one
-// outline without it. Cutting across there instead trimmed a few faces off
-// turbine's piece per round, for 6 rounds (25 pieces / 18.4; 21 / 17.9 now).
+// outline without it. Cutting across there instead trims a few faces off
+// the piece per round, round after round.
 #pragma once
 
 #include "mesh/MeshTopology.h"

@@ -45,10 +45,10 @@ bool partsLieFlat(const TriMesh& mesh, const MeshTopology& topo, const std::vect
 /// For a piece the last flattening refused: of the 8 paths across it that
 /// addCutThrough's balanced choice tries, the first (in order round its
 /// outline) whose parts each pass checkPiece under `maxAreaChange` (any mean
-/// distortion), added as a cut (kCut). The first path alone cut the
-/// couplingdown's piece at area change 0.0505 into two that crossed
-/// themselves, one at 0.0965. False, and nothing added, when none passes or
-/// the piece is not a disk with one boundary loop.
+/// distortion), added as a cut (kCut). The first path alone can cut a piece
+/// just over h into two whose outlines cross themselves, one far over h.
+/// False, and nothing added, when none passes or the piece is not a disk
+/// with one boundary loop.
 bool addCutThroughWherePartsPass(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                                  const std::vector<int>& faces, double maxAreaChange,
                                  std::vector<std::uint8_t>& edgeKinds, int threads = 1);

@@ -27,12 +27,10 @@ struct InteriorQuality {
 // Relaxes the interior of `uv` (ARAP, outline held) when the harmonic one
 // folds a triangle or stretches over `maxMeanDistortion`, step by step
 // until it passes or a step neither unfolds a triangle nor lowers the mean
-// distortion by 1 % (against stopping only on a pass: the triceratops' checks took
-// 725 steps instead of 1037, and 3 of 16 patterns tried changed, triceratops
-// 11.09 -> 10.76, camel 11.77 -> 11.75, elk 15.74 -> 15.79). A piece over
-// 1.5 times the bound without folds is left as it is: on the triceratops,
-// the teddy and homer, ARAP brought none of those under it (0 of 38) but
-// brought 445 of 575 closer ones under.
+// distortion by 1 % (stopping only on a pass takes many more steps and
+// hardly changes the patterns). A piece over 1.5 times the bound without
+// folds is left as it is: ARAP does not bring such a piece under the bound,
+// though it brings most of the closer ones under.
 // `harmonic`: measureFlattening of `uv` as it comes. True when `uv` moved.
 bool relaxWhereItHelps(const FlatteningProblem& problem, const TriMesh& disk, const FlatteningQuality& harmonic,
                        double maxMeanDistortion, double minAreaRatio, std::vector<Eigen::Vector2d>& uv) {

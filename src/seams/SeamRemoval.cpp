@@ -36,8 +36,8 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
       if (seamLength(lengths, runs[k]->kinds) < seamLength(lengths, runs[best]->kinds)) best = k;
   }
   // The seam moves go on from the one kept, on all the threads: run in each
-  // order, one thread each, they cost the teddy 0.6 s (it has none to
-  // move), so 0.25 s. Then the crumbs again, where seams moved.
+  // order, one thread each, they take more than twice as long, even on a
+  // model with none to move. Then the crumbs again, where seams moved.
   removal::GreedyRemoval& kept = *runs[best];
   kept.setThreads(options.threads);
   if (options.moveSeams && !kept.stats.timedOut) {

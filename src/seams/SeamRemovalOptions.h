@@ -25,9 +25,8 @@ struct SeamRemovalOptions {
   bool cutBays = false;          // a removal whose piece's outline crosses at a bay may go with a shorter cut from the bay (seams/BayCut)
   bool rerouteTubeSeams = false; // at the end, a long seam opening a tube of its piece may move to a path between the tube's loops cheaper under W
   // At the fixed point, a segment between two pieces may go with a shorter
-  // cut across their merged piece (of the order kept). On the 85 closed
-  // samples summed seam length / sqrt(area) 587.2 -> 575.6, 459 -> 442
-  // pieces, 18 shorter and none longer; 0.25 s more for the teddy.
+  // cut across their merged piece (of the order kept): shorter seams in
+  // fewer pieces, never longer ones, for a little time.
   bool moveSeams = true;
   double timeLimitSeconds = 30;  // the removal stops here (every piece is still developable then)
   const std::atomic<bool>* stop = nullptr;  // set from another thread: stop as at the time limit (a Cancel)
@@ -35,15 +34,13 @@ struct SeamRemovalOptions {
   // The greedy removal takes segments worst first, by mean W times length to
   // the power p, and runs once per p given here, side by side on the
   // threads; the result with the shortest seams is kept. The greedy ends in
-  // one of many fixed points, and which depends on the order: on the 85
-  // closed samples, p = 1.5 alone gave seam length / sqrt(area) summed to
-  // 597.2 with 471 pieces (81 under 12), p = 3 alone 598.0 and 532 (81),
-  // the shorter of the two 585.8 and 460 (82).
+  // one of many fixed points, and which depends on the order: neither
+  // order alone does better than the other, and the shorter of the two
+  // does better than either.
   std::vector<double> lengthExponents = {1.5, 3.0};
   // On meshes with more triangles only the first order runs: there the
   // removal alone keeps both threads busy, so a second one costs as much
-  // again (bunny00, 75k triangles: 11.2 s to 18.7 s, seams unchanged),
-  // where on the teddy (28k) it costs 0.3 s.
+  // again for no shorter seams, where on a smaller mesh it costs little.
   int moreOrdersUpToTriangles = 40000;
   // A removal that leaves a piece wider than this (narrowestWidth of its flat
   // outline, mesh units) is refused: the fabric's room across at the sheets'

@@ -28,8 +28,8 @@ struct StraightenOptions {
   std::vector<char> keepOnEdges;  // per segment (may be empty): nonzero keeps it on its edges
   // Beyond the inside-of-the-turn corridor: where the taut string bends at
   // one of the path's own vertices, try that vertex's fan on the other side of
-  // the path and keep it when the string gets shorter (bear: zig-zag 1.09 ->
-  // 1.11, about 3x the time).
+  // the path and keep it when the string gets shorter (off: it left the
+  // seams no straighter, for much more time).
   bool flipAtBends = false;
   // Segments of these kinds (texture aside) become structure lines: a
   // spline along the chain, projected onto the surface (parts/StructureLine),

@@ -3,9 +3,9 @@
 // The removal judges its pieces on the mesh refined along the candidates.
 // Pulled taut at the end, a seam that the removal joined at a kink, or one
 // across a coarse mesh's faces, takes curvature from one piece to the next;
-// pieces fail the check and their seams go back on their mesh edges (the
-// elk's seams shipped 15 % longer than taut, the turbine's 12 %). Run again
-// on the mesh refined along the taut seams, the removal cuts the pieces that
+// pieces fail the check and their seams go back on their mesh edges, so
+// the seams ship longer than they would taut. Run again on the mesh
+// refined along the taut seams, the removal cuts the pieces that
 // fail there and takes away what it can, judging the pieces as they will be
 // cut. Its seams are kept when they come out shorter.
 #pragma once
@@ -20,12 +20,12 @@ namespace plush {
 
 /// The second removal runs when the first one's seams shipped at least this
 /// much longer than pulled taut: below it there is little to take back, and
-/// the teddy, whose seams ship taut (1.000), would pay a whole removal.
+/// a toy whose seams ship taut would pay a whole removal for nothing.
 constexpr double kSecondRemovalOverTaut = 1.02;
 
 /// ... and on meshes of at most this many triangles (the candidates' mesh):
-/// it is a whole removal again, and on the large samples (armadillo,
-/// bunny00, diplodocus, refined_elephant) it gave no shorter seams.
+/// it is a whole removal again, costliest on large meshes, and on those it
+/// gave no shorter seams.
 constexpr int kSecondRemovalUpToTriangles = 40000;
 
 struct SecondRemoval {
@@ -41,9 +41,9 @@ struct SecondRemoval {
 /// used; `kept`: the seams it kept there (per edge of `topo`); `shipped`:
 /// those smoothed with the piece check, by `smoothing` (verifyPieces on),
 /// what would ship without a second removal. `removal`: the first
-/// removal's options; the second takes the same, with no seam moves (with
-/// them the 85 closed samples summed 553.6 instead of 555.0, and the
-/// triceratops, which keeps its first removal, took 0.08 s more of its 1 s).
+/// removal's options; the second takes the same, with no seam moves (there
+/// they shorten the seams little and cost time, also on a model that keeps
+/// its first removal).
 /// `nodes`: the extreme points.
 SecondRemoval removeAgainOnTautSeams(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                                      const std::vector<std::uint8_t>& kept, const SmoothedSeamMesh& shipped,

@@ -128,7 +128,7 @@ SegmentationParts segmentWithSdf(const TriMesh& mesh, SurfaceMesh& sm, SdfMap sd
   result.sdf.resize(nf);
   for (int f = 0; f < nf; ++f) result.sdf[f] = sdfMap[Face(f)];
   // CGAL's k-means++ needs at least k distinct values: it reads out of bounds
-  // and hangs otherwise (seen on a regular octahedron, k = 5).
+  // and hangs otherwise (a regular solid's faces can all have one value).
   const int clusters = std::min(options.clusters, distinctValues(result.sdf));
   auto segmentMap = sm.add_property_map<Face, std::size_t>("f:segment", 0).first;
   try {

@@ -32,7 +32,7 @@ struct SegmentationParts {
 /// clusters (tiny or regular meshes) k is lowered to their number.
 SegmentationParts segmentParts(const TriMesh& mesh, const SegmentationOptions& options = {});
 
-/// Same, reusing SDF values computed before (the SDF takes ~90% of the time; re-segmenting with another k or lambda is then cheap).
+/// Same, reusing SDF values computed before (the SDF takes most of the time; re-segmenting with another k or lambda is then cheap).
 /// `sdf` is SegmentationParts::sdf of the same mesh; throws InvalidInput if
 /// it has the wrong size or values outside [0, 1].
 SegmentationParts segmentPartsFromSdf(const TriMesh& mesh, const std::vector<double>& sdf, const SegmentationOptions& options);

@@ -26,8 +26,8 @@ constexpr int kMaxRounds = kOnEdges + 1;
 
 // Refinement along taut seams can leave slivers that flatten nearly flat;
 // the joint closing moves every piece a little and would flip them, and a
-// piece the pattern stage must recut can set off recuts of its neighbours
-// (man.off: 40 pieces became 250). So they count as flipped here.
+// piece the pattern stage must recut can set off recuts of its neighbours,
+// which multiply the pieces. So they count as flipped here.
 constexpr double kMinAreaRatio = 0.1;
 
 // Seams within this many edge rings of a flipped triangle are taken to be
@@ -188,8 +188,8 @@ SmoothedSeamMesh smoothSeams(const TriMesh& mesh, const MeshTopology& topo, cons
   for (int round = 0;; ++round) {
     // One pass: the corridor is one fan wide, so a staircase whose steps are
     // several edges long keeps some of its corners. Further passes on the
-    // refined mesh were tried (up to 4): they did not shorten the shipped
-    // seams, because the piece check then gave more of them back.
+    // refined mesh do not shorten the shipped seams: the piece check then
+    // gives more of them back.
     SeamState state = straightenOnce(input, levels, options);
     out.kinds = seamKinds(state);
     if (round == 0) out.lengthTaut = state.length;

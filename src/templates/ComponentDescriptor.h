@@ -23,10 +23,9 @@
 // cyclic permutations; an odd permutation takes them to their x-y swapped
 // twins, so f is also measured along those 20 (shapeSwapped). The paper does
 // not say how the two similarities combine; templates are ranked by
-// 0.7 shape + 0.3 structure (on toys 1-20, 0.5 / 0.6 / 0.7 / 0.8 / 0.9 / 1.0
-// of shape picked the right category for 88 / 94 / 96 / 95 / 94 / 88 % of
-// parts: short arms look like snouts by shape alone, oblique limb roots like
-// ears by structure alone).
+// 0.7 shape + 0.3 structure, the share of shape that picked the right
+// category most often: short arms look like snouts by shape alone, oblique
+// limb roots like ears by structure alone.
 #pragma once
 
 #include "mesh/TriMesh.h"

@@ -604,7 +604,8 @@ int main(int argc, char** argv) {
   vtkObject::GlobalWarningDisplayOff();  // failures reach the user as messages below, once
   // The seam removal flattens thousands of pieces, each with large short-lived
   // buffers; glibc would map and unmap every one of them (page faults on each
-  // use). Kept in the heap instead: armadillo's removal 28 s -> 13 s.
+  // use). Kept in the heap instead, which makes a big mesh's removal much
+  // faster.
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"PlushLab: plush sewing patterns from closed triangle meshes"};

@@ -10,8 +10,8 @@ namespace {
 constexpr double kBayCutShare = 0.8;
 // No part longer (half its outline's length in 3D) than this many of the
 // mesh's bounding-box diagonals: bands cut open around the rings of
-// mechanical parts came out up to 4.3 times the toy's size, wider than the
-// fabric (3.7 times by default).
+// mechanical parts came out several times the toy's size, wider than the
+// fabric at the default size.
 constexpr double kLongestBayPart = 2.0;
 
 }  // namespace

@@ -13,13 +13,9 @@ namespace {
 // Pieces this small (of the whole surface) are crumbs no one wants to cut
 // out: typically triangles left where a piece had to fall into its triangles.
 constexpr double kCrumbArea = 0.01;
-// Crumbs this small (a few triangles of the teddy's 28k) may hang on by one
-// edge. At 0.0002 the hand shipped two single triangles (2.2e-4 and 2.5e-4
-// of its area) that its big piece, at h already, took only as a flap; at
-// 0.0006 the 85 closed samples ship 40 pieces under 200 mm^2 instead of 49
-// and 385 pieces instead of 394 (the hand 6 to 3), the seams summing to 538.2
-// against 537.9 (rotor_small 5.48 to 6.01 by another removal path); at
-// 0.0015 the triceratops and the hand came out longer (9.01, 6.43).
+// Crumbs this small (a few triangles) may hang on by one edge. Smaller,
+// single triangles stay beside a big piece at h already, which can take
+// them only as a flap; larger, some patterns come out with longer seams.
 constexpr double kSpeckArea = 0.0006;
 
 }  // namespace
@@ -155,7 +151,7 @@ void GreedyRemoval::absorbCrumbs() {
       }
       verdicts.compute(stats.pieceChecks);
       // A speck changes its neighbour's mean distortion by a hair, which
-      // may tip one at the bound over it (homer: 0.100049); the final
+      // may tip one at the bound just over it; the final
       // smoothing allows its slack there anyway. The joins before the first
       // that passes as it is are judged so, at once.
       auto joinsWithSlack = [&](const TrialRemoval& trial) {

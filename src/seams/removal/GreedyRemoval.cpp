@@ -14,11 +14,10 @@ namespace {
 // badly it is placed) times its length to the power 1.5, so a long badly
 // placed seam goes before a short one. By mean W alone (the seed's "least
 // important first"), short costly segments went first and the pieces they
-// joined then blocked the long ones: on the 85 closed samples, seam length /
-// sqrt(area) summed to 672.7 with 557 pieces (74 under 12); times length
-// 622.0 and 620 (77; the cheese 186 pieces), times length^1.5 613.3 and 464
-// (78), times length^2 578.5 and 442 without the cheese, which then had a
-// piece wider than the fabric (79 of 84). The mean W along the seams rose 2 %.
+// joined then blocked the long ones, so the seams came out longer and in
+// more pieces. A higher power shortens them further but can leave a piece
+// wider than the fabric; weighing length lets the seams run a little worse
+// under W.
 // The exponent is SeamRemovalOptions::lengthExponents' (1.5 and 3 by default,
 // see there).
 double removalPriority(const SeamSegment& segment, double lengthExponent) {

@@ -22,10 +22,9 @@ constexpr double kMovedCutShare = 0.9;
 // shorter than the segment and parts the merged piece into pieces that
 // pass, the seam moves there (a neck, a ring round a tube instead of a seam
 // along it). Longest segments first; cuts from PathsAcross, cheapest under
-// W and shortest (each alone found fewer moves: on the 85 closed samples
-// 579.2 and 578.1 summed seam length / sqrt(area), both 574.5, with the
-// moves in each removal order), shortest cut first. Every move shortens
-// the seams, so the removal still ends. Returns the number of seams moved.
+// W and shortest (each kind alone finds fewer moves), shortest cut first.
+// Every move shortens the seams, so the removal still ends. Returns the
+// number of seams moved.
 int GreedyRemoval::moveSeamsToShorterCuts() {
   const std::vector<double> lengths = edgeLengths(mesh, topo);
   std::vector<SeamSegment> segments = seamSegments(mesh, topo, kinds, w, nodes);

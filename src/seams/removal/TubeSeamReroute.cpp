@@ -74,21 +74,20 @@ std::vector<std::vector<int>> pathsBetweenLoops(const TriMesh& mesh, const MeshT
 // may run where no one would cut it; a path between the two loops the
 // piece has without it (pathsBetweenLoops) opens the same tube, and takes
 // its place when it costs less under W and the piece still passes.
-// Only with options.rerouteTubeSeams: judging the big pieces costs the
-// teddy 0.2-0.4 s after an alpha change (1.6 s without, the bar is 2 s).
+// Only with options.rerouteTubeSeams: judging the big pieces takes new
+// seams after an alpha change too close to the 2 s bar.
 // It runs once, after the greedy removal. Rerouting inside the removal let
-// more seams go (man 12.64 -> 11.99; 15 samples summed 177.6 -> 171.5,
-// against 173.3 so) but every reroute made the next pass judge the trials
-// beside its big piece again (the triceratops' removal 0.35 -> 0.51 s,
-// against 0.04 s more so). The teddy's seam across its belly stays: the
-// cheaper paths tried left its body over the bounds.
+// more seams go, but every reroute made the next pass judge the trials
+// beside its big piece again: much more time for slightly shorter seams.
+// A long seam along a body may stay: every cheaper path may leave the piece
+// over the bounds.
 // Returns the number of seams rerouted.
 int GreedyRemoval::rerouteSelfSeams() {
   constexpr double kLeastGain = 0.02;  // of the seam's W: a smaller gain is not worth moving it
   // Seams shorter than this share of the mesh's bounding-box diagonal stay,
-  // and only the cheapest paths are judged: all seams with 4 paths each took
-  // the bull's removal to 8.6 s for 10.08 (3.2 s, 10.27 so) and made the
-  // triceratops longer (9.61, against 9.43).
+  // and only the cheapest paths are judged: all seams with more paths each
+  // took a removal more than twice as long for slightly shorter seams, and
+  // made others longer.
   constexpr double kShortestRerouted = 0.1;
   constexpr std::size_t kPathsJudged = 2;
   const double shortest = kShortestRerouted * boundingBoxDiagonal(mesh);

@@ -128,8 +128,8 @@ class VerdictCache {
   // is not started from: the next trial orders itself afresh.
   static constexpr double kMostFillGrowth = 2.0;
   // Batches a kept factor waits for its next use. A passing trial taken is
-  // started from in the next batch; keeping factors for 4 batches brought the
-  // teddy at 118k vertices to 796 MB at peak instead of 671, no faster.
+  // started from in the next batch; keeping factors longer only raised the
+  // peak memory of big meshes, and was no faster.
   static constexpr int kBatchesKept = 1;
 
   struct Task {
@@ -178,8 +178,8 @@ constexpr std::size_t kLookaheadScan = 32;  // segments looked through for them
 // the other threads would have less to do than `trial` gives one: most
 // trials are refused, and if this one is accepted their verdicts go unused.
 // `queueNext` queues the next later trial, or returns false when none is
-// left. (Filling up by count alone left the teddy's second thread idle for
-// most of each round: a piece of 13k-19k faces beside one or two of 4k-5k.)
+// left. (Filling up by count alone left the second thread idle for most of
+// each round where one big trial came with one or two small ones.)
 void queueAsIfRefused(VerdictCache& verdicts, int threads, const TrialRemoval& trial,
                       const std::function<bool()>& queueNext);
 
