@@ -110,6 +110,12 @@ target_include_directories(plushcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The shipped seam template library (plushlab make-templates writes it).
 set_source_files_properties(templates/SeamTemplate.cpp PROPERTIES
   COMPILE_DEFINITIONS PLUSH_TEMPLATES_DIR="${PROJECT_SOURCE_DIR}/resources/templates")
+# GCC 12's flow warnings fire inside CGAL's, Boost's and libstdc++'s templates
+# once they are inlined into these files, where the system-header silence
+# does not reach; each is a known false positive of that compiler.
+set_source_files_properties(fields/CurveSkeleton.cpp PROPERTIES COMPILE_OPTIONS -Wno-dangling-pointer)
+set_source_files_properties(parts/MeshUnion.cpp parts/FaceGraphCut.cpp seams/SegmentationParts.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(flatten/MassSpringFlattening.cpp PROPERTIES COMPILE_OPTIONS -Wno-free-nonheap-object)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)

@@ -66,13 +66,18 @@ target_compile_definitions(e2e_tests PRIVATE
 add_dependencies(e2e_tests plushlab plushlab-render)
 gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60)
 
-# Image regression of the views against tests/baselines/ (under Xvfb).
+# Tests that draw run each on an X display of its own (a new Xvfb), so that
+# ctest -j runs them side by side safely.
+set(PLUSH_WITH_DISPLAY "${CMAKE_CURRENT_SOURCE_DIR}/support/with_display.sh")
+
+# Image regression of the views against tests/baselines/.
 add_executable(view_tests views/test_view_baselines.cpp)
 target_link_libraries(view_tests PRIVATE plushviews plushfilters plushshapes GTest::gtest_main)
 target_compile_definitions(view_tests PRIVATE PLUSH_BASELINES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
+set_target_properties(view_tests PROPERTIES CROSSCOMPILING_EMULATOR "${PLUSH_WITH_DISPLAY}")
 gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60)
 
-# The workbench under Xvfb (QTest); one ctest test per test function.
+# The workbench (QTest); one ctest test per test function, each on its own display.
 find_package(Qt5 REQUIRED COMPONENTS Test)
 add_executable(ui_tests ui/test_workbench.cpp)
 target_include_directories(ui_tests PRIVATE support)
@@ -89,7 +94,7 @@ foreach(test opensRunsAndEveryViewShowsTheMesh alphaReRunsOnlyTheEdgeWeightsAndC
         scriptedScreenshotWritesAPictureAndQuits aPartMovedIsMergedBackAndUndoGivesTheModelBack
         templateMethodRunsAndAChosenTemplateIsUsed centreSeamsChoiceRerunsTheRemovalOnly
         maxDistortionRerunsTheRemovalAndFabricWidthOnlyTheLayout piecesTooNarrowToSewAreNamedInTheStatusBar)
-  add_test(NAME Workbench.${test} COMMAND ui_tests ${test})
+  add_test(NAME Workbench.${test} COMMAND "${PLUSH_WITH_DISPLAY}" $<TARGET_FILE:ui_tests> ${test})
 endforeach()
 
 add_subdirectory(bench)

@@ -59,8 +59,7 @@ struct CheckedRun {
   int recutRounds = -1;
 };
 
-// Runs the CLI on `mesh` with `options`, checks the pattern and prints the
-// figures of the note.
+// Runs the CLI on `mesh` with `options` and checks the pattern.
 CheckedRun patternAndCheck(const std::string& mesh, const std::string& name, const std::string& options = "") {
   CheckedRun run;
   const fs::path out = fs::temp_directory_path() / ("plushlab-pattern-" + name);
@@ -73,11 +72,6 @@ CheckedRun patternAndCheck(const std::string& mesh, const std::string& name, con
   const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
   const plush::check::PatternReport& r = run.report = plush::check::checkPattern(json, mesh);
   for (std::size_t i = 0; i < r.violations.size() && i < 10; ++i) ADD_FAILURE() << name << ": " << r.violations[i];
-  const double meanW = json["metrics"].value("mean_seam_w", 0.0);
-  std::printf("[ figures  ] %s: pieces %d, seam length / sqrt(area) %.2f, mean W %.3f, max area change %.4f, "
-              "max seam mismatch %.5f\n",
-              name.c_str(), r.pieces, r.seamLengthMm / std::sqrt(r.surfaceAreaMm2), meanW, r.maxAreaChange,
-              r.maxSeamMismatch);
   return run;
 }
 
@@ -186,10 +180,6 @@ TEST(SmoothSeams, TeddySeamsAreShorterAndTheRefinedPatternPasses) {
   EXPECT_LT(on["metrics"]["seam_zigzag_ratio"].get<double>(), 1.02);
   const double perAreaOn = checkOn.seamLengthMm / std::sqrt(checkOn.surfaceAreaMm2);
   const double perAreaOff = checkOff.seamLengthMm / std::sqrt(checkOff.surfaceAreaMm2);
-  std::printf("[ figures  ] bear: seam length / sqrt(area) %.2f on edges, %.2f smoothed; candidates zig-zag %.3f; "
-              "shipped zig-zag %.3f on edges, %.3f smoothed; pieces %d and %d\n",
-              perAreaOff, perAreaOn, candidateZigZag, off["metrics"]["seam_zigzag_ratio"].get<double>(),
-              on["metrics"]["seam_zigzag_ratio"].get<double>(), checkOff.pieces, checkOn.pieces);
   EXPECT_LT(perAreaOn, perAreaOff);
 }
 
@@ -250,8 +240,6 @@ TEST(SegmentationPattern, KeptPartBoundariesStaySeams) {
   };
   EXPECT_GT(partSeamLength(withParts), partSeamLength(without));
   EXPECT_GT(withParts["pieces"].size(), without["pieces"].size());
-  std::printf("[ figures  ] bear --segmentation: %zu pieces, part seams %.0f mm; with --keep-part-boundaries: %zu pieces, part seams %.0f mm\n",
-              without["pieces"].size(), partSeamLength(without), withParts["pieces"].size(), partSeamLength(withParts));
 }
 
 // A generated toy patterned as one surface (toy.off) with its part
@@ -302,9 +290,6 @@ TEST(SegmentationPattern, EveryPartBoundaryOfAToyIsASeam) {
     boundary += (b - a).norm();
     if (nearest < 0.02) nearSeam += (b - a).norm();  // 2 % of the diagonal: 6 mm on a 300 mm toy
   }
-  std::printf("[ figures  ] toy 8, --segmentation --keep-part-boundaries: %d pieces; %.1f %% of its part boundaries "
-              "within 2 %% of the diagonal of a part seam\n",
-              r.pieces, 100.0 * nearSeam / boundary);
   EXPECT_GT(nearSeam, 0.9 * boundary);
 }
 
@@ -449,7 +434,7 @@ TEST(RecutPattern, MpiTriangWithBayCutsEnds) {
 void expectNoSpeck(const std::string& sample, double smallestShare = 1e-4) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/" + sample;
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
-  const fs::path out = fs::temp_directory_path() / ("plushlab-specks-" + sample);
+  const fs::path out = fs::temp_directory_path() / ("plushlab-tiny-crumbs-" + sample);
   ASSERT_EQ(runPattern(mesh, out), 0) << readFile(out.string() + ".log");
   const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
   EXPECT_TRUE(plush::check::checkPattern(json, mesh).ok());

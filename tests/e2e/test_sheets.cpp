@@ -87,10 +87,6 @@ TEST_F(TeddySheets, PatternJsonPassesTheCheckerWithNotchesAllowanceAndNesting) {
   for (const auto& seam : pattern_["seams"]) EXPECT_EQ(sewn.count(seam["id"].get<std::string>()), 1u) << seam["id"];
   ASSERT_FALSE(pattern_["sewing"]["opening"].is_null());
   EXPECT_EQ(pattern_["sewing"]["order"].back()["seam"], pattern_["sewing"]["opening"]["seam"]);
-  std::printf("[ figures  ] teddy sheets: %zu pieces, %zu seams, fabric %.0f x %.0f mm, use %.0f %%, sewing %.0f min\n",
-              pattern_["pieces"].size(), pattern_["seams"].size(), layout["fabric_width_mm"].get<double>(),
-              layout["fabric_length_mm"].get<double>(), 100 * layout["fabric_use"].get<double>(),
-              pattern_["sewing"]["estimated_minutes"].get<double>());
 }
 
 TEST_F(TeddySheets, SvgHasEveryPieceAtFullSizeWithItsSeamLabelsAndNotches) {

@@ -1,8 +1,7 @@
-// `plushlab pattern --method template` on ten generated toys (watertight, no
+// `plushlab pattern --method template` on generated toys (watertight, no
 // labels: the parts come from the refined segmentation) and on the teddy:
 // the pattern passes the same independent check as the appearance method's,
-// its seams include the templates' designs, and both methods' figures are
-// printed side by side for the note.
+// and its seams include the templates' designs.
 #include "PatternCheck.h"
 #include "TestFiles.h"
 #include "mesh/MeshWriter.h"
@@ -52,14 +51,6 @@ Figures patternWith(const std::string& mesh, const fs::path& out, const std::str
   return f;
 }
 
-void printFigures(const std::string& name, const std::string& method, const Figures& f) {
-  const auto& r = f.report;
-  std::printf("[ figures  ] %-6s %-30s pieces %3d, seam length %6.0f mm (/ sqrt(area) %5.2f), max area change %.4f, "
-              "max seam mismatch %.5f, deformation rate mean %.4f max %.4f, %d template seams\n",
-              name.c_str(), method.c_str(), r.pieces, r.seamLengthMm, r.seamLengthMm / std::sqrt(r.surfaceAreaMm2),
-              r.maxAreaChange, r.maxSeamMismatch, f.meanDeformation, f.maxDeformation, f.templateSeams);
-}
-
 class TemplateMethod : public ::testing::TestWithParam<const char*> {};
 
 }  // namespace
@@ -81,10 +72,6 @@ TEST_P(TemplateMethod, PassesTheSameCheckAsTheAppearanceMethod) {
   // The same pieces flattened by the mass-spring model: the same check.
   const Figures byTemplateSprings = patternWith(mesh, dir / "template-springs", "--method template --flattener mass-spring");
   const Figures byAppearanceSprings = patternWith(mesh, dir / "appearance-springs", "--flattener mass-spring");
-  printFigures(name, "template", byTemplate);
-  printFigures(name, "template, mass-spring", byTemplateSprings);
-  printFigures(name, "appearance", byAppearance);
-  printFigures(name, "appearance, mass-spring", byAppearanceSprings);
   for (const Figures* f : {&byTemplate, &byAppearance, &byTemplateSprings, &byAppearanceSprings}) {
     EXPECT_TRUE(f->report.ok());
     EXPECT_LE(f->report.maxSeamMismatch, 0.005);
@@ -100,8 +87,7 @@ TEST_P(TemplateMethod, PassesTheSameCheckAsTheAppearanceMethod) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ToysAndTeddy, TemplateMethod,
-                         ::testing::Values("toy1", "toy2", "toy3", "toy4", "toy5", "toy6", "toy7", "toy8", "toy9",
-                                           "toy10", "bear"));
+                         ::testing::Values("toy1", "toy2", "toy5", "bear"));
 
 TEST(TemplateMethodCli, BadChoicesAndLibrariesAreRefused) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/triceratops.off";

@@ -35,4 +35,6 @@ file(MAKE_DIRECTORY ${FUZZ_OUT})
 add_test(NAME fuzz_readers_30s
   COMMAND ${FUZZER} -max_total_time=30 -rss_limit_mb=1024 -timeout=5 -print_final_stats=1
           ${FUZZ_OUT} ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
-set_tests_properties(fuzz_readers_30s PROPERTIES TIMEOUT 120)
+# It runs for a fixed 30 s: started first, it shares the cores with the
+# rest instead of running alone at the end.
+set_tests_properties(fuzz_readers_30s PROPERTIES TIMEOUT 120 COST 1000)

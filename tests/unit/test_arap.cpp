@@ -53,7 +53,9 @@ TEST(ArapRefine, AFlatPiecePushedOutOfShapeSpringsBack) {
   problem.relaxInterior(uv, 200);
   double after = 0;
   for (int v = 0; v < p.mesh.numVertices(); ++v) {
-    if (onBoundary[v]) ASSERT_EQ(uv[v], truth[v]) << "the outline moved";
+    if (onBoundary[v]) {
+      ASSERT_EQ(uv[v], truth[v]) << "the outline moved";
+    }
     after = std::max(after, (uv[v] - truth[v]).norm());
   }
   EXPECT_LT(after, 1e-6) << "from " << before;

@@ -59,8 +59,6 @@ TEST(MirrorPlane, AShapeWithArmsEveryWhichWayMatchesItsBestPlaneFarWorse) {
   const auto best = findMirrorPlane(arms, 1.0);
   ASSERT_TRUE(symmetric.has_value());
   ASSERT_TRUE(best.has_value());
-  std::printf("[ figures  ] mirror plane mean error: capsule with a nose %.5f, arms every which way %.5f\n",
-              symmetric->meanError, best->meanError);
   EXPECT_GT(best->meanError, 5.0 * symmetric->meanError);
   // Under a bound between the two, only the symmetric shape has a plane.
   const double bound = std::sqrt(best->meanError * symmetric->meanError);

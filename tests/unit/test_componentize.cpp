@@ -38,7 +38,5 @@ TEST(Componentize, EveryPartOfAToyBecomesAClosedComponent) {
       faired += c.faired;
     }
     EXPECT_EQ(faces, toy.united.numTriangles());  // every face in exactly one component
-    std::printf("[ figures  ] toy %u: %zu components, %d holes filled, %d faired\n", seed, components.size(), holes,
-                faired);
   }
 }

@@ -353,7 +353,9 @@ TEST(Flatten, ADiskStartedFromTheFactorOfAPieceInsideItFlattensAsItDoesAlone) {
   EXPECT_EQ(kept->ldlt.size(), outerInterior);
   // It did start from the inside piece: the inside's vertices keep their rows.
   for (int v = 0; v < sphere.numVertices(); ++v)
-    if (innerFactor->row[v] >= 0) ASSERT_EQ(kept->row[v], innerFactor->row[v]) << "vertex " << v;
+    if (innerFactor->row[v] >= 0) {
+      ASSERT_EQ(kept->row[v], innerFactor->row[v]) << "vertex " << v;
+    }
 
   // A smaller cap (z > 0.5, 60 % of the disk) is not started from.
   const Patch small = shapes::facesWhere(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0.5; });

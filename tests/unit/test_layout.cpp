@@ -340,7 +340,6 @@ TEST(Nesting, PiecesNeverOverlapAndStayOnTheFabric) {
     }
   EXPECT_NEAR(r.use, area / (options.widthMm * r.lengthMm), 1e-9);
   EXPECT_GT(r.use, 0.3);
-  std::printf("[ figures  ] nesting 15 shapes on 400 mm: length %.0f mm, use %.0f %%\n", r.lengthMm, 100 * r.use);
   // Fixed rotations (a pile): each shape keeps the one it is given.
   NestOptions fixed = options;
   fixed.rotations = NestRotations::Fixed;

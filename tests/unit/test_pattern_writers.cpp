@@ -320,7 +320,7 @@ TEST(PatternPdf, TilesAreOneToOneWithRowATheTop) {
   EXPECT_TRUE(contains(tiles[4].strings, "1:1, 1 mm = 1 mm"));
 }
 
-TEST(PatternPdf, LetterPaperAndUnknownPaper) {
+TEST(PatternPdf, LetterPaper) {
   PdfOptions letter;
   letter.paper = "letter";
   PdfLayout layout;

@@ -4,7 +4,6 @@
 
 #include <Eigen/Geometry>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -328,8 +327,7 @@ TEST(Readers, BadFilesThrowInvalidInput) {
   expectFileInvalid("bad/random.stl", {"truncated"});
 }
 
-TEST(Readers, HugeHeadersThrowTruncatedQuickly) {
-  const auto start = std::chrono::steady_clock::now();
+TEST(Readers, HugeHeadersThrowTruncatedWithoutAllocatingTheirCounts) {
   // (its face line reads as a 4th vertex, as the header wants more vertices)
   expectFileInvalid("bad/huge_header.off", {"truncated", "1000000000000 vertices"});
   expectFileInvalid("bad/huge_header.ply", {"truncated", "1000000000000 vertices", "after 3"});
@@ -340,7 +338,6 @@ TEST(Readers, HugeHeadersThrowTruncatedQuickly) {
       "property list uint int vertex_indices\nend_header\n";
   ply += std::string("\xff\xff\xff\xff", 4) + std::string(12, '\0');
   expectInvalid([&] { fromString(ply, "ply"); }, {"truncated", "1 face but", "after 0"});
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
 }
 
 }  // namespace

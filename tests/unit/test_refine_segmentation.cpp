@@ -37,7 +37,6 @@ TEST(RefineSegmentation, ABoundaryPushedOffTheCreaseComesBack) {
   const double before = labelAgreement(toy.united, pushed, toy.facePart);
   const std::vector<int> refined = refinePartBoundaries(toy.united, topo, pushed);
   const double after = labelAgreement(toy.united, refined, toy.facePart);
-  std::printf("[ figures  ] toy 2, boundaries pushed 3 rings: agreement %.3f, refined %.3f\n", before, after);
   EXPECT_LT(before, 0.93);
   EXPECT_GT(after, before + 0.03);
   EXPECT_GT(after, 0.95);
@@ -77,19 +76,12 @@ TEST(RefineSegmentation, SdfPartsOfTwentyToysAgreeBetterOnceRefined) {
     const double b = labelAgreement(toy.united, rough.facePart, toy.facePart);
     const double c = labelAgreement(toy.united, boundaryCut, toy.facePart);
     const double a = labelAgreement(toy.united, refined, toy.facePart);
-    std::printf("[ figures  ] toy %2u: %zu parts, SDF %d parts, agreement %.3f rough, %.3f boundaries cut, %.3f "
-                "split and cut (%zu parts)\n",
-                seed, toy.model.parts.size(), rough.parts, b, c, a,
-                std::set<int>(refined.begin(), refined.end()).size());
     before += b, boundaries += c, after += a;
     good += a >= 0.9;
     goodBoundariesOnly += c >= 0.9;
     worse += a < b - 0.01;
     EXPECT_GE(a, 0.9) << "toy " << seed;
   }
-  std::printf("[ figures  ] mean agreement %.3f rough, %.3f boundaries cut, %.3f split and cut; %d (boundaries cut: %d) "
-              "of 20 toys at 90 %% or more\n",
-              before / 20, boundaries / 20, after / 20, good, goodBoundariesOnly);
   EXPECT_GE(boundaries, before);           // the boundary cut alone never loses on average
   EXPECT_GT(after, before + 0.05 * 20);    // split and cut add five points on average at least
   EXPECT_EQ(good, 20);

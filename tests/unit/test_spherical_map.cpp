@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -14,23 +13,6 @@
 using namespace plush;
 
 namespace {
-
-struct Timed {
-  SphericalMap map;
-  double seconds = 0;
-};
-
-Timed mapAndReport(const TriMesh& mesh, const char* name) {
-  const auto start = std::chrono::steady_clock::now();
-  Timed out{sphericalMap(mesh), 0};
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const SphericalMap& m = out.map;
-  std::printf("[ figures  ] %-9s %5d vertices: %2d flow steps (spread %.1e), flipped/folded %d/%d, %d repair sweeps, "
-              "then %d/%d; area distortion %.3f; %.3f s\n",
-              name, mesh.numVertices(), m.flowSteps, m.radiusSpread, m.flippedBeforeRepair, m.foldedBeforeRepair,
-              m.repairSweeps, m.flippedTriangles, m.foldedVertices, m.areaDistortion, out.seconds);
-  return out;
-}
 
 double sphereArea(const TriMesh& mesh, const std::vector<Eigen::Vector3d>& u) {
   double sum = 0;
@@ -91,7 +73,6 @@ void expectRoundTrip(const TriMesh& mesh, const SphericalMap& map, const char* n
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double tolerance = 1e-6 * diagonal(mesh);
   double worst = 0;
-  const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < 500; ++i) {
     SurfacePoint p;
     p.face = face(rng);
@@ -106,17 +87,14 @@ void expectRoundTrip(const TriMesh& mesh, const SphericalMap& map, const char* n
     EXPECT_GE(q.barycentric.minCoeff(), -1e-9);
     worst = std::max(worst, (surfacePosition(mesh, q) - surfacePosition(mesh, p)).norm());
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_LE(worst, tolerance) << name;
-  std::printf("[ figures  ] %-9s round trip of 500 points: worst %.1e of the diagonal, %.2f ms\n", name,
-              worst / diagonal(mesh), 1e3 * seconds);
 }
 
 }  // namespace
 
 TEST(SphericalMap, IcosphereMapsToItself) {
   const TriMesh sphere = shapes::icosphere(4, 2.0);
-  const SphericalMap map = mapAndReport(sphere, "icosphere").map;
+  const SphericalMap map = sphericalMap(sphere);
   ASSERT_EQ(map.onSphere.size(), sphere.positions.size());
   double worst = 0;
   for (int v = 0; v < sphere.numVertices(); ++v)
@@ -139,14 +117,13 @@ TEST(SphericalMap, IcosphereIsNearlyAFixedPointOfTheFlow) {
   double worst = 0;
   for (int v = 0; v < sphere.numVertices(); ++v)
     worst = std::max(worst, (map.onSphere[v] - (sphere.positions[v] - centre).normalized()).norm());
-  std::printf("[ figures  ] icosphere after 20 forced steps: worst direction change %.1e\n", worst);
   EXPECT_LE(worst, 1e-3);
   expectTiles(sphere, map);
 }
 
 TEST(SphericalMap, EllipsoidKeepsItsAxes) {
   const TriMesh ellipsoid = shapes::ellipsoid(4, 1.0, 0.6, 0.4);
-  const SphericalMap map = mapAndReport(ellipsoid, "ellipsoid").map;
+  const SphericalMap map = sphericalMap(ellipsoid);
   expectTiles(ellipsoid, map);
   for (int axis = 0; axis < 3; ++axis) {
     const Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
@@ -158,7 +135,7 @@ TEST(SphericalMap, EllipsoidKeepsItsAxes) {
 
 TEST(SphericalMap, CapsuleKeepsItsLongAxis) {
   const TriMesh capsule = capsuleAlongX();
-  const SphericalMap map = mapAndReport(capsule, "capsule").map;
+  const SphericalMap map = sphericalMap(capsule);
   expectTiles(capsule, map);
   EXPECT_GT(map.onSphere[farthestAlong(capsule, Eigen::Vector3d::UnitX())].x(), 0.8);
   EXPECT_LT(map.onSphere[farthestAlong(capsule, -Eigen::Vector3d::UnitX())].x(), -0.8);
@@ -167,7 +144,7 @@ TEST(SphericalMap, CapsuleKeepsItsLongAxis) {
 
 TEST(SphericalMap, BumpySphereMapsWithoutFlips) {
   const TriMesh blob = bumpySphere();
-  const SphericalMap map = mapAndReport(blob, "bumps").map;
+  const SphericalMap map = sphericalMap(blob);
   expectTiles(blob, map);
   expectRoundTrip(blob, map, "bumps");
 }
@@ -177,7 +154,7 @@ TEST(SphericalMap, RepairUntanglesANeedleMesh) {
   // weights; the flow does not round it and the projection flips and folds
   // hundreds of triangles. (An isotropic mesh of the same shape maps cleanly.)
   const TriMesh needles = shapes::ellipsoid(3, 8.0, 1.0, 0.5);
-  const SphericalMap map = mapAndReport(needles, "needles").map;
+  const SphericalMap map = sphericalMap(needles);
   EXPECT_GT(map.flippedBeforeRepair, 0);
   EXPECT_GT(map.repairSweeps, 0);
   expectTiles(needles, map);
@@ -219,10 +196,8 @@ TEST(SphereLocator, EveryDirectionLandsInATriangleThatContainsIt) {
   for (const Eigen::Vector3d& d : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(-1, 0, 0),
                                    Eigen::Vector3d(-1, -1e-17, 0.3), Eigen::Vector3d(-1, 1e-17, -0.3)})
     directions.push_back(d);
-  const auto start = std::chrono::steady_clock::now();
   std::vector<SurfacePoint> found;
   for (const auto& d : directions) found.push_back(locator.locate(d));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (std::size_t i = 0; i < directions.size(); ++i) {
     const SurfacePoint& p = found[i];
     ASSERT_GE(p.face, 0);
@@ -234,8 +209,6 @@ TEST(SphereLocator, EveryDirectionLandsInATriangleThatContainsIt) {
                                 p.barycentric[2] * map.onSphere[t[2]];
     EXPECT_LE((hit.normalized() - directions[i].normalized()).norm(), 1e-9) << "query " << i;
   }
-  std::printf("[ figures  ] %zu locates on %d triangles: %.2f us each\n", directions.size(),
-              ellipsoid.numTriangles(), 1e6 * seconds / directions.size());
   EXPECT_THROW(locator.locate(Eigen::Vector3d::Zero()), InvalidInput);
 }
 

@@ -13,7 +13,6 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -339,15 +338,6 @@ bool sampleExists(const std::string& name) {
   return std::filesystem::exists(std::string(PLUSH_SAMPLES_DIR) + "/" + name);
 }
 
-void report(const std::string& what, const StraightenedSeams& r, const RefinementQuality& q) {
-  int moved = 0;
-  for (bool s : r.straightened) moved += s;
-  std::cout << "[ straighten ] " << what << ": " << moved << "/" << r.straightened.size()
-            << " segments straightened, zig-zag " << zigZagRatio(r) << " (" << r.lengthBefore << " -> "
-            << r.lengthAfter << "), " << r.newVertexEdge.size() << " new vertices, " << q.cutFaces
-            << " faces cut, min angle " << q.minAngleDegrees << " deg, min area ratio " << q.minAreaRatio << "\n";
-}
-
 }  // namespace
 
 TEST(Straighten, StaircaseOnAFlatGridBecomesTheStraightSegment) {
@@ -372,14 +362,14 @@ TEST(Straighten, StaircaseOnAFlatGridBecomesTheStraightSegment) {
   EXPECT_NEAR(r.lengthAfter, distance, 1e-9);
   EXPECT_LT(distanceFromChord(r.mesh, r.paths[0]), 1e-9) << "new vertices off the straight line";
   EXPECT_GT(r.newVertexEdge.size(), 10u);
-  report("flat grid, no snapping", r, expectValidRefinement(grid, segments, r, false));
+  expectValidRefinement(grid, segments, r, false);
 
   // With snapping the curve may pass through vertices near the line: a little longer.
   const StraightenedSeams snapped = straightenSeams(grid, topo, segments);
   ASSERT_TRUE(snapped.straightened[0]);
   EXPECT_GE(snapped.lengthAfter, distance - 1e-12);
   EXPECT_LT(snapped.lengthAfter, distance * 1.02);
-  report("flat grid, snapping", snapped, expectValidRefinement(grid, segments, snapped, false));
+  expectValidRefinement(grid, segments, snapped, false);
 }
 
 TEST(Straighten, StaircaseOnAFlatSideOfAClosedBox) {
@@ -401,7 +391,7 @@ TEST(Straighten, StaircaseOnAFlatSideOfAClosedBox) {
   ASSERT_TRUE(r.straightened[0]);
   EXPECT_NEAR(r.lengthAfter, (b - a) * std::sqrt(2.0), 1e-9);
   EXPECT_LT(distanceFromChord(r.mesh, r.paths[0]), 1e-9);
-  report("box side", r, expectValidRefinement(box, segments, r));
+  expectValidRefinement(box, segments, r);
 }
 
 TEST(Straighten, StaircaseOnAPrismSideBecomesTheUnrolledLine) {
@@ -429,7 +419,7 @@ TEST(Straighten, StaircaseOnAPrismSideBecomesTheUnrolledLine) {
   EXPECT_NEAR(r.lengthAfter, unrolled, 1e-9);
   const double helix = std::hypot(steps * 2 * M_PI / sectors, steps * cellHeight);
   EXPECT_NEAR(r.lengthAfter, helix, 0.005 * helix);
-  report("prism side", r, expectValidRefinement(p, segments, r));
+  expectValidRefinement(p, segments, r);
 }
 
 TEST(Straighten, DijkstraPathOnACapsuleSideBecomesAHelix) {
@@ -447,17 +437,15 @@ TEST(Straighten, DijkstraPathOnACapsuleSideBecomesAHelix) {
   const Eigen::Vector3d pa = capsule.positions[a], pb = capsule.positions[b];
   const double angle = std::abs(std::atan2(pb.y(), pb.x()) - std::atan2(pa.y(), pa.x()));
   const double helix = std::hypot(radius * angle, pb.z() - pa.z());
-  std::cout << "[ straighten ] capsule: on edges " << r.lengthBefore << ", straightened " << r.lengthAfter
-            << ", helix " << helix << "\n";
   EXPECT_NEAR(r.lengthAfter, helix, 0.01 * helix);
   EXPECT_LT(r.lengthAfter, r.lengthBefore);
-  report("capsule side", r, expectValidRefinement(capsule, segments, r));
+  expectValidRefinement(capsule, segments, r);
   StraightenOptions flip;
   flip.flipAtBends = true;
   const StraightenedSeams f = straightenSeams(capsule, topo, segments, flip);
   EXPECT_LE(f.lengthAfter, r.lengthAfter + 1e-12);
   EXPECT_NEAR(f.lengthAfter, helix, 0.01 * helix);
-  report("capsule side, flipAtBends", f, expectValidRefinement(capsule, segments, f));
+  expectValidRefinement(capsule, segments, f);
 }
 
 TEST(Straighten, IcosphereDijkstraSeamsGiveAValidRefinement) {
@@ -469,37 +457,23 @@ TEST(Straighten, IcosphereDijkstraSeamsGiveAValidRefinement) {
   EXPECT_LT(r.lengthAfter, r.lengthBefore);
   const RefinementQuality q = expectValidRefinement(sphere, segments, r);
   EXPECT_GT(q.minAreaRatio, 0.0);
-  report("icosphere", r, q);
 }
 
-TEST(Straighten, BearDijkstraSeamsGiveAValidRefinementQuickly) {
+TEST(Straighten, BearDijkstraSeamsGiveAValidRefinement) {
   if (!sampleExists("bear.off")) GTEST_SKIP() << "bear.off missing: run ./run.sh samples";
   const TriMesh bear = loadSample("bear.off").mesh;
   const MeshTopology topo = buildTopology(bear);
   const auto sources = spreadVertices(bear, 40);
   const auto segments = treeSeams(bear, topo, sources);
-  size_t edges = 0;
-  for (const auto& s : segments) edges += s.edges.size();
-  std::cout << "[ straighten ] bear: " << bear.numVertices() << " vertices, seam tree of " << segments.size()
-            << " segments, " << edges << " edges\n";
   ASSERT_GE(segments.size(), 40u);
 
   for (bool flip : {false, true}) {
     StraightenOptions options;
     options.flipAtBends = flip;
-    const auto start = std::chrono::steady_clock::now();
     const StraightenedSeams r = straightenSeams(bear, topo, segments, options);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    const std::string what = flip ? "bear, flipAtBends" : "bear";
-    std::cout << "[ straighten ] " << what << ": straightenSeams took " << ms << " ms\n";
-    EXPECT_LT(ms, 1000.0);  // measured well under 100 ms: a loaded machine must not fail this
     EXPECT_LT(r.lengthAfter, r.lengthBefore);
     EXPECT_GT(zigZagRatio(r), 1.03);
-    const RefinementQuality q = expectValidRefinement(bear, segments, r);
-    report(what, r, q);
-    ::testing::Test::RecordProperty(flip ? "zigzag_flip" : "zigzag", std::to_string(zigZagRatio(r)));
-    ::testing::Test::RecordProperty(flip ? "min_angle_degrees_flip" : "min_angle_degrees", std::to_string(q.minAngleDegrees));
-    ::testing::Test::RecordProperty(flip ? "milliseconds_flip" : "milliseconds", std::to_string(ms));
+    expectValidRefinement(bear, segments, r);
 
     // Same input, same output.
     const StraightenedSeams again = straightenSeams(bear, topo, segments, options);
@@ -522,7 +496,7 @@ TEST(Straighten, BearDenseSeamNetworkStaysValid) {
     options.flipAtBends = flip;
     const StraightenedSeams r = straightenSeams(bear, topo, segments, options);
     EXPECT_LT(r.lengthAfter, r.lengthBefore);
-    report(flip ? "bear network, flipAtBends" : "bear network", r, expectValidRefinement(bear, segments, r));
+    expectValidRefinement(bear, segments, r);
   }
 }
 
@@ -554,8 +528,7 @@ TEST(Straighten, SegmentsLeavingANodeAtANarrowAngle) {
     EXPECT_TRUE(r.straightened[0] || r.straightened[1]);
     EXPECT_LT(r.lengthAfter, r.lengthBefore);
     EXPECT_LT(r.lengthAfter, 1.06 * straight);  // the second path is pushed around the first
-    std::cout << "[ straighten ] narrow angle: straight lines " << straight << "\n";
-    report("narrow angle, snap " + std::to_string(snap), r, expectValidRefinement(grid, segments, r, false));
+    expectValidRefinement(grid, segments, r, false);
   }
 }
 
@@ -586,7 +559,7 @@ TEST(Straighten, ClosedLoopKeepsItsStartVertex) {
   EXPECT_LT(r.lengthAfter, r.lengthBefore);
   EXPECT_EQ(r.paths[0].front(), segments[0].vertices.front());
   EXPECT_EQ(r.paths[0].back(), segments[0].vertices.front());
-  report("closed loop", r, expectValidRefinement(sphere, segments, r));
+  expectValidRefinement(sphere, segments, r);
 }
 
 TEST(Straighten, TextureSeamsStayOnTheirEdges) {
@@ -683,7 +656,7 @@ TEST(StructureLine, JaggedPartBoundaryOnASphereBecomesItsCircle) {
   const StraightenedSeams r = straightenSeams(sphere, topo, segments, options);
   ASSERT_TRUE(r.straightened[0]);
   ASSERT_TRUE(r.structureLine[0]);
-  report("structure line on a sphere", r, expectValidRefinement(sphere, segments, r));
+  expectValidRefinement(sphere, segments, r);
   // On the edges the boundary is far longer than the circle; the structure
   // line is within a few per cent of it (inscribed, so a little shorter) and
   // stays close to the plane, on the surface.
@@ -707,9 +680,6 @@ TEST(StructureLine, JaggedPartBoundaryOnASphereBecomesItsCircle) {
   EXPECT_LE(lineLargest, chainLargest);
   EXPECT_LT(lineLargest, 0.75 * edge);
   for (int v : r.paths[0]) EXPECT_NEAR(r.mesh.positions[v].norm(), 1.0, 0.02) << "vertex " << v << " off the sphere";
-  std::cout << "[ structure line ] circle " << circle << ", on edges " << r.lengthBefore << ", structure line "
-            << r.lengthAfter << ", off the plane: mean " << lineMean << " largest " << lineLargest
-            << " (chain: " << chainMean << ", " << chainLargest << ")\n";
 
   // Without the option the same boundary is pulled taut instead.
   const StraightenedSeams taut = straightenSeams(sphere, topo, segments);

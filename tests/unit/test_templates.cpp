@@ -159,7 +159,6 @@ TEST(Templates, RetrievalPicksTheRightCategoryForNineInTenPartsOfToys) {
   // Parts under 0.3 % of the surface are left out, as the template method
   // leaves them (too small for a template); arms and legs are limbs.
   const auto library = loadTemplateLibrary("");
-  std::map<std::string, std::map<std::string, int>> confusion;
   int right = 0, parts = 0;
   for (unsigned seed = 21; seed <= 40; ++seed) {
     const Toy toy = makeToy(seed);
@@ -172,20 +171,9 @@ TEST(Templates, RetrievalPicksTheRightCategoryForNineInTenPartsOfToys) {
       const ComponentDescriptor d = describeComponent(c.mesh, linePoints(c.mesh, ownFacesBorder(c.mesh, c.partFaces)));
       const std::string truth = categoryOf(toy.model.parts[c.part].category);
       const std::string got = library->templates[retrieveTemplates(d, library->descriptors, 1).front().index].category;
-      ++confusion[truth][got];
       ++parts;
       right += truth == got;
     }
-  }
-  std::printf("[ figures  ] retrieval on toys 21-40: %d of %d parts (%.1f %%) get a template of their category\n",
-              right, parts, 100.0 * right / parts);
-  std::printf("[ figures  ] %-6s", "truth");
-  for (const std::string& c : templateCategories()) std::printf(" %6s", c.c_str());
-  std::printf("\n");
-  for (const std::string& truth : templateCategories()) {
-    std::printf("[ figures  ] %-6s", truth.c_str());
-    for (const std::string& got : templateCategories()) std::printf(" %6d", confusion[truth][got]);
-    std::printf("\n");
   }
   EXPECT_GE(right, 0.9 * parts);
 }

@@ -53,7 +53,5 @@ TEST(Toy, UnionIsOneClosedSurfaceWithEveryPartOnIt) {
       for (int v : toy.united.triangles[f])
         off += std::abs(partSignedDistance(toy.model.parts[toy.facePart[f]], toy.united.positions[v])) > 0.03;
     EXPECT_LT(off, toy.united.numTriangles() * 3 / 50) << "seed " << seed;  // 2 %: the rounded creases
-    std::printf("[ figures  ] toy %u: %zu parts, %d vertices, %d corners off their part's surface\n", seed,
-                toy.model.parts.size(), toy.united.numVertices(), off);
   }
 }
