@@ -3,6 +3,7 @@
 #include "PolyDataConversion.h"
 #include "mesh/Errors.h"
 #include "mesh/MeshReader.h"
+#include "util/StagedFiles.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
@@ -106,49 +107,21 @@ TriMesh readMeshFile(const std::string& path) {
 namespace {
 
 // Writes `files`, then the texts `texts()` gives once they are written
-// (a throw from it writes nothing), each to a temporary name first.
+// (a throw from it writes nothing), all under temporary names first.
 void writeFiles(const std::string& directory, const std::vector<std::pair<std::string, vtkPolyData*>>& files,
                 const std::function<const TextFiles&()>& texts) {
-  fs::create_directories(directory);
-  std::vector<std::pair<fs::path, fs::path>> written;  // temporary, final
-  auto discard = [&] {
-    std::error_code ec;
-    for (const auto& [tmp, final] : written) fs::remove(tmp, ec);
-  };
+  StagedFiles staged;
   for (const auto& [name, data] : files) {
     const fs::path final = fs::path(directory) / name;
-    const fs::path tmp = fs::path(directory) / ("." + name + ".partial");
-    written.push_back({tmp, final});
     vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(tmp.string().c_str());
+    writer->SetFileName(staged.stage(final).string().c_str());
     writer->SetInputData(data);
     writer->SetDataModeToAppended();
     writer->SetCompressorTypeToZLib();
-    if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
-      discard();
-      throw std::runtime_error("cannot write " + final.string());
-    }
+    if (writer->Write() != 1 || writer->GetErrorCode() != 0) throw std::runtime_error("cannot write " + final.string());
   }
-  const TextFiles* textFiles = nullptr;
-  try {
-    textFiles = &texts();
-  } catch (...) {
-    discard();
-    throw;
-  }
-  for (const auto& [name, text] : *textFiles) {
-    const fs::path final = fs::path(directory) / name;
-    const fs::path tmp = fs::path(directory) / ("." + name + ".partial");
-    written.push_back({tmp, final});
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) {
-      discard();
-      throw std::runtime_error("cannot write " + final.string());
-    }
-  }
-  for (const auto& [tmp, final] : written) fs::rename(tmp, final);
+  for (const auto& [name, text] : texts()) staged.write(fs::path(directory) / name, text);
+  staged.commit();
 }
 
 }  // namespace

@@ -250,7 +250,8 @@ PatternResult PlushPipeline::makePattern() {
   return result;
 }
 
-void PlushPipeline::writePattern(const std::string& directory, const PatternResult& result, bool timings) {
+std::vector<std::string> PlushPipeline::writePattern(const std::string& directory, const PatternResult& result,
+                                                     bool timings) {
   Pattern pattern = result.pattern;
   PdfOptions paper;
   paper.paper = parameters_.paper;
@@ -281,10 +282,26 @@ void PlushPipeline::writePattern(const std::string& directory, const PatternResu
       made.push_back({"union.obj", objText(*united, united->faceLabel, componentNames, componentNames)});
     return made;
   };
-  writePolyDataFiles(directory,
-                     {{"seams.vtp", seams}, {"seam_candidates.vtp", candidates}, {"pieces.vtp", pieces},
-                      {"pieces2d.vtp", flat}, {"pattern_lines.vtp", lines}},
-                     texts);
+  const std::vector<std::pair<std::string, vtkPolyData*>> vtkFiles = {
+      {"seams.vtp", seams}, {"seam_candidates.vtp", candidates}, {"pieces.vtp", pieces},
+      {"pieces2d.vtp", flat}, {"pattern_lines.vtp", lines}};
+  std::vector<std::string> names;
+  writePolyDataFiles(directory, vtkFiles, [&] {
+    TextFiles made = texts();
+    for (const auto& [name, text] : made) names.push_back(name);
+    return made;
+  });
+  for (const auto& [name, data] : vtkFiles) names.push_back(name);
+  return names;
+}
+
+std::vector<std::string> PlushPipeline::patternFileNames() {
+  return {"pattern.json", "pattern.svg",   "pattern.dxf",  "pattern.pdf",       "filled.obj",       "union.obj",
+          "seams.vtp",    "seam_candidates.vtp", "pieces.vtp", "pieces2d.vtp", "pattern_lines.vtp"};
+}
+
+std::vector<std::string> PlushPipeline::fieldFileNames() {
+  return {"fields.vtp", "edges.vtp", "skeleton.vtp", "extreme_points.vtp", "filled.obj"};
 }
 
 void PlushPipeline::setProgressCallback(std::function<void(const std::string&)> callback) {

@@ -95,13 +95,19 @@ class PlushPipeline {
   /// or one of its parameters changed since the last call.
   PatternResult makePattern();
 
-  /// Writes pattern.json, pattern.svg, seams.vtp, seam_candidates.vtp, pieces.vtp and
-  /// pieces2d.vtp into `directory`, all or none, and union.obj when the input's
-  /// components were unioned, filled.obj when its holes were filled (the pattern's faces
-  /// are that file's faces); `result` is this pipeline's
-  /// last makePattern(). `timings`: keep the per-stage
-  /// seconds in pattern.json (they make two runs differ byte for byte).
-  void writePattern(const std::string& directory, const PatternResult& result, bool timings);
+  /// Writes pattern.json, pattern.svg, pattern.dxf, pattern.pdf, seams.vtp,
+  /// seam_candidates.vtp, pieces.vtp, pieces2d.vtp and pattern_lines.vtp into
+  /// `directory`, all or none, and union.obj when the input's components were
+  /// unioned, filled.obj when its holes were filled (the pattern's faces are
+  /// that file's faces); `result` is this pipeline's last makePattern().
+  /// `timings`: keep the per-stage seconds in pattern.json (they make two
+  /// runs differ byte for byte). Returns the names of the files written.
+  std::vector<std::string> writePattern(const std::string& directory, const PatternResult& result, bool timings);
+
+  /// Every file writePattern and writeFields may write into their directory
+  /// (checked against the inputs before a run).
+  static std::vector<std::string> patternFileNames();
+  static std::vector<std::string> fieldFileNames();
 
   /// Seconds of each stage's last execution, in pipeline order ("read" first).
   std::vector<std::pair<std::string, double>> stageSeconds() const;

@@ -105,6 +105,8 @@ add_library(plushcore STATIC
   templates/SphericalMap.cpp
   templates/SeamMapping.cpp
   templates/TemplateSeams.cpp
+  util/StagedFiles.cpp
+  util/OutputDirectory.cpp
 )
 target_include_directories(plushcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The shipped seam template library (plushlab make-templates writes it).

@@ -22,7 +22,10 @@
 #include <regex>
 #include <set>
 #include <string>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -397,4 +400,75 @@ TEST(Cli, ComponentBasedModelIsUnionedWithASeamAtEveryIntersection) {
     EXPECT_EQ(refused.exitCode, 1) << refused.output;
     EXPECT_NE(refused.output.find("connected components"), std::string::npos) << refused.output;
   }
+}
+
+// ---- the output directory: claimed before the run (issue 39) -------------
+
+TEST(CliOutput, AnInputInTheOutputDirectoryUnderAnOutputsNameIsRefusedAndKept) {
+  if (!fs::exists(sample("sphere.off"))) GTEST_SKIP() << "samples missing: run ./run.sh samples";
+  const fs::path out = freshDir("input-in-output");
+  ASSERT_EQ(run("fields " + sample("sphere.off") + " -q -o " + out.string()).exitCode, 0);
+  fs::copy_file(out / "fields.vtp", out / "seams.vtp");
+  const std::string before = readFile(out / "seams.vtp");
+  const CliRun r = run("pattern " + (out / "seams.vtp").string() + " -q -o " + out.string());
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("seams.vtp is the input"), std::string::npos) << r.output;
+  EXPECT_EQ(readFile(out / "seams.vtp"), before);
+  EXPECT_FALSE(fs::exists(out / "pattern.json"));
+  // Through a link too.
+  fs::create_symlink(out / "fields.vtp", out / "linked.vtp");
+  const CliRun linked = run("fields " + (out / "linked.vtp").string() + " -q -o " + out.string());
+  EXPECT_EQ(linked.exitCode, 2) << linked.output;
+}
+
+TEST(CliOutput, AFileGivenAsTheOutputDirectoryIsRefusedBeforeTheRun) {
+  const fs::path out = freshDir("output-is-a-file");
+  std::ofstream(out) << "not a directory";
+  const CliRun r = run("pattern " + data("cube.off") + " -q -o " + out.string());
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("is a file, not a directory"), std::string::npos) << r.output;
+  EXPECT_EQ(readFile(out), "not a directory");
+  fs::remove(out);
+}
+
+TEST(CliOutput, ADirectoryAnotherRunWritesIntoIsRefused) {
+  const fs::path out = freshDir("locked");
+  fs::create_directories(out);
+  // Another run holds the lock, as a plushlab run does while it works.
+  const int held = ::open((out / ".plushlab.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(held, 0);
+  ASSERT_EQ(::flock(held, LOCK_EX), 0);
+  const CliRun r = run("pattern " + data("cube.off") + " -q -o " + out.string());
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("another plushlab run is writing into this directory"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "pattern.json"));
+  ::close(held);
+  const CliRun after = run("pattern " + data("cube.off") + " -q -o " + out.string());
+  EXPECT_EQ(after.exitCode, 0) << after.output;
+}
+
+TEST(CliOutput, LeftoversOfAKilledRunAreRemovedByTheNext) {
+  const fs::path out = freshDir("leftovers");
+  fs::create_directories(out);
+  // A process that is gone: a child that has exited and been waited for.
+  const pid_t gone = fork();
+  if (gone == 0) _exit(0);
+  ASSERT_GT(gone, 0);
+  waitpid(gone, nullptr, 0);
+  const std::string stale = ".pattern.json.partial-" + std::to_string(gone) + "-0";
+  const std::string mine = ".pattern.json.partial-" + std::to_string(getpid()) + "-0";  // a live process's
+  std::ofstream(out / stale) << "half";
+  std::ofstream(out / mine) << "half";
+  const CliRun r = run("pattern " + data("cube.off") + " -q -o " + out.string());
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_FALSE(fs::exists(out / stale));
+  EXPECT_TRUE(fs::exists(out / mine));
+  fs::remove(out / mine);
+}
+
+TEST(CliOutput, ARefusedRunLeavesNoDirectoryItMade) {
+  const fs::path out = freshDir("refused-leaves-nothing");
+  const CliRun r = run("pattern " + data("bad/empty.off") + " -q -o " + out.string());
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_FALSE(fs::exists(out));
 }

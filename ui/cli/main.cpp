@@ -13,7 +13,6 @@
 #include "Parameters.h"
 #include "PlushPipeline.h"
 #include "Report.h"
-#include "StagingDirectory.h"
 #include "vtkPlushPrepare.h"
 #include "mesh/MeshWriter.h"
 #include "parts/EditPart.h"
@@ -26,6 +25,8 @@
 #include "mesh/Errors.h"
 #include "mesh/MeshCheck.h"
 #include "pattern/NarrowPieces.h"
+#include "util/OutputDirectory.h"
+#include "util/StagedFiles.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -245,6 +246,7 @@ void runFieldStages(plush::PlushPipeline& pipeline, const std::string& mesh, con
 int runFields(const std::string& mesh, const std::string& outDir, const plush::Parameters& params,
               bool quiet) {
   const auto start = std::chrono::steady_clock::now();
+  const plush::OutputDirectory claimed(outDir, plush::PlushPipeline::fieldFileNames(), {mesh});
   plush::PlushPipeline pipeline;
   runFieldStages(pipeline, mesh, params, quiet);
   pipeline.writeFields(outDir);
@@ -283,6 +285,7 @@ void printTemplateParts(const plush::PatternResult& result, const plush::Paramet
 
 int runMakeTemplates(const std::string& outDir, bool quiet) {
   const auto start = std::chrono::steady_clock::now();
+  const plush::OutputDirectory claimed(outDir, {}, {});
   const std::vector<plush::SeamTemplate> library = plush::makeTemplateLibrary();
   plush::StagingDirectory stage{std::filesystem::path(outDir)};
   plush::writeTemplateLibrary(library, stage.path().string());
@@ -308,6 +311,7 @@ void printNarrowPieces(const plush::Pattern& pattern) {
 int runPattern(const std::string& mesh, const std::string& outDir, const plush::Parameters& params,
                bool quiet, bool timings) {
   const auto start = std::chrono::steady_clock::now();
+  const plush::OutputDirectory claimed(outDir, plush::PlushPipeline::patternFileNames(), {mesh});
   plush::PlushPipeline pipeline;
   runFieldStages(pipeline, mesh, params, quiet);
   const plush::PatternResult result = pipeline.makePattern();
@@ -422,6 +426,9 @@ Sweep parseSweep(const std::string& text) {
 
 int runReport(const std::string& mesh, const std::string& outDir, const plush::Parameters& params,
               const std::vector<std::string>& sweepTexts, int imageSize, bool quiet) {
+  std::vector<std::string> written = plush::PlushPipeline::patternFileNames();
+  written.insert(written.end(), {"report.html", "report.pdf"});
+  const plush::OutputDirectory claimed(outDir, written, {mesh}, {"runs"});
   std::vector<Sweep> sweeps;
   for (const auto& text : sweepTexts) sweeps.push_back(parseSweep(text));
   // Every combination; the sweep named last varies fastest.
@@ -487,6 +494,7 @@ int runReport(const std::string& mesh, const std::string& outDir, const plush::P
 // toy.json (the parts and the part of every face of toy.off).
 int runMakeToy(unsigned seed, double edgeLength, const std::string& outDir, bool quiet) {
   const auto start = std::chrono::steady_clock::now();
+  const plush::OutputDirectory claimed(outDir, {}, {});
   const plush::Toy toy = plush::makeToy(seed, edgeLength);
   plush::StagingDirectory stage{fs::path(outDir)};
   auto write = [&](const fs::path& name, const std::string& text) {
@@ -578,16 +586,9 @@ int runEditPart(const std::string& mesh, int part, plush::PartPlacement placemen
   placement.translation *= p.prepared.transform.scale;
   plush::EditedModel edited = plush::editPart(p.prepared.mesh, p.parts.facePart, part, placement);
   for (auto& v : edited.mesh.positions) v = p.prepared.transform.toOriginal(v);
-  const fs::path target(output), partial = target.string() + ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary);
-    out << plush::labelledObjText(edited.mesh);
-    if (!out) {
-      fs::remove(partial, ignored);
-      throw std::runtime_error(output + ": cannot write");
-    }
-  }
-  fs::rename(partial, target);
+  plush::StagedFiles staged;
+  staged.write(output, plush::labelledObjText(edited.mesh));
+  staged.commit();
   if (!quiet) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "plushlab: part " << part << " of " << p.parts.parts << " (from the " << p.parts.source
@@ -719,6 +720,9 @@ int main(int argc, char** argv) {
     std::cout << plush::parametersToJson(plush::Parameters{}) << "\n";
     return kDone;
   } catch (const CLI::ValidationError& e) {
+    std::cerr << "plushlab: error: " << e.what() << "\n";
+    return kBadArguments;
+  } catch (const plush::UnusableOutput& e) {
     std::cerr << "plushlab: error: " << e.what() << "\n";
     return kBadArguments;
   } catch (const plush::InvalidInput& e) {

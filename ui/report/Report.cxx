@@ -6,6 +6,7 @@
 #include "SeamsView.h"
 #include "ViewImage.h"
 #include "pattern/PdfFile.h"
+#include "util/StagedFiles.h"
 #include "util/XmlEscape.h"
 #include "vtkPlushFlatten.h"
 #include "vtkPlushLayout.h"
@@ -234,14 +235,9 @@ void ReportBuilder::write(const std::string& meshName, const std::string& checkT
 }
 
 void ReportBuilder::writeFile(const std::string& name, const std::string& bytes) const {
-  const auto path = std::filesystem::path(directory_) / name;
-  const std::string partial = path.string() + ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary);
-    out << bytes;
-    if (!out) throw std::runtime_error(partial + ": cannot write");
-  }
-  std::filesystem::rename(partial, path);
+  StagedFiles staged;
+  staged.write(std::filesystem::path(directory_) / name, bytes);
+  staged.commit();
 }
 
 static std::string metricsLine(const std::string& label, const Pattern& p) {

@@ -1,7 +1,7 @@
 # Render setups shared by the workbench, reports and plushlab-render.
 add_library(plushviews STATIC FieldView.cxx SeamsView.cxx PatternView.cxx ViewImage.cxx MetricsPlot.cxx)
 target_include_directories(plushviews PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(plushviews PUBLIC
+target_link_libraries(plushviews PRIVATE plushcore PUBLIC
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::RenderingFreeType
   VTK::InteractionStyle VTK::IOXML VTK::IOLegacy VTK::IOImage VTK::RenderingLabel

@@ -1,5 +1,7 @@
 #include "ViewImage.h"
 
+#include "util/StagedFiles.h"
+
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
@@ -25,14 +27,13 @@ vtkSmartPointer<vtkImageData> windowImage(vtkRenderWindow* window) {
 }
 
 void writePng(vtkImageData* pixels, const std::string& path) {
-  const std::string partial = path + ".partial";
+  StagedFiles staged;
   vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(partial.c_str());
+  writer->SetFileName(staged.stage(path).string().c_str());
   writer->SetInputData(pixels);
   writer->Write();
-  std::error_code error;
-  std::filesystem::rename(partial, path, error);
-  if (error || writer->GetErrorCode() != 0) throw std::runtime_error(path + ": cannot write the image");
+  if (writer->GetErrorCode() != 0) throw std::runtime_error(path + ": cannot write the image");
+  staged.commit();
 }
 
 }  // namespace
