@@ -116,23 +116,21 @@ void PlushPipeline::applyParameters() {
   candidates_->SetSegmentationClusters(p.segmentationClusters);
   candidates_->SetSegmentationSmoothing(p.segmentationSmoothing);
   candidates_->SetRefineParts(p.refineParts);
-  candidates_->SetMethod(p.method == "template" ? 1 : 0);
+  candidates_->SetMethod(p.method);
   candidates_->SetTemplatesDir(p.templatesDir);
   candidates_->SetTemplateChoices(p.templateChoices);
   removal_->SetH(p.h);
   removal_->SetMaxDistortion(p.maxDistortion);
-  removal_->SetKeepPartBoundaries(p.keepPartBoundaries || p.method == "template");
+  removal_->SetKeepPartBoundaries(p.keepPartBoundaries || p.method == SeamMethod::Template);
   removal_->SetSmoothSeams(p.smoothSeams);
   removal_->SetDarts(p.darts);
   removal_->SetBayCuts(p.bayCuts);
   removal_->SetRerouteSeams(p.rerouteSeams);
   removal_->SetSecondRemoval(p.secondRemoval);
-  plush::CentreSeamMode centreSeams = plush::CentreSeamMode::Bilateral;
-  plush::centreSeamModeFromName(p.centreSeams, centreSeams);  // validated with the parameters
-  removal_->SetCentreSeams(static_cast<int>(centreSeams));
+  removal_->SetCentreSeams(p.centreSeams);
   removal_->SetSeamEdits(p.seamEdits);
   flatten_->SetH(p.h);
-  flatten_->SetMassSpring(p.flattener == "mass-spring");
+  flatten_->SetMassSpring(p.flattener == Flattener::MassSpring);
   flatten_->SetBayCuts(p.bayCuts);
   layout_->SetSizeMm(p.sizeMm);
   layout_->SetHeightMm(p.heightMm);
@@ -144,7 +142,7 @@ void PlushPipeline::applyParameters() {
   layout_->SetAllowanceMm(p.allowanceMm);
   layout_->SetNotchSpacingMm(p.notchSpacingMm);
   layout_->SetFabricWidthMm(p.fabricWidthMm);
-  layout_->SetRotations(p.rotations == "grain" ? 0 : p.rotations == "90" ? 1 : 2);
+  layout_->SetRotations(p.rotations);
   PdfOptions paper;
   paper.paper = p.paper;
   layout_->SetPageWidthMm(printableWidthMm(paper));

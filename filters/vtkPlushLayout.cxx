@@ -29,7 +29,7 @@ void vtkPlushLayout::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "AllowanceMm: " << this->AllowanceMm << "\n";
   os << indent << "NotchSpacingMm: " << this->NotchSpacingMm << "\n";
   os << indent << "FabricWidthMm: " << this->FabricWidthMm << "\n";
-  os << indent << "Rotations: " << this->Rotations << "\n";
+  os << indent << "Rotations: " << plush::nameOf(plush::kNestRotations, this->Rotations) << "\n";
   os << indent << "PageWidthMm: " << this->PageWidthMm << "\n";
 }
 
@@ -94,7 +94,7 @@ plush::LayoutOptions vtkPlushLayout::GetOptions() const {
   options.allowanceMm = this->AllowanceMm;
   options.notchSpacingMm = this->NotchSpacingMm;
   options.fabricWidthMm = this->FabricWidthMm;
-  options.rotations = static_cast<plush::NestRotations>(this->Rotations);
+  options.rotations = this->Rotations;
   options.pageWidthMm = this->PageWidthMm;
   return options;
 }

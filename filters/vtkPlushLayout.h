@@ -43,10 +43,10 @@ class vtkPlushLayout : public vtkPlushAlgorithm {
   /// Fabric width, mm. Default 1100.
   vtkSetClampMacro(FabricWidthMm, double, 100.0, 10000.0);
   vtkGetMacro(FabricWidthMm, double);
-  /// Rotations on the fabric: 0 every grain arrow down the fabric (a pile runs
-  /// one way), 1 steps of 90 degrees, 2 steps of 15 degrees. Default 0.
-  vtkSetClampMacro(Rotations, int, 0, 2);
-  vtkGetMacro(Rotations, int);
+  /// Rotations on the fabric: every grain arrow down the fabric (Fixed, the
+  /// default: a pile runs one way), steps of 90 degrees or of 15 degrees.
+  vtkSetEnumMacro(Rotations, plush::NestRotations);
+  vtkGetEnumMacro(Rotations, plush::NestRotations);
   /// Printable width of a page, mm (the paper canvas is a whole number of pages wide). Default 190 (A4).
   vtkSetClampMacro(PageWidthMm, double, 50.0, 2000.0);
   vtkGetMacro(PageWidthMm, double);
@@ -73,7 +73,7 @@ class vtkPlushLayout : public vtkPlushAlgorithm {
   double AllowanceMm = 6.0;
   double NotchSpacingMm = 40.0;
   double FabricWidthMm = 1100.0;
-  int Rotations = 0;
+  plush::NestRotations Rotations = plush::NestRotations::Fixed;
   double PageWidthMm = 190.0;
   plush::Pattern Pattern;
 };

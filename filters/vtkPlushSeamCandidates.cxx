@@ -23,7 +23,7 @@ void vtkPlushSeamCandidates::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "StructuralSeams: " << this->StructuralSeams << "\n";
   os << indent << "Segmentation: " << this->Segmentation << " (" << this->SegmentationClusters << " clusters, smoothing "
      << this->SegmentationSmoothing << (this->RefineParts ? ", refined" : "") << ")\n";
-  os << indent << "Method: " << (this->Method ? "template" : "appearance") << " (templates \"" << this->TemplatesDir
+  os << indent << "Method: " << plush::nameOf(plush::kSeamMethods, this->Method) << " (templates \"" << this->TemplatesDir
      << "\", choices \"" << this->TemplateChoices << "\")\n";
   os << indent << "Threads: " << this->Threads << "\n";
 }
@@ -46,7 +46,7 @@ void vtkPlushSeamCandidates::Execute(vtkPolyData* input, vtkInformationVector* o
   request.refineParts = this->RefineParts;
   request.segmentationSmoothing = this->SegmentationSmoothing;
   request.threads = this->Threads;
-  if (this->Method == 1) {
+  if (this->Method == plush::SeamMethod::Template) {
     request.method = plush::SeamMethod::Template;
     request.templates = plush::loadTemplateLibrary(this->TemplatesDir);
     request.templateChoices = plush::parseTemplateChoices(this->TemplateChoices, "template choices");

@@ -38,10 +38,10 @@ class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
   /// Move the part boundaries onto the creases by a graph cut. Default on.
   vtkSetMacro(RefineParts, bool);
   vtkGetMacro(RefineParts, bool);
-  /// The seam method: 0 the appearance method (default), 1 the template
+  /// The seam method: the appearance method (default) or the template
   /// method (parts, structure lines, template seams; see pattern/MakePattern.h).
-  vtkSetClampMacro(Method, int, 0, 1);
-  vtkGetMacro(Method, int);
+  vtkSetEnumMacro(Method, plush::SeamMethod);
+  vtkGetEnumMacro(Method, plush::SeamMethod);
   /// The template library's directory; empty: the shipped one. (VTK's
   /// string macro would mark the filter modified on every call.)
   void SetTemplatesDir(const std::string& dir) {
@@ -78,7 +78,7 @@ class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
   bool RefineParts = true;
   double SegmentationSmoothing = 0.26;
   int Threads = 2;
-  int Method = 0;
+  plush::SeamMethod Method = plush::SeamMethod::Appearance;
   std::string TemplatesDir, TemplateChoices;
   plush::CandidateStage Stage;
 };

@@ -22,7 +22,7 @@ void vtkPlushSeamRemoval::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "H: " << this->H << "\n";
   os << indent << "MaxDistortion: " << this->MaxDistortion << "\n";
   os << indent << "KeepPartBoundaries: " << this->KeepPartBoundaries << "\n";
-  os << indent << "CentreSeams: " << this->CentreSeams << "\n";
+  os << indent << "CentreSeams: " << plush::nameOf(plush::kCentreSeamModes, this->CentreSeams) << "\n";
   os << indent << "SmoothSeams: " << this->SmoothSeams << "\n";
   os << indent << "Darts: " << this->Darts << "\n";
   os << indent << "BayCuts: " << this->BayCuts << "\n";
@@ -53,7 +53,7 @@ void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outp
   plush::PatternRequest request;
   request.extremePoints = plush::extremePointVertices(this->GetInputPolyData(2));
   request.smoothSeams = this->SmoothSeams;
-  request.centreSeams = static_cast<plush::CentreSeamMode>(this->CentreSeams);
+  request.centreSeams = this->CentreSeams;
   request.threads = this->Threads;
   request.removal.threads = this->Threads;
   request.removal.maxAreaChange = this->H;

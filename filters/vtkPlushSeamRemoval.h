@@ -32,11 +32,10 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   vtkSetMacro(KeepPartBoundaries, bool);
   vtkGetMacro(KeepPartBoundaries, bool);
   // Centre-front and centre-back seams on a symmetric toy's mirror plane,
-  // kept by the removal (seams/CentreSeams): a plush::CentreSeamMode as an
-  // int (0 off, 1 bilateral: only a toy with one mirror plane, 2 any plane).
-  // Default bilateral.
-  vtkSetClampMacro(CentreSeams, int, 0, 2);
-  vtkGetMacro(CentreSeams, int);
+  // kept by the removal (seams/CentreSeams): off, bilateral (only a toy with
+  // one mirror plane better than the others) or any plane. Default bilateral.
+  vtkSetEnumMacro(CentreSeams, plush::CentreSeamMode);
+  vtkGetEnumMacro(CentreSeams, plush::CentreSeamMode);
   /// A segment that cannot go whole may go in part, the rest left as a
   /// dart. Default off.
   vtkSetMacro(Darts, bool);
@@ -50,7 +49,7 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   vtkSetMacro(RerouteSeams, bool);
   vtkGetMacro(RerouteSeams, bool);
   /// Where the kept seams ship longer than pulled taut, run the removal again
-  /// from the taut seams and keep the shorter (seams/SecondRemoval.h). Default on.
+  /// from the taut seams and keep the shorter (seams/RemovalOnTautSeams.h). Default on.
   vtkSetMacro(SecondRemoval, bool);
   vtkGetMacro(SecondRemoval, bool);
   /// Pull the kept seams taut again. Default on.
@@ -89,7 +88,7 @@ class vtkPlushSeamRemoval : public vtkPlushAlgorithm {
   double H = 0.05;
   double MaxDistortion = 0.175;
   bool KeepPartBoundaries = false;
-  int CentreSeams = static_cast<int>(plush::CentreSeamMode::Bilateral);
+  plush::CentreSeamMode CentreSeams = plush::CentreSeamMode::Bilateral;
   bool SmoothSeams = true;
   bool Darts = false;
   bool BayCuts = false;

@@ -12,6 +12,7 @@ target_link_libraries(plushcore_cgal PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
 
 add_library(plushcore STATIC
   Parameters.cpp
+  Choices.cpp
   mesh/TriMesh.cpp
   mesh/MeshReader.cpp
   mesh/OffReader.cpp
@@ -78,7 +79,7 @@ add_library(plushcore STATIC
   seams/ApplySeamEdits.cpp
   seams/SeamStraightening.cpp
   seams/SmoothSeams.cpp
-  seams/SecondRemoval.cpp
+  seams/RemovalOnTautSeams.cpp
   seams/CentreSeams.cpp
   pattern/JointClosing.cpp
   pattern/AssemblePattern.cpp

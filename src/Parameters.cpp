@@ -1,7 +1,6 @@
 #include "Parameters.h"
 
 #include "mesh/Errors.h"
-#include "seams/CentreSeams.h"
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +14,21 @@ namespace {
 using nlohmann::json;
 
 // One table of (key, accessor) pairs serves reading and writing.
+// A choice read and written by its names (Choices.h).
+template <class E, std::size_t N>
+struct Choice {
+  E& value;
+  const Named<E> (&table)[N];
+};
+template <class E, std::size_t N>
+Choice<E, N> choice(E& value, const Named<E> (&table)[N]) {
+  return {value, table};
+}
+template <class T>
+struct IsChoice : std::false_type {};
+template <class E, std::size_t N>
+struct IsChoice<Choice<E, N>> : std::true_type {};
+
 template <class F>
 void forEachParameter(Parameters& p, F&& f) {
   f("fill_holes", p.fillHoles);
@@ -33,17 +47,17 @@ void forEachParameter(Parameters& p, F&& f) {
   f("bay_cuts", p.bayCuts);
   f("reroute_seams", p.rerouteSeams);
   f("second_removal", p.secondRemoval);
-  f("centre_seams", p.centreSeams);
+  f("centre_seams", choice(p.centreSeams, kCentreSeamModes));
   f("structural_seams", p.structuralSeams);
   f("segmentation", p.segmentation);
   f("segmentation_clusters", p.segmentationClusters);
   f("keep_part_boundaries", p.keepPartBoundaries);
   f("segmentation_smoothing", p.segmentationSmoothing);
   f("refine_parts", p.refineParts);
-  f("method", p.method);
+  f("method", choice(p.method, kSeamMethods));
   f("templates_dir", p.templatesDir);
   f("template_choices", p.templateChoices);
-  f("flattener", p.flattener);
+  f("flattener", choice(p.flattener, kFlatteners));
   f("h", p.h);
   f("allowance_mm", p.allowanceMm);
   f("size_mm", p.sizeMm);
@@ -52,8 +66,8 @@ void forEachParameter(Parameters& p, F&& f) {
   f("up_axis", p.upAxis);
   f("grain_axis", p.grainAxis);
   f("notch_spacing_mm", p.notchSpacingMm);
-  f("rotations", p.rotations);
-  f("paper", p.paper);
+  f("rotations", choice(p.rotations, kNestRotations));
+  f("paper", choice(p.paper, kPapers));
 }
 
 std::vector<SeamEdit> seamEditsFromJson(const json& edits, const std::string& sourceName) {
@@ -87,7 +101,10 @@ std::vector<SeamEdit> seamEditsFromJson(const json& edits, const std::string& so
 std::string parametersToJson(const Parameters& parameters) {
   Parameters p = parameters;
   json j = json::object();
-  forEachParameter(p, [&](const char* key, auto& value) { j[key] = value; });
+  forEachParameter(p, [&](const char* key, auto&& value) {
+    if constexpr (IsChoice<std::decay_t<decltype(value)>>::value) j[key] = nameOf(value.table, value.value);
+    else j[key] = value;
+  });
   if (!p.seamEdits.empty()) {
     json edits = json::array();
     for (const SeamEdit& edit : p.seamEdits)
@@ -106,18 +123,25 @@ Parameters parametersFromJson(const std::string& text, const std::string& source
   if (j.contains("seam_edits")) base.seamEdits = seamEditsFromJson(j["seam_edits"], sourceName);
   // centre_seams was a switch before it had the bilateral default.
   if (j.contains("centre_seams") && j["centre_seams"].is_boolean())
-    j["centre_seams"] = centreSeamModeName(j["centre_seams"].get<bool>() ? CentreSeamMode::AnyPlane : CentreSeamMode::Off);
-  forEachParameter(base, [&](const char* key, auto& value) {
+    j["centre_seams"] = nameOf(kCentreSeamModes, j["centre_seams"].get<bool>() ? CentreSeamMode::AnyPlane : CentreSeamMode::Off);
+  forEachParameter(base, [&](const char* key, auto&& value) {
     known[key] = true;
     if (!j.contains(key)) return;
     using T = std::decay_t<decltype(value)>;
     const json& v = j[key];
+    if constexpr (IsChoice<T>::value) {
+      if (!v.is_string()) throw InvalidInput(sourceName + ": parameter \"" + key + "\" has the wrong type");
+      if (!valueOf(value.table, v.get<std::string>(), value.value))
+        throw InvalidInput(sourceName + ": parameter " + key + " must be " + alternatives(namesOf(value.table)));
+      return;
+    } else {
     const bool ok = std::is_same_v<T, std::string> ? v.is_string()
                     : std::is_same_v<T, bool> ? v.is_boolean()
                     : std::is_integral_v<T> ? v.is_number_integer()
                                             : v.is_number();
     if (!ok) throw InvalidInput(sourceName + ": parameter \"" + key + "\" has the wrong type");
     value = v.get<T>();
+    }
   });
   for (const auto& item : j.items())
     if (!known.count(item.key()))
@@ -146,15 +170,6 @@ void validateParameters(const Parameters& p, const std::string& sourceName) {
   require(p.fabricWidthMm >= 100 && p.fabricWidthMm <= 10000, "fabric_width_mm must be in [100, 10000]");
   require(p.heightMm == 0 || (p.heightMm >= 10 && p.heightMm <= 10000), "height_mm must be 0 or in [10, 10000]");
   require(p.notchSpacingMm >= 0 && p.notchSpacingMm <= 1000, "notch_spacing_mm must be in [0, 1000]");
-  require(p.rotations == "grain" || p.rotations == "90" || p.rotations == "free",
-          "rotations must be \"grain\", \"90\" or \"free\"");
-  require(p.paper == "A4" || p.paper == "letter", "paper must be \"A4\" or \"letter\"");
-  CentreSeamMode centreSeams;
-  require(centreSeamModeFromName(p.centreSeams, centreSeams),
-          "centre_seams must be \"bilateral\", \"on\" or \"off\" (or true or false)");
-  require(p.method == "appearance" || p.method == "template", "method must be \"appearance\" or \"template\"");
-  require(p.flattener == "length-preserving" || p.flattener == "mass-spring",
-          "flattener must be \"length-preserving\" or \"mass-spring\"");
   parseTemplateChoices(p.templateChoices, sourceName);
   axisDirection(p.upAxis, sourceName + ": parameter up_axis");
   if (p.grainAxis != "down") axisDirection(p.grainAxis, sourceName + ": parameter grain_axis");

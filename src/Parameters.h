@@ -3,6 +3,7 @@
 // all start from `Parameters{}`.
 #pragma once
 
+#include "Choices.h"
 #include "seams/SeamEdit.h"
 
 #include <array>
@@ -35,14 +36,12 @@ struct Parameters {
   bool keepPartBoundaries = false;      // part boundaries are never removed (each part its own pieces)
   double segmentationSmoothing = 0.26;
   bool refineParts = true;              // parts split at creases, boundaries moved onto them by graph cuts
-  // Seam method: "appearance" (the seed's seams, greedy removal) or
-  // "template" (each part given the seams of its most similar template).
-  std::string method = "appearance";
+  // Seam method: the seed's seams and greedy removal, or each part given the
+  // seams of its most similar template.
+  SeamMethod method = SeamMethod::Appearance;
   std::string templatesDir;             // the template library; empty: the shipped resources/templates
   std::string templateChoices;          // "PART=NAME,...": templates picked by hand instead of the best
-  // Flattener: "length-preserving" (Boundary First Flattening, jointly
-  // closed) or "mass-spring" (the same, then relaxed by a multilevel mass-spring model).
-  std::string flattener = "length-preserving";
+  Flattener flattener = Flattener::LengthPreserving;
   // Seam removal and pattern
   double h = 0.05;                      // largest area change |A2D - A3D| / A3D of a piece
   double maxDistortion = 0.175;         // largest mean local area distortion of a piece (area-weighted mean |a2D/a3D - 1|)
@@ -64,21 +63,21 @@ struct Parameters {
   bool rerouteSeams = false;
   // Where the removal's seams ship longer than pulled taut (pieces failed
   // when they were pulled), it runs again from the taut seams and the
-  // shorter seams are kept (seams/SecondRemoval). On by default: on the 85
+  // shorter seams are kept (seams/RemovalOnTautSeams). On by default: on the 85
   // closed samples seam length / sqrt(area) summed 575.6 -> 555.0.
   bool secondRemoval = true;
   // Centre-front and centre-back seams on a symmetric toy's mirror plane,
-  // kept: "bilateral" (only when the model has one mirror plane better than
-  // the others, an animal's left to right), "on" (its best mirror plane,
-  // whatever it has) or "off". true and false read as "on" and "off".
-  std::string centreSeams = "bilateral";
+  // kept: only when the model has one mirror plane better than the others
+  // (an animal's left to right), on its best mirror plane whatever it has,
+  // or none. true and false read as "on" and "off".
+  CentreSeamMode centreSeams = CentreSeamMode::Bilateral;
   double sizeMm = 300.0;                // largest extent of the sewn toy
   double heightMm = 0.0;                // > 0: the sewn toy's height along up_axis instead of size_mm
   std::string upAxis = "+y";            // the model's up: +x, -x, +y, -y, +z, -z
   std::string grainAxis = "down";       // grain arrows follow this model direction: down (-up) or an axis
   double notchSpacingMm = 40.0;         // arc length between notches
-  std::string rotations = "grain";      // on the fabric: "grain" (grain arrows down the fabric), "90" or "free" (15)
-  std::string paper = "A4";             // pattern.pdf pages: A4 or letter
+  NestRotations rotations = NestRotations::Fixed;  // on the fabric: grain arrows down the fabric, steps of 90 or of 15 degrees
+  Paper paper = Paper::A4;              // pattern.pdf pages
   double allowanceMm = 6.0;             // seam allowance around every piece; 0: none
   double fabricWidthMm = 1100.0;
   // Seam edits by hand, in the order made ("seam_edits": [{"action":

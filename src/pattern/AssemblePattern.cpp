@@ -192,7 +192,7 @@ Pattern assemblePattern(const PatternInput& in, const PatternOptions& options, P
   }
 
   if (options.massSpring) {
-    pattern.flattener = "mass-spring";
+    pattern.flattener = Flattener::MassSpring;
     for (std::size_t p = 0; p < patches.size(); ++p) {
       const Patch& patch = *patches[p];
       try {

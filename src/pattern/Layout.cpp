@@ -164,9 +164,7 @@ void layoutPattern(Pattern& pattern, const LayoutOptions& options) {
   pattern.layout.fabricWidthMm = options.fabricWidthMm;
   pattern.layout.fabricLengthMm = fabric.lengthMm;
   pattern.layout.fabricUse = fabric.use;
-  pattern.layout.rotations = options.rotations == NestRotations::Fixed     ? "grain"
-                             : options.rotations == NestRotations::Quarter ? "90"
-                                                                           : "free";
+  pattern.layout.rotations = options.rotations;
 
   // The paper: one of each mirror pair, on a canvas a whole number of pages
   // wide, about as wide as tall so few pages print empty.

@@ -12,7 +12,7 @@
 #include "seams/Pieces.h"
 #include "seams/SeamCandidates.h"
 #include "seams/SeamGraph.h"
-#include "seams/SecondRemoval.h"
+#include "seams/RemovalOnTautSeams.h"
 #include "seams/SegmentationParts.h"
 
 #include <algorithm>
@@ -392,7 +392,7 @@ PatternResult combineStages(const CandidateStage& candidates, const RemovalStage
   result.mirrorPlanes = removal.mirrorPlanes;
   result.templateParts = candidates.templateParts;
   result.pattern.templates = candidates.templateUses;
-  result.pattern.method = candidates.byTemplate ? "template" : "appearance";
+  result.pattern.method = candidates.byTemplate ? SeamMethod::Template : SeamMethod::Appearance;
   result.seamMesh = removal.seams.mesh;
   result.seamMeshKinds = flat.kinds;
   // Mean W along the final seams, weighted by length (lower: better placed),

@@ -3,6 +3,7 @@
 // "Flatten"), with the seconds of each stage.
 #pragma once
 
+#include "Choices.h"
 #include "mesh/MeshTopology.h"
 #include "mesh/Normalize.h"
 #include "pattern/AssemblePattern.h"
@@ -11,7 +12,7 @@
 #include "seams/CentreSeams.h"
 #include "seams/SeamEdit.h"
 #include "seams/SeamRemoval.h"
-#include "seams/SecondRemoval.h"
+#include "seams/RemovalOnTautSeams.h"
 #include "seams/SmoothSeams.h"
 #include "templates/TemplateSeams.h"
 
@@ -21,11 +22,6 @@
 #include <vector>
 
 namespace plush {
-
-enum class SeamMethod {
-  Appearance,  // the seed's: candidates under W, greedy removal
-  Template     // the data-driven paper's: parts, structure lines and template seams, kept
-};
 
 struct PatternRequest {
   const TriMesh* mesh = nullptr;       // prepared (normalised) mesh
@@ -49,7 +45,7 @@ struct PatternRequest {
   CentreSeamMode centreSeams = CentreSeamMode::Bilateral;
   SeamRemovalOptions removal;
   // The removal runs again from its seams pulled taut, where they shipped
-  // longer than taut, and the shorter seams are kept (seams/SecondRemoval);
+  // longer than taut, and the shorter seams are kept (seams/RemovalOnTautSeams);
   // not without smoothSeams.
   bool secondRemoval = true;
   std::vector<SeamEdit> seamEdits;     // by hand: locks before the removal, removes and restores after it
@@ -66,7 +62,7 @@ struct PatternResult {
   TriMesh seamMesh;
   std::vector<std::uint8_t> seamMeshKinds;
   SeamRemovalStats removal;
-  SecondRemoval secondRemoval;               // the removal again on the taut seams (its seams not held here)
+  TautSeamRemoval secondRemoval;               // the removal again on the taut seams (its seams not held here)
   std::vector<SeamEditOutcome> seamEdits;    // what became of each of the request's seam edits
   int recutRounds = 0;                       // assemblies redone after cutting failing pieces
   int cutToFitFabric = 0;                    // pieces among them cut for being wider than the fabric
@@ -106,7 +102,7 @@ struct RemovalStage {
   std::vector<int> centreEdges;  // the centre seams' edges (kept by the removal, edited or not); empty: none
   double centreSeamShare = 0.0;  // centre seams' share of the unedited removal's seams on the candidates' mesh; 0: none (not asked for, or no mirror plane)
   int mirrorPlanes = 0;          // the mesh's mirror planes as good as its best (centreSeamPlane; 0 with centre seams off)
-  SecondRemoval second;          // the removal again on the taut seams; its seams are in `seams` when taken
+  TautSeamRemoval second;          // the removal again on the taut seams; its seams are in `seams` when taken
 };
 /// `previous`: an earlier stage of the same candidates and removal options,
 /// whose removal without edits is taken instead of run again (an edit and

@@ -3,18 +3,14 @@
 // made, with libnest2d's no-fit-polygon placer.
 #pragma once
 
+#include "Choices.h"
+
 #include <Eigen/Core>
 
 #include <string>
 #include <vector>
 
 namespace plush {
-
-enum class NestRotations {
-  Fixed,    // each shape keeps the rotation it is given (fabric with a pile: grain arrows all one way)
-  Quarter,  // steps of 90 degrees
-  Free,     // steps of 15 degrees
-};
 
 /// How many rotations, evenly spaced round the circle, the placer tries
 /// (from each shape's start): 1 for Fixed, 4 for Quarter, 24 for Free.

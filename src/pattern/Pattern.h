@@ -3,6 +3,7 @@
 // Field meanings follow DESIGN.md section 5.
 #pragma once
 
+#include "Choices.h"
 #include "seams/SeamEdit.h"
 
 #include <Eigen/Core>
@@ -92,7 +93,7 @@ struct PatternLayoutInfo {
   double sizeMm = 0.0, heightMm = 0.0;               // largest extent and height along up of the sewn toy
   double fabricWidthMm = 0.0, fabricLengthMm = 0.0;  // length: yardage needed
   double fabricUse = 0.0;                            // area of the cut pieces / width * length
-  std::string rotations = "grain";                   // "grain" (every grain arrow down the fabric), "90" or "free" (15)
+  NestRotations rotations = NestRotations::Fixed;    // every grain arrow down the fabric, steps of 90 or of 15 degrees
   double printWidthMm = 0.0, printHeightMm = 0.0;    // the canvas of printDrawing
   double allowanceMm = 0.0, notchSpacingMm = 0.0;
   Eigen::Vector3d grainAxis = -Eigen::Vector3d::UnitY();  // model direction the grain arrows follow
@@ -115,8 +116,8 @@ struct Pattern {
   // deformation rate, sum |l2D - l3D| / sum l3D over a piece's edges: the
   // largest and the mean over the pieces; pieces the mass-spring model left
   // as the length-preserving flattener gave them (it did not converge).
-  std::string method = "appearance";  // the seam method: "appearance" or "template"
-  std::string flattener = "length-preserving";
+  SeamMethod method = SeamMethod::Appearance;
+  Flattener flattener = Flattener::LengthPreserving;
   double maxDeformationRate = 0.0, meanDeformationRate = 0.0;
   int massSpringKept = 0;
   // The template method: per part, the template used and the four best.

@@ -113,7 +113,7 @@ std::string patternToJson(const Pattern& pattern) {
                  {"allowance_mm", round6(l.allowanceMm)}, {"notch_spacing_mm", round6(l.notchSpacingMm)},
                  {"grain_axis", point(l.grainAxis)},
                  {"fabric_width_mm", round6(l.fabricWidthMm)}, {"fabric_length_mm", round6(l.fabricLengthMm)},
-                 {"fabric_use", round6(l.fabricUse)}, {"rotations", l.rotations},
+                 {"fabric_use", round6(l.fabricUse)}, {"rotations", nameOf(kNestRotations, l.rotations)},
                  {"print_width_mm", round6(l.printWidthMm)}, {"print_height_mm", round6(l.printHeightMm)}};
   json order = json::array();
   for (const auto& step : pattern.sewingOrder) order.push_back({{"seam", pattern.seams[step.seam].id}, {"note", step.note}});
@@ -130,11 +130,11 @@ std::string patternToJson(const Pattern& pattern) {
                   {"mean_seam_w", round6(pattern.meanSeamCost)},
                   {"seam_zigzag_ratio", round6(pattern.zigZagRatio)},
                   {"candidate_zigzag_ratio", round6(pattern.candidateZigZagRatio)},
-                  {"method", pattern.method},
-                  {"flattener", pattern.flattener},
+                  {"method", nameOf(kSeamMethods, pattern.method)},
+                  {"flattener", nameOf(kFlatteners, pattern.flattener)},
                   {"max_deformation_rate", round6(pattern.maxDeformationRate)},
                   {"mean_deformation_rate", round6(pattern.meanDeformationRate)}};
-  if (pattern.flattener == "mass-spring") metrics["mass_spring_kept"] = pattern.massSpringKept;
+  if (pattern.flattener == Flattener::MassSpring) metrics["mass_spring_kept"] = pattern.massSpringKept;
   if (!pattern.seconds.empty()) {
     json seconds = json::object();
     for (const auto& [stage, t] : pattern.seconds) seconds[stage] = std::round(t * 1e3) / 1e3;

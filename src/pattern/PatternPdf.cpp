@@ -84,16 +84,12 @@ struct Content {
   }
 };
 
-struct Paper {
+struct PaperSize {
   double widthMm, heightMm;
 };
 
-Paper paperSize(const std::string& name) {
-  std::string lower;
-  for (char ch : name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  if (lower == "a4") return {210.0, 297.0};
-  if (lower == "letter") return {215.9, 279.4};
-  throw std::invalid_argument("drawingToPdf: unknown paper \"" + name + "\" (use \"A4\" or \"letter\")");
+PaperSize paperSize(Paper paper) {
+  return paper == Paper::Letter ? PaperSize{215.9, 279.4} : PaperSize{210.0, 297.0};
 }
 
 // The page geometry and the tile grid over the canvas (all mm).
@@ -295,7 +291,7 @@ double printableWidthMm(const PdfOptions& options) {
 
 std::string drawingToPdf(const PatternDrawing& print, const std::vector<std::string>& sewingSheet,
                          const PdfOptions& options, PdfLayout* layout) {
-  const Paper paper = paperSize(options.paper);
+  const PaperSize paper = paperSize(options.paper);
   const double m = options.marginMm;
   if (!(m >= 0) || paper.widthMm - 2 * m < 60 || paper.heightMm - 2 * m < 100)
     throw std::invalid_argument("drawingToPdf: the margin leaves too little printable area");

@@ -9,6 +9,7 @@
 // notch number), so a notch drawn on two tiles can be counted once.
 #pragma once
 
+#include "Choices.h"
 #include "pattern/PatternDrawing.h"
 
 #include <string>
@@ -17,7 +18,7 @@
 namespace plush {
 
 struct PdfOptions {
-  std::string paper = "A4";  // "A4" (210 x 297 mm) or "letter" (215.9 x 279.4 mm); portrait
+  Paper paper = Paper::A4;   // A4 (210 x 297 mm) or letter (215.9 x 279.4 mm); portrait
   double marginMm = 10.0;    // unprintable border on every side of a page
 };
 
@@ -27,11 +28,9 @@ struct PdfLayout {
 
 /// The width a page of `options.paper` prints (paper minus both margins), mm;
 /// a canvas a whole number of these wide tiles without a sliver column.
-/// Throws std::invalid_argument for an unknown paper name.
 double printableWidthMm(const PdfOptions& options);
 
-/// Throws std::invalid_argument for an unknown paper name or a margin that
-/// leaves no printable area.
+/// Throws std::invalid_argument for a margin that leaves no printable area.
 std::string drawingToPdf(const PatternDrawing& print, const std::vector<std::string>& sewingSheet,
                          const PdfOptions& options, PdfLayout* layout = nullptr);
 

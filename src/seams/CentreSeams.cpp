@@ -11,24 +11,6 @@ constexpr double kExactMirrorError = 0.006;  // mean mirror error (of the diagon
 constexpr double kRivalMirrorRatio = 1.25;   // a plane within this factor of the best's error is as good
 }  // namespace
 
-const char* centreSeamModeName(CentreSeamMode mode) {
-  switch (mode) {
-    case CentreSeamMode::Off: return "off";
-    case CentreSeamMode::Bilateral: return "bilateral";
-    case CentreSeamMode::AnyPlane: return "on";
-  }
-  return "bilateral";
-}
-
-bool centreSeamModeFromName(const std::string& name, CentreSeamMode& mode) {
-  for (CentreSeamMode m : {CentreSeamMode::Off, CentreSeamMode::Bilateral, CentreSeamMode::AnyPlane})
-    if (name == centreSeamModeName(m)) {
-      mode = m;
-      return true;
-    }
-  return false;
-}
-
 std::optional<MirrorPlane> centreSeamPlane(const TriMesh& mesh, CentreSeamMode mode, int* planesFound) {
   if (planesFound) *planesFound = 0;
   if (mode == CentreSeamMode::Off) return std::nullopt;

@@ -4,6 +4,7 @@
 // from side to side).
 #pragma once
 
+#include "Choices.h"
 #include "mesh/MeshTopology.h"
 #include "fields/MirrorPlane.h"
 
@@ -12,16 +13,6 @@
 #include <vector>
 
 namespace plush {
-
-// When a toy gets centre seams. Bilateral (the default): only a shape with
-// one mirror plane better than the others, an animal's left to right. A
-// sphere, a box or a capsule has two or three as good, and none of them is
-// where a designer would cut.
-enum class CentreSeamMode { Off, Bilateral, AnyPlane };
-
-/// "off", "bilateral", "on" (AnyPlane); fromName returns false on any other name.
-const char* centreSeamModeName(CentreSeamMode mode);
-bool centreSeamModeFromName(const std::string& name, CentreSeamMode& mode);
 
 /// The plane `mode` puts centre seams on, if any; `planesFound` (if given)
 /// gets the number of the mesh's mirror planes (findMirrorPlanes) that are

@@ -12,7 +12,7 @@
 namespace plush {
 
 /// The final seam smoothing lets a piece's mean area distortion go this much
-/// (relative) over max_distortion, h staying as it is; a speck joining a
+/// (relative) over max_distortion, h staying as it is; a tiny crumb joining a
 /// neighbour at the end of the removal is judged so too.
 constexpr double kFinalDistortionSlack = 0.05;
 

@@ -34,7 +34,7 @@ void BM_PatternByTemplates(benchmark::State& state, const std::string& name) {
   const std::string path = std::string(PLUSH_SAMPLES_DIR) + "/" + name;
   if (!std::filesystem::exists(path)) return state.SkipWithError("sample mesh missing: run ./run.sh samples");
   Parameters p;
-  p.method = "template";
+  p.method = SeamMethod::Template;
   for (auto _ : state) {
     PlushPipeline pipeline;
     pipeline.setParameters(p);

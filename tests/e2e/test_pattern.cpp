@@ -431,7 +431,7 @@ TEST(RecutPattern, MpiTriangWithBayCutsEnds) {
 
 // Patterns `sample` and expects no piece under `smallestShare` of the surface,
 // and a pattern that passes the checker.
-void expectNoSpeck(const std::string& sample, double smallestShare = 1e-4) {
+void expectNoTinyCrumb(const std::string& sample, double smallestShare = 1e-4) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/" + sample;
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
   const fs::path out = fs::temp_directory_path() / ("plushlab-tiny-crumbs-" + sample);
@@ -447,19 +447,19 @@ void expectNoSpeck(const std::string& sample, double smallestShare = 1e-4) {
 }
 
 // A face where three seams meet used to ship as a piece of its own (the
-// triceratops' face 2032: 0.7 mm^2); such a speck now joins a neighbour.
-TEST(CrumbPattern, TriceratopsShipsNoSpeckOfAPiece) { expectNoSpeck("triceratops.off"); }
+// triceratops' face 2032: 0.7 mm^2); such a tiny crumb now joins a neighbour.
+TEST(CrumbPattern, TriceratopsShipsNoTinyCrumbOfAPiece) { expectNoTinyCrumb("triceratops.off"); }
 
 // Homer's face 1303 (3.4 mm^2) shipped alone: joining it put its neighbour's
-// mean distortion at 0.100049, a hair over the bound; a speck is judged with
+// mean distortion at 0.100049, a hair over the bound; a tiny crumb is judged with
 // the final smoothing's slack.
-TEST(CrumbPattern, HomerTriangleJoinsANeighbourAtItsBound) { expectNoSpeck("homer.off"); }
+TEST(CrumbPattern, HomerTriangleJoinsANeighbourAtItsBound) { expectNoTinyCrumb("homer.off"); }
 
 // The hand shipped two single triangles (50 and 58 mm^2 at 300 mm, 2.2e-4
 // and 2.5e-4 of its area) that its big piece, at h already, took only as a
-// flap, one edge joined and the other two left as a dart: they are specks
+// flap, one edge joined and the other two left as a dart: they are tiny crumbs
 // now (measured: 3 pieces, the smallest 567 mm^2, 2.6e-3 of the area).
-TEST(CrumbPattern, HandShipsNoPieceUnderAThousandthOfItsArea) { expectNoSpeck("hand.off", 1e-3); }
+TEST(CrumbPattern, HandShipsNoPieceUnderAThousandthOfItsArea) { expectNoTinyCrumb("hand.off", 1e-3); }
 
 // A piece the last flattening refuses is cut across where both parts pass.
 // At --max-distortion 0.125 the couplingdown's 4056-face piece came out of

@@ -166,7 +166,7 @@ class WorkbenchTest : public QObject {
     QSignalSpy done(&w, &Workbench::runFinished);
     centre->setCurrentText("off");
     QVERIFY2(done.wait(120000), qPrintable(w.statusText()));
-    QCOMPARE(QString::fromStdString(w.shown().parameters.centreSeams), QString("off"));
+    QCOMPARE(QString(plush::nameOf(plush::kCentreSeamModes, w.shown().parameters.centreSeams)), QString("off"));
     QCOMPARE(pipeline.seamCandidatesFilter()->GetExecutionCount(), candidates);
     QCOMPARE(pipeline.seamRemovalFilter()->GetExecutionCount(), removals + 1);
     QVERIFY2(w.shown().pattern.pieces.size() < halves,
@@ -376,7 +376,7 @@ class WorkbenchTest : public QObject {
     QSignalSpy done(&w, &Workbench::runFinished);
     method->setCurrentText("template");
     QVERIFY2(done.wait(120000), qPrintable(w.statusText()));
-    QCOMPARE(QString::fromStdString(w.shown().parameters.method), QString("template"));
+    QCOMPARE(QString(plush::nameOf(plush::kSeamMethods, w.shown().parameters.method)), QString("template"));
     QVERIFY(w.shown().templateParts.size() >= 5);
     // A part with templates; its second best picked by hand is what the next run uses.
     int part = -1;

@@ -85,9 +85,11 @@ TEST(CentreSeams, ByDefaultOnlyAShapeWithOneMirrorPlaneGetsThem) {
   EXPECT_FALSE(centreSeamPlane(capsuleWithNose(), CentreSeamMode::Off, &planes).has_value());
   EXPECT_EQ(planes, 0);
   CentreSeamMode mode = CentreSeamMode::Off;
-  EXPECT_TRUE(centreSeamModeFromName("on", mode));
+  EXPECT_TRUE(valueOf(kCentreSeamModes, "on", mode));
   EXPECT_EQ(mode, CentreSeamMode::AnyPlane);
-  EXPECT_FALSE(centreSeamModeFromName("yes", mode));
+  EXPECT_FALSE(valueOf(kCentreSeamModes, "yes", mode));
+  EXPECT_EQ(mode, CentreSeamMode::AnyPlane);
+  EXPECT_STREQ(nameOf(kCentreSeamModes, CentreSeamMode::Bilateral), "bilateral");
 }
 
 TEST(CentreSeams, ALoopOnThePlaneCutsTheShapeIntoEqualHalves) {

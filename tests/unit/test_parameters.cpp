@@ -66,14 +66,14 @@ TEST(Parameters, SheetSettingsRoundTripAndAreChecked) {
   Parameters p;
   p.upAxis = "+z";
   p.grainAxis = "-x";
-  p.paper = "letter";
-  p.rotations = "free";
+  p.paper = Paper::Letter;
+  p.rotations = NestRotations::Free;
   p.heightMm = 250;
   const Parameters q = parametersFromJson(parametersToJson(p), "p.json");
   EXPECT_EQ(q.upAxis, "+z");
   EXPECT_EQ(q.grainAxis, "-x");
-  EXPECT_EQ(q.paper, "letter");
-  EXPECT_EQ(q.rotations, "free");
+  EXPECT_EQ(q.paper, Paper::Letter);
+  EXPECT_EQ(q.rotations, NestRotations::Free);
   EXPECT_DOUBLE_EQ(q.heightMm, 250);
   EXPECT_EQ(axisDirection("-y", "up"), (std::array<double, 3>{0, -1, 0}));
   EXPECT_EQ(axisDirection("z", "up"), (std::array<double, 3>{0, 0, 1}));
@@ -87,13 +87,13 @@ TEST(Parameters, SheetSettingsRoundTripAndAreChecked) {
 }
 
 TEST(Parameters, CentreSeamsAreBilateralByDefaultAndReadOldSwitches) {
-  EXPECT_EQ(Parameters{}.centreSeams, "bilateral");
+  EXPECT_EQ(Parameters{}.centreSeams, CentreSeamMode::Bilateral);
   // Files written when centre_seams was a switch still read.
-  EXPECT_EQ(parametersFromJson(R"({"centre_seams": true})", "p.json").centreSeams, "on");
-  EXPECT_EQ(parametersFromJson(R"({"centre_seams": false})", "p.json").centreSeams, "off");
+  EXPECT_EQ(parametersFromJson(R"({"centre_seams": true})", "p.json").centreSeams, CentreSeamMode::AnyPlane);
+  EXPECT_EQ(parametersFromJson(R"({"centre_seams": false})", "p.json").centreSeams, CentreSeamMode::Off);
   Parameters p;
-  p.centreSeams = "off";
-  EXPECT_EQ(parametersFromJson(parametersToJson(p), "p.json").centreSeams, "off");
+  p.centreSeams = CentreSeamMode::Off;
+  EXPECT_EQ(parametersFromJson(parametersToJson(p), "p.json").centreSeams, CentreSeamMode::Off);
   EXPECT_NE(refusal(R"({"centre_seams": "both"})").find("centre_seams must be"), std::string::npos);
   EXPECT_NE(refusal(R"({"centre_seams": 1})").find("centre_seams"), std::string::npos);
 }

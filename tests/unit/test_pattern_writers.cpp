@@ -322,16 +322,15 @@ TEST(PatternPdf, TilesAreOneToOneWithRowATheTop) {
 
 TEST(PatternPdf, LetterPaper) {
   PdfOptions letter;
-  letter.paper = "letter";
+  letter.paper = Paper::Letter;
   PdfLayout layout;
   const Pdf pdf = readPdf(drawingToPdf(sampleDrawing(), sampleSheet(3), letter, &layout));
   ASSERT_FALSE(pdf.mediaBoxes.empty());
   for (const auto& box : pdf.mediaBoxes) EXPECT_EQ(box, "0 0 612.000 792.000");
   EXPECT_EQ(pdf.pageObjects, layout.pages);
   EXPECT_EQ(layout.pages, 1 + layout.columns * layout.rows + 1);
-  PdfOptions a5;
-  a5.paper = "A5";
-  EXPECT_THROW(drawingToPdf(sampleDrawing(), {}, a5), std::invalid_argument);
+  Paper paper = Paper::A4;
+  EXPECT_FALSE(valueOf(kPapers, "A5", paper));
 }
 
 // ---- DXF ----

@@ -691,7 +691,7 @@ const CowCandidates* cowCandidates() {
 
 }  // namespace
 
-// The removal run again from its seams pulled taut (seams/SecondRemoval):
+// The removal run again from its seams pulled taut (seams/RemovalOnTautSeams):
 // the cow's seams ship 11 % longer than taut after one removal (pieces fail
 // when their seams are pulled, and those go back on their edges); the second
 // removal, judging pieces as they will be cut, leaves seams that ship

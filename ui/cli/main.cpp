@@ -64,6 +64,8 @@ struct ParameterOptions {
   bool centreSeamsOnAnyPlane = false;
   bool noCentreSeams = false;
   std::vector<std::string> templateChoices;
+  // The choices by name (Choices.h), turned into values in resolve.
+  std::string rotations, paper, method, flattener;
 
   void addTo(CLI::App* cmd) {
     const plush::Parameters d;
@@ -111,12 +113,13 @@ struct ParameterOptions {
         ->default_val(d.notchSpacingMm)->check(CLI::Range(0.0, 1000.0));
     cmd->add_option("--fabric-width", values.fabricWidthMm, "fabric width in mm for nesting the pieces")
         ->default_val(d.fabricWidthMm)->check(CLI::Range(100.0, 10000.0));
-    cmd->add_option("--rotations", values.rotations,
+    cmd->add_option("--rotations", rotations,
                     "turning pieces on the fabric: grain (every grain arrow down the fabric, for a pile), "
                     "90 (steps of 90 degrees) or free (15)")
-        ->default_val(d.rotations)->check(CLI::IsMember({"grain", "90", "free"}));
-    cmd->add_option("--paper", values.paper, "pattern.pdf paper")
-        ->default_val(d.paper)->check(CLI::IsMember({"A4", "letter"}));
+        ->default_val(plush::nameOf(plush::kNestRotations, d.rotations))
+        ->check(CLI::IsMember(plush::namesOf(plush::kNestRotations)));
+    cmd->add_option("--paper", paper, "pattern.pdf paper")
+        ->default_val(plush::nameOf(plush::kPapers, d.paper))->check(CLI::IsMember(plush::namesOf(plush::kPapers)));
     cmd->add_flag("--segmentation", values.segmentation, "add part boundaries (SDF segmentation) to the seam candidates");
     cmd->add_flag("--keep-part-boundaries", values.keepPartBoundaries,
                   "with --segmentation: part boundaries are never removed, so every part gets pieces of its own");
@@ -143,19 +146,21 @@ struct ParameterOptions {
                   "leave the final seams on the mesh edges (no straightening, no refinement)");
     cmd->add_option("--segmentation-parts", values.segmentationClusters, "clusters of the SDF segmentation")
         ->default_val(d.segmentationClusters)->check(CLI::Range(1, 50));
-    cmd->add_option("--method", values.method,
+    cmd->add_option("--method", method,
                     "seams by appearance (the seed's method) or by template (each part given the seams of its most "
                     "similar template)")
-        ->default_val(d.method)->check(CLI::IsMember({"appearance", "template"}));
+        ->default_val(plush::nameOf(plush::kSeamMethods, d.method))
+        ->check(CLI::IsMember(plush::namesOf(plush::kSeamMethods)));
     cmd->add_option("--templates", values.templatesDir, "template library directory (default: the shipped one)")
         ->check(CLI::ExistingDirectory);
     cmd->add_option("--template", templateChoices,
                     "PART=NAME: give part PART (as plushlab pattern --method template lists them) template NAME")
         ->delimiter(',');
-    cmd->add_option("--flattener", values.flattener,
+    cmd->add_option("--flattener", flattener,
                     "length-preserving (Boundary First Flattening) or mass-spring (the same, relaxed by a multilevel "
                     "mass-spring model)")
-        ->default_val(d.flattener)->check(CLI::IsMember({"length-preserving", "mass-spring"}));
+        ->default_val(plush::nameOf(plush::kFlatteners, d.flattener))
+        ->check(CLI::IsMember(plush::namesOf(plush::kFlatteners)));
   }
 
   // params.json first, then every option the user typed on top of it.
@@ -190,22 +195,22 @@ struct ParameterOptions {
     if (given("--up")) p.upAxis = values.upAxis;
     if (given("--grain")) p.grainAxis = values.grainAxis;
     if (given("--notch-spacing")) p.notchSpacingMm = values.notchSpacingMm;
-    if (given("--rotations")) p.rotations = values.rotations;
-    if (given("--paper")) p.paper = values.paper;
+    if (given("--rotations")) plush::valueOf(plush::kNestRotations, rotations, p.rotations);
+    if (given("--paper")) plush::valueOf(plush::kPapers, paper, p.paper);
     if (given("--segmentation")) p.segmentation = values.segmentation;
     if (given("--no-smooth-seams")) p.smoothSeams = false;
     if (given("--darts")) p.darts = values.darts;
     if (given("--bay-cuts")) p.bayCuts = values.bayCuts;
     if (given("--reroute-seams")) p.rerouteSeams = values.rerouteSeams;
     if (given("--no-second-removal")) p.secondRemoval = false;
-    if (given("--centre-seams")) p.centreSeams = plush::centreSeamModeName(plush::CentreSeamMode::AnyPlane);
-    if (given("--no-centre-seams")) p.centreSeams = plush::centreSeamModeName(plush::CentreSeamMode::Off);
+    if (given("--centre-seams")) p.centreSeams = plush::CentreSeamMode::AnyPlane;
+    if (given("--no-centre-seams")) p.centreSeams = plush::CentreSeamMode::Off;
     if (given("--no-structural-seams")) p.structuralSeams = false;
     if (given("--keep-part-boundaries")) p.keepPartBoundaries = values.keepPartBoundaries;
     if (given("--segmentation-parts")) p.segmentationClusters = values.segmentationClusters;
-    if (given("--method")) p.method = values.method;
+    if (given("--method")) plush::valueOf(plush::kSeamMethods, method, p.method);
     if (given("--templates")) p.templatesDir = values.templatesDir;
-    if (given("--flattener")) p.flattener = values.flattener;
+    if (given("--flattener")) plush::valueOf(plush::kFlatteners, flattener, p.flattener);
     if (given("--template")) {
       p.templateChoices.clear();
       for (const std::string& choice : templateChoices)
@@ -336,13 +341,13 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
               << ", seams shipped " << p.zigZagRatio;
     if (result.structureLines > 0) std::cerr << "; " << result.structureLines << " part boundaries as structure lines";
     std::cerr << "\n";
-    if (params.centreSeams != plush::centreSeamModeName(plush::CentreSeamMode::Off)) {
+    if (params.centreSeams != plush::CentreSeamMode::Off) {
       if (result.centreSeamShare > 0)
         std::cerr << "  centre seams on the mirror plane: " << std::setprecision(0) << 100.0 * result.centreSeamShare
                   << " % of the seam length\n" << std::setprecision(3);
       else if (result.mirrorPlanes == 0)
         std::cerr << "  no centre seams: the model has no mirror plane\n";
-      else if (params.centreSeams == plush::centreSeamModeName(plush::CentreSeamMode::Bilateral) &&
+      else if (params.centreSeams == plush::CentreSeamMode::Bilateral &&
                result.mirrorPlanes > 1)
         std::cerr << "  no centre seams: the model has " << result.mirrorPlanes
                   << " mirror planes as good as each other, not one left to right (--centre-seams puts them on the "
@@ -370,7 +375,7 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
       std::cerr << " (" << result.cutToFitFabric << " cuts of a piece wider than the " << std::setprecision(0)
                 << p.layout.fabricWidthMm << " mm fabric)" << std::setprecision(3);
     std::cerr << "\n";
-    if (const plush::SecondRemoval& second = result.secondRemoval; second.tried && second.lengthFirst > 0) {
+    if (const plush::TautSeamRemoval& second = result.secondRemoval; second.tried && second.lengthFirst > 0) {
       const double change = 100.0 * (second.lengthSecond / second.lengthFirst - 1.0);
       std::cerr << "  second removal on the taut seams: " << second.stats.cutsAdded << " starting cuts, "
                 << second.stats.segmentsRemoved << " of " << second.stats.segmentsTried << " segments removed; seams "

@@ -62,24 +62,24 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   parts_->setRange(1, 50);
   connect(parts_, qOverload<int>(&QSpinBox::valueChanged), this, edited);
   form->addRow("segmentation parts", parts_);
-  auto choice = [&](const QStringList& items, const QString& tip) {
+  auto choice = [&](const std::vector<std::string>& names, const QString& tip) {
     auto* box = new QComboBox;
-    box->addItems(items);
+    for (const std::string& name : names) box->addItem(QString::fromStdString(name));
     box->setToolTip(tip);
     connect(box, qOverload<int>(&QComboBox::currentIndexChanged), this, edited);
     return box;
   };
-  method_ = choice({"appearance", "template"},
+  method_ = choice(namesOf(kSeamMethods),
                    "appearance: the seed's seams under W, greedy removal; template: each part given the seams of its "
                    "most similar template (Edit > Choose a template picks another)");
   method_->setObjectName("method");
   form->addRow("seam method", method_);
-  flattener_ = choice({"length-preserving", "mass-spring"},
+  flattener_ = choice(namesOf(kFlatteners),
                       "length-preserving: Boundary First Flattening; mass-spring: the same, relaxed by a multilevel "
                       "mass-spring model");
   flattener_->setObjectName("flattener");
   form->addRow("flattener", flattener_);
-  centreSeams_ = choice({"bilateral", "on", "off"},
+  centreSeams_ = choice(namesOf(kCentreSeamModes),
                         "centre-front and centre-back seams on the mirror plane, kept: bilateral on a toy with one "
                         "mirror plane better than the others (an animal's left to right), on for any mirror plane, off");
   centreSeams_->setObjectName("centreSeams");
@@ -131,9 +131,9 @@ Parameters ParameterPanel::parameters() const {
   p.maxExtremePoints = extremePoints_->value();
   p.segmentation = segmentation_->isChecked();
   p.segmentationClusters = parts_->value();
-  p.method = method_->currentText().toStdString();
-  p.flattener = flattener_->currentText().toStdString();
-  p.centreSeams = centreSeams_->currentText().toStdString();
+  valueOf(kSeamMethods, method_->currentText().toStdString(), p.method);
+  valueOf(kFlatteners, flattener_->currentText().toStdString(), p.flattener);
+  valueOf(kCentreSeamModes, centreSeams_->currentText().toStdString(), p.centreSeams);
   p.sizeMm = size_->value();
   p.allowanceMm = allowance_->value();
   p.fabricWidthMm = fabricWidth_->value();
@@ -154,9 +154,9 @@ void ParameterPanel::setParameters(const Parameters& p) {
   extremePoints_->setValue(p.maxExtremePoints);
   segmentation_->setChecked(p.segmentation);
   parts_->setValue(p.segmentationClusters);
-  method_->setCurrentText(QString::fromStdString(p.method));
-  flattener_->setCurrentText(QString::fromStdString(p.flattener));
-  centreSeams_->setCurrentText(QString::fromStdString(p.centreSeams));
+  method_->setCurrentText(nameOf(kSeamMethods, p.method));
+  flattener_->setCurrentText(nameOf(kFlatteners, p.flattener));
+  centreSeams_->setCurrentText(nameOf(kCentreSeamModes, p.centreSeams));
   size_->setValue(p.sizeMm);
   allowance_->setValue(p.allowanceMm);
   maxDistortion_->setValue(p.maxDistortion);

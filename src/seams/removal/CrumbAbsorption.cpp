@@ -16,7 +16,7 @@ constexpr double kCrumbArea = 0.01;
 // Crumbs this small (a few triangles) may hang on by one edge. Smaller,
 // single triangles stay beside a big piece at h already, which can take
 // them only as a flap; larger, some patterns come out with longer seams.
-constexpr double kSpeckArea = 0.0006;
+constexpr double kTinyCrumbArea = 0.0006;
 
 }  // namespace
 
@@ -103,7 +103,7 @@ void GreedyRemoval::absorbCrumbs() {
   // A crumb no whole segment can free (a face where three seams meet: each
   // segment around it also parts two big pieces) joins a neighbour across
   // all the edges it shares with it; the rest of those segments stays. A
-  // speck (a few triangles) that no neighbour takes whole is joined across
+  // tiny crumb (a few triangles) that no neighbour takes whole is joined across
   // one edge, its other edges left as a dart.
   const std::vector<double> lengths = edgeLengths(mesh, topo);
   VerdictCache slackVerdicts = verdicts.withMeanDistortion(options.maxMeanDistortion * (1.0 + kFinalDistortionSlack));
@@ -132,8 +132,8 @@ void GreedyRemoval::absorbCrumbs() {
       std::sort(byBorder.begin(), byBorder.end());
       std::vector<std::vector<int>> borders;
       for (const auto& [negBorder, neighbour] : byBorder) borders.push_back(shared[neighbour]);
-      const bool speck = pieceArea[p] < kSpeckArea * total;
-      if (speck)
+      const bool tinyCrumb = pieceArea[p] < kTinyCrumbArea * total;
+      if (tinyCrumb)
         for (const auto& [negBorder, neighbour] : byBorder)
           if (shared[neighbour].size() > 1)
             for (int e : shared[neighbour]) borders.push_back({e});
@@ -150,14 +150,14 @@ void GreedyRemoval::absorbCrumbs() {
         putBack(trial, kinds);
       }
       verdicts.compute(stats.pieceChecks);
-      // A speck changes its neighbour's mean distortion by a hair, which
+      // A tiny crumb changes its neighbour's mean distortion by a hair, which
       // may tip one at the bound just over it; the final
       // smoothing allows its slack there anyway. The joins before the first
       // that passes as it is are judged so, at once.
       auto joinsWithSlack = [&](const TrialRemoval& trial) {
-        return speck && trial.pieces.size() == 1 && slackVerdicts.allPass(trial, kinds);
+        return tinyCrumb && trial.pieces.size() == 1 && slackVerdicts.allPass(trial, kinds);
       };
-      if (speck) {
+      if (tinyCrumb) {
         for (const std::vector<int>& edges : borders) {  // up to the first that passes as it is
           const TrialRemoval trial = borderTrial(edges);
           const bool passes = trial.valid && verdicts.allPass(trial, kinds);

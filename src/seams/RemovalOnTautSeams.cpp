@@ -1,12 +1,12 @@
-#include "seams/SecondRemoval.h"
+#include "seams/RemovalOnTautSeams.h"
 
 namespace plush {
 
-SecondRemoval removeAgainOnTautSeams(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+TautSeamRemoval removeAgainOnTautSeams(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                                      const std::vector<std::uint8_t>& kept, const SmoothedSeamMesh& shipped,
                                      const std::vector<int>& nodes, const SeamRemovalOptions& removal,
                                      const SmoothSeamsOptions& smoothing) {
-  SecondRemoval out;
+  TautSeamRemoval out;
   out.lengthFirst = shipped.lengthShipped;
   if (shipped.lengthShipped <= kSecondRemovalOverTaut * shipped.lengthTaut ||
       mesh.numTriangles() > kSecondRemovalUpToTriangles)

@@ -28,7 +28,7 @@ constexpr double kSecondRemovalOverTaut = 1.02;
 /// gave no shorter seams.
 constexpr int kSecondRemovalUpToTriangles = 40000;
 
-struct SecondRemoval {
+struct TautSeamRemoval {
   bool tried = false;        // it ran (the first's seams were long enough over taut, the mesh small enough)
   bool taken = false;        // its seams came out shorter: `seams` holds them
   SmoothedSeamMesh seams;    // with tried: its seams, smoothed and checked as the first's were
@@ -45,7 +45,7 @@ struct SecondRemoval {
 /// they shorten the seams little and cost time, also on a model that keeps
 /// its first removal).
 /// `nodes`: the extreme points.
-SecondRemoval removeAgainOnTautSeams(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
+TautSeamRemoval removeAgainOnTautSeams(const TriMesh& mesh, const MeshTopology& topo, const std::vector<double>& w,
                                      const std::vector<std::uint8_t>& kept, const SmoothedSeamMesh& shipped,
                                      const std::vector<int>& nodes, const SeamRemovalOptions& removal,
                                      const SmoothSeamsOptions& smoothing);
