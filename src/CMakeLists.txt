@@ -93,6 +93,7 @@ add_library(plushcore STATIC
   pattern/GrainLine.cpp
   pattern/PieceShape.cpp
   pattern/NarrowPieces.cpp
+  pattern/MakerMetrics.cpp
   pattern/Nesting.cpp
   pattern/SewingOrder.cpp
   pattern/PatternDrawing.cpp

@@ -45,6 +45,7 @@ add_executable(unit_tests
   unit/test_templates.cpp
   unit/test_mass_spring.cpp
   unit/test_joint_closing.cpp
+  unit/test_maker_metrics.cpp
 )
 target_link_libraries(unit_tests PRIVATE plushshapes plushpatterncheck plushcore GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE

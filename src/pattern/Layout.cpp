@@ -4,6 +4,7 @@
 #include "mesh/Errors.h"
 #include "pattern/GrainLine.h"
 #include "pattern/MergeSeams.h"
+#include "pattern/MakerMetrics.h"
 #include "pattern/MirrorPairs.h"
 #include "pattern/Nesting.h"
 #include "pattern/Notches.h"
@@ -138,6 +139,7 @@ void layoutPattern(Pattern& pattern, const LayoutOptions& options) {
   placeNotches(pattern, options.notchSpacingMm);
   findMirrorPairs(pattern, options.mirrorToleranceMm);
   planSewing(pattern, options.up.normalized());
+  measureForMaker(pattern, options.mirrorToleranceMm);
 
   // The fabric: every piece, a mirror pair twice.
   NestOptions nest;

@@ -14,21 +14,7 @@ constexpr int kSamples = 128;
 // The outline resampled at kSamples points evenly spaced by arc length,
 // centred on its mean.
 std::vector<Eigen::Vector2d> resample(const std::vector<Eigen::Vector2d>& polygon, double& perimeter) {
-  perimeter = 0.0;
-  for (std::size_t k = 0; k < polygon.size(); ++k) perimeter += (polygon[(k + 1) % polygon.size()] - polygon[k]).norm();
-  std::vector<Eigen::Vector2d> out;
-  out.reserve(kSamples);
-  std::size_t k = 0;
-  double walked = 0.0;
-  for (int i = 0; i < kSamples; ++i) {
-    const double target = perimeter * i / kSamples;
-    while (k + 1 < polygon.size() &&
-           walked + (polygon[(k + 1) % polygon.size()] - polygon[k]).norm() < target)
-      walked += (polygon[(k + 1) % polygon.size()] - polygon[k]).norm(), ++k;
-    const Eigen::Vector2d a = polygon[k], b = polygon[(k + 1) % polygon.size()];
-    const double len = (b - a).norm();
-    out.push_back(len > 0 ? a + (target - walked) / len * (b - a) : a);
-  }
+  std::vector<Eigen::Vector2d> out = resampledByArcLength(polygon, kSamples, &perimeter);
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   for (const auto& p : out) mean += p;
   mean /= kSamples;
@@ -74,6 +60,13 @@ double bestFit(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::V
   return worst;
 }
 
+// The outline mirrored in x and walked backwards, so it is counter-clockwise again.
+std::vector<Eigen::Vector2d> mirroredOutline(const std::vector<Eigen::Vector2d>& polygon) {
+  std::vector<Eigen::Vector2d> flipped(polygon.rbegin(), polygon.rend());
+  for (auto& p : flipped) p.x() = -p.x();
+  return flipped;
+}
+
 }  // namespace
 
 int findMirrorPairs(Pattern& pattern, double toleranceMm) {
@@ -84,11 +77,8 @@ int findMirrorPairs(Pattern& pattern, double toleranceMm) {
     std::vector<Eigen::Vector2d> polygon = outlinePoints(pattern.pieces[i]);
     areas[i] = polygonArea(polygon);
     shapes[i] = resample(polygon, perimeters[i]);
-    // Mirrored in x and walked backwards, so it is counter-clockwise again.
-    std::vector<Eigen::Vector2d> flipped(polygon.rbegin(), polygon.rend());
-    for (auto& p : flipped) p.x() = -p.x();
     double unused;
-    mirrored[i] = resample(flipped, unused);
+    mirrored[i] = resample(mirroredOutline(polygon), unused);
   }
   std::vector<char> paired(n, 0);
   int pairs = 0;
@@ -103,6 +93,12 @@ int findMirrorPairs(Pattern& pattern, double toleranceMm) {
     }
   }
   return pairs;
+}
+
+bool isSelfSymmetric(const PatternPiece& piece, double toleranceMm) {
+  const std::vector<Eigen::Vector2d> polygon = outlinePoints(piece);
+  double unused;
+  return bestFit(resample(polygon, unused), resample(mirroredOutline(polygon), unused)) <= toleranceMm;
 }
 
 }  // namespace plush

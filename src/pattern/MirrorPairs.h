@@ -14,4 +14,9 @@ namespace plush {
 /// A piece pairs at most once. Returns the number of pairs.
 int findMirrorPairs(Pattern& pattern, double toleranceMm);
 
+/// Whether the piece's sew outline, mirrored, lies within `toleranceMm` of
+/// itself after the best rotation and shift (as findMirrorPairs pairs two
+/// pieces): a piece symmetric about a line, such as a gusset or a sole.
+bool isSelfSymmetric(const PatternPiece& piece, double toleranceMm);
+
 }  // namespace plush

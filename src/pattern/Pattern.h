@@ -99,6 +99,17 @@ struct PatternLayoutInfo {
   Eigen::Vector3d grainAxis = -Eigen::Vector3d::UnitY();  // model direction the grain arrows follow
 };
 
+/// What a plush maker judges the pattern by (pattern/MakerMetrics.h).
+struct MakerFigures {
+  double meanQ = 0.0, minQ = 0.0;              // area-weighted mean and smallest over the pieces
+  double meanTurning = 0.0, maxTurning = 0.0;  // area-weighted mean and largest
+  double mirroredShare = 0.0;                  // of the area, in pieces with a mirror twin
+  double selfSymmetricShare = 0.0;             // of the area, in pieces symmetric themselves (and not twins)
+  int narrowPieces = 0;                        // too narrow to sew (pattern/NarrowPieces.h)
+  int drawings = 0;                            // pieces drawn on the sheets: a mirror pair is one
+  double stretchAlong = 0.0, stretchAcross = 0.0;  // the fabric's strain, 99th percentile by area
+};
+
 struct Pattern {
   std::string meshName;
   int inputVertices = 0, inputFaces = 0;
@@ -135,6 +146,7 @@ struct Pattern {
   double sewingMinutes = 0.0;                 // estimate from the seam length and the seam count
   std::map<std::string, double> seconds;      // per stage; empty: left out of the JSON
   std::vector<SeamEditOutcome> seamEdits;     // the seam edits by hand and what became of them
+  MakerFigures maker;                         // set by the layout
 };
 
 }  // namespace plush

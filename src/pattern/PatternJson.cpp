@@ -135,6 +135,19 @@ std::string patternToJson(const Pattern& pattern) {
                   {"max_deformation_rate", round6(pattern.maxDeformationRate)},
                   {"mean_deformation_rate", round6(pattern.meanDeformationRate)}};
   if (pattern.flattener == Flattener::MassSpring) metrics["mass_spring_kept"] = pattern.massSpringKept;
+  const MakerFigures& m = pattern.maker;
+  metrics["maker"] = {{"q_mean", round6(m.meanQ)},
+                      {"q_min", round6(m.minQ)},
+                      {"turning_mean", round6(m.meanTurning)},
+                      {"turning_max", round6(m.maxTurning)},
+                      {"mirrored_share", round6(m.mirroredShare)},
+                      {"self_symmetric_share", round6(m.selfSymmetricShare)},
+                      {"narrow_pieces", m.narrowPieces},
+                      {"pieces", static_cast<int>(pattern.pieces.size())},
+                      {"drawings", m.drawings},
+                      {"seam_length_mm", round6(pattern.seamLengthMm)},
+                      {"stretch_along_p99", round6(m.stretchAlong)},
+                      {"stretch_across_p99", round6(m.stretchAcross)}};
   if (!pattern.seconds.empty()) {
     json seconds = json::object();
     for (const auto& [stage, t] : pattern.seconds) seconds[stage] = std::round(t * 1e3) / 1e3;

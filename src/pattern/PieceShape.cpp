@@ -12,6 +12,27 @@ std::vector<Eigen::Vector2d> outlinePoints(const PatternPiece& piece) {
   return points;
 }
 
+std::vector<Eigen::Vector2d> resampledByArcLength(const std::vector<Eigen::Vector2d>& polygon, int count,
+                                                  double* perimeterOut) {
+  double perimeter = 0.0;
+  for (std::size_t k = 0; k < polygon.size(); ++k) perimeter += (polygon[(k + 1) % polygon.size()] - polygon[k]).norm();
+  if (perimeterOut) *perimeterOut = perimeter;
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(count);
+  std::size_t k = 0;
+  double walked = 0.0;
+  for (int i = 0; i < count; ++i) {
+    const double target = perimeter * i / count;
+    while (k + 1 < polygon.size() &&
+           walked + (polygon[(k + 1) % polygon.size()] - polygon[k]).norm() < target)
+      walked += (polygon[(k + 1) % polygon.size()] - polygon[k]).norm(), ++k;
+    const Eigen::Vector2d a = polygon[k], b = polygon[(k + 1) % polygon.size()];
+    const double len = (b - a).norm();
+    out.push_back(len > 0 ? a + (target - walked) / len * (b - a) : a);
+  }
+  return out;
+}
+
 double polygonArea(const std::vector<Eigen::Vector2d>& polygon) {
   double a = 0.0;
   for (std::size_t k = 0; k < polygon.size(); ++k) {

@@ -12,6 +12,11 @@ namespace plush {
 /// The outline's points in order (counter-clockwise, piece coordinates).
 std::vector<Eigen::Vector2d> outlinePoints(const PatternPiece& piece);
 
+/// The closed `polygon` resampled at `count` points evenly spaced by arc
+/// length, from its first point on; its perimeter into `perimeter` if given.
+std::vector<Eigen::Vector2d> resampledByArcLength(const std::vector<Eigen::Vector2d>& polygon, int count,
+                                                  double* perimeter = nullptr);
+
 /// Signed area (positive counter-clockwise).
 double polygonArea(const std::vector<Eigen::Vector2d>& polygon);
 

@@ -472,3 +472,15 @@ TEST(CliOutput, ARefusedRunLeavesNoDirectoryItMade) {
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_FALSE(fs::exists(out));
 }
+
+TEST(CliOutput, TheSummaryNamesEveryFileWritten) {
+  const fs::path out = freshDir("summary");
+  const CliRun r = run("pattern " + data("cube.off") + " -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const auto& entry : fs::directory_iterator(out)) {
+    const std::string name = entry.path().filename().string();
+    if (name == ".plushlab.lock") continue;
+    EXPECT_NE(r.output.find(name), std::string::npos) << name << " written but not named: " << r.output;
+  }
+  EXPECT_NE(r.output.find("maker: "), std::string::npos) << r.output;
+}

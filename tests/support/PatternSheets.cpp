@@ -62,6 +62,14 @@ void checkAllowance(const Piece& piece, double allowance, Context& ctx) {
     ctx.fail(piece.label + ": no cut_outline although the seam allowance is " + num(allowance) + " mm");
     return;
   }
+  // A cut line that crosses itself cannot be cut out; one that is simple and
+  // holds every sew vertex at the allowance's distance holds the sew line.
+  const SelfIntersection self = findSelfIntersection(piece.cut);
+  if (self.found)
+    ctx.fail(piece.label + ": the cut line is not a simple polygon: " +
+             (self.edgeA == self.edgeB ? "edge " + std::to_string(self.edgeA) + " has zero length"
+                                       : "edges " + std::to_string(self.edgeA) + " and " + std::to_string(self.edgeB) +
+                                             " meet near (" + num(self.near[0]) + ", " + num(self.near[1]) + ")"));
   int outside = 0;
   for (const Point2& p : sew) outside += windingNumber(piece.cut, p) == 0 ? 1 : 0;
   if (outside > 0) ctx.fail(piece.label + ": " + std::to_string(outside) + " sew-line vertices lie outside the cut line");

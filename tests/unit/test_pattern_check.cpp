@@ -340,6 +340,18 @@ TEST(PatternCheck, SheetsKeepPiecesOnTheFabricAndThePaper) {
   EXPECT_TRUE(hasViolation(checkPattern(n, kCube), {"layout: missing"}));
 }
 
+TEST(PatternCheck, ACutLineThatCrossesItselfFails) {
+  json p = cubePattern();
+  p["layout"]["allowance_mm"] = 6.0;
+  // P1's cut line as a bow tie: its corners where a square's are, its sew
+  // vertices inside it by the winding number, and nobody can cut it out.
+  p["pieces"][0]["cut_outline"] = {{-6, -6}, {106, -6}, {-6, 106}, {106, 106}};
+  EXPECT_TRUE(hasViolation(checkPattern(p, kCube), {"P1", "the cut line is not a simple polygon", "meet near"}));
+  json q = cubePattern();
+  q["layout"]["allowance_mm"] = 6.0;
+  EXPECT_FALSE(hasViolation(checkPattern(q, kCube), {"P1", "the cut line is not a simple polygon"}));
+}
+
 TEST(PatternCheck, MalformedInputIsReportedNotThrown) {
   EXPECT_FALSE(checkPattern(json::array(), kCube).ok());
   EXPECT_FALSE(checkPattern(json::object(), kCube).ok());

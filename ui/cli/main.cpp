@@ -24,6 +24,7 @@
 #include "mesh/Prepare.h"
 #include "mesh/Errors.h"
 #include "mesh/MeshCheck.h"
+#include "pattern/MakerMetrics.h"
 #include "pattern/NarrowPieces.h"
 #include "util/OutputDirectory.h"
 #include "util/StagedFiles.h"
@@ -320,15 +321,17 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
   plush::PlushPipeline pipeline;
   runFieldStages(pipeline, mesh, params, quiet);
   const plush::PatternResult result = pipeline.makePattern();
-  pipeline.writePattern(outDir, result, timings);
+  const std::vector<std::string> written = pipeline.writePattern(outDir, result, timings);
   if (!quiet) {
     const plush::Pattern& p = result.pattern;
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cerr << "plushlab: wrote pattern.json, pattern.svg, seams.vtp, seam_candidates.vtp, pieces.vtp, pieces2d.vtp to "
-              << outDir << "\n";
+    std::cerr << "plushlab: wrote";
+    for (std::size_t k = 0; k < written.size(); ++k) std::cerr << (k ? ", " : " ") << written[k];
+    std::cerr << " to " << outDir << "\n";
     std::cerr << "  pieces " << p.pieces.size() << ", seams " << p.seams.size() << ", seam length "
               << std::fixed << std::setprecision(0) << p.seamLengthMm << " mm, largest area change "
               << std::setprecision(3) << p.maxAreaChange << ", largest seam mismatch " << p.maxSeamMismatch << "\n";
+    std::cerr << "  " << plush::makerSummary(p) << "\n";
     if (const plush::HoleFillResult& holes = pipeline.prepareFilter()->GetHoleFill();
         !pipeline.prepareFilter()->GetFilledFaces().empty())
       std::cerr << "  " << holes.holes << (holes.holes == 1 ? " hole was" : " holes were")

@@ -219,6 +219,22 @@ void ReportBuilder::write(const std::string& meshName, const std::string& checkT
          << "</td><td>" << number(p.layout.fabricLengthMm, "%.0f") << "</td></tr>\n";
   }
   html << "</table>\n";
+  html << "<h2>As a maker sees it</h2>\n<table id=\"maker\"><tr>";
+  for (const auto& name : swept) html << "<th>" << xmlEscaped(name) << "</th>";
+  html << "<th>drawings</th><th>mean Q</th><th>least Q</th><th>mean turning</th><th>most turning</th>"
+          "<th>in mirror pairs</th><th>symmetric pieces</th><th>too narrow</th><th>stretch along grain</th>"
+          "<th>stretch across</th></tr>\n";
+  for (const Run& run : runs_) {
+    const MakerFigures& m = run.pattern.maker;
+    html << "<tr>";
+    for (const auto& name : swept) html << "<td>" << xmlEscaped(parameter(run.parameters, name).dump()) << "</td>";
+    html << "<td>" << m.drawings << "</td><td>" << number(m.meanQ) << "</td><td>" << number(m.minQ) << "</td><td>"
+         << number(m.meanTurning, "%.1f") << "</td><td>" << number(m.maxTurning, "%.1f") << "</td><td>"
+         << number(100 * m.mirroredShare, "%.0f") << " %</td><td>" << number(100 * m.selfSymmetricShare, "%.0f")
+         << " %</td><td>" << m.narrowPieces << "</td><td>" << number(100 * m.stretchAlong, "%.1f") << " %</td><td>"
+         << number(100 * m.stretchAcross, "%.1f") << " %</td></tr>\n";
+  }
+  html << "</table>\n";
   if (runs_.size() > 1 || !runs_.front().label.empty()) {
     html << "<h2>Sweep</h2>\n<p>The seams from the front for every combination.</p>\n";
     std::vector<std::pair<std::string, std::string>> sheet;
@@ -268,7 +284,18 @@ std::string ReportBuilder::pdf(const std::string& meshName, const std::string& c
     for (const std::string& line : seamEditLines(runs_.front().pattern)) lines.push_back({8, line});
   }
   lines.push_back({11, "Metrics" + std::string(swept.empty() ? "" : " (one line per combination)")});
-  for (const Run& run : runs_) lines.push_back({8, metricsLine(run.label, run.pattern)});
+  for (const Run& run : runs_) {
+    lines.push_back({8, metricsLine(run.label, run.pattern)});
+    const MakerFigures& m = run.pattern.maker;
+    lines.push_back({8, "    as a maker sees it: " + std::to_string(m.drawings) + " drawings, Q " + number(m.meanQ) +
+                            " mean (" + number(m.minQ) + " least), turning " + number(m.meanTurning, "%.1f") +
+                            " mean (" + number(m.maxTurning, "%.1f") + " most)"});
+    lines.push_back({8, "    " + number(100 * m.mirroredShare, "%.0f") + " % of the area in mirror pairs, " +
+                            number(100 * m.selfSymmetricShare, "%.0f") + " % in symmetric pieces, " +
+                            std::to_string(m.narrowPieces) + " too narrow, fabric stretch " +
+                            number(100 * m.stretchAlong, "%.1f") + " % along the grain, " +
+                            number(100 * m.stretchAcross, "%.1f") + " % across"});
+  }
   lines.push_back({11, "Stage timings (first run), seconds"});
   for (const auto& [stage, seconds] : runs_.front().seconds) lines.push_back({8, stage + " " + number(seconds, "%.3f")});
   std::string page = "0 g\n";
