@@ -12,6 +12,7 @@ add_library(plushfilters STATIC
   vtkPlushSeamRemoval.cxx
   vtkPlushFlatten.cxx
   vtkPlushLayout.cxx
+  vtkPlushPatternData.cxx
   SeamMeshData.cxx
   PatternExport.cxx
   PlushPipeline.cxx

@@ -2,6 +2,7 @@
 
 #include "PatternExport.h"
 #include "SeamMeshData.h"
+#include "vtkPlushPatternData.h"
 
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -52,6 +53,8 @@ void vtkPlushFlatten::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   this->Stage = plush::flattenPieces(seams, request);
   const auto pieces = plush::piecesOnMesh(seams.mesh, this->Stage.facePiece);
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(pieces);
-  vtkPolyData::GetData(outputVector, 1)->ShallowCopy(plush::placedPieces(this->Stage.pattern));
+  vtkPolyData* flat = vtkPolyData::GetData(outputVector, 1);
+  flat->ShallowCopy(plush::placedPieces(this->Stage.pattern));
+  vtkPlushPatternData::Attach(flat, this->Stage.pattern);
   vtkPolyData::GetData(outputVector, 2)->ShallowCopy(plush::seamSegmentLines(seams, this->Stage.kinds, request.extremePoints, &this->Stage.facePiece));
 }

@@ -7,8 +7,9 @@
 // (vtkPlushSeamRemoval's ports 0 and 1; port 0 carries NormalizeCenter /
 // NormalizeScale to go back to input units). Input port 2: the extreme points.
 // Output port 0: the mesh with cell data PieceId. Output port 1: the flat
-// pieces, each in its own coordinates, mm (PieceId, AreaDistortion). Output port 2: the final
-// seams as lines (recuts included). GetStage() holds the pattern document.
+// pieces, each in its own coordinates, mm (PieceId, AreaDistortion), carrying
+// the pattern document (vtkPlushPatternData). Output port 2: the final seams
+// as lines (recuts included). GetStage() holds what the stage made.
 #pragma once
 
 #include "vtkPlushAlgorithm.h"

@@ -1,7 +1,7 @@
 #include "vtkPlushLayout.h"
 
 #include "PatternExport.h"
-#include "vtkPlushFlatten.h"
+#include "vtkPlushPatternData.h"
 
 #include "mesh/Errors.h"
 #include "pattern/PatternDrawing.h"
@@ -99,11 +99,11 @@ plush::LayoutOptions vtkPlushLayout::GetOptions() const {
   return options;
 }
 
-void vtkPlushLayout::Execute(vtkPolyData*, vtkInformationVector* outputVector) {
-  // The document travels beside the data: it is the producer's stage.
-  auto* flatten = vtkPlushFlatten::SafeDownCast(this->GetInputAlgorithm(0, 0));
-  if (!flatten) throw plush::SolverFailure("vtkPlushLayout: input 0 must come from vtkPlushFlatten");
-  plush::Pattern pattern = flatten->GetStage().pattern;
+void vtkPlushLayout::Execute(vtkPolyData* input, vtkInformationVector* outputVector) {
+  const plush::Pattern* carried = vtkPlushPatternData::Find(input);
+  if (!carried)
+    throw plush::InvalidInput("vtkPlushLayout: input 0 carries no pattern (vtkPlushFlatten's port 1 does)");
+  plush::Pattern pattern = *carried;
   plush::layoutPattern(pattern, this->GetOptions());
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(plush::placedPieces(pattern));
   const plush::PatternDrawing drawing = plush::fabricDrawing(pattern);

@@ -2,9 +2,9 @@
 // scaled to size, seam allowance, notches, grain lines, labels, mirror
 // pairs, sewing order, nesting on the fabric and on the paper canvas.
 //
-// Input port 0: vtkPlushFlatten's output port 1 (the flat pieces); the
-// pattern document comes from that filter's stage, so a size or allowance
-// change re-runs this filter only. Output port 0: the pieces as placed on
+// Input port 0: flat pieces carrying the pattern document
+// (vtkPlushPatternData; vtkPlushFlatten's output port 1 does), so a size or
+// allowance change re-runs this filter only. Output port 0: the pieces as placed on
 // the fabric, mm (PieceId, AreaDistortion, point data SourceVertex). Output
 // port 1: the fabric drawing's lines (cell data LineKind: 0 cut, 1 sew,
 // 2 notch, 3 grain, 4 internal; PieceId). Output port 2: its texts as

@@ -9,6 +9,7 @@
 #include "vtkPlushEdgeWeights.h"
 #include "vtkPlushFlatten.h"
 #include "vtkPlushLayout.h"
+#include "vtkPlushPatternData.h"
 #include "vtkPlushSeamCandidates.h"
 #include "vtkPlushSeamRemoval.h"
 #include "vtkPlushPrepare.h"
@@ -20,6 +21,7 @@
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
 #include <vtkPointData.h>
+#include <vtkNew.h>
 #include <vtkPolyData.h>
 
 using namespace plush;
@@ -272,4 +274,59 @@ TEST(PipelineCancel, StopsAtTheNextStageAndTheNextRunCompletes) {
   EXPECT_NO_THROW(cancelled.update());
   EXPECT_GE(cancelled.makePattern().pattern.pieces.size(), 1u);
   EXPECT_EQ(cancelled.skeletonFilter()->GetExecutionCount(), skeletonRuns);
+}
+
+// The filters in a plain VTK pipeline, wired by hand as a VTK user would,
+// without PlushPipeline: each takes what it needs from its inputs, and the
+// layout takes the pattern from the data it is given, whoever made it.
+TEST(PlainPipeline, TheFiltersWiredByHandMakeAPatternAndTheLayoutTakesItFromItsInput) {
+  vtkNew<vtkPlushPrepare> prepare;
+  vtkNew<vtkPlushCurvature> curvature;
+  vtkNew<vtkPlushConformalFactor> conformal;
+  vtkNew<vtkPlushSkeleton> skeleton;
+  vtkNew<vtkPlushEdgeWeights> weights;
+  vtkNew<vtkPlushSeamCandidates> candidates;
+  vtkNew<vtkPlushSeamRemoval> removal;
+  vtkNew<vtkPlushFlatten> flatten;
+  vtkNew<vtkPlushLayout> layout;
+  prepare->SetInputData(toPolyData(shapes::capsule(1.2, 0.4, 0.08)));
+  curvature->SetInputConnection(prepare->GetOutputPort());
+  conformal->SetInputConnection(curvature->GetOutputPort());
+  skeleton->SetInputConnection(prepare->GetOutputPort());
+  weights->SetInputConnection(0, conformal->GetOutputPort(0));
+  weights->SetInputConnection(1, skeleton->GetOutputPort(0));
+  for (int port : {0, 1}) candidates->SetInputConnection(port, weights->GetOutputPort(port));
+  candidates->SetInputConnection(2, conformal->GetOutputPort(1));
+  for (int port : {0, 1}) removal->SetInputConnection(port, candidates->GetOutputPort(port));
+  removal->SetInputConnection(2, conformal->GetOutputPort(1));
+  for (int port : {0, 1}) flatten->SetInputConnection(port, removal->GetOutputPort(port));
+  flatten->SetInputConnection(2, conformal->GetOutputPort(1));
+  layout->SetInputConnection(0, flatten->GetOutputPort(1));
+  layout->Update();
+  ASSERT_EQ(layout->GetErrorKind(), vtkPlushAlgorithm::NoError) << layout->GetErrorMessage();
+  const std::size_t pieces = layout->GetPattern().pieces.size();
+  ASSERT_GT(pieces, 0u);
+  EXPECT_GT(layout->GetOutput(0)->GetNumberOfCells(), 0);
+
+  // The flat pieces handed over as data, with no filter upstream.
+  vtkNew<vtkPolyData> handed;
+  handed->ShallowCopy(flatten->GetOutput(1));
+  vtkPlushPatternData::Attach(handed, flatten->GetStage().pattern);
+  vtkNew<vtkPlushLayout> alone;
+  alone->SetInputData(handed);
+  alone->SetSizeMm(450);
+  alone->Update();
+  ASSERT_EQ(alone->GetErrorKind(), vtkPlushAlgorithm::NoError) << alone->GetErrorMessage();
+  EXPECT_EQ(alone->GetPattern().pieces.size(), pieces);
+  EXPECT_NEAR(alone->GetPattern().layout.sizeMm, 450, 1e-9);
+
+  // Data that carries no pattern is refused with the reason.
+  vtkNew<vtkPolyData> bare;
+  bare->ShallowCopy(flatten->GetOutput(1));
+  vtkNew<vtkPlushLayout> refused;
+  refused->SetInputData(bare);
+  refused->Update();
+  EXPECT_EQ(refused->GetErrorKind(), vtkPlushAlgorithm::InvalidInputError);
+  EXPECT_NE(std::string(refused->GetErrorMessage()).find("carries no pattern"), std::string::npos)
+      << refused->GetErrorMessage();
 }
