@@ -65,6 +65,9 @@ samples() {
 build() {
   deps
   samples
+  # Paths under the checkout are hashed relative to it, so a fresh clone in
+  # another folder (CI) reuses what ccache compiled for this one.
+  export CCACHE_BASEDIR="$ROOT"
   if [ ! -f "$BUILD/CMakeCache.txt" ]; then
     cmake --preset release >/dev/null
   fi

@@ -16,6 +16,7 @@ target_include_directories(plushpatterncheck PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(plushpatterncheck PUBLIC plushcore nlohmann_json::nlohmann_json)
 add_executable(check_pattern support/check_pattern_main.cpp)
 target_link_libraries(check_pattern PRIVATE plushpatterncheck)
+target_compile_definitions(check_pattern PRIVATE PLUSH_VERSION="${PROJECT_VERSION}")
 
 add_executable(unit_tests
   unit/test_readers.cpp
@@ -63,8 +64,9 @@ add_executable(e2e_tests e2e/test_cli.cpp e2e/test_pattern.cpp e2e/test_sheets.c
 target_link_libraries(e2e_tests PRIVATE plushfilters plushshapes plushpatterncheck GTest::gtest_main VTK::IOImage)
 target_compile_definitions(e2e_tests PRIVATE
   PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}"
-  PLUSHLAB_EXE="$<TARGET_FILE:plushlab>" PLUSHLAB_RENDER_EXE="$<TARGET_FILE:plushlab-render>")
-add_dependencies(e2e_tests plushlab plushlab-render)
+  PLUSHLAB_EXE="$<TARGET_FILE:plushlab>" PLUSHLAB_RENDER_EXE="$<TARGET_FILE:plushlab-render>"
+  PLUSHLAB_WORKBENCH_EXE="$<TARGET_FILE:plushlab-workbench>" CHECK_PATTERN_EXE="$<TARGET_FILE:check_pattern>")
+add_dependencies(e2e_tests plushlab plushlab-render plushlab-workbench check_pattern)
 gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60)
 
 # Tests that draw run each on an X display of its own (a new Xvfb), so that

@@ -38,8 +38,9 @@ struct CliRun {
   std::string output;  // stdout and stderr
 };
 
-CliRun run(const std::string& args) {
-  const std::string command = std::string(PLUSHLAB_EXE) + " " + args + " 2>&1";
+// `command` as the shell runs it, with its exit code and what it printed.
+CliRun runCommand(const std::string& line) {
+  const std::string command = line + " 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   std::string out;
   std::array<char, 4096> buf;
@@ -48,6 +49,8 @@ CliRun run(const std::string& args) {
   const int status = pclose(pipe.release());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
 }
+
+CliRun run(const std::string& args) { return runCommand(std::string(PLUSHLAB_EXE) + " " + args); }
 
 std::string data(const std::string& name) { return std::string(PLUSH_TEST_DATA_DIR) + "/" + name; }
 std::string sample(const std::string& name) { return std::string(PLUSH_SAMPLES_DIR) + "/" + name; }
@@ -483,4 +486,44 @@ TEST(CliOutput, TheSummaryNamesEveryFileWritten) {
     EXPECT_NE(r.output.find(name), std::string::npos) << name << " written but not named: " << r.output;
   }
   EXPECT_NE(r.output.find("maker: "), std::string::npos) << r.output;
+}
+
+// ---- every program: --version, --help and no display (issues 39 and 41) ---
+
+TEST(CliPrograms, EveryProgramTellsItsVersionAndTheWorkbenchItsHelpWithoutADisplay) {
+  for (const std::string exe : {PLUSHLAB_EXE, PLUSHLAB_RENDER_EXE, PLUSHLAB_WORKBENCH_EXE, CHECK_PATTERN_EXE}) {
+    const std::string name = fs::path(exe).filename().string();
+    CliRun r = runCommand("env -u DISPLAY " + exe + " --version");
+    EXPECT_EQ(r.exitCode, 0) << name << ": " << r.output;
+    EXPECT_NE(r.output.find("0.1.0"), std::string::npos) << name << ": " << r.output;
+  }
+  const CliRun help = runCommand("env -u DISPLAY " + std::string(PLUSHLAB_WORKBENCH_EXE) + " --help");
+  EXPECT_EQ(help.exitCode, 0) << help.output;
+  EXPECT_NE(help.output.find("--screenshot"), std::string::npos) << help.output;
+}
+
+TEST(CliPrograms, ThePicturesWithoutADisplaySaySoWithExitTwoBeforeAnyWork) {
+  const fs::path out = freshDir("report-no-display");
+  const CliRun report = runCommand("env -u DISPLAY " + std::string(PLUSHLAB_EXE) + " report " + data("cube.off") +
+                                   " -q -o " + out.string());
+  EXPECT_EQ(report.exitCode, 2) << report.output;
+  EXPECT_NE(report.output.find("no display"), std::string::npos) << report.output;
+  EXPECT_FALSE(fs::exists(out));
+  const CliRun render = runCommand("env -u DISPLAY " + std::string(PLUSHLAB_RENDER_EXE) + " " + data("cube.off") +
+                                   " -o " + (out.string() + ".png"));
+  EXPECT_EQ(render.exitCode, 2) << render.output;
+  EXPECT_NE(render.output.find("no display"), std::string::npos) << render.output;
+}
+
+TEST(CliPrograms, SweepValuesApartByLittleGetRunsOfTheirOwnAndNanIsABadArgument) {
+  const fs::path out = freshDir("sweep-apart");
+  const CliRun r = run("report " + data("cube.off") + " -q -o " + out.string() +
+                       " --image-size 64 --sweep alpha=0.3000001,0.3000002");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "runs" / "alpha0.3000001" / "pattern.json"));
+  EXPECT_TRUE(fs::exists(out / "runs" / "alpha0.3000002" / "pattern.json"));
+  for (const char* sweep : {"alpha=nan", "alpha=0.3,inf", "alpha=0.3,0.3"}) {
+    const CliRun bad = run("report " + data("cube.off") + " -q -o " + out.string() + "-bad --sweep " + sweep);
+    EXPECT_EQ(bad.exitCode, 2) << sweep << ": " << bad.output;
+  }
 }

@@ -10,6 +10,10 @@
 #include <iostream>
 
 int main(int argc, char** argv) {
+  if (argc == 2 && (std::string(argv[1]) == "--version")) {
+    std::cout << "check_pattern " PLUSH_VERSION "\n";
+    return 0;
+  }
   if (argc != 3) {
     std::cerr << "usage: check_pattern PATTERN.json INPUT_MESH\n";
     return 2;

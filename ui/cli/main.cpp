@@ -13,6 +13,7 @@
 #include "Parameters.h"
 #include "PlushPipeline.h"
 #include "Report.h"
+#include "ViewImage.h"
 #include "vtkPlushPrepare.h"
 #include "mesh/MeshWriter.h"
 #include "parts/EditPart.h"
@@ -33,6 +34,8 @@
 #include <nlohmann/json.hpp>
 #include <vtkObject.h>
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <malloc.h>
@@ -424,16 +427,27 @@ Sweep parseSweep(const std::string& text) {
     try {
       std::size_t used = 0;
       sweep.values.push_back(std::stod(v, &used));
-      if (used != v.size()) throw std::invalid_argument(v);
+      if (used != v.size() || !std::isfinite(sweep.values.back())) throw std::invalid_argument(v);
     } catch (const std::exception&) {
-      throw CLI::ValidationError("--sweep", "\"" + v + "\" in \"" + text + "\" is not a number");
+      throw CLI::ValidationError("--sweep", "\"" + v + "\" in \"" + text + "\" is not a finite number");
     }
+    if (std::count(sweep.values.begin(), sweep.values.end(), sweep.values.back()) > 1)
+      throw CLI::ValidationError("--sweep", v + " stands twice in \"" + text + "\"");
   }
   return sweep;
 }
 
+// The shortest text that reads back as `value`, so two values never share a
+// run's label (and its folder): 0.3000001 and 0.3000002 stay apart.
+std::string exactNumber(double value) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
+  return std::string(text, end);
+}
+
 int runReport(const std::string& mesh, const std::string& outDir, const plush::Parameters& params,
               const std::vector<std::string>& sweepTexts, int imageSize, bool quiet) {
+  if (!plush::hasDisplay()) throw CLI::ValidationError("report", plush::kNoDisplayMessage);
   std::vector<std::string> written = plush::PlushPipeline::patternFileNames();
   written.insert(written.end(), {"report.html", "report.pdf"});
   const plush::OutputDirectory claimed(outDir, written, {mesh}, {"runs"});
@@ -459,9 +473,7 @@ int runReport(const std::string& mesh, const std::string& outDir, const plush::P
         throw CLI::ValidationError("--sweep", "unknown parameter \"" + sweeps[k].name + "\"");
       if (j[sweeps[k].name].is_number_integer()) j[sweeps[k].name] = static_cast<int>(values[k]);
       else j[sweeps[k].name] = values[k];
-      std::ostringstream v;
-      v << values[k];
-      label += (label.empty() ? "" : ", ") + sweeps[k].name + "=" + v.str();
+      label += (label.empty() ? "" : ", ") + sweeps[k].name + "=" + exactNumber(values[k]);
     }
     return plush::parametersFromJson(j.dump(), "--sweep");
   };
@@ -619,7 +631,7 @@ int main(int argc, char** argv) {
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"PlushLab: plush sewing patterns from closed triangle meshes"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "plushlab 0.1.0");
+  app.set_version_flag("--version", "plushlab " PLUSH_VERSION);
 
   std::string mesh, outDir;
   bool noSelfIntersections = false, infoFillHoles = false, quiet = false;

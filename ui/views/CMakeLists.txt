@@ -9,6 +9,7 @@ target_link_libraries(plushviews PRIVATE plushcore PUBLIC
 
 add_executable(plushlab-render render_main.cpp)
 target_link_libraries(plushlab-render PRIVATE plushviews CLI11::CLI11)
+target_compile_definitions(plushlab-render PRIVATE PLUSH_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS plushlab-render MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
 # Object factories (OpenGL render window, fonts) register in the TUs that

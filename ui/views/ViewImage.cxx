@@ -9,6 +9,7 @@
 #include <vtkRenderer.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
@@ -37,6 +38,11 @@ void writePng(vtkImageData* pixels, const std::string& path) {
 }
 
 }  // namespace
+
+bool hasDisplay() {
+  const char* display = std::getenv("DISPLAY");
+  return display && *display;
+}
 
 vtkSmartPointer<vtkImageData> renderViewImage(vtkRenderer* renderer, int width, int height) {
   vtkNew<vtkRenderWindow> window;

@@ -13,6 +13,14 @@ class vtkRenderer;
 
 namespace plush {
 
+/// Whether there is an X display to draw on: VTK's windows need one, off
+/// screen too, and abort the program without it.
+bool hasDisplay();
+
+/// What a program that draws says without a display.
+inline constexpr const char* kNoDisplayMessage =
+    "there is no display to draw the pictures on (DISPLAY is not set): run it under xvfb-run -a";
+
 /// `renderer` drawn at width x height pixels in an off-screen window of its
 /// own (rows from the bottom, RGB); the renderer is free again afterwards.
 vtkSmartPointer<vtkImageData> renderViewImage(vtkRenderer* renderer, int width, int height);

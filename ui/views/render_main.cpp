@@ -55,7 +55,12 @@ int main(int argc, char** argv) {
   app.add_option("--up", axes.up, "axis pointing up on screen (default: the middle extent)")->check(axisNames);
   app.add_option("--opacity", options.meshOpacity, "mesh opacity, below 1 shows the skeleton inside")
       ->check(CLI::Range(0.0, 1.0));
+  app.set_version_flag("--version", "plushlab-render " PLUSH_VERSION);
   CLI11_PARSE(app, argc, argv);
+  if (!plush::hasDisplay()) {
+    std::cerr << "plushlab-render: error: " << plush::kNoDisplayMessage << "\n";
+    return 2;
+  }
   try {
     auto mesh = readVtp(meshPath);
     auto extremes = readVtp(extremePath);

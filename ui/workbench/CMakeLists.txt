@@ -9,5 +9,6 @@ target_link_libraries(plushworkbench PUBLIC plushviews plushreport plushfilters 
 
 add_executable(plushlab-workbench main.cpp)
 target_link_libraries(plushlab-workbench PRIVATE plushworkbench)
+target_compile_definitions(plushlab-workbench PRIVATE PLUSH_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS plushlab-workbench MODULES
   VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)

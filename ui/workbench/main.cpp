@@ -5,6 +5,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QSurfaceFormat>
 #include <QTimer>
@@ -12,25 +13,65 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
+
+namespace {
+
+// The command line; described once, for the help printed with or without a display.
+struct Options {
+  const QCommandLineOption shot{"screenshot", "save a screenshot to FILE and quit", "FILE"};
+  const QCommandLineOption view{"view", "fields, seams, pattern or all (default all)", "VIEW", "all"};
+  const QCommandLineOption field{"field", "field on the mesh: SeamCost, MeanCurvature, GaussianCurvature, ConformalFactor",
+                                 "NAME"};
+  const QCommandLineOption alpha{"alpha", "alpha", "A"}, beta{"beta", "beta", "B"}, gamma{"gamma", "gamma", "C"};
+  const QCommandLineOption project{"project", "open a saved project (mesh, parameters, seam edits) instead of MESH",
+                                   "FILE"};
+  const QCommandLineOption scale{"scale", "screenshot resolution: times the views' size (1 to 4)", "N", "1"};
+  const QCommandLineOption candidates{"candidates", "show the candidate seams in the seams view"};
+  const QCommandLineOption width{"width", "window width in pixels", "W", "1500"};
+  const QCommandLineOption height{"height", "window height", "H", "700"};
+
+  void describe(QCommandLineParser& args) const {
+    args.setApplicationDescription("PlushLab workbench: weight fields, seams and the pattern side by side");
+    args.addHelpOption();
+    args.addVersionOption();
+    args.addPositionalArgument("MESH", "mesh to open (OBJ, OFF, PLY, STL, VTP)");
+    args.addOptions({shot, view, field, alpha, beta, gamma, project, candidates, scale, width, height});
+  }
+};
+
+// --help and --version answer without a display (a QApplication needs one).
+bool asksOnlyForText(int argc, char** argv) {
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a == "-h" || a == "--help" || a == "--help-all" || a == "-v" || a == "--version") return true;
+  }
+  return false;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  const Options o;
+  if (asksOnlyForText(argc, argv)) {
+    QCoreApplication text(argc, argv);
+    QCoreApplication::setApplicationName("plushlab-workbench");
+    QCoreApplication::setApplicationVersion(PLUSH_VERSION);
+    QCommandLineParser args;
+    o.describe(args);
+    args.process(text);  // prints and exits
+    return 0;
+  }
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());  // before QApplication
   QApplication app(argc, argv);
   QApplication::setApplicationName("plushlab-workbench");
+  QApplication::setApplicationVersion(PLUSH_VERSION);
   QCommandLineParser args;
-  args.setApplicationDescription("PlushLab workbench: weight fields, seams and the pattern side by side");
-  args.addHelpOption();
-  args.addPositionalArgument("MESH", "mesh to open (OBJ, OFF, PLY, STL, VTP)");
-  const QCommandLineOption shot("screenshot", "save a screenshot to FILE and quit", "FILE");
-  const QCommandLineOption view("view", "fields, seams, pattern or all (default all)", "VIEW", "all");
-  const QCommandLineOption field("field", "field on the mesh: SeamCost, MeanCurvature, GaussianCurvature, ConformalFactor", "NAME");
-  const QCommandLineOption alpha("alpha", "alpha", "A"), beta("beta", "beta", "B"), gamma("gamma", "gamma", "C");
-  const QCommandLineOption project("project", "open a saved project (mesh, parameters, seam edits) instead of MESH", "FILE");
-  const QCommandLineOption scale("scale", "screenshot resolution: times the views' size (1 to 4)", "N", "1");
-  const QCommandLineOption candidates("candidates", "show the candidate seams in the seams view");
-  const QCommandLineOption width("width", "window width in pixels", "W", "1500"), height("height", "window height", "H", "700");
-  args.addOptions({shot, view, field, alpha, beta, gamma, project, candidates, scale, width, height});
+  o.describe(args);
   args.process(app);
+  const QCommandLineOption &shot = o.shot, &view = o.view, &field = o.field, &alpha = o.alpha, &beta = o.beta,
+                           &gamma = o.gamma, &project = o.project, &scale = o.scale, &candidates = o.candidates,
+                           &width = o.width, &height = o.height;
 
   plush::Workbench window;
   window.resize(args.value(width).toInt(), args.value(height).toInt());
