@@ -11,11 +11,12 @@ ROOT=$(pwd)
 BUILD="$ROOT/build"
 SAMPLES="$ROOT/data/samples"
 
-# Debian packages the build, the tests and the demo need.
+# Debian packages the build, the tests and the demo need (libopenblas0-serial:
+# a fast single-threaded BLAS for the stuffing simulation's Cholesky steps).
 PACKAGES=(
   build-essential cmake ccache pkg-config
   libvtk9-dev libvtk9-qt-dev qtbase5-dev libqt5svg5-dev
-  libcgal-dev libeigen3-dev libsuitesparse-dev
+  libcgal-dev libeigen3-dev libsuitesparse-dev libopenblas0-serial
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libpolyclipping-dev libnest2d-dev libnlopt-cxx-dev libboost-dev
   xvfb xauth clang libclang-rt-dev poppler-utils

@@ -15,6 +15,7 @@ add_library(plushfilters STATIC
   vtkPlushPatternData.cxx
   SeamMeshData.cxx
   PatternExport.cxx
+  StuffedToyData.cxx
   PlushPipeline.cxx
 )
 target_include_directories(plushfilters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

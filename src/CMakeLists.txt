@@ -129,3 +129,24 @@ find_package(Boost REQUIRED)
 target_link_libraries(plushcore PUBLIC Eigen3::Eigen plushcore_cgal Threads::Threads
                       PRIVATE nlohmann_json::nlohmann_json PkgConfig::POLYCLIPPING PkgConfig::NLOPT Boost::boost)
 set_target_properties(plushcore plushcore_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# plushsimulate: the sewn and stuffed toy (issue 38); Eigen only, no CGAL.
+add_library(plushsimulate STATIC
+  simulate/ReadPattern.cpp
+  simulate/Sew.cpp
+  simulate/Fabric.cpp
+  simulate/Membrane.cpp
+  simulate/Bending.cpp
+  simulate/StuffingEnergy.cpp
+  simulate/StaticSolve.cpp
+  simulate/RigidFit.cpp
+  simulate/Simulate.cpp
+)
+# CHOLMOD (SuiteSparse) factorises the Newton steps: supernodal, several
+# times faster than Eigen's simplicial LDLT on a toy's Hessian.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+target_include_directories(plushsimulate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(plushsimulate PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json ${CHOLMOD_LIBRARY})
+set_target_properties(plushsimulate PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(plushcore PUBLIC plushsimulate)

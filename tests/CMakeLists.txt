@@ -104,3 +104,8 @@ add_subdirectory(bench)
 if(PLUSH_BUILD_FUZZER)
   add_subdirectory(fuzz)
 endif()
+
+# The sewn and stuffed toy (src/simulate) on patterns made in code.
+add_executable(simulate_tests unit/test_simulate.cpp)
+target_link_libraries(simulate_tests PRIVATE plushcore GTest::gtest_main nlohmann_json::nlohmann_json)
+gtest_discover_tests(simulate_tests DISCOVERY_TIMEOUT 60)

@@ -527,3 +527,70 @@ TEST(CliPrograms, SweepValuesApartByLittleGetRunsOfTheirOwnAndNanIsABadArgument)
     EXPECT_EQ(bad.exitCode, 2) << sweep << ": " << bad.output;
   }
 }
+
+// plushlab simulate on the cube's pattern: a box of 6 flat panels stuffed
+// puffs out, so the stuffed toy encloses more than the model.
+// Each test patterns the cube into a folder of its own (ctest -j runs
+// them side by side).
+fs::path cubePatternIn(const std::string& name) {
+  const fs::path dir = freshDir(name);
+  const CliRun made = run("pattern " + data("cube.off") + " -o " + dir.string() + " -q --no-timings");
+  EXPECT_EQ(made.exitCode, 0) << made.output;
+  return dir;
+}
+
+TEST(CliSimulate, WritesTheStuffedToyAndItsFiguresTheSameTwice) {
+  const fs::path dir = cubePatternIn("simulate-cube");
+  const CliRun r = run("simulate " + dir.string() + " --no-timings");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("wrote stuffed.vtp, stuffed.json"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("deviation mean"), std::string::npos) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(readFile(dir / "stuffed.json"));
+  EXPECT_TRUE(j["solver"]["converged"].get<bool>());
+  EXPECT_FALSE(j.contains("seconds"));
+  EXPECT_GT(j["volume"]["ratio"].get<double>(), 1.0);
+  EXPECT_GT(j["deviation_mm"]["max"].get<double>(), 0.0);
+  const auto surface = readVtp(dir / "stuffed.vtp");
+  EXPECT_EQ(surface->GetNumberOfPoints(), j["surface"]["vertices"].get<int>());
+  for (const char* name : {"Deviation", "StrainAlong", "StrainAcross", "ModelPosition"})
+    EXPECT_NE(surface->GetPointData()->GetArray(name), nullptr) << name;
+  ASSERT_NE(surface->GetCellData()->GetArray("PieceId"), nullptr);
+  const std::string first = readFile(dir / "stuffed.vtp") + readFile(dir / "stuffed.json");
+  ASSERT_EQ(run("simulate " + dir.string() + " -q --no-timings").exitCode, 0);
+  EXPECT_EQ(readFile(dir / "stuffed.vtp") + readFile(dir / "stuffed.json"), first);
+}
+
+TEST(CliSimulate, ASolveCutShortIsWrittenAndSaysSoWithExit4) {
+  const fs::path dir = cubePatternIn("simulate-short");
+  const CliRun r = run("simulate " + dir.string() + " --max-steps 1");
+  EXPECT_EQ(r.exitCode, 4) << r.output;
+  EXPECT_NE(r.output.find("did not settle"), std::string::npos) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(readFile(dir / "stuffed.json"));
+  EXPECT_FALSE(j["solver"]["converged"].get<bool>());
+  EXPECT_EQ(j["solver"]["iterations"].get<int>(), 1);
+}
+
+TEST(CliSimulate, BadPatternsAndArgumentsAreRefused) {
+  const fs::path cube = cubePatternIn("simulate-refusals");
+  const fs::path empty = freshDir("simulate-empty");
+  fs::create_directories(empty);
+  const CliRun missing = run("simulate " + empty.string());
+  EXPECT_EQ(missing.exitCode, 1) << missing.output;
+  EXPECT_NE(missing.output.find((empty / "pattern.json").string()), std::string::npos) << missing.output;
+  EXPECT_FALSE(fs::exists(empty / "stuffed.json"));
+
+  nlohmann::json other = nlohmann::json::parse(readFile(cube / "pattern.json"));
+  other["version"] = 2;
+  const fs::path newer = freshDir("simulate-version");
+  fs::create_directories(newer);
+  std::ofstream(newer / "pattern.json") << other.dump();
+  const CliRun version = run("simulate " + newer.string());
+  EXPECT_EQ(version.exitCode, 1) << version.output;
+  EXPECT_NE(version.output.find("version"), std::string::npos) << version.output;
+  EXPECT_FALSE(fs::exists(newer / "stuffed.vtp"));
+
+  const CliRun hard = run("simulate " + cube.string() + " --stuffing hard");
+  EXPECT_EQ(hard.exitCode, 2) << hard.output;
+  EXPECT_NE(hard.output.find("soft, firm"), std::string::npos) << hard.output;
+  EXPECT_EQ(run("simulate " + cube.string() + " --fabric felt").exitCode, 2);
+}

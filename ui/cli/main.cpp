@@ -13,6 +13,7 @@
 #include "Parameters.h"
 #include "PlushPipeline.h"
 #include "Report.h"
+#include "StuffedToyData.h"
 #include "ViewImage.h"
 #include "vtkPlushPrepare.h"
 #include "mesh/MeshWriter.h"
@@ -29,10 +30,13 @@
 #include "pattern/NarrowPieces.h"
 #include "util/OutputDirectory.h"
 #include "util/StagedFiles.h"
+#include "simulate/ReadPattern.h"
+#include "simulate/Simulate.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <vtkObject.h>
+#include <vtkPolyData.h>
 
 #include <algorithm>
 #include <charconv>
@@ -48,7 +52,7 @@
 
 namespace {
 
-enum ExitCode { kDone = 0, kBadInput = 1, kBadArguments = 2, kInternal = 3 };
+enum ExitCode { kDone = 0, kBadInput = 1, kBadArguments = 2, kInternal = 3, kNotConverged = 4 };
 
 std::string readTextFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -619,6 +623,46 @@ int runEditPart(const std::string& mesh, int part, plush::PartPlacement placemen
   return kDone;
 }
 
+// The toy DIR/pattern.json sews into, stuffed: stuffed.vtp and stuffed.json
+// beside it. A solve that stops short is written (stuffed.json says so) and
+// exits kNotConverged with the figures it reached.
+int runSimulate(const std::string& dir, const std::string& fabricName, const std::string& stuffing,
+                plush::SolveOptions options, bool quiet, bool timings) {
+  const std::string patternPath = (fs::path(dir) / "pattern.json").string();
+  if (!fs::is_regular_file(patternPath))
+    throw plush::InvalidInput(patternPath + ": no such file (plushlab simulate reads the pattern.json that "
+                              "plushlab pattern writes into DIR)");
+  const plush::Fabric fabric = plush::fabricByName(fabricName);
+  const double pressurePa = plush::stuffingPressurePa(stuffing);
+  const plush::OutputDirectory claimed(dir, {"stuffed.vtp", "stuffed.json"}, {patternPath});
+  const plush::Pattern pattern = plush::readPatternFile(patternPath);
+  const bool progress = !quiet && isatty(STDERR_FILENO);
+  if (progress)
+    options.onStep = [](int step, double ratio, double, double) {
+      std::cerr << "\rplushlab: stuffing, Newton step " << step << ", unbalanced force " << std::scientific
+                << std::setprecision(1) << ratio << " of the stuffing's   " << std::defaultfloat << std::flush;
+    };
+  const plush::StuffedToy toy = plush::stuffPattern(pattern, patternPath, fabric, pressurePa, options);
+  if (progress) std::cerr << "\n";
+  const vtkSmartPointer<vtkPolyData> surface = plush::stuffedToyPolyData(toy);
+  plush::writePolyDataFiles(dir, {{"stuffed.vtp", surface}},
+                            {{"stuffed.json", plush::stuffedToJson(toy, fabric, pressurePa, "pattern.json", options, timings)}});
+  if (!quiet) {
+    std::cerr << "plushlab: wrote stuffed.vtp, stuffed.json to " << dir << "\n";
+    std::cerr << "  " << fabric.name << " at " << std::fixed << std::setprecision(0) << pressurePa << " Pa: " << toy.surface.numVertices() << " vertices, "
+              << toy.solve.iterations << " Newton steps, " << std::fixed << std::setprecision(1)
+              << toy.metrics.seconds << " s\n";
+    std::cerr << "  " << plush::stuffedSummary(toy) << "\n";
+  }
+  if (!toy.solve.converged) {
+    std::cerr << "plushlab: warning: the stuffing did not settle (" << toy.solve.stopReason << "): the force left "
+              << "unbalanced is " << std::scientific << std::setprecision(2) << toy.solve.gradientRatio
+              << " of the stuffing's, the tolerance " << options.gradientTolerance << "; the files hold where it stopped\n";
+    return kNotConverged;
+  }
+  return kDone;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -710,6 +754,26 @@ int main(int argc, char** argv) {
   makeTemplatesCommand->add_option("-o,--output", outDir, "output directory (created when missing)")->required();
   makeTemplatesCommand->add_flag("-q,--quiet", quiet, "print nothing but errors");
 
+  CLI::App* simulateCommand = app.add_subcommand(
+      "simulate", "sew DIR/pattern.json into the toy, stuff it, and write stuffed.vtp and stuffed.json: how far the "
+                  "stuffed toy is from the model");
+  std::string simulateDir, fabricName = "cotton", stuffing = "firm";
+  plush::SolveOptions solveOptions;
+  simulateCommand->add_option("DIR", simulateDir, "the folder plushlab pattern wrote")->required();
+  simulateCommand->add_option("--fabric", fabricName, "cotton, fleece or minky")
+      ->check(CLI::IsMember(plush::fabricNames()))
+      ->capture_default_str();
+  simulateCommand->add_option("--stuffing", stuffing, "soft, firm or a pressure in Pa")->capture_default_str();
+  simulateCommand->add_option("--tolerance", solveOptions.gradientTolerance,
+                               "settled when the unbalanced force is this share of the stuffing's")
+      ->check(CLI::Range(1e-12, 1e-1))
+      ->capture_default_str();
+  simulateCommand->add_option("--max-steps", solveOptions.maxIterations, "give up after this many Newton steps (exit 4)")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  simulateCommand->add_flag("--no-timings", noTimings, "leave the seconds out of stuffed.json (byte-identical runs)");
+  simulateCommand->add_flag("-q,--quiet", quiet, "print nothing but errors");
+
   app.add_subcommand("params", "print the default parameters as params.json");
 
   try {
@@ -734,6 +798,14 @@ int main(int argc, char** argv) {
       placement.rotationDegrees = Eigen::Vector3d(rotate[0], rotate[1], rotate[2]);
       placement.scale = partScale;
       return runEditPart(mesh, editedPart, placement, editOutput, quiet);
+    }
+    if (app.got_subcommand("simulate")) {
+      try {
+        plush::stuffingPressurePa(stuffing);
+      } catch (const plush::InvalidInput& e) {
+        throw CLI::ValidationError("--stuffing", e.what());
+      }
+      return runSimulate(simulateDir, fabricName, stuffing, solveOptions, quiet, !noTimings);
     }
     if (app.got_subcommand("report"))
       return runReport(mesh, outDir, reportParameters.resolve(reportCommand), sweepTexts, imageSize, quiet);

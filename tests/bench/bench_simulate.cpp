@@ -1,0 +1,63 @@
+// The sewn and stuffed toy (src/simulate): the teddy's default pattern in
+// cotton at firm stuffing, and how the time grows with the vertices (the
+// teddy remeshed to about state.range(0) vertices before it is patterned).
+#include "PlushPipeline.h"
+#include "PolyDataConversion.h"
+#include "mesh/MeshRepair.h"
+#include "mesh/Prepare.h"
+#include "mesh/MeshReader.h"
+#include "simulate/Simulate.h"
+
+#include <Eigen/Geometry>
+#include <benchmark/benchmark.h>
+#include <vtkPolyData.h>
+
+#include <cmath>
+#include <filesystem>
+
+using namespace plush;
+
+namespace {
+
+const std::string kTeddy = std::string(PLUSH_SAMPLES_DIR) + "/bear.off";
+
+void stuff(benchmark::State& state, const Pattern& pattern) {
+  const Fabric cotton = fabricByName("cotton");
+  const double firm = stuffingPressurePa("firm");
+  for (auto _ : state) {
+    const StuffedToy toy = stuffPattern(pattern, "bear", cotton, firm);
+    state.counters["vertices"] = toy.surface.numVertices();
+    state.counters["newton_steps"] = toy.solve.iterations;
+    state.counters["factorisations"] = toy.solve.factorisations;
+    state.counters["mean_deviation_share"] = toy.metrics.meanDeviationMm / toy.metrics.diagonalMm;
+    if (!toy.solve.converged) state.SkipWithError(("did not converge: " + toy.solve.stopReason).c_str());
+  }
+}
+
+void BM_StuffTeddy(benchmark::State& state) {
+  if (!std::filesystem::exists(kTeddy)) return state.SkipWithError("sample mesh missing: run ./run.sh samples");
+  PlushPipeline pipeline;
+  pipeline.setInputFile(kTeddy);
+  pipeline.update();
+  stuff(state, pipeline.makePattern().pattern);
+}
+
+void BM_StuffTeddyBySize(benchmark::State& state) {
+  if (!std::filesystem::exists(kTeddy)) return state.SkipWithError("sample mesh missing: run ./run.sh samples");
+  TriMesh mesh = prepareMesh(readMesh(kTeddy), "bear.off").mesh;
+  double area = 0;
+  for (const auto& t : mesh.triangles)
+    area += 0.5 * (mesh.positions[t[1]] - mesh.positions[t[0]]).cross(mesh.positions[t[2]] - mesh.positions[t[0]]).norm();
+  const double triangleArea = area / (2.0 * static_cast<double>(state.range(0)));
+  remeshIsotropic(mesh, std::sqrt(4.0 * triangleArea / std::sqrt(3.0)));
+  ensureFaceArrays(mesh);
+  PlushPipeline pipeline;
+  pipeline.setInputMesh(toPolyData(mesh), "bear-remeshed");
+  pipeline.update();
+  stuff(state, pipeline.makePattern().pattern);
+}
+
+}  // namespace
+
+BENCHMARK(BM_StuffTeddy)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_StuffTeddyBySize)->Arg(1000)->Arg(3000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(1);
