@@ -67,4 +67,27 @@ vtkSmartPointer<vtkPolyData> placedPieces(const Pattern& pattern) {
   return out;
 }
 
+vtkSmartPointer<vtkPolyData> drawingLines(const PatternDrawing& drawing) {
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> kind, piece;
+  kind->SetName("LineKind");
+  piece->SetName("PieceId");
+  for (std::size_t p = 0; p < drawing.pieces.size(); ++p)
+    for (const auto& path : drawing.pieces[p].paths) {
+      std::vector<vtkIdType> ids;
+      for (const auto& q : path.points) ids.push_back(points->InsertNextPoint(q.x(), q.y(), 0.0));
+      if (path.closed && !ids.empty()) ids.push_back(ids.front());
+      lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+      kind->InsertNextValue(static_cast<int>(path.layer));
+      piece->InsertNextValue(static_cast<int>(p));
+    }
+  out->SetPoints(points);
+  out->SetLines(lines);
+  out->GetCellData()->AddArray(kind);
+  out->GetCellData()->AddArray(piece);
+  return out;
+}
+
 }  // namespace plush

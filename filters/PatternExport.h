@@ -3,6 +3,7 @@
 #pragma once
 
 #include "pattern/MakePattern.h"
+#include "pattern/PatternDrawing.h"
 
 #include <vtkSmartPointer.h>
 
@@ -16,5 +17,9 @@ vtkSmartPointer<vtkPolyData> piecesOnMesh(const TriMesh& mesh, const std::vector
 /// Every piece's triangles in 2D as placed (z = 0, mm), with cell data
 /// PieceId and AreaDistortion (A2D / A3D per triangle) and point data SourceVertex.
 vtkSmartPointer<vtkPolyData> placedPieces(const Pattern& pattern);
+
+/// The drawing's lines (pattern_lines.vtp): cell data LineKind (the path's
+/// layer) and PieceId.
+vtkSmartPointer<vtkPolyData> drawingLines(const PatternDrawing& drawing);
 
 }  // namespace plush

@@ -1,6 +1,7 @@
 #include "PlushPipeline.h"
 
 #include "MeshFileIO.h"
+#include "PatternExport.h"
 #include "pattern/PatternDrawing.h"
 #include "pattern/PatternDxf.h"
 #include "pattern/PatternJson.h"
@@ -260,8 +261,10 @@ std::vector<std::string> PlushPipeline::writePattern(const std::string& director
   // included) and candidates (pulled taut) as lines with SeamType,
   // SegmentId and SegmentCost.
   vtkPolyData* pieces = flatten_->GetOutput(0);
-  vtkPolyData* flat = layout_->GetOutput(0);
-  vtkPolyData* lines = layout_->GetOutput(1);
+  // The flat pieces and their lines are drawn from `pattern`, which need
+  // not be the layout filter's (a pattern compensated for stuffing).
+  const vtkSmartPointer<vtkPolyData> flat = placedPieces(pattern);
+  const vtkSmartPointer<vtkPolyData> lines = drawingLines(fabric);
   vtkPolyData* seams = flatten_->GetOutput(2);
   vtkPolyData* candidates = candidates_->GetOutput(2);
   // The pattern's faces are the union's: it goes beside them, a group per component.

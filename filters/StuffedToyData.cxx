@@ -39,4 +39,13 @@ vtkSmartPointer<vtkPolyData> stuffedToyPolyData(const StuffedToy& toy) {
   return polyData;
 }
 
+vtkSmartPointer<vtkPolyData> sewnModelPolyData(const StuffedToy& toy) {
+  TriMesh mesh;
+  mesh.positions = toy.surface.positions;
+  mesh.triangles = toy.surface.triangles;
+  vtkSmartPointer<vtkPolyData> polyData = toPolyData(mesh);
+  addCellArray<vtkIntArray>(polyData, "PieceId", toy.surface.trianglePiece);
+  return polyData;
+}
+
 }  // namespace plush

@@ -17,4 +17,8 @@ namespace plush {
 /// pattern.json's pieces), StrainAlong and StrainAcross.
 vtkSmartPointer<vtkPolyData> stuffedToyPolyData(const StuffedToy& toy);
 
+/// The model the toy was sewn on (the pieces' vertices_3d, mm), with the
+/// cell array PieceId: the surface the stuffed toy is compared with.
+vtkSmartPointer<vtkPolyData> sewnModelPolyData(const StuffedToy& toy);
+
 }  // namespace plush

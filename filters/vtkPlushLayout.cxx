@@ -35,29 +35,6 @@ void vtkPlushLayout::PrintSelf(ostream& os, vtkIndent indent) {
 
 namespace {
 
-vtkSmartPointer<vtkPolyData> drawingLines(const plush::PatternDrawing& drawing) {
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> lines;
-  vtkNew<vtkIntArray> kind, piece;
-  kind->SetName("LineKind");
-  piece->SetName("PieceId");
-  for (std::size_t p = 0; p < drawing.pieces.size(); ++p)
-    for (const auto& path : drawing.pieces[p].paths) {
-      std::vector<vtkIdType> ids;
-      for (const auto& q : path.points) ids.push_back(points->InsertNextPoint(q.x(), q.y(), 0.0));
-      if (path.closed && !ids.empty()) ids.push_back(ids.front());
-      lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-      kind->InsertNextValue(static_cast<int>(path.layer));
-      piece->InsertNextValue(static_cast<int>(p));
-    }
-  out->SetPoints(points);
-  out->SetLines(lines);
-  out->GetCellData()->AddArray(kind);
-  out->GetCellData()->AddArray(piece);
-  return out;
-}
-
 vtkSmartPointer<vtkPolyData> drawingTexts(const plush::PatternDrawing& drawing) {
   auto out = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
@@ -107,7 +84,7 @@ void vtkPlushLayout::Execute(vtkPolyData* input, vtkInformationVector* outputVec
   plush::layoutPattern(pattern, this->GetOptions());
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(plush::placedPieces(pattern));
   const plush::PatternDrawing drawing = plush::fabricDrawing(pattern);
-  vtkPolyData::GetData(outputVector, 1)->ShallowCopy(drawingLines(drawing));
+  vtkPolyData::GetData(outputVector, 1)->ShallowCopy(plush::drawingLines(drawing));
   vtkPolyData::GetData(outputVector, 2)->ShallowCopy(drawingTexts(drawing));
   this->Pattern = std::move(pattern);
 }

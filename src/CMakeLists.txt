@@ -84,6 +84,7 @@ add_library(plushcore STATIC
   pattern/JointClosing.cpp
   pattern/AssemblePattern.cpp
   pattern/Layout.cpp
+  pattern/StuffingCompensation.cpp
   pattern/PatternJson.cpp
   pattern/PatternSvg.cpp
   pattern/SeamAllowance.cpp

@@ -104,22 +104,22 @@ void buildAdjacency(Level& level) {
 class Coarsening {
  public:
   Coarsening(const TriMesh& disk, const std::vector<int>& loop, const std::vector<Vec2>& start,
-             const Eigen::VectorXd& wanted)
-      : disk_(disk), start_(start), tris_(disk.triangles), triAlive_(disk.numTriangles(), 1),
+             const Eigen::VectorXd& wanted, const EdgeLength& length)
+      : disk_(disk), length_(length), start_(start), tris_(disk.triangles), triAlive_(disk.numTriangles(), 1),
         vertexTris_(disk.numVertices()), alive_(disk.numVertices(), 1), next_(disk.numVertices(), -1),
         prev_(disk.numVertices(), -1), spanWanted_(disk.numVertices(), 0.0), span3d_(disk.numVertices(), 0.0) {
     for (int f = 0; f < disk.numTriangles(); ++f)
       for (int k = 0; k < 3; ++k) {
         const int a = tris_[f][k], b = tris_[f][(k + 1) % 3];
         vertexTris_[a].push_back(f);
-        rest_[key(a, b)] = (disk.positions[a] - disk.positions[b]).norm();
+        rest_[key(a, b)] = length(a, b);
       }
     const int nb = static_cast<int>(loop.size());
     for (int k = 0; k < nb; ++k) {
       const int a = loop[k], b = loop[(k + 1) % nb];
       next_[a] = b, prev_[b] = a;
       spanWanted_[a] = wanted[k];
-      span3d_[a] = (disk.positions[a] - disk.positions[b]).norm();
+      span3d_[a] = length(a, b);
     }
     loopSize_ = nb;
     aliveCount_ = disk.numVertices();
@@ -172,7 +172,7 @@ class Coarsening {
     for (int v = 0; v < disk_.numVertices(); ++v) {
       if (!alive_[v]) continue;
       double shortest = std::numeric_limits<double>::infinity();
-      for (int u : neighbours(v)) shortest = std::min(shortest, (disk_.positions[u] - disk_.positions[v]).norm());
+      for (int u : neighbours(v)) shortest = std::min(shortest, length_(u, v));
       order.emplace_back(shortest, v);
     }
     std::sort(order.begin(), order.end());
@@ -314,6 +314,7 @@ class Coarsening {
   }
 
   const TriMesh& disk_;
+  const EdgeLength& length_;
   const std::vector<Vec2>& start_;
   std::vector<std::array<int, 3>> tris_;
   std::vector<char> triAlive_;
@@ -631,13 +632,16 @@ MassSpringFlattening flattenMassSpring(const TriMesh& disk, const std::vector<in
   check(options.levels >= 0 && options.maxIterationsPerLevel >= 0 && options.boundaryStiffness > 0,
         "negative levels or iterations, or a non-positive boundary stiffness");
   for (const Vec2& p : start) check(p.allFinite(), "the start has a non-finite position");
+  const EdgeLength length = options.restLength ? options.restLength : EdgeLength([&disk](int a, int b) {
+    return (disk.positions[a] - disk.positions[b]).norm();
+  });
 
   // The loop must be the mesh's whole boundary, each edge in the direction of its triangle.
   std::vector<std::pair<int, int>> halfedges;
   for (const auto& t : disk.triangles)
     for (int k = 0; k < 3; ++k) {
       halfedges.emplace_back(t[k], t[(k + 1) % 3]);
-      check((disk.positions[t[k]] - disk.positions[t[(k + 1) % 3]]).norm() > 0, "an edge has zero length");
+      check(length(t[k], t[(k + 1) % 3]) > 0, "an edge has zero length");
     }
   std::sort(halfedges.begin(), halfedges.end());
   auto has = [&](int a, int b) { return std::binary_search(halfedges.begin(), halfedges.end(), std::make_pair(a, b)); };
@@ -657,13 +661,12 @@ MassSpringFlattening flattenMassSpring(const TriMesh& disk, const std::vector<in
   }
   Eigen::VectorXd wanted(nb);
   for (int k = 0; k < nb; ++k) {
-    wanted[k] = boundaryLengths.size() ? boundaryLengths[k]
-                                       : (disk.positions[loop[(k + 1) % nb]] - disk.positions[loop[k]]).norm();
+    wanted[k] = boundaryLengths.size() ? boundaryLengths[k] : length(loop[k], loop[(k + 1) % nb]);
     check(std::isfinite(wanted[k]) && wanted[k] > 0, "boundary length " + std::to_string(k) + " is not positive");
   }
 
   // The hierarchy, finest first.
-  Coarsening coarsening(disk, loop, start, wanted);
+  Coarsening coarsening(disk, loop, start, wanted, length);
   std::vector<Level> levels{coarsening.level(options.boundaryStiffness)};
   auto wantMore = [&] {
     if (options.levels > 0) return static_cast<int>(levels.size()) < options.levels;
@@ -733,7 +736,7 @@ MassSpringFlattening flattenMassSpring(const TriMesh& disk, const std::vector<in
   double change = 0, total = 0;
   for (int s = 0; s < static_cast<int>(finest.rest.size()); ++s) {
     const int a = finest.springA[s], b = finest.springB[s];
-    const double l3 = (disk.positions[a] - disk.positions[b]).norm();
+    const double l3 = length(a, b);
     change += std::abs((out.uv[a] - out.uv[b]).norm() - l3);
     total += l3;
   }

@@ -2,8 +2,8 @@
 // paper's section 5.4; the energy-release model of Wang, Smith and Yuen 2002
 // solved coarse to fine on a mesh hierarchy).
 //
-// Every mesh edge is a spring whose rest length is its 3D length (boundary
-// edges: the wanted seam lengths); the flat positions minimise
+// Every mesh edge is a spring whose rest length is its 3D length (or the
+// options' restLength; boundary edges: the wanted seam lengths); the flat positions minimise
 //   E = sum_e k_e (|x_i - x_j| - L_e)^2 / L_e   (k_e = 1 inside, boundaryStiffness on the boundary)
 //     + sum_t lbar_t phi(A2D_t / A3D_t),  phi(r) = ln(r / 0.5)^2 for r < 0.5, else 0
 // from a flip-free start (the Boundary First Flattening result). Unlike the
@@ -32,15 +32,22 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <vector>
 
 namespace plush {
+
+/// The rest length of the edge between two vertices of the disk.
+using EdgeLength = std::function<double(int a, int b)>;
 
 struct MassSpringOptions {
   int levels = 0;                   // 0 = automatic: coarsen until about 200 vertices; 1 = single level
   int maxIterationsPerLevel = 200;  // iterations per level (the finest may go on while the boundary is off by > 1e-4)
   double tolerance = 1e-7;          // stop a level when an iteration lowers the energy by less than this, relatively
   double boundaryStiffness = 100.0; // boundary springs this much stiffer than interior ones
+  // Rest lengths other than the 3D ones (the stuffing compensation's); empty:
+  // the distances of the disk's positions.
+  EdgeLength restLength;
 };
 
 struct MassSpringFlattening {

@@ -38,7 +38,11 @@ struct PatternPiece {
   double grainTurnDeg = 0.0;                  // the grain turned off the model's direction so the piece fits the fabric
   Eigen::Vector2d labelAt = Eigen::Vector2d::Zero(); // where the name and grain arrow go, inside the piece
   double areaMm2 = 0.0;                       // of the sew outline
-  double areaChange = 0.0;                    // |A2D - A3D| / A3D
+  double areaChange = 0.0;                    // |A2D - A3D s| / (A3D s), s = stuffingShrink
+  // The piece's area as cut over its area before it was compensated for
+  // stuffing (pattern/StuffingCompensation.h): cut smaller to be stretched
+  // back by the stuffing. 1: not compensated.
+  double stuffingShrink = 1.0;
   int flippedTriangles = 0;
   // false: the joint closing left this piece open or gave an edge of it no
   // positive length; the piece's own closing stands in, so its seam sides
@@ -118,6 +122,11 @@ struct Pattern {
   std::vector<PatternPiece> pieces;
   std::vector<PatternSeam> seams;
   double maxAreaChange = 0.0, maxSeamMismatch = 0.0, seamLengthMm = 0.0;
+  // Compensated for stuffing: the round kept (0: not compensated), and the
+  // fabric and pressure it was compensated for.
+  int compensationRound = 0;
+  std::string compensationFabric;
+  double compensationPressurePa = 0.0;
   double meanSeamCost = 0.0;                  // length-weighted mean W along the seams
   // Zig-zag: seam length over the length of the same seams pulled taut on
   // the surface, for the candidates as found on the mesh edges (before

@@ -80,6 +80,7 @@ std::string patternToJson(const Pattern& pattern) {
     piece["area_mm2"] = round6(p.areaMm2);
     piece["grain"] = point(p.grain);
     piece["grain_turn_deg"] = p.grainTurnDeg;
+    if (pattern.compensationRound > 0) piece["stuffing_shrink"] = round9(p.stuffingShrink);
     piece["label_at"] = point(p.labelAt);
     pieces.push_back(piece);
   }
@@ -122,6 +123,10 @@ std::string patternToJson(const Pattern& pattern) {
     opening = {{"seam", pattern.seams[pattern.openingSeam].id},
                {"from_mm", round6(pattern.openingFromMm)},
                {"to_mm", round6(pattern.openingToMm)}};
+  if (pattern.compensationRound > 0)
+    j["stuffing_compensation"] = {{"round", pattern.compensationRound},
+                                  {"fabric", pattern.compensationFabric},
+                                  {"pressure_pa", round6(pattern.compensationPressurePa)}};
   j["sewing"] = {{"order", order}, {"opening", opening}, {"estimated_minutes", std::round(pattern.sewingMinutes)}};
   json metrics = {{"pieces", static_cast<int>(pattern.pieces.size())},
                   {"max_area_change", round6(pattern.maxAreaChange)},

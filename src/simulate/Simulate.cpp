@@ -108,7 +108,8 @@ StuffedToy stuffPattern(const Pattern& pattern, const std::string& source, const
 }
 
 std::string stuffedToJson(const StuffedToy& toy, const Fabric& fabric, double pressurePa, const std::string& patternName,
-                          const SolveOptions& options, bool timings) {
+                          const SolveOptions& options, bool timings, const std::vector<StuffedRound>& compensation,
+                          int compensationKept) {
   using nlohmann::json;
   const StuffedMetrics& m = toy.metrics;
   const SolveResult& r = toy.solve;
@@ -149,6 +150,17 @@ std::string stuffedToJson(const StuffedToy& toy, const Fabric& fabric, double pr
                  {"across_max", round6(m.maxStrainAcross)},
                  {"along_p99", round6(m.p99StrainAlong)},
                  {"across_p99", round6(m.p99StrainAcross)}};
+  if (!compensation.empty()) {
+    json rounds = json::array();
+    for (const StuffedRound& round : compensation)
+      rounds.push_back({{"converged", round.converged},
+                        {"newton_steps", round.newtonSteps},
+                        {"mean_deviation_mm", round6(round.metrics.meanDeviationMm)},
+                        {"p95_deviation_mm", round6(round.metrics.p95DeviationMm)},
+                        {"max_deviation_mm", round6(round.metrics.maxDeviationMm)},
+                        {"volume_ratio", round6(round.metrics.volumeRatio)}});
+    j["compensation"] = {{"rounds", rounds}, {"kept", compensationKept}};
+  }
   if (timings) j["seconds"] = round6(m.seconds);
   return j.dump(1) + "\n";
 }

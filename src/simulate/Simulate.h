@@ -41,6 +41,13 @@ struct StuffedToy {
   StuffedMetrics metrics;
 };
 
+/// One stuffing of a pattern among several (the rounds of a compensation).
+struct StuffedRound {
+  StuffedMetrics metrics;
+  bool converged = false;
+  int newtonSteps = 0;
+};
+
 /// Stuffs a sewn surface.
 StuffedToy stuffSurface(SewnSurface surface, const Fabric& fabric, double pressurePa, const SolveOptions& options = {});
 
@@ -50,8 +57,11 @@ StuffedToy stuffPattern(const Pattern& pattern, const std::string& source, const
 
 /// stuffed.json: the fabric, the stuffing, the solve and the metrics;
 /// without `timings` no seconds, so that the same pattern gives the same bytes.
+/// With `compensation`, its rounds (the first: the pattern before it) and
+/// which of them `toy` is.
 std::string stuffedToJson(const StuffedToy& toy, const Fabric& fabric, double pressurePa, const std::string& patternName,
-                          const SolveOptions& options, bool timings = true);
+                          const SolveOptions& options, bool timings = true,
+                          const std::vector<StuffedRound>& compensation = {}, int compensationKept = -1);
 
 /// The deviation summary, one line: mean / 95 % / largest in mm and as a
 /// share of the diagonal, the volume ratio, strains, the solve.

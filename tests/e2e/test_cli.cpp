@@ -594,3 +594,24 @@ TEST(CliSimulate, BadPatternsAndArgumentsAreRefused) {
   EXPECT_NE(hard.output.find("soft, firm"), std::string::npos) << hard.output;
   EXPECT_EQ(run("simulate " + cube.string() + " --fabric felt").exitCode, 2);
 }
+
+// plushlab pattern --compensate on a coarse toy: the sheets written are a
+// compensated pattern that check_pattern passes, and its stuffed toy is
+// closer to the model than the pattern's before compensation.
+TEST(CliSimulate, ACompensatedPatternPassesTheCheckAndStuffsCloser) {
+  const fs::path dir = freshDir("compensate");
+  ASSERT_EQ(run("make-toy --seed 1 --edge-length 0.1 -q -o " + (dir / "toy").string()).exitCode, 0);
+  const std::string mesh = (dir / "toy" / "toy.obj").string();
+  const CliRun r = run("pattern " + mesh + " -o " + (dir / "out").string() + " --compensate 1 --no-timings");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("compensation round 1"), std::string::npos) << r.output;
+  const nlohmann::json stuffed = nlohmann::json::parse(readFile(dir / "out" / "stuffed.json"));
+  const auto& rounds = stuffed["compensation"]["rounds"];
+  ASSERT_EQ(rounds.size(), 2u);
+  ASSERT_EQ(stuffed["compensation"]["kept"].get<int>(), 1);
+  EXPECT_LT(rounds[1]["mean_deviation_mm"].get<double>(), 0.8 * rounds[0]["mean_deviation_mm"].get<double>());
+  const nlohmann::json pattern = nlohmann::json::parse(readFile(dir / "out" / "pattern.json"));
+  EXPECT_EQ(pattern["stuffing_compensation"]["round"].get<int>(), 1);
+  const CliRun check = runCommand(std::string(CHECK_PATTERN_EXE) + " " + (dir / "out" / "pattern.json").string() + " " + mesh);
+  EXPECT_EQ(check.exitCode, 0) << check.output;
+}

@@ -128,3 +128,30 @@ TEST(Report, BadSweepIsABadArgument) {
     EXPECT_FALSE(fs::exists(out / "report.html")) << sweep;
   }
 }
+
+// report --simulate: the model and the stuffed toy from the front and the
+// back beside each other, and the deviation figures, for a coarse toy.
+TEST(Report, SimulateShowsTheModelAndTheStuffedToyWithTheirFigures) {
+  const fs::path out = fs::temp_directory_path() / ("plushlab-report-stuffed-" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const std::string toy = std::string(PLUSHLAB_EXE) + " make-toy --seed 1 --edge-length 0.1 -q -o " + (out / "toy").string();
+  ASSERT_EQ(std::system(toy.c_str()), 0);
+  const std::string command = std::string(PLUSHLAB_EXE) + " report " + (out / "toy" / "toy.obj").string() + " -o " +
+                              (out / "report").string() + " -q --simulate --image-size 160 > " + out.string() +
+                              ".log 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << readFile(out.string() + ".log");
+  const std::string html = readFile(out / "report" / "report.html");
+  for (const char* image : {"model_front.png", "model_back.png", "stuffed_front.png", "stuffed_back.png"}) {
+    EXPECT_NE(html.find(std::string("<img src=\"") + image + "\""), std::string::npos) << image;
+    EXPECT_TRUE(fs::exists(out / "report" / image)) << image;
+  }
+  const std::smatch figures = [&] {
+    std::smatch m;
+    std::regex_search(html, m, std::regex("deviation from the model: mean ([0-9.]+) mm"));
+    return m;
+  }();
+  ASSERT_EQ(figures.size(), 2u) << html;
+  EXPECT_GT(std::stod(figures[1].str()), 0.0);
+  EXPECT_NE(html.find(" settled</li>"), std::string::npos);
+}

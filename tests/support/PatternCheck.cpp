@@ -368,12 +368,22 @@ Piece checkPiece(const json& object, size_t index, const InputMesh& in, double m
              std::to_string(exampleFlipped) + " (signed area " + num(exampleArea) + " mm^2)");
   coverage.area3d += area3d;
   checkTriangleFaces(object, who, tris, piece, in, mmPerUnit, coverage, ctx);
-  const double change = area3d > 0 ? std::fabs(area2d - area3d) / area3d
-                                   : std::numeric_limits<double>::infinity();
+  // A piece compensated for stuffing is cut smaller on purpose, by the
+  // share it declares; its area change is measured against that.
+  double shrink = 1.0;
+  if (const json* s = member(object, "stuffing_shrink")) {
+    if (!s->is_number() || !(s->get<double>() >= 0.5 && s->get<double>() <= 1.5))
+      ctx.fail(who + ": stuffing_shrink " + s->dump() + " is not a number in 0.5..1.5");
+    else
+      shrink = s->get<double>();
+  }
+  const double wanted = area3d * shrink;
+  const double change = wanted > 0 ? std::fabs(area2d - wanted) / wanted : std::numeric_limits<double>::infinity();
   ctx.report.maxAreaChange = std::max(ctx.report.maxAreaChange, change);
   if (!(change <= h + 1e-9))
     ctx.fail(who + ": area change " + num(change) + " exceeds h = " + num(h) + " (2D " +
-             num(area2d) + " mm^2, 3D " + num(area3d) + " mm^2)");
+             num(area2d) + " mm^2, 3D " + num(area3d) + " mm^2" +
+             (shrink != 1.0 ? ", stuffing_shrink " + num(shrink) : std::string()) + ")");
 
   const auto boundary = checkDisk(tris, nv, who, ctx);
   if (outlineRead) checkOutline(piece, boundary, ctx);

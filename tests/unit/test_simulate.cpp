@@ -4,6 +4,7 @@
 // refusals of bad patterns.
 #include "mesh/Errors.h"
 #include "pattern/PatternJson.h"
+#include "pattern/StuffingCompensation.h"
 #include "simulate/Fabric.h"
 #include "simulate/Membrane.h"
 #include "simulate/ReadPattern.h"
@@ -402,4 +403,38 @@ TEST(SimulateMembrane, DerivativesMatchFiniteDifferences) {
     using Matrix9 = Eigen::Matrix<double, 9, 9>;
     EXPECT_GE(Eigen::SelfAdjointEigenSolver<Matrix9>(H).eigenvalues().minCoeff(), -1e-9 * H.norm()) << k;
   }
+}
+
+// Compensation on the gores: the stuffed sphere is l R (l the stretch of
+// SimulateGores above, 1.105); with every edge cut 1 / l as long it stuffs
+// to within 1 % of R (an isotropic membrane of rest radius R / l takes
+// 0.991 R).
+TEST(SimulateCompensation, OneRoundBringsTheGoredSphereToItsModel) {
+  const double R = 100, modulusNPerM = 500, pressurePa = 1000;
+  const Fabric fabric = inextensibleFabric(modulusNPerM, 1e-5);
+  const Pattern pattern = sphereGores(12, R, {40, 48});
+  const StuffedToy before = stuffPattern(pattern, "gores", fabric, pressurePa);
+  ASSERT_TRUE(before.solve.converged) << before.solve.stopReason;
+  const Pattern compensated = compensatedPieces(pattern, before);
+  EXPECT_LT(compensated.maxSeamMismatch, 1e-3);
+  for (const PatternPiece& piece : compensated.pieces) EXPECT_EQ(piece.flippedTriangles, 0) << piece.id;
+  const StuffedToy after = stuffPattern(compensated, "compensated gores", fabric, pressurePa);
+  ASSERT_TRUE(after.solve.converged) << after.solve.stopReason;
+  const auto meanRadius = [](const StuffedToy& toy) {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const auto& p : toy.stuffed) centre += p / toy.stuffed.size();
+    double mean = 0;
+    for (const auto& p : toy.stuffed) mean += (p - centre).norm() / toy.stuffed.size();
+    return mean;
+  };
+  const auto stretch = [&](double radius) {
+    const double half = pressurePa * 1e-6 * radius / (modulusNPerM * 1e-3) / 2;
+    return half + std::sqrt(half * half + 1);
+  };
+  const double l = stretch(R);
+  EXPECT_NEAR(meanRadius(before) / (l * R), 1.0, 0.01);
+  EXPECT_NEAR(meanRadius(after) / R, 1.0, 0.01);
+  // Each piece is cut smaller by about 1 / l^2 of its area.
+  for (const PatternPiece& piece : compensated.pieces) EXPECT_NEAR(piece.stuffingShrink * l * l, 1.0, 0.03) << piece.id;
+  EXPECT_LT(after.metrics.meanDeviationMm, 0.25 * before.metrics.meanDeviationMm);
 }

@@ -15,6 +15,7 @@
 #include "Report.h"
 #include "StuffedToyData.h"
 #include "ViewImage.h"
+#include "vtkPlushLayout.h"
 #include "vtkPlushPrepare.h"
 #include "mesh/MeshWriter.h"
 #include "parts/EditPart.h"
@@ -28,6 +29,7 @@
 #include "mesh/MeshCheck.h"
 #include "pattern/MakerMetrics.h"
 #include "pattern/NarrowPieces.h"
+#include "pattern/StuffingCompensation.h"
 #include "util/OutputDirectory.h"
 #include "util/StagedFiles.h"
 #include "simulate/ReadPattern.h"
@@ -47,6 +49,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -321,13 +324,79 @@ void printNarrowPieces(const plush::Pattern& pattern) {
   if (!narrow.empty()) std::cerr << "plushlab: warning: " << narrow << "; a larger --size makes every piece larger\n";
 }
 
+// What to stuff a pattern with, and how often to compensate for it.
+struct StuffingRequest {
+  std::string fabric = "cotton", stuffing = "firm";
+  plush::SolveOptions solve;
+  int compensateRounds = 0;
+};
+
+// Newton steps on one line of a terminal.
+void showSolveProgress(plush::SolveOptions& options, bool quiet) {
+  if (quiet || !isatty(STDERR_FILENO)) return;
+  options.onStep = [](int step, double ratio, double, double) {
+    std::cerr << "\rplushlab: stuffing, Newton step " << step << ", unbalanced force " << std::scientific
+              << std::setprecision(1) << ratio << " of the stuffing's   " << std::defaultfloat << std::flush;
+    if (ratio <= 0) std::cerr << "\n";
+  };
+}
+
+// stuffed.vtp and stuffed.json into `dir`, and the summary; kNotConverged
+// (with the figures reached) when the solve stopped short.
+int writeStuffed(const std::string& dir, const plush::StuffedToy& toy, const plush::Fabric& fabric, double pressurePa,
+                 const plush::SolveOptions& solve, bool quiet, bool timings,
+                 const std::vector<plush::StuffedRound>& rounds = {}, int kept = -1) {
+  const vtkSmartPointer<vtkPolyData> surface = plush::stuffedToyPolyData(toy);
+  plush::writePolyDataFiles(
+      dir, {{"stuffed.vtp", surface}},
+      {{"stuffed.json", plush::stuffedToJson(toy, fabric, pressurePa, "pattern.json", solve, timings, rounds, kept)}});
+  if (!quiet) {
+    std::cerr << "plushlab: wrote stuffed.vtp, stuffed.json to " << dir << "\n";
+    std::cerr << "  stuffed in " << fabric.name << " at " << std::fixed << std::setprecision(0) << pressurePa
+              << " Pa: " << toy.surface.numVertices() << " vertices, " << toy.solve.iterations << " Newton steps, "
+              << std::setprecision(1) << toy.metrics.seconds << " s\n";
+    std::cerr << "  " << plush::stuffedSummary(toy) << "\n" << std::defaultfloat;
+  }
+  if (!toy.solve.converged) {
+    std::cerr << "plushlab: warning: the stuffing did not settle (" << toy.solve.stopReason << "): the force left "
+              << "unbalanced is " << std::scientific << std::setprecision(2) << toy.solve.gradientRatio
+              << " of the stuffing's, the tolerance " << solve.gradientTolerance
+              << "; the files hold where it stopped\n" << std::defaultfloat;
+    return kNotConverged;
+  }
+  return kDone;
+}
+
+// `stuffing` null: the pattern only. Else the pattern is stuffed too, and
+// compensated for it first when the request asks.
 int runPattern(const std::string& mesh, const std::string& outDir, const plush::Parameters& params,
-               bool quiet, bool timings) {
+               bool quiet, bool timings, const StuffingRequest* stuffing) {
   const auto start = std::chrono::steady_clock::now();
-  const plush::OutputDirectory claimed(outDir, plush::PlushPipeline::patternFileNames(), {mesh});
+  std::vector<std::string> outputs = plush::PlushPipeline::patternFileNames();
+  if (stuffing) outputs.insert(outputs.end(), {"stuffed.vtp", "stuffed.json"});
+  const plush::OutputDirectory claimed(outDir, outputs, {mesh});
+  plush::Fabric fabric;
+  double pressurePa = 0;
+  if (stuffing) fabric = plush::fabricByName(stuffing->fabric), pressurePa = plush::stuffingPressurePa(stuffing->stuffing);
   plush::PlushPipeline pipeline;
   runFieldStages(pipeline, mesh, params, quiet);
-  const plush::PatternResult result = pipeline.makePattern();
+  plush::PatternResult result = pipeline.makePattern();
+  std::optional<plush::StuffingCompensation> stuffed;
+  if (stuffing) {
+    plush::SolveOptions solve = stuffing->solve;
+    showSolveProgress(solve, quiet);
+    const auto onRound = [quiet](int round, const plush::StuffedRound& r) {
+      if (quiet) return;
+      std::cerr << "plushlab: " << (round == 0 ? std::string("as flattened") : "compensation round " + std::to_string(round))
+                << ": stuffed toy " << std::fixed << std::setprecision(2) << r.metrics.meanDeviationMm
+                << " mm from the model on average (largest " << r.metrics.maxDeviationMm << " mm), volume "
+                << std::setprecision(3) << r.metrics.volumeRatio << (r.converged ? "" : ", did not settle") << "\n"
+                << std::defaultfloat;
+    };
+    stuffed = plush::compensateForStuffing(result.pattern, mesh, fabric, pressurePa, stuffing->compensateRounds,
+                                           pipeline.layoutFilter()->GetOptions(), solve, onRound);
+    result.pattern = stuffed->pattern;
+  }
   const std::vector<std::string> written = pipeline.writePattern(outDir, result, timings);
   if (!quiet) {
     const plush::Pattern& p = result.pattern;
@@ -410,7 +479,17 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
   if (result.removal.timedOut || (result.secondRemoval.taken && result.secondRemoval.stats.timedOut))
     std::cerr << "plushlab: warning: seam removal stopped at its time limit; the pattern is valid but has more "
                  "seams than it would with more time\n";
-  return kDone;
+  if (!stuffed) return kDone;
+  if (!stuffed->stoppedBecause.empty())
+    std::cerr << "plushlab: warning: compensation stopped: " << stuffed->stoppedBecause << "\n";
+  if (stuffing->compensateRounds > 0 && !quiet)
+    std::cerr << "plushlab: the sheets are the pattern "
+              << (stuffed->best == 0 ? std::string("as flattened (no compensation round came closer)")
+                                     : "of compensation round " + std::to_string(stuffed->best))
+              << "\n";
+  return writeStuffed(outDir, stuffed->toy, fabric, pressurePa, stuffing->solve, quiet, timings,
+                      stuffing->compensateRounds > 0 ? stuffed->rounds : std::vector<plush::StuffedRound>{},
+                      stuffing->compensateRounds > 0 ? stuffed->best : -1);
 }
 
 namespace fs = std::filesystem;
@@ -450,7 +529,7 @@ std::string exactNumber(double value) {
 }
 
 int runReport(const std::string& mesh, const std::string& outDir, const plush::Parameters& params,
-              const std::vector<std::string>& sweepTexts, int imageSize, bool quiet) {
+              const std::vector<std::string>& sweepTexts, int imageSize, bool quiet, const StuffingRequest* stuffing) {
   if (!plush::hasDisplay()) throw CLI::ValidationError("report", plush::kNoDisplayMessage);
   std::vector<std::string> written = plush::PlushPipeline::patternFileNames();
   written.insert(written.end(), {"report.html", "report.pdf"});
@@ -497,6 +576,7 @@ int runReport(const std::string& mesh, const std::string& outDir, const plush::P
   plush::ReportBuilder report(work, {imageSize});
   std::vector<std::string> swept;
   for (const Sweep& s : sweeps) swept.push_back(s.name);
+  bool firstRun = true;
   for (const auto& [p, label] : runs) {
     if (!quiet) std::cerr << "plushlab: report run " << (label.empty() ? "(no sweep)" : label) << "\n";
     pipeline.setParameters(p);  // only the stages downstream of a changed parameter run again
@@ -505,6 +585,16 @@ int runReport(const std::string& mesh, const std::string& outDir, const plush::P
     // Each combination's outputs, pattern.json with them, beside the report.
     pipeline.writePattern(label.empty() ? work : (staging / "runs" / plush::fileNameOf(label)).string(), result, false);
     report.addRun(label, plush::reportRunOf(pipeline, result));
+    if (stuffing && firstRun) {
+      const plush::Fabric fabric = plush::fabricByName(stuffing->fabric);
+      const double pressurePa = plush::stuffingPressurePa(stuffing->stuffing);
+      plush::SolveOptions solve = stuffing->solve;
+      showSolveProgress(solve, quiet);
+      const plush::StuffedToy toy = plush::stuffPattern(result.pattern, mesh, fabric, pressurePa, solve);
+      if (!quiet) std::cerr << "plushlab: stuffed: " << plush::stuffedSummary(toy) << "\n";
+      report.addStuffedToy(plush::sewnModelPolyData(toy), plush::stuffedToyPolyData(toy), toy, fabric.name, pressurePa);
+    }
+    firstRun = false;
   }
   report.write(pipeline.inputName(), pipeline.checkReport().text(), swept);
   stage.commit();  // an older report's runs/ is replaced
@@ -624,43 +714,43 @@ int runEditPart(const std::string& mesh, int part, plush::PartPlacement placemen
 }
 
 // The toy DIR/pattern.json sews into, stuffed: stuffed.vtp and stuffed.json
-// beside it. A solve that stops short is written (stuffed.json says so) and
-// exits kNotConverged with the figures it reached.
-int runSimulate(const std::string& dir, const std::string& fabricName, const std::string& stuffing,
-                plush::SolveOptions options, bool quiet, bool timings) {
+// beside it.
+int runSimulate(const std::string& dir, StuffingRequest request, bool quiet, bool timings) {
   const std::string patternPath = (fs::path(dir) / "pattern.json").string();
   if (!fs::is_regular_file(patternPath))
     throw plush::InvalidInput(patternPath + ": no such file (plushlab simulate reads the pattern.json that "
                               "plushlab pattern writes into DIR)");
-  const plush::Fabric fabric = plush::fabricByName(fabricName);
-  const double pressurePa = plush::stuffingPressurePa(stuffing);
+  const plush::Fabric fabric = plush::fabricByName(request.fabric);
+  const double pressurePa = plush::stuffingPressurePa(request.stuffing);
   const plush::OutputDirectory claimed(dir, {"stuffed.vtp", "stuffed.json"}, {patternPath});
   const plush::Pattern pattern = plush::readPatternFile(patternPath);
-  const bool progress = !quiet && isatty(STDERR_FILENO);
-  if (progress)
-    options.onStep = [](int step, double ratio, double, double) {
-      std::cerr << "\rplushlab: stuffing, Newton step " << step << ", unbalanced force " << std::scientific
-                << std::setprecision(1) << ratio << " of the stuffing's   " << std::defaultfloat << std::flush;
-    };
-  const plush::StuffedToy toy = plush::stuffPattern(pattern, patternPath, fabric, pressurePa, options);
-  if (progress) std::cerr << "\n";
-  const vtkSmartPointer<vtkPolyData> surface = plush::stuffedToyPolyData(toy);
-  plush::writePolyDataFiles(dir, {{"stuffed.vtp", surface}},
-                            {{"stuffed.json", plush::stuffedToJson(toy, fabric, pressurePa, "pattern.json", options, timings)}});
-  if (!quiet) {
-    std::cerr << "plushlab: wrote stuffed.vtp, stuffed.json to " << dir << "\n";
-    std::cerr << "  " << fabric.name << " at " << std::fixed << std::setprecision(0) << pressurePa << " Pa: " << toy.surface.numVertices() << " vertices, "
-              << toy.solve.iterations << " Newton steps, " << std::fixed << std::setprecision(1)
-              << toy.metrics.seconds << " s\n";
-    std::cerr << "  " << plush::stuffedSummary(toy) << "\n";
-  }
-  if (!toy.solve.converged) {
-    std::cerr << "plushlab: warning: the stuffing did not settle (" << toy.solve.stopReason << "): the force left "
-              << "unbalanced is " << std::scientific << std::setprecision(2) << toy.solve.gradientRatio
-              << " of the stuffing's, the tolerance " << options.gradientTolerance << "; the files hold where it stopped\n";
-    return kNotConverged;
-  }
-  return kDone;
+  showSolveProgress(request.solve, quiet);
+  const plush::StuffedToy toy = plush::stuffPattern(pattern, patternPath, fabric, pressurePa, request.solve);
+  return writeStuffed(dir, toy, fabric, pressurePa, request.solve, quiet, timings);
+}
+
+// --fabric, --stuffing, --tolerance, --max-steps.
+void addStuffingOptions(CLI::App* command, StuffingRequest& request) {
+  command->add_option("--fabric", request.fabric, "cotton, fleece or minky")
+      ->check(CLI::IsMember(plush::fabricNames()))
+      ->capture_default_str();
+  command->add_option("--stuffing", request.stuffing, "soft, firm or a pressure in Pa")
+      ->check([](const std::string& value) {
+        try {
+          plush::stuffingPressurePa(value);
+        } catch (const plush::InvalidInput& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      })
+      ->capture_default_str();
+  command->add_option("--tolerance", request.solve.gradientTolerance,
+                      "settled when the unbalanced force is this share of the stuffing's")
+      ->check(CLI::Range(1e-12, 1e-1))
+      ->capture_default_str();
+  command->add_option("--max-steps", request.solve.maxIterations, "give up after this many Newton steps (exit 4)")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
 }
 
 }  // namespace
@@ -701,6 +791,16 @@ int main(int argc, char** argv) {
   ParameterOptions patternParameters;
   patternParameters.addTo(pattern);
   patternParameters.addPatternOptionsTo(pattern);
+  bool patternSimulate = false;
+  StuffingRequest patternStuffing;
+  pattern->add_flag("--simulate", patternSimulate, "stuff the pattern too: stuffed.vtp and stuffed.json (see simulate)");
+  pattern->add_option("--compensate", patternStuffing.compensateRounds,
+                      "N: change the pieces, up to N rounds, until the stuffed toy comes closer to the model; the "
+                      "sheets are the closest round's (implies --simulate)")
+      ->expected(0, 1)
+      ->default_str("2")
+      ->check(CLI::Range(1, 10));
+  addStuffingOptions(pattern, patternStuffing);
 
   CLI::App* reportCommand = app.add_subcommand(
       "report", "pattern a mesh and write report.html with its fields, seams and pattern as pictures (needs a display: "
@@ -717,6 +817,11 @@ int main(int argc, char** argv) {
   ParameterOptions reportParameters;
   reportParameters.addTo(reportCommand);
   reportParameters.addPatternOptionsTo(reportCommand);
+  bool reportSimulate = false;
+  StuffingRequest reportStuffing;
+  reportCommand->add_flag("--simulate", reportSimulate,
+                          "stuff the first run's pattern and show the model and the stuffed toy side by side");
+  addStuffingOptions(reportCommand, reportStuffing);
 
   CLI::App* makeToyCommand = app.add_subcommand(
       "make-toy", "generate a toy from primitives (body, head, arms, legs, ears, snout, tail) with the part of every face");
@@ -757,20 +862,10 @@ int main(int argc, char** argv) {
   CLI::App* simulateCommand = app.add_subcommand(
       "simulate", "sew DIR/pattern.json into the toy, stuff it, and write stuffed.vtp and stuffed.json: how far the "
                   "stuffed toy is from the model");
-  std::string simulateDir, fabricName = "cotton", stuffing = "firm";
-  plush::SolveOptions solveOptions;
+  std::string simulateDir;
+  StuffingRequest stuffing;
   simulateCommand->add_option("DIR", simulateDir, "the folder plushlab pattern wrote")->required();
-  simulateCommand->add_option("--fabric", fabricName, "cotton, fleece or minky")
-      ->check(CLI::IsMember(plush::fabricNames()))
-      ->capture_default_str();
-  simulateCommand->add_option("--stuffing", stuffing, "soft, firm or a pressure in Pa")->capture_default_str();
-  simulateCommand->add_option("--tolerance", solveOptions.gradientTolerance,
-                               "settled when the unbalanced force is this share of the stuffing's")
-      ->check(CLI::Range(1e-12, 1e-1))
-      ->capture_default_str();
-  simulateCommand->add_option("--max-steps", solveOptions.maxIterations, "give up after this many Newton steps (exit 4)")
-      ->check(CLI::Range(1, 10000))
-      ->capture_default_str();
+  addStuffingOptions(simulateCommand, stuffing);
   simulateCommand->add_flag("--no-timings", noTimings, "leave the seconds out of stuffed.json (byte-identical runs)");
   simulateCommand->add_flag("-q,--quiet", quiet, "print nothing but errors");
 
@@ -788,7 +883,8 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("fields"))
       return runFields(mesh, outDir, parameterOptions.resolve(fields), quiet);
     if (app.got_subcommand("pattern"))
-      return runPattern(mesh, outDir, patternParameters.resolve(pattern), quiet, !noTimings);
+      return runPattern(mesh, outDir, patternParameters.resolve(pattern), quiet, !noTimings,
+                        patternSimulate || patternStuffing.compensateRounds > 0 ? &patternStuffing : nullptr);
     if (app.got_subcommand("make-toy")) return runMakeToy(toySeed, toyEdge, outDir, quiet);
     if (app.got_subcommand("parts")) return runParts(mesh);
     if (app.got_subcommand("make-templates")) return runMakeTemplates(outDir, quiet);
@@ -799,16 +895,10 @@ int main(int argc, char** argv) {
       placement.scale = partScale;
       return runEditPart(mesh, editedPart, placement, editOutput, quiet);
     }
-    if (app.got_subcommand("simulate")) {
-      try {
-        plush::stuffingPressurePa(stuffing);
-      } catch (const plush::InvalidInput& e) {
-        throw CLI::ValidationError("--stuffing", e.what());
-      }
-      return runSimulate(simulateDir, fabricName, stuffing, solveOptions, quiet, !noTimings);
-    }
+    if (app.got_subcommand("simulate")) return runSimulate(simulateDir, stuffing, quiet, !noTimings);
     if (app.got_subcommand("report"))
-      return runReport(mesh, outDir, reportParameters.resolve(reportCommand), sweepTexts, imageSize, quiet);
+      return runReport(mesh, outDir, reportParameters.resolve(reportCommand), sweepTexts, imageSize, quiet,
+                       reportSimulate ? &reportStuffing : nullptr);
     std::cout << plush::parametersToJson(plush::Parameters{}) << "\n";
     return kDone;
   } catch (const CLI::ValidationError& e) {

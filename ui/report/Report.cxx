@@ -126,6 +126,36 @@ void ReportBuilder::addRun(const std::string& label, const ReportRun& data) {
   runs_.push_back(std::move(run));
 }
 
+void ReportBuilder::addStuffedToy(vtkPolyData* model, vtkPolyData* stuffed, const StuffedToy& toy,
+                                  const std::string& fabric, double pressurePa) {
+  const std::string up = runs_.empty() ? std::string("y") : runs_.front().parameters.upAxis;
+  for (const char* side : {"front", "back"}) {
+    auto modelView = makeFieldView(model, nullptr, nullptr, {});
+    setCameraAxes(modelView, sideView(up, side));
+    stuffedImages_.push_back({std::string("the model from the ") + side, image(std::string("model_") + side + ".png", modelView)});
+    FieldViewOptions deviation;
+    deviation.array = "Deviation";
+    deviation.title = "Deviation, mm";
+    deviation.clampOutliers = false;
+    auto stuffedView = makeFieldView(stuffed, nullptr, nullptr, deviation);
+    setCameraAxes(stuffedView, sideView(up, side));
+    stuffedImages_.push_back({std::string("stuffed, from the ") + side + ", coloured by its distance from the model",
+                              image(std::string("stuffed_") + side + ".png", stuffedView)});
+  }
+  const StuffedMetrics& m = toy.metrics;
+  const double d = m.diagonalMm > 0 ? m.diagonalMm : 1.0;
+  stuffedLines_ = {
+      fabric + " at " + number(pressurePa, "%.0f") + " Pa: " + std::to_string(toy.surface.numVertices()) + " vertices, " +
+          std::to_string(toy.solve.iterations) + " Newton steps, " +
+          (toy.solve.converged ? std::string("settled") : "did not settle (" + toy.solve.stopReason + ")"),
+      "deviation from the model: mean " + number(m.meanDeviationMm, "%.2f") + " mm (" + number(100 * m.meanDeviationMm / d, "%.2f") +
+          " % of the diagonal), 95 % " + number(m.p95DeviationMm, "%.2f") + " mm (" + number(100 * m.p95DeviationMm / d, "%.2f") +
+          " %), largest " + number(m.maxDeviationMm, "%.2f") + " mm (" + number(100 * m.maxDeviationMm / d, "%.2f") + " %)",
+      "volume " + number(m.volumeRatio, "%.3f") + " of the model's; cloth strain along the grain up to " +
+          number(100 * m.maxStrainAlong, "%.1f") + " % (99 %: " + number(100 * m.p99StrainAlong, "%.1f") + " %), across " +
+          number(100 * m.maxStrainAcross, "%.1f") + " % (" + number(100 * m.p99StrainAcross, "%.1f") + " %)"};
+}
+
 void ReportBuilder::plots(const std::vector<std::string>& swept) {
   if (swept.empty() || runs_.size() < 2) return;
   // x: the first swept parameter; one line per value of the others.
@@ -190,6 +220,12 @@ void ReportBuilder::write(const std::string& meshName, const std::string& checkT
   figures(seamImages_);
   html << "<h2>Pattern</h2>\n";
   figures({{"the pieces nested on the fabric", patternImage_}});
+  if (!stuffedLines_.empty()) {
+    html << "<h2>Sewn and stuffed</h2>\n<ul id=\"stuffed\">\n";
+    for (const std::string& line : stuffedLines_) html << "<li>" << xmlEscaped(line) << "</li>\n";
+    html << "</ul>\n";
+    figures(stuffedImages_);
+  }
 
   const Run& first = runs_.front();
   html << "<h2>Parameters</h2>\n<table id=\"parameters\"><tr><th>key</th><th>value</th></tr>\n";
@@ -296,6 +332,10 @@ std::string ReportBuilder::pdf(const std::string& meshName, const std::string& c
                             number(100 * m.stretchAlong, "%.1f") + " % along the grain, " +
                             number(100 * m.stretchAcross, "%.1f") + " % across"});
   }
+  if (!stuffedLines_.empty()) {
+    lines.push_back({11, "Sewn and stuffed (the first run's pattern)"});
+    for (const std::string& line : stuffedLines_) lines.push_back({8, line});
+  }
   lines.push_back({11, "Stage timings (first run), seconds"});
   for (const auto& [stage, seconds] : runs_.front().seconds) lines.push_back({8, stage + " " + number(seconds, "%.3f")});
   std::string page = "0 g\n";
@@ -316,6 +356,7 @@ std::string ReportBuilder::pdf(const std::string& meshName, const std::string& c
   std::vector<std::pair<std::string, std::string>> pictures = fieldImages_;
   pictures.insert(pictures.end(), seamImages_.begin(), seamImages_.end());
   pictures.push_back({"the pieces nested on the fabric", patternImage_});
+  pictures.insert(pictures.end(), stuffedImages_.begin(), stuffedImages_.end());
   for (const Run& run : runs_)
     if (!run.seamImage.empty()) pictures.push_back({run.label, run.seamImage});
   pictures.insert(pictures.end(), plotImages_.begin(), plotImages_.end());

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "PlushPipeline.h"
+#include "simulate/Simulate.h"
 
 #include <string>
 #include <vector>
@@ -45,6 +46,12 @@ class ReportBuilder {
   /// from the front for the contact sheet.
   void addRun(const std::string& label, const ReportRun& run);
 
+  /// The first run's pattern sewn and stuffed: the model and the stuffed toy
+  /// (coloured by Deviation) from the front and the back, and its figures.
+  /// `model`, `stuffed`: their surfaces (filters/StuffedToyData.h).
+  void addStuffedToy(vtkPolyData* model, vtkPolyData* stuffed, const StuffedToy& toy, const std::string& fabric,
+                     double pressurePa);
+
   /// Writes report.html and report.pdf (each atomically): the PDF has the
   /// tables as text lines (one metrics line per run), then the pictures six
   /// to a page. `swept`: the swept parameter names.
@@ -72,6 +79,8 @@ class ReportBuilder {
   std::vector<std::pair<std::string, std::string>> fieldImages_, seamImages_;  // (caption, file)
   std::vector<std::pair<std::string, std::string>> plotImages_;
   std::string patternImage_;
+  std::vector<std::pair<std::string, std::string>> stuffedImages_;  // (caption, file)
+  std::vector<std::string> stuffedLines_;                           // the figures, one line each
 };
 
 }  // namespace plush
