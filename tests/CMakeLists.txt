@@ -65,7 +65,8 @@ target_link_libraries(e2e_tests PRIVATE plushfilters plushshapes plushpatternche
 target_compile_definitions(e2e_tests PRIVATE
   PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}"
   PLUSHLAB_EXE="$<TARGET_FILE:plushlab>" PLUSHLAB_RENDER_EXE="$<TARGET_FILE:plushlab-render>"
-  PLUSHLAB_WORKBENCH_EXE="$<TARGET_FILE:plushlab-workbench>" CHECK_PATTERN_EXE="$<TARGET_FILE:check_pattern>")
+  PLUSHLAB_WORKBENCH_EXE="$<TARGET_FILE:plushlab-workbench>" CHECK_PATTERN_EXE="$<TARGET_FILE:check_pattern>"
+  WITH_DISPLAY_SH="${CMAKE_CURRENT_SOURCE_DIR}/support/with_display.sh")
 add_dependencies(e2e_tests plushlab plushlab-render plushlab-workbench check_pattern)
 gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60)
 

@@ -18,6 +18,11 @@ std::string number(double x) {
 }
 
 
+// Inkscape shows a group so marked as a layer of that name.
+std::string layer(const char* name) {
+  return std::string("inkscape:groupmode=\"layer\" inkscape:label=\"") + name + "\"";
+}
+
 struct Group {
   DrawLayer layer;
   const char* id;
@@ -34,7 +39,7 @@ std::string drawingToSvg(const PatternDrawing& drawing) {
 
   std::ostringstream svg;
   svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << number(width) << "mm\" height=\"" << number(height)
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" width=\"" << number(width) << "mm\" height=\"" << number(height)
       << "mm\" viewBox=\"0 0 " << number(width) << " " << number(height) << "\">\n"
       << "<title>" << xmlEscaped(drawing.title) << "</title>\n"
       << "<rect id=\"fabric\" x=\"" << number(kMarginMm) << "\" y=\"" << number(kMarginMm) << "\" width=\""
@@ -54,7 +59,7 @@ std::string drawingToSvg(const PatternDrawing& drawing) {
       {DrawLayer::Internal, "internal", "fill=\"none\" stroke=\"#555555\" stroke-width=\"0.3\" stroke-dasharray=\"1,1\""},
   };
   for (const Group& group : groups) {
-    svg << "<g id=\"" << group.id << "\" " << group.style << ">\n";
+    svg << "<g id=\"" << group.id << "\" " << layer(group.id) << " " << group.style << ">\n";
     for (const DrawnPiece& piece : drawing.pieces)
       for (const DrawPath& path : piece.paths) {
         if (path.layer != group.layer) continue;
@@ -65,7 +70,7 @@ std::string drawingToSvg(const PatternDrawing& drawing) {
       }
     svg << "</g>\n";
   }
-  svg << "<g id=\"labels\" font-family=\"sans-serif\" text-anchor=\"middle\" "
+  svg << "<g id=\"labels\" " << layer("labels") << " font-family=\"sans-serif\" text-anchor=\"middle\" "
          "dominant-baseline=\"central\" fill=\"black\">\n";
   for (const DrawnPiece& piece : drawing.pieces)
     for (const DrawText& text : piece.texts) {

@@ -83,7 +83,8 @@ std::string PdfFile::bytes(const std::string& title) const {
   for (int k = 0; k < n; ++k) kids += (k ? " " : "") + std::to_string(5 + 2 * k) + " 0 R";
   for (std::size_t i = 0; i < images_.size(); ++i)
     xobjects += "/Im" + std::to_string(i) + " " + std::to_string(firstImage + static_cast<int>(i)) + " 0 R ";
-  object("<< /Type /Catalog /Pages 2 0 R >>");
+  // Print at actual size: a 1:1 pattern scaled to fit the paper is wrong.
+  object("<< /Type /Catalog /Pages 2 0 R /ViewerPreferences << /PrintScaling /None >> >>");
   object("<< /Type /Pages /Kids [" + kids + "] /Count " + std::to_string(n) + " >>");
   object("<< /Type /Font /Subtype /Type1 /BaseFont /Helvetica /Encoding /WinAnsiEncoding >>");
   object("<< /Title " + pdfString(title) + " /Producer (PlushLab) >>");

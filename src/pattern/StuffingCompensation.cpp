@@ -119,8 +119,8 @@ Pattern compensatedPieces(const Pattern& pattern, const StuffedToy& stuffed, con
         wanted[p][edgeKey(a, b)] = made > 0 && model > 0 ? cut * std::pow(model / made, power) : cut;
       }
   }
-  // Boundary lengths, per outline position; both sides of a seam scaled to
-  // the mean of their wanted lengths.
+  // Boundary lengths, per outline position; both sides of a seam cut to the
+  // mean of their two profiles along it (SideProfile).
   std::vector<Eigen::VectorXd> boundary(pattern.pieces.size());
   for (std::size_t p = 0; p < pattern.pieces.size(); ++p) {
     const auto& outline = pattern.pieces[p].outline;
@@ -159,8 +159,8 @@ Pattern compensatedPieces(const Pattern& pattern, const StuffedToy& stuffed, con
     const double before = measureFlattening(disk, pattern.pieces[p].vertices2d).area2d;
     const FlatteningQuality q = measureFlattening(disk, piece.vertices2d);
     if (before > 0) piece.stuffingShrink *= q.area2d / before;
-    const double wanted = q.area3d * piece.stuffingShrink;
-    piece.areaChange = wanted > 0 ? std::abs(q.area2d - wanted) / wanted : 0.0;
+    const double planned = q.area3d * piece.stuffingShrink;
+    piece.areaChange = planned > 0 ? std::abs(q.area2d - planned) / planned : 0.0;
     piece.flippedTriangles = q.flippedTriangles;
     out.maxAreaChange = std::max(out.maxAreaChange, piece.areaChange);
     if (uncuttable && (*uncuttable)[p].empty()) (*uncuttable)[p] = whyUncuttable(piece);

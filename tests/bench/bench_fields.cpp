@@ -12,6 +12,7 @@
 #include "mesh/MeshRepair.h"
 #include "mesh/Prepare.h"
 #include "PolyDataConversion.h"
+#include "RemeshedMesh.h"
 #include "parts/EditPart.h"
 #include "parts/MakeToy.h"
 #include "parts/RefineSegmentation.h"
@@ -313,13 +314,7 @@ void BM_WritePattern(benchmark::State& state, const std::string& name) {
 // state.range(0) vertices (closed mesh: F = 2V, equilateral triangles).
 void BM_PatternBySize(benchmark::State& state) {
   if (!available(state, "bear.off")) return;
-  TriMesh mesh = preparedSample("bear.off");
-  double area = 0;
-  for (const auto& t : mesh.triangles)
-    area += 0.5 * (mesh.positions[t[1]] - mesh.positions[t[0]]).cross(mesh.positions[t[2]] - mesh.positions[t[0]]).norm();
-  const double triangleArea = area / (2.0 * static_cast<double>(state.range(0)));
-  remeshIsotropic(mesh, std::sqrt(4.0 * triangleArea / std::sqrt(3.0)));
-  ensureFaceArrays(mesh);
+  const TriMesh mesh = remeshedToVertices(preparedSample("bear.off"), static_cast<double>(state.range(0)));
   for (auto _ : state) {
     PlushPipeline pipeline;
     pipeline.setInputMesh(toPolyData(mesh), "bear-remeshed");

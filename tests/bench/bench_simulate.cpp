@@ -3,16 +3,14 @@
 // teddy remeshed to about state.range(0) vertices before it is patterned).
 #include "PlushPipeline.h"
 #include "PolyDataConversion.h"
-#include "mesh/MeshRepair.h"
+#include "RemeshedMesh.h"
 #include "mesh/Prepare.h"
 #include "mesh/MeshReader.h"
 #include "simulate/Simulate.h"
 
-#include <Eigen/Geometry>
 #include <benchmark/benchmark.h>
 #include <vtkPolyData.h>
 
-#include <cmath>
 #include <filesystem>
 
 using namespace plush;
@@ -44,13 +42,8 @@ void BM_StuffTeddy(benchmark::State& state) {
 
 void BM_StuffTeddyBySize(benchmark::State& state) {
   if (!std::filesystem::exists(kTeddy)) return state.SkipWithError("sample mesh missing: run ./run.sh samples");
-  TriMesh mesh = prepareMesh(readMesh(kTeddy), "bear.off").mesh;
-  double area = 0;
-  for (const auto& t : mesh.triangles)
-    area += 0.5 * (mesh.positions[t[1]] - mesh.positions[t[0]]).cross(mesh.positions[t[2]] - mesh.positions[t[0]]).norm();
-  const double triangleArea = area / (2.0 * static_cast<double>(state.range(0)));
-  remeshIsotropic(mesh, std::sqrt(4.0 * triangleArea / std::sqrt(3.0)));
-  ensureFaceArrays(mesh);
+  const TriMesh mesh = remeshedToVertices(prepareMesh(readMesh(kTeddy), "bear.off").mesh,
+                                          static_cast<double>(state.range(0)));
   PlushPipeline pipeline;
   pipeline.setInputMesh(toPolyData(mesh), "bear-remeshed");
   pipeline.update();

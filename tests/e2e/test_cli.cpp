@@ -14,6 +14,7 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -83,7 +84,10 @@ class CliBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(CliBadInput, ExitsWithOneNamesTheProblemAndWritesNothing) {
   const BadInput& bad = GetParam();
-  const fs::path out = freshDir(std::string("bad-") + fs::path(bad.file).stem().string());
+  // The whole name: random.off and random.stl run side by side under ctest -j.
+  std::string name = fs::path(bad.file).filename().string();
+  std::replace(name.begin(), name.end(), '.', '_');
+  const fs::path out = freshDir("bad-" + name);
   const fs::path input = data(std::string("bad/") + bad.file);
   const auto before = fs::last_write_time(input);
   const CliRun r = run("fields " + input.string() + " -o " + out.string() + " -q");
@@ -517,14 +521,19 @@ TEST(CliPrograms, ThePicturesWithoutADisplaySaySoWithExitTwoBeforeAnyWork) {
 
 TEST(CliPrograms, SweepValuesApartByLittleGetRunsOfTheirOwnAndNanIsABadArgument) {
   const fs::path out = freshDir("sweep-apart");
-  const CliRun r = run("report " + data("cube.off") + " -q -o " + out.string() +
-                       " --image-size 64 --sweep alpha=0.3000001,0.3000002");
+  const auto report = [&](const std::string& args) {
+    return runCommand(std::string(WITH_DISPLAY_SH) + " " + PLUSHLAB_EXE + " report " + data("cube.off") + " -q " + args);
+  };
+  const CliRun r = report("-o " + out.string() + " --image-size 64 --sweep alpha=0.3000001,0.3000002");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "runs" / "alpha0.3000001" / "pattern.json"));
   EXPECT_TRUE(fs::exists(out / "runs" / "alpha0.3000002" / "pattern.json"));
-  for (const char* sweep : {"alpha=nan", "alpha=0.3,inf", "alpha=0.3,0.3"}) {
-    const CliRun bad = run("report " + data("cube.off") + " -q -o " + out.string() + "-bad --sweep " + sweep);
-    EXPECT_EQ(bad.exitCode, 2) << sweep << ": " << bad.output;
+  const std::pair<const char*, const char*> bad[] = {
+      {"alpha=nan", "not a finite number"}, {"alpha=0.3,inf", "not a finite number"}, {"alpha=0.3,0.3", "stands twice"}};
+  for (const auto& [sweep, why] : bad) {
+    const CliRun refused = report("-o " + out.string() + "-bad --sweep " + sweep);
+    EXPECT_EQ(refused.exitCode, 2) << sweep << ": " << refused.output;
+    EXPECT_NE(refused.output.find(why), std::string::npos) << sweep << ": " << refused.output;
   }
 }
 

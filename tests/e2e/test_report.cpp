@@ -27,13 +27,17 @@ using plush::testing::readFile;
 
 }  // namespace
 
+// Each report draws on an X display of its own (support/with_display.sh):
+// renderers of tests run side by side on one server have failed to get a
+// GL context.
+
 TEST(Report, TeddySweepHasEveryImageAndTheMetricsOfEachRun) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/bear.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
   const fs::path out = fs::temp_directory_path() / ("plushlab-report-" + std::to_string(getpid()));
   fs::remove_all(out);
   const int size = 240;
-  const std::string command = std::string(PLUSHLAB_EXE) + " report " + mesh + " -o " + out.string() +
+  const std::string command = std::string(WITH_DISPLAY_SH) + " " + PLUSHLAB_EXE + " report " + mesh + " -o " + out.string() +
                               " -q --sweep alpha=0.3,0.9 --sweep gamma=0.4,0.8 --image-size " + std::to_string(size) +
                               " > " + out.string() + ".log 2>&1";
   const int status = std::system(command.c_str());
@@ -121,7 +125,7 @@ TEST(Report, BadSweepIsABadArgument) {
   const fs::path out = fs::temp_directory_path() / ("plushlab-report-bad-" + std::to_string(getpid()));
   for (const char* sweep : {"alpha", "alpha=0.3,x", "nosuch=1,2"}) {
     fs::remove_all(out);
-    const int status = std::system((std::string(PLUSHLAB_EXE) + " report " + mesh + " -o " + out.string() +
+    const int status = std::system((std::string(WITH_DISPLAY_SH) + " " + PLUSHLAB_EXE + " report " + mesh + " -o " + out.string() +
                                     " -q --sweep " + sweep + " > /dev/null 2>&1").c_str());
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 2) << sweep;
@@ -136,7 +140,7 @@ TEST(Report, SimulateShowsTheModelAndTheStuffedToyWithTheirFigures) {
   fs::remove_all(out);
   const std::string toy = std::string(PLUSHLAB_EXE) + " make-toy --seed 1 --edge-length 0.1 -q -o " + (out / "toy").string();
   ASSERT_EQ(std::system(toy.c_str()), 0);
-  const std::string command = std::string(PLUSHLAB_EXE) + " report " + (out / "toy" / "toy.obj").string() + " -o " +
+  const std::string command = std::string(WITH_DISPLAY_SH) + " " + PLUSHLAB_EXE + " report " + (out / "toy" / "toy.obj").string() + " -o " +
                               (out / "report").string() + " -q --simulate --image-size 160 > " + out.string() +
                               ".log 2>&1";
   const int status = std::system(command.c_str());

@@ -91,8 +91,13 @@ TEST_F(TeddySheets, PatternJsonPassesTheCheckerWithNotchesAllowanceAndNesting) {
 
 TEST_F(TeddySheets, SvgHasEveryPieceAtFullSizeWithItsSeamLabelsAndNotches) {
   const std::string svg = readFile(out_ / "pattern.svg");
-  for (const char* group : {"cut", "sew", "notches", "grain", "labels"})
-    EXPECT_NE(svg.find(std::string("<g id=\"") + group + "\""), std::string::npos) << group;
+  // Each group is a layer of its name in Inkscape.
+  EXPECT_NE(svg.find("xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\""), std::string::npos);
+  for (const char* group : {"cut", "sew", "notches", "grain", "internal", "labels"})
+    EXPECT_NE(svg.find(std::string("<g id=\"") + group + "\" inkscape:groupmode=\"layer\" inkscape:label=\"" + group +
+                       "\""),
+              std::string::npos)
+        << group;
   auto groupText = [&](const std::string& id) {
     const std::size_t at = svg.find("<g id=\"" + id + "\"");
     return at == std::string::npos ? std::string() : svg.substr(at, svg.find("</g>", at) - at);
@@ -135,6 +140,8 @@ TEST_F(TeddySheets, SvgHasEveryPieceAtFullSizeWithItsSeamLabelsAndNotches) {
 TEST_F(TeddySheets, PdfTilesA4AtOneToOneWithTestSquarePiecesLabelsAndNotches) {
   const std::string pdf = readFile(out_ / "pattern.pdf");
   ASSERT_EQ(pdf.rfind("%PDF-1.4", 0), 0u);
+  // A viewer prints it at actual size, not fitted to the paper.
+  EXPECT_NE(pdf.find("/Type /Catalog /Pages 2 0 R /ViewerPreferences << /PrintScaling /None >>"), std::string::npos);
   std::size_t pages = 0;
   for (std::size_t at = pdf.find("/Type /Page"); at != std::string::npos; at = pdf.find("/Type /Page", at + 1))
     if (pdf.compare(at, 12, "/Type /Pages") != 0) ++pages;

@@ -331,14 +331,22 @@ struct StuffingRequest {
   int compensateRounds = 0;
 };
 
-// Newton steps on one line of a terminal.
+// Newton steps on one line of a terminal, ended by endProgressLine before
+// anything else is printed.
+bool progressLineOpen = false;
+
 void showSolveProgress(plush::SolveOptions& options, bool quiet) {
   if (quiet || !isatty(STDERR_FILENO)) return;
   options.onStep = [](int step, double ratio, double, double) {
     std::cerr << "\rplushlab: stuffing, Newton step " << step << ", unbalanced force " << std::scientific
               << std::setprecision(1) << ratio << " of the stuffing's   " << std::defaultfloat << std::flush;
-    if (ratio <= 0) std::cerr << "\n";
+    progressLineOpen = true;
   };
+}
+
+void endProgressLine() {
+  if (progressLineOpen) std::cerr << "\n";
+  progressLineOpen = false;
 }
 
 // stuffed.vtp and stuffed.json into `dir`, and the summary; kNotConverged
@@ -346,6 +354,7 @@ void showSolveProgress(plush::SolveOptions& options, bool quiet) {
 int writeStuffed(const std::string& dir, const plush::StuffedToy& toy, const plush::Fabric& fabric, double pressurePa,
                  const plush::SolveOptions& solve, bool quiet, bool timings,
                  const std::vector<plush::StuffedRound>& rounds = {}, int kept = -1) {
+  endProgressLine();
   const vtkSmartPointer<vtkPolyData> surface = plush::stuffedToyPolyData(toy);
   plush::writePolyDataFiles(
       dir, {{"stuffed.vtp", surface}},
@@ -387,6 +396,7 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
     showSolveProgress(solve, quiet);
     const auto onRound = [quiet](int round, const plush::StuffedRound& r) {
       if (quiet) return;
+      endProgressLine();
       std::cerr << "plushlab: " << (round == 0 ? std::string("as flattened") : "compensation round " + std::to_string(round))
                 << ": stuffed toy " << std::fixed << std::setprecision(2) << r.metrics.meanDeviationMm
                 << " mm from the model on average (largest " << r.metrics.maxDeviationMm << " mm), volume "
@@ -398,6 +408,7 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
     result.pattern = stuffed->pattern;
   }
   const std::vector<std::string> written = pipeline.writePattern(outDir, result, timings);
+  endProgressLine();
   if (!quiet) {
     const plush::Pattern& p = result.pattern;
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -591,6 +602,7 @@ int runReport(const std::string& mesh, const std::string& outDir, const plush::P
       plush::SolveOptions solve = stuffing->solve;
       showSolveProgress(solve, quiet);
       const plush::StuffedToy toy = plush::stuffPattern(result.pattern, mesh, fabric, pressurePa, solve);
+      endProgressLine();
       if (!quiet) std::cerr << "plushlab: stuffed: " << plush::stuffedSummary(toy) << "\n";
       report.addStuffedToy(plush::sewnModelPolyData(toy), plush::stuffedToyPolyData(toy), toy, fabric.name, pressurePa);
     }
