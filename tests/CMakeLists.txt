@@ -97,7 +97,8 @@ foreach(test opensRunsAndEveryViewShowsTheMesh alphaReRunsOnlyTheEdgeWeightsAndC
         clickSelectsAPieceInBothViewsAndHoverReadsEdgeWeights seamEditsRunAndUndoGivesBackTheSamePattern
         scriptedScreenshotWritesAPictureAndQuits aPartMovedIsMergedBackAndUndoGivesTheModelBack
         templateMethodRunsAndAChosenTemplateIsUsed centreSeamsChoiceRerunsTheRemovalOnly
-        maxDistortionRerunsTheRemovalAndFabricWidthOnlyTheLayout piecesTooNarrowToSewAreNamedInTheStatusBar)
+        maxDistortionRerunsTheRemovalAndFabricWidthOnlyTheLayout piecesTooNarrowToSewAreNamedInTheStatusBar
+        stuffedToyDockStuffsEachNewPattern)
   add_test(NAME Workbench.${test} COMMAND "${PLUSH_WITH_DISPLAY}" $<TARGET_FILE:ui_tests> ${test})
 endforeach()
 

@@ -4,6 +4,7 @@
 // mesh; the scripted screenshot mode writes a picture and quits.
 #include "ParameterPanel.h"
 #include "SeamLines.h"
+#include "StuffedToyDock.h"
 #include "Workbench.h"
 #include "vtkPlushConformalFactor.h"
 #include "vtkPlushEdgeWeights.h"
@@ -32,10 +33,12 @@
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 
 #include <set>
 
+using plush::StuffedToyDock;
 using plush::Workbench;
 
 namespace {
@@ -493,6 +496,33 @@ class WorkbenchTest : public QObject {
     QVERIFY2(!w.statusText().contains("too narrow"), qPrintable(w.statusText()));
     openAndWait(w, elk);
     QVERIFY2(w.statusText().contains("1 piece is too narrow to sew at this size"), qPrintable(w.statusText()));
+  }
+
+  // View > Stuffed toy: the pattern shown is stuffed on a thread and drawn
+  // by its distance from the model; a new pattern is stuffed again.
+  void stuffedToyDockStuffsEachNewPattern() {
+    if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
+    Workbench w;
+    w.show();
+    openAndWait(w, kSample);
+    StuffedToyDock* dock = w.stuffedToyDock();
+    QVERIFY(!dock->isVisible());
+    QVERIFY(dock->shownToy() == nullptr);  // nothing is stuffed while it is hidden
+    QSignalSpy stuffed(dock, &StuffedToyDock::stuffed);
+    dock->show();
+    QVERIFY2(stuffed.wait(120000), qPrintable(dock->statusText()));
+    QVERIFY2(dock->statusText().contains("deviation mean"), qPrintable(dock->statusText()));
+    QVERIFY(dock->shownToy() != nullptr);
+    QVERIFY(dock->shownToy()->GetPointData()->GetArray("Deviation") != nullptr);
+    QString why;
+    QVERIFY2(showsSomething(dock->viewImage(), why), qPrintable(why));
+    // Another pattern (a size of 200 mm): stuffed again, a smaller toy.
+    const double first = dock->shownToy()->GetLength();
+    auto* size = w.panel()->findChild<QDoubleSpinBox*>("size");
+    QVERIFY(size);
+    size->setValue(200);
+    QVERIFY2(stuffed.wait(120000), qPrintable(dock->statusText()));
+    QVERIFY(dock->shownToy()->GetLength() < 0.8 * first);
   }
 
   void scriptedScreenshotWritesAPictureAndQuits() {

@@ -86,6 +86,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   form->addRow("centre seams", centreSeams_);
   size_ = number(10, 10000, 10, 0, "largest extent of the sewn toy, mm");
   size_->setSuffix(" mm");
+  size_->setObjectName("size");
   form->addRow("size", size_);
   allowance_ = number(0, 50, 1, 1, "seam allowance, mm (0: none)");
   allowance_->setSuffix(" mm");

@@ -9,6 +9,7 @@
 #include "Report.h"
 #include "SeamEditCommand.h"
 #include "SeamsView.h"
+#include "StuffedToyDock.h"
 #include "ViewImage.h"
 #include "mesh/Errors.h"
 #include "mesh/MeshWriter.h"
@@ -138,7 +139,13 @@ Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
   layout->addStretch(1);
   dock->setWidget(side);
   addDockWidget(Qt::LeftDockWidgetArea, dock);
+  parametersDock_ = dock;
   connect(panel_, &ParameterPanel::changed, this, &Workbench::runNow);
+  // The stuffed toy, hidden until View > Stuffed toy: each pattern is then
+  // stuffed on a thread of its own.
+  stuffedDock_ = new StuffedToyDock(this);
+  addDockWidget(Qt::RightDockWidgetArea, stuffedDock_);
+  stuffedDock_->hide();
 
   timings_ = new QLabel("open a mesh (File > Open, or drop one here)");
   progress_ = new QProgressBar;
@@ -210,6 +217,12 @@ void Workbench::buildMenus() {
     });
   file->addSeparator();
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
+
+  QMenu* view = menuBar()->addMenu("&View");
+  view->addAction(parametersDock_->toggleViewAction());
+  QAction* stuffed = stuffedDock_->toggleViewAction();
+  stuffed->setStatusTip("the stuffed toy of the pattern, coloured by its distance from the model");
+  view->addAction(stuffed);
 
   // Seam editing: a tool says what a click in the seams view does; every
   // edit is on the undo stack.
@@ -360,6 +373,7 @@ void Workbench::onFinished(int runId, const RunOutputs& outputs) {
   addRecent(runningMesh_);
   setWindowTitle("PlushLab workbench - " + outputs.mesh);
   rebuildViews();
+  stuffedDock_->setPattern(outputs.pattern, QString::fromStdString(outputs.parameters.upAxis));
   QString text = QString("%1: %2 pieces, %3 seams").arg(outputs.mesh).arg(outputs.pattern.pieces.size()).arg(outputs.pattern.seams.size());
   double total = 0;
   for (const auto& [stage, seconds] : outputs.seconds) total += seconds;

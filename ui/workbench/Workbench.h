@@ -1,7 +1,8 @@
 // Workbench: the main window. Three views side by side (fields on the mesh,
-// seams and pieces in 3D, the pattern in 2D), the parameter panel, and a run
-// of the pipeline on a worker thread whenever a parameter changes, with
-// progress, Cancel and stage timings. It computes no geometry: it sets
+// seams and pieces in 3D, the pattern in 2D), the parameter panel, the
+// stuffed toy in a dock (View > Stuffed toy), and a run of the pipeline on a
+// worker thread whenever a parameter changes, with progress, Cancel and
+// stage timings. It computes no geometry: it sets
 // parameters and shows the pipeline's outputs.
 #pragma once
 
@@ -22,6 +23,7 @@
 class QActionGroup;
 class QCheckBox;
 class QComboBox;
+class QDockWidget;
 class QLabel;
 class QMessageBox;
 class QProgressBar;
@@ -40,6 +42,7 @@ namespace plush {
 
 class ParameterPanel;
 class PartEditDialog;
+class StuffedToyDock;
 
 class Workbench : public QMainWindow {
   Q_OBJECT
@@ -111,6 +114,8 @@ class Workbench : public QMainWindow {
   int selectedPiece() const { return selectedPiece_; }
   QString readoutText() const;
   ParameterPanel* panel() const { return panel_; }
+  /// The stuffed toy (View > Stuffed toy).
+  StuffedToyDock* stuffedToyDock() const { return stuffedDock_; }
   /// For tests: the pipeline's execution counts are read while no run is going.
   PipelineRunner* runner() const { return runner_; }
   const RunOutputs& shown() const { return shown_; }
@@ -158,6 +163,8 @@ class Workbench : public QMainWindow {
   ViewWidget views_[3];
   vtkSmartPointer<vtkCamera> camera3d_;  // shared by the fields and seams views
   ParameterPanel* panel_ = nullptr;
+  QDockWidget* parametersDock_ = nullptr;
+  StuffedToyDock* stuffedDock_ = nullptr;
   QComboBox* field_ = nullptr;
   QCheckBox *extremePoints_ = nullptr, *skeleton_ = nullptr, *candidates_ = nullptr, *distortion_ = nullptr;
   QCheckBox* seamLabels_ = nullptr;
