@@ -14,7 +14,7 @@ namespace plush {
 
 // A toy has a few dozen tips worth a seam (limbs, fingers, ears, horns,
 // tail); a bumpy mesh has many more strict extrema, and all pairs of them
-// make a candidate graph the removal cannot thin out within its time limit.
+// make a candidate graph the removal cannot thin out within its work budget.
 constexpr int kDefaultMaxExtremePoints = 48;
 
 struct ExtremePoint {

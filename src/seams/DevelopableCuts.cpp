@@ -9,7 +9,6 @@
 #include "util/ParallelFor.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -220,12 +219,13 @@ int makePiecesDevelopable(const TriMesh& mesh, const MeshTopology& topo, const s
   std::optional<SourceMesh> made;
   if (!given) made = sourceMesh(mesh);
   const SourceMesh& source = given ? *given : *made;
-  const auto start = std::chrono::steady_clock::now();
-  auto outOfTime = [&] {
-    return (options.stop && options.stop->load()) ||
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.timeLimitSeconds;
+  // Each round judges every face once: the removal's work budget counts them.
+  std::int64_t facesJudged = 0;
+  auto outOfWork = [&] {
+    return (options.stop && options.stop->load()) || facesJudged > options.workBudgetFaces;
   };
-  while (cuts < options.maxCuts && !outOfTime()) {
+  while (cuts < options.maxCuts && !outOfWork()) {
+    facesJudged += mesh.numTriangles();
     const PieceSet pieces = findPieces(topo, mesh.numTriangles(), kinds);
     // All pieces are judged at once, on all threads. A cut stays inside
     // its piece as a rule, but a path may run along a chord of a

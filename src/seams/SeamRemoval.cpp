@@ -40,7 +40,7 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
   // model with none to move. Then the crumbs again, where seams moved.
   removal::GreedyRemoval& kept = *runs[best];
   kept.setThreads(options.threads);
-  if (options.moveSeams && !kept.stats.timedOut) {
+  if (options.moveSeams && !kept.stats.budgetSpent) {
     const int before = kept.stats.seamsMoved;
     kept.toFixedPoint(true);
     if (kept.stats.seamsMoved > before) kept.finish();
@@ -50,7 +50,8 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
   chosen.cutsAdded = cutsAdded;
   chosen.ordersTried = orders;
   chosen.pieceChecks = 0;
-  for (const auto& run : runs) chosen.pieceChecks += run->stats.pieceChecks;
+  chosen.facesFlattened = 0;
+  for (const auto& run : runs) chosen.pieceChecks += run->stats.pieceChecks, chosen.facesFlattened += run->stats.facesFlattened;
   return chosen;
 }
 

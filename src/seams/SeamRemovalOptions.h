@@ -16,6 +16,9 @@ namespace plush {
 /// neighbour at the end of the removal is judged so too.
 constexpr double kFinalDistortionSlack = 0.05;
 
+/// SeamRemovalOptions::workBudgetFaces by default.
+constexpr std::int64_t kRemovalWorkBudgetFaces = 40'000'000;
+
 struct SeamRemovalOptions {
   double maxAreaChange = 0.05;   // h: |A2D - A3D| / A3D of the whole piece (the seed's test)
   double maxMeanDistortion = 0.175;  // area-weighted mean |a2D / a3D - 1| over the piece's triangles
@@ -28,8 +31,13 @@ struct SeamRemovalOptions {
   // cut across their merged piece (of the order kept): shorter seams in
   // fewer pieces, never longer ones, for a little time.
   bool moveSeams = true;
-  double timeLimitSeconds = 30;  // the removal stops here (every piece is still developable then)
-  const std::atomic<bool>* stop = nullptr;  // set from another thread: stop as at the time limit (a Cancel)
+  // The removal stops when its piece checks have flattened this many faces
+  // (every piece is still developable then): a budget of work rather than
+  // of time, so that the pattern is the same on a slow machine and a fast
+  // one. About 35 s of removal on a 118k-vertex teddy on this project's
+  // 2-core machines; the samples use a tenth of it.
+  std::int64_t workBudgetFaces = kRemovalWorkBudgetFaces;
+  const std::atomic<bool>* stop = nullptr;  // set from another thread: stop as when the budget is spent (a Cancel)
   int threads = 2;               // piece checks run ahead on this many threads (same result for any count)
   // The greedy removal takes segments worst first, by mean W times length to
   // the power p, and runs once per p given here, side by side on the
@@ -63,7 +71,8 @@ struct SeamRemovalStats {
   int crumbsAbsorbed = 0;        // tiny pieces merged into a neighbour at the end, leaving darts
   int seamsRerouted = 0;         // seams that opened a tube moved to a cheaper path between its ends' loops
   int seamsMoved = 0;            // segments between two pieces taken away with a shorter cut across the merged piece
-  bool timedOut = false;         // stopped by timeLimitSeconds before the fixed point
+  bool budgetSpent = false;      // stopped by workBudgetFaces before the fixed point
+  std::int64_t facesFlattened = 0;  // by the piece checks: the work the budget counts
   double lengthExponent = 1.5;   // of the removal order kept (SeamRemovalOptions::lengthExponents)
   int ordersTried = 1;
   // The width bound (SeamRemovalOptions::maxPieceWidth): pieces it refused,

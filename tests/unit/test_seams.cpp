@@ -636,6 +636,36 @@ TEST(SeamRemoval, OfTwoOrdersTheOneWithTheShorterSeamsIsKept) {
   EXPECT_EQ(removal({3.0, 1.5}, 2), both);
 }
 
+// The removal stops on a budget of work (faces flattened by its piece
+// checks), not of time: a budget too small for the fixed point stops it,
+// says so, and leaves the same seams with one thread or two and however
+// busy the machine is; a large one reaches the fixed point as before.
+TEST(SeamRemoval, AWorkBudgetStopsTheRemovalAtTheSameSeamsOnAnyThreads) {
+  const TriMesh star = prepareMesh(shapes::capsuleStar(1.0, 0.35, 0.1), "star").mesh;
+  const PatternRequest r = requestFor(star);
+  const CandidateStage candidates = findSeamCandidates(r);
+  const SmoothedSeamMesh& c = candidates.seams;
+  auto removal = [&](std::int64_t budget, int threads, SeamRemovalStats& stats) {
+    std::vector<std::uint8_t> kinds = c.kinds;
+    SeamRemovalOptions options = r.removal;
+    options.workBudgetFaces = budget;
+    options.threads = threads;
+    stats = removeSeamsGreedily(c.mesh, c.topo, c.w, r.extremePoints, kinds, options);
+    return kinds;
+  };
+  SeamRemovalStats full, cut, cutOneThread;
+  const std::vector<std::uint8_t> whole = removal(kRemovalWorkBudgetFaces, 2, full);
+  EXPECT_FALSE(full.budgetSpent);
+  ASSERT_GT(full.facesFlattened, 1000);
+  const std::int64_t tenth = full.facesFlattened / 10;
+  const std::vector<std::uint8_t> stopped = removal(tenth, 2, cut);
+  EXPECT_TRUE(cut.budgetSpent);
+  EXPECT_LT(cut.segmentsRemoved, full.segmentsRemoved);
+  EXPECT_NE(stopped, whole);
+  EXPECT_EQ(removal(tenth, 1, cutOneThread), stopped);
+  EXPECT_EQ(cutOneThread.facesFlattened, cut.facesFlattened);
+}
+
 // At the fixed point a segment between two pieces may go with a shorter cut
 // across the piece they merge into. On the triceratops (made shapes here
 // have no such segment) some seams move, the seams come out shorter

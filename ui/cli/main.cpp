@@ -459,7 +459,7 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
                 << " left the shortest seams)" << std::setprecision(3);
     else
       std::cerr << " (one removal order: the mesh is too large for a second)";
-    std::cerr << ", " << r.pieceChecks << " piece flattenings, " << r.dartsOpened << " opened into darts, " << r.baysCut << " bay cuts, " << r.crumbsAbsorbed << " crumbs absorbed, " << r.seamsRerouted << " seams rerouted, " << r.seamsMoved << " seams moved to shorter cuts, " << result.recutRounds
+    std::cerr << ", " << r.pieceChecks << " piece flattenings (" << r.facesFlattened << " faces), " << r.dartsOpened << " opened into darts, " << r.baysCut << " bay cuts, " << r.crumbsAbsorbed << " crumbs absorbed, " << r.seamsRerouted << " seams rerouted, " << r.seamsMoved << " seams moved to shorter cuts, " << result.recutRounds
               << " recut rounds";
     if (result.cutToFitFabric > 0)
       std::cerr << " (" << result.cutToFitFabric << " cuts of a piece wider than the " << std::setprecision(0)
@@ -487,9 +487,10 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
                 << std::lround(result.pattern.layout.fabricWidthMm) << " mm fabric: its grain is turned "
                 << std::lround(piece.grainTurnDeg) << " degrees from the model's (a pile strokes that much off on it)\n";
   printNarrowPieces(result.pattern);
-  if (result.removal.timedOut || (result.secondRemoval.taken && result.secondRemoval.stats.timedOut))
-    std::cerr << "plushlab: warning: seam removal stopped at its time limit; the pattern is valid but has more "
-                 "seams than it would with more time\n";
+  if (result.removal.budgetSpent || (result.secondRemoval.taken && result.secondRemoval.stats.budgetSpent))
+    std::cerr << "plushlab: warning: seam removal stopped when its work budget was spent ("
+              << plush::kRemovalWorkBudgetFaces << " faces flattened); the pattern is valid, the same on every "
+                 "machine, but has more seams than it would with more work\n";
   if (!stuffed) return kDone;
   if (!stuffed->stoppedBecause.empty())
     std::cerr << "plushlab: warning: compensation stopped: " << stuffed->stoppedBecause << "\n";

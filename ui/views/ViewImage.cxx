@@ -45,8 +45,15 @@ bool hasDisplay() {
 }
 
 vtkSmartPointer<vtkImageData> renderViewImage(vtkRenderer* renderer, int width, int height) {
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
+  // One off-screen window for every picture of the process: VTK aborts the
+  // process when the X server refuses it a GL context, which a loaded
+  // machine does now and then (a report asked for one per picture, twenty).
+  // It lives until the process ends.
+  static vtkRenderWindow* const window = [] {
+    vtkRenderWindow* made = vtkRenderWindow::New();
+    made->SetOffScreenRendering(1);
+    return made;
+  }();
   window->SetSize(width, height);
   window->AddRenderer(renderer);
   vtkSmartPointer<vtkImageData> pixels = windowImage(window);

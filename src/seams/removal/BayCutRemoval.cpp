@@ -49,7 +49,7 @@ bool GreedyRemoval::removeWithBayCut(const std::vector<double>& lengths, double 
   }
   if (parts) {
     verdicts.request(parted, kinds);
-    verdicts.compute(stats.pieceChecks);
+    verdicts.compute(stats);
   }
   if (!parts || !verdicts.allPass(parted, kinds)) {
     for (int e : path) kinds[e] = 0;

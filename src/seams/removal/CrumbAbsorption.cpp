@@ -41,7 +41,7 @@ void GreedyRemoval::absorbCrumbs() {
   };
   // Segments stay valid while others go (no chain is pruned here), so one
   // list serves a pass; passes repeat while crumbs merge.
-  for (bool changed = true; changed && !stats.timedOut;) {
+  for (bool changed = true; changed && !stats.budgetSpent;) {
     changed = false;
     const std::vector<SeamSegment> segments = seamSegments(mesh, topo, kinds, w, nodes);
     auto bordersCrumb = [&](const SeamSegment& segment) {
@@ -60,10 +60,10 @@ void GreedyRemoval::absorbCrumbs() {
       if (trial.valid && trial.pieceIds.size() >= 2) verdicts.request(trial, kinds);
       putBack(trial, kinds);
     }
-    verdicts.compute(stats.pieceChecks);
+    verdicts.compute(stats);
     for (std::size_t s = 0; s < segments.size(); ++s) {
-      if (outOfTime()) {
-        stats.timedOut = true;
+      if (outOfWork()) {
+        stats.budgetSpent = true;
         break;
       }
       if (!bordersCrumb(segments[s])) continue;
@@ -89,7 +89,7 @@ void GreedyRemoval::absorbCrumbs() {
         });
         trial = removeForTrial(topo, segments[s], false, tracker, kinds);
         verdicts.request(trial, kinds);
-        verdicts.compute(stats.pieceChecks);
+        verdicts.compute(stats);
       }
       if (verdicts.allPass(trial, kinds)) {
         join(trial);
@@ -107,12 +107,12 @@ void GreedyRemoval::absorbCrumbs() {
   // one edge, its other edges left as a dart.
   const std::vector<double> lengths = edgeLengths(mesh, topo);
   VerdictCache slackVerdicts = verdicts.withMeanDistortion(options.maxMeanDistortion * (1.0 + kFinalDistortionSlack));
-  for (bool changed = true; changed && !stats.timedOut;) {
+  for (bool changed = true; changed && !stats.budgetSpent;) {
     changed = false;
     for (std::size_t p = 0; p < tracker.faces.size(); ++p) {
       if (tracker.faces[p].empty() || pieceArea[p] >= kCrumbArea * total) continue;
-      if (outOfTime()) {
-        stats.timedOut = true;
+      if (outOfWork()) {
+        stats.budgetSpent = true;
         break;
       }
       // Shared edges per neighbour piece, the longest border first.
@@ -149,7 +149,7 @@ void GreedyRemoval::absorbCrumbs() {
         if (trial.valid) verdicts.request(trial, kinds);
         putBack(trial, kinds);
       }
-      verdicts.compute(stats.pieceChecks);
+      verdicts.compute(stats);
       // A tiny crumb changes its neighbour's mean distortion by a hair, which
       // may tip one at the bound just over it; the final
       // smoothing allows its slack there anyway. The joins before the first
@@ -165,7 +165,7 @@ void GreedyRemoval::absorbCrumbs() {
           putBack(trial, kinds);
           if (passes) break;
         }
-        slackVerdicts.compute(stats.pieceChecks);
+        slackVerdicts.compute(stats);
       }
       for (const std::vector<int>& edges : borders) {
         TrialRemoval trial = borderTrial(edges);

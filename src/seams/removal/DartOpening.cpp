@@ -52,8 +52,8 @@ int GreedyRemoval::openIntoDarts() {
   };
   int opened = 0;
   for (const SeamSegment& segment : segments) {
-    if (outOfTime()) {
-      stats.timedOut = true;
+    if (outOfWork()) {
+      stats.budgetSpent = true;
       break;
     }
     if (!eligible(segment)) continue;
@@ -61,12 +61,12 @@ int GreedyRemoval::openIntoDarts() {
     // Half the segment from either end, both judged at once; where one
     // passes, a quarter from that end.
     TrialRemoval front = dartTrial(segment, kLongDart, true), back = dartTrial(segment, kLongDart, false);
-    verdicts.compute(stats.pieceChecks);
+    verdicts.compute(stats);
     std::optional<TrialRemoval> best;
     for (TrialRemoval* half : {&front, &back}) {
       if (!passes(*half)) continue;
       TrialRemoval quarter = dartTrial(segment, kShortDart, half == &front);
-      verdicts.compute(stats.pieceChecks);
+      verdicts.compute(stats);
       best = passes(quarter) ? std::move(quarter) : std::move(*half);
       break;
     }

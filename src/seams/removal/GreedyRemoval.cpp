@@ -37,22 +37,20 @@ GreedyRemoval::GreedyRemoval(const TriMesh& mesh, const MeshTopology& topo, cons
       options(options),
       lengthExponent(lengthExponent),
       verdicts(mesh, topo, source, options.maxAreaChange, options.maxMeanDistortion, options.maxPieceWidth,
-               options.threads, options.cutBays),
-      start(std::chrono::steady_clock::now()) {
+               options.threads, options.cutBays) {
   stats.lengthExponent = lengthExponent;
   PieceSet pieces = findPieces(topo, mesh.numTriangles(), kinds);
   tracker.facePiece = std::move(pieces.facePiece);
   tracker.faces = std::move(pieces.faces);
 }
 
-bool GreedyRemoval::outOfTime() const {
-  return (options.stop && options.stop->load()) ||
-         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > options.timeLimitSeconds;
+bool GreedyRemoval::outOfWork() const {
+  return (options.stop && options.stop->load()) || stats.facesFlattened > options.workBudgetFaces;
 }
 
 void GreedyRemoval::finish() {
-  if (options.rerouteTubeSeams && !stats.timedOut) stats.seamsRerouted += rerouteSelfSeams();
-  if (!stats.timedOut) absorbCrumbs();
+  if (options.rerouteTubeSeams && !stats.budgetSpent) stats.seamsRerouted += rerouteSelfSeams();
+  if (!stats.budgetSpent) absorbCrumbs();
   verdicts.tallyWidths(stats);
 }
 
@@ -64,7 +62,7 @@ void GreedyRemoval::toFixedPoint(bool moveSeams) {
   const double meshDiagonal = options.cutBays ? boundingBoxDiagonal(mesh) : 0.0;
   // From a fixed point reached before, the moves come first.
   bool greedyPass = !atFixedPoint;
-  while (changed && !stats.timedOut) {
+  while (changed && !stats.budgetSpent) {
     changed = false;
     std::vector<SeamSegment> segments;
     if (greedyPass) {
@@ -80,8 +78,8 @@ void GreedyRemoval::toFixedPoint(bool moveSeams) {
                        return removalPriority(segments[a], lengthExponent) > removalPriority(segments[b], lengthExponent);
                      });
     for (std::size_t i = 0; i < order.size(); ++i) {
-      if (outOfTime()) {
-        stats.timedOut = true;
+      if (outOfWork()) {
+        stats.budgetSpent = true;
         break;
       }
       ++stats.segmentsTried;
@@ -120,7 +118,7 @@ void GreedyRemoval::toFixedPoint(bool moveSeams) {
         });
         trial = removeForTrial(topo, segments[order[i]], options.pruneDarts, tracker, kinds);
         verdicts.request(trial, kinds);
-        verdicts.compute(stats.pieceChecks);
+        verdicts.compute(stats);
       }
       if (verdicts.allPass(trial, kinds)) {
         accept(trial, tracker);
@@ -137,14 +135,14 @@ void GreedyRemoval::toFixedPoint(bool moveSeams) {
     }
     // At the fixed point, once: segments that cannot go whole go in part,
     // and the pieces they merge may let more segments go.
-    if (!changed && !dartPassDone && !stats.timedOut) {
+    if (!changed && !dartPassDone && !stats.budgetSpent) {
       dartPassDone = true;
       stats.dartsOpened = openIntoDarts();
       changed = stats.dartsOpened > 0;
     }
     // Then seams move to shorter cuts, and the pieces they part may let more
     // segments go; again at the next fixed point, while any moves.
-    if (!changed && moveSeams && !stats.timedOut) {
+    if (!changed && moveSeams && !stats.budgetSpent) {
       const int moved = moveSeamsToShorterCuts();
       stats.seamsMoved += moved;
       changed = moved > 0;

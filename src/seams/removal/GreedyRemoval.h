@@ -11,7 +11,6 @@
 #include "seams/removal/TrialRemoval.h"
 #include "seams/removal/VerdictCache.h"
 
-#include <chrono>
 #include <cstdint>
 #include <vector>
 
@@ -49,7 +48,7 @@ class GreedyRemoval {
   SeamRemovalStats stats;
 
  private:
-  bool outOfTime() const;
+  bool outOfWork() const;
 
   // The passes, each in its own file.
   int openIntoDarts();
@@ -66,7 +65,6 @@ class GreedyRemoval {
   double lengthExponent;
   VerdictCache verdicts;
   PieceTracker tracker;
-  std::chrono::steady_clock::time_point start;
   bool dartPassDone = false;
   bool atFixedPoint = false;  // toFixedPoint ran (and finish may have run since)
 };

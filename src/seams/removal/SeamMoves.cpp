@@ -32,8 +32,8 @@ int GreedyRemoval::moveSeamsToShorterCuts() {
                    [](const SeamSegment& a, const SeamSegment& b) { return a.length > b.length; });
   int moved = 0;
   for (const SeamSegment& segment : segments) {
-    if (outOfTime()) {
-      stats.timedOut = true;
+    if (outOfWork()) {
+      stats.budgetSpent = true;
       break;
     }
     if ((segment.kinds & options.keptKinds) || segment.vertices.front() == segment.vertices.back()) continue;
@@ -87,14 +87,14 @@ int GreedyRemoval::moveSeamsToShorterCuts() {
       verdicts.request(judged({parted[c].pieces.front()}), kinds);
       setCut(cuts[c].second, false);
     }
-    verdicts.compute(stats.pieceChecks);
+    verdicts.compute(stats);
     bool taken = false;
     for (std::size_t c = 0; c < cuts.size() && !taken; ++c) {
       if (parted[c].pieces.size() < 2) continue;
       setCut(cuts[c].second, true);
       if (verdicts.allPass(judged({parted[c].pieces.front()}), kinds)) {
         verdicts.request(parted[c], kinds);
-        verdicts.compute(stats.pieceChecks);
+        verdicts.compute(stats);
         taken = verdicts.allPass(parted[c], kinds);
       }
       if (!taken) {

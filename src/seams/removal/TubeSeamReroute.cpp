@@ -124,8 +124,8 @@ int GreedyRemoval::rerouteSelfSeams() {
     again = false;
     countSeamDegrees();
     for (const SeamSegment& segment : seamSegments(mesh, topo, kinds, w, nodes)) {
-      if (outOfTime()) {
-        stats.timedOut = true;
+      if (outOfWork()) {
+        stats.budgetSpent = true;
         return rerouted;
       }
       if (!stillWhole(segment)) {
@@ -152,7 +152,7 @@ int GreedyRemoval::rerouteSelfSeams() {
         verdicts.request(trial, kinds);
         for (int e : path) kinds[e] = 0;
       }
-      verdicts.compute(stats.pieceChecks);
+      verdicts.compute(stats);
       if (!paths.empty()) ++stats.segmentsTried;
       const std::vector<int>* taken = nullptr;
       for (const auto& path : paths) {

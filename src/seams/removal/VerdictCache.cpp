@@ -38,7 +38,7 @@ void VerdictCache::request(const TrialRemoval& trial, const std::vector<std::uin
   }
 }
 
-void VerdictCache::compute(int& checks) {
+void VerdictCache::compute(SeamRemovalStats& stats) {
   // Largest pieces first, so that no thread is left with a big one at the end.
   std::stable_sort(pending_.begin(), pending_.end(),
                    [](const Task& a, const Task& b) { return a.faces.size() > b.faces.size(); });
@@ -70,7 +70,8 @@ void VerdictCache::compute(int& checks) {
     if (keepCrossedOutlines_ && outcome[i] == Outcome::Crosses)
       crossedOutlines_[pending_[i].key] = std::move(crossed[i]);
   }
-  checks += static_cast<int>(pending_.size());
+  stats.pieceChecks += static_cast<int>(pending_.size());
+  stats.facesFlattened += static_cast<std::int64_t>(pendingFaces());
   pending_.clear();
 }
 

@@ -51,8 +51,9 @@ class VerdictCache {
   /// with the seams `kinds`.
   void request(const TrialRemoval& trial, const std::vector<std::uint8_t>& kinds);
 
-  /// Computes the queued verdicts, spread over the threads.
-  void compute(int& checks);
+  /// Computes the queued verdicts, spread over the threads, and counts them
+  /// and their faces in `stats` (pieceChecks, facesFlattened).
+  void compute(SeamRemovalStats& stats);
 
   void setThreads(int threads) { threads_ = std::max(1, threads); }
 
