@@ -51,7 +51,10 @@ SeamRemovalStats removeSeamsGreedily(const TriMesh& mesh, const MeshTopology& to
   chosen.ordersTried = orders;
   chosen.pieceChecks = 0;
   chosen.facesFlattened = 0;
-  for (const auto& run : runs) chosen.pieceChecks += run->stats.pieceChecks, chosen.facesFlattened += run->stats.facesFlattened;
+  for (const auto& run : runs) {
+    chosen.pieceChecks += run->stats.pieceChecks;
+    chosen.facesFlattened += run->stats.facesFlattened;
+  }
   return chosen;
 }
 
