@@ -14,7 +14,7 @@ SAMPLES="$ROOT/data/samples"
 # Debian packages the build, the tests and the demo need (libopenblas0-serial:
 # a fast single-threaded BLAS for the stuffing simulation's Cholesky steps).
 PACKAGES=(
-  build-essential cmake ccache pkg-config
+  build-essential cmake ccache pkg-config zlib1g-dev
   libvtk9-dev libvtk9-qt-dev qtbase5-dev libqt5svg5-dev
   libcgal-dev libeigen3-dev libsuitesparse-dev libopenblas0-serial
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -127,8 +127,10 @@ pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 # libnest2d (header-only) uses NLopt for its placement search and Boost.Geometry.
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 find_package(Boost REQUIRED)
+# zlib compresses the PDF's pages.
+find_package(ZLIB REQUIRED)
 target_link_libraries(plushcore PUBLIC Eigen3::Eigen plushcore_cgal Threads::Threads
-                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::POLYCLIPPING PkgConfig::NLOPT Boost::boost)
+                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::POLYCLIPPING PkgConfig::NLOPT Boost::boost ZLIB::ZLIB)
 set_target_properties(plushcore plushcore_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # plushsimulate: the sewn and stuffed toy (issue 38); Eigen only, no CGAL.

@@ -4,8 +4,23 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include <zlib.h>
+
 namespace plush {
 namespace {
+
+// The stream compressed with zlib at its best level: the same bytes for
+// the same content on every machine.
+std::string deflated(const std::string& content) {
+  uLongf size = compressBound(static_cast<uLong>(content.size()));
+  std::string out(size, '\0');
+  if (compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(content.data()),
+                static_cast<uLong>(content.size()), Z_BEST_COMPRESSION) != Z_OK)
+    throw std::runtime_error("PDF: zlib could not compress a page");
+  out.resize(size);
+  return out;
+}
+
 
 std::uint32_t bigEndian(const std::string& s, std::size_t at) {
   return static_cast<std::uint32_t>(static_cast<unsigned char>(s[at])) << 24 |
@@ -94,7 +109,8 @@ std::string PdfFile::bytes(const std::string& title) const {
   for (int k = 0; k < n; ++k) {
     object("<< /Type /Page /Parent 2 0 R /MediaBox " + box + " /Resources " + resources + " /Contents " +
            std::to_string(6 + 2 * k) + " 0 R >>");
-    object("<< /Length " + std::to_string(contents_[k].size()) + " >>\nstream\n" + contents_[k] + "\nendstream");
+    const std::string stream = deflated(contents_[k]);
+    object("<< /Length " + std::to_string(stream.size()) + " /Filter /FlateDecode >>\nstream\n" + stream + "\nendstream");
   }
   for (const Image& image : images_) {
     const std::string w = std::to_string(image.width), h = std::to_string(image.height);

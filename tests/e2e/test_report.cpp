@@ -86,7 +86,7 @@ TEST(Report, TeddySweepHasEveryImageAndTheMetricsOfEachRun) {
   // report.pdf: the tables (a page and the timings on a second), then the 20
   // pictures six to a page, with a metrics line per combination that reads
   // as its pattern.json.
-  const std::string pdf = readFile(out / "report.pdf");
+  const std::string pdf = plush::testing::withPagesInflated(readFile(out / "report.pdf"));
   ASSERT_EQ(pdf.rfind("%PDF-1.4", 0), 0u);
   std::smatch count;
   ASSERT_TRUE(std::regex_search(pdf, count, std::regex("/Count ([0-9]+)")));

@@ -138,7 +138,10 @@ TEST_F(TeddySheets, SvgHasEveryPieceAtFullSizeWithItsSeamLabelsAndNotches) {
 }
 
 TEST_F(TeddySheets, PdfTilesA4AtOneToOneWithTestSquarePiecesLabelsAndNotches) {
-  const std::string pdf = readFile(out_ / "pattern.pdf");
+  const std::string compressed = readFile(out_ / "pattern.pdf");
+  const std::string pdf = plush::testing::withPagesInflated(compressed);
+  // The pages are compressed: the teddy's sheets take under half the room.
+  EXPECT_LT(compressed.size(), pdf.size() / 2);
   ASSERT_EQ(pdf.rfind("%PDF-1.4", 0), 0u);
   // A viewer prints it at actual size, not fitted to the paper.
   EXPECT_NE(pdf.find("/Type /Catalog /Pages 2 0 R /ViewerPreferences << /PrintScaling /None >>"), std::string::npos);

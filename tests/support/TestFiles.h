@@ -1,6 +1,8 @@
 // Small file helpers shared by the end-to-end tests.
 #pragma once
 
+#include <zlib.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,6 +16,41 @@ inline std::string readFile(const std::filesystem::path& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+/// `compressed` (a zlib stream) inflated, or "" when it is not one.
+inline std::string inflated(const std::string& compressed) {
+  z_stream z{};
+  if (inflateInit(&z) != Z_OK) return "";
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(compressed.data()));
+  z.avail_in = static_cast<uInt>(compressed.size());
+  std::string out;
+  char buffer[1 << 16];
+  int status = Z_OK;
+  while (status == Z_OK) {
+    z.next_out = reinterpret_cast<Bytef*>(buffer);
+    z.avail_out = sizeof buffer;
+    status = inflate(&z, Z_NO_FLUSH);
+    out.append(buffer, sizeof buffer - z.avail_out);
+  }
+  inflateEnd(&z);
+  return status == Z_STREAM_END ? out : "";
+}
+
+/// A PDF with its compressed page streams (`/Filter /FlateDecode >>`, as
+/// PlushLab writes them) inflated in place, for tests that read what the
+/// pages draw. The byte offsets no longer hold.
+inline std::string withPagesInflated(const std::string& pdf) {
+  const std::string marker = " /Filter /FlateDecode >>\nstream\n";
+  std::string out;
+  std::size_t at = 0;
+  for (std::size_t found; (found = pdf.find(marker, at)) != std::string::npos;) {
+    const std::size_t begin = found + marker.size(), end = pdf.find("\nendstream", begin);
+    if (end == std::string::npos) break;
+    out += pdf.substr(at, found - at) + " >>\nstream\n" + inflated(pdf.substr(begin, end - begin));
+    at = end;
+  }
+  return out + pdf.substr(at);
 }
 
 }  // namespace plush::testing

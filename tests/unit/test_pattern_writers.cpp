@@ -4,6 +4,7 @@
 // ASTM layers, blocks, boundaries and notches.
 #include "pattern/PatternDxf.h"
 #include "pattern/PatternPdf.h"
+#include "TestFiles.h"
 
 #include <gtest/gtest.h>
 
@@ -210,7 +211,11 @@ Pdf readPdf(const std::string& pdf) {
     const std::size_t begin = stream.find("stream\n") + 7;
     const std::size_t length = std::stoul(match[1]);
     EXPECT_EQ(stream.compare(begin + length, 10, "\nendstream"), 0);
-    out.contents.push_back(stream.substr(begin, length));
+    // Pages are compressed (zlib); what they draw is read inflated.
+    EXPECT_NE(stream.find("/Filter /FlateDecode"), std::string::npos);
+    const std::string page = plush::testing::inflated(stream.substr(begin, length));
+    EXPECT_FALSE(page.empty());
+    out.contents.push_back(page);
   }
   EXPECT_EQ(declared, static_cast<int>(out.contents.size()));
   return out;
