@@ -74,7 +74,10 @@ enum class NestRotations {
 inline constexpr Named<NestRotations> kNestRotations[] = {
     {NestRotations::Fixed, "grain"}, {NestRotations::Quarter, "90"}, {NestRotations::Free, "free"}};
 
-enum class Paper { A4, Letter };
-inline constexpr Named<Paper> kPapers[] = {{Paper::A4, "A4"}, {Paper::Letter, "letter"}};
+// pattern.pdf's pages: home printers (A4, letter, A3) and a copy shop's
+// plotter (A0), where a teddy fits on one sheet.
+enum class Paper { A4, Letter, A3, A0 };
+inline constexpr Named<Paper> kPapers[] = {
+    {Paper::A4, "A4"}, {Paper::Letter, "letter"}, {Paper::A3, "A3"}, {Paper::A0, "A0"}};
 
 }  // namespace plush

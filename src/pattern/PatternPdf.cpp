@@ -89,7 +89,13 @@ struct PaperSize {
 };
 
 PaperSize paperSize(Paper paper) {
-  return paper == Paper::Letter ? PaperSize{215.9, 279.4} : PaperSize{210.0, 297.0};
+  switch (paper) {
+    case Paper::Letter: return {215.9, 279.4};
+    case Paper::A3: return {297.0, 420.0};
+    case Paper::A0: return {841.0, 1189.0};
+    case Paper::A4: break;
+  }
+  return {210.0, 297.0};
 }
 
 // The page geometry and the tile grid over the canvas (all mm).

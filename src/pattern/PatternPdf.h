@@ -18,7 +18,7 @@
 namespace plush {
 
 struct PdfOptions {
-  Paper paper = Paper::A4;   // A4 (210 x 297 mm) or letter (215.9 x 279.4 mm); portrait
+  Paper paper = Paper::A4;   // A4 (210 x 297 mm), letter (215.9 x 279.4), A3 (297 x 420) or A0 (841 x 1189); portrait
   double marginMm = 10.0;    // unprintable border on every side of a page
 };
 

@@ -80,7 +80,7 @@ TEST(Parameters, SheetSettingsRoundTripAndAreChecked) {
   auto refused = [](const std::string& text, const std::string& words) {
     return refusal(text).find(words) != std::string::npos;
   };
-  EXPECT_TRUE(refused(R"({"paper": "A3"})", "paper must be"));
+  EXPECT_TRUE(refused(R"({"paper": "A5"})", "paper must be"));
   EXPECT_TRUE(refused(R"({"up_axis": "up"})", "up_axis must be one of +x"));
   EXPECT_TRUE(refused(R"({"rotations": 90})", "\"rotations\" has the wrong type"));
   EXPECT_TRUE(refused(R"({"height_mm": 5})", "height_mm must be 0 or in [10, 10000]"));

@@ -338,6 +338,28 @@ TEST(PatternPdf, LetterPaper) {
   EXPECT_FALSE(valueOf(kPapers, "A5", paper));
 }
 
+// A3 for a home printer that takes it, A0 for a copy shop: the same
+// drawing on fewer, larger pages, at the same 1:1.
+TEST(PatternPdf, A3AndA0PagesHoldMoreOfThePatternEach) {
+  PdfLayout a4Layout;
+  drawingToPdf(sampleDrawing(), sampleSheet(3), {}, &a4Layout);
+  Paper paper = Paper::A4;
+  for (const auto& [name, box] : {std::pair<const char*, const char*>{"A3", "0 0 841.890 1190.551"},
+                                  std::pair<const char*, const char*>{"A0", "0 0 2383.937 3370.394"}}) {
+    ASSERT_TRUE(valueOf(kPapers, name, paper)) << name;
+    PdfOptions options;
+    options.paper = paper;
+    PdfLayout layout;
+    const Pdf pdf = readPdf(drawingToPdf(sampleDrawing(), sampleSheet(3), options, &layout));
+    ASSERT_FALSE(pdf.mediaBoxes.empty());
+    for (const auto& b : pdf.mediaBoxes) EXPECT_EQ(b, box) << name;
+    EXPECT_LE(layout.columns * layout.rows, a4Layout.columns * a4Layout.rows) << name;
+    if (paper == Paper::A0) {
+      EXPECT_EQ(layout.columns * layout.rows, 1);
+    }
+  }
+}
+
 // ---- DXF ----
 
 namespace {
