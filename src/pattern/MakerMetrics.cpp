@@ -3,6 +3,7 @@
 #include "pattern/MirrorPairs.h"
 #include "pattern/NarrowPieces.h"
 #include "pattern/PieceShape.h"
+#include "util/WeightedPercentile.h"
 
 #include <Eigen/Dense>
 
@@ -15,24 +16,6 @@
 #include <vector>
 
 namespace plush {
-namespace {
-
-// The smallest value v such that the triangles with |strain| <= v hold
-// `share` of the area.
-double percentileByArea(std::vector<std::pair<double, double>> strainAndArea, double share) {
-  if (strainAndArea.empty()) return 0.0;
-  std::sort(strainAndArea.begin(), strainAndArea.end());
-  double total = 0.0;
-  for (const auto& [strain, area] : strainAndArea) total += area;
-  double covered = 0.0;
-  for (const auto& [strain, area] : strainAndArea) {
-    covered += area;
-    if (covered >= share * total) return strain;
-  }
-  return strainAndArea.back().first;
-}
-
-}  // namespace
 
 PieceMakerFigures pieceMakerFigures(const PatternPiece& piece, double mirrorToleranceMm) {
   PieceMakerFigures f;
@@ -96,8 +79,8 @@ void measureForMaker(Pattern& pattern, double mirrorToleranceMm) {
     m.selfSymmetricShare = symmetric / total;
   }
   m.narrowPieces = static_cast<int>(piecesTooNarrowToSew(pattern).size());
-  m.stretchAlong = percentileByArea(std::move(along), 0.99);
-  m.stretchAcross = percentileByArea(std::move(across), 0.99);
+  m.stretchAlong = weightedPercentile(std::move(along), 0.99);
+  m.stretchAcross = weightedPercentile(std::move(across), 0.99);
   pattern.maker = m;
 }
 

@@ -3,6 +3,7 @@
 #include "simulate/Membrane.h"
 #include "simulate/RigidFit.h"
 #include "simulate/Sew.h"
+#include "util/WeightedPercentile.h"
 
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
@@ -15,21 +16,6 @@
 
 namespace plush {
 namespace {
-
-// The value below which `share` of the total weight lies.
-double weightedPercentile(const std::vector<double>& values, const std::vector<double>& weights, double share) {
-  if (values.empty()) return 0.0;
-  std::vector<int> order(values.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return values[a] < values[b]; });
-  const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
-  double below = 0;
-  for (int i : order) {
-    below += weights[i];
-    if (below >= share * total) return values[i];
-  }
-  return values[order.back()];
-}
 
 double round6(double v) { return std::round(v * 1e6) / 1e6; }
 

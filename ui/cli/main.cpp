@@ -329,6 +329,8 @@ struct StuffingRequest {
   std::string fabric = "cotton", stuffing = "firm";
   plush::SolveOptions solve;
   int compensateRounds = 0;
+  plush::Fabric cloth() const { return plush::fabricByName(fabric); }
+  double pressurePa() const { return plush::stuffingPressurePa(stuffing); }
 };
 
 // Newton steps on one line of a terminal, ended by endProgressLine before
@@ -386,7 +388,7 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
   const plush::OutputDirectory claimed(outDir, outputs, {mesh});
   plush::Fabric fabric;
   double pressurePa = 0;
-  if (stuffing) fabric = plush::fabricByName(stuffing->fabric), pressurePa = plush::stuffingPressurePa(stuffing->stuffing);
+  if (stuffing) fabric = stuffing->cloth(), pressurePa = stuffing->pressurePa();
   plush::PlushPipeline pipeline;
   runFieldStages(pipeline, mesh, params, quiet);
   plush::PatternResult result = pipeline.makePattern();
@@ -598,8 +600,8 @@ int runReport(const std::string& mesh, const std::string& outDir, const plush::P
     pipeline.writePattern(label.empty() ? work : (staging / "runs" / plush::fileNameOf(label)).string(), result, false);
     report.addRun(label, plush::reportRunOf(pipeline, result));
     if (stuffing && firstRun) {
-      const plush::Fabric fabric = plush::fabricByName(stuffing->fabric);
-      const double pressurePa = plush::stuffingPressurePa(stuffing->stuffing);
+      const plush::Fabric fabric = stuffing->cloth();
+      const double pressurePa = stuffing->pressurePa();
       plush::SolveOptions solve = stuffing->solve;
       showSolveProgress(solve, quiet);
       const plush::StuffedToy toy = plush::stuffPattern(result.pattern, mesh, fabric, pressurePa, solve);
@@ -733,8 +735,8 @@ int runSimulate(const std::string& dir, StuffingRequest request, bool quiet, boo
   if (!fs::is_regular_file(patternPath))
     throw plush::InvalidInput(patternPath + ": no such file (plushlab simulate reads the pattern.json that "
                               "plushlab pattern writes into DIR)");
-  const plush::Fabric fabric = plush::fabricByName(request.fabric);
-  const double pressurePa = plush::stuffingPressurePa(request.stuffing);
+  const plush::Fabric fabric = request.cloth();
+  const double pressurePa = request.pressurePa();
   const plush::OutputDirectory claimed(dir, {"stuffed.vtp", "stuffed.json"}, {patternPath});
   const plush::Pattern pattern = plush::readPatternFile(patternPath);
   showSolveProgress(request.solve, quiet);
