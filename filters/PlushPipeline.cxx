@@ -104,6 +104,7 @@ void PlushPipeline::applyParameters() {
   prepare_->SetFillHoles(p.fillHoles);
   prepare_->SetCheckSelfIntersections(p.checkSelfIntersections);
   prepare_->SetUnionComponents(p.unionComponents);
+  prepare_->SetMirror(p.centreSeams);
   conformal_->SetMaxExtremePoints(p.maxExtremePoints);
   conformal_->SetMinMagnitude(p.extremeMinMagnitude);
   skeleton_->SetBoneTolerance(p.boneTolerance);
@@ -122,7 +123,7 @@ void PlushPipeline::applyParameters() {
   candidates_->SetTemplateChoices(p.templateChoices);
   removal_->SetH(p.h);
   removal_->SetMaxDistortion(p.maxDistortion);
-  removal_->SetKeepPartBoundaries(p.keepPartBoundaries || p.method == SeamMethod::Template);
+  removal_->SetKeepPartBoundaries(p.keepPartBoundaries || p.method != SeamMethod::Appearance);
   removal_->SetSmoothSeams(p.smoothSeams);
   removal_->SetDarts(p.darts);
   removal_->SetBayCuts(p.bayCuts);
@@ -223,11 +224,11 @@ PatternResult PlushPipeline::makePattern() {
   // union's, written beside it as union.obj; after hole filling, the closed
   // surface's, as filled.obj.
   const bool united = prepare_->GetUnitedComponents() > 0;
-  const bool filled = !prepare_->GetFilledFaces().empty();
-  flatten_->SetMeshName(filled ? std::string("filled.obj") : united ? std::string("union.obj") : inputName_);
-  flatten_->SetInputVertices(filled   ? static_cast<int>(prepare_->GetFilledPositions().size())
-                             : united ? prepare_->GetUnionMesh().numVertices()
-                                      : checkReport().vertices);
+  const std::string& surface = prepare_->GetSurfaceFile();  // filled.obj or symmetric.obj
+  flatten_->SetMeshName(!surface.empty() ? surface : united ? std::string("union.obj") : inputName_);
+  flatten_->SetInputVertices(!surface.empty() ? static_cast<int>(prepare_->GetFilledPositions().size())
+                             : united         ? prepare_->GetUnionMesh().numVertices()
+                                              : checkReport().vertices);
   layout_->Update();
   throwIfCancelled(allStages());
   for (vtkPlushAlgorithm* stage : std::initializer_list<vtkPlushAlgorithm*>{candidates_, removal_, flatten_, layout_}) {
@@ -277,8 +278,8 @@ std::vector<std::string> PlushPipeline::writePattern(const std::string& director
                       {"pattern.svg", drawingToSvg(fabric)},
                       {"pattern.dxf", drawingToDxf(fabric)},
                       {"pattern.pdf", drawingToPdf(printDrawing(pattern), sewingSheet(pattern), paper, &pdfLayout_)}};
-    if (!prepare_->GetFilledFaces().empty())
-      made.push_back({"filled.obj", polygonObjText(prepare_->GetFilledPositions(), prepare_->GetFilledFaces())});
+    if (!prepare_->GetSurfaceFile().empty())
+      made.push_back({prepare_->GetSurfaceFile(), polygonObjText(prepare_->GetFilledPositions(), prepare_->GetFilledFaces())});
     else if (united)
       made.push_back({"union.obj", objText(*united, united->faceLabel, componentNames, componentNames)});
     return made;
@@ -297,12 +298,12 @@ std::vector<std::string> PlushPipeline::writePattern(const std::string& director
 }
 
 std::vector<std::string> PlushPipeline::patternFileNames() {
-  return {"pattern.json", "pattern.svg",   "pattern.dxf",  "pattern.pdf",       "filled.obj",       "union.obj",
+  return {"pattern.json", "pattern.svg",   "pattern.dxf",  "pattern.pdf",       "filled.obj",       "symmetric.obj",      "union.obj",
           "seams.vtp",    "seam_candidates.vtp", "pieces.vtp", "pieces2d.vtp", "pattern_lines.vtp"};
 }
 
 std::vector<std::string> PlushPipeline::fieldFileNames() {
-  return {"fields.vtp", "edges.vtp", "skeleton.vtp", "extreme_points.vtp", "filled.obj"};
+  return {"fields.vtp", "edges.vtp", "skeleton.vtp", "extreme_points.vtp", "filled.obj", "symmetric.obj"};
 }
 
 void PlushPipeline::setProgressCallback(std::function<void(const std::string&)> callback) {
@@ -322,8 +323,8 @@ void PlushPipeline::writeFields(const std::string& directory) {
   withParameters->SetFieldData(fieldData);
   // After hole filling the fields' SourceFace and SourceVertex are the closed surface's.
   TextFiles texts;
-  if (!prepare_->GetFilledFaces().empty())
-    texts.push_back({"filled.obj", polygonObjText(prepare_->GetFilledPositions(), prepare_->GetFilledFaces())});
+  if (!prepare_->GetSurfaceFile().empty())
+    texts.push_back({prepare_->GetSurfaceFile(), polygonObjText(prepare_->GetFilledPositions(), prepare_->GetFilledFaces())});
   writePolyDataFiles(directory,
                      {{"fields.vtp", withParameters},
                       {"edges.vtp", edges()},

@@ -44,7 +44,7 @@ double fieldValue(vtkPolyData* data, const char* name) {
 vtkSmartPointer<vtkPolyData> seamMeshPolyData(const SmoothedSeamMesh& seams, vtkPolyData* like) {
   vtkSmartPointer<vtkPolyData> out = toPolyData(seams.mesh);
   if (like)
-    for (const char* name : {"NormalizeCenter", "NormalizeScale"})
+    for (const char* name : {"NormalizeCenter", "NormalizeScale", "MirrorSymmetry"})
       if (vtkDataArray* a = like->GetFieldData()->GetArray(name)) out->GetFieldData()->AddArray(a);
   return out;
 }
@@ -134,6 +134,31 @@ std::vector<int> extremePointVertices(vtkPolyData* extremePoints) {
   vtkDataArray* a = extremePoints ? extremePoints->GetPointData()->GetArray("MeshVertex") : nullptr;
   for (vtkIdType i = 0; a && i < a->GetNumberOfTuples(); ++i) vertices.push_back(static_cast<int>(a->GetTuple1(i)));
   return vertices;
+}
+
+void attachMirrorSymmetry(vtkPolyData* data, const MirrorSymmetry& symmetry) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName("MirrorSymmetry");
+  const MirrorPlane& p = symmetry.plane;
+  for (double v : {p.point.x(), p.point.y(), p.point.z(), p.normal.x(), p.normal.y(), p.normal.z(), p.meanError,
+                   static_cast<double>(symmetry.halfVertices), static_cast<double>(symmetry.planeVertices),
+                   static_cast<double>(symmetry.halfFaces)})
+    a->InsertNextValue(v);
+  data->GetFieldData()->AddArray(a);
+}
+
+std::optional<MirrorSymmetry> mirrorSymmetryOf(vtkPolyData* data) {
+  vtkDataArray* a = data ? data->GetFieldData()->GetArray("MirrorSymmetry") : nullptr;
+  if (!a || a->GetNumberOfTuples() * a->GetNumberOfComponents() != 10) return std::nullopt;
+  auto at = [&](int i) { return a->GetComponent(i, 0); };
+  MirrorSymmetry s;
+  s.plane.point = {at(0), at(1), at(2)};
+  s.plane.normal = {at(3), at(4), at(5)};
+  s.plane.meanError = at(6);
+  s.halfVertices = static_cast<int>(at(7));
+  s.planeVertices = static_cast<int>(at(8));
+  s.halfFaces = static_cast<int>(at(9));
+  return s;
 }
 
 }  // namespace plush

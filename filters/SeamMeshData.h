@@ -4,15 +4,19 @@
 // lengths before and after smoothing as field data of the edges.
 #pragma once
 
+#include "mesh/SymmetricSurface.h"
 #include "seams/SmoothSeams.h"
 
 #include <vtkSmartPointer.h>
+
+#include <optional>
 
 class vtkPolyData;
 
 namespace plush {
 
-/// The mesh, with `like`'s field data (NormalizeCenter, NormalizeScale) when given.
+/// The mesh, with `like`'s field data (NormalizeCenter, NormalizeScale,
+/// MirrorSymmetry) when given.
 vtkSmartPointer<vtkPolyData> seamMeshPolyData(const SmoothedSeamMesh& seams, vtkPolyData* like = nullptr);
 
 /// One line per edge of seams.topo, cell data W and SeamType (`kinds`, per edge).
@@ -28,6 +32,12 @@ SmoothedSeamMesh seamMeshFromPolyData(vtkPolyData* mesh, vtkPolyData* edges, con
 /// triangle) also Dart (1: the same piece on both sides).
 vtkSmartPointer<vtkPolyData> seamSegmentLines(const SmoothedSeamMesh& seams, const std::vector<std::uint8_t>& kinds,
                                               const std::vector<int>& nodes, const std::vector<int>* facePiece = nullptr);
+
+/// Field data MirrorSymmetry (10 doubles: the plane's point and normal, its
+/// residual, the half's vertices, the plane's vertices, the half's faces):
+/// how a symmetric mesh numbers its mirror images.
+void attachMirrorSymmetry(vtkPolyData* data, const MirrorSymmetry& symmetry);
+std::optional<MirrorSymmetry> mirrorSymmetryOf(vtkPolyData* data);
 
 /// The extreme points' mesh vertices (point data MeshVertex), or empty.
 std::vector<int> extremePointVertices(vtkPolyData* extremePoints);

@@ -50,11 +50,13 @@ void vtkPlushFlatten::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   request.layout.massSpring = this->MassSpring;
   request.removal.cutBays = this->BayCuts;
   request.sheets = this->Sheets;
+  request.symmetry = plush::mirrorSymmetryOf(input);
   this->Stage = plush::flattenPieces(seams, request);
-  const auto pieces = plush::piecesOnMesh(seams.mesh, this->Stage.facePiece);
+  const plush::SmoothedSeamMesh& cut = plush::flattenedSeams(this->Stage, seams);
+  const auto pieces = plush::piecesOnMesh(cut.mesh, this->Stage.facePiece);
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(pieces);
   vtkPolyData* flat = vtkPolyData::GetData(outputVector, 1);
   flat->ShallowCopy(plush::placedPieces(this->Stage.pattern));
   vtkPlushPatternData::Attach(flat, this->Stage.pattern);
-  vtkPolyData::GetData(outputVector, 2)->ShallowCopy(plush::seamSegmentLines(seams, this->Stage.kinds, request.extremePoints, &this->Stage.facePiece));
+  vtkPolyData::GetData(outputVector, 2)->ShallowCopy(plush::seamSegmentLines(cut, this->Stage.kinds, request.extremePoints, &this->Stage.facePiece));
 }

@@ -1,6 +1,7 @@
 #include "vtkPlushPrepare.h"
 
 #include "PolyDataConversion.h"
+#include "SeamMeshData.h"
 #include "mesh/Errors.h"
 
 #include <vtkDoubleArray.h>
@@ -15,6 +16,7 @@ void vtkPlushPrepare::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "FillHoles: " << this->FillHoles << "\n";
   os << indent << "CheckSelfIntersections: " << this->CheckSelfIntersections << "\n";
   os << indent << "UnionComponents: " << this->UnionComponents << "\n";
+  os << indent << "Mirror: " << plush::nameOf(plush::kCentreSeamModes, this->Mirror) << "\n";
   os << indent << "SourceName: " << this->SourceName << "\n";
 }
 
@@ -24,12 +26,18 @@ void vtkPlushPrepare::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   options.fillHoles = this->FillHoles;
   options.checkSelfIntersections = this->CheckSelfIntersections;
   options.unionComponents = this->UnionComponents;
+  options.mirror = this->Mirror;
   this->Holes = {};
   this->UnitedComponents = 0;
   this->UnionMesh = {};
   this->FilledPositions.clear();
   this->FilledFaces.clear();
   this->Flipped = 0;
+  this->SurfaceFile.clear();
+  this->SymmetryRefusal.clear();
+  this->MirrorResidual = 0.0;
+  this->MirrorPlanes = 0;
+  this->Symmetric = false;
   plush::PreparedMesh prepared;
   try {
     prepared = plush::prepareMesh(raw, this->SourceName, options);
@@ -44,6 +52,11 @@ void vtkPlushPrepare::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   this->UnionMesh = std::move(prepared.unionMesh);
   this->FilledPositions = std::move(prepared.filledPositions);
   this->FilledFaces = std::move(prepared.filledFaces);
+  this->SurfaceFile = prepared.surfaceFile;
+  this->SymmetryRefusal = prepared.symmetryRefusal;
+  this->MirrorResidual = prepared.mirrorResidual;
+  this->MirrorPlanes = prepared.mirrorPlanes;
+  this->Symmetric = prepared.symmetry.has_value();
 
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->ShallowCopy(plush::toPolyData(prepared.mesh));
@@ -56,4 +69,5 @@ void vtkPlushPrepare::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   scale->InsertNextValue(prepared.transform.scale);
   output->GetFieldData()->AddArray(center);
   output->GetFieldData()->AddArray(scale);
+  if (prepared.symmetry) plush::attachMirrorSymmetry(output, *prepared.symmetry);
 }

@@ -6,7 +6,8 @@
 //   cell data  SourceFace (int, input face id; after hole filling see GetFilledFaces), FaceLabel (int, texture/material id)
 //   point data SourceVertex (int, input vertex id; after hole filling the patches' number on, see GetFilledFaces)
 //   field data NormalizeCenter (3 doubles, input units), NormalizeScale (1 double):
-//              mesh = (input - center) * scale.
+//              mesh = (input - center) * scale; MirrorSymmetry (SeamMeshData.h)
+//              when the mesh was made symmetric about its mirror plane.
 // A model of several closed components is unioned first (UnionComponents).
 // A refused mesh gives an empty output and ErrorKind InvalidInputError.
 #pragma once
@@ -36,6 +37,12 @@ class vtkPlushPrepare : public vtkPlushAlgorithm {
   vtkSetMacro(UnionComponents, bool);
   vtkGetMacro(UnionComponents, bool);
 
+  /// Make a model with a mirror plane exactly symmetric about it (the
+  /// centre seams' choice of plane: Bilateral only a plane clearly better
+  /// than the others). Default Off.
+  vtkSetEnumMacro(Mirror, plush::CentreSeamMode);
+  vtkGetEnumMacro(Mirror, plush::CentreSeamMode);
+
   /// The name used in messages (the file name).
   vtkSetStdStringFromCharMacro(SourceName);
   vtkGetCharFromStdStringMacro(SourceName);
@@ -53,6 +60,17 @@ class vtkPlushPrepare : public vtkPlushAlgorithm {
   /// and vertices refer to, as filled.obj); else empty.
   const std::vector<Eigen::Vector3d>& GetFilledPositions() const { return this->FilledPositions; }
   const std::vector<std::vector<int>>& GetFilledFaces() const { return this->FilledFaces; }
+  /// The file the surface of GetFilledFaces is written to: "filled.obj",
+  /// "symmetric.obj" (made symmetric: then positions and polygons are the
+  /// symmetric surface's), or empty.
+  const std::string& GetSurfaceFile() const { return this->SurfaceFile; }
+  /// With Mirror: the plane's residual (mean mirror error over the
+  /// diagonal), the planes as good as the best, and, when the mesh was not
+  /// made symmetric though it has a plane, why not.
+  double GetMirrorResidual() const { return this->MirrorResidual; }
+  int GetMirrorPlanes() const { return this->MirrorPlanes; }
+  bool GetSymmetric() const { return this->Symmetric; }
+  const std::string& GetSymmetryRefusal() const { return this->SymmetryRefusal; }
 
   vtkPlushPrepare(const vtkPlushPrepare&) = delete;
   void operator=(const vtkPlushPrepare&) = delete;
@@ -67,6 +85,11 @@ class vtkPlushPrepare : public vtkPlushAlgorithm {
   bool FillHoles = false;
   bool CheckSelfIntersections = true;
   bool UnionComponents = true;
+  plush::CentreSeamMode Mirror = plush::CentreSeamMode::Off;
+  std::string SurfaceFile, SymmetryRefusal;
+  double MirrorResidual = 0.0;
+  int MirrorPlanes = 0;
+  bool Symmetric = false;
   int UnitedComponents = 0;
   plush::TriMesh UnionMesh;
   std::vector<Eigen::Vector3d> FilledPositions;

@@ -46,8 +46,8 @@ void vtkPlushSeamCandidates::Execute(vtkPolyData* input, vtkInformationVector* o
   request.refineParts = this->RefineParts;
   request.segmentationSmoothing = this->SegmentationSmoothing;
   request.threads = this->Threads;
+  request.method = this->Method;
   if (this->Method == plush::SeamMethod::Template) {
-    request.method = plush::SeamMethod::Template;
     request.templates = plush::loadTemplateLibrary(this->TemplatesDir);
     request.templateChoices = plush::parseTemplateChoices(this->TemplateChoices, "template choices");
   }

@@ -54,6 +54,7 @@ void vtkPlushSeamRemoval::Execute(vtkPolyData* input, vtkInformationVector* outp
   request.extremePoints = plush::extremePointVertices(this->GetInputPolyData(2));
   request.smoothSeams = this->SmoothSeams;
   request.centreSeams = this->CentreSeams;
+  if (this->CentreSeams != plush::CentreSeamMode::Off) request.symmetry = plush::mirrorSymmetryOf(input);
   request.threads = this->Threads;
   request.removal.threads = this->Threads;
   request.removal.maxAreaChange = this->H;

@@ -25,6 +25,7 @@ add_library(plushcore STATIC
   mesh/MeshOrient.cpp
   mesh/Normalize.cpp
   mesh/Prepare.cpp
+  mesh/SymmetricSurface.cpp
   mesh/RefineAlongCurves.cpp
   mesh/Primitives.cpp
   mesh/PointGrid.cpp
@@ -81,6 +82,7 @@ add_library(plushcore STATIC
   seams/SmoothSeams.cpp
   seams/RemovalOnTautSeams.cpp
   seams/CentreSeams.cpp
+  seams/MirroredSeams.cpp
   pattern/JointClosing.cpp
   pattern/AssemblePattern.cpp
   pattern/Layout.cpp
@@ -91,6 +93,8 @@ add_library(plushcore STATIC
   pattern/MergeSeams.cpp
   pattern/Notches.cpp
   pattern/MirrorPairs.cpp
+  pattern/MirrorPattern.cpp
+  pattern/MergeNarrowPieces.cpp
   pattern/GrainLine.cpp
   pattern/PieceShape.cpp
   pattern/NarrowPieces.cpp

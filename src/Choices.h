@@ -45,11 +45,12 @@ std::vector<std::string> namesOf(const Named<E> (&table)[N]) {
 std::string alternatives(const std::vector<std::string>& names);
 
 enum class SeamMethod {
+  Parts,       // the model's parts apart (their boundaries kept), seams inside each under W, greedy removal
   Appearance,  // the seed's: candidates under W, greedy removal
   Template     // the data-driven paper's: parts, structure lines and template seams, kept
 };
-inline constexpr Named<SeamMethod> kSeamMethods[] = {{SeamMethod::Appearance, "appearance"},
-                                                     {SeamMethod::Template, "template"}};
+inline constexpr Named<SeamMethod> kSeamMethods[] = {
+    {SeamMethod::Parts, "parts"}, {SeamMethod::Appearance, "appearance"}, {SeamMethod::Template, "template"}};
 
 enum class Flattener {
   LengthPreserving,  // Boundary First Flattening, closed jointly across the seams

@@ -38,7 +38,7 @@ struct Parameters {
   bool refineParts = true;              // parts split at creases, boundaries moved onto them by graph cuts
   // Seam method: the seed's seams and greedy removal, or each part given the
   // seams of its most similar template.
-  SeamMethod method = SeamMethod::Appearance;
+  SeamMethod method = SeamMethod::Parts;
   std::string templatesDir;             // the template library; empty: the shipped resources/templates
   std::string templateChoices;          // "PART=NAME,...": templates picked by hand instead of the best
   Flattener flattener = Flattener::LengthPreserving;

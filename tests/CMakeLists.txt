@@ -35,6 +35,7 @@ add_executable(unit_tests
   unit/test_allowance.cpp
   unit/test_straighten.cpp
   unit/test_centre_seams.cpp
+  unit/test_symmetric_surface.cpp
   unit/test_pattern_writers.cpp
   unit/test_layout.cpp
   unit/test_seam_edits.cpp
@@ -96,7 +97,7 @@ foreach(test opensRunsAndEveryViewShowsTheMesh alphaReRunsOnlyTheEdgeWeightsAndC
         cancelKeepsThePreviousResult badFileShowsTheErrorAndKeepsTheMesh
         clickSelectsAPieceInBothViewsAndHoverReadsEdgeWeights seamEditsRunAndUndoGivesBackTheSamePattern
         scriptedScreenshotWritesAPictureAndQuits aPartMovedIsMergedBackAndUndoGivesTheModelBack
-        templateMethodRunsAndAChosenTemplateIsUsed centreSeamsChoiceRerunsTheRemovalOnly
+        templateMethodRunsAndAChosenTemplateIsUsed centreSeamsChoiceRerunsEveryStage
         maxDistortionRerunsTheRemovalAndFabricWidthOnlyTheLayout piecesTooNarrowToSewAreNamedInTheStatusBar
         stuffedToyDockStuffsEachNewPattern)
   add_test(NAME Workbench.${test} COMMAND "${PLUSH_WITH_DISPLAY}" $<TARGET_FILE:ui_tests> ${test})

@@ -1,5 +1,7 @@
 #include "mesh/Prepare.h"
 
+#include "seams/CentreSeams.h"
+
 #include "mesh/Errors.h"
 #include "mesh/MeshOrient.h"
 #include "mesh/MeshTopology.h"
@@ -137,6 +139,23 @@ void describeFilledSurface(const TriMesh& base, PreparedMesh& out) {
     }
 }
 
+// The mesh made symmetric about its mirror plane, if it has one: the
+// pattern then refers to the symmetric surface (symmetric.obj), whose
+// polygons number as its symmetry says, labels carried from the mesh.
+void makeSymmetric(CentreSeamMode mode, PreparedMesh& out) {
+  const std::optional<MirrorPlane> plane = centreSeamPlane(out.mesh, mode, &out.mirrorPlanes);
+  if (!plane) return;
+  out.mirrorResidual = plane->meanError;
+  std::optional<SymmetricSurface> surface = symmetricSurface(out.mesh, *plane, &out.symmetryRefusal);
+  if (!surface) return;
+  out.symmetry = surface->symmetry;
+  out.mesh = std::move(surface->mesh);
+  out.filledPositions.clear();
+  for (const Eigen::Vector3d& p : out.mesh.positions) out.filledPositions.push_back(out.transform.toOriginal(p));
+  out.filledFaces = std::move(surface->polygons);
+  out.surfaceFile = "symmetric.obj";
+}
+
 }  // namespace
 
 PreparedMesh prepareMesh(const TriMesh& input, const std::string& sourceName,
@@ -190,6 +209,8 @@ PreparedMesh prepareMesh(const TriMesh& input, const std::string& sourceName,
     if (out.holes.addedTriangles > 0) describeFilledSurface(out.unitedComponents > 0 ? out.unionMesh : input, out);
   }
   out.transform = normalizeToUnitDiagonal(out.mesh);
+  if (out.holes.addedTriangles > 0) out.surfaceFile = "filled.obj";
+  if (options.mirror != CentreSeamMode::Off) makeSymmetric(options.mirror, out);
   return out;
 }
 

@@ -4,8 +4,12 @@
 
 #include "mesh/MeshCheck.h"
 #include "mesh/MeshRepair.h"
+#include "Choices.h"
 #include "mesh/Normalize.h"
+#include "mesh/SymmetricSurface.h"
 #include "mesh/TriMesh.h"
+
+#include <optional>
 
 #include <string>
 
@@ -18,6 +22,10 @@ struct PrepareOptions {
   // designers build them) is unioned into one watertight surface, each
   // face labelled with its component, instead of being refused.
   bool unionComponents = true;
+  // A model with a mirror plane (as the centre seams find one: Bilateral,
+  // only a plane clearly better than the others) is made exactly symmetric
+  // about it (mesh/SymmetricSurface), so that its pattern can be.
+  CentreSeamMode mirror = CentreSeamMode::Off;
 };
 
 struct PreparedMesh {
@@ -39,6 +47,18 @@ struct PreparedMesh {
   // describeFilledSurface in Prepare.cpp for inputs whose ids cannot).
   std::vector<Eigen::Vector3d> filledPositions;
   std::vector<std::vector<int>> filledFaces;
+  // With `mirror`, when the model has a plane: its residual (mean mirror
+  // error over the diagonal), the planes as good as it, and, when the
+  // surface was made symmetric, its numbering (mesh is then that surface,
+  // normalised as the input was; filledPositions/filledFaces hold it in
+  // input coordinates, the faces as polygons), else why not.
+  double mirrorResidual = 0.0;
+  int mirrorPlanes = 0;
+  std::optional<MirrorSymmetry> symmetry;
+  std::string symmetryRefusal;
+  // The surface the pattern refers to when it is not the input (or the
+  // union): "filled.obj", "symmetric.obj", or empty.
+  std::string surfaceFile;
 };
 
 /// Input: a mesh as read (sourceFace may be empty: then 0..F-1).

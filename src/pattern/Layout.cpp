@@ -122,7 +122,6 @@ void layoutPattern(Pattern& pattern, const LayoutOptions& options) {
     piece.grain = grainDirection(piece, options.grainAxis);
     piece.grainTurnDeg = 0.0;
     piece.cutOutline = options.allowanceMm > 0 ? offsetOutline(sew, options.allowanceMm) : std::vector<Eigen::Vector2d>{};
-    piece.mirrorOf.clear();
     // A piece wider across its grain than the fabric gets its grain turned
     // by the least angle that lets it fit: a sprawling piece would otherwise
     // leave no layout at all. Its pile then strokes a little off the model's

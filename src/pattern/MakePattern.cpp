@@ -5,6 +5,9 @@
 #include "mesh/Errors.h"
 #include "parts/EditPart.h"
 #include "parts/RefineSegmentation.h"
+#include "pattern/MergeNarrowPieces.h"
+#include "pattern/MirrorPattern.h"
+#include "pattern/NarrowPieces.h"
 #include "seams/ApplySeamEdits.h"
 #include "seams/BayCut.h"
 #include "seams/CentreSeams.h"
@@ -20,10 +23,14 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <set>
 
 namespace plush {
 namespace {
 constexpr int kMaxRecutRounds = 5;
+// Pieces too narrow to sew joined to a neighbour at most (each join
+// flattens the pattern again).
+constexpr int kMaxNarrowMerges = 12;
 // Up to this round, the triangles of a piece that fell into them are joined
 // again by the greedy removal; after it, they stay (and always pass).
 constexpr int kMaxRejoinRound = 2 * kMaxRecutRounds;
@@ -59,7 +66,7 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
   if (byTemplate) {
     if (!r.templates) throw InvalidInput("the template method needs a template library");
     facePart = modelParts(mesh).facePart;
-  } else if (r.segmentation) {
+  } else if (r.segmentation || r.method == SeamMethod::Parts) {
     SegmentationOptions options;
     options.clusters = r.segmentationClusters;
     options.smoothing = r.segmentationSmoothing;
@@ -95,8 +102,8 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
       out.templateUses.push_back(std::move(use));
     }
     out.seconds["template_seams"] = secondsSince(t);
-    out.byTemplate = true;
   }
+  out.method = r.method;
 
   // Shortest paths zig-zag along the mesh edges. The candidates are pulled
   // taut on the surface and the mesh refined along them before the removal,
@@ -116,6 +123,7 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
   const SmoothedSeamMesh& c = candidates;
   SeamRemovalOptions removal = r.removal;  // the template method keeps its parts' boundaries
   if (r.method == SeamMethod::Template) removal.keptKinds |= kSegmentation | kTemplate;
+  if (r.method == SeamMethod::Parts) removal.keptKinds |= kSegmentation;
   removal.maxPieceWidth = pieceWidthBound(c.mesh, r.sheets);
   if (previous && previous->unedited.size() == c.kinds.size()) {
     out.unedited = previous->unedited;
@@ -124,8 +132,12 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
     out.centreSeamShare = previous->centreSeamShare;
     out.mirrorPlanes = previous->mirrorPlanes;
   } else {
-    if (const std::optional<MirrorPlane> plane = centreSeamPlane(c.mesh, r.centreSeams, &out.mirrorPlanes))
+    if (r.symmetry) {
+      out.centreEdges = edgesBetweenHalves(c.mesh, c.topo, *r.symmetry);
+      out.mirrorPlanes = 1;
+    } else if (const std::optional<MirrorPlane> plane = centreSeamPlane(c.mesh, r.centreSeams, &out.mirrorPlanes)) {
       out.centreEdges = centreSeamEdges(c.mesh, c.topo, c.w, *plane);
+    }
     out.unedited = withCentreSeams(c.kinds, out.centreEdges);
     out.uneditedStats = removeSeamsGreedily(c.mesh, c.topo, c.w, r.extremePoints, out.unedited, removal);
     if (!out.centreEdges.empty()) {
@@ -166,6 +178,9 @@ RemovalStage removeSeams(const SmoothedSeamMesh& candidates, const PatternReques
   // went back to its staircase of mesh edges.
   smoothing.maxMeanDistortion = removal.maxMeanDistortion * (1.0 + kFinalDistortionSlack);
   smoothing.threads = r.threads;
+  // Centre seams between the halves of a symmetric mesh lie on the plane,
+  // each the mirror of itself; pulled taut they would leave it.
+  if (r.symmetry) smoothing.keptOnEdges = out.centreEdges;
   out.seams = r.smoothSeams ? smoothSeams(candidates.mesh, candidates.topo, kept, candidates.w, r.extremePoints, smoothing)
                             : seamsOnEdges(candidates.mesh, candidates.topo, kept, candidates.w, r.extremePoints);
   out.seconds["final_seam_smoothing"] = secondsSince(t);
@@ -271,9 +286,11 @@ bool flatteningDependsOnSheets(const FlattenStage& stage, const LayoutOptions& s
   return false;
 }
 
-FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& r) {
+FlattenStage flattenPieces(const SmoothedSeamMesh& removed, const PatternRequest& r) {
   const auto t = Clock::now();
   FlattenStage out;
+  if (r.symmetry) out.mirrored = mirrorSeams(removed, *r.symmetry, &out.symmetryRefusal);
+  const SmoothedSeamMesh& seams = flattenedSeams(out, removed);
   PatternInput assembly;
   assembly.mesh = &seams.mesh;
   assembly.topo = &seams.topo;
@@ -295,6 +312,8 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
   // keeps pieces narrower, but the closing moves them a little) is cut
   // like a failing one.
   const bool cutsToFit = std::isfinite(fabricRoomAcross(seams.mesh.positions, r.sheets));
+  // Assembles the pattern, cuts again what fails, until every piece passes.
+  auto flattenUntilAllPass = [&]() -> PieceSet {
   for (int round = 0;; ++round) {
     PieceSet pieces;
     out.pattern = assemblePattern(assembly, assemblyOptions, &pieces);
@@ -368,12 +387,64 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& 
       for (std::size_t p = 0; p < out.pattern.pieces.size(); ++p)
         if (!out.pattern.pieces[p].closedJointly)
           throw SolverFailure("piece " + std::to_string(p + 1) + " cannot be closed with its neighbours");
-      out.facePiece = std::move(pieces.facePiece);
-      break;
+      return pieces;
     }
     ++out.recutRounds;
   }
+  };
+  PieceSet pieces = flattenUntilAllPass();
+  // Pieces too narrow to sew at the sheets' size are joined to a neighbour
+  // one at a time and the pattern flattened again; a join that leaves no
+  // fewer narrow pieces (the joined piece cut again) is undone. Centre
+  // seams between mirrored halves stay.
+  std::vector<char> fixed(seams.topo.numEdges(), 0);
+  if (out.mirrored)
+    for (int e : edgesBetweenHalves(seams.mesh, seams.topo, *r.symmetry)) fixed[e] = 1;
+  const double least = std::max(2.0 * r.sheets.allowanceMm, kNarrowestSewnMm) / layoutScale(out.pattern, r.sheets);
+  // Joins that did not help, and with mirrored halves the other half's
+  // pieces, which the half's images replace.
+  std::set<NarrowJoin> refused;
+  std::vector<char> skipped(seams.mesh.numTriangles(), 0);
+  if (out.mirrored)
+    for (int t = out.mirrored->halfTriangles; t < seams.mesh.numTriangles(); ++t) skipped[t] = 1;
+  for (int merge = 0; merge < kMaxNarrowMerges; ++merge) {
+    const std::size_t narrowBefore = narrowPieceIndices(out.pattern, least).size();
+    const std::vector<std::uint8_t> kindsBefore = assembly.edgeKinds;
+    const std::optional<NarrowJoin> joined = mergeNarrowPiece(out.pattern, pieces, seams.mesh, seams.topo, least, fixed,
+                                                              skipped, refused, assembly.edgeKinds);
+    if (!joined) break;
+    Pattern patternBefore = out.pattern;
+    PieceSet piecesBefore = pieces;
+    const int roundsBefore = out.recutRounds;
+    bool helped = false;
+    try {
+      pieces = flattenUntilAllPass();
+      helped = narrowPieceIndices(out.pattern, least).size() < narrowBefore;
+    } catch (const SolverFailure& e) {
+      if (getenv("PLUSH_DEBUG")) fprintf(stderr, "join failed: %s\n", e.what());
+    }
+    if (getenv("PLUSH_DEBUG")) fprintf(stderr, "join of face %d: narrow %zu -> %zu\n", joined->first, narrowBefore, narrowPieceIndices(out.pattern, least).size());
+    if (helped) {
+      ++out.narrowMerged;
+      continue;
+    }
+    refused.insert(*joined);
+    assembly.edgeKinds = kindsBefore;
+    out.pattern = std::move(patternBefore);
+    pieces = std::move(piecesBefore);
+    out.recutRounds = roundsBefore;
+  }
+  out.facePiece = std::move(pieces.facePiece);
   out.kinds = std::move(assembly.edgeKinds);
+  if (out.mirrored) {
+    std::optional<MirroredPieces> symmetric = mirrorPattern(out.pattern, *out.mirrored, out.facePiece, out.kinds,
+                                                            *r.symmetry, r.transform, &out.symmetryRefusal);
+    if (symmetric) {  // else the pattern stays as flattened, on the mirrored mesh still
+      out.pattern = std::move(symmetric->pattern);
+      out.facePiece = std::move(symmetric->facePiece);
+      out.kinds = std::move(symmetric->kinds);
+    }
+  }
   out.seconds["flatten_and_layout"] = secondsSince(t);
   return out;
 }
@@ -390,15 +461,16 @@ PatternResult combineStages(const CandidateStage& candidates, const RemovalStage
   result.structureLines = removal.seams.structureLines;
   result.centreSeamShare = removal.centreSeamShare;
   result.mirrorPlanes = removal.mirrorPlanes;
+  result.symmetryRefusal = flat.symmetryRefusal;
   result.templateParts = candidates.templateParts;
   result.pattern.templates = candidates.templateUses;
-  result.pattern.method = candidates.byTemplate ? SeamMethod::Template : SeamMethod::Appearance;
-  result.seamMesh = removal.seams.mesh;
+  result.pattern.method = candidates.method;
+  result.seamMesh = flattenedSeams(flat, removal.seams).mesh;
   result.seamMeshKinds = flat.kinds;
   // Mean W along the final seams, weighted by length (lower: better placed),
   // and the length of the locked ones among them.
   double weighted = 0, length = 0, locked = 0;
-  const SmoothedSeamMesh& seams = removal.seams;
+  const SmoothedSeamMesh& seams = flattenedSeams(flat, removal.seams);
   for (int e = 0; e < seams.topo.numEdges(); ++e) {
     if (!flat.kinds[e]) continue;
     const double l = (seams.mesh.positions[seams.topo.edges[e][0]] - seams.mesh.positions[seams.topo.edges[e][1]]).norm();

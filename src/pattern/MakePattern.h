@@ -10,6 +10,7 @@
 #include "pattern/Layout.h"
 #include "pattern/Pattern.h"
 #include "seams/CentreSeams.h"
+#include "seams/MirroredSeams.h"
 #include "seams/SeamEdit.h"
 #include "seams/SeamRemoval.h"
 #include "seams/RemovalOnTautSeams.h"
@@ -43,6 +44,10 @@ struct PatternRequest {
   // mirror plane, kept by the removal (seams/CentreSeams); by default only a
   // toy with one mirror plane better than the others (centreSeamPlane).
   CentreSeamMode centreSeams = CentreSeamMode::Bilateral;
+  // The mesh was made symmetric (mesh/SymmetricSurface): the centre seams
+  // run between its halves, and the pattern is the half's pieces and their
+  // mirror images (seams/MirroredSeams, pattern/MirrorPattern).
+  std::optional<MirrorSymmetry> symmetry;
   SeamRemovalOptions removal;
   // The removal runs again from its seams pulled taut, where they shipped
   // longer than taut, and the shorter seams are kept (seams/RemovalOnTautSeams);
@@ -69,6 +74,7 @@ struct PatternResult {
   int structureLines = 0;                    // final seam segments that are part boundaries drawn as structure lines
   double centreSeamShare = 0.0;              // centre seams' share of the seams shipped (with edits: of the unedited removal's); 0: none
   int mirrorPlanes = 0;                      // the mesh's mirror planes as good as its best (centreSeamPlane; 0 with centre seams off)
+  std::string symmetryRefusal;               // on a symmetric mesh: why the pieces are not mirror pairs; empty: they are
   std::vector<PartTemplate> templateParts;   // the template method: what each part was given
 };
 
@@ -80,7 +86,7 @@ struct CandidateStage {
   std::map<std::string, double> seconds;
   std::vector<PartTemplate> templateParts;  // the template method: per part, its templates
   std::vector<Pattern::TemplateUse> templateUses;  // the same by name, for pattern.json
-  bool byTemplate = false;                         // the seams came from the template method
+  SeamMethod method = SeamMethod::Appearance;      // the request's
 };
 /// With the template method: the model's parts (modelParts), their boundaries
 /// and the template seams, all kept by the removal (which only cuts pieces
@@ -129,8 +135,18 @@ struct FlattenStage {
   std::vector<int> facePiece;       // per triangle of seams.mesh
   int recutRounds = 0;
   int cutToFitFabric = 0;           // pieces cut because the sheets' fabric was too narrow for them
+  int narrowMerged = 0;             // pieces too narrow to sew joined to a neighbour
   std::map<std::string, double> seconds;
+  // With the request's symmetry: the mesh the pieces were cut from (the
+  // half's seams and their images; kinds and facePiece are per its edges
+  // and triangles), else none, and then why not when there was a symmetry.
+  std::optional<MirroredSeamMesh> mirrored;
+  std::string symmetryRefusal;
 };
+/// The mesh a flatten stage's kinds and facePiece refer to.
+inline const SmoothedSeamMesh& flattenedSeams(const FlattenStage& stage, const SmoothedSeamMesh& removed) {
+  return stage.mirrored ? stage.mirrored->seams : removed;
+}
 FlattenStage flattenPieces(const SmoothedSeamMesh& seams, const PatternRequest& request);
 
 /// Whether flattening for `sheets` could give another pattern than `stage`:

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace plush {
 namespace {
@@ -67,10 +68,37 @@ std::vector<Eigen::Vector2d> mirroredOutline(const std::vector<Eigen::Vector2d>&
   return flipped;
 }
 
+// Whether `image` is `piece` mirrored vertex for vertex in x (as a mirror
+// pattern makes its twins), to rounding.
+bool isVertexMirror(const PatternPiece& piece, const PatternPiece& image) {
+  if (piece.vertices2d.size() != image.vertices2d.size() || piece.outline.size() != image.outline.size()) return false;
+  for (std::size_t v = 0; v < piece.vertices2d.size(); ++v)
+    if ((image.vertices2d[v] - Eigen::Vector2d(-piece.vertices2d[v].x(), piece.vertices2d[v].y())).norm() > 1e-6)
+      return false;
+  return true;
+}
+
 }  // namespace
 
 int findMirrorPairs(Pattern& pattern, double toleranceMm) {
   const std::size_t n = pattern.pieces.size();
+  std::vector<char> paired(n, 0);
+  int pairs = 0;
+  // Twins made as mirror images stay paired (the outline comparison below
+  // misses large pieces whose samples fall differently on a wiggly outline).
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < n; ++i) index[pattern.pieces[i].id] = i;
+  for (std::size_t j = 0; j < n; ++j) {
+    PatternPiece& twin = pattern.pieces[j];
+    const auto it = twin.mirrorOf.empty() ? index.end() : index.find(twin.mirrorOf);
+    if (it != index.end() && it->second != j && !paired[it->second] && !paired[j] &&
+        isVertexMirror(pattern.pieces[it->second], twin)) {
+      paired[it->second] = paired[j] = 1;
+      ++pairs;
+    } else {
+      twin.mirrorOf.clear();
+    }
+  }
   std::vector<std::vector<Eigen::Vector2d>> shapes(n), mirrored(n);
   std::vector<double> areas(n), perimeters(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -80,8 +108,6 @@ int findMirrorPairs(Pattern& pattern, double toleranceMm) {
     double unused;
     mirrored[i] = resample(mirroredOutline(polygon), unused);
   }
-  std::vector<char> paired(n, 0);
-  int pairs = 0;
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n && !paired[i]; ++j) {
       if (paired[j] || std::abs(areas[i] - areas[j]) > 0.02 * std::max(areas[i], areas[j])) continue;

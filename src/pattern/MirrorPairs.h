@@ -11,7 +11,10 @@ namespace plush {
 /// `toleranceMm` of the other's everywhere after the best rotation and shift
 /// (outlines resampled at 128 points evenly by arc length; so seams sewn to
 /// the stand-in keep their lengths to about that), and their areas agree to 2 %.
-/// A piece pairs at most once. Returns the number of pairs.
+/// A piece pairs at most once. A piece whose `mirrorOf` is already set to
+/// a piece it is the exact mirror image of (vertex for vertex, as
+/// pattern/MirrorPattern makes them) stays paired; any other `mirrorOf` is
+/// found again. Returns the number of pairs.
 int findMirrorPairs(Pattern& pattern, double toleranceMm);
 
 /// Whether the piece's sew outline, mirrored, lies within `toleranceMm` of

@@ -20,7 +20,15 @@ TautSeamRemoval removeAgainOnTautSeams(const TriMesh& mesh, const MeshTopology& 
   SeamRemovalOptions again = removal;
   again.moveSeams = false;
   out.stats = removeSeamsGreedily(taut.mesh, taut.topo, taut.w, nodes, kinds, again);
-  out.seams = smoothSeams(taut.mesh, taut.topo, kinds, taut.w, nodes, smoothing);
+  // The edges kept on their edges, on the refined mesh (which keeps the
+  // vertices' numbers).
+  SmoothSeamsOptions onTaut = smoothing;
+  onTaut.keptOnEdges.clear();
+  for (int e : smoothing.keptOnEdges) {
+    const int g = edgeBetween(taut.topo, topo.edges[e][0], topo.edges[e][1]);
+    if (g >= 0) onTaut.keptOnEdges.push_back(g);
+  }
+  out.seams = smoothSeams(taut.mesh, taut.topo, kinds, taut.w, nodes, onTaut);
   out.lengthSecond = out.seams.lengthShipped;
   out.taken = out.lengthSecond < out.lengthFirst;
   return out;

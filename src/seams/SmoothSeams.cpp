@@ -178,6 +178,13 @@ SmoothedSeamMesh smoothSeams(const TriMesh& mesh, const MeshTopology& topo, cons
   StraightenOptions options;
   if (smoothing.structureLines) options.structureLineKinds = kSegmentation;
   std::vector<int> levels(input.segments.size(), 0);  // per segment: index into kAnchorSpacing, or kOnEdges
+  if (!smoothing.keptOnEdges.empty()) {
+    std::vector<char> kept(topo.numEdges(), 0);
+    for (int e : smoothing.keptOnEdges) kept[e] = 1;
+    for (std::size_t s = 0; s < input.segments.size(); ++s)
+      for (int e : input.segments[s].edges)
+        if (kept[e]) levels[s] = kOnEdges;
+  }
   SmoothedSeamMesh out;
   out.segments = static_cast<int>(input.segments.size());
   out.lengthOnEdges = input.length;

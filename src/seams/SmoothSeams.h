@@ -36,6 +36,9 @@ struct SmoothSeamsOptions {
   // Part boundaries (segmentation seams) become structure lines, splines
   // along the boundary (parts/StructureLine), not taut strings.
   bool structureLines = true;
+  // Edges (of the mesh smoothed) whose segments stay on their edges: the
+  // centre seams of a symmetric mesh, which lie on its mirror plane.
+  std::vector<int> keptOnEdges;
 };
 
 /// `kinds` and `w`: per edge of `topo`; `nodes`: vertices that end segments.

@@ -159,8 +159,12 @@ TEST(Cli, FieldsOfTheTriceratopsOpenWithTheDesignArrays) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   for (const auto& entry : fs::directory_iterator(out))
     EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos);
+  // The triceratops is mirror-symmetric: its fields are those of the
+  // symmetric surface written beside them (its front half mirrored).
+  ASSERT_TRUE(fs::exists(out / "symmetric.obj"));
+  const plush::TriMesh symmetric = plush::readMesh((out / "symmetric.obj").string());
   auto fields = readVtp(out / "fields.vtp");
-  EXPECT_EQ(fields->GetNumberOfPoints(), 2832);
+  EXPECT_EQ(fields->GetNumberOfPoints(), symmetric.numVertices());
   for (const char* name : {"MeanCurvature", "GaussianCurvature", "ConformalFactor", "ExtremePoint", "BoneIds",
                            "BoneWeights", "BoneDirection", "SeamCost"})
     EXPECT_NE(fields->GetPointData()->GetArray(name), nullptr) << name;
@@ -168,7 +172,7 @@ TEST(Cli, FieldsOfTheTriceratopsOpenWithTheDesignArrays) {
   ASSERT_NE(params, nullptr);
   EXPECT_NE(params->GetVariantValue(0).ToString().find("\"gamma\": 1.0"), std::string::npos);
   auto edges = readVtp(out / "edges.vtp");
-  EXPECT_EQ(edges->GetNumberOfCells(), 2832 + 5660 - 2);
+  EXPECT_EQ(edges->GetNumberOfCells(), fields->GetNumberOfPoints() + fields->GetNumberOfCells() - 2);  // genus 0
   EXPECT_NE(edges->GetCellData()->GetArray("W"), nullptr);
   EXPECT_GT(readVtp(out / "extreme_points.vtp")->GetNumberOfPoints(), 5);
   EXPECT_GT(readVtp(out / "skeleton.vtp")->GetNumberOfCells(), 5);
@@ -190,7 +194,7 @@ TEST(Cli, FillHolesMakesAnOpenMeshUsable) {
 // checker passes against it, as it could not against the open input.
 TEST(Cli, APatternOfAFilledMeshChecksAgainstFilledObj) {
   const fs::path out = freshDir("filled-pattern");
-  const CliRun r = run("pattern " + data("bad/open.off") + " -o " + out.string() + " --no-timings --fill-holes");
+  const CliRun r = run("pattern " + data("bad/open.off") + " -o " + out.string() + " --no-timings --fill-holes --no-centre-seams");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("closed: the pattern's faces and vertices are those of filled.obj"), std::string::npos)
       << r.output;
@@ -222,7 +226,7 @@ TEST(Cli, APieceWiderThanTheFabricAcrossItsGrainIsLaidWithItsGrainTurned) {
   int turned = 0;
   for (const auto& piece : json["pieces"]) turned += piece["grain_turn_deg"].get<double>() != 0.0;
   EXPECT_GE(turned, 1);
-  const plush::check::PatternReport report = plush::check::checkPattern(json, mesh);
+  const plush::check::PatternReport report = plush::check::checkPattern(json, plush::testing::patternSurface(out, mesh));
   EXPECT_TRUE(report.ok()) << (report.violations.empty() ? "" : report.violations[0]);
   // A fabric wide enough needs no turn.
   const CliRun wide = run("pattern " + mesh + " -o " + out.string() + " -q --fabric-width 2000");
@@ -230,44 +234,44 @@ TEST(Cli, APieceWiderThanTheFabricAcrossItsGrainIsLaidWithItsGrainTurned) {
   EXPECT_EQ(wide.output.find("grain is turned"), std::string::npos) << wide.output;
 }
 
-// The elk at 300 mm keeps a piece of two triangles, 16 mm^2: the CLI names
-// it as too narrow to sew (nowhere twice the 6 mm allowance across), and it
-// is the pattern's smallest piece; at 1500 mm every piece is wide enough
-// and there is no such warning.
+// Pieces too narrow to sew are joined to a neighbour (the elk's two-triangle
+// piece at 300 mm, once named, is gone); a piece no join can save is named
+// by the CLI: the triceratops's strip beside its centre seam, 6.9 mm wide,
+// the pattern's narrowest. At 1500 mm every piece is wide enough and there
+// is no such warning.
 TEST(Cli, APieceTooNarrowToSewIsNamedUntilTheSizeMakesItWideEnough) {
-  const std::string mesh = sample("elk.off");
-  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
+  if (!fs::exists(sample("elk.off"))) GTEST_SKIP() << "samples missing: run ./run.sh samples";
+  const fs::path joined = freshDir("narrow-joined");
+  const CliRun elk = run("pattern " + sample("elk.off") + " -o " + joined.string() + " -q");
+  ASSERT_EQ(elk.exitCode, 0) << elk.output;
+  EXPECT_EQ(elk.output.find("too narrow to sew"), std::string::npos) << elk.output;
+  const std::string mesh = sample("triceratops.off");
   const fs::path out = freshDir("narrow");
   const CliRun r = run("pattern " + mesh + " -o " + out.string() + " -q");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   std::smatch named;
   ASSERT_TRUE(std::regex_search(r.output, named,
                                 std::regex("too narrow to sew at this size \\(nowhere 12.0 mm across, twice the "
-                                           "seam allowance\\): (P[0-9]+) \\([0-9.]+ mm at its widest")))
+                                           "seam allowance\\): (P[0-9]+) \\(([0-9.]+) mm at its widest")))
       << r.output;
   const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
-  std::string smallest;
-  double least = INFINITY;
-  for (const auto& piece : json["pieces"])
-    if (piece["area_mm2"].get<double>() < least) least = piece["area_mm2"], smallest = piece["id"];
-  EXPECT_EQ(named[1].str(), smallest);
+  EXPECT_EQ(json["metrics"]["maker"]["narrow_pieces"].get<int>(), 2);  // the strip and its mirror twin
+  EXPECT_LT(std::stod(named[2]), 12.0);
   const CliRun large = run("pattern " + mesh + " -o " + out.string() + " -q --size 1500 --fabric-width 3000");
   ASSERT_EQ(large.exitCode, 0) << large.output;
   EXPECT_EQ(large.output.find("too narrow to sew"), std::string::npos) << large.output;
 }
 
 // The centre seams' share the CLI prints is of the seams as shipped: on
-// the elk, whose second removal is kept (its seams 14 % shorter), the
-// locked lines of seams.vtp (SeamType bit 16: the centre seams, there being
-// no edits) are 20 % of all its lines' length; the share of the first
-// removal's seams, printed before, was 17 %.
+// the elk (the appearance method, made symmetric), the locked lines of
+// seams.vtp (SeamType bit 16: the centre seams, there being no edits), the
+// front half's seams and their images.
 TEST(Cli, CentreSeamShareIsOfTheSeamsShipped) {
   const std::string mesh = sample("elk.off");
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
   const fs::path out = freshDir("centre-share");
-  const CliRun r = run("pattern " + mesh + " -o " + out.string() + " --no-timings");
+  const CliRun r = run("pattern " + mesh + " -o " + out.string() + " --no-timings --method appearance");
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  ASSERT_NE(r.output.find("shorter, kept"), std::string::npos) << r.output;  // the second removal's seams ship
   std::smatch printed;
   ASSERT_TRUE(std::regex_search(r.output, printed, std::regex("centre seams on the mirror plane: ([0-9]+) %"))) << r.output;
   const auto seams = readVtp(out / "seams.vtp");
@@ -331,7 +335,7 @@ TEST(Cli, MakeToyWritesTheToyItsPartsAndLabelsAndItPatterns) {
   const CliRun pattern = run("pattern " + (a / "toy.off").string() + " -q -o " + out.string());
   ASSERT_EQ(pattern.exitCode, 0) << pattern.output;
   const auto report = plush::check::checkPattern(nlohmann::json::parse(readFile(out / "pattern.json")),
-                                                 (a / "toy.off").string());
+                                                 plush::testing::patternSurface(out, (a / "toy.off").string()));
   for (std::size_t i = 0; i < report.violations.size() && i < 10; ++i) ADD_FAILURE() << report.violations[i];
   // Bad arguments: no seed.
   EXPECT_EQ(run("make-toy -o " + freshDir("toy-bad").string()).exitCode, 2);
@@ -360,7 +364,8 @@ TEST(Cli, EditPartMovesAPartAndTheResultPatterns) {
   const fs::path out = freshDir("toy-edit-pattern");
   const CliRun pattern = run("pattern " + edited.string() + " -q -o " + out.string());
   ASSERT_EQ(pattern.exitCode, 0) << pattern.output;
-  const auto report = plush::check::checkPattern(nlohmann::json::parse(readFile(out / "pattern.json")), edited.string());
+  const auto report = plush::check::checkPattern(nlohmann::json::parse(readFile(out / "pattern.json")),
+                                                 plush::testing::patternSurface(out, edited.string()));
   for (std::size_t i = 0; i < report.violations.size() && i < 10; ++i) ADD_FAILURE() << report.violations[i];
 
   const fs::path away = toy / "away.obj";
@@ -383,7 +388,8 @@ TEST(Cli, ComponentBasedModelIsUnionedWithASeamAtEveryIntersection) {
     const fs::path toy = freshDir(std::string("toy-components-") + seed);
     ASSERT_EQ(run(std::string("make-toy --seed ") + seed + " -q -o " + toy.string()).exitCode, 0);
     const fs::path out = freshDir(std::string("toy-components-pattern-") + seed);
-    const CliRun r = run("pattern " + (toy / "components.off").string() + " -o " + out.string());
+    // Patterned as it is (not made symmetric), the pattern refers to the union.
+    const CliRun r = run("pattern " + (toy / "components.off").string() + " -o " + out.string() + " --no-centre-seams");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find("closed components were unioned"), std::string::npos) << r.output;
     ASSERT_TRUE(fs::exists(out / "union.obj"));
@@ -621,6 +627,7 @@ TEST(CliSimulate, ACompensatedPatternPassesTheCheckAndStuffsCloser) {
   EXPECT_LT(rounds[1]["mean_deviation_mm"].get<double>(), 0.8 * rounds[0]["mean_deviation_mm"].get<double>());
   const nlohmann::json pattern = nlohmann::json::parse(readFile(dir / "out" / "pattern.json"));
   EXPECT_EQ(pattern["stuffing_compensation"]["round"].get<int>(), 1);
-  const CliRun check = runCommand(std::string(CHECK_PATTERN_EXE) + " " + (dir / "out" / "pattern.json").string() + " " + mesh);
+  const CliRun check = runCommand(std::string(CHECK_PATTERN_EXE) + " " + (dir / "out" / "pattern.json").string() + " " +
+                                  plush::testing::patternSurface(dir / "out", mesh));
   EXPECT_EQ(check.exitCode, 0) << check.output;
 }

@@ -74,7 +74,7 @@ json TeddySheets::pattern_;
 }  // namespace
 
 TEST_F(TeddySheets, PatternJsonPassesTheCheckerWithNotchesAllowanceAndNesting) {
-  const auto report = plush::check::checkPattern(pattern_, mesh_);
+  const auto report = plush::check::checkPattern(pattern_, plush::testing::patternSurface(out_, mesh_));
   for (const auto& v : report.violations) ADD_FAILURE() << v;
   const json& layout = pattern_["layout"];
   EXPECT_NEAR(layout["size_mm"].get<double>(), 300.0, 1e-6);

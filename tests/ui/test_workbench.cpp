@@ -154,15 +154,17 @@ class WorkbenchTest : public QObject {
     QVERIFY2(changed > a->GetNumberOfTuples() / 2, qPrintable(QString("%1 edges changed").arg(changed)));
   }
 
-  // The centre seams chosen in the panel: only the removal and what follows
-  // it run again. The triceratops has one mirror plane, so its default
-  // pattern is cut in halves (7 pieces) and without them it is not (5).
-  void centreSeamsChoiceRerunsTheRemovalOnly() {
+  // The centre seams chosen in the panel: the model is made symmetric (or
+  // not) in the preparation, so every stage runs again. The triceratops has
+  // one mirror plane, so its default pattern is mirror pairs (24 pieces, 12
+  // pairs) and without centre seams it has none (17 pieces).
+  void centreSeamsChoiceRerunsEveryStage() {
     if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
     Workbench w;
     const auto [candidates, removals] = openSampleCountingSeamRuns(w);
     plush::PlushPipeline& pipeline = w.runner()->pipeline();
     const std::size_t halves = w.shown().pattern.pieces.size();
+    QCOMPARE(w.shown().pattern.maker.mirroredShare, 1.0);
     auto* centre = w.panel()->findChild<QComboBox*>("centreSeams");
     QVERIFY(centre);
     QCOMPARE(centre->currentText(), QString("bilateral"));
@@ -170,21 +172,22 @@ class WorkbenchTest : public QObject {
     centre->setCurrentText("off");
     QVERIFY2(done.wait(120000), qPrintable(w.statusText()));
     QCOMPARE(QString(plush::nameOf(plush::kCentreSeamModes, w.shown().parameters.centreSeams)), QString("off"));
-    QCOMPARE(pipeline.seamCandidatesFilter()->GetExecutionCount(), candidates);
+    QCOMPARE(pipeline.seamCandidatesFilter()->GetExecutionCount(), candidates + 1);
     QCOMPARE(pipeline.seamRemovalFilter()->GetExecutionCount(), removals + 1);
     QVERIFY2(w.shown().pattern.pieces.size() < halves,
              qPrintable(QString("%1 pieces with centre seams, %2 without").arg(halves).arg(w.shown().pattern.pieces.size())));
+    QCOMPARE(w.shown().pattern.maker.mirroredShare, 0.0);
   }
 
-  // The mean-distortion bound is the removal's (the triceratops is 7
-  // pieces at 0.175 and at 0.125, 11 at 0.10); the fabric width, when every piece fits
-  // it, the layout's alone.
+  // The mean-distortion bound is the removal's (the triceratops is 24
+  // pieces at 0.175 and at 0.125, 26 at 0.10); the fabric width, when every
+  // piece fits it, the layout's alone.
   void maxDistortionRerunsTheRemovalAndFabricWidthOnlyTheLayout() {
     if (!haveSample()) QSKIP("samples missing: run ./run.sh samples");
     Workbench w;
     const auto [candidates, removals] = openSampleCountingSeamRuns(w);
     plush::PlushPipeline& pipeline = w.runner()->pipeline();
-    QCOMPARE(w.shown().pattern.pieces.size(), std::size_t{7});
+    QCOMPARE(w.shown().pattern.pieces.size(), std::size_t{24});
     auto* distortion = w.panel()->findChild<QDoubleSpinBox*>("maxDistortion");
     auto* fabric = w.panel()->findChild<QDoubleSpinBox*>("fabricWidth");
     QVERIFY(distortion && fabric);
@@ -196,7 +199,7 @@ class WorkbenchTest : public QObject {
     QCOMPARE(w.shown().parameters.maxDistortion, 0.10);
     QCOMPARE(pipeline.seamCandidatesFilter()->GetExecutionCount(), candidates);
     QCOMPARE(pipeline.seamRemovalFilter()->GetExecutionCount(), removals + 1);
-    QCOMPARE(w.shown().pattern.pieces.size(), std::size_t{11});
+    QCOMPARE(w.shown().pattern.pieces.size(), std::size_t{26});
     const int layouts = pipeline.layoutFilter()->GetExecutionCount();
     fabric->setValue(900.0);
     QVERIFY2(done.wait(120000), qPrintable(w.statusText()));
@@ -485,17 +488,17 @@ class WorkbenchTest : public QObject {
   }
 
   // The status bar names the pieces too narrow to sew (pattern/NarrowPieces):
-  // the elk at 300 mm keeps one of two triangles, 16 mm^2; the
-  // triceratops has none.
+  // the triceratops at 300 mm keeps a strip beside its centre seam and its
+  // mirror twin, 6.9 mm wide, that no join saves; the elk's are joined.
   void piecesTooNarrowToSewAreNamedInTheStatusBar() {
     const QString elk = QString(PLUSH_SAMPLES_DIR) + "/elk.off";
     if (!haveSample() || !QFile::exists(elk)) QSKIP("samples missing: run ./run.sh samples");
     Workbench w;
     w.show();
     openAndWait(w, kSample);
-    QVERIFY2(!w.statusText().contains("too narrow"), qPrintable(w.statusText()));
+    QVERIFY2(w.statusText().contains("2 pieces are too narrow to sew at this size"), qPrintable(w.statusText()));
     openAndWait(w, elk);
-    QVERIFY2(w.statusText().contains("1 piece is too narrow to sew at this size"), qPrintable(w.statusText()));
+    QVERIFY2(!w.statusText().contains("too narrow"), qPrintable(w.statusText()));
   }
 
   // View > Stuffed toy: the pattern shown is stuffed on a thread and drawn

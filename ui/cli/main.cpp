@@ -158,8 +158,9 @@ struct ParameterOptions {
     cmd->add_option("--segmentation-parts", values.segmentationClusters, "clusters of the SDF segmentation")
         ->default_val(d.segmentationClusters)->check(CLI::Range(1, 50));
     cmd->add_option("--method", method,
-                    "seams by appearance (the seed's method) or by template (each part given the seams of its most "
-                    "similar template)")
+                    "parts: every part of the model (as plushlab parts finds them) its own pieces, seams inside "
+                    "each under W; appearance: the seed's seams under W over the whole model; template: each part "
+                    "given the seams of its most similar template")
         ->default_val(plush::nameOf(plush::kSeamMethods, d.method))
         ->check(CLI::IsMember(plush::namesOf(plush::kSeamMethods)));
     cmd->add_option("--templates", values.templatesDir, "template library directory (default: the shipped one)")
@@ -421,14 +422,27 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
               << std::fixed << std::setprecision(0) << p.seamLengthMm << " mm, largest area change "
               << std::setprecision(3) << p.maxAreaChange << ", largest seam mismatch " << p.maxSeamMismatch << "\n";
     std::cerr << "  " << plush::makerSummary(p) << "\n";
-    if (const plush::HoleFillResult& holes = pipeline.prepareFilter()->GetHoleFill();
-        !pipeline.prepareFilter()->GetFilledFaces().empty())
+    const vtkPlushPrepare* prepared = pipeline.prepareFilter();
+    if (prepared->GetSymmetric())
+      std::cerr << "  mirror-symmetric: the mirror plane leaves a residual of " << std::setprecision(2)
+                << 100.0 * prepared->GetMirrorResidual() << " % of the diagonal (symmetric below "
+                << 100.0 * plush::kSymmetricResidual << " %); the half in front of it was mirrored onto the other, "
+                << "and the pattern's faces and vertices are those of symmetric.obj"
+                << (result.symmetryRefusal.empty() ? "" : "; the pieces are not mirror pairs: " + result.symmetryRefusal)
+                << "\n" << std::setprecision(3);
+    else if (!prepared->GetSymmetryRefusal().empty())
+      std::cerr << "  the model has a mirror plane (residual " << std::setprecision(2)
+                << 100.0 * prepared->GetMirrorResidual() << " % of the diagonal) but is patterned as it is: "
+                << prepared->GetSymmetryRefusal() << "\n" << std::setprecision(3);
+    if (const plush::HoleFillResult& holes = prepared->GetHoleFill(); holes.addedTriangles > 0 && !prepared->GetSymmetric())
       std::cerr << "  " << holes.holes << (holes.holes == 1 ? " hole was" : " holes were")
                 << " closed: the pattern's faces and vertices are those of filled.obj (the input's, then "
                 << holes.addedTriangles << " patch triangles and " << holes.addedVertices << " vertices)\n";
     else if (const int united = pipeline.prepareFilter()->GetUnitedComponents())
-      std::cerr << "  the input's " << united << " closed components were unioned into one surface: the pattern's faces "
-                   "are those of union.obj (a group per component), and every intersection curve is a seam\n";
+      std::cerr << "  the input's " << united << " closed components were unioned into one surface"
+                << (prepared->GetSymmetric() ? " (then made symmetric)"
+                                             : ": the pattern's faces are those of union.obj (a group per component)")
+                << ", and every intersection curve is a seam\n";
     std::cerr << "  zig-zag (length / pulled taut): candidates on the mesh edges " << p.candidateZigZagRatio
               << ", seams shipped " << p.zigZagRatio;
     if (result.structureLines > 0) std::cerr << "; " << result.structureLines << " part boundaries as structure lines";
