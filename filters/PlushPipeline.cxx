@@ -33,6 +33,8 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 
 namespace plush {
 namespace {
@@ -248,6 +250,22 @@ PatternResult PlushPipeline::makePattern() {
                                {"fabric_width_mm", parameters_.fabricWidthMm}};
   for (const auto& [stage, t] : stageSeconds()) result.pattern.seconds[stage] = t;
   return result;
+}
+
+std::string PlushPipeline::symmetrySummary(const PatternResult& result) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2);
+  const double residual = 100.0 * prepare_->GetMirrorResidual();
+  if (prepare_->GetSymmetric()) {
+    out << "mirror-symmetric: the mirror plane leaves a residual of " << residual << " % of the diagonal (symmetric below "
+        << 100.0 * kSymmetricResidual << " %); the half in front of it was mirrored onto the other, and the pattern's "
+        << "faces and vertices are those of symmetric.obj";
+    if (!result.symmetryRefusal.empty()) out << "; the pieces are not mirror pairs: " << result.symmetryRefusal;
+  } else if (!prepare_->GetSymmetryRefusal().empty()) {
+    out << "the model has a mirror plane (residual " << residual << " % of the diagonal) but is patterned as it is: "
+        << prepare_->GetSymmetryRefusal();
+  }
+  return out.str();
 }
 
 std::vector<std::string> PlushPipeline::writePattern(const std::string& directory, const PatternResult& result,

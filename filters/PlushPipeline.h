@@ -95,6 +95,12 @@ class PlushPipeline {
   /// or one of its parameters changed since the last call.
   PatternResult makePattern();
 
+  /// Whether the model was made symmetric and its pattern is mirror pairs,
+  /// in a sentence for the CLI and the status bar: "mirror-symmetric: ...",
+  /// "has a mirror plane ... but is patterned as it is: ...", or empty (no
+  /// plane, or centre seams off).
+  std::string symmetrySummary(const PatternResult& result);
+
   /// Writes pattern.json, pattern.svg, pattern.dxf, pattern.pdf, seams.vtp,
   /// seam_candidates.vtp, pieces.vtp, pieces2d.vtp and pattern_lines.vtp into
   /// `directory`, all or none, and union.obj when the input's components were

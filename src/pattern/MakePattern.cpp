@@ -420,10 +420,8 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& removed, const PatternRequest
     try {
       pieces = flattenUntilAllPass();
       helped = narrowPieceIndices(out.pattern, least).size() < narrowBefore;
-    } catch (const SolverFailure& e) {
-      if (getenv("PLUSH_DEBUG")) fprintf(stderr, "join failed: %s\n", e.what());
+    } catch (const SolverFailure&) {  // a join that leaves a piece no disk
     }
-    if (getenv("PLUSH_DEBUG")) fprintf(stderr, "join of face %d: narrow %zu -> %zu\n", joined->first, narrowBefore, narrowPieceIndices(out.pattern, least).size());
     if (helped) {
       ++out.narrowMerged;
       continue;

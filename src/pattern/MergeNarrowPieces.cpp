@@ -34,7 +34,6 @@ std::optional<NarrowJoin> mergeNarrowPiece(const Pattern& pattern, const PieceSe
     std::vector<std::pair<double, int>> byLength;
     for (const auto& [q, length] : shared) byLength.push_back({-length, q});
     std::sort(byLength.begin(), byLength.end());
-    if (getenv("PLUSH_DEBUG")) fprintf(stderr, "narrow piece %d (%zu faces): %zu neighbours\n", p, pieces.faces[p].size(), byLength.size());
     // Joined along two runs, a piece would close around another (a ring).
     for (const auto& [length, q] : byLength) {
       const NarrowJoin join{pieces.faces[p].front(), pieces.faces[q].front()};
@@ -48,7 +47,7 @@ std::optional<NarrowJoin> mergeNarrowPiece(const Pattern& pattern, const PieceSe
       std::vector<int> faces = pieces.faces[p];
       faces.insert(faces.end(), pieces.faces[q].begin(), pieces.faces[q].end());
       std::sort(faces.begin(), faces.end());
-      if (!cutPiece(mesh, topo, faces, joined).isDisk()) { if (getenv("PLUSH_DEBUG")) fprintf(stderr, "  with %d: no disk\n", q); continue; }
+      if (!cutPiece(mesh, topo, faces, joined).isDisk()) continue;
       kinds = std::move(joined);
       return join;
     }

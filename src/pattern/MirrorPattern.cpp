@@ -1,6 +1,7 @@
 #include "pattern/MirrorPattern.h"
 
 #include <algorithm>
+#include <map>
 
 namespace plush {
 namespace {
@@ -140,6 +141,26 @@ std::optional<MirroredPieces> mirrorPattern(const Pattern& pattern, const Mirror
     if (mine && image != e) out.kinds[image] = kinds[e];
   }
   return out;
+}
+
+void remirrorTwins(Pattern& pattern) {
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < pattern.pieces.size(); ++i) index[pattern.pieces[i].id] = i;
+  for (PatternPiece& twin : pattern.pieces) {
+    const auto it = twin.mirrorOf.empty() ? index.end() : index.find(twin.mirrorOf);
+    if (it == index.end()) continue;
+    const PatternPiece& piece = pattern.pieces[it->second];
+    bool made = piece.triangles.size() == twin.triangles.size() && piece.vertices2d.size() == twin.vertices2d.size();
+    for (std::size_t t = 0; made && t < piece.triangles.size(); ++t) {
+      const auto& a = piece.triangles[t];
+      made = twin.triangles[t] == std::array<int, 3>{a[0], a[2], a[1]};
+    }
+    if (!made) continue;
+    for (std::size_t v = 0; v < piece.vertices2d.size(); ++v) twin.vertices2d[v] = flipped(piece.vertices2d[v]);
+    twin.stuffingShrink = piece.stuffingShrink;
+    twin.areaChange = piece.areaChange;
+    twin.flippedTriangles = piece.flippedTriangles;
+  }
 }
 
 }  // namespace plush

@@ -34,4 +34,9 @@ std::optional<MirroredPieces> mirrorPattern(const Pattern& pattern, const Mirror
                                             const MirrorSymmetry& symmetry, const NormalizeTransform& transform,
                                             std::string* whyNot = nullptr);
 
+/// Makes every twin that mirrorPattern made (mirrorOf set, the same
+/// triangles turned) the mirror image of its piece again after the pieces
+/// changed (compensated for stuffing), so that the pair stays one drawing.
+void remirrorTwins(Pattern& pattern);
+
 }  // namespace plush

@@ -4,6 +4,7 @@
 #include "flatten/MassSpringFlattening.h"
 #include "flatten/OverlapCheck.h"
 #include "mesh/Errors.h"
+#include "pattern/MirrorPattern.h"
 
 #include <algorithm>
 #include <array>
@@ -165,6 +166,9 @@ Pattern compensatedPieces(const Pattern& pattern, const StuffedToy& stuffed, con
     out.maxAreaChange = std::max(out.maxAreaChange, piece.areaChange);
     if (uncuttable && (*uncuttable)[p].empty()) (*uncuttable)[p] = whyUncuttable(piece);
   }
+  // A mirror pair stays one drawing: the stuffed toy is symmetric to its
+  // solver's tolerance, so the twin's compensation is the piece's mirrored.
+  remirrorTwins(out);
   out.maxSeamMismatch = 0;
   for (PatternSeam& seam : out.seams) {
     for (PatternSeamSide& side : seam.sides) side.length2d = sideLength2d(out, side);

@@ -423,17 +423,8 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
               << std::setprecision(3) << p.maxAreaChange << ", largest seam mismatch " << p.maxSeamMismatch << "\n";
     std::cerr << "  " << plush::makerSummary(p) << "\n";
     const vtkPlushPrepare* prepared = pipeline.prepareFilter();
-    if (prepared->GetSymmetric())
-      std::cerr << "  mirror-symmetric: the mirror plane leaves a residual of " << std::setprecision(2)
-                << 100.0 * prepared->GetMirrorResidual() << " % of the diagonal (symmetric below "
-                << 100.0 * plush::kSymmetricResidual << " %); the half in front of it was mirrored onto the other, "
-                << "and the pattern's faces and vertices are those of symmetric.obj"
-                << (result.symmetryRefusal.empty() ? "" : "; the pieces are not mirror pairs: " + result.symmetryRefusal)
-                << "\n" << std::setprecision(3);
-    else if (!prepared->GetSymmetryRefusal().empty())
-      std::cerr << "  the model has a mirror plane (residual " << std::setprecision(2)
-                << 100.0 * prepared->GetMirrorResidual() << " % of the diagonal) but is patterned as it is: "
-                << prepared->GetSymmetryRefusal() << "\n" << std::setprecision(3);
+    if (const std::string symmetry = pipeline.symmetrySummary(result); !symmetry.empty())
+      std::cerr << "  " << symmetry << "\n";
     if (const plush::HoleFillResult& holes = prepared->GetHoleFill(); holes.addedTriangles > 0 && !prepared->GetSymmetric())
       std::cerr << "  " << holes.holes << (holes.holes == 1 ? " hole was" : " holes were")
                 << " closed: the pattern's faces and vertices are those of filled.obj (the input's, then "

@@ -60,6 +60,7 @@ void PipelineRunner::run(int runId, const QString& meshPath, const plush::Parame
     out.pattern = result.pattern;
     out.parameters = pipeline_.parameters();
     out.checkText = pipeline_.checkReport().text();
+    out.symmetry = pipeline_.symmetrySummary(result);
     for (const auto& [stage, seconds] : result.pattern.seconds) out.seconds.push_back({stage, seconds});
     out.templateParts = result.templateParts;
     if (!out.templateParts.empty())

@@ -29,6 +29,7 @@ struct RunOutputs {
   Pattern pattern;
   Parameters parameters;
   std::string checkText;                                // the input check, as the CLI prints it
+  std::string symmetry;                                 // made symmetric or not, as the CLI says it
   std::vector<std::pair<std::string, double>> seconds;  // per stage of this run
   // The template method: per part, its four best templates and the one used;
   // the library's template names, by index.

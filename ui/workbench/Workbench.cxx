@@ -380,6 +380,7 @@ void Workbench::onFinished(int runId, const RunOutputs& outputs) {
   text += QString(" | %1 s in all:").arg(total, 0, 'f', 2);
   for (const auto& [stage, seconds] : outputs.seconds)
     if (seconds >= 0.005) text += QString(" %1 %2").arg(QString::fromStdString(stage)).arg(seconds, 0, 'f', 2);
+  if (!outputs.symmetry.empty()) text += " | " + QString::fromStdString(outputs.symmetry);
   // Pieces too narrow to sew at this size, as the CLI warns of them.
   const std::string narrow = plush::describeNarrowPieces(outputs.pattern, plush::piecesTooNarrowToSew(outputs.pattern), 3);
   if (!narrow.empty()) text += " | " + QString::fromStdString(narrow);
