@@ -28,9 +28,12 @@
 namespace plush {
 namespace {
 constexpr int kMaxRecutRounds = 5;
-// Pieces too narrow to sew joined to a neighbour at most (each join
-// flattens the pattern again).
-constexpr int kMaxNarrowMerges = 12;
+// Joins of pieces too narrow to sew to a neighbour: each flattens the whole
+// pattern again, so as many as make this many faces flattened, 4 to 40 (40
+// on the teddy's 28,000 triangles; the template method's triceratops needs
+// 20 or so).
+constexpr long long kNarrowJoinFaces = 1'200'000;
+constexpr int kMinNarrowJoins = 4, kMaxNarrowJoins = 40;
 // Up to this round, the triangles of a piece that fell into them are joined
 // again by the greedy removal; after it, they stay (and always pass).
 constexpr int kMaxRejoinRound = 2 * kMaxRecutRounds;
@@ -407,7 +410,9 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& removed, const PatternRequest
   std::vector<char> skipped(seams.mesh.numTriangles(), 0);
   if (out.mirrored)
     for (int t = out.mirrored->halfTriangles; t < seams.mesh.numTriangles(); ++t) skipped[t] = 1;
-  for (int merge = 0; merge < kMaxNarrowMerges; ++merge) {
+  const int joins = static_cast<int>(std::clamp<long long>(
+      kNarrowJoinFaces / std::max(1, seams.mesh.numTriangles()), kMinNarrowJoins, kMaxNarrowJoins));
+  for (int merge = 0; merge < joins; ++merge) {
     const std::size_t narrowBefore = narrowPieceIndices(out.pattern, least).size();
     const std::vector<std::uint8_t> kindsBefore = assembly.edgeKinds;
     const std::optional<NarrowJoin> joined = mergeNarrowPiece(out.pattern, pieces, seams.mesh, seams.topo, least, fixed,
