@@ -12,6 +12,22 @@
 
 vtkStandardNewMacro(vtkPlushSeamCandidates);
 
+namespace {
+
+// FNV-1a over the mesh's positions and triangles: the same mesh, to the bit.
+std::uint64_t meshDigest(const plush::TriMesh& mesh) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  };
+  for (const Eigen::Vector3d& p : mesh.positions) mix(p.data(), 3 * sizeof(double));
+  for (const auto& t : mesh.triangles) mix(t.data(), 3 * sizeof(int));
+  return h;
+}
+
+}  // namespace
+
 vtkPlushSeamCandidates::vtkPlushSeamCandidates() {
   this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(3);
@@ -51,7 +67,14 @@ void vtkPlushSeamCandidates::Execute(vtkPolyData* input, vtkInformationVector* o
     request.templates = plush::loadTemplateLibrary(this->TemplatesDir);
     request.templateChoices = plush::parseTemplateChoices(this->TemplateChoices, "template choices");
   }
+  // The parts depend on the mesh and the segmentation's options, not on W:
+  // a change of alpha, beta or gamma takes them from the last run.
+  const PartsKey key{meshDigest(mesh), this->Method == plush::SeamMethod::Template, this->Segmentation,
+                     this->SegmentationClusters, this->SegmentationSmoothing, this->RefineParts};
+  this->PartsReused = key == this->LastPartsKey && !this->Stage.facePart.empty();
+  if (this->PartsReused) request.facePart = this->Stage.facePart;
   this->Stage = plush::findSeamCandidates(request);
+  this->LastPartsKey = key;
   const plush::SmoothedSeamMesh& seams = this->Stage.seams;
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(plush::seamMeshPolyData(seams, input));
   vtkPolyData::GetData(outputVector, 1)->ShallowCopy(plush::seamEdgesPolyData(seams, seams.kinds));

@@ -16,6 +16,9 @@
 
 #include "pattern/MakePattern.h"
 
+#include <cstdint>
+#include <tuple>
+
 class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
  public:
   static vtkPlushSeamCandidates* New();
@@ -60,6 +63,10 @@ class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
   /// The last successful execution: the candidates on the refined mesh,
   /// zig-zag ratio, seconds per step.
   const plush::CandidateStage& GetStage() const { return this->Stage; }
+  /// Whether the last run took the model's parts from the run before (the
+  /// same mesh and segmentation options: only W changed) instead of
+  /// segmenting again.
+  bool GetPartsReused() const { return this->PartsReused; }
 
   vtkPlushSeamCandidates(const vtkPlushSeamCandidates&) = delete;
   void operator=(const vtkPlushSeamCandidates&) = delete;
@@ -81,4 +88,9 @@ class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
   plush::SeamMethod Method = plush::SeamMethod::Appearance;
   std::string TemplatesDir, TemplateChoices;
   plush::CandidateStage Stage;
+  // What the last run's parts were found from: mesh digest, template method,
+  // segmentation, clusters, smoothing, refinement.
+  using PartsKey = std::tuple<std::uint64_t, bool, bool, int, double, bool>;
+  PartsKey LastPartsKey{};
+  bool PartsReused = false;
 };

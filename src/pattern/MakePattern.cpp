@@ -66,8 +66,10 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
   auto t = Clock::now();
   std::vector<int> facePart;
   const bool byTemplate = r.method == SeamMethod::Template;
-  if (byTemplate) {
-    if (!r.templates) throw InvalidInput("the template method needs a template library");
+  if (byTemplate && !r.templates) throw InvalidInput("the template method needs a template library");
+  if (static_cast<int>(r.facePart.size()) == mesh.numTriangles()) {
+    facePart = r.facePart;
+  } else if (byTemplate) {
     facePart = modelParts(mesh).facePart;
   } else if (r.segmentation || r.method == SeamMethod::Parts) {
     SegmentationOptions options;
@@ -77,6 +79,7 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
     if (r.refineParts) facePart = refineParts(mesh, topo, facePart);
   }
   out.seconds["segmentation"] = secondsSince(t);
+  out.facePart = facePart;
 
   t = Clock::now();
   SeamCandidateInput candidates;
@@ -317,83 +320,84 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& removed, const PatternRequest
   const bool cutsToFit = std::isfinite(fabricRoomAcross(seams.mesh.positions, r.sheets));
   // Assembles the pattern, cuts again what fails, until every piece passes.
   auto flattenUntilAllPass = [&]() -> PieceSet {
-  for (int round = 0;; ++round) {
-    PieceSet pieces;
-    out.pattern = assemblePattern(assembly, assemblyOptions, &pieces);
-    bool recut = false;
-    std::vector<int> fallen;  // faces of the pieces cut into their triangles
-    const double sheetScale = layoutScale(out.pattern, r.sheets);
-    for (std::size_t p = 0; p < out.pattern.pieces.size(); ++p) {
-      const PatternPiece& piece = out.pattern.pieces[p];
-      std::vector<Eigen::Vector2d> outline;
-      double stretch = 0.0;  // largest relative change of an outline edge from 3D
-      for (std::size_t k = 0; k < piece.outline.size(); ++k) {
-        const int a = piece.outline[k], b = piece.outline[(k + 1) % piece.outline.size()];
-        outline.push_back(piece.vertices2d[a]);
-        const double l3 = (piece.vertices3d[b] - piece.vertices3d[a]).norm();
-        if (l3 > 0) stretch = std::max(stretch, std::abs((piece.vertices2d[b] - piece.vertices2d[a]).norm() - l3) / l3);
+    for (int round = 0;; ++round) {
+      PieceSet pieces;
+      out.pattern = assemblePattern(assembly, assemblyOptions, &pieces);
+      bool recut = false;
+      std::vector<int> fallen;  // faces of the pieces cut into their triangles
+      const double sheetScale = layoutScale(out.pattern, r.sheets);
+      for (std::size_t p = 0; p < out.pattern.pieces.size(); ++p) {
+        const PatternPiece& piece = out.pattern.pieces[p];
+        std::vector<Eigen::Vector2d> outline;
+        double stretch = 0.0;  // largest relative change of an outline edge from 3D
+        for (std::size_t k = 0; k < piece.outline.size(); ++k) {
+          const int a = piece.outline[k], b = piece.outline[(k + 1) % piece.outline.size()];
+          outline.push_back(piece.vertices2d[a]);
+          const double l3 = (piece.vertices3d[b] - piece.vertices3d[a]).norm();
+          if (l3 > 0)
+            stretch = std::max(stretch, std::abs((piece.vertices2d[b] - piece.vertices2d[a]).norm() - l3) / l3);
+        }
+        const bool simple = isSimplePolygon(outline);
+        if (piece.closedJointly && piece.flippedTriangles == 0 && piece.areaChange <= r.removal.maxAreaChange &&
+            stretch <= kMaxStretch && simple) {
+          if (!cutsToFit || fitsAcrossFabric(piece, sheetScale, r.sheets)) continue;
+          ++out.cutToFitFabric;
+        }
+        // The steps below that take seams away (a bay cut takes the seams it
+        // replaces; a slit is sewn up) run only in the rounds before pieces
+        // fall into triangles, so the rounds end: with bay cuts, a 65-face
+        // piece of mpi_triang lost a face to the cut at its crossing and got
+        // it back with a sewn-up slit in the next round, without end.
+        const bool mayTakeSeams = round < kMaxRecutRounds;
+        // With bay cuts, an outline crossing itself at a bay is cut from the
+        // bay, where its parts pass.
+        if (!simple && r.removal.cutBays && mayTakeSeams &&
+            cutAtBay(seams.mesh, seams.topo, seams.w, pieces.faces[p], outline, r.removal.maxAreaChange,
+                     assembly.edgeKinds)) {
+          recut = true;
+          continue;
+        }
+        // Where the outline meets itself (found once, for both steps below;
+        // the bay cut leaves the seams as they were when it does not cut).
+        const std::optional<OutlineCrossing> crossing =
+            simple ? std::nullopt
+                   : findOutlineCrossing(seams.mesh, seams.topo, pieces.faces[p], assembly.edgeKinds, outline);
+        // A slit lying closed is sewn up (seams/ClosedSlit.h).
+        if (crossing && mayTakeSeams &&
+            sewUpClosedSlit(seams.mesh, seams.topo, pieces.faces[p], *crossing, r.removal.maxAreaChange,
+                            r.removal.keptKinds, assembly.edgeKinds)) {
+          recut = true;
+          continue;
+        }
+        // A piece whose outline meets itself is cut where it does, in any
+        // round (only from the last one on, pinion_small's piece was cut
+        // across and trimmed a sliver per round for 5 rounds: 17 pieces /
+        // 14.36; now 10 / 12.83). Any other is cut across, and from the last
+        // round on falls into its triangles (which always pass), which the
+        // removal joins again (rejoinTriangles), until no piece fails; a
+        // piece's neighbours can change after the closing is solved again.
+        if (crossing && cutAtCrossing(seams.mesh, seams.topo, pieces.faces[p], *crossing, assembly.edgeKinds)) {
+          recut = true;
+          continue;
+        }
+        const bool intoTriangles = round >= kMaxRecutRounds;
+        if (intoTriangles) fallen.insert(fallen.end(), pieces.faces[p].begin(), pieces.faces[p].end());
+        if (!intoTriangles && addCutThroughWherePartsPass(seams.mesh, seams.topo, seams.w, pieces.faces[p],
+                                                          r.removal.maxAreaChange, assembly.edgeKinds, r.threads)) {
+          recut = true;
+          continue;
+        }
+        recut |= addCutThrough(seams.mesh, seams.topo, seams.w, pieces.faces[p], assembly.edgeKinds, intoTriangles);
       }
-      const bool simple = isSimplePolygon(outline);
-      if (piece.closedJointly && piece.flippedTriangles == 0 && piece.areaChange <= r.removal.maxAreaChange &&
-          stretch <= kMaxStretch && simple) {
-        if (!cutsToFit || fitsAcrossFabric(piece, sheetScale, r.sheets)) continue;
-        ++out.cutToFitFabric;
+      if (!fallen.empty() && round < kMaxRejoinRound) rejoinTriangles(seams, r, fallen, assembly.edgeKinds);
+      if (!recut) {
+        for (std::size_t p = 0; p < out.pattern.pieces.size(); ++p)
+          if (!out.pattern.pieces[p].closedJointly)
+            throw SolverFailure("piece " + std::to_string(p + 1) + " cannot be closed with its neighbours");
+        return pieces;
       }
-      // The steps below that take seams away (a bay cut takes the seams it
-      // replaces; a slit is sewn up) run only in the rounds before pieces
-      // fall into triangles, so the rounds end: with bay cuts, a 65-face
-      // piece of mpi_triang lost a face to the cut at its crossing and got
-      // it back with a sewn-up slit in the next round, without end.
-      const bool mayTakeSeams = round < kMaxRecutRounds;
-      // With bay cuts, an outline crossing itself at a bay is cut from the
-      // bay, where its parts pass.
-      if (!simple && r.removal.cutBays && mayTakeSeams &&
-          cutAtBay(seams.mesh, seams.topo, seams.w, pieces.faces[p], outline, r.removal.maxAreaChange,
-                   assembly.edgeKinds)) {
-        recut = true;
-        continue;
-      }
-      // Where the outline meets itself (found once, for both steps below;
-      // the bay cut leaves the seams as they were when it does not cut).
-      const std::optional<OutlineCrossing> crossing =
-          simple ? std::nullopt
-                 : findOutlineCrossing(seams.mesh, seams.topo, pieces.faces[p], assembly.edgeKinds, outline);
-      // A slit lying closed is sewn up (seams/ClosedSlit.h).
-      if (crossing && mayTakeSeams &&
-          sewUpClosedSlit(seams.mesh, seams.topo, pieces.faces[p], *crossing, r.removal.maxAreaChange,
-                          r.removal.keptKinds, assembly.edgeKinds)) {
-        recut = true;
-        continue;
-      }
-      // A piece whose outline meets itself is cut where it does, in any
-      // round (only from the last one on, pinion_small's piece was cut
-      // across and trimmed a sliver per round for 5 rounds: 17 pieces /
-      // 14.36; now 10 / 12.83). Any other is cut across, and from the last
-      // round on falls into its triangles (which always pass), which the
-      // removal joins again (rejoinTriangles), until no piece fails; a
-      // piece's neighbours can change after the closing is solved again.
-      if (crossing && cutAtCrossing(seams.mesh, seams.topo, pieces.faces[p], *crossing, assembly.edgeKinds)) {
-        recut = true;
-        continue;
-      }
-      const bool intoTriangles = round >= kMaxRecutRounds;
-      if (intoTriangles) fallen.insert(fallen.end(), pieces.faces[p].begin(), pieces.faces[p].end());
-      if (!intoTriangles && addCutThroughWherePartsPass(seams.mesh, seams.topo, seams.w, pieces.faces[p],
-                                                        r.removal.maxAreaChange, assembly.edgeKinds, r.threads)) {
-        recut = true;
-        continue;
-      }
-      recut |= addCutThrough(seams.mesh, seams.topo, seams.w, pieces.faces[p], assembly.edgeKinds, intoTriangles);
+      ++out.recutRounds;
     }
-    if (!fallen.empty() && round < kMaxRejoinRound) rejoinTriangles(seams, r, fallen, assembly.edgeKinds);
-    if (!recut) {
-      for (std::size_t p = 0; p < out.pattern.pieces.size(); ++p)
-        if (!out.pattern.pieces[p].closedJointly)
-          throw SolverFailure("piece " + std::to_string(p + 1) + " cannot be closed with its neighbours");
-      return pieces;
-    }
-    ++out.recutRounds;
-  }
   };
   PieceSet pieces = flattenUntilAllPass();
   // Pieces too narrow to sew at the sheets' size are joined to a neighbour

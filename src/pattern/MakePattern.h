@@ -37,6 +37,10 @@ struct PatternRequest {
   int segmentationClusters = 5;
   double segmentationSmoothing = 0.26;
   bool refineParts = true;             // parts split at creases, boundaries moved onto them by graph cuts
+  // The model's parts (per triangle of mesh) from an earlier run on the same
+  // mesh with the same segmentation options, used instead of segmenting
+  // again (they do not depend on W); empty: segment.
+  std::vector<int> facePart;
   std::string meshName;
   int inputVertices = 0, inputFaces = 0;
   bool smoothSeams = true;             // straighten the final seams, refine the mesh along them
@@ -87,6 +91,7 @@ struct CandidateStage {
   std::vector<PartTemplate> templateParts;  // the template method: per part, its templates
   std::vector<Pattern::TemplateUse> templateUses;  // the same by name, for pattern.json
   SeamMethod method = SeamMethod::Appearance;      // the request's
+  std::vector<int> facePart;                       // the parts the seams were found from (per triangle); empty: none
 };
 /// With the template method: the model's parts (modelParts), their boundaries
 /// and the template seams, all kept by the removal (which only cuts pieces

@@ -76,8 +76,10 @@ std::optional<MirroredPieces> mirrorPattern(const Pattern& pattern, const Mirror
     out.pattern.pieces.push_back(pattern.pieces[p]);
     out.pattern.pieces.push_back(imageOf(pattern.pieces[p], symmetry, planeMm));
   }
+  out.pattern.maxAreaChange = 0;
   for (std::size_t i = 0; i < out.pattern.pieces.size(); ++i) {
     PatternPiece& piece = out.pattern.pieces[i];
+    out.pattern.maxAreaChange = std::max(out.pattern.maxAreaChange, piece.areaChange);
     piece.id = piece.name = "P" + std::to_string(i + 1);
     if (i % 2 == 1) piece.mirrorOf = out.pattern.pieces[i - 1].id;
   }

@@ -213,13 +213,23 @@ TEST_F(Pipeline, SeamStagesRerunOnlyWhatDependsOnAChange) {
   change([](Parameters& p) { p.h = 0.04; });
   EXPECT_EQ(runs(), (std::array<int, 4>{1, 2, 2, 4}));
   EXPECT_EQ(counts(pipeline), (Counts{1, 1, 1, 1, 1}));  // no field stage ran
+  EXPECT_FALSE(pipeline.seamCandidatesFilter()->GetPartsReused());
+  const std::vector<int> parts = pipeline.seamCandidatesFilter()->GetStage().facePart;
+  ASSERT_FALSE(parts.empty());  // the parts method segments
   change([](Parameters& p) { p.alpha = 0.6; });
   EXPECT_EQ(runs(), (std::array<int, 4>{2, 3, 3, 5}));
   EXPECT_EQ(counts(pipeline), (Counts{1, 1, 1, 1, 2}));
+  // The parts do not depend on W: taken from the run before, not segmented again.
+  EXPECT_TRUE(pipeline.seamCandidatesFilter()->GetPartsReused());
+  EXPECT_EQ(pipeline.seamCandidatesFilter()->GetStage().facePart, parts);
+  // Another segmentation is segmented anew.
+  change([](Parameters& p) { p.segmentationClusters = 3; });
+  EXPECT_FALSE(pipeline.seamCandidatesFilter()->GetPartsReused());
+  EXPECT_EQ(runs(), (std::array<int, 4>{3, 4, 4, 6}));
   // A narrower fabric that still takes every piece (the capsule's are under
   // 250 mm across with their allowance): the layout's alone too.
   change([](Parameters& p) { p.fabricWidthMm = 330; });
-  EXPECT_EQ(runs(), (std::array<int, 4>{2, 3, 3, 6}));
+  EXPECT_EQ(runs(), (std::array<int, 4>{3, 4, 4, 7}));
 }
 
 // A seam edit is the removal's parameter: the candidates are not sought again.

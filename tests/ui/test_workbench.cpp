@@ -490,6 +490,7 @@ class WorkbenchTest : public QObject {
   // The status bar names the pieces too narrow to sew (pattern/NarrowPieces):
   // the triceratops at 300 mm keeps a strip beside its centre seam and its
   // mirror twin, 6.9 mm wide, that no join saves; the elk's are joined.
+  // It also says that the triceratops was made symmetric.
   void piecesTooNarrowToSewAreNamedInTheStatusBar() {
     const QString elk = QString(PLUSH_SAMPLES_DIR) + "/elk.off";
     if (!haveSample() || !QFile::exists(elk)) QSKIP("samples missing: run ./run.sh samples");
@@ -497,6 +498,9 @@ class WorkbenchTest : public QObject {
     w.show();
     openAndWait(w, kSample);
     QVERIFY2(w.statusText().contains("2 pieces are too narrow to sew at this size"), qPrintable(w.statusText()));
+    // The status bar says, as the CLI does, that the model was made symmetric.
+    QVERIFY2(w.statusText().contains("mirror-symmetric: the mirror plane leaves a residual of"),
+             qPrintable(w.statusText()));
     openAndWait(w, elk);
     QVERIFY2(!w.statusText().contains("too narrow"), qPrintable(w.statusText()));
   }

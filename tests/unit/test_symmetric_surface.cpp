@@ -49,7 +49,9 @@ TEST(SymmetricSurface, MakesANearlySymmetricShapeExactlySymmetric) {
     const int image = symmetry.mirrorVertex(v);
     EXPECT_LT((s.positions[image] - plane.mirrored(s.positions[v])).norm(), 1e-12) << v;
     EXPECT_EQ(symmetry.mirrorVertex(image), v);
-    if (image == v) EXPECT_LT(std::abs(plane.signedDistance(s.positions[v])), 1e-12) << v;
+    if (image == v) {
+      EXPECT_LT(std::abs(plane.signedDistance(s.positions[v])), 1e-12) << v;
+    }
   }
   // Every face's image is the same corners mirrored, turned the other way.
   for (int f = 0; f < symmetry.halfFaces; ++f) {
