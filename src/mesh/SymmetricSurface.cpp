@@ -14,6 +14,9 @@ namespace {
 // Vertices this close to the plane (over their shortest edge) are moved
 // onto it: a cut through a triangle next to one would leave a sliver.
 constexpr double kSnapShare = 0.1;
+// An edge crossing the plane within this share of its length from a corner
+// moves that corner onto the plane instead.
+constexpr double kCrossingSnap = 0.02;
 
 enum Side : signed char { kBehind = -1, kOn = 0, kFront = 1 };
 
@@ -89,6 +92,16 @@ std::optional<SymmetricSurface> symmetricSurface(const TriMesh& mesh, const Mirr
     d[v] = plane.signedDistance(mesh.positions[v]);
     side[v] = std::abs(d[v]) <= kSnapShare * shortest[v] ? kOn : d[v] > 0 ? kFront : kBehind;
   }
+  // An edge crossing the plane next to a corner would cut a sliver off its
+  // triangles: that corner goes onto the plane instead.
+  for (const auto& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (side[a] == kOn || side[b] == kOn || side[a] == side[b]) continue;
+      const double at = d[a] / (d[a] - d[b]);  // where along a -> b
+      if (at < kCrossingSnap) side[a] = kOn;
+      else if (at > 1.0 - kCrossingSnap) side[b] = kOn;
+    }
   // A triangle with every corner moved onto the plane would lie in it: its
   // corner farthest off stays where it is (which moves no other triangle
   // into the plane).
