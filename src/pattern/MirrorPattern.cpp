@@ -115,7 +115,9 @@ std::optional<MirroredPieces> mirrorPattern(const Pattern& pattern, const Mirror
     if (own.sides.empty()) continue;
     if (other) {
       // Between the halves: the piece's side sewn to its image's.
-      if (own.sides.size() != 1) return refuse("seam " + seam.id + " between the halves has " + std::to_string(own.sides.size()) + " sides in one");
+      if (own.sides.size() != 1)
+        return refuse("seam " + seam.id + " between the halves has " + std::to_string(own.sides.size()) +
+                      " sides in one");
       own.sides.push_back(image.sides.front());
       add(std::move(own));
       continue;
