@@ -33,8 +33,6 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <iomanip>
-#include <sstream>
 
 namespace plush {
 namespace {
@@ -253,19 +251,11 @@ PatternResult PlushPipeline::makePattern() {
 }
 
 std::string PlushPipeline::symmetrySummary(const PatternResult& result) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(2);
-  const double residual = 100.0 * prepare_->GetMirrorResidual();
-  if (prepare_->GetSymmetric()) {
-    out << "mirror-symmetric: the mirror plane leaves a residual of " << residual << " % of the diagonal (symmetric below "
-        << 100.0 * kSymmetricResidual << " %); the half in front of it was mirrored onto the other, and the pattern's "
-        << "faces and vertices are those of symmetric.obj";
-    if (!result.symmetryRefusal.empty()) out << "; the pieces are not mirror pairs: " << result.symmetryRefusal;
-  } else if (!prepare_->GetSymmetryRefusal().empty()) {
-    out << "the model has a mirror plane (residual " << residual << " % of the diagonal) but is patterned as it is: "
-        << prepare_->GetSymmetryRefusal();
-  }
-  return out.str();
+  std::string out =
+      describeSymmetry(prepare_->GetSymmetric(), prepare_->GetMirrorResidual(), prepare_->GetSymmetryRefusal());
+  if (prepare_->GetSymmetric() && !result.symmetryRefusal.empty())
+    out += "; the pieces are not mirror pairs: " + result.symmetryRefusal;
+  return out;
 }
 
 std::vector<std::string> PlushPipeline::writePattern(const std::string& directory, const PatternResult& result,

@@ -96,9 +96,8 @@ class PlushPipeline {
   PatternResult makePattern();
 
   /// Whether the model was made symmetric and its pattern is mirror pairs,
-  /// in a sentence for the CLI and the status bar: "mirror-symmetric: ...",
-  /// "has a mirror plane ... but is patterned as it is: ...", or empty (no
-  /// plane, or centre seams off).
+  /// in a sentence for the CLI and the status bar (describeSymmetry in
+  /// mesh/Prepare.h, and why the pieces are not pairs when they are not).
   std::string symmetrySummary(const PatternResult& result);
 
   /// Writes pattern.json, pattern.svg, pattern.dxf, pattern.pdf, seams.vtp,

@@ -8,6 +8,8 @@
 #include "parts/MeshUnion.h"
 
 #include <algorithm>
+#include <iomanip>
+#include <sstream>
 
 namespace plush {
 namespace {
@@ -157,6 +159,19 @@ void makeSymmetric(CentreSeamMode mode, PreparedMesh& out) {
 }
 
 }  // namespace
+
+std::string describeSymmetry(bool symmetric, double residual, const std::string& refusal) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2);
+  if (symmetric)
+    out << "mirror-symmetric: the mirror plane leaves a residual of " << 100.0 * residual
+        << " % of the diagonal (symmetric below " << 100.0 * kSymmetricResidual << " %); the half in front of it "
+        << "was mirrored onto the other, and the pattern's faces and vertices are those of symmetric.obj";
+  else if (!refusal.empty())
+    out << "the model has a mirror plane (residual " << 100.0 * residual
+        << " % of the diagonal) but is patterned as it is: " << refusal;
+  return out.str();
+}
 
 PreparedMesh prepareMesh(const TriMesh& input, const std::string& sourceName,
                          const PrepareOptions& options) {

@@ -61,6 +61,11 @@ struct PreparedMesh {
   std::string surfaceFile;
 };
 
+/// Whether a prepared mesh was made symmetric, in a sentence for a user:
+/// "mirror-symmetric: ...", "the model has a mirror plane ... but is
+/// patterned as it is: ...", or empty (no plane made symmetric or refused).
+std::string describeSymmetry(bool symmetric, double residual, const std::string& refusal);
+
 /// Input: a mesh as read (sourceFace may be empty: then 0..F-1).
 /// Output: see PreparedMesh. Throws InvalidInput with report.refusal() when
 /// the check finds a fatal problem; `sourceName` is the file name in messages.

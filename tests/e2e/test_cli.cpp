@@ -331,6 +331,9 @@ TEST(Cli, MakeToyWritesTheToyItsPartsAndLabelsAndItPatterns) {
   const CliRun info = run("info " + (a / "toy.off").string());
   EXPECT_EQ(info.exitCode, 0) << info.output;
   EXPECT_NE(info.output.find("genus 0"), std::string::npos) << info.output;
+  // The toy is mirror-symmetric (residual 1.2 % of its diagonal): info says its pattern will be pairs.
+  EXPECT_NE(info.output.find("symmetry: mirror-symmetric: the mirror plane leaves a residual of"), std::string::npos)
+      << info.output;
   const fs::path out = freshDir("toy-pattern");
   const CliRun pattern = run("pattern " + (a / "toy.off").string() + " -q -o " + out.string());
   ASSERT_EQ(pattern.exitCode, 0) << pattern.output;

@@ -245,7 +245,29 @@ int runInfo(const std::string& mesh, bool selfIntersections, bool fillHoles) {
   const plush::MeshCheckReport report =
       plush::checkMesh(raw, std::filesystem::path(mesh).filename().string(), options);
   std::cout << report.text();
-  return report.hasFatal() ? kBadInput : kDone;
+  if (report.hasFatal()) return kBadInput;
+  // Whether the pattern will be mirror pairs (the default centre seams).
+  plush::PrepareOptions prepare;
+  prepare.fillHoles = fillHoles;
+  prepare.checkSelfIntersections = false;
+  prepare.mirror = plush::CentreSeamMode::Bilateral;
+  try {
+    const plush::PreparedMesh prepared = plush::prepareMesh(raw, std::filesystem::path(mesh).filename().string(), prepare);
+    const std::string symmetry =
+        plush::describeSymmetry(prepared.symmetry.has_value(), prepared.mirrorResidual, prepared.symmetryRefusal);
+    std::cout << "  symmetry: ";
+    if (!symmetry.empty())
+      std::cout << symmetry << "\n";
+    else if (prepared.mirrorPlanes > 1)
+      std::cout << "not made symmetric: " << prepared.mirrorPlanes
+                << " mirror planes as good as each other, not one left to right (--centre-seams uses the best)\n";
+    else
+      std::cout << "no mirror plane (under " << 100.0 * plush::kSymmetricResidual
+                << " % of the diagonal): the pattern is not made of mirror pairs\n";
+  } catch (const plush::InvalidInput&) {
+    // A union the check did not foresee failing: the pattern says so.
+  }
+  return kDone;
 }
 
 // Reads the mesh and brings the field stages up to date, reporting progress.
