@@ -14,7 +14,8 @@ vtkStandardNewMacro(vtkPlushSeamCandidates);
 
 namespace {
 
-// FNV-1a over the mesh's positions and triangles: the same mesh, to the bit.
+// FNV-1a over the mesh's positions, triangles and face labels (the template
+// method's parts are its labels): the same mesh, to the bit.
 std::uint64_t meshDigest(const plush::TriMesh& mesh) {
   std::uint64_t h = 1469598103934665603ull;
   auto mix = [&h](const void* data, std::size_t bytes) {
@@ -23,6 +24,7 @@ std::uint64_t meshDigest(const plush::TriMesh& mesh) {
   };
   for (const Eigen::Vector3d& p : mesh.positions) mix(p.data(), 3 * sizeof(double));
   for (const auto& t : mesh.triangles) mix(t.data(), 3 * sizeof(int));
+  if (!mesh.faceLabel.empty()) mix(mesh.faceLabel.data(), mesh.faceLabel.size() * sizeof(int));
   return h;
 }
 
