@@ -416,24 +416,24 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& removed, const PatternRequest
     for (int t = out.mirrored->halfTriangles; t < seams.mesh.numTriangles(); ++t) skipped[t] = 1;
   const int joins = static_cast<int>(std::clamp<long long>(
       kNarrowJoinFaces / std::max(1, seams.mesh.numTriangles()), kMinNarrowJoins, kMaxNarrowJoins));
-  for (int merge = 0; merge < joins; ++merge) {
-    const std::size_t narrowBefore = narrowPieceIndices(out.pattern, least).size();
+  std::vector<int> narrow = narrowPieceIndices(out.pattern, least);
+  for (int merge = 0; merge < joins && !narrow.empty(); ++merge) {
     const std::vector<std::uint8_t> kindsBefore = assembly.edgeKinds;
-    const std::optional<NarrowJoin> joined = mergeNarrowPiece(out.pattern, pieces, seams.mesh, seams.topo, least, fixed,
-                                                              skipped, refused, assembly.edgeKinds);
+    const std::optional<NarrowJoin> joined =
+        mergeNarrowPiece(narrow, pieces, seams.mesh, seams.topo, fixed, skipped, refused, assembly.edgeKinds);
     if (!joined) break;
     Pattern patternBefore = out.pattern;
     PieceSet piecesBefore = pieces;
     const int roundsBefore = out.recutRounds;
-    bool helped = false;
     try {
       pieces = flattenUntilAllPass();
-      helped = narrowPieceIndices(out.pattern, least).size() < narrowBefore;
+      std::vector<int> after = narrowPieceIndices(out.pattern, least);
+      if (after.size() < narrow.size()) {
+        narrow = std::move(after);
+        ++out.narrowMerged;
+        continue;
+      }
     } catch (const SolverFailure&) {  // a join that leaves a piece no disk
-    }
-    if (helped) {
-      ++out.narrowMerged;
-      continue;
     }
     refused.insert(*joined);
     assembly.edgeKinds = kindsBefore;

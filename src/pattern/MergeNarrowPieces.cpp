@@ -16,12 +16,12 @@ std::vector<int> narrowPieceIndices(const Pattern& pattern, double leastWidth) {
   return out;
 }
 
-std::optional<NarrowJoin> mergeNarrowPiece(const Pattern& pattern, const PieceSet& pieces, const TriMesh& mesh,
-                                           const MeshTopology& topo, double leastWidth, const std::vector<char>& fixed,
+std::optional<NarrowJoin> mergeNarrowPiece(const std::vector<int>& narrow, const PieceSet& pieces, const TriMesh& mesh,
+                                           const MeshTopology& topo, const std::vector<char>& fixed,
                                            const std::vector<char>& skipped, const std::set<NarrowJoin>& refused,
                                            std::vector<std::uint8_t>& kinds) {
   auto removable = [&](int e) { return kinds[e] && !(kinds[e] & kTexture) && (fixed.empty() || !fixed[e]); };
-  for (int p : narrowPieceIndices(pattern, leastWidth)) {
+  for (int p : narrow) {
     if (p >= pieces.count() || skipped[pieces.faces[p].front()]) continue;
     // The seam shared with each neighbour, by length.
     std::map<int, double> shared;

@@ -24,14 +24,15 @@ std::vector<int> narrowPieceIndices(const Pattern& pattern, double leastWidth);
 /// A join of two pieces, each by its smallest face: the narrow one and its neighbour.
 using NarrowJoin = std::pair<int, int>;
 
-/// Joins the first narrow piece of `pattern` (assembled from `pieces`, same
-/// order, on `mesh`) whose smallest face is not `skipped` to the neighbour
+/// Joins the first of the pieces `narrow` (narrowPieceIndices of the pattern
+/// assembled from `pieces`, same order, on `mesh`) whose smallest face is not
+/// `skipped` to the neighbour
 /// it shares the longest seam with and still makes a disk with, by clearing
 /// that seam in `kinds`, unless that join is `refused`. Seam edges in
 /// `fixed` (per edge; may be empty) and texture seams stay. Returns the
 /// join made, or none.
-std::optional<NarrowJoin> mergeNarrowPiece(const Pattern& pattern, const PieceSet& pieces, const TriMesh& mesh,
-                                           const MeshTopology& topo, double leastWidth, const std::vector<char>& fixed,
+std::optional<NarrowJoin> mergeNarrowPiece(const std::vector<int>& narrow, const PieceSet& pieces, const TriMesh& mesh,
+                                           const MeshTopology& topo, const std::vector<char>& fixed,
                                            const std::vector<char>& skipped, const std::set<NarrowJoin>& refused,
                                            std::vector<std::uint8_t>& kinds);
 
