@@ -39,6 +39,16 @@ namespace {
 // allStages() in order; the first five are stages(), the field stages.
 const char* const kStageNames[] = {"prepare",         "curvature",    "conformal_factor", "skeleton", "edge_weights",
                                    "seam_candidates", "seam_removal", "flatten",          "layout"};
+
+// wrapped.obj: the wrap's triangles in order (the pattern's face ids), a
+// group per label carried from the input ("label_K").
+std::string wrappedObjText(const TriMesh& wrapped) {
+  int labels = 1;
+  for (int l : wrapped.faceLabel) labels = std::max(labels, l + 1);
+  std::vector<std::string> names;
+  for (int k = 0; k < labels; ++k) names.push_back("label_" + std::to_string(k));
+  return objText(wrapped, wrapped.faceLabel, names, names);
+}
 }  // namespace
 
 PlushPipeline::PlushPipeline() {
@@ -104,6 +114,9 @@ void PlushPipeline::applyParameters() {
   prepare_->SetFillHoles(p.fillHoles);
   prepare_->SetCheckSelfIntersections(p.checkSelfIntersections);
   prepare_->SetUnionComponents(p.unionComponents);
+  prepare_->SetWrap(p.wrap);
+  prepare_->SetWrapAlpha(p.wrapAlpha);
+  prepare_->SetWrapOffset(p.wrapOffset);
   prepare_->SetMirror(p.centreSeams);
   conformal_->SetMaxExtremePoints(p.maxExtremePoints);
   conformal_->SetMinMagnitude(p.extremeMinMagnitude);
@@ -224,9 +237,14 @@ PatternResult PlushPipeline::makePattern() {
   // union's, written beside it as union.obj; after hole filling, the closed
   // surface's, as filled.obj.
   const bool united = prepare_->GetUnitedComponents() > 0;
+  const bool wrapped = prepare_->GetWrapFigures().has_value();
   const std::string& surface = prepare_->GetSurfaceFile();  // filled.obj or symmetric.obj
-  flatten_->SetMeshName(!surface.empty() ? surface : united ? std::string("union.obj") : inputName_);
+  flatten_->SetMeshName(!surface.empty() ? surface
+                        : wrapped        ? std::string("wrapped.obj")
+                        : united         ? std::string("union.obj")
+                                         : inputName_);
   flatten_->SetInputVertices(!surface.empty() ? static_cast<int>(prepare_->GetFilledPositions().size())
+                             : wrapped        ? prepare_->GetWrapped().numVertices()
                              : united         ? prepare_->GetUnionMesh().numVertices()
                                               : checkReport().vertices);
   layout_->Update();
@@ -246,6 +264,16 @@ PatternResult PlushPipeline::makePattern() {
                                {"size_mm", parameters_.sizeMm}, {"height_mm", parameters_.heightMm},
                                {"allowance_mm", parameters_.allowanceMm}, {"notch_spacing_mm", parameters_.notchSpacingMm},
                                {"fabric_width_mm", parameters_.fabricWidthMm}};
+  if (const auto& wrap = prepare_->GetWrapFigures())
+    result.pattern.wrap = {{"alpha", wrap->alpha},
+                           {"offset", wrap->offset},
+                           {"mean_deviation", wrap->meanDeviation},
+                           {"largest_deviation", wrap->largestDeviation},
+                           {"pieces_left_out", wrap->droppedPieces},
+                           {"area_left_out", wrap->droppedArea},
+                           {"faces_without_area", wrap->skippedFaces},
+                           {"patch_vertices", wrap->patchVertices},
+                           {"holes_closed", wrap->holes}};
   for (const auto& [stage, t] : stageSeconds()) result.pattern.seconds[stage] = t;
   return result;
 }
@@ -288,7 +316,8 @@ std::vector<std::string> PlushPipeline::writePattern(const std::string& director
                       {"pattern.pdf", drawingToPdf(printDrawing(pattern), sewingSheet(pattern), paper, &pdfLayout_)}};
     if (!prepare_->GetSurfaceFile().empty())
       made.push_back({prepare_->GetSurfaceFile(), polygonObjText(prepare_->GetFilledPositions(), prepare_->GetFilledFaces())});
-    else if (united)
+    if (prepare_->GetWrapFigures()) made.push_back({"wrapped.obj", wrappedObjText(prepare_->GetWrapped())});
+    else if (united && prepare_->GetSurfaceFile().empty())
       made.push_back({"union.obj", objText(*united, united->faceLabel, componentNames, componentNames)});
     return made;
   };
@@ -306,12 +335,12 @@ std::vector<std::string> PlushPipeline::writePattern(const std::string& director
 }
 
 std::vector<std::string> PlushPipeline::patternFileNames() {
-  return {"pattern.json", "pattern.svg",   "pattern.dxf",  "pattern.pdf",       "filled.obj",       "symmetric.obj",      "union.obj",
+  return {"pattern.json", "pattern.svg",   "pattern.dxf",  "pattern.pdf",       "filled.obj",       "symmetric.obj",      "union.obj", "wrapped.obj",
           "seams.vtp",    "seam_candidates.vtp", "pieces.vtp", "pieces2d.vtp", "pattern_lines.vtp"};
 }
 
 std::vector<std::string> PlushPipeline::fieldFileNames() {
-  return {"fields.vtp", "edges.vtp", "skeleton.vtp", "extreme_points.vtp", "filled.obj", "symmetric.obj"};
+  return {"fields.vtp", "edges.vtp", "skeleton.vtp", "extreme_points.vtp", "filled.obj", "symmetric.obj", "wrapped.obj"};
 }
 
 void PlushPipeline::setProgressCallback(std::function<void(const std::string&)> callback) {
@@ -333,6 +362,7 @@ void PlushPipeline::writeFields(const std::string& directory) {
   TextFiles texts;
   if (!prepare_->GetSurfaceFile().empty())
     texts.push_back({prepare_->GetSurfaceFile(), polygonObjText(prepare_->GetFilledPositions(), prepare_->GetFilledFaces())});
+  if (prepare_->GetWrapFigures()) texts.push_back({"wrapped.obj", wrappedObjText(prepare_->GetWrapped())});
   writePolyDataFiles(directory,
                      {{"fields.vtp", withParameters},
                       {"edges.vtp", edges()},

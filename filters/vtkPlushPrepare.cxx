@@ -16,6 +16,7 @@ void vtkPlushPrepare::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "FillHoles: " << this->FillHoles << "\n";
   os << indent << "CheckSelfIntersections: " << this->CheckSelfIntersections << "\n";
   os << indent << "UnionComponents: " << this->UnionComponents << "\n";
+  os << indent << "Wrap: " << this->Wrap << " (alpha " << this->WrapAlpha << ", offset " << this->WrapOffset << ")\n";
   os << indent << "Mirror: " << plush::nameOf(plush::kCentreSeamModes, this->Mirror) << "\n";
   os << indent << "SourceName: " << this->SourceName << "\n";
 }
@@ -27,6 +28,11 @@ void vtkPlushPrepare::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   options.checkSelfIntersections = this->CheckSelfIntersections;
   options.unionComponents = this->UnionComponents;
   options.mirror = this->Mirror;
+  options.wrap = this->Wrap;
+  options.wrapOptions.alpha = this->WrapAlpha;
+  options.wrapOptions.offset = this->WrapOffset;
+  this->Wrapped = {};
+  this->WrapFigures.reset();
   this->Holes = {};
   this->UnitedComponents = 0;
   this->UnionMesh = {};
@@ -42,7 +48,7 @@ void vtkPlushPrepare::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   try {
     prepared = plush::prepareMesh(raw, this->SourceName, options);
   } catch (const plush::InvalidInput&) {
-    this->Report = plush::checkMesh(raw, this->SourceName, {options.fillHoles, false});
+    this->Report = plush::checkMesh(raw, this->SourceName, {options.fillHoles, false, options.wrap});
     throw;
   }
   this->Report = prepared.report;
@@ -50,6 +56,8 @@ void vtkPlushPrepare::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   this->Flipped = prepared.flippedTriangles;
   this->UnitedComponents = prepared.unitedComponents;
   this->UnionMesh = std::move(prepared.unionMesh);
+  this->Wrapped = std::move(prepared.wrapped);
+  this->WrapFigures = prepared.wrap;
   this->FilledPositions = std::move(prepared.filledPositions);
   this->FilledFaces = std::move(prepared.filledFaces);
   this->SurfaceFile = prepared.surfaceFile;

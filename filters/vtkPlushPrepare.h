@@ -37,6 +37,16 @@ class vtkPlushPrepare : public vtkPlushAlgorithm {
   vtkSetMacro(UnionComponents, bool);
   vtkGetMacro(UnionComponents, bool);
 
+  /// Wrap any triangle soup into one closed surface (CGAL's alpha wrap,
+  /// remeshed) instead of checking, unioning or filling it. Default off.
+  /// WrapAlpha and WrapOffset: shares of the diagonal, 0 chooses them.
+  vtkSetMacro(Wrap, bool);
+  vtkGetMacro(Wrap, bool);
+  vtkSetMacro(WrapAlpha, double);
+  vtkGetMacro(WrapAlpha, double);
+  vtkSetMacro(WrapOffset, double);
+  vtkGetMacro(WrapOffset, double);
+
   /// Make a model with a mirror plane exactly symmetric about it (the
   /// centre seams' choice of plane: Bilateral only a plane clearly better
   /// than the others). Default Off.
@@ -55,6 +65,11 @@ class vtkPlushPrepare : public vtkPlushAlgorithm {
   /// coordinates (what the pattern's faces refer to); else 0 and empty.
   int GetUnitedComponents() const { return this->UnitedComponents; }
   const plush::TriMesh& GetUnionMesh() const { return this->UnionMesh; }
+  /// After a wrap: the wrapped surface in input coordinates (what the
+  /// pattern's faces refer to, as wrapped.obj, unless it was then made
+  /// symmetric) and what the wrap did; else empty.
+  const plush::TriMesh& GetWrapped() const { return this->Wrapped; }
+  const std::optional<plush::WrapFigures>& GetWrapFigures() const { return this->WrapFigures; }
   /// After hole filling: the closed surface in input coordinates, the
   /// input's vertices and faces, then the patches' (what the pattern's faces
   /// and vertices refer to, as filled.obj); else empty.
@@ -85,6 +100,10 @@ class vtkPlushPrepare : public vtkPlushAlgorithm {
   bool FillHoles = false;
   bool CheckSelfIntersections = true;
   bool UnionComponents = true;
+  bool Wrap = false;
+  double WrapAlpha = 0.0, WrapOffset = 0.0;
+  plush::TriMesh Wrapped;
+  std::optional<plush::WrapFigures> WrapFigures;
   plush::CentreSeamMode Mirror = plush::CentreSeamMode::Off;
   std::string SurfaceFile, SymmetryRefusal;
   double MirrorResidual = 0.0;

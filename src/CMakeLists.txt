@@ -1,6 +1,7 @@
 # plushcore: the algorithms. No VTK, no Qt. CGAL only inside the few
 # translation units of plushcore_cgal, behind plain headers.
 add_library(plushcore_cgal STATIC
+  mesh/AlphaWrap.cpp
   mesh/MeshRepair.cpp
   fields/CurveSkeleton.cpp
   fields/DeterministicArena.cpp

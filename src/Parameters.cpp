@@ -34,6 +34,9 @@ void forEachParameter(Parameters& p, F&& f) {
   f("fill_holes", p.fillHoles);
   f("check_self_intersections", p.checkSelfIntersections);
   f("union_components", p.unionComponents);
+  f("wrap", p.wrap);
+  f("wrap_alpha", p.wrapAlpha);
+  f("wrap_offset", p.wrapOffset);
   f("max_extreme_points", p.maxExtremePoints);
   f("extreme_min_magnitude", p.extremeMinMagnitude);
   f("bone_tolerance", p.boneTolerance);
@@ -154,6 +157,10 @@ void validateParameters(const Parameters& p, const std::string& sourceName) {
   auto require = [&](bool ok, const char* what) {
     if (!ok) throw InvalidInput(sourceName + ": parameter " + what);
   };
+  require(p.wrapAlpha == 0 || (p.wrapAlpha >= 0.001 && p.wrapAlpha <= 0.2),
+          "wrap_alpha must be 0 (chosen) or in [0.001, 0.2] (a share of the diagonal)");
+  require(p.wrapOffset == 0 || (p.wrapOffset >= 0.0001 && p.wrapOffset <= 0.05),
+          "wrap_offset must be 0 (chosen) or in [0.0001, 0.05] (a share of the diagonal)");
   require(p.alpha >= 0 && p.alpha <= 10, "alpha must be in [0, 10]");
   require(p.beta >= 0 && p.beta <= 10, "beta must be in [0, 10]");
   require(p.gamma >= 0 && p.gamma <= 10, "gamma must be in [0, 10]");

@@ -18,6 +18,9 @@ struct Parameters {
   bool fillHoles = false;               // close open boundaries instead of refusing the mesh
   bool checkSelfIntersections = true;
   bool unionComponents = true;          // a model of several closed components is unioned, not refused
+  bool wrap = false;                    // any triangle soup wrapped into one closed surface (mesh/AlphaWrap)
+  double wrapAlpha = 0.0;               // the wrap's alpha, share of the diagonal; 0: chosen
+  double wrapOffset = 0.0;              // the wrap's offset, share of the diagonal; 0: alpha / 30
   // Extreme points
   int maxExtremePoints = 0;             // 0: sqrt(|V|), at most 48
   double extremeMinMagnitude = 0.05;    // |u| below this is not an extremum worth a seam

@@ -48,6 +48,7 @@ add_executable(unit_tests
   unit/test_mass_spring.cpp
   unit/test_joint_closing.cpp
   unit/test_maker_metrics.cpp
+  unit/test_alpha_wrap.cpp
 )
 target_link_libraries(unit_tests PRIVATE plushshapes plushpatterncheck plushcore GTest::gtest_main ZLIB::ZLIB)
 target_compile_definitions(unit_tests PRIVATE
@@ -61,7 +62,7 @@ target_compile_definitions(filter_tests PRIVATE
 gtest_discover_tests(filter_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(e2e_tests e2e/test_cli.cpp e2e/test_pattern.cpp e2e/test_sheets.cpp e2e/test_report.cpp
-  e2e/test_template_method.cpp)
+  e2e/test_template_method.cpp e2e/test_wrap.cpp)
 target_link_libraries(e2e_tests PRIVATE plushfilters plushshapes plushpatterncheck GTest::gtest_main VTK::IOImage ZLIB::ZLIB)
 target_compile_definitions(e2e_tests PRIVATE
   PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}"

@@ -15,6 +15,7 @@
 namespace plush {
 namespace {
 
+const std::string kWrapHint = "run again with --wrap to wrap it into a closed surface";
 
 std::string plural(long long n, const std::string& one, const std::string& many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
@@ -151,7 +152,7 @@ MeshCheckReport checkMesh(const TriMesh& mesh, const std::string& sourceName,
         plural(degenerate, "face is", "faces are") + " degenerate (zero area or a repeated corner)",
         "e.g. face " + std::to_string(firstDegenerate) + " (vertices " + std::to_string(t[0]) + ", " +
             std::to_string(t[1]) + ", " + std::to_string(t[2]) + ")",
-        Severity::Fatal, "remove or collapse these faces in a mesh editor");
+        Severity::Fatal, "remove or collapse these faces in a mesh editor, or " + kWrapHint);
   }
 
   // Edges: boundary (one face) and non-manifold (more than two faces).
@@ -182,7 +183,7 @@ MeshCheckReport checkMesh(const TriMesh& mesh, const std::string& sourceName,
     add(r, "non-manifold-edge", nonManifoldEdges,
         plural(nonManifoldEdges, "edge is", "edges are") + " non-manifold (shared by more than two faces)",
         "e.g. edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]) + " (faces " + faces + ")",
-        Severity::Fatal, "PlushLab needs a 2-manifold surface; split or remove the extra faces");
+        Severity::Fatal, "PlushLab needs a 2-manifold surface; split or remove the extra faces, or " + kWrapHint);
   }
 
   // Non-manifold vertices: the faces around a vertex must form one fan.
@@ -218,7 +219,7 @@ MeshCheckReport checkMesh(const TriMesh& mesh, const std::string& sourceName,
         plural(nonManifoldVertices, "vertex is", "vertices are") +
             " non-manifold (several fans of faces meet there)",
         "e.g. vertex " + std::to_string(firstNonManifoldVertex), Severity::Fatal,
-        "PlushLab needs a 2-manifold surface; duplicate the vertex for each fan");
+        "PlushLab needs a 2-manifold surface; duplicate the vertex for each fan, or " + kWrapHint);
 
   if (r.boundaryEdges > 0) {
     const auto& e = topo.edges[firstBoundaryEdge];
@@ -228,7 +229,8 @@ MeshCheckReport checkMesh(const TriMesh& mesh, const std::string& sourceName,
         "e.g. boundary edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]),
         options.fillHoles ? Severity::Note : Severity::Fatal,
         options.fillHoles ? "the holes will be filled and faired"
-                          : "run again with --fill-holes to close them with faired patches");
+                          : "run again with --fill-holes to close them with faired patches, or with --wrap to wrap the "
+                            "mesh into a closed surface");
   }
 
   std::vector<int> componentOfFace;
@@ -241,7 +243,7 @@ MeshCheckReport checkMesh(const TriMesh& mesh, const std::string& sourceName,
         "the mesh has " + std::to_string(r.components) + " connected components",
         "e.g. face " + std::to_string(exampleFace) + " is not connected to face 0", Severity::Fatal,
         "closed components that overlap are unioned into one surface by plushlab pattern; components that do not "
-        "touch must go in files of their own");
+        "touch must go in files of their own; or " + kWrapHint);
   }
   r.eulerCharacteristic = (r.vertices - r.unreferencedVertices) - r.edges + r.triangles;
 
@@ -264,9 +266,15 @@ MeshCheckReport checkMesh(const TriMesh& mesh, const std::string& sourceName,
             Severity::Warning, "the pattern is computed on the surface, but the sewn toy may differ");
     } catch (const InvalidInput&) {
       add(r, "non-orientable", 1, "the surface is not orientable (a Moebius band)", "",
-          Severity::Fatal);
+          Severity::Fatal, kWrapHint);
     }
   }
+  if (options.wrap)
+    for (MeshProblem& p : r.problems)
+      if (p.severity == Severity::Fatal && p.kind != "empty" && p.kind != "non-finite") {
+        p.severity = Severity::Note;
+        p.hint = "the mesh will be wrapped into a closed surface";
+      }
   return r;
 }
 

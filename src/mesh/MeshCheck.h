@@ -27,6 +27,9 @@ struct MeshProblem {
 struct CheckOptions {
   bool fillHoles = false;              // open boundaries are repairable, not fatal
   bool checkSelfIntersections = true;  // the only check that is not linear time
+  // The mesh will be wrapped (mesh/AlphaWrap): what a wrap mends (holes,
+  // non-manifold, degenerate faces, several components) is a note.
+  bool wrap = false;
 };
 
 struct MeshCheckReport {

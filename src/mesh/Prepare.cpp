@@ -178,10 +178,19 @@ PreparedMesh prepareMesh(const TriMesh& input, const std::string& sourceName,
   PreparedMesh out;
   CheckOptions check;
   check.fillHoles = options.fillHoles;
-  check.checkSelfIntersections = options.checkSelfIntersections;
+  check.checkSelfIntersections = options.checkSelfIntersections && !options.wrap;
+  check.wrap = options.wrap;
   out.report = checkMesh(input, sourceName, check);
   TriMesh mesh = input;
-  if (options.unionComponents && onlySeveralComponents(out.report)) {
+  if (options.wrap) {
+    // Only a mesh with nothing to wrap (empty, non-finite) is refused.
+    if (out.report.hasFatal()) throw InvalidInput(out.report.refusal());
+    WrapResult wrapped = wrapSurface(input, sourceName, options.wrapOptions);
+    const MeshCheckReport after = checkMesh(wrapped.mesh, sourceName + " (wrapped)", {false, false});
+    if (after.hasFatal()) throw SolverFailure("the wrap is not a closed 2-manifold: " + after.refusal());
+    mesh = std::move(wrapped.mesh);
+    out.wrap = wrapped.figures;
+  } else if (options.unionComponents && onlySeveralComponents(out.report)) {
     // Each component closed (the check found nothing else fatal): their
     // union is the model, and the pattern refers to it.
     const std::vector<TriMesh> parts = splitComponents(input, sourceName);
@@ -190,7 +199,8 @@ PreparedMesh prepareMesh(const TriMesh& input, const std::string& sourceName,
       united = labelledUnion(parts, meanEdgeLength(input));
     } catch (const SolverFailure& e) {
       throw InvalidInput(sourceName + ": its " + std::to_string(parts.size()) +
-                         " components could not be unioned into one surface (" + e.what() + ")");
+                         " components could not be unioned into one surface (" + e.what() +
+                         "; run again with --wrap to wrap them into one)");
     }
     mesh = std::move(united.mesh);
     mesh.faceLabel = std::move(united.faceComponent);
@@ -213,13 +223,14 @@ PreparedMesh prepareMesh(const TriMesh& input, const std::string& sourceName,
   }
   out.droppedVertices = dropUnreferencedVertices(out.mesh);
   out.flippedTriangles = orientOutward(out.mesh, sourceName);
-  if (out.report.boundaryEdges > 0 && options.fillHoles) {
+  if (out.wrap) out.wrapped = out.mesh;
+  if (out.report.boundaryEdges > 0 && options.fillHoles && !options.wrap) {
     out.holes = fillHoles(out.mesh);
     // Filling must leave a closed surface, or the later stages would see an open one.
     const MeshCheckReport after = checkMesh(out.mesh, sourceName, {false, false});
     if (after.hasFatal())
       throw InvalidInput(sourceName + ": hole filling did not give a closed manifold surface: " +
-                         after.refusal());
+                         after.refusal() + " (run again with --wrap instead of --fill-holes)");
     out.flippedTriangles += orientOutward(out.mesh, sourceName);
     if (out.holes.addedTriangles > 0) describeFilledSurface(out.unitedComponents > 0 ? out.unionMesh : input, out);
   }

@@ -2,6 +2,7 @@
 // message or repairs what may be repaired, orients it outward and normalises it.
 #pragma once
 
+#include "mesh/AlphaWrap.h"
 #include "mesh/MeshCheck.h"
 #include "mesh/MeshRepair.h"
 #include "Choices.h"
@@ -22,6 +23,11 @@ struct PrepareOptions {
   // designers build them) is unioned into one watertight surface, each
   // face labelled with its component, instead of being refused.
   bool unionComponents = true;
+  // Any triangle soup (holes, non-manifold, degenerate or overlapping
+  // faces, several parts) is wrapped into one closed surface
+  // (mesh/AlphaWrap) instead of being checked, unioned or filled.
+  bool wrap = false;
+  WrapOptions wrapOptions;
   // A model with a mirror plane (as the centre seams find one: Bilateral,
   // only a plane clearly better than the others) is made exactly symmetric
   // about it (mesh/SymmetricSurface), so that its pattern can be.
@@ -45,6 +51,11 @@ struct PreparedMesh {
   // outward), then the patches' (what the pattern refers to, as filled.obj:
   // the patches' faces and vertices number on from the input's; see
   // describeFilledSurface in Prepare.cpp for inputs whose ids cannot).
+  // With wrap: the wrapped surface in input coordinates, oriented outward
+  // (what the pattern refers to, as wrapped.obj, unless it is then made
+  // symmetric), and what the wrap did.
+  TriMesh wrapped;
+  std::optional<WrapFigures> wrap;
   std::vector<Eigen::Vector3d> filledPositions;
   std::vector<std::vector<int>> filledFaces;
   // With `mirror`, when the model has a plane: its residual (mean mirror

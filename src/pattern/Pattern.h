@@ -118,6 +118,9 @@ struct Pattern {
   std::string meshName;
   int inputVertices = 0, inputFaces = 0;
   double mmPerUnit = 1.0;
+  // When the input was wrapped (mesh/AlphaWrap): alpha, offset, deviation
+  // (shares of the diagonal) and pieces left out, written in "source"/"wrap".
+  std::map<std::string, double> wrap;
   std::map<std::string, double> parameters;   // written as numbers in "parameters"
   std::vector<PatternPiece> pieces;
   std::vector<PatternSeam> seams;

@@ -44,6 +44,11 @@ std::string patternToJson(const Pattern& pattern) {
                  {"vertices", pattern.inputVertices},
                  {"faces", pattern.inputFaces},
                  {"mm_per_unit", pattern.mmPerUnit}};
+  if (!pattern.wrap.empty()) {
+    json wrap = json::object();
+    for (const auto& [key, value] : pattern.wrap) wrap[key] = round6(value);
+    j["source"]["wrap"] = wrap;
+  }
   json parameters = json::object();
   for (const auto& [key, value] : pattern.parameters) parameters[key] = value;
   j["parameters"] = parameters;

@@ -118,7 +118,9 @@ TEST(ShapePattern, CapsuleSphereCubeTorus) {
     const auto r = patternAndCheck(file.string(), name).report;
     EXPECT_TRUE(r.ok()) << name;
     // By the seed's method a capsule is a tube and its two caps, at most.
-    if (name == "capsule") EXPECT_LE(patternAndCheck(file.string(), name, "--method appearance").report.pieces, 3);
+    if (name == "capsule") {
+      EXPECT_LE(patternAndCheck(file.string(), name, "--method appearance").report.pieces, 3);
+    }
   }
 }
 

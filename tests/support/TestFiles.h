@@ -11,10 +11,10 @@
 namespace plush::testing {
 
 /// The surface a pattern written to `dir` refers to: symmetric.obj,
-/// filled.obj or union.obj beside it when the run wrote one, else `mesh`
-/// (the input).
+/// wrapped.obj, filled.obj or union.obj beside it when the run wrote one,
+/// else `mesh` (the input).
 inline std::string patternSurface(const std::filesystem::path& dir, const std::string& mesh) {
-  for (const char* name : {"symmetric.obj", "filled.obj", "union.obj"})
+  for (const char* name : {"symmetric.obj", "wrapped.obj", "filled.obj", "union.obj"})
     if (std::filesystem::exists(dir / name)) return (dir / name).string();
   return mesh;
 }

@@ -89,6 +89,14 @@ struct ParameterOptions {
     cmd->add_option("--gamma", values.gamma, "exponent of the curvature weight Wc")
         ->default_val(d.gamma)->check(CLI::Range(0.0, 10.0));
     cmd->add_flag("--fill-holes", values.fillHoles, "close open boundaries with faired patches");
+    cmd->add_flag("--wrap", values.wrap,
+                  "wrap any triangle soup (holes, non-manifold or degenerate faces, overlapping parts) into one closed "
+                  "surface, written as wrapped.obj");
+    cmd->add_option("--wrap-alpha", values.wrapAlpha,
+                    "the wrap's alpha (carving ball radius), share of the diagonal; 0: chosen (1 %, more to close holes)")
+        ->default_val(d.wrapAlpha)->check(CLI::Range(0.0, 0.2));
+    cmd->add_option("--wrap-offset", values.wrapOffset, "the wrap's offset from the input, share of the diagonal; 0: alpha / 30")
+        ->default_val(d.wrapOffset)->check(CLI::Range(0.0, 0.05));
     cmd->add_option("--max-extreme-points", values.maxExtremePoints, "at most this many extreme points (0: sqrt(V), at most 48)")
         ->default_val(d.maxExtremePoints)->check(CLI::NonNegativeNumber);
     cmd->add_option("--extreme-threshold", values.extremeMinMagnitude,
@@ -194,6 +202,9 @@ struct ParameterOptions {
     if (given("--beta")) p.beta = values.beta;
     if (given("--gamma")) p.gamma = values.gamma;
     if (given("--fill-holes")) p.fillHoles = values.fillHoles;
+    if (given("--wrap")) p.wrap = values.wrap;
+    if (given("--wrap-alpha")) p.wrapAlpha = values.wrapAlpha, p.wrap = p.wrap || values.wrapAlpha > 0;
+    if (given("--wrap-offset")) p.wrapOffset = values.wrapOffset, p.wrap = p.wrap || values.wrapOffset > 0;
     if (given("--max-extreme-points")) p.maxExtremePoints = values.maxExtremePoints;
     if (given("--extreme-threshold")) p.extremeMinMagnitude = values.extremeMinMagnitude;
     if (given("--bone-tolerance")) p.boneTolerance = values.boneTolerance;
@@ -237,11 +248,12 @@ struct ParameterOptions {
   }
 };
 
-int runInfo(const std::string& mesh, bool selfIntersections, bool fillHoles) {
+int runInfo(const std::string& mesh, bool selfIntersections, bool fillHoles, bool wrap) {
   const plush::TriMesh raw = plush::readMeshFile(mesh);
   plush::CheckOptions options;
-  options.checkSelfIntersections = selfIntersections;
+  options.checkSelfIntersections = selfIntersections && !wrap;
   options.fillHoles = fillHoles;
+  options.wrap = wrap;
   const plush::MeshCheckReport report =
       plush::checkMesh(raw, std::filesystem::path(mesh).filename().string(), options);
   std::cout << report.text();
@@ -251,8 +263,10 @@ int runInfo(const std::string& mesh, bool selfIntersections, bool fillHoles) {
   prepare.fillHoles = fillHoles;
   prepare.checkSelfIntersections = false;
   prepare.mirror = plush::CentreSeamMode::Bilateral;
+  prepare.wrap = wrap;
   try {
     const plush::PreparedMesh prepared = plush::prepareMesh(raw, std::filesystem::path(mesh).filename().string(), prepare);
+    if (prepared.wrap) std::cout << "  wrap: " << plush::describeWrap(*prepared.wrap) << "\n";
     const std::string symmetry =
         plush::describeSymmetry(prepared.symmetry.has_value(), prepared.mirrorResidual, prepared.symmetryRefusal);
     std::cout << "  symmetry: ";
@@ -291,9 +305,13 @@ int runFields(const std::string& mesh, const std::string& outDir, const plush::P
   pipeline.writeFields(outDir);
   if (!quiet) {
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const bool filled = !pipeline.prepareFilter()->GetFilledFaces().empty();
+    const vtkPlushPrepare* prepared = pipeline.prepareFilter();
+    const std::string& surface = prepared->GetSurfaceFile();
     std::cerr << "plushlab: wrote fields.vtp, edges.vtp, skeleton.vtp, extreme_points.vtp"
-              << (filled ? ", filled.obj (the closed surface the sources refer to)" : "") << " to " << outDir << "\n";
+              << (prepared->GetWrapFigures() ? ", wrapped.obj" : "")
+              << (surface.empty() ? "" : ", " + surface + " (the closed surface the sources refer to)") << " to "
+              << outDir << "\n";
+    if (const auto& wrap = prepared->GetWrapFigures()) std::cerr << "  " << plush::describeWrap(*wrap) << "\n";
     std::cerr << std::fixed << std::setprecision(3);
     for (const auto& [stage, seconds] : pipeline.stageSeconds())
       std::cerr << "  " << std::setw(22) << std::left << stage << seconds << " s\n";
@@ -445,6 +463,11 @@ int runPattern(const std::string& mesh, const std::string& outDir, const plush::
               << std::setprecision(3) << p.maxAreaChange << ", largest seam mismatch " << p.maxSeamMismatch << "\n";
     std::cerr << "  " << plush::makerSummary(p) << "\n";
     const vtkPlushPrepare* prepared = pipeline.prepareFilter();
+    if (const auto& wrap = prepared->GetWrapFigures())
+      std::cerr << "  " << plush::describeWrap(*wrap)
+                << (prepared->GetSymmetric() ? " (wrapped.obj; then made symmetric)"
+                                             : ": the pattern's faces are those of wrapped.obj")
+                << "\n";
     if (const std::string symmetry = pipeline.symmetrySummary(result); !symmetry.empty())
       std::cerr << "  " << symmetry << "\n";
     if (const plush::HoleFillResult& holes = prepared->GetHoleFill(); holes.addedTriangles > 0 && !prepared->GetSymmetric())
@@ -810,12 +833,13 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "plushlab " PLUSH_VERSION);
 
   std::string mesh, outDir;
-  bool noSelfIntersections = false, infoFillHoles = false, quiet = false;
+  bool noSelfIntersections = false, infoFillHoles = false, infoWrap = false, quiet = false;
 
   CLI::App* info = app.add_subcommand("info", "check a mesh and print the report (exit 1 if it would be refused)");
   info->add_option("MESH", mesh, "mesh file (.off .obj .ply .stl .vtp .vtk)")->required();
   info->add_flag("--no-self-intersections", noSelfIntersections, "skip the self-intersection test");
   info->add_flag("--fill-holes", infoFillHoles, "treat open boundaries as repairable");
+  info->add_flag("--wrap", infoWrap, "wrap the mesh as plushlab pattern --wrap would, and say how far the wrap is from it");
 
   CLI::App* fields = app.add_subcommand("fields", "compute curvature, conformal factor, skeleton and edge weights");
   fields->add_option("MESH", mesh, "mesh file (.off .obj .ply .stl .vtp .vtk)")->required();
@@ -921,7 +945,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (app.got_subcommand("info")) return runInfo(mesh, !noSelfIntersections, infoFillHoles);
+    if (app.got_subcommand("info")) return runInfo(mesh, !noSelfIntersections, infoFillHoles, infoWrap);
     if (app.got_subcommand("fields"))
       return runFields(mesh, outDir, parameterOptions.resolve(fields), quiet);
     if (app.got_subcommand("pattern"))
