@@ -1,11 +1,21 @@
 #include "PipelineRunner.h"
 
 #include "mesh/Errors.h"
+#include "vtkPlushConformalFactor.h"
+#include "vtkPlushCurvature.h"
+#include "vtkPlushEdgeWeights.h"
 #include "vtkPlushFlatten.h"
 #include "vtkPlushLayout.h"
+#include "vtkPlushPrepare.h"
 #include "vtkPlushSeamCandidates.h"
+#include "vtkPlushSeamRemoval.h"
+#include "vtkPlushSkeleton.h"
 
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
 #include <vtkPolyData.h>
+
+#include <algorithm>
 
 namespace plush {
 namespace {
@@ -16,9 +26,57 @@ vtkSmartPointer<vtkPolyData> copyOf(vtkPolyData* data) {
   return copy;
 }
 
+// The filters in pipeline order, as the pipeline's getters give them.
+std::vector<vtkAlgorithm*> filtersOf(PlushPipeline& p) {
+  return {p.prepareFilter(),         p.curvatureFilter(),     p.conformalFactorFilter(),
+          p.skeletonFilter(),        p.edgeWeightsFilter(),   p.seamCandidatesFilter(),
+          p.seamRemovalFilter(),     p.flattenFilter(),       p.layoutFilter()};
+}
+
+// Which of `filters` each one reads from, from the pipeline's connections.
+std::vector<std::vector<int>> inputsOf(const std::vector<vtkAlgorithm*>& filters) {
+  std::vector<std::vector<int>> inputs(filters.size());
+  for (std::size_t k = 0; k < filters.size(); ++k)
+    for (int port = 0; port < filters[k]->GetNumberOfInputPorts(); ++port)
+      for (int c = 0; c < filters[k]->GetNumberOfInputConnections(port); ++c) {
+        const auto at = std::find(filters.begin(), filters.end(), filters[k]->GetInputAlgorithm(port, c));
+        if (at != filters.end()) inputs[k].push_back(static_cast<int>(at - filters.begin()));
+      }
+  return inputs;
+}
+
 }  // namespace
 
-PipelineRunner::PipelineRunner(QObject* parent) : QObject(parent) {}
+PipelineRunner::PipelineRunner(QObject* parent)
+    : QObject(parent), progress_(inputsOf(filtersOf(pipeline_))) {
+  watchStages();
+}
+
+void PipelineRunner::watchStages() {
+  // VTK's executive sends StartEvent, ProgressEvent (0, what the filter
+  // reports, 1) and EndEvent around every execution.
+  const std::vector<vtkAlgorithm*> filters = filtersOf(pipeline_);
+  for (std::size_t k = 0; k < filters.size(); ++k) {
+    vtkNew<vtkCallbackCommand> watch;
+    watch->SetClientData(this);
+    watch->SetCallback([](vtkObject* caller, unsigned long event, void* self, void* data) {
+      auto* runner = static_cast<PipelineRunner*>(self);
+      const std::vector<vtkAlgorithm*> all = filtersOf(runner->pipeline_);
+      const int stage = static_cast<int>(std::find(all.begin(), all.end(), caller) - all.begin());
+      if (event == vtkCommand::StartEvent) runner->progress_.stageStarted(stage);
+      if (event == vtkCommand::ProgressEvent && data) runner->progress_.stageProgress(stage, *static_cast<double*>(data));
+      if (event == vtkCommand::EndEvent) runner->progress_.stageEnded(stage);
+      runner->reportProgress();
+    });
+    for (unsigned long event : {vtkCommand::StartEvent, vtkCommand::ProgressEvent, vtkCommand::EndEvent})
+      filters[k]->AddObserver(event, watch);
+  }
+}
+
+void PipelineRunner::reportProgress() {
+  const double fraction = progress_.fraction();
+  if (fraction >= 0) emit progressed(runId_, fraction, progress_.stagesEnded(), progress_.stagesAhead());
+}
 
 void PipelineRunner::cancel(int runId) {
   int seen = cancelUpTo_.load();
@@ -33,6 +91,8 @@ void PipelineRunner::run(int runId, const QString& meshPath, const plush::Parame
     emit cancelled(runId);
     return;
   }
+  runId_ = runId;
+  progress_.reset();
   pipeline_.setProgressCallback([this, runId](const std::string& stage) {
     emit stageStarted(runId, QString::fromStdString(stage));
   });

@@ -2,9 +2,11 @@
 // (read if the file changed, update, makePattern) hands the GUI deep copies
 // of the outputs, so the views never touch data the pipeline may rewrite.
 // Cancel stops the run at the next stage and leaves the last result shown.
+// It also says how far a run is (RunProgress over the pipeline's filters).
 #pragma once
 
 #include "PlushPipeline.h"
+#include "RunProgress.h"
 
 #include <QMetaType>
 #include <QObject>
@@ -54,12 +56,19 @@ class PipelineRunner : public QObject {
 
  signals:
   void stageStarted(int runId, const QString& stage);
+  /// How far run `runId` is: `fraction` in [0, 1] of the `ahead` stages known to run, `ended` of them done.
+  void progressed(int runId, double fraction, int ended, int ahead);
   void finished(int runId, const plush::RunOutputs& outputs);
   void failed(int runId, const QString& message, bool badInput);
   void cancelled(int runId);
 
  private:
+  void watchStages();
+  void reportProgress();
+
   PlushPipeline pipeline_;
+  RunProgress progress_;
+  int runId_ = 0;  // the run going (on the runner's thread)
   QString loaded_;
   std::atomic<int> cancelUpTo_{0};
 };

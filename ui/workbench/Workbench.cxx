@@ -55,6 +55,7 @@
 #include <QTemporaryDir>
 #include <QStatusBar>
 #include <QThread>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -170,8 +171,18 @@ Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
   connect(runner_, &PipelineRunner::failed, this, &Workbench::onFailed, Qt::QueuedConnection);
   connect(runner_, &PipelineRunner::cancelled, this, &Workbench::onCancelled, Qt::QueuedConnection);
   connect(runner_, &PipelineRunner::stageStarted, this, [this](int id, const QString& stage) {
-    if (id == runId_) progress_->setFormat(stage), progress_->setToolTip(stage), timings_->setText("running: " + stage);
+    if (id != runId_) return;
+    stage_ = stage;
+    showRunStatus();
   }, Qt::QueuedConnection);
+  connect(runner_, &PipelineRunner::progressed, this, [this](int id, double fraction, int ended, int ahead) {
+    if (id != runId_) return;
+    fraction_ = fraction, stagesEnded_ = ended, stagesAhead_ = ahead;
+    showRunStatus();
+  }, Qt::QueuedConnection);
+  clock_ = new QTimer(this);
+  clock_->setInterval(250);
+  connect(clock_, &QTimer::timeout, this, &Workbench::showRunStatus);
   thread_->start();
   undo_ = new QUndoStack(this);
   buildMenus();
@@ -341,10 +352,33 @@ void Workbench::runNow() {
   running_ = true;
   ++runId_;
   runningMesh_ = meshPath_;
+  stage_ = "starting";
+  fraction_ = -1, stagesEnded_ = stagesAhead_ = 0;
+  runClock_.start();
+  clock_->start();
   progress_->setVisible(true);
   cancel_->setVisible(true);
-  timings_->setText("running...");
+  showRunStatus();
   emit requestRun(runId_, meshPath_, currentParameters());
+}
+
+void Workbench::showRunStatus() {
+  if (!running_) return;
+  const double seconds = runClock_.elapsed() / 1000.0;
+  QString text = "running: " + stage_;
+  if (fraction_ >= 0) {
+    // Known once a stage has started: the stages downstream of it run too.
+    const int percent = static_cast<int>(100 * fraction_ + 0.5);
+    progress_->setRange(0, 100);
+    progress_->setValue(percent);
+    progress_->setFormat(QString("%1 %").arg(percent));  // the stage is in the text beside it
+    text += QString(" | %1 of %2 stages done, %3 %").arg(stagesEnded_).arg(stagesAhead_).arg(percent);
+  } else {
+    progress_->setRange(0, 0);  // busy: reading the mesh, no stage started yet
+    progress_->setFormat(stage_);
+  }
+  progress_->setToolTip(stage_);
+  timings_->setText(text + QString(" | %1 s").arg(seconds, 0, 'f', 1));
 }
 
 void Workbench::cancelRun() {
@@ -355,6 +389,7 @@ void Workbench::cancelRun() {
 
 void Workbench::runEnded() {
   running_ = false;
+  clock_->stop();
   progress_->setVisible(false);
   cancel_->setVisible(false);
   if (pending_) {

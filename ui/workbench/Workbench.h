@@ -9,6 +9,7 @@
 #include "PipelineRunner.h"
 #include "parts/EditPart.h"
 
+#include <QElapsedTimer>
 #include <QImage>
 #include <QMainWindow>
 #include <QPoint>
@@ -30,6 +31,7 @@ class QProgressBar;
 class QPushButton;
 class QTemporaryDir;
 class QThread;
+class QTimer;
 class QUndoStack;
 class QVTKOpenGLNativeWidget;
 class vtkCamera;
@@ -148,6 +150,8 @@ class Workbench : public QMainWindow {
   void saveProject();
   void chooseProject();
   void exportPattern();
+  /// The status bar while running: stage, how far, time so far.
+  void showRunStatus();
   void hover(vtkRenderWindowInteractor* interactor);
   void clickPiece(View view, const QPoint& at);
   /// A click on the model in the seams view with `tool` (a SeamEdit action, or select part).
@@ -187,6 +191,11 @@ class Workbench : public QMainWindow {
   std::vector<SeamEdit> seamEdits_;  // in the order made; the undo stack's commands add and take them
   QActionGroup* seamTool_ = nullptr;  // what a click in the seams view does: select a piece or edit a seam
   std::vector<SeamEdit> editsToJudge_;  // the edits just after one was made: their run says if it stands
+  QElapsedTimer runClock_;              // since the run going started
+  QTimer* clock_ = nullptr;             // redraws the time so far while running
+  QString stage_;                       // the stage running
+  double fraction_ = -1;                // how far the run is, -1: not known yet
+  int stagesEnded_ = 0, stagesAhead_ = 0;
   ModelParts parts_;                    // of partsMesh_, the prepared model of partsOf_
   TriMesh partsMesh_;
   QString partsOf_;
