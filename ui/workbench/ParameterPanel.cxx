@@ -18,7 +18,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   pause_ = new QTimer(this);
   pause_->setSingleShot(true);
   pause_->setInterval(250);
-  connect(pause_, &QTimer::timeout, this, &ParameterPanel::changed);
+  connect(pause_, &QTimer::timeout, this, &ParameterPanel::pauseEnded);
   auto* form = new QFormLayout(this);
   auto row = [&](const QString& name, QDoubleSpinBox* box, QSlider* slider) {
     auto* line = new QHBoxLayout;
@@ -100,6 +100,19 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   setParameters(Parameters{});
 }
 
+const std::vector<std::string>& ParameterPanel::keys() {
+  static const std::vector<std::string> edited = {
+      "alpha",  "beta",      "gamma",        "h",         "max_distortion", "max_extreme_points", "segmentation",
+      "segmentation_clusters", "method", "flattener", "centre_seams", "size_mm", "allowance_mm", "fabric_width_mm"};
+  return edited;
+}
+
+void ParameterPanel::pauseEnded() {
+  const Parameters before = committed_;
+  committed_ = parameters();
+  emit edited(before, committed_);
+}
+
 QDoubleSpinBox* ParameterPanel::weight(const QString& name, const QString& tip, QSlider*& slider) {
   auto* box = new QDoubleSpinBox;
   box->setRange(0.0, 2.0);
@@ -163,6 +176,8 @@ void ParameterPanel::setParameters(const Parameters& p) {
   maxDistortion_->setValue(p.maxDistortion);
   fabricWidth_->setValue(p.fabricWidthMm);
   for (QWidget* w : inputs) w->blockSignals(false);
+  pause_->stop();  // an edit still waiting is overwritten by `p`
+  committed_ = parameters();
 }
 
 }  // namespace plush

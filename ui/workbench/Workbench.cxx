@@ -2,6 +2,7 @@
 
 #include "FieldView.h"
 #include "MeshChangeCommand.h"
+#include "ParameterChangeCommand.h"
 #include "ParameterPanel.h"
 #include "PartEditDialog.h"
 #include "PolyDataConversion.h"
@@ -141,7 +142,7 @@ Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
   dock->setWidget(side);
   addDockWidget(Qt::LeftDockWidgetArea, dock);
   parametersDock_ = dock;
-  connect(panel_, &ParameterPanel::changed, this, &Workbench::runNow);
+  connect(panel_, &ParameterPanel::edited, this, &Workbench::changeParameters);
   // The stuffed toy, hidden until View > Stuffed toy: each pattern is then
   // stuffed on a thread of its own.
   stuffedDock_ = new StuffedToyDock(this);
@@ -302,6 +303,14 @@ void Workbench::openMesh(const QString& path) {
   runNow();
 }
 
+void Workbench::changeParameters(const Parameters& before, const Parameters& after) {
+  if (ParameterChangeCommand::same(before, after)) return runNow();
+  undo_->push(new ParameterChangeCommand(before, after, [this](const Parameters& p) {
+    panel_->setParameters(p);
+    runNow();
+  }));
+}
+
 QStringList Workbench::templateCandidates(int part) const {
   QStringList items;
   for (const PartTemplate& t : shown_.templateParts) {
@@ -326,8 +335,7 @@ bool Workbench::chooseTemplate(int part, const QString& name) {
   p.templateChoices.clear();
   for (const auto& [which, chosen] : choices)
     p.templateChoices += (p.templateChoices.empty() ? "" : ",") + std::to_string(which) + "=" + chosen;
-  panel_->setParameters(p);
-  runNow();
+  changeParameters(panel_->parameters(), p);
   return true;
 }
 
@@ -339,7 +347,9 @@ Parameters Workbench::currentParameters() const {
 
 void Workbench::editSeam(SeamEdit::Action action, const std::array<double, 3>& point) {
   if (meshPath_.isEmpty()) return;
-  undo_->push(new SeamEditCommand(seamEdits_, {action, point}, [this] { runNow(); }));
+  auto* command = new SeamEditCommand(seamEdits_, {action, point}, [this] { runNow(); });
+  undo_->push(command);
+  judged_ = command;
   editsToJudge_ = seamEdits_;
 }
 
@@ -434,20 +444,34 @@ void Workbench::onFinished(int runId, const RunOutputs& outputs) {
   timings_->setText(text);
   runEnded();
   if (!refusal.isEmpty()) {
-    // Dropped from the stack, so Redo does not bring it back. Qt deletes an
-    // obsolete command without calling its undo(), so the edit is taken off
-    // the list here.
-    const std::size_t edits = seamEdits_.size();
-    const_cast<QUndoCommand*>(undo_->command(undo_->index() - 1))->setObsolete(true);
-    undo_->undo();
-    if (seamEdits_.size() == edits) {
-      seamEdits_.pop_back();
-      runNow();
-    }
+    dropRefusedEdit();
     showError("Seam edit refused", refusal);
     timings_->setText(text + " | seam edit refused: " + refusal);
   }
   emit runFinished();
+}
+
+void Workbench::dropRefusedEdit() {
+  // Parameter changes made while the edit ran are above it on the stack:
+  // undone for the moment, and done again after it is gone.
+  int at = -1;
+  for (int k = 0; k < undo_->count(); ++k)
+    if (undo_->command(k) == judged_) at = k;
+  if (at < 0 || at >= undo_->index()) return;  // undone meanwhile: nothing to drop
+  const int top = undo_->index();
+  undo_->setIndex(at + 1);
+  // Dropped from the stack, so Redo does not bring it back. Qt deletes an
+  // obsolete command without calling its undo(), so the edit is taken off
+  // the list here.
+  const std::size_t edits = seamEdits_.size();
+  const_cast<QUndoCommand*>(undo_->command(at))->setObsolete(true);
+  undo_->undo();
+  judged_ = nullptr;
+  if (seamEdits_.size() == edits) {
+    seamEdits_.pop_back();
+    runNow();
+  }
+  undo_->setIndex(top - 1);
 }
 
 void Workbench::onFailed(int runId, const QString& message, bool badInput) {

@@ -32,6 +32,7 @@ class QPushButton;
 class QTemporaryDir;
 class QThread;
 class QTimer;
+class QUndoCommand;
 class QUndoStack;
 class QVTKOpenGLNativeWidget;
 class vtkCamera;
@@ -150,8 +151,12 @@ class Workbench : public QMainWindow {
   void saveProject();
   void chooseProject();
   void exportPattern();
+  /// A parameter change, on the undo stack (which runs it).
+  void changeParameters(const Parameters& before, const Parameters& after);
   /// The status bar while running: stage, how far, time so far.
   void showRunStatus();
+  /// Drops the seam edit just judged (refused by its run) from the stack.
+  void dropRefusedEdit();
   void hover(vtkRenderWindowInteractor* interactor);
   void clickPiece(View view, const QPoint& at);
   /// A click on the model in the seams view with `tool` (a SeamEdit action, or select part).
@@ -191,6 +196,7 @@ class Workbench : public QMainWindow {
   std::vector<SeamEdit> seamEdits_;  // in the order made; the undo stack's commands add and take them
   QActionGroup* seamTool_ = nullptr;  // what a click in the seams view does: select a piece or edit a seam
   std::vector<SeamEdit> editsToJudge_;  // the edits just after one was made: their run says if it stands
+  const QUndoCommand* judged_ = nullptr;  // the command of that edit (parameter changes may come after it)
   QElapsedTimer runClock_;              // since the run going started
   QTimer* clock_ = nullptr;             // redraws the time so far while running
   QString stage_;                       // the stage running
