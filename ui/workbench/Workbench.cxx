@@ -1,5 +1,6 @@
 #include "Workbench.h"
 
+#include "AboutText.h"
 #include "FieldView.h"
 #include "MeshChangeCommand.h"
 #include "ParameterChangeCommand.h"
@@ -231,10 +232,7 @@ void Workbench::buildMenus() {
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
 
   QMenu* view = menuBar()->addMenu("&View");
-  view->addAction(parametersDock_->toggleViewAction());
-  QAction* stuffed = stuffedDock_->toggleViewAction();
-  stuffed->setStatusTip("the stuffed toy of the pattern, coloured by its distance from the model");
-  view->addAction(stuffed);
+  view->setObjectName("viewMenu");
 
   // Seam editing: a tool says what a click in the seams view does; every
   // edit is on the undo stack.
@@ -251,22 +249,26 @@ void Workbench::buildMenus() {
   struct Tool {
     const char* text;
     int action;  // -1: select pieces; kSelectPartTool; else a SeamEdit::Action
+    const char* key;  // one letter, as drawing programs give their tools (a spin box with focus keeps its letters)
     const char* tip;
   };
-  for (const Tool& tool : {Tool{"Select piece", -1, "a click selects a piece in the 3D and 2D views"},
-                           Tool{"Remove seam", int(SeamEdit::Action::Remove),
+  for (const Tool& tool : {Tool{"Select piece", -1, "S", "a click selects a piece in the 3D and 2D views"},
+                           Tool{"Remove seam", int(SeamEdit::Action::Remove), "X",
                                 "a click near a seam removes it, if the pieces it joins still lie flat"},
-                           Tool{"Restore candidate", int(SeamEdit::Action::Restore),
+                           Tool{"Restore candidate", int(SeamEdit::Action::Restore), "R",
                                 "a click near a grey candidate seam puts it back"},
-                           Tool{"Lock seam", int(SeamEdit::Action::Lock),
+                           Tool{"Lock seam", int(SeamEdit::Action::Lock), "L",
                                 "a click near a candidate or seam locks it: the removal keeps it"},
-                           Tool{"Select part", kSelectPartTool,
+                           Tool{"Select part", kSelectPartTool, "P",
                                 "a click selects the part of the model under it, for Edit > Edit a part"}}) {
     QAction* a = seamTool_->addAction(tool.text);
     a->setCheckable(true);
     a->setData(tool.action);
-    a->setToolTip(tool.tip);
-    a->setStatusTip(tool.tip);
+    a->setShortcut(QKeySequence(tool.key));
+    // Tool bar tips do not show shortcuts by themselves.
+    const QString tip = QString("%1 (%2): %3").arg(tool.text, a->shortcut().toString(QKeySequence::NativeText), tool.tip);
+    a->setToolTip(tip);
+    a->setStatusTip(tip);
     a->setChecked(tool.action == -1);
     edit->addAction(a);
     tools->addAction(a);
@@ -292,6 +294,23 @@ void Workbench::buildMenus() {
   tools->addSeparator();
   tools->addAction(undo);
   tools->addAction(redo);
+
+  buildViewMenu();
+  QMenu* help = menuBar()->addMenu("&Help");
+  help->addAction("&About PlushLab", this, [this] { QMessageBox::about(this, "About PlushLab", aboutText()); });
+  help->addAction("About &Qt", qApp, &QApplication::aboutQt);
+}
+
+void Workbench::buildViewMenu() {
+  // Every dock and tool bar, so one added later is listed without more code.
+  QMenu* view = findChild<QMenu*>("viewMenu");
+  for (QDockWidget* dock : findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly)) {
+    QAction* toggle = dock->toggleViewAction();
+    if (dock == stuffedDock_) toggle->setStatusTip("the stuffed toy of the pattern, coloured by its distance from the model");
+    view->addAction(toggle);
+  }
+  view->addSeparator();
+  for (QToolBar* bar : findChildren<QToolBar*>(QString(), Qt::FindDirectChildrenOnly)) view->addAction(bar->toggleViewAction());
 }
 
 void Workbench::openMesh(const QString& path) {

@@ -139,6 +139,7 @@ class Workbench : public QMainWindow {
 
  private:
   void buildMenus();
+  void buildViewMenu();
   void rebuildViews();
   vtkSmartPointer<vtkRenderer> makeFieldsRenderer();
   void showRenderer(View view, vtkRenderer* renderer);
