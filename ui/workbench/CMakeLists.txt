@@ -2,8 +2,8 @@
 find_package(Qt5 REQUIRED COMPONENTS Widgets Concurrent)
 set(CMAKE_AUTOMOC ON)
 add_library(plushworkbench STATIC Workbench.cxx ParameterPanel.cxx PipelineRunner.cxx SeamEditCommand.cxx
-            MeshChangeCommand.cxx ParameterChangeCommand.cxx PartEditDialog.cxx StuffedToyDock.cxx RunProgress.cxx
-            AboutText.cxx)
+            MeshChangeCommand.cxx ParameterChangeCommand.cxx PartEditDialog.cxx StuffedToyDock.cxx
+            WorkbenchSettings.cxx RunProgress.cxx AboutText.cxx)
 target_include_directories(plushworkbench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(plushworkbench PUBLIC plushviews plushreport plushfilters Qt5::Widgets Qt5::Concurrent VTK::GUISupportQt
                       PRIVATE nlohmann_json::nlohmann_json)

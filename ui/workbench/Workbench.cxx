@@ -13,6 +13,7 @@
 #include "SeamsView.h"
 #include "StuffedToyDock.h"
 #include "ViewImage.h"
+#include "WorkbenchSettings.h"
 #include "mesh/Errors.h"
 #include "mesh/MeshWriter.h"
 #include "pattern/NarrowPieces.h"
@@ -36,7 +37,9 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCheckBox>
+#include <QCloseEvent>
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFile>
@@ -52,7 +55,6 @@
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QSettings>
 #include <QSplitter>
 #include <QTemporaryDir>
 #include <QStatusBar>
@@ -73,7 +75,7 @@ constexpr int kSelectPartTool = -2;
 Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
   qRegisterMetaType<plush::Parameters>("plush::Parameters");
   qRegisterMetaType<plush::RunOutputs>("plush::RunOutputs");
-  setWindowTitle("PlushLab workbench");
+  setWindowTitle("PlushLab workbench[*]");
   setAcceptDrops(true);
 
   auto* splitter = new QSplitter(Qt::Horizontal, this);
@@ -112,6 +114,7 @@ Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
   for (int k : {int(SeamsView), int(PatternView)}) views_[k].widget->installEventFilter(this);
 
   auto* dock = new QDockWidget("Parameters", this);
+  dock->setObjectName("parameters");  // saveState() names docks by their object names
   auto* side = new QWidget(dock);
   auto* layout = new QVBoxLayout(side);
   panel_ = new ParameterPanel(side);
@@ -192,6 +195,8 @@ Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
 }
 
 Workbench::~Workbench() {
+  // A pattern write still queued (a Save As just before quitting) ends first.
+  if (patternWrites_ > 0) QMetaObject::invokeMethod(runner_, [] {}, Qt::BlockingQueuedConnection);
   runner_->cancel(runId_);
   thread_->quit();
   thread_->wait();
@@ -200,22 +205,31 @@ Workbench::~Workbench() {
 void Workbench::buildMenus() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction("&Open mesh...", this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, "Open a mesh", QString(),
+    if (!confirmDiscard()) return;
+    const QString path = QFileDialog::getOpenFileName(this, "Open a mesh", settings::lastFolder(),
                                                       "Meshes (*.obj *.off *.ply *.stl *.vtp *.vtk);;All files (*)");
+    settings::setLastFolder(path);
     if (!path.isEmpty()) openMesh(path);
   }, QKeySequence::Open);
   QMenu* recent = file->addMenu("Open &recent");
   connect(recent, &QMenu::aboutToShow, this, [this, recent] {
     recent->clear();
-    for (const QString& path : QSettings("PlushLab", "workbench").value("recent").toStringList())
-      recent->addAction(path, this, [this, path] { openMesh(path); });
+    for (const QString& path : settings::recentFiles())
+      recent->addAction(path, this, [this, path] {
+        if (confirmDiscard()) openMesh(path);
+      });
   });
   file->addSeparator();
-  file->addAction("&Save project...", this, &Workbench::saveProject, QKeySequence::Save);
+  QAction* saveAction = file->addAction("&Save project", this, &Workbench::save, QKeySequence::Save);
+  saveAction->setStatusTip("the mesh, the parameters and the seam edits, into the project file (asked for the first time)");
+  // Explicit: QKeySequence::SaveAs is empty outside GNOME, KDE and macOS.
+  QAction* saveAsAction = file->addAction("Save &As...", this, &Workbench::chooseSaveAs, QKeySequence("Ctrl+Shift+S"));
+  saveAsAction->setStatusTip("the project and the pattern files into a folder");
   file->addAction("&Load project...", this, &Workbench::chooseProject);
   file->addAction("&Export pattern...", this, &Workbench::exportPattern);
   file->addAction("Export &report...", this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, "Write the report into");
+    const QString dir = QFileDialog::getExistingDirectory(this, "Write the report into", settings::lastFolder());
+    settings::setLastFolder(dir);
     QString error;
     if (!dir.isEmpty() && !exportReport(dir, &error)) showError("Export report", error);
   });
@@ -225,7 +239,9 @@ void Workbench::buildMenus() {
       bool ok = false;
       const int scale = QInputDialog::getInt(this, "Save a screenshot", "resolution (times the view's size)", 1, 1, 4, 1, &ok);
       if (!ok) return;
-      const QString path = QFileDialog::getSaveFileName(this, "Save a screenshot", QString(which) + ".png", "PNG (*.png)");
+      const QString path = QFileDialog::getSaveFileName(
+          this, "Save a screenshot", QDir(settings::lastFolder()).filePath(QString(which) + ".png"), "PNG (*.png)");
+      settings::setLastFolder(path);
       if (!path.isEmpty() && !saveScreenshot(path, which, scale)) showError("Screenshot", "could not write " + path);
     });
   file->addSeparator();
@@ -245,6 +261,7 @@ void Workbench::buildMenus() {
   edit->addAction(redo);
   edit->addSeparator();
   QToolBar* tools = addToolBar("Seam tools");
+  tools->setObjectName("seamTools");
   seamTool_ = new QActionGroup(this);
   struct Tool {
     const char* text;
@@ -317,8 +334,10 @@ void Workbench::openMesh(const QString& path) {
   if (path != meshPath_) {  // edits are points on this mesh
     seamEdits_.clear();
     undo_->clear();
+    projectPath_.clear();  // Save would write another model's project
   }
   meshPath_ = path;
+  markSaved();  // a model as opened has nothing to save
   runNow();
 }
 
@@ -373,6 +392,7 @@ void Workbench::editSeam(SeamEdit::Action action, const std::array<double, 3>& p
 }
 
 void Workbench::runNow() {
+  setWindowModified(hasUnsavedEdits());  // every edit comes here
   if (meshPath_.isEmpty()) return;
   if (running_) {  // one run at a time: the latest parameters run next
     pending_ = true;
@@ -434,8 +454,8 @@ void Workbench::onFinished(int runId, const RunOutputs& outputs) {
   shownMesh_ = runningMesh_;
   if (newMesh) camera3d_ = nullptr;  // a new mesh gets a fresh camera
   if (selectedPiece_ >= static_cast<int>(outputs.pattern.pieces.size())) selectedPiece_ = -1;
-  addRecent(runningMesh_);
-  setWindowTitle("PlushLab workbench - " + outputs.mesh);
+  settings::addRecentFile(runningMesh_);
+  setWindowTitle("PlushLab workbench - " + outputs.mesh + "[*]");
   rebuildViews();
   stuffedDock_->setPattern(outputs.pattern, QString::fromStdString(outputs.parameters.upAxis));
   QString text = QString("%1: %2 pieces, %3 seams").arg(outputs.mesh).arg(outputs.pattern.pieces.size()).arg(outputs.pattern.seams.size());
@@ -462,11 +482,17 @@ void Workbench::onFinished(int runId, const RunOutputs& outputs) {
   }
   timings_->setText(text);
   runEnded();
+  // A Save As made while this ran: its pattern, once the runs are through.
+  if (!patternAfterRun_.isEmpty() && !running_) {
+    writePattern(patternAfterRun_, true);
+    patternAfterRun_.clear();
+  }
   if (!refusal.isEmpty()) {
     dropRefusedEdit();
     showError("Seam edit refused", refusal);
     timings_->setText(text + " | seam edit refused: " + refusal);
   }
+  setWindowModified(hasUnsavedEdits());
   emit runFinished();
 }
 
@@ -496,7 +522,12 @@ void Workbench::dropRefusedEdit() {
 void Workbench::onFailed(int runId, const QString& message, bool badInput) {
   if (runId != runId_) return;
   // The mesh shown stays the one parameters apply to (unless another was opened meanwhile).
-  if (meshPath_ == runningMesh_) meshPath_ = shownMesh_;
+  if (meshPath_ == runningMesh_) {
+    meshPath_ = shownMesh_;
+    if (savedMesh_ == runningMesh_) savedMesh_ = meshPath_;  // the failed file was never an edit
+  }
+  if (!patternAfterRun_.isEmpty()) timings_->setText("pattern not written: the run failed");
+  patternAfterRun_.clear();
   runEnded();
   showError(badInput ? "The mesh cannot be used" : "The run failed", message);
   timings_->setText("failed: " + message.left(120));
@@ -506,6 +537,7 @@ void Workbench::onFailed(int runId, const QString& message, bool badInput) {
 void Workbench::onCancelled(int runId) {
   if (runId != runId_) return;
   timings_->setText("cancelled; showing the previous result");
+  patternAfterRun_.clear();  // the pattern would be the previous parameters'
   runEnded();
   emit runCancelled();
 }
@@ -819,29 +851,130 @@ bool Workbench::saveScreenshot(const QString& path, const QString& which, int sc
 QString Workbench::statusText() const { return timings_->text(); }
 QString Workbench::readoutText() const { return readout_->text(); }
 
-void Workbench::addRecent(const QString& path) {
-  QSettings settings("PlushLab", "workbench");
-  QStringList recent = settings.value("recent").toStringList();
-  const QString absolute = QFileInfo(path).absoluteFilePath();
-  recent.removeAll(absolute);
-  recent.prepend(absolute);
-  while (recent.size() > 8) recent.removeLast();
-  settings.setValue("recent", recent);
+bool Workbench::hasUnsavedEdits() const { return meshPath_ != savedMesh_ || seamEdits_ != savedEdits_; }
+
+void Workbench::markSaved() {
+  savedMesh_ = meshPath_;
+  savedEdits_ = seamEdits_;
+  setWindowModified(false);
 }
 
-void Workbench::saveProject() {
-  const QString path = QFileDialog::getSaveFileName(this, "Save the project", "project.plushlab.json", "JSON (*.json)");
-  if (path.isEmpty()) return;
+bool Workbench::saveProjectTo(const QString& path, QString* error) {
+  // A model made by a part edit lives in this session's temporary folder:
+  // the project names a copy beside it, which outlives the session.
+  QString mesh = meshPath_;
+  if (editedModels_ && QFileInfo(meshPath_).absolutePath() == QFileInfo(editedModels_->path()).absoluteFilePath()) {
+    mesh = QFileInfo(path).absoluteDir().filePath(QFileInfo(meshPath_).fileName());
+    QFile::remove(mesh);
+    if (!QFile::copy(meshPath_, mesh)) {
+      if (error) *error = "could not copy the edited model to " + mesh;
+      return false;
+    }
+  }
   nlohmann::json project;
-  project["mesh"] = QFileInfo(meshPath_).absoluteFilePath().toStdString();
+  project["mesh"] = QFileInfo(mesh).absoluteFilePath().toStdString();
   project["parameters"] = nlohmann::json::parse(parametersToJson(currentParameters()));
   QFile out(path);
-  if (!out.open(QIODevice::WriteOnly) || out.write(QByteArray::fromStdString(project.dump(2) + "\n")) < 0)
-    showError("Save project", "could not write " + path);
+  if (!out.open(QIODevice::WriteOnly) || out.write(QByteArray::fromStdString(project.dump(2) + "\n")) < 0) {
+    if (error) *error = "could not write " + path;
+    return false;
+  }
+  projectPath_ = QFileInfo(path).absoluteFilePath();
+  settings::setLastFolder(path);
+  markSaved();
+  return true;
+}
+
+bool Workbench::save() {
+  QString path = projectPath_;
+  if (path.isEmpty()) {
+    const QString name = (meshPath_.isEmpty() ? QString("project") : QFileInfo(meshPath_).completeBaseName()) + ".plushlab.json";
+    path = QFileDialog::getSaveFileName(this, "Save the project", QDir(settings::lastFolder()).filePath(name),
+                                        "JSON (*.json)");
+    if (path.isEmpty()) return false;
+  }
+  QString error;
+  if (!saveProjectTo(path, &error)) {
+    showError("Save project", error);
+    return false;
+  }
+  timings_->setText("project saved to " + path);
+  return true;
+}
+
+bool Workbench::chooseSaveAs() {
+  if (meshPath_.isEmpty()) {
+    showError("Save As", "open a mesh first");
+    return false;
+  }
+  const QString folder = QFileDialog::getExistingDirectory(this, "Save the project and the pattern into",
+                                                           settings::lastFolder());
+  if (folder.isEmpty()) return false;
+  QString error;
+  if (!saveAs(folder, &error)) {
+    showError("Save As", error);
+    return false;
+  }
+  return true;
+}
+
+bool Workbench::saveAs(const QString& folder, QString* error) {
+  auto fail = [&](const QString& why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (meshPath_.isEmpty()) return fail("open a mesh first");
+  if (!QDir().mkpath(folder)) return fail("could not make the folder " + folder);
+  const QString project = QDir(folder).filePath(QFileInfo(meshPath_).completeBaseName() + ".plushlab.json");
+  if (!saveProjectTo(project, error)) return false;
+  // The pattern of what is shown; a run going is what Save As means, so its pattern.
+  if (running_) {
+    patternAfterRun_ = folder;
+    timings_->setText("project saved to " + project + "; the pattern is written when the run ends");
+  } else if (!shownMesh_.isEmpty()) {
+    writePattern(folder, true);
+  }
+  return true;
+}
+
+bool Workbench::confirmDiscard() {
+  if (!hasUnsavedEdits()) return true;
+  QMessageBox box(QMessageBox::Question, "Unsaved edits",
+                  "The seam edits (or the model edited by parts) are not in a project file yet.",
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+  box.setObjectName("unsavedEdits");
+  box.setWindowTitle("Unsaved edits");
+  box.setInformativeText("Save them first?");
+  box.setDefaultButton(QMessageBox::Save);
+  switch (box.exec()) {
+    case QMessageBox::Save: return save();
+    case QMessageBox::Discard: return true;
+    default: return false;
+  }
+}
+
+void Workbench::closeEvent(QCloseEvent* event) {
+  if (!confirmDiscard()) return event->ignore();
+  if (remembers_) saveSettings();
+  event->accept();
+}
+
+void Workbench::restoreSettings(bool parameters) {
+  remembers_ = true;
+  settings::restoreWindow(*this);
+  if (!parameters) return;
+  if (const std::optional<Parameters> p = settings::savedParameters()) panel_->setParameters(*p);
+}
+
+void Workbench::saveSettings() {
+  settings::saveWindow(*this);
+  settings::saveParameters(panel_->parameters(), ParameterPanel::keys());
 }
 
 void Workbench::chooseProject() {
-  const QString path = QFileDialog::getOpenFileName(this, "Load a project", QString(), "JSON (*.json)");
+  if (!confirmDiscard()) return;
+  const QString path = QFileDialog::getOpenFileName(this, "Load a project", settings::lastFolder(), "JSON (*.json)");
+  settings::setLastFolder(path);
   if (!path.isEmpty()) loadProject(path);
 }
 
@@ -859,6 +992,8 @@ bool Workbench::loadProject(const QString& path) {
     meshPath_ = QString::fromStdString(project.at("mesh").get<std::string>());
     seamEdits_ = p.seamEdits;
     undo_->clear();
+    projectPath_ = QFileInfo(path).absoluteFilePath();
+    markSaved();
     runNow();
     return true;
   } catch (const std::exception& e) {
@@ -869,17 +1004,27 @@ bool Workbench::loadProject(const QString& path) {
 
 void Workbench::exportPattern() {
   if (running_ || shownMesh_.isEmpty()) return showError("Export pattern", "run a pattern first");
-  const QString dir = QFileDialog::getExistingDirectory(this, "Export the pattern into");
-  if (dir.isEmpty()) return;
+  const QString dir = QFileDialog::getExistingDirectory(this, "Export the pattern into", settings::lastFolder());
+  settings::setLastFolder(dir);
+  if (!dir.isEmpty()) writePattern(dir, false);
+}
+
+void Workbench::writePattern(const QString& dir, bool forSaveAs) {
   // The runner's thread owns the pipeline: write there, between runs.
-  QMetaObject::invokeMethod(runner_, [this, dir] {
+  ++patternWrites_;
+  QMetaObject::invokeMethod(runner_, [this, dir, forSaveAs] {
+    QString message;
     try {
       runner_->pipeline().writePattern(dir.toStdString(), runner_->pipeline().makePattern(), false);
-      QMetaObject::invokeMethod(this, [this, dir] { timings_->setText("pattern written to " + dir); });
     } catch (const std::exception& e) {
-      const QString message = e.what();
-      QMetaObject::invokeMethod(this, [this, message] { showError("Export pattern", message); });
+      message = e.what();
     }
+    QMetaObject::invokeMethod(this, [this, dir, forSaveAs, message] {
+      --patternWrites_;
+      if (!message.isEmpty()) showError(forSaveAs ? "Save As" : "Export pattern", message);
+      else timings_->setText((forSaveAs ? "project and pattern saved to " : "pattern written to ") + dir);
+      if (forSaveAs) emit patternSaved(dir, message);
+    });
   });
 }
 
@@ -913,7 +1058,7 @@ void Workbench::dragEnterEvent(QDragEnterEvent* event) {
 
 void Workbench::dropEvent(QDropEvent* event) {
   const auto urls = event->mimeData()->urls();
-  if (!urls.isEmpty() && urls.front().isLocalFile()) openMesh(urls.front().toLocalFile());
+  if (!urls.isEmpty() && urls.front().isLocalFile() && confirmDiscard()) openMesh(urls.front().toLocalFile());
 }
 
 }  // namespace plush

@@ -3,7 +3,10 @@
 // stuffed toy in a dock (View > Stuffed toy), and a run of the pipeline on a
 // worker thread whenever a parameter changes, with progress, Cancel and
 // stage timings. It computes no geometry: it sets
-// parameters and shows the pipeline's outputs.
+// parameters and shows the pipeline's outputs. It behaves as a desktop
+// application does: Save and Save As, a prompt before unsaved edits are
+// lost, the window, docks, last folder and parameters remembered
+// (WorkbenchSettings), parameter changes on the undo stack, Help > About.
 #pragma once
 
 #include "PipelineRunner.h"
@@ -73,6 +76,28 @@ class Workbench : public QMainWindow {
   QImage allViewsImage(int scale = 1);
   /// `which`: "fields", "seams", "pattern", "all"; `scale`: times the views' size in pixels.
   bool saveScreenshot(const QString& path, const QString& which, int scale = 1);
+  /// The project (mesh, parameters, seam edits) as JSON at `path`, which
+  /// becomes the project File > Save writes; a model made by a part edit is
+  /// copied beside it, as the project names it. False with `error` set when
+  /// it cannot be written.
+  bool saveProjectTo(const QString& path, QString* error = nullptr);
+  /// File > Save As: the project (`<mesh name>.plushlab.json`) and the
+  /// pattern files (as File > Export pattern writes them) into `folder`.
+  /// The pattern is written on the pipeline's thread (after the run going, if
+  /// one is); patternSaved() says when.
+  bool saveAs(const QString& folder, QString* error = nullptr);
+  /// The project File > Save writes to (the one loaded or last saved); empty: none yet.
+  const QString& projectPath() const { return projectPath_; }
+  /// Seam edits or a model edited by parts that no project file holds yet.
+  bool hasUnsavedEdits() const;
+
+  /// The settings of the last session (window, docks and, with `parameters`,
+  /// the panel's values); from then on this window writes them back when it
+  /// closes. A scripted run (the screenshot mode, tests) does not call it, so
+  /// it neither reads nor writes them.
+  void restoreSettings(bool parameters = true);
+  void saveSettings();
+
   /// The report of what is shown (report.html, report.pdf, pictures) into `directory`;
   /// false with `error` set when it cannot be written.
   bool exportReport(const QString& directory, QString* error = nullptr);
@@ -131,11 +156,15 @@ class Workbench : public QMainWindow {
   void runFailed(const QString& message);
   void runCancelled();
   void requestRun(int runId, const QString& meshPath, const plush::Parameters& parameters);
+  /// The pattern files of a Save As are in `folder` (or could not be written: `error`).
+  void patternSaved(const QString& folder, const QString& error);
 
  protected:
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
   bool eventFilter(QObject* watched, QEvent* event) override;
+  /// Asks what to do with unsaved edits (Save, Discard, Cancel) first.
+  void closeEvent(QCloseEvent* event) override;
 
  private:
   void buildMenus();
@@ -148,10 +177,17 @@ class Workbench : public QMainWindow {
   void onFailed(int runId, const QString& message, bool badInput);
   void onCancelled(int runId);
   void runEnded();
-  void addRecent(const QString& path);
-  void saveProject();
+  /// File > Save: to the current project file, else asks for one; false when nothing was saved.
+  bool save();
+  /// Asks for a folder and saves into it; false when cancelled or it failed.
+  bool chooseSaveAs();
+  /// True when there are no unsaved edits, or they were saved or may be discarded.
+  bool confirmDiscard();
+  void markSaved();
   void chooseProject();
   void exportPattern();
+  /// The last run's pattern files into `folder`, on the pipeline's thread.
+  void writePattern(const QString& folder, bool forSaveAs);
   /// A parameter change, on the undo stack (which runs it).
   void changeParameters(const Parameters& before, const Parameters& after);
   /// The status bar while running: stage, how far, time so far.
@@ -198,6 +234,12 @@ class Workbench : public QMainWindow {
   QActionGroup* seamTool_ = nullptr;  // what a click in the seams view does: select a piece or edit a seam
   std::vector<SeamEdit> editsToJudge_;  // the edits just after one was made: their run says if it stands
   const QUndoCommand* judged_ = nullptr;  // the command of that edit (parameter changes may come after it)
+  QString projectPath_;                 // File > Save writes here
+  QString savedMesh_;                   // the model and edits a project file holds (or the model as opened)
+  std::vector<SeamEdit> savedEdits_;
+  QString patternAfterRun_;             // a Save As made while running: the folder for the pattern when it ends
+  int patternWrites_ = 0;               // pattern writes queued on the pipeline's thread, not yet done
+  bool remembers_ = false;              // restoreSettings() was called: save them on close
   QElapsedTimer runClock_;              // since the run going started
   QTimer* clock_ = nullptr;             // redraws the time so far while running
   QString stage_;                       // the stage running

@@ -1,5 +1,7 @@
 // plushlab-workbench: the Qt workbench. With --screenshot it opens the mesh,
 // runs, saves the screenshot and quits, so screenshots need nobody at the screen.
+// A session at the screen starts with the window, docks and parameters of
+// the last one; a screenshot run ignores them, so it draws the same every time.
 #include "ParameterPanel.h"
 #include "Workbench.h"
 
@@ -74,7 +76,10 @@ int main(int argc, char** argv) {
                            &width = o.width, &height = o.height;
 
   plush::Workbench window;
-  window.resize(args.value(width).toInt(), args.value(height).toInt());
+  const bool scripted = args.isSet(shot);
+  if (!scripted) window.restoreSettings(!args.isSet(project));  // a project's parameters are its own
+  if (scripted || args.isSet(width) || args.isSet(height))
+    window.resize(args.value(width).toInt(), args.value(height).toInt());
   plush::Parameters p = window.panel()->parameters();
   if (args.isSet(alpha)) p.alpha = args.value(alpha).toDouble();
   if (args.isSet(beta)) p.beta = args.value(beta).toDouble();
