@@ -103,6 +103,23 @@ foreach(test opensRunsAndEveryViewShowsTheMesh alphaReRunsOnlyTheEdgeWeightsAndC
   add_test(NAME Workbench.${test} COMMAND "${PLUSH_WITH_DISPLAY}" $<TARGET_FILE:ui_tests> ${test})
 endforeach()
 
+# The desktop conventions (issue 41): settings, undo of parameters, the
+# close prompt, Save As, menus, shortcuts, progress. Each test keeps its
+# settings in a temporary folder of its own.
+add_executable(ui_convention_tests ui/test_conventions.cpp)
+target_include_directories(ui_convention_tests PRIVATE support)
+set_target_properties(ui_convention_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(ui_convention_tests PRIVATE plushworkbench Qt5::Test nlohmann_json::nlohmann_json)
+target_compile_definitions(ui_convention_tests PRIVATE
+  PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}" PLUSH_VERSION="${PROJECT_VERSION}")
+vtk_module_autoinit(TARGETS ui_convention_tests MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+foreach(test settingsRoundTrip helpAboutNamesVersionLicenceAndSeeds viewMenuHasAnActionPerDock
+        seamToolsHaveShortcutsInTheirTooltips runProgressCountsTheStagesDownstream
+        progressReachesAHundredPercentOverTheStagesThatRun undoOfAParameterChangeRestoresTheValueAndThePattern
+        closeWithUnsavedEditsAsksSaveDiscardOrCancel)
+  add_test(NAME WorkbenchConventions.${test} COMMAND "${PLUSH_WITH_DISPLAY}" $<TARGET_FILE:ui_convention_tests> ${test})
+endforeach()
+
 add_subdirectory(bench)
 if(PLUSH_BUILD_FUZZER)
   add_subdirectory(fuzz)
