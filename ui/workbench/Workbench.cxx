@@ -1,7 +1,9 @@
 #include "Workbench.h"
 
+#include "AboutText.h"
 #include "FieldView.h"
 #include "MeshChangeCommand.h"
+#include "ParameterChangeCommand.h"
 #include "ParameterPanel.h"
 #include "PartEditDialog.h"
 #include "PolyDataConversion.h"
@@ -11,6 +13,7 @@
 #include "SeamsView.h"
 #include "StuffedToyDock.h"
 #include "ViewImage.h"
+#include "WorkbenchSettings.h"
 #include "mesh/Errors.h"
 #include "mesh/MeshWriter.h"
 #include "pattern/NarrowPieces.h"
@@ -34,7 +37,9 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCheckBox>
+#include <QCloseEvent>
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFile>
@@ -50,11 +55,11 @@
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QSettings>
 #include <QSplitter>
 #include <QTemporaryDir>
 #include <QStatusBar>
 #include <QThread>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -70,7 +75,7 @@ constexpr int kSelectPartTool = -2;
 Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
   qRegisterMetaType<plush::Parameters>("plush::Parameters");
   qRegisterMetaType<plush::RunOutputs>("plush::RunOutputs");
-  setWindowTitle("PlushLab workbench");
+  setWindowTitle("PlushLab workbench[*]");
   setAcceptDrops(true);
 
   auto* splitter = new QSplitter(Qt::Horizontal, this);
@@ -109,6 +114,7 @@ Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
   for (int k : {int(SeamsView), int(PatternView)}) views_[k].widget->installEventFilter(this);
 
   auto* dock = new QDockWidget("Parameters", this);
+  dock->setObjectName("parameters");  // saveState() names docks by their object names
   auto* side = new QWidget(dock);
   auto* layout = new QVBoxLayout(side);
   panel_ = new ParameterPanel(side);
@@ -140,7 +146,7 @@ Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
   dock->setWidget(side);
   addDockWidget(Qt::LeftDockWidgetArea, dock);
   parametersDock_ = dock;
-  connect(panel_, &ParameterPanel::changed, this, &Workbench::runNow);
+  connect(panel_, &ParameterPanel::edited, this, &Workbench::changeParameters);
   // The stuffed toy, hidden until View > Stuffed toy: each pattern is then
   // stuffed on a thread of its own.
   stuffedDock_ = new StuffedToyDock(this);
@@ -170,8 +176,18 @@ Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
   connect(runner_, &PipelineRunner::failed, this, &Workbench::onFailed, Qt::QueuedConnection);
   connect(runner_, &PipelineRunner::cancelled, this, &Workbench::onCancelled, Qt::QueuedConnection);
   connect(runner_, &PipelineRunner::stageStarted, this, [this](int id, const QString& stage) {
-    if (id == runId_) progress_->setFormat(stage), progress_->setToolTip(stage), timings_->setText("running: " + stage);
+    if (id != runId_) return;
+    stage_ = stage;
+    showRunStatus();
   }, Qt::QueuedConnection);
+  connect(runner_, &PipelineRunner::progressed, this, [this](int id, double fraction, int ended, int ahead) {
+    if (id != runId_) return;
+    fraction_ = fraction, stagesEnded_ = ended, stagesAhead_ = ahead;
+    showRunStatus();
+  }, Qt::QueuedConnection);
+  clock_ = new QTimer(this);
+  clock_->setInterval(250);
+  connect(clock_, &QTimer::timeout, this, &Workbench::showRunStatus);
   thread_->start();
   undo_ = new QUndoStack(this);
   buildMenus();
@@ -179,6 +195,8 @@ Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
 }
 
 Workbench::~Workbench() {
+  // A pattern write still queued (a Save As just before quitting) ends first.
+  if (patternWrites_ > 0) QMetaObject::invokeMethod(runner_, [] {}, Qt::BlockingQueuedConnection);
   runner_->cancel(runId_);
   thread_->quit();
   thread_->wait();
@@ -187,22 +205,31 @@ Workbench::~Workbench() {
 void Workbench::buildMenus() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction("&Open mesh...", this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, "Open a mesh", QString(),
+    if (!confirmDiscard()) return;
+    const QString path = QFileDialog::getOpenFileName(this, "Open a mesh", settings::lastFolder(),
                                                       "Meshes (*.obj *.off *.ply *.stl *.vtp *.vtk);;All files (*)");
+    settings::setLastFolder(path);
     if (!path.isEmpty()) openMesh(path);
   }, QKeySequence::Open);
   QMenu* recent = file->addMenu("Open &recent");
   connect(recent, &QMenu::aboutToShow, this, [this, recent] {
     recent->clear();
-    for (const QString& path : QSettings("PlushLab", "workbench").value("recent").toStringList())
-      recent->addAction(path, this, [this, path] { openMesh(path); });
+    for (const QString& path : settings::recentFiles())
+      recent->addAction(path, this, [this, path] {
+        if (confirmDiscard()) openMesh(path);
+      });
   });
   file->addSeparator();
-  file->addAction("&Save project...", this, &Workbench::saveProject, QKeySequence::Save);
+  QAction* saveAction = file->addAction("&Save project", this, &Workbench::save, QKeySequence::Save);
+  saveAction->setStatusTip("the mesh, the parameters and the seam edits, into the project file (asked for the first time)");
+  // Explicit: QKeySequence::SaveAs is empty outside GNOME, KDE and macOS.
+  QAction* saveAsAction = file->addAction("Save &As...", this, &Workbench::chooseSaveAs, QKeySequence("Ctrl+Shift+S"));
+  saveAsAction->setStatusTip("the project and the pattern files into a folder");
   file->addAction("&Load project...", this, &Workbench::chooseProject);
   file->addAction("&Export pattern...", this, &Workbench::exportPattern);
   file->addAction("Export &report...", this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, "Write the report into");
+    const QString dir = QFileDialog::getExistingDirectory(this, "Write the report into", settings::lastFolder());
+    settings::setLastFolder(dir);
     QString error;
     if (!dir.isEmpty() && !exportReport(dir, &error)) showError("Export report", error);
   });
@@ -212,17 +239,16 @@ void Workbench::buildMenus() {
       bool ok = false;
       const int scale = QInputDialog::getInt(this, "Save a screenshot", "resolution (times the view's size)", 1, 1, 4, 1, &ok);
       if (!ok) return;
-      const QString path = QFileDialog::getSaveFileName(this, "Save a screenshot", QString(which) + ".png", "PNG (*.png)");
+      const QString path = QFileDialog::getSaveFileName(
+          this, "Save a screenshot", QDir(settings::lastFolder()).filePath(QString(which) + ".png"), "PNG (*.png)");
+      settings::setLastFolder(path);
       if (!path.isEmpty() && !saveScreenshot(path, which, scale)) showError("Screenshot", "could not write " + path);
     });
   file->addSeparator();
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
 
   QMenu* view = menuBar()->addMenu("&View");
-  view->addAction(parametersDock_->toggleViewAction());
-  QAction* stuffed = stuffedDock_->toggleViewAction();
-  stuffed->setStatusTip("the stuffed toy of the pattern, coloured by its distance from the model");
-  view->addAction(stuffed);
+  view->setObjectName("viewMenu");
 
   // Seam editing: a tool says what a click in the seams view does; every
   // edit is on the undo stack.
@@ -235,26 +261,31 @@ void Workbench::buildMenus() {
   edit->addAction(redo);
   edit->addSeparator();
   QToolBar* tools = addToolBar("Seam tools");
+  tools->setObjectName("seamTools");
   seamTool_ = new QActionGroup(this);
   struct Tool {
     const char* text;
     int action;  // -1: select pieces; kSelectPartTool; else a SeamEdit::Action
+    const char* key;  // one letter, as drawing programs give their tools (a spin box with focus keeps its letters)
     const char* tip;
   };
-  for (const Tool& tool : {Tool{"Select piece", -1, "a click selects a piece in the 3D and 2D views"},
-                           Tool{"Remove seam", int(SeamEdit::Action::Remove),
+  for (const Tool& tool : {Tool{"Select piece", -1, "S", "a click selects a piece in the 3D and 2D views"},
+                           Tool{"Remove seam", int(SeamEdit::Action::Remove), "X",
                                 "a click near a seam removes it, if the pieces it joins still lie flat"},
-                           Tool{"Restore candidate", int(SeamEdit::Action::Restore),
+                           Tool{"Restore candidate", int(SeamEdit::Action::Restore), "R",
                                 "a click near a grey candidate seam puts it back"},
-                           Tool{"Lock seam", int(SeamEdit::Action::Lock),
+                           Tool{"Lock seam", int(SeamEdit::Action::Lock), "L",
                                 "a click near a candidate or seam locks it: the removal keeps it"},
-                           Tool{"Select part", kSelectPartTool,
+                           Tool{"Select part", kSelectPartTool, "P",
                                 "a click selects the part of the model under it, for Edit > Edit a part"}}) {
     QAction* a = seamTool_->addAction(tool.text);
     a->setCheckable(true);
     a->setData(tool.action);
-    a->setToolTip(tool.tip);
-    a->setStatusTip(tool.tip);
+    a->setShortcut(QKeySequence(tool.key));
+    // Tool bar tips do not show shortcuts by themselves.
+    const QString tip = QString("%1 (%2): %3").arg(tool.text, a->shortcut().toString(QKeySequence::NativeText), tool.tip);
+    a->setToolTip(tip);
+    a->setStatusTip(tip);
     a->setChecked(tool.action == -1);
     edit->addAction(a);
     tools->addAction(a);
@@ -280,15 +311,42 @@ void Workbench::buildMenus() {
   tools->addSeparator();
   tools->addAction(undo);
   tools->addAction(redo);
+
+  buildViewMenu();
+  QMenu* help = menuBar()->addMenu("&Help");
+  help->addAction("&About PlushLab", this, [this] { QMessageBox::about(this, "About PlushLab", aboutText()); });
+  help->addAction("About &Qt", qApp, &QApplication::aboutQt);
+}
+
+void Workbench::buildViewMenu() {
+  // Every dock and tool bar, so one added later is listed without more code.
+  QMenu* view = findChild<QMenu*>("viewMenu");
+  for (QDockWidget* dock : findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly)) {
+    QAction* toggle = dock->toggleViewAction();
+    if (dock == stuffedDock_) toggle->setStatusTip("the stuffed toy of the pattern, coloured by its distance from the model");
+    view->addAction(toggle);
+  }
+  view->addSeparator();
+  for (QToolBar* bar : findChildren<QToolBar*>(QString(), Qt::FindDirectChildrenOnly)) view->addAction(bar->toggleViewAction());
 }
 
 void Workbench::openMesh(const QString& path) {
   if (path != meshPath_) {  // edits are points on this mesh
     seamEdits_.clear();
     undo_->clear();
+    projectPath_.clear();  // Save would write another model's project
   }
   meshPath_ = path;
+  markSaved();  // a model as opened has nothing to save
   runNow();
+}
+
+void Workbench::changeParameters(const Parameters& before, const Parameters& after) {
+  if (ParameterChangeCommand::same(before, after)) return runNow();
+  undo_->push(new ParameterChangeCommand(before, after, [this](const Parameters& p) {
+    panel_->setParameters(p);
+    runNow();
+  }));
 }
 
 QStringList Workbench::templateCandidates(int part) const {
@@ -315,8 +373,7 @@ bool Workbench::chooseTemplate(int part, const QString& name) {
   p.templateChoices.clear();
   for (const auto& [which, chosen] : choices)
     p.templateChoices += (p.templateChoices.empty() ? "" : ",") + std::to_string(which) + "=" + chosen;
-  panel_->setParameters(p);
-  runNow();
+  changeParameters(panel_->parameters(), p);
   return true;
 }
 
@@ -328,11 +385,14 @@ Parameters Workbench::currentParameters() const {
 
 void Workbench::editSeam(SeamEdit::Action action, const std::array<double, 3>& point) {
   if (meshPath_.isEmpty()) return;
-  undo_->push(new SeamEditCommand(seamEdits_, {action, point}, [this] { runNow(); }));
+  auto* command = new SeamEditCommand(seamEdits_, {action, point}, [this] { runNow(); });
+  undo_->push(command);
+  judged_ = command;
   editsToJudge_ = seamEdits_;
 }
 
 void Workbench::runNow() {
+  setWindowModified(hasUnsavedEdits());  // every edit comes here
   if (meshPath_.isEmpty()) return;
   if (running_) {  // one run at a time: the latest parameters run next
     pending_ = true;
@@ -341,10 +401,33 @@ void Workbench::runNow() {
   running_ = true;
   ++runId_;
   runningMesh_ = meshPath_;
+  stage_ = "starting";
+  fraction_ = -1, stagesEnded_ = stagesAhead_ = 0;
+  runClock_.start();
+  clock_->start();
   progress_->setVisible(true);
   cancel_->setVisible(true);
-  timings_->setText("running...");
+  showRunStatus();
   emit requestRun(runId_, meshPath_, currentParameters());
+}
+
+void Workbench::showRunStatus() {
+  if (!running_) return;
+  const double seconds = runClock_.elapsed() / 1000.0;
+  QString text = "running: " + stage_;
+  if (fraction_ >= 0) {
+    // Known once a stage has started: the stages downstream of it run too.
+    const int percent = static_cast<int>(100 * fraction_ + 0.5);
+    progress_->setRange(0, 100);
+    progress_->setValue(percent);
+    progress_->setFormat(QString("%1 %").arg(percent));  // the stage is in the text beside it
+    text += QString(" | %1 of %2 stages done, %3 %").arg(stagesEnded_).arg(stagesAhead_).arg(percent);
+  } else {
+    progress_->setRange(0, 0);  // busy: reading the mesh, no stage started yet
+    progress_->setFormat(stage_);
+  }
+  progress_->setToolTip(stage_);
+  timings_->setText(text + QString(" | %1 s").arg(seconds, 0, 'f', 1));
 }
 
 void Workbench::cancelRun() {
@@ -355,6 +438,7 @@ void Workbench::cancelRun() {
 
 void Workbench::runEnded() {
   running_ = false;
+  clock_->stop();
   progress_->setVisible(false);
   cancel_->setVisible(false);
   if (pending_) {
@@ -370,8 +454,8 @@ void Workbench::onFinished(int runId, const RunOutputs& outputs) {
   shownMesh_ = runningMesh_;
   if (newMesh) camera3d_ = nullptr;  // a new mesh gets a fresh camera
   if (selectedPiece_ >= static_cast<int>(outputs.pattern.pieces.size())) selectedPiece_ = -1;
-  addRecent(runningMesh_);
-  setWindowTitle("PlushLab workbench - " + outputs.mesh);
+  settings::addRecentFile(runningMesh_);
+  setWindowTitle("PlushLab workbench - " + outputs.mesh + "[*]");
   rebuildViews();
   stuffedDock_->setPattern(outputs.pattern, QString::fromStdString(outputs.parameters.upAxis));
   QString text = QString("%1: %2 pieces, %3 seams").arg(outputs.mesh).arg(outputs.pattern.pieces.size()).arg(outputs.pattern.seams.size());
@@ -398,27 +482,52 @@ void Workbench::onFinished(int runId, const RunOutputs& outputs) {
   }
   timings_->setText(text);
   runEnded();
+  // A Save As made while this ran: its pattern, once the runs are through.
+  if (!patternAfterRun_.isEmpty() && !running_) {
+    writePattern(patternAfterRun_, true);
+    patternAfterRun_.clear();
+  }
   if (!refusal.isEmpty()) {
-    // Dropped from the stack, so Redo does not bring it back. Qt deletes an
-    // obsolete command without calling its undo(), so the edit is taken off
-    // the list here.
-    const std::size_t edits = seamEdits_.size();
-    const_cast<QUndoCommand*>(undo_->command(undo_->index() - 1))->setObsolete(true);
-    undo_->undo();
-    if (seamEdits_.size() == edits) {
-      seamEdits_.pop_back();
-      runNow();
-    }
+    dropRefusedEdit();
     showError("Seam edit refused", refusal);
     timings_->setText(text + " | seam edit refused: " + refusal);
   }
+  setWindowModified(hasUnsavedEdits());
   emit runFinished();
+}
+
+void Workbench::dropRefusedEdit() {
+  // Parameter changes made while the edit ran are above it on the stack:
+  // undone for the moment, and done again after it is gone.
+  int at = -1;
+  for (int k = 0; k < undo_->count(); ++k)
+    if (undo_->command(k) == judged_) at = k;
+  if (at < 0 || at >= undo_->index()) return;  // undone meanwhile: nothing to drop
+  const int top = undo_->index();
+  undo_->setIndex(at + 1);
+  // Dropped from the stack, so Redo does not bring it back. Qt deletes an
+  // obsolete command without calling its undo(), so the edit is taken off
+  // the list here.
+  const std::size_t edits = seamEdits_.size();
+  const_cast<QUndoCommand*>(undo_->command(at))->setObsolete(true);
+  undo_->undo();
+  judged_ = nullptr;
+  if (seamEdits_.size() == edits) {
+    seamEdits_.pop_back();
+    runNow();
+  }
+  undo_->setIndex(top - 1);
 }
 
 void Workbench::onFailed(int runId, const QString& message, bool badInput) {
   if (runId != runId_) return;
   // The mesh shown stays the one parameters apply to (unless another was opened meanwhile).
-  if (meshPath_ == runningMesh_) meshPath_ = shownMesh_;
+  if (meshPath_ == runningMesh_) {
+    meshPath_ = shownMesh_;
+    if (savedMesh_ == runningMesh_) savedMesh_ = meshPath_;  // the failed file was never an edit
+  }
+  if (!patternAfterRun_.isEmpty()) timings_->setText("pattern not written: the run failed");
+  patternAfterRun_.clear();
   runEnded();
   showError(badInput ? "The mesh cannot be used" : "The run failed", message);
   timings_->setText("failed: " + message.left(120));
@@ -428,6 +537,7 @@ void Workbench::onFailed(int runId, const QString& message, bool badInput) {
 void Workbench::onCancelled(int runId) {
   if (runId != runId_) return;
   timings_->setText("cancelled; showing the previous result");
+  patternAfterRun_.clear();  // the pattern would be the previous parameters'
   runEnded();
   emit runCancelled();
 }
@@ -741,29 +851,130 @@ bool Workbench::saveScreenshot(const QString& path, const QString& which, int sc
 QString Workbench::statusText() const { return timings_->text(); }
 QString Workbench::readoutText() const { return readout_->text(); }
 
-void Workbench::addRecent(const QString& path) {
-  QSettings settings("PlushLab", "workbench");
-  QStringList recent = settings.value("recent").toStringList();
-  const QString absolute = QFileInfo(path).absoluteFilePath();
-  recent.removeAll(absolute);
-  recent.prepend(absolute);
-  while (recent.size() > 8) recent.removeLast();
-  settings.setValue("recent", recent);
+bool Workbench::hasUnsavedEdits() const { return meshPath_ != savedMesh_ || seamEdits_ != savedEdits_; }
+
+void Workbench::markSaved() {
+  savedMesh_ = meshPath_;
+  savedEdits_ = seamEdits_;
+  setWindowModified(false);
 }
 
-void Workbench::saveProject() {
-  const QString path = QFileDialog::getSaveFileName(this, "Save the project", "project.plushlab.json", "JSON (*.json)");
-  if (path.isEmpty()) return;
+bool Workbench::saveProjectTo(const QString& path, QString* error) {
+  // A model made by a part edit lives in this session's temporary folder:
+  // the project names a copy beside it, which outlives the session.
+  QString mesh = meshPath_;
+  if (editedModels_ && QFileInfo(meshPath_).absolutePath() == QFileInfo(editedModels_->path()).absoluteFilePath()) {
+    mesh = QFileInfo(path).absoluteDir().filePath(QFileInfo(meshPath_).fileName());
+    QFile::remove(mesh);
+    if (!QFile::copy(meshPath_, mesh)) {
+      if (error) *error = "could not copy the edited model to " + mesh;
+      return false;
+    }
+  }
   nlohmann::json project;
-  project["mesh"] = QFileInfo(meshPath_).absoluteFilePath().toStdString();
+  project["mesh"] = QFileInfo(mesh).absoluteFilePath().toStdString();
   project["parameters"] = nlohmann::json::parse(parametersToJson(currentParameters()));
   QFile out(path);
-  if (!out.open(QIODevice::WriteOnly) || out.write(QByteArray::fromStdString(project.dump(2) + "\n")) < 0)
-    showError("Save project", "could not write " + path);
+  if (!out.open(QIODevice::WriteOnly) || out.write(QByteArray::fromStdString(project.dump(2) + "\n")) < 0) {
+    if (error) *error = "could not write " + path;
+    return false;
+  }
+  projectPath_ = QFileInfo(path).absoluteFilePath();
+  settings::setLastFolder(path);
+  markSaved();
+  return true;
+}
+
+bool Workbench::save() {
+  QString path = projectPath_;
+  if (path.isEmpty()) {
+    const QString name = (meshPath_.isEmpty() ? QString("project") : QFileInfo(meshPath_).completeBaseName()) + ".plushlab.json";
+    path = QFileDialog::getSaveFileName(this, "Save the project", QDir(settings::lastFolder()).filePath(name),
+                                        "JSON (*.json)");
+    if (path.isEmpty()) return false;
+  }
+  QString error;
+  if (!saveProjectTo(path, &error)) {
+    showError("Save project", error);
+    return false;
+  }
+  timings_->setText("project saved to " + path);
+  return true;
+}
+
+bool Workbench::chooseSaveAs() {
+  if (meshPath_.isEmpty()) {
+    showError("Save As", "open a mesh first");
+    return false;
+  }
+  const QString folder = QFileDialog::getExistingDirectory(this, "Save the project and the pattern into",
+                                                           settings::lastFolder());
+  if (folder.isEmpty()) return false;
+  QString error;
+  if (!saveAs(folder, &error)) {
+    showError("Save As", error);
+    return false;
+  }
+  return true;
+}
+
+bool Workbench::saveAs(const QString& folder, QString* error) {
+  auto fail = [&](const QString& why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (meshPath_.isEmpty()) return fail("open a mesh first");
+  if (!QDir().mkpath(folder)) return fail("could not make the folder " + folder);
+  const QString project = QDir(folder).filePath(QFileInfo(meshPath_).completeBaseName() + ".plushlab.json");
+  if (!saveProjectTo(project, error)) return false;
+  // The pattern of what is shown; a run going is what Save As means, so its pattern.
+  if (running_) {
+    patternAfterRun_ = folder;
+    timings_->setText("project saved to " + project + "; the pattern is written when the run ends");
+  } else if (!shownMesh_.isEmpty()) {
+    writePattern(folder, true);
+  }
+  return true;
+}
+
+bool Workbench::confirmDiscard() {
+  if (!hasUnsavedEdits()) return true;
+  QMessageBox box(QMessageBox::Question, "Unsaved edits",
+                  "The seam edits (or the model edited by parts) are not in a project file yet.",
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+  box.setObjectName("unsavedEdits");
+  box.setWindowTitle("Unsaved edits");
+  box.setInformativeText("Save them first?");
+  box.setDefaultButton(QMessageBox::Save);
+  switch (box.exec()) {
+    case QMessageBox::Save: return save();
+    case QMessageBox::Discard: return true;
+    default: return false;
+  }
+}
+
+void Workbench::closeEvent(QCloseEvent* event) {
+  if (!confirmDiscard()) return event->ignore();
+  if (remembers_) saveSettings();
+  event->accept();
+}
+
+void Workbench::restoreSettings(bool parameters) {
+  remembers_ = true;
+  settings::restoreWindow(*this);
+  if (!parameters) return;
+  if (const std::optional<Parameters> p = settings::savedParameters()) panel_->setParameters(*p);
+}
+
+void Workbench::saveSettings() {
+  settings::saveWindow(*this);
+  settings::saveParameters(panel_->parameters(), ParameterPanel::keys());
 }
 
 void Workbench::chooseProject() {
-  const QString path = QFileDialog::getOpenFileName(this, "Load a project", QString(), "JSON (*.json)");
+  if (!confirmDiscard()) return;
+  const QString path = QFileDialog::getOpenFileName(this, "Load a project", settings::lastFolder(), "JSON (*.json)");
+  settings::setLastFolder(path);
   if (!path.isEmpty()) loadProject(path);
 }
 
@@ -781,6 +992,8 @@ bool Workbench::loadProject(const QString& path) {
     meshPath_ = QString::fromStdString(project.at("mesh").get<std::string>());
     seamEdits_ = p.seamEdits;
     undo_->clear();
+    projectPath_ = QFileInfo(path).absoluteFilePath();
+    markSaved();
     runNow();
     return true;
   } catch (const std::exception& e) {
@@ -791,17 +1004,27 @@ bool Workbench::loadProject(const QString& path) {
 
 void Workbench::exportPattern() {
   if (running_ || shownMesh_.isEmpty()) return showError("Export pattern", "run a pattern first");
-  const QString dir = QFileDialog::getExistingDirectory(this, "Export the pattern into");
-  if (dir.isEmpty()) return;
+  const QString dir = QFileDialog::getExistingDirectory(this, "Export the pattern into", settings::lastFolder());
+  settings::setLastFolder(dir);
+  if (!dir.isEmpty()) writePattern(dir, false);
+}
+
+void Workbench::writePattern(const QString& dir, bool forSaveAs) {
   // The runner's thread owns the pipeline: write there, between runs.
-  QMetaObject::invokeMethod(runner_, [this, dir] {
+  ++patternWrites_;
+  QMetaObject::invokeMethod(runner_, [this, dir, forSaveAs] {
+    QString message;
     try {
       runner_->pipeline().writePattern(dir.toStdString(), runner_->pipeline().makePattern(), false);
-      QMetaObject::invokeMethod(this, [this, dir] { timings_->setText("pattern written to " + dir); });
     } catch (const std::exception& e) {
-      const QString message = e.what();
-      QMetaObject::invokeMethod(this, [this, message] { showError("Export pattern", message); });
+      message = e.what();
     }
+    QMetaObject::invokeMethod(this, [this, dir, forSaveAs, message] {
+      --patternWrites_;
+      if (!message.isEmpty()) showError(forSaveAs ? "Save As" : "Export pattern", message);
+      else timings_->setText((forSaveAs ? "project and pattern saved to " : "pattern written to ") + dir);
+      if (forSaveAs) emit patternSaved(dir, message);
+    });
   });
 }
 
@@ -835,7 +1058,7 @@ void Workbench::dragEnterEvent(QDragEnterEvent* event) {
 
 void Workbench::dropEvent(QDropEvent* event) {
   const auto urls = event->mimeData()->urls();
-  if (!urls.isEmpty() && urls.front().isLocalFile()) openMesh(urls.front().toLocalFile());
+  if (!urls.isEmpty() && urls.front().isLocalFile() && confirmDiscard()) openMesh(urls.front().toLocalFile());
 }
 
 }  // namespace plush
