@@ -21,6 +21,7 @@
 #include <QAction>
 #include <QDoubleSpinBox>
 #include <QUndoStack>
+#include <QAbstractButton>
 #include <QMessageBox>
 #include <QProcess>
 #include <QComboBox>
@@ -248,8 +249,11 @@ class WorkbenchTest : public QObject {
     QVERIFY(failed.wait(60000));
     const QString message = failed.front().front().toString();
     QVERIFY2(message.contains("non-manifold"), qPrintable(message));
-    QVERIFY(w.errorDialog() && w.errorDialog()->isVisible());
-    QCOMPARE(w.errorDialog()->text(), message);
+    // A mesh a wrap would mend is offered the wrap, with the refusal's text.
+    auto* offer = w.findChild<QMessageBox*>("wrapOffer");
+    QVERIFY(offer && offer->isVisible());
+    QCOMPARE(offer->text(), message);
+    offer->button(QMessageBox::Cancel)->click();
     QCOMPARE(w.windowTitle(), title);
     QCOMPARE(w.shown().fields.Get(), shown.Get());
     // The previous mesh is still the one parameters apply to.
@@ -257,6 +261,29 @@ class WorkbenchTest : public QObject {
     w.panel()->alphaBox()->setValue(0.5);
     QVERIFY(done.wait(120000));
     QCOMPARE(w.shown().mesh, QString("triceratops.off"));
+  }
+
+  // The offer to wrap a refused mesh, taken: the wrap parameter is set and
+  // the mesh patterned from its wrap.
+  void aRefusedMeshIsWrappedWhenTheOfferIsTaken() {
+    Workbench w;
+    w.show();
+    QSignalSpy failed(&w, &Workbench::runFailed);
+    const QString mesh = QString(PLUSH_TEST_DATA_DIR) + "/bad/nonmanifold_edge.off";
+    w.openMesh(mesh);
+    QVERIFY(failed.wait(60000));
+    auto* offer = w.findChild<QMessageBox*>("wrapOffer");
+    QVERIFY(offer && offer->isVisible());
+    QAbstractButton* wrap = nullptr;
+    for (QAbstractButton* b : offer->buttons())
+      if (b->text() == "Wrap and pattern") wrap = b;
+    QVERIFY(wrap);
+    QSignalSpy done(&w, &Workbench::runFinished);
+    wrap->click();
+    QVERIFY(done.wait(120000));
+    QVERIFY(w.panel()->parameters().wrap);
+    QCOMPARE(w.shown().mesh, QString("nonmanifold_edge.off"));
+    QVERIFY(!w.shown().pattern.pieces.empty());
   }
 
   void clickSelectsAPieceInBothViewsAndHoverReadsEdgeWeights() {

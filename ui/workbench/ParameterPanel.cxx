@@ -84,6 +84,12 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
                         "mirror plane better than the others (an animal's left to right), on for any mirror plane, off");
   centreSeams_->setObjectName("centreSeams");
   form->addRow("centre seams", centreSeams_);
+  wrap_ = new QCheckBox("wrap into a closed surface");
+  wrap_->setObjectName("wrap");
+  wrap_->setToolTip("wrap any triangle soup (holes, non-manifold or degenerate faces, overlapping parts) into one "
+                    "closed surface with CGAL's alpha wrap, and pattern that (wrapped.obj)");
+  connect(wrap_, &QCheckBox::toggled, this, edited);
+  form->addRow("mesh", wrap_);
   size_ = number(10, 10000, 10, 0, "largest extent of the sewn toy, mm");
   size_->setSuffix(" mm");
   size_->setObjectName("size");
@@ -148,6 +154,7 @@ Parameters ParameterPanel::parameters() const {
   valueOf(kSeamMethods, method_->currentText().toStdString(), p.method);
   valueOf(kFlatteners, flattener_->currentText().toStdString(), p.flattener);
   valueOf(kCentreSeamModes, centreSeams_->currentText().toStdString(), p.centreSeams);
+  p.wrap = wrap_->isChecked();
   p.sizeMm = size_->value();
   p.allowanceMm = allowance_->value();
   p.fabricWidthMm = fabricWidth_->value();
@@ -159,7 +166,7 @@ void ParameterPanel::setParameters(const Parameters& p) {
   const std::initializer_list<QWidget*> inputs = {alpha_,         beta_,       gamma_,        alphaSlider_, betaSlider_,
                                                   gammaSlider_,   h_,          maxDistortion_, extremePoints_,
                                                   segmentation_, parts_,      method_,       flattener_,   centreSeams_,
-                                                  size_,          allowance_,  fabricWidth_};
+                                                  wrap_,          size_,          allowance_,  fabricWidth_};
   for (QWidget* w : inputs) w->blockSignals(true);
   alpha_->setValue(p.alpha), alphaSlider_->setValue(static_cast<int>(std::lround(p.alpha * 100)));
   beta_->setValue(p.beta), betaSlider_->setValue(static_cast<int>(std::lround(p.beta * 100)));
@@ -171,6 +178,7 @@ void ParameterPanel::setParameters(const Parameters& p) {
   method_->setCurrentText(nameOf(kSeamMethods, p.method));
   flattener_->setCurrentText(nameOf(kFlatteners, p.flattener));
   centreSeams_->setCurrentText(nameOf(kCentreSeamModes, p.centreSeams));
+  wrap_->setChecked(p.wrap);
   size_->setValue(p.sizeMm);
   allowance_->setValue(p.allowanceMm);
   maxDistortion_->setValue(p.maxDistortion);

@@ -50,6 +50,7 @@ class ParameterPanel : public QWidget {
   QSpinBox *extremePoints_ = nullptr, *parts_ = nullptr;
   QCheckBox* segmentation_ = nullptr;
   QComboBox *method_ = nullptr, *flattener_ = nullptr, *centreSeams_ = nullptr;
+  QCheckBox* wrap_ = nullptr;
   QTimer* pause_ = nullptr;
 };
 

@@ -529,7 +529,10 @@ void Workbench::onFailed(int runId, const QString& message, bool badInput) {
   if (!patternAfterRun_.isEmpty()) timings_->setText("pattern not written: the run failed");
   patternAfterRun_.clear();
   runEnded();
-  showError(badInput ? "The mesh cannot be used" : "The run failed", message);
+  if (badInput && message.contains("--wrap") && !panel_->parameters().wrap)
+    offerWrap(runningMesh_, message);
+  else
+    showError(badInput ? "The mesh cannot be used" : "The run failed", message);
   timings_->setText("failed: " + message.left(120));
   emit runFailed(message);
 }
@@ -549,6 +552,26 @@ void Workbench::showError(const QString& title, const QString& message) {
   errorDialog_->setText(message);
   errorDialog_->setModal(false);
   errorDialog_->show();
+}
+
+void Workbench::offerWrap(const QString& mesh, const QString& message) {
+  auto* box = new QMessageBox(QMessageBox::Question, "The mesh cannot be used as it is", message, QMessageBox::NoButton, this);
+  box->setObjectName("wrapOffer");
+  box->setInformativeText("Wrap it into one closed surface and pattern that? The wrap (CGAL's alpha wrap) lies about "
+                          "0.03 % of the model's diagonal outside it, closes holes and bridges gaps narrower than "
+                          "about 2 % of the diagonal.");
+  QPushButton* wrap = box->addButton("Wrap and pattern", QMessageBox::AcceptRole);
+  box->addButton(QMessageBox::Cancel);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setModal(false);
+  connect(box, &QMessageBox::buttonClicked, this, [this, wrap, mesh](QAbstractButton* clicked) {
+    if (clicked != wrap) return;
+    Parameters p = panel_->parameters();
+    p.wrap = true;
+    panel_->setParameters(p);
+    openMesh(mesh);
+  });
+  box->show();
 }
 
 void Workbench::showCandidates(bool show) { candidates_->setChecked(show); }

@@ -173,6 +173,9 @@ class Workbench : public QMainWindow {
   vtkSmartPointer<vtkRenderer> makeFieldsRenderer();
   void showRenderer(View view, vtkRenderer* renderer);
   void showError(const QString& title, const QString& message);
+  // A mesh refused for what a wrap mends: a non-modal offer to wrap it
+  // (the wrap parameter set, the mesh opened again).
+  void offerWrap(const QString& mesh, const QString& message);
   void onFinished(int runId, const RunOutputs& outputs);
   void onFailed(int runId, const QString& message, bool badInput);
   void onCancelled(int runId);
