@@ -33,6 +33,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <thread>
 
 namespace plush {
 namespace {
@@ -52,6 +53,7 @@ std::string wrappedObjText(const TriMesh& wrapped) {
 }  // namespace
 
 PlushPipeline::PlushPipeline() {
+  setThreads(defaultThreads());
   curvature_->SetInputConnection(prepare_->GetOutputPort());
   conformal_->SetInputConnection(curvature_->GetOutputPort());
   skeleton_->SetInputConnection(prepare_->GetOutputPort());
@@ -163,6 +165,16 @@ void PlushPipeline::applyParameters() {
   layout_->SetPageWidthMm(printableWidthMm(paper));
   removal_->SetSheets(layout_->GetOptions());
   flatten_->SetSheets(layout_->GetOptions());
+}
+
+int PlushPipeline::defaultThreads() {
+  return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 64);
+}
+
+void PlushPipeline::setThreads(int threads) {
+  candidates_->SetThreads(threads);
+  removal_->SetThreads(threads);
+  flatten_->SetThreads(threads);
 }
 
 #define PLUSH_SETTER(Name, field, Type)   \

@@ -57,6 +57,10 @@ class PlushPipeline {
   void setBeta(double v);
   void setGamma(double v);
   void setFillHoles(bool v);
+  /// Threads of the seam stages (1 to 64; the pattern is the same for any
+  /// count). Default: the machine's cores.
+  void setThreads(int threads);
+  static int defaultThreads();
   void setMaxExtremePoints(int v);
   void setExtremeMinMagnitude(double v);
   void setBoneTolerance(double v);

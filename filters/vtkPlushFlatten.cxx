@@ -47,6 +47,8 @@ void vtkPlushFlatten::Execute(vtkPolyData* input, vtkInformationVector* outputVe
   request.inputVertices = this->InputVertices;
   for (int f : seams.mesh.sourceFace) request.inputFaces = std::max(request.inputFaces, f + 1);
   request.removal.maxAreaChange = this->H;
+  request.threads = this->Threads;
+  request.removal.threads = this->Threads;
   request.layout.massSpring = this->MassSpring;
   request.removal.cutBays = this->BayCuts;
   request.sheets = this->Sheets;

@@ -25,6 +25,10 @@ class vtkPlushFlatten : public vtkPlushAlgorithm {
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// A piece whose area changes more than this after the joint closing is cut again. Default 0.05.
+  /// Threads of the piece checks (the result does not depend on it). Default 2.
+  vtkSetClampMacro(Threads, int, 1, 64);
+  vtkGetMacro(Threads, int);
+
   vtkSetClampMacro(H, double, 1e-3, 0.5);
   vtkGetMacro(H, double);
   /// Relax every piece by the multilevel mass-spring model after the joint
@@ -64,6 +68,7 @@ class vtkPlushFlatten : public vtkPlushAlgorithm {
 
  private:
   double H = 0.05;
+  int Threads = 2;
   bool MassSpring = false;
   bool BayCuts = false;
   std::string MeshName = "mesh";

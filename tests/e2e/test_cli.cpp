@@ -262,6 +262,33 @@ TEST(Cli, APieceTooNarrowToSewIsNamedUntilTheSizeMakesItWideEnough) {
   EXPECT_EQ(large.output.find("too narrow to sew"), std::string::npos) << large.output;
 }
 
+// --threads changes the time, never the pattern (issue 40): the same bytes
+// for 1, 2 and 8 threads and on one core (taskset), on the triceratops and
+// the teddy.
+TEST(Cli, ThePatternIsTheSameForAnyNumberOfThreads) {
+  for (const char* name : {"triceratops.off", "bear.off"}) {
+    SCOPED_TRACE(name);
+    const std::string mesh = sample(name);
+    if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
+    std::string first;
+    const bool teddy = std::string(name) == "bear.off";
+    for (const std::string how : {"--threads 1", "--threads 8", "--threads 2", "taskset"}) {
+      if (teddy && (how == "--threads 2" || how == "taskset")) continue;  // the teddy takes 5 s a run
+      const fs::path out = freshDir(std::string("threads-") + name + "-" + how.substr(how.size() - 1));
+      const std::string args = "pattern " + mesh + " -q --no-timings -o " + out.string();
+      const CliRun r = how == "taskset" ? runCommand("taskset -c 0 " + std::string(PLUSHLAB_EXE) + " " + args)
+                                        : run(args + " " + how);
+      ASSERT_EQ(r.exitCode, 0) << how << ": " << r.output;
+      const std::string json = readFile(out / "pattern.json");
+      ASSERT_FALSE(json.empty());
+      if (first.empty())
+        first = json;
+      else
+        EXPECT_TRUE(json == first) << how << " gives another pattern.json";
+    }
+  }
+}
+
 // The centre seams' share the CLI prints is of the seams as shipped: on
 // the elk (the appearance method, made symmetric), the locked lines of
 // seams.vtp (SeamType bit 16: the centre seams, there being no edits), the

@@ -65,6 +65,10 @@ std::string readTextFile(const std::string& path) {
   return s.str();
 }
 
+// --threads as given (0: the pipeline's default, all cores). Not a
+// parameter: the pattern is the same for any count.
+int seamThreads = 0;
+
 // The parameter options shared by every command that runs the pipeline.
 struct ParameterOptions {
   std::string paramsFile;
@@ -75,6 +79,7 @@ struct ParameterOptions {
   bool centreSeamsOnAnyPlane = false;
   bool noCentreSeams = false;
   std::vector<std::string> templateChoices;
+  int threads = 0;
   // The choices by name (Choices.h), turned into values in resolve.
   std::string rotations, paper, method, flattener;
 
@@ -89,6 +94,8 @@ struct ParameterOptions {
     cmd->add_option("--gamma", values.gamma, "exponent of the curvature weight Wc")
         ->default_val(d.gamma)->check(CLI::Range(0.0, 10.0));
     cmd->add_flag("--fill-holes", values.fillHoles, "close open boundaries with faired patches");
+    cmd->add_option("--threads", threads, "threads of the seam stages (default: all cores; the pattern is the same for any count)")
+        ->check(CLI::Range(1, 64));
     cmd->add_flag("--wrap", values.wrap,
                   "wrap any triangle soup (holes, non-manifold or degenerate faces, overlapping parts) into one closed "
                   "surface, written as wrapped.obj");
@@ -202,6 +209,7 @@ struct ParameterOptions {
     if (given("--beta")) p.beta = values.beta;
     if (given("--gamma")) p.gamma = values.gamma;
     if (given("--fill-holes")) p.fillHoles = values.fillHoles;
+    if (given("--threads")) seamThreads = threads;
     if (given("--wrap")) p.wrap = values.wrap;
     if (given("--wrap-alpha")) p.wrapAlpha = values.wrapAlpha, p.wrap = p.wrap || values.wrapAlpha > 0;
     if (given("--wrap-offset")) p.wrapOffset = values.wrapOffset, p.wrap = p.wrap || values.wrapOffset > 0;
@@ -288,6 +296,7 @@ int runInfo(const std::string& mesh, bool selfIntersections, bool fillHoles, boo
 void runFieldStages(plush::PlushPipeline& pipeline, const std::string& mesh, const plush::Parameters& params,
                     bool quiet) {
   pipeline.setParameters(params);
+  if (seamThreads > 0) pipeline.setThreads(seamThreads);
   if (!quiet) {
     pipeline.setProgressCallback([](const std::string& stage) { std::cerr << "  " << stage << "...\n"; });
     std::cerr << "plushlab: reading " << mesh << "\n";
