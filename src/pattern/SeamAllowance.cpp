@@ -28,6 +28,12 @@ std::vector<Eigen::Vector2d> offsetOutline(const std::vector<Eigen::Vector2d>& o
   }
   std::vector<Eigen::Vector2d> cut;
   if (!outer) return cut;
+  // The offset can step back by a few micrometres where round joins meet
+  // (the dragon's P58: a 3 um edge turned back, so its neighbours crossed);
+  // vertices within 10 um of another, or of their neighbours' line, go.
+  ClipperLib::Path cleaned;
+  ClipperLib::CleanPolygon(*outer, cleaned, 0.01 * kScale);
+  if (cleaned.size() >= 3) outer = &cleaned;
   for (const auto& q : *outer) cut.emplace_back(static_cast<double>(q.X) / kScale, static_cast<double>(q.Y) / kScale);
   return cut;
 }

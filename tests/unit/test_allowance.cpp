@@ -1,4 +1,5 @@
 // Seam allowance on outlines with known answers.
+#include "PatternGeometry.h"
 #include "pattern/SeamAllowance.h"
 
 #include <gtest/gtest.h>
@@ -46,4 +47,31 @@ TEST(SeamAllowance, NarrowSlitIsBridged) {
   ASSERT_FALSE(cut.empty());
   // The whole 42 x 52 box less its four rounded corners: the slit is filled.
   EXPECT_NEAR(area(cut), 42.0 * 52.0 - 4 * (1 - M_PI / 4) * 36, 3.0);
+}
+
+// Where round joins meet, Clipper's offset can step back by micrometres (a
+// 3 um edge turned back, its neighbours crossing: the dragon's piece P58
+// shipped such a cut line). Wavy outlines with notches of every depth give
+// cut lines that are simple, with no edge under 10 um.
+TEST(SeamAllowance, CutLinesOfWavyOutlinesAreSimple) {
+  int cuts = 0;
+  for (int waves = 7; waves <= 61; waves += 6)
+    for (double depth : {0.5, 1.5, 3.0, 5.5}) {
+      std::vector<Eigen::Vector2d> outline;
+      for (int k = 0; k < 720; ++k) {
+        const double t = 2 * M_PI * k / 720;
+        const double r = 40 + depth * std::sin(waves * t) + (k % 97 == 0 ? -7.3 : 0.0);
+        outline.emplace_back(r * std::cos(t) + 0.1234 * k / 720, r * std::sin(t));
+      }
+      const auto cut = offsetOutline(outline, 6);
+      ASSERT_GE(cut.size(), 3u);
+      std::vector<plush::check::Point2> polygon;
+      for (const auto& p : cut) polygon.push_back({std::round(p.x() * 1000) / 1000, std::round(p.y() * 1000) / 1000});  // as pattern.json
+      const auto self = plush::check::findSelfIntersection(polygon);
+      EXPECT_FALSE(self.found) << waves << " waves " << depth << " deep: edges " << self.edgeA << ", " << self.edgeB;
+      for (std::size_t k = 0; k < cut.size(); ++k)
+        EXPECT_GE((cut[(k + 1) % cut.size()] - cut[k]).norm(), 0.0099) << waves << " waves " << depth << " deep";
+      ++cuts;
+    }
+  EXPECT_EQ(cuts, 40);
 }
