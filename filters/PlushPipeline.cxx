@@ -271,6 +271,7 @@ PatternResult PlushPipeline::makePattern() {
   laidOut.pattern = layout_->GetPattern();
   laidOut.seconds["layout"] = layout_->GetLastExecutionSeconds();
   PatternResult result = combineStages(candidates_->GetStage(), removal_->GetStage(), laidOut);
+  result.pattern.modelName = inputName_;
   result.pattern.parameters = {{"alpha", parameters_.alpha}, {"beta", parameters_.beta}, {"gamma", parameters_.gamma},
                                {"h", parameters_.h},         {"max_distortion", parameters_.maxDistortion},
                                {"size_mm", parameters_.sizeMm}, {"height_mm", parameters_.heightMm},

@@ -115,7 +115,8 @@ struct MakerFigures {
 };
 
 struct Pattern {
-  std::string meshName;
+  std::string meshName;   // the surface its faces refer to ("source"/"mesh")
+  std::string modelName;  // the file the user gave, for the sheets' titles (empty: meshName)
   int inputVertices = 0, inputFaces = 0;
   double mmPerUnit = 1.0;
   // When the input was wrapped (mesh/AlphaWrap): alpha, offset, deviation

@@ -186,7 +186,7 @@ DrawnPiece drawPiece(const Pattern& pattern, int index, const PatternPlacement& 
 }
 
 std::string title(const Pattern& pattern, std::size_t shown) {
-  return pattern.meshName + ": " + std::to_string(shown) + " pieces, " +
+  return (pattern.modelName.empty() ? pattern.meshName : pattern.modelName) + ": " + std::to_string(shown) + " pieces, " +
          format("toy %.0f mm", pattern.layout.sizeMm) + format(" (%.0f mm tall)", pattern.layout.heightMm) +
          ", scale 1:1 (1 unit = 1 mm)";
 }

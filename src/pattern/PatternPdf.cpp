@@ -24,9 +24,9 @@ const int kHelvetica[95] = {
     667, 611, 278, 278, 278, 469, 556, 333, 556, 556, 500, 556, 556, 278, 556, 556, 222, 222, 500,
     222, 833, 556, 556, 556, 556, 333, 500, 278, 556, 500, 722, 500, 500, 500, 334, 260, 334, 584};
 
-double textWidth(const std::string& s, double fontMm) {
+double textWidth(const std::string& utf8, double fontMm) {
   double w = 0;
-  for (unsigned char ch : s) w += ch >= 32 && ch <= 126 ? kHelvetica[ch - 32] : ch == 0x97 ? 1000 : 556;
+  for (unsigned char ch : winAnsi(utf8)) w += ch >= 32 && ch <= 126 ? kHelvetica[ch - 32] : ch == 0x97 ? 1000 : 556;
   return w * fontMm / 1000.0;
 }
 
@@ -66,7 +66,7 @@ struct Content {
   void text(const Eigen::Vector2d& start, double fontMm, double angleDeg, const std::string& t) {
     const double a = angleDeg * M_PI / 180.0, c = std::cos(a), sn = std::sin(a);
     op("BT /F1 " + num(fontMm) + " Tf " + num(c, 4) + " " + num(sn, 4) + " " + num(-sn, 4) + " " + num(c, 4) +
-       " " + num(start.x()) + " " + num(start.y()) + " Tm " + pdfString(t) + " Tj ET");
+       " " + num(start.x()) + " " + num(start.y()) + " Tm " + pdfString(winAnsi(t)) + " Tj ET");
   }
   // Text centred (both ways) on `centre`, sized by its capital height.
   void centredText(const Eigen::Vector2d& centre, double capMm, double angleDeg, const std::string& t) {
@@ -273,6 +273,7 @@ std::vector<std::string> wrapLines(const std::vector<std::string>& lines, double
     while (textWidth(rest, fontMm) > width) {
       std::size_t fit = 1;
       while (fit < rest.size() && textWidth(rest.substr(0, fit + 1), fontMm) <= width) ++fit;
+      while (fit > 1 && fit < rest.size() && (static_cast<unsigned char>(rest[fit]) >> 6) == 2) --fit;  // not inside a UTF-8 character
       const std::size_t space = rest.rfind(' ', fit);
       const std::size_t cut = space != std::string::npos && space > 0 ? space : fit;
       out.push_back(rest.substr(0, cut));

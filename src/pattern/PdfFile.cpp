@@ -54,6 +54,72 @@ std::string pdfString(const std::string& s) {
   return out + ")";
 }
 
+namespace {
+
+// Decodes the UTF-8 sequence at s[k], advancing k; -1 (k + 1) when there is none.
+long decodeUtf8(const std::string& s, std::size_t& k) {
+  const unsigned char c = s[k];
+  const int length = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+  if (length == 0 || k + length > s.size()) return ++k, -1;
+  long code = length == 1 ? c : c & (0x7f >> length);
+  for (int i = 1; i < length; ++i) {
+    const unsigned char d = s[k + i];
+    if ((d >> 6) != 2) return ++k, -1;
+    code = (code << 6) | (d & 0x3f);
+  }
+  k += length;
+  return code;
+}
+
+}  // namespace
+
+std::string winAnsi(const std::string& utf8) {
+  // WinAnsi's 0x80..0x9f that are not Latin-1 (Adobe's table).
+  static const std::pair<long, char> kExtra[] = {
+      {0x20ac, '\x80'}, {0x201a, '\x82'}, {0x0192, '\x83'}, {0x201e, '\x84'}, {0x2026, '\x85'}, {0x2020, '\x86'},
+      {0x2021, '\x87'}, {0x02c6, '\x88'}, {0x2030, '\x89'}, {0x0160, '\x8a'}, {0x2039, '\x8b'}, {0x0152, '\x8c'},
+      {0x017d, '\x8e'}, {0x2018, '\x91'}, {0x2019, '\x92'}, {0x201c, '\x93'}, {0x201d, '\x94'}, {0x2022, '\x95'},
+      {0x2013, '\x96'}, {0x2014, '\x97'}, {0x02dc, '\x98'}, {0x2122, '\x99'}, {0x0161, '\x9a'}, {0x203a, '\x9b'},
+      {0x0153, '\x9c'}, {0x017e, '\x9e'}, {0x0178, '\x9f'}};
+  std::string out;
+  for (std::size_t k = 0; k < utf8.size();) {
+    const std::size_t at = k;
+    const long code = decodeUtf8(utf8, k);
+    if (code < 0) {
+      out += utf8[at];  // not UTF-8: a WinAnsi byte already
+    } else if (code < 0x80 || (code >= 0xa0 && code <= 0xff)) {
+      out += static_cast<char>(code);
+    } else {
+      char byte = '?';
+      for (const auto& [from, to] : kExtra)
+        if (from == code) byte = to;
+      out += byte;
+    }
+  }
+  return out;
+}
+
+std::string pdfTextString(const std::string& utf8) {
+  std::string out = "<FEFF";
+  char buffer[16];
+  auto unit = [&](long u) {
+    std::snprintf(buffer, sizeof buffer, "%04lX", u);
+    out += buffer;
+  };
+  for (std::size_t k = 0; k < utf8.size();) {
+    long code = decodeUtf8(utf8, k);
+    if (code < 0) code = 0xfffd;
+    if (code >= 0x10000) {
+      code -= 0x10000;
+      unit(0xd800 + (code >> 10));
+      unit(0xdc00 + (code & 0x3ff));
+    } else {
+      unit(code);
+    }
+  }
+  return out + ">";
+}
+
 PdfFile::PdfFile(double pageWidthPt, double pageHeightPt) : width_(pageWidthPt), height_(pageHeightPt) {}
 
 std::string PdfFile::addPng(const std::string& png) {
@@ -102,7 +168,7 @@ std::string PdfFile::bytes(const std::string& title) const {
   object("<< /Type /Catalog /Pages 2 0 R /ViewerPreferences << /PrintScaling /None >> >>");
   object("<< /Type /Pages /Kids [" + kids + "] /Count " + std::to_string(n) + " >>");
   object("<< /Type /Font /Subtype /Type1 /BaseFont /Helvetica /Encoding /WinAnsiEncoding >>");
-  object("<< /Title " + pdfString(title) + " /Producer (PlushLab) >>");
+  object("<< /Title " + pdfTextString(title) + " /Producer (PlushLab) >>");
   const std::string box = "[0 0 " + fixed(width_) + " " + fixed(height_) + "]";
   const std::string resources =
       "<< /Font << /F1 3 0 R >>" + (xobjects.empty() ? std::string() : " /XObject << " + xobjects + ">>") + " >>";

@@ -39,4 +39,14 @@ class PdfFile {
 /// A PDF literal string: ( ) \ escaped, bytes outside ASCII as octal.
 std::string pdfString(const std::string& text);
 
+/// UTF-8 text in the WinAnsiEncoding of the sheets' Helvetica: Latin-1 and
+/// the few other characters it has (em dash, euro, quotes) as their byte,
+/// any other character as '?'. A byte that starts no UTF-8 sequence is
+/// kept (the sheets write their em dash as WinAnsi's 0x97).
+std::string winAnsi(const std::string& utf8);
+
+/// A PDF text string (the document information's title): UTF-16BE with a
+/// byte order mark, as hex, so that any name shows in a viewer.
+std::string pdfTextString(const std::string& utf8);
+
 }  // namespace plush

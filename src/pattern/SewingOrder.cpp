@@ -132,7 +132,7 @@ void planSewing(Pattern& pattern, const Eigen::Vector3d& up) {
 
 std::vector<std::string> sewingSheet(const Pattern& pattern) {
   std::vector<std::string> lines;
-  lines.push_back("Sewing order: " + pattern.meshName);
+  lines.push_back("Sewing order: " + (pattern.modelName.empty() ? pattern.meshName : pattern.modelName));
   lines.push_back("");
   lines.push_back("Cut (right sides of the fabric up, pile along the grain arrows):");
   const std::vector<NarrowPiece> narrow = piecesTooNarrowToSew(pattern);

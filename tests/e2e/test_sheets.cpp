@@ -257,3 +257,25 @@ TEST(SheetsCli, FabricTooNarrowIsRefusedWithTheWidth) {
   EXPECT_NE(text.find("--fabric-width"), std::string::npos) << text;
   EXPECT_FALSE(fs::exists(out / "pattern.json"));
 }
+
+// A file named with letters beyond ASCII (issue 41): the sheets print its
+// name right (Helvetica's WinAnsi for the page text, UTF-16 for the title),
+// as pdftotext and pdfinfo read it back.
+TEST(SheetsCli, ANameBeyondAsciiPrintsRightInThePdf) {
+  if (std::system("command -v pdftotext >/dev/null && command -v pdfinfo >/dev/null") != 0)
+    GTEST_SKIP() << "poppler-utils missing";
+  const fs::path dir = fs::temp_directory_path() / ("plushlab-umlaut-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy_file(std::string(PLUSH_TEST_DATA_DIR) + "/cube.off", dir / "B\xc3\xa4r \xe2\x80\x93 \xe6\xa3\xae.off");
+  const std::string mesh = (dir / "B\xc3\xa4r \xe2\x80\x93 \xe6\xa3\xae.off").string();
+  const fs::path out = dir / "out";
+  ASSERT_EQ(std::system(("'" + std::string(PLUSHLAB_EXE) + "' pattern '" + mesh + "' -q -o '" + out.string() + "'").c_str()), 0);
+  ASSERT_EQ(std::system(("pdftotext -f 1 -l 1 '" + (out / "pattern.pdf").string() + "' '" + (dir / "page1.txt").string() + "'").c_str()), 0);
+  const std::string page = readFile(dir / "page1.txt");
+  // The en dash is in WinAnsi; the Chinese letter is not, and prints as '?'.
+  EXPECT_NE(page.find("B\xc3\xa4r \xe2\x80\x93 ?.off"), std::string::npos) << page;
+  ASSERT_EQ(std::system(("pdfinfo '" + (out / "pattern.pdf").string() + "' > '" + (dir / "info.txt").string() + "'").c_str()), 0);
+  const std::string info = readFile(dir / "info.txt");
+  EXPECT_NE(info.find("B\xc3\xa4r \xe2\x80\x93 \xe6\xa3\xae.off"), std::string::npos) << info;
+}
