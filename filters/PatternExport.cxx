@@ -76,6 +76,7 @@ vtkSmartPointer<vtkPolyData> drawingLines(const PatternDrawing& drawing) {
   piece->SetName("PieceId");
   for (std::size_t p = 0; p < drawing.pieces.size(); ++p)
     for (const auto& path : drawing.pieces[p].paths) {
+      if (path.points.size() < 2) continue;  // nothing to draw (a VTK line needs two points)
       std::vector<vtkIdType> ids;
       for (const auto& q : path.points) ids.push_back(points->InsertNextPoint(q.x(), q.y(), 0.0));
       if (path.closed && !ids.empty()) ids.push_back(ids.front());

@@ -1,4 +1,5 @@
 // PlushPipeline: arrays named as in DESIGN.md and re-execution counts.
+#include "PatternExport.h"
 #include "PlushPipeline.h"
 #include "PolyDataConversion.h"
 #include "SeamLines.h"
@@ -23,6 +24,7 @@
 #include <vtkPointData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkXMLPolyDataWriter.h>
 
 using namespace plush;
 
@@ -339,4 +341,26 @@ TEST(PlainPipeline, TheFiltersWiredByHandMakeAPatternAndTheLayoutTakesItFromItsI
   EXPECT_EQ(refused->GetErrorKind(), vtkPlushAlgorithm::InvalidInputError);
   EXPECT_NE(std::string(refused->GetErrorMessage()).find("carries no pattern"), std::string::npos)
       << refused->GetErrorMessage();
+}
+
+// A drawing path with fewer than two points (nothing to draw) is left out of
+// pattern_lines.vtp: as a line cell of no points it crashed VTK's writer
+// (the wrapped patch-23.off's pattern).
+TEST(PatternLines, PathsWithoutTwoPointsAreLeftOut) {
+  plush::PatternDrawing drawing;
+  drawing.pieces.resize(1);
+  plush::DrawPath square;
+  square.points = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  square.closed = true;
+  plush::DrawPath empty, dot;
+  dot.points = {{5, 5}};
+  drawing.pieces[0].paths = {empty, square, dot};
+  const vtkSmartPointer<vtkPolyData> lines = plush::drawingLines(drawing);
+  ASSERT_EQ(lines->GetNumberOfCells(), 1);
+  EXPECT_EQ(lines->GetCell(0)->GetNumberOfPoints(), 5);  // closed: the first point again
+  EXPECT_EQ(lines->GetCellData()->GetArray("LineKind")->GetNumberOfTuples(), 1);
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(lines);
+  writer->WriteToOutputStringOn();
+  EXPECT_EQ(writer->Write(), 1);
 }
