@@ -69,6 +69,10 @@ std::string readTextFile(const std::string& path) {
 // parameter: the pattern is the same for any count.
 int seamThreads = 0;
 
+// Above this many vertices the CLI suggests --wrap (docs/experiments.md,
+// "The subdivided teddy through --wrap").
+constexpr vtkIdType kLargeMesh = 50000;
+
 // The parameter options shared by every command that runs the pipeline.
 struct ParameterOptions {
   std::string paramsFile;
@@ -302,6 +306,11 @@ void runFieldStages(plush::PlushPipeline& pipeline, const std::string& mesh, con
     std::cerr << "plushlab: reading " << mesh << "\n";
   }
   pipeline.setInputFile(mesh);
+  const vtkIdType vertices = vtkPolyData::SafeDownCast(pipeline.prepareFilter()->GetInput())->GetNumberOfPoints();
+  if (!quiet && !params.wrap && vertices > kLargeMesh)
+    std::cerr << "plushlab: " << std::filesystem::path(mesh).filename().string() << " has " << vertices
+              << " vertices; the seam stages take long on a mesh this big (minutes), and --wrap patterns a working "
+                 "surface of about 10,000 to 20,000 vertices wrapped around it instead\n";
   pipeline.update();
 }
 
