@@ -151,6 +151,14 @@ DrawnPiece drawPiece(const Pattern& pattern, int index, const PatternPlacement& 
   const Eigen::Vector2d tail = piece.labelAt - 0.8 * backward * g, tip = piece.labelAt + 0.8 * forward * g;
   add(DrawLayer::Grain, {tail, tip}, false);
   add(DrawLayer::Grain, {tip - head * g + 0.5 * head * across, tip, tip - head * g - 0.5 * head * across}, false);
+  // Nap: with the grain kept down the fabric for every piece (rotations
+  // fixed), a pile fabric is cut with its pile along the arrow; two chevrons
+  // near the tail say so. Turned pieces (--rotations 90, free) get none.
+  if (pattern.layout.rotations == NestRotations::Fixed && (tip - tail).norm() > 6.0 * head)
+    for (double at : {1.5, 2.3}) {
+      const Eigen::Vector2d p = tail + at * head * g;
+      add(DrawLayer::Nap, {p - 0.8 * head * g + 0.6 * head * across, p, p - 0.8 * head * g - 0.6 * head * across}, false);
+    }
   const double textAngle = readableAngle(place.angle(g));
   // The texts stack along their own up direction, name on top.
   const Eigen::Vector2d side(-std::sin(textAngle * M_PI / 180.0), std::cos(textAngle * M_PI / 180.0));

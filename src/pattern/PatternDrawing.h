@@ -21,6 +21,7 @@ enum class DrawLayer {
   Notch,     // V notches into the allowance, or slits (4: notches)
   Grain,     // grain line arrow (7: grain line)
   Internal,  // other marks inside a piece: dart centre lines to slit, the stuffing opening (8: internal lines)
+  Nap,       // two chevrons on the grain line: the pile runs their way, every piece alike (7: grain line)
 };
 
 struct DrawPath {

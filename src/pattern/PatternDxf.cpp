@@ -102,7 +102,8 @@ void pieceBlock(Dxf& dxf, const DrawnPiece& piece) {
         dxf.polyline("14", path.points, path.closed);
         break;
       case DrawLayer::Notch: dxf.segments("4", path); break;
-      case DrawLayer::Grain: dxf.segments("7", path); break;
+      case DrawLayer::Grain:
+      case DrawLayer::Nap: dxf.segments("7", path); break;
       case DrawLayer::Internal:
         if (path.closed || path.points.size() > 2)
           dxf.polyline("8", path.points, path.closed);

@@ -118,7 +118,8 @@ std::string styleOf(DrawLayer layer, bool pieceHasCut) {
     case DrawLayer::Cut: return "0 G 0.4 w [] 0 d";
     case DrawLayer::Sew: return pieceHasCut ? "0 G 0.3 w [2 1] 0 d" : "0 G 0.3 w [] 0 d";
     case DrawLayer::Notch:
-    case DrawLayer::Grain: return "0 G 0.3 w [] 0 d";
+    case DrawLayer::Grain:
+    case DrawLayer::Nap: return "0 G 0.3 w [] 0 d";
     case DrawLayer::Internal: return "0.5 G 0.3 w [2 1] 0 d";
   }
   return "0 G 0.3 w [] 0 d";
@@ -181,7 +182,7 @@ void overviewPage(Content& out, const PatternDrawing& d, const Grid& g, int page
   const char* legend[] = {"Solid line: cut line, cut along it.",
                           "Dashed line inside it: sew line; between them is the seam allowance.",
                           "V marks and slits: notches, match them when pinning.",
-                          "Arrow: grain line, lay it parallel to the fabric's selvage.",
+                          "Arrow: grain line, along the selvage; chevrons on it: the pile (nap) runs their way.",
                           "Trim each page at its frame on one side, lay it on its neighbour's frame",
                           "so the half diamonds meet, and tape. Row A is the top row."};
   for (int k = 0; k < 6; ++k)

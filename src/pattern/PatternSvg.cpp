@@ -56,6 +56,7 @@ std::string drawingToSvg(const PatternDrawing& drawing) {
               : "fill=\"none\" stroke=\"black\" stroke-width=\"0.4\""},
       {DrawLayer::Notch, "notches", "fill=\"none\" stroke=\"black\" stroke-width=\"0.3\""},
       {DrawLayer::Grain, "grain", "fill=\"none\" stroke=\"black\" stroke-width=\"0.3\""},
+      {DrawLayer::Nap, "nap", "fill=\"none\" stroke=\"black\" stroke-width=\"0.3\""},
       {DrawLayer::Internal, "internal", "fill=\"none\" stroke=\"#555555\" stroke-width=\"0.3\" stroke-dasharray=\"1,1\""},
   };
   for (const Group& group : groups) {
