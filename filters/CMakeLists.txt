@@ -22,3 +22,6 @@ target_include_directories(plushfilters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(plushfilters PUBLIC plushcore
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersCore VTK::IOXML VTK::IOLegacy)
+# Position-independent, as plushcore: the Python package (python/) links
+# these objects into a shared extension module.
+set_target_properties(plushfilters PROPERTIES POSITION_INDEPENDENT_CODE ON)
