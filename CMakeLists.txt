@@ -25,12 +25,16 @@ find_package(CLI11 REQUIRED)
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersSources
   IOXML IOLegacy IOImage RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
-  InteractionStyle RenderingLabel GUISupportQt ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2)
+  InteractionStyle RenderingLabel GUISupportQt ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2
+  # For python/ (optional): VTK's wrapping finds Python 3 here, at the top,
+  # where its imported VTK::Python target looks for Python3::Module.
+  OPTIONAL_COMPONENTS Python WrappingPythonCore)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 add_subdirectory(src)
 add_subdirectory(filters)
+add_subdirectory(python)   # optional: the filters for Python
 add_subdirectory(ui)
 
 if(PLUSH_BUILD_TESTS)
