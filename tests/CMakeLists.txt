@@ -130,3 +130,15 @@ endif()
 add_executable(simulate_tests unit/test_simulate.cpp)
 target_link_libraries(simulate_tests PRIVATE plushcore GTest::gtest_main nlohmann_json::nlohmann_json)
 gtest_discover_tests(simulate_tests DISCOVERY_TIMEOUT 60)
+
+# The filters from Python (issue 41): the system python3 with python3-vtk9
+# and the package built into build/python (when it is built, python/).
+if(TARGET vtkPlushFiltersPython)
+  add_test(NAME Python.Filters
+    COMMAND "${PLUSH_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/python/test_filters.py")
+  # The example of the README and examples/: on a unit sphere, H = 1.
+  add_test(NAME Python.Example
+    COMMAND "${PLUSH_PYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/examples/curvature.py")
+  set_tests_properties(Python.Filters Python.Example PROPERTIES ENVIRONMENT "PYTHONPATH=${PLUSH_PYTHON_DIR}" TIMEOUT 120)
+  set_tests_properties(Python.Example PROPERTIES PASS_REGULAR_EXPRESSION "mean curvature [^\n]*, mean (0\\.99[89]|1\\.00[0-2])")
+endif()
