@@ -154,11 +154,13 @@ DrawnPiece drawPiece(const Pattern& pattern, int index, const PatternPlacement& 
   // Nap: with the grain kept down the fabric for every piece (rotations
   // fixed), a pile fabric is cut with its pile along the arrow; two chevrons
   // near the tail say so. Turned pieces (--rotations 90, free) get none.
-  if (pattern.layout.rotations == NestRotations::Fixed && (tip - tail).norm() > 6.0 * head)
+  if (pattern.layout.rotations == NestRotations::Fixed) {
+    const double c = std::min(head, (tip - tail).norm() / 6.0);  // on a short grain line, smaller
     for (double at : {1.5, 2.3}) {
-      const Eigen::Vector2d p = tail + at * head * g;
-      add(DrawLayer::Nap, {p - 0.8 * head * g + 0.6 * head * across, p, p - 0.8 * head * g - 0.6 * head * across}, false);
+      const Eigen::Vector2d p = tail + at * c * g;
+      add(DrawLayer::Nap, {p - 0.8 * c * g + 0.6 * c * across, p, p - 0.8 * c * g - 0.6 * c * across}, false);
     }
+  }
   const double textAngle = readableAngle(place.angle(g));
   // The texts stack along their own up direction, name on top.
   const Eigen::Vector2d side(-std::sin(textAngle * M_PI / 180.0), std::cos(textAngle * M_PI / 180.0));

@@ -93,7 +93,7 @@ TEST_F(TeddySheets, SvgHasEveryPieceAtFullSizeWithItsSeamLabelsAndNotches) {
   const std::string svg = readFile(out_ / "pattern.svg");
   // Each group is a layer of its name in Inkscape.
   EXPECT_NE(svg.find("xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\""), std::string::npos);
-  for (const char* group : {"cut", "sew", "notches", "grain", "internal", "labels"})
+  for (const char* group : {"cut", "sew", "notches", "grain", "internal", "nap", "labels"})
     EXPECT_NE(svg.find(std::string("<g id=\"") + group + "\" inkscape:groupmode=\"layer\" inkscape:label=\"" + group +
                        "\""),
               std::string::npos)
@@ -128,6 +128,14 @@ TEST_F(TeddySheets, SvgHasEveryPieceAtFullSizeWithItsSeamLabelsAndNotches) {
   for (auto it = std::sregex_iterator(notchGroup.begin(), notchGroup.end(), line); it != std::sregex_iterator(); ++it)
     ++notches[(*it)[1].str()];
   EXPECT_EQ(notches, notchesOf());
+  // Nap (the default rotations keep every grain arrow down the fabric): two
+  // chevrons on each piece's grain line, pointing as its grain arrow does.
+  std::map<std::string, int> chevrons;
+  const std::string napGroup = groupText("nap");
+  for (auto it = std::sregex_iterator(napGroup.begin(), napGroup.end(), line); it != std::sregex_iterator(); ++it)
+    ++chevrons[(*it)[1].str()];
+  EXPECT_EQ(chevrons.size(), pattern_["pieces"].size());
+  for (const auto& [piece, count] : chevrons) EXPECT_EQ(count, 2) << piece;
   std::multiset<std::string> labels, expected;
   const std::regex seamLabel("<text class=\"seam\"[^>]*>(S[0-9]+)( dart)?</text>");
   for (auto it = std::sregex_iterator(svg.begin(), svg.end(), seamLabel); it != std::sregex_iterator(); ++it)
