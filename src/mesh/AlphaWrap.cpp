@@ -75,9 +75,10 @@ int closeHolesWithFans(TriMesh& mesh, std::vector<int>& label, double& widest) {
     }
     const Eigen::Vector3d& c = mesh.positions[centre[root]];
     for (int v : topo.edges[e]) radius[root] = std::max(radius[root], (mesh.positions[v] - c).norm());
-    const int f = topo.edgeFaces[e][0];
+    const Eigen::Vector3d& a = mesh.positions[topo.edges[e][0]];
+    if ((mesh.positions[topo.edges[e][1]] - a).cross(c - a).norm() <= 1e-12) continue;  // in line with the centre
     mesh.triangles.push_back({topo.edges[e][0], topo.edges[e][1], centre[root]});
-    label.push_back(label[f]);
+    label.push_back(label[topo.edgeFaces[e][0]]);
   }
   widest = 0.0;
   for (double r : radius) widest = std::max(widest, 2.0 * r);
