@@ -6,8 +6,14 @@
 #include "util/StagedFiles.h"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
 #include <vtkIntArray.h>
+#include <vtkLogger.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkCommand.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
@@ -19,6 +25,10 @@
 #include <filesystem>
 #include <fstream>
 #include <future>
+#include <iterator>
+#include <limits>
+#include <sstream>
+#include <tuple>
 
 namespace fs = std::filesystem;
 
@@ -32,35 +42,223 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
-// VTK readers report problems through events, not exceptions: collect the first message.
-struct ErrorCollector {
+// VTK readers report problems through events and the output window, not
+// exceptions: collect the first message. With warnings off (the CLI turns
+// them off) VTK sends neither, and a garbage .vtp read as an empty mesh; so
+// they are on while we read, into a window of ours that keeps the message.
+// The legacy reader goes on after a read error and can then fault on what it
+// left behind (a closed stream, a half-filled array: fuzz_vtk_readers found
+// both), so for it the first error ends the read: the message throws through
+// the reader, which is C++ throughout (the XML reader is not: expat calls it).
+struct ReadStopped {
   std::string message;
-  static void OnError(vtkObject*, unsigned long, void* self, void* callData) {
-    auto* collector = static_cast<ErrorCollector*>(self);
-    if (collector->message.empty() && callData) collector->message = static_cast<const char*>(callData);
+};
+
+class ReadMessages : public vtkOutputWindow {
+ public:
+  static ReadMessages* New();
+  vtkTypeMacro(ReadMessages, vtkOutputWindow);
+  void DisplayText(const char* text) override { note(text); }
+  void DisplayErrorText(const char* text) override { note(text); }
+  void DisplayWarningText(const char* text) override { note(text); }
+  void DisplayGenericWarningText(const char* text) override { note(text); }
+  void DisplayDebugText(const char*) override {}
+  // VTK's text is "ERROR: In FILE, line N\nCLASS (ADDRESS): WHAT\n\n": keep WHAT.
+  void note(const char* text) {
+    if (message.empty()) {
+      std::string what = text ? text : "";
+      while (!what.empty() && std::isspace(static_cast<unsigned char>(what.back()))) what.pop_back();
+      what.erase(0, what.find_last_of('\n') + 1);
+      const std::size_t colon = what.find("): ");
+      if (colon != std::string::npos && what.find(" (0x") < colon) what.erase(0, colon + 3);
+      message = what.empty() ? "read error" : what;
+    }
+    if (stopAtFirst) throw ReadStopped{message};
   }
+  static void OnEvent(vtkObject*, unsigned long, void* self, void* callData) {
+    static_cast<ReadMessages*>(self)->note(static_cast<const char*>(callData));
+  }
+  std::string message;
+  bool stopAtFirst = false;
+};
+vtkStandardNewMacro(ReadMessages);
+
+// Our window and warnings on for the read; the previous ones back after.
+class MessagesWhileReading {
+ public:
+  explicit MessagesWhileReading(ReadMessages* window)
+      : previous_(vtkOutputWindow::GetInstance()),
+        display_(vtkObject::GetGlobalWarningDisplay()),
+        logged_(vtkLogger::GetCurrentVerbosityCutoff()) {
+    vtkOutputWindow::SetInstance(window);
+    vtkObject::GlobalWarningDisplayOn();
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);  // VTK logs each message to stderr too
+  }
+  ~MessagesWhileReading() {
+    vtkLogger::SetStderrVerbosity(logged_);
+    vtkObject::SetGlobalWarningDisplay(display_);
+    vtkOutputWindow::SetInstance(previous_);
+  }
+  MessagesWhileReading(const MessagesWhileReading&) = delete;
+  MessagesWhileReading& operator=(const MessagesWhileReading&) = delete;
+
+ private:
+  vtkSmartPointer<vtkOutputWindow> previous_;
+  int display_;
+  vtkLogger::Verbosity logged_;
 };
 
 template <class Reader>
-vtkSmartPointer<vtkPolyData> readWithVtk(const std::string& path) {
-  ErrorCollector errors;
+vtkSmartPointer<vtkPolyData> readWithVtk(const std::string& path, bool stopAtFirstError) {
+  vtkNew<ReadMessages> messages;
   vtkNew<vtkCallbackCommand> callback;
-  callback->SetCallback(&ErrorCollector::OnError);
-  callback->SetClientData(&errors);
-  vtkNew<Reader> reader;
-  reader->AddObserver(vtkCommand::ErrorEvent, callback);
-  reader->AddObserver(vtkCommand::WarningEvent, callback);
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkPolyData* output = reader->GetOutput();
-  if (!errors.message.empty() || !output) {
-    std::string first = errors.message.substr(0, errors.message.find('\n'));
+  callback->SetCallback(&ReadMessages::OnEvent);
+  callback->SetClientData(messages.GetPointer());
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  {
+    MessagesWhileReading scope(messages);
+    vtkNew<Reader> reader;
+    reader->AddObserver(vtkCommand::ErrorEvent, callback);
+    reader->AddObserver(vtkCommand::WarningEvent, callback);
+    reader->SetFileName(path.c_str());
+    messages->stopAtFirst = stopAtFirstError;
+    try {
+      reader->Update();
+    } catch (const ReadStopped&) {
+    }
+    messages->stopAtFirst = false;
+    if (messages->message.empty() && reader->GetOutput()) copy->ShallowCopy(reader->GetOutput());
+  }
+  if (!messages->message.empty()) {
+    std::string first = messages->message.substr(0, messages->message.find('\n'));
+    while (!first.empty() && std::isspace(static_cast<unsigned char>(first.back()))) first.pop_back();
     throw InvalidInput(path + ": not a readable VTK poly data file" +
                        (first.empty() ? std::string() : " (" + first + ")"));
   }
-  auto copy = vtkSmartPointer<vtkPolyData>::New();
-  copy->ShallowCopy(output);
   return copy;
+}
+
+// The legacy reader allocates what the header declares before it reads it
+// (POINTS 1000000000 in a file of 100 bytes took 16 GB), so every count a
+// keyword line declares must fit in the file: an ASCII value takes at least
+// two bytes with its separator, a binary one at least one.
+void checkLegacyCounts(const std::string& path, std::uintmax_t fileSize) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  bool ascii = true;
+  auto tooMany = [&](long double values) { return values * (ascii ? 2 : 1) > static_cast<long double>(fileSize) + 2; };
+  for (int lineNo = 1; std::getline(in, line); ++lineNo) {
+    std::istringstream words(line);
+    std::string keyword;
+    if (!(words >> keyword)) continue;
+    std::transform(keyword.begin(), keyword.end(), keyword.begin(), [](unsigned char c) { return std::toupper(c); });
+    if (lineNo <= 4 && keyword == "BINARY") ascii = false;
+    long double values = -1;
+    std::string count, size;
+    if (keyword == "POINTS" && words >> count) {
+      values = 3.0L * std::strtold(count.c_str(), nullptr);
+    } else if ((keyword == "VERTICES" || keyword == "LINES" || keyword == "POLYGONS" || keyword == "TRIANGLE_STRIPS") &&
+               words >> count >> size) {
+      values = std::strtold(count.c_str(), nullptr) + std::strtold(size.c_str(), nullptr);
+    } else if ((keyword == "POINT_DATA" || keyword == "CELL_DATA") && words >> count) {
+      values = std::strtold(count.c_str(), nullptr);
+    } else {
+      continue;
+    }
+    if (!(values >= 0) || tooMany(values))
+      throw InvalidInput(path + ": line " + std::to_string(lineNo) + ": " + keyword + " declares " + count +
+                         (size.empty() ? "" : " and " + size) + ", more than the file's " +
+                         std::to_string(fileSize) + " bytes can hold");
+  }
+}
+
+// The XML reader too allocates each piece's declared NumberOfPoints and
+// cells first (NumberOfPoints="1000000000" in a file of 2 KB asked for 12 GB):
+// a count must fit in the file at the most a compressor packs (zlib: about
+// 1032 to 1), one byte per value.
+void checkXmlCounts(const std::string& path, std::uintmax_t fileSize) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string key = "NumberOf";
+  const long double most = 1100.0L * static_cast<long double>(fileSize) + 1024;
+  for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + key.size())) {
+    std::size_t q = text.find("=\"", at);
+    if (q == std::string::npos || q > at + 40) continue;
+    const std::string name = text.substr(at, q - at);
+    const long double count = std::strtold(text.c_str() + q + 2, nullptr);
+    if (!(count >= 0) || count * (name == "NumberOfPoints" ? 3 : 1) > most)
+      throw InvalidInput(path + ": " + name + "=\"" + text.substr(q + 2, std::min<std::size_t>(24, text.find('"', q + 2) - q - 2)) +
+                         "\" is more than the file's " + std::to_string(fileSize) + " bytes can hold");
+  }
+}
+
+// What the triangle filter and toTriMesh take on trust: every cell's point
+// ids in range, offsets that stay in the connectivity, and per-cell and
+// per-point arrays of one value per cell or point (a short SourceFace array
+// or a polygon naming point 900000000 made them read past their arrays).
+void checkPolyData(vtkPolyData* pd, const std::string& path) {
+  const vtkIdType np = pd->GetNumberOfPoints();
+  if (np > std::numeric_limits<int>::max())
+    throw InvalidInput(path + ": " + std::to_string(np) + " points, more than " +
+                       std::to_string(std::numeric_limits<int>::max()));
+  // The triangle filter takes polygons and strips of 3 points or more (a
+  // strip of none made it read address 0).
+  const std::tuple<const char*, vtkCellArray*, int> kinds[] = {{"vertex", pd->GetVerts(), 0},
+                                                               {"line", pd->GetLines(), 0},
+                                                               {"polygon", pd->GetPolys(), 3},
+                                                               {"strip", pd->GetStrips(), 3}};
+  for (const auto& [kind, cells, fewest] : kinds) {
+    if (!cells) continue;
+    vtkDataArray* offsets = cells->GetOffsetsArray();
+    vtkDataArray* connectivity = cells->GetConnectivityArray();
+    const vtkIdType nc = connectivity ? connectivity->GetNumberOfValues() : 0;
+    const vtkIdType no = offsets ? offsets->GetNumberOfValues() : 0;
+    double previous = 0;
+    for (vtkIdType i = 0; i < no; ++i) {
+      const double o = offsets->GetComponent(i, 0);
+      if (!(o >= previous && o <= nc) || (i == 0 && o != 0) || (i == no - 1 && o != nc))
+        throw InvalidInput(path + ": the " + std::string(kind) + " offsets are not a partition of the connectivity");
+      if (i > 0 && o - previous < fewest)
+        throw InvalidInput(path + ": " + std::string(kind) + " " + std::to_string(i - 1) + " has " +
+                           std::to_string(static_cast<long long>(o - previous)) + " points, fewer than " +
+                           std::to_string(fewest));
+      previous = o;
+    }
+    if (no == 0 && nc > 0) throw InvalidInput(path + ": " + kind + " connectivity without offsets");
+    for (vtkIdType i = 0; i < nc; ++i) {
+      const double id = connectivity->GetComponent(i, 0);
+      if (!(id >= 0 && id < np))
+        throw InvalidInput(path + ": a " + std::string(kind) + " uses point " + std::to_string(static_cast<long long>(id)) +
+                           " of " + std::to_string(np));
+    }
+  }
+  // The filter copies every array; only ours are read, the others are dropped.
+  auto keepOnly = [](vtkDataSetAttributes* attributes, const std::vector<std::string>& names) {
+    for (int a = attributes->GetNumberOfArrays() - 1; a >= 0; --a) {
+      const char* name = attributes->GetArrayName(a);
+      if (!name || std::find(names.begin(), names.end(), name) == names.end()) attributes->RemoveArray(a);
+    }
+  };
+  keepOnly(pd->GetCellData(), {"SourceFace", "FaceLabel"});
+  keepOnly(pd->GetPointData(), {"SourceVertex"});
+  auto checkIds = [&](vtkDataSetAttributes* attributes, const char* name, vtkIdType expected, const char* per) {
+    vtkDataArray* a = attributes->GetArray(name);
+    if (!a) {
+      attributes->RemoveArray(name);  // a string or other non-numeric array of that name
+      return;
+    }
+    if (a->GetNumberOfComponents() != 1 || a->GetNumberOfTuples() != expected)
+      throw InvalidInput(path + ": the array " + name + " has " + std::to_string(a->GetNumberOfTuples()) + " tuples of " +
+                         std::to_string(a->GetNumberOfComponents()) + " for " + std::to_string(expected) + " " + per);
+    for (vtkIdType i = 0; i < expected; ++i) {
+      const double v = a->GetComponent(i, 0);
+      if (!(v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max()))
+        throw InvalidInput(path + ": the array " + name + " holds " + std::to_string(v) + ", not an integer id");
+    }
+  };
+  checkIds(pd->GetCellData(), "SourceFace", pd->GetNumberOfCells(), "cells");
+  checkIds(pd->GetCellData(), "FaceLabel", pd->GetNumberOfCells(), "cells");
+  checkIds(pd->GetPointData(), "SourceVertex", np, "points");
 }
 
 }  // namespace
@@ -75,9 +273,13 @@ TriMesh readMeshFile(const std::string& path) {
   if (ext != "vtp" && ext != "vtk") return readMesh(path);
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InvalidInput(path + ": cannot open file");
-  if (fs::file_size(path, ec) == 0) throw InvalidInput(path + ": empty file");
-  vtkSmartPointer<vtkPolyData> raw = ext == "vtp" ? readWithVtk<vtkXMLPolyDataReader>(path)
-                                                  : readWithVtk<vtkPolyDataReader>(path);
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec || size == 0) throw InvalidInput(path + ": empty file");
+  if (ext == "vtk") checkLegacyCounts(path, size);
+  if (ext == "vtp") checkXmlCounts(path, size);
+  vtkSmartPointer<vtkPolyData> raw = ext == "vtp" ? readWithVtk<vtkXMLPolyDataReader>(path, false)
+                                                  : readWithVtk<vtkPolyDataReader>(path, true);
+  checkPolyData(raw, path);
   // Strips and polygons become triangles and the cell arrays are carried
   // along, so a SourceFace array made first keeps the file's face ids.
   if (!raw->GetCellData()->GetArray("SourceFace")) {

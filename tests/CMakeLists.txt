@@ -54,7 +54,7 @@ target_compile_definitions(unit_tests PRIVATE
   PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(filter_tests filters/test_pipeline.cpp)
+add_executable(filter_tests filters/test_pipeline.cpp filters/test_mesh_file_io.cpp)
 target_link_libraries(filter_tests PRIVATE plushshapes plushfilters GTest::gtest_main)
 target_compile_definitions(filter_tests PRIVATE
   PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}")

@@ -108,7 +108,13 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"huge_header.off", "truncated"}, BadInput{"huge_header.ply", "truncated"},
                       BadInput{"huge_header.stl", "truncated"}, BadInput{"random.off", "random.off"},
                       BadInput{"random.obj", "random.obj"}, BadInput{"random.ply", "random.ply"},
-                      BadInput{"random.stl", "random.stl"}, BadInput{"random.vtp", "random.vtp"}),
+                      BadInput{"random.stl", "random.stl"}, BadInput{"random.vtp", "not a readable VTK poly data file"},
+                      BadInput{"vtk_bad_token.vtk", "not a readable VTK poly data file"},
+                      BadInput{"vtk_point_out_of_range.vtk", "uses point 900000000"},
+                      BadInput{"vtk_huge_points.vtk", "more than the file's"},
+                      BadInput{"vtk_short_cell_array.vtk", "not a readable VTK poly data file"},
+                      BadInput{"vtp_empty_strip.vtp", "fewer than 3"},
+                      BadInput{"vtp_huge_points.vtp", "more than the file's"}),
     [](const auto& info) {
       std::string n = info.param.file;
       for (char& c : n)
