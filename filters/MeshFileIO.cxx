@@ -22,6 +22,8 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <future>
@@ -141,34 +143,70 @@ vtkSmartPointer<vtkPolyData> readWithVtk(const std::string& path, bool stopAtFir
 // The legacy reader allocates what the header declares before it reads it
 // (POINTS 1000000000 in a file of 100 bytes took 16 GB), so every count a
 // keyword line declares must fit in the file: an ASCII value takes at least
-// two bytes with its separator, a binary one at least one.
+// two bytes with its separator, a binary one at least one. Files before
+// version 5 list each cell as its size and ids, which the reader walks
+// without a check (a size past the list read beyond it, SIGSEGV): that walk
+// is made here first.
 void checkLegacyCounts(const std::string& path, std::uintmax_t fileSize) {
   std::ifstream in(path, std::ios::binary);
-  std::string line;
-  bool ascii = true;
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const bool ascii = text.find("BINARY") == std::string::npos || text.find("ASCII") < text.find("BINARY");
+  const std::size_t version = text.find("Version ");
+  const bool cellsListed = version == std::string::npos || std::atoi(text.c_str() + version + 8) < 5;
   auto tooMany = [&](long double values) { return values * (ascii ? 2 : 1) > static_cast<long double>(fileSize) + 2; };
-  for (int lineNo = 1; std::getline(in, line); ++lineNo) {
-    std::istringstream words(line);
+  std::size_t at = 0;
+  for (int lineNo = 1; at < text.size(); ++lineNo) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    std::istringstream words(text.substr(at, std::min<std::size_t>(end - at, 256)));
+    at = end + 1;
     std::string keyword;
     if (!(words >> keyword)) continue;
     std::transform(keyword.begin(), keyword.end(), keyword.begin(), [](unsigned char c) { return std::toupper(c); });
-    if (lineNo <= 4 && keyword == "BINARY") ascii = false;
     long double values = -1;
     std::string count, size;
+    const bool cells =
+        keyword == "VERTICES" || keyword == "LINES" || keyword == "POLYGONS" || keyword == "TRIANGLE_STRIPS";
     if (keyword == "POINTS" && words >> count) {
       values = 3.0L * std::strtold(count.c_str(), nullptr);
-    } else if ((keyword == "VERTICES" || keyword == "LINES" || keyword == "POLYGONS" || keyword == "TRIANGLE_STRIPS") &&
-               words >> count >> size) {
+    } else if (cells && words >> count >> size) {
       values = std::strtold(count.c_str(), nullptr) + std::strtold(size.c_str(), nullptr);
     } else if ((keyword == "POINT_DATA" || keyword == "CELL_DATA") && words >> count) {
       values = std::strtold(count.c_str(), nullptr);
     } else {
       continue;
     }
+    const std::string where = path + ": line " + std::to_string(lineNo) + ": " + keyword;
     if (!(values >= 0) || tooMany(values))
-      throw InvalidInput(path + ": line " + std::to_string(lineNo) + ": " + keyword + " declares " + count +
-                         (size.empty() ? "" : " and " + size) + ", more than the file's " +
-                         std::to_string(fileSize) + " bytes can hold");
+      throw InvalidInput(where + " declares " + count + (size.empty() ? "" : " and " + size) +
+                         ", more than the file's " + std::to_string(fileSize) + " bytes can hold");
+    if (!cells || !cellsListed) continue;
+    // size values follow: per cell its number of ids, then the ids.
+    const long long n = std::atoll(size.c_str());
+    long long left = 0;  // ids left in the current cell
+    const char* p = text.c_str() + std::min(at, text.size());
+    for (long long i = 0; i < n; ++i) {
+      long long v;
+      if (ascii) {
+        char* after = nullptr;
+        v = std::strtoll(p, &after, 10);
+        if (after == p) break;  // the reader says what is wrong
+        p = after;
+      } else {
+        if (static_cast<std::size_t>(p - text.c_str()) + 4 > text.size()) break;
+        const auto* u = reinterpret_cast<const unsigned char*>(p);
+        v = static_cast<std::int32_t>(static_cast<std::uint32_t>(u[0]) << 24 | u[1] << 16 | u[2] << 8 | u[3]);
+        p += 4;
+      }
+      if (left > 0) {
+        --left;
+      } else if (v < 0 || v > n - 1 - i) {
+        throw InvalidInput(where + ": a cell of " + std::to_string(v) + " points, past the " + size +
+                           " values of the list");
+      } else {
+        left = v;
+      }
+    }
   }
 }
 

@@ -91,3 +91,11 @@ TEST(MeshFileIO, AGarbageVtpIsUnreadableNotEmpty) {
   const std::string why = refusal("bad/random.vtp");
   EXPECT_NE(why.find("not a readable VTK poly data file"), std::string::npos) << why;
 }
+
+// Before version 5 a cell is its size then its ids; a size past the list
+// made vtkCellArray::AppendLegacyFormat read beyond it (SIGSEGV).
+TEST(MeshFileIO, ALegacyCellPastItsListIsRefusedBeforeReading) {
+  const std::string why = refusal("bad/vtk_cell_past_its_list.vtk");
+  EXPECT_NE(why.find("line 7: POLYGONS: a cell of 100000000 points, past the 2 values of the list"), std::string::npos)
+      << why;
+}
