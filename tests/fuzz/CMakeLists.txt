@@ -38,3 +38,42 @@ add_test(NAME fuzz_readers_30s
 # It runs for a fixed 30 s: started first, it shares the cores with the
 # rest instead of running alone at the end.
 set_tests_properties(fuzz_readers_30s PROPERTIES TIMEOUT 120 COST 1000)
+
+# libFuzzer target for the VTP and legacy VTK inputs: readMeshFile's VTK path.
+# Our code (MeshFileIO, PolyDataConversion, the core readers) is instrumented;
+# the Debian VTK libraries it links are not, so a bad read inside VTK shows
+# only when it faults (ASan still sees every allocation).
+set(FUZZ_VTK_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_vtk_readers.cpp
+  ${PROJECT_SOURCE_DIR}/filters/MeshFileIO.cxx
+  ${PROJECT_SOURCE_DIR}/filters/PolyDataConversion.cxx
+  ${PROJECT_SOURCE_DIR}/src/util/StagedFiles.cpp)
+set(FUZZ_CORE_SOURCES ${FUZZ_SOURCES})  # the readers without their fuzzer
+list(REMOVE_ITEM FUZZ_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_readers.cpp)
+get_target_property(VTK_FUZZ_INCLUDE VTK::CommonCore INTERFACE_INCLUDE_DIRECTORIES)
+set(VTK_FUZZ_LIBS)
+foreach(lib IOXML IOXMLParser IOLegacy IOCore FiltersCore CommonExecutionModel CommonDataModel CommonCore vtksys)
+  list(APPEND VTK_FUZZ_LIBS $<TARGET_FILE:VTK::${lib}>)
+endforeach()
+set(FUZZER_VTK ${CMAKE_CURRENT_BINARY_DIR}/fuzz_vtk_readers)
+add_custom_command(
+  OUTPUT ${FUZZER_VTK}
+  COMMAND ${CLANGXX_PROGRAM} -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined
+          -fno-sanitize-recover=undefined
+          -I${PROJECT_SOURCE_DIR}/src -I${PROJECT_SOURCE_DIR}/filters -I${EIGEN_INCLUDE} -I${VTK_FUZZ_INCLUDE}
+          ${FUZZ_VTK_SOURCES} ${FUZZ_CORE_SOURCES} ${VTK_FUZZ_LIBS} -o ${FUZZER_VTK}
+  DEPENDS ${FUZZ_VTK_SOURCES} ${FUZZ_CORE_SOURCES} ${PROJECT_SOURCE_DIR}/filters/MeshFileIO.h
+          ${PROJECT_SOURCE_DIR}/filters/PolyDataConversion.h
+  COMMENT "Building the VTP/VTK reader fuzzer with clang++"
+  VERBATIM)
+add_custom_target(fuzz_vtk_readers ALL DEPENDS ${FUZZER_VTK})
+
+# Its short run: leak stacks through VTK need the slow unwinder for the
+# suppression (an aborted legacy read leaves VTK's allocations) to match.
+set(FUZZ_VTK_OUT ${CMAKE_CURRENT_BINARY_DIR}/corpus_vtk)
+file(MAKE_DIRECTORY ${FUZZ_VTK_OUT})
+add_test(NAME fuzz_vtk_readers_30s
+  COMMAND ${FUZZER_VTK} -max_total_time=30 -rss_limit_mb=1024 -timeout=5 -print_final_stats=1
+          -dict=${CMAKE_CURRENT_SOURCE_DIR}/vtk.dict ${FUZZ_VTK_OUT} ${CMAKE_CURRENT_SOURCE_DIR}/corpus_vtk)
+set_tests_properties(fuzz_vtk_readers_30s PROPERTIES TIMEOUT 120 COST 1000
+  ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/vtk_lsan.supp")
