@@ -125,6 +125,23 @@ MeshCheckReport checkMesh(const TriMesh& mesh, const std::string& sourceName,
     r.bboxMin = r.bboxMin.cwiseMin(mesh.positions[v]);
     r.bboxMax = r.bboxMax.cwiseMax(mesh.positions[v]);
   }
+  // Coordinates far beyond any model's (in any unit) overflow the exact
+  // predicates of the later stages (GMP under the skeleton): refused.
+  const double largest = std::max(r.bboxMin.cwiseAbs().maxCoeff(), r.bboxMax.cwiseAbs().maxCoeff());
+  if (largest > kLargestCoordinate) {
+    int far = 0;
+    for (int v = 0; v < r.vertices; ++v)
+      if (referenced[v] && mesh.positions[v].cwiseAbs().maxCoeff() > kLargestCoordinate) {
+        far = v;
+        break;
+      }
+    std::ostringstream what, ex;
+    what << "its coordinates reach " << largest << ", beyond the +-" << kLargestCoordinate << " PlushLab works in";
+    ex << "e.g. vertex " << far << " at (" << mesh.positions[far].transpose() << ")";
+    add(r, "coordinate-range", 1, what.str(), ex.str(), Severity::Fatal,
+        "scale the model down in a mesh editor (any unit will do: the pattern is scaled to --size)");
+    return r;
+  }
   const double diagonal = (r.bboxMax - r.bboxMin).norm();
   if (r.unreferencedVertices > 0)
     add(r, "unreferenced-vertex", r.unreferencedVertices,

@@ -24,6 +24,9 @@ struct MeshProblem {
   std::string hint;         // what the user can do, may be empty
 };
 
+/// Coordinates beyond +-this are refused (kind "coordinate-range").
+inline constexpr double kLargestCoordinate = 1e12;
+
 struct CheckOptions {
   bool fillHoles = false;              // open boundaries are repairable, not fatal
   bool checkSelfIntersections = true;  // the only check that is not linear time

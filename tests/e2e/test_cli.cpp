@@ -269,6 +269,28 @@ TEST(Cli, APieceTooNarrowToSewIsNamedUntilTheSizeMakesItWideEnough) {
   EXPECT_EQ(large.output.find("too narrow to sew"), std::string::npos) << large.output;
 }
 
+// Issue 39, item 4: coordinates far beyond a toy's crashed the skeleton
+// (SIGFPE) and edit-part crashed on NaN and huge numbers; now exit 1 and 2
+// with a message, before any work.
+TEST(Cli, HugeCoordinatesAndNonFiniteEditsAreRefused) {
+  const fs::path dir = freshDir("huge");
+  fs::create_directories(dir);
+  std::ofstream(dir / "huge.off") << "OFF\n4 4 0\n0 0 0\n1e80 0 0\n0 1e80 0\n0 0 1e80\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  for (const char* command : {"info", "pattern", "fields"}) {
+    SCOPED_TRACE(command);
+    const std::string out = std::string(command) == "info" ? "" : " -q -o " + (dir / command).string();
+    const CliRun r = run(std::string(command) + " " + (dir / "huge.off").string() + out);
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("its coordinates reach 1e+80, beyond the +-1e+12"), std::string::npos) << r.output;
+  }
+  for (const char* edit : {"--translate nan,0,0", "--translate 1e20,0,0", "--rotate 0,inf,0", "--scale 1e300"}) {
+    SCOPED_TRACE(edit);
+    const CliRun r = run("edit-part " + data("cube.off") + " --part 0 " + edit + " -o " + (dir / "out.obj").string());
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "out.obj"));
+  }
+}
+
 // --threads changes the time, never the pattern (issue 40): the same bytes
 // for 1, 2 and 8 threads and on one core (taskset), on the triceratops and
 // the teddy.

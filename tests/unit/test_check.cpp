@@ -62,6 +62,24 @@ TEST(MeshCheck, NonFiniteCoordinateIsRefusedWithTheVertex) {
   EXPECT_NE(r.refusal().find("vertex 7"), std::string::npos) << r.refusal();
 }
 
+// Coordinates of 1e80 crashed the skeleton (SIGFPE in GMP) though the check
+// called the mesh usable (issue 39): beyond +-1e12 it is refused, naming a
+// vertex, and prepareMesh throws before any CGAL call; 1e11 is still a mesh.
+TEST(MeshCheck, CoordinatesBeyondTheRangeAreRefusedWithAVertex) {
+  for (double scale : {1e80, 1e150, 1e13}) {
+    TriMesh m = shapes::icosphere(2);
+    for (auto& p : m.positions) p *= scale;
+    const MeshCheckReport r = checkMesh(m, "huge.off");
+    EXPECT_TRUE(hasProblem(r, "coordinate-range", Severity::Fatal)) << scale;
+    EXPECT_NE(r.refusal().find("huge.off: its coordinates reach"), std::string::npos) << r.refusal();
+    EXPECT_NE(r.refusal().find("e.g. vertex 0"), std::string::npos) << r.refusal();
+    EXPECT_THROW(prepareMesh(m, "huge.off"), InvalidInput);
+  }
+  TriMesh big = shapes::icosphere(2);
+  for (auto& p : big.positions) p *= 1e11;
+  EXPECT_FALSE(checkMesh(big, "big.off").hasFatal());
+}
+
 TEST(MeshCheck, OpenMeshIsRefusedUnlessHolesMayBeFilled) {
   TriMesh m = shapes::icosphere(3);
   m.triangles.erase(m.triangles.begin() + 10);

@@ -65,6 +65,24 @@ std::string readTextFile(const std::string& path) {
   return s.str();
 }
 
+// A number within +-limit (CLI::Range lets NaN through).
+CLI::Validator finiteWithin(double limit) {
+  return CLI::Validator(
+      [limit](std::string& text) {
+        double value = 0;
+        try {
+          value = std::stod(text);
+        } catch (const std::exception&) {
+          return std::string("not a number: ") + text;
+        }
+        if (std::isfinite(value) && std::abs(value) <= limit) return std::string();
+        std::ostringstream s;
+        s << "Value " << text << " is not a finite number within +-" << limit;
+        return s.str();
+      },
+      "FINITE");
+}
+
 // --threads as given (0: the pipeline's default, all cores). Not a
 // parameter: the pattern is the same for any count.
 int seamThreads = 0;
@@ -930,11 +948,15 @@ int main(int argc, char** argv) {
   std::string editOutput;
   editPartCommand->add_option("MESH", mesh, "mesh file (.off .obj .ply .stl .vtp .vtk)")->required();
   editPartCommand->add_option("--part", editedPart, "the part, as plushlab parts numbers them")->required();
-  editPartCommand->add_option("--translate", translate, "X,Y,Z in the mesh's units")->delimiter(',')->expected(3);
+  editPartCommand->add_option("--translate", translate, "X,Y,Z in the mesh's units")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(finiteWithin(plush::kLargestCoordinate));
   editPartCommand->add_option("--rotate", rotate, "degrees about x, then y, then z, through the part's centre")
       ->delimiter(',')
-      ->expected(3);
-  editPartCommand->add_option("--scale", partScale, "about the part's centre")->check(CLI::PositiveNumber);
+      ->expected(3)
+      ->check(finiteWithin(3600.0));
+  editPartCommand->add_option("--scale", partScale, "about the part's centre")->check(CLI::Range(1e-3, 1e3));
   editPartCommand->add_option("-o,--output", editOutput, "the edited model (.obj, a group per part)")->required();
   editPartCommand->add_flag("-q,--quiet", quiet, "print nothing but errors");
 
