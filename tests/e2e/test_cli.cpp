@@ -431,7 +431,9 @@ TEST(Cli, EditPartMovesAPartAndTheResultPatterns) {
   const CliRun off = run("edit-part " + model + " --part 1 --translate 9,0,0 -o " + away.string());
   EXPECT_EQ(off.exitCode, 1) << off.output;
   EXPECT_NE(off.output.find("does not touch the rest"), std::string::npos) << off.output;
-  EXPECT_EQ(run("edit-part " + model + " --part 99 -o " + away.string()).exitCode, 1);
+  const CliRun noPart = run("edit-part " + model + " --part 99 --scale 1.1 -o " + away.string());
+  EXPECT_EQ(noPart.exitCode, 2) << noPart.output;  // a bad argument (issue 39, item 8)
+  EXPECT_NE(noPart.output.find("99 is not a part of"), std::string::npos) << noPart.output;
   EXPECT_FALSE(fs::exists(away));
   const std::string before = readFile(toy / "toy.obj");
   EXPECT_EQ(run("edit-part " + model + " --part 1 --scale 1.1 -o " + model).exitCode, 2);

@@ -101,10 +101,14 @@ TEST(TemplateMethodCli, BadChoicesAndLibrariesAreRefused) {
                         dir / "a.log"),
             2);
   EXPECT_FALSE(fs::exists(dir / "a"));
-  // A template the library does not have: bad input (1), named in the message.
+  // A template the library does not have: a bad argument (2), named in the
+  // message; so is a choice for another method (issue 39, item 8).
+  EXPECT_EQ(runPlushlab("pattern " + mesh + " -o " + (dir / "b").string() + " --template 0=head_gusset", dir / "b.log"), 2);
+  EXPECT_NE(readFile(dir / "b.log").find("picks templates for --method template"), std::string::npos)
+      << readFile(dir / "b.log");
   EXPECT_EQ(runPlushlab("pattern " + mesh + " -o " + (dir / "b").string() + " --method template --template 0=nothing",
                         dir / "b.log"),
-            1);
+            2);
   EXPECT_NE(readFile(dir / "b.log").find("nothing"), std::string::npos) << readFile(dir / "b.log");
   EXPECT_FALSE(fs::exists(dir / "b"));
   // A directory that is not a library: bad input (1), naming library.json.

@@ -91,6 +91,27 @@ int seamThreads = 0;
 // "The subdivided teddy through --wrap").
 constexpr vtkIdType kLargeMesh = 50000;
 
+// --template names templates of the library, for the template method: a
+// name the library does not have, or the choice with another method, is a
+// bad argument (exit 2) before any work.
+void checkTemplateChoices(const plush::Parameters& p) {
+  if (p.method != plush::SeamMethod::Template)
+    throw CLI::ValidationError("--template", "picks templates for --method template (the method is " +
+                                                 std::string(plush::nameOf(plush::kSeamMethods, p.method)) + ")");
+  const auto library = plush::loadTemplateLibrary(p.templatesDir);
+  for (const auto& [part, name] : plush::parseTemplateChoices(p.templateChoices, "--template")) {
+    std::string names;
+    bool known = false;
+    for (const plush::SeamTemplate& t : library->templates) {
+      known = known || t.name == name;
+      names += (names.empty() ? "" : ", ") + t.name;
+    }
+    if (!known)
+      throw CLI::ValidationError("--template", std::to_string(part) + "=" + name + ": the library has no template \"" +
+                                                   name + "\" (it has " + names + ")");
+  }
+}
+
 // The parameter options shared by every command that runs the pipeline.
 struct ParameterOptions {
   std::string paramsFile;
@@ -274,6 +295,7 @@ struct ParameterOptions {
     } catch (const plush::InvalidInput& e) {
       throw CLI::ValidationError(e.what());
     }
+    if (given("--template")) checkTemplateChoices(p);
     return p;
   }
 };
@@ -798,6 +820,12 @@ int runEditPart(const std::string& mesh, int part, plush::PartPlacement placemen
     throw CLI::ValidationError("--output", output + " is the input mesh; write the edited model to another file");
   const auto start = std::chrono::steady_clock::now();
   const PreparedParts p = preparedParts(mesh);
+  // A part the model does not have is a bad argument (exit 2), as a bad
+  // --scale is; plushlab parts lists them.
+  const int parts = p.parts.facePart.empty() ? 0 : *std::max_element(p.parts.facePart.begin(), p.parts.facePart.end()) + 1;
+  if (part < 0 || part >= parts)
+    throw CLI::ValidationError("--part", std::to_string(part) + " is not a part of " + fs::path(mesh).filename().string() +
+                                             " (it has parts 0 to " + std::to_string(parts - 1) + "; plushlab parts lists them)");
   placement.translation *= p.prepared.transform.scale;
   plush::EditedModel edited = plush::editPart(p.prepared.mesh, p.parts.facePart, part, placement);
   for (auto& v : edited.mesh.positions) v = p.prepared.transform.toOriginal(v);
