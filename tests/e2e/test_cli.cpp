@@ -1,4 +1,5 @@
 // The plushlab program end to end: exit codes, messages, files written.
+#include "CliRun.h"
 #include "PatternCheck.h"
 #include "TestFiles.h"
 #include "mesh/MeshCheck.h"
@@ -34,22 +35,8 @@ namespace {
 
 using plush::testing::readFile;
 
-struct CliRun {
-  int exitCode;
-  std::string output;  // stdout and stderr
-};
-
-// `command` as the shell runs it, with its exit code and what it printed.
-CliRun runCommand(const std::string& line) {
-  const std::string command = line + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe.get())) > 0) out.append(buf.data(), n);
-  const int status = pclose(pipe.release());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
-}
+using plush::testing::CliRun;
+using plush::testing::runCommand;
 
 CliRun run(const std::string& args) { return runCommand(std::string(PLUSHLAB_EXE) + " " + args); }
 

@@ -3,6 +3,7 @@
 // faces, a non-manifold vertex, a flipped part, zero-area faces and a piece
 // floating apart. Each is wrapped into one closed surface, patterned, and
 // the pattern passes check_pattern against the surface it names.
+#include "CliRun.h"
 #include "PatternCheck.h"
 #include "TestFiles.h"
 #include "mesh/MeshCheck.h"
@@ -29,21 +30,9 @@ namespace {
 
 using plush::testing::readFile;
 
-struct CliRun {
-  int exitCode;
-  std::string output;
-};
+using plush::testing::CliRun;
 
-CliRun run(const std::string& args) {
-  const std::string command = std::string(PLUSHLAB_EXE) + " " + args + " 2>&1";
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  std::string out;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe.get())) > 0) out.append(buf.data(), n);
-  const int status = pclose(pipe.release());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
-}
+CliRun run(const std::string& args) { return plush::testing::runCommand(std::string(PLUSHLAB_EXE) + " " + args); }
 
 fs::path freshDir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("plushlab-wrap-" + name);
