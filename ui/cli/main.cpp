@@ -143,7 +143,7 @@ struct ParameterOptions {
                   "wrap any triangle soup (holes, non-manifold or degenerate faces, overlapping parts) into one closed "
                   "surface, written as wrapped.obj");
     cmd->add_option("--wrap-alpha", values.wrapAlpha,
-                    "the wrap's alpha (carving ball radius), share of the diagonal; 0: chosen (1 %, more to close holes)")
+                    "the wrap's alpha (carving ball radius: gaps narrower than about twice it are bridged), share of the diagonal; 0: 1 %")
         ->default_val(d.wrapAlpha)->check(CLI::Range(0.0, 0.2));
     cmd->add_option("--wrap-offset", values.wrapOffset, "the wrap's offset from the input, share of the diagonal; 0: alpha / 30")
         ->default_val(d.wrapOffset)->check(CLI::Range(0.0, 0.05));
