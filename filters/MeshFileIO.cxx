@@ -308,9 +308,21 @@ const std::vector<std::string>& supportedMeshExtensions() {
 
 TriMesh readMeshFile(const std::string& path) {
   const std::string ext = lowerExtension(path);
+  const auto& known = supportedMeshExtensions();
+  if (std::find(known.begin(), known.end(), ext) == known.end()) {
+    std::string list;
+    for (const std::string& e : known) list += (list.empty() ? "." : ", .") + e;
+    throw InvalidInput(path + ": unsupported file extension " + (ext.empty() ? std::string("(none)") : "\"." + ext + "\"") +
+                       " (supported: " + list + ")");
+  }
   if (ext != "vtp" && ext != "vtk") return readMesh(path);
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw InvalidInput(path + ": cannot open file");
+  if (!fs::is_regular_file(path, ec))
+    throw InvalidInput(path + ": cannot open file (" +
+                       (!fs::exists(path, ec) ? "No such file or directory"
+                        : fs::is_directory(path, ec) ? "it is a directory"
+                                                     : "not a regular file") +
+                       ")");
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec || size == 0) throw InvalidInput(path + ": empty file");
   if (ext == "vtk") checkLegacyCounts(path, size);

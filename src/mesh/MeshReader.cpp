@@ -3,6 +3,8 @@
 #include "mesh/MeshReader.h"
 
 #include <filesystem>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 
 #include "mesh/Errors.h"
@@ -15,8 +17,9 @@ TriMesh readMesh(const std::string& path) {
   // An ifstream "opens" a directory on Linux and then reads nothing: say so.
   if (std::filesystem::is_directory(path, ec))
     throw InvalidInput(path + ": cannot open file (it is a directory)");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput(path + ": cannot open file");
+  if (!in) throw InvalidInput(path + ": cannot open file" + (errno ? " (" + std::string(std::strerror(errno)) + ")" : ""));
   std::string bytes;
   char buffer[1 << 16];
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0)

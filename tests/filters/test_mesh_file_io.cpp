@@ -99,3 +99,16 @@ TEST(MeshFileIO, ALegacyCellPastItsListIsRefusedBeforeReading) {
   EXPECT_NE(why.find("line 7: POLYGONS: a cell of 100000000 points, past the 2 values of the list"), std::string::npos)
       << why;
 }
+
+// Issue 39, item 9: a missing file says why, and an unknown extension lists
+// every format plushlab reads, VTK's too.
+TEST(MeshFileIO, AMissingFileSaysWhyAndAnUnknownExtensionListsEveryFormat) {
+  for (const char* name : {"does_not_exist.off", "does_not_exist.vtp"}) {
+    const std::string why = refusal(name);
+    EXPECT_NE(why.find("cannot open file (No such file or directory)"), std::string::npos) << why;
+  }
+  const std::string why = refusal("cube.xyz");
+  EXPECT_NE(why.find("unsupported file extension \".xyz\" (supported: .off, .obj, .ply, .stl, .vtp, .vtk)"),
+            std::string::npos)
+      << why;
+}

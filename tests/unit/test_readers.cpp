@@ -311,7 +311,7 @@ TEST(Readers, AsciiPlyHugeCountIsTruncatedNotAllocated) {
 
 TEST(Readers, MissingFileAndUnknownExtension) {
   expectInvalid([] { readMesh(dataPath("does_not_exist.off")); },
-                {"does_not_exist.off", "cannot open file"});
+                {"does_not_exist.off", "cannot open file (No such file or directory)"});
   expectInvalid([] { readMesh(dataPath("bad/random.vtp")); },
                 {"random.vtp", ".off", ".obj", ".ply", ".stl"});
 }
