@@ -39,15 +39,17 @@ void failAtLine(std::string_view name, int64_t line, const std::string& problem)
 }
 
 void failTruncated(std::string_view name, int64_t declared, int64_t found, std::string_view what) {
-  std::string noun(what);
-  if (declared == 1) {  // "1 face", "1 vertex"
-    if (noun == "vertices")
-      noun = "vertex";
-    else if (!noun.empty() && noun.back() == 's')
-      noun.pop_back();
-  }
-  fail(name, "truncated: header declares " + std::to_string(declared) + " " + noun +
-                 " but the file ends after " + std::to_string(found));
+  auto counted = [&](int64_t n) {  // "1 face", "2 faces", "1 vertex"
+    std::string noun(what);
+    if (n == 1) {
+      if (noun == "vertices")
+        noun = "vertex";
+      else if (!noun.empty() && noun.back() == 's')
+        noun.pop_back();
+    }
+    return std::to_string(n) + " " + noun;
+  };
+  fail(name, "truncated: header declares " + counted(declared) + " but the file ends after " + counted(found));
 }
 
 // ---- bytes and text -----------------------------------------------------------

@@ -246,7 +246,7 @@ TEST(Readers, PlyBinaryBigEndianFromMemory) {
 
   // Cut inside the second face: truncated, with the number of complete faces.
   expectInvalid([&] { fromString(ply.substr(0, ply.size() - 5), "ply"); },
-                {"truncated", "2 faces", "after 1"});
+                {"truncated", "2 faces", "after 1 face"});
 }
 
 TEST(Readers, PlyOutOfRangeIndexCountsFaces) {
@@ -320,7 +320,7 @@ TEST(Readers, MissingFileAndUnknownExtension) {
 
 TEST(Readers, BadFilesThrowInvalidInput) {
   expectFileInvalid("bad/empty.off", {"empty"});
-  expectFileInvalid("bad/truncated.off", {"truncated", "8 vertices", "after 4"});
+  expectFileInvalid("bad/truncated.off", {"truncated", "8 vertices", "after 4 vertices"});
   expectFileInvalid("bad/random.off", {});
   expectFileInvalid("bad/random.obj", {});
   expectFileInvalid("bad/random.ply", {"not a PLY file"});
@@ -331,7 +331,7 @@ TEST(Readers, HugeHeadersThrowTruncatedWithoutAllocatingTheirCounts) {
   // (its face line reads as a 4th vertex, as the header wants more vertices)
   expectFileInvalid("bad/huge_header.off", {"truncated", "1000000000000 vertices"});
   expectFileInvalid("bad/huge_header.ply", {"truncated", "1000000000000 vertices", "after 3"});
-  expectFileInvalid("bad/huge_header.stl", {"truncated", "4000000000 facets", "after 2"});
+  expectFileInvalid("bad/huge_header.stl", {"truncated", "4000000000 facets", "after 2 facets"});
   // Binary PLY: a huge list length is rejected without reading item by item.
   std::string ply =
       "ply\nformat binary_little_endian 1.0\nelement face 1\n"
