@@ -99,19 +99,7 @@ TriMesh largestPiece(const TriMesh& mesh, WrapFigures& figures) {
   figures.droppedPieces = pieces - 1;
   figures.droppedArea = total > 0.0 ? 1.0 - area[kept] / total : 0.0;
   if (pieces == 1) return mesh;
-  TriMesh out;
-  std::vector<int> index(mesh.numVertices(), -1);
-  for (int f = 0; f < mesh.numTriangles(); ++f) {
-    if (piece[f] != kept) continue;
-    std::array<int, 3> t{};
-    for (int k = 0; k < 3; ++k) {
-      int& v = index[mesh.triangles[f][k]];
-      if (v < 0) v = out.numVertices(), out.positions.push_back(mesh.positions[mesh.triangles[f][k]]);
-      t[k] = v;
-    }
-    out.triangles.push_back(t);
-  }
-  return out;
+  return std::move(splitFaces(mesh, piece, pieces)[kept]);
 }
 
 }  // namespace

@@ -54,19 +54,7 @@ std::vector<TriMesh> splitComponents(const TriMesh& mesh, const std::string& sou
   const MeshTopology topo = buildTopology(mesh);
   std::vector<int> component;
   const int count = faceComponents(topo, mesh.numTriangles(), component);
-  std::vector<TriMesh> parts(count);
-  // A vertex is in one component only (the check refused shared vertices).
-  std::vector<int> index(mesh.numVertices(), -1);
-  for (int f = 0; f < mesh.numTriangles(); ++f) {
-    TriMesh& part = parts[component[f]];
-    std::array<int, 3> t{};
-    for (int k = 0; k < 3; ++k) {
-      int& v = index[mesh.triangles[f][k]];
-      if (v < 0) v = part.numVertices(), part.positions.push_back(mesh.positions[mesh.triangles[f][k]]);
-      t[k] = v;
-    }
-    part.triangles.push_back(t);
-  }
+  std::vector<TriMesh> parts = splitFaces(mesh, component, count);
   for (TriMesh& part : parts) {
     ensureFaceArrays(part);
     orientOutward(part, sourceName);

@@ -50,4 +50,21 @@ double meanEdgeLength(const TriMesh& mesh) {
   return mesh.numTriangles() > 0 ? sum / (3.0 * mesh.numTriangles()) : 0.0;
 }
 
+std::vector<TriMesh> splitFaces(const TriMesh& mesh, const std::vector<int>& faceGroup, int groups) {
+  std::vector<TriMesh> parts(groups);
+  std::vector<int> index(mesh.numVertices(), -1), owner(mesh.numVertices(), -1);
+  for (int f = 0; f < mesh.numTriangles(); ++f) {
+    const int g = faceGroup[f];
+    TriMesh& part = parts[g];
+    std::array<int, 3> t{};
+    for (int k = 0; k < 3; ++k) {
+      const int v = mesh.triangles[f][k];
+      if (owner[v] != g) owner[v] = g, index[v] = part.numVertices(), part.positions.push_back(mesh.positions[v]);
+      t[k] = index[v];
+    }
+    part.triangles.push_back(t);
+  }
+  return parts;
+}
+
 }  // namespace plush

@@ -42,6 +42,11 @@ double surfaceArea(const TriMesh& mesh);
 /// Area-weighted centroid of the surface (the origin for an empty mesh).
 Eigen::Vector3d areaCentroid(const TriMesh& mesh);
 
+/// The triangles of each group (faceGroup[f] in 0..groups-1) as a mesh of
+/// its own: positions and triangles only, vertices in the order the group's
+/// triangles first use them (a vertex two groups use is in both).
+std::vector<TriMesh> splitFaces(const TriMesh& mesh, const std::vector<int>& faceGroup, int groups);
+
 /// Mean length of the triangles' edges (each shared edge counted from both sides); 0 without triangles.
 double meanEdgeLength(const TriMesh& mesh);
 
