@@ -16,11 +16,12 @@ set(FUZZ_SOURCES
   ${PROJECT_SOURCE_DIR}/src/mesh/ReaderSupport.cpp
   ${PROJECT_SOURCE_DIR}/src/mesh/TriMesh.cpp)
 get_target_property(EIGEN_INCLUDE Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+# Both fuzzers: libFuzzer with ASan and UBSan, a UBSan finding fatal.
+set(FUZZ_FLAGS -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 set(FUZZER ${CMAKE_CURRENT_BINARY_DIR}/fuzz_readers)
 add_custom_command(
   OUTPUT ${FUZZER}
-  COMMAND ${CLANGXX_PROGRAM} -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined
-          -fno-sanitize-recover=undefined
+  COMMAND ${CLANGXX_PROGRAM} ${FUZZ_FLAGS}
           -I${PROJECT_SOURCE_DIR}/src -I${EIGEN_INCLUDE} ${FUZZ_SOURCES} -o ${FUZZER}
   DEPENDS ${FUZZ_SOURCES} ${PROJECT_SOURCE_DIR}/src/mesh/ReaderSupport.h
           ${PROJECT_SOURCE_DIR}/src/mesh/MeshReader.h ${PROJECT_SOURCE_DIR}/src/mesh/TriMesh.h
@@ -58,8 +59,7 @@ endforeach()
 set(FUZZER_VTK ${CMAKE_CURRENT_BINARY_DIR}/fuzz_vtk_readers)
 add_custom_command(
   OUTPUT ${FUZZER_VTK}
-  COMMAND ${CLANGXX_PROGRAM} -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined
-          -fno-sanitize-recover=undefined
+  COMMAND ${CLANGXX_PROGRAM} ${FUZZ_FLAGS}
           -I${PROJECT_SOURCE_DIR}/src -I${PROJECT_SOURCE_DIR}/filters -I${EIGEN_INCLUDE} -I${VTK_FUZZ_INCLUDE}
           ${FUZZ_VTK_SOURCES} ${FUZZ_CORE_SOURCES} ${VTK_FUZZ_LIBS} -o ${FUZZER_VTK}
   DEPENDS ${FUZZ_VTK_SOURCES} ${FUZZ_CORE_SOURCES} ${PROJECT_SOURCE_DIR}/filters/MeshFileIO.h
