@@ -13,7 +13,8 @@ SAMPLES="$ROOT/data/samples"
 
 # Debian packages the build, the tests and the demo need (libopenblas0-serial:
 # a fast single-threaded BLAS for the stuffing simulation's Cholesky steps;
-# python3-*: the filters' Python package, build/python/plushlab, and its tests).
+# python3-*: the filters' Python package, build/python/plushlab, and its tests;
+# libtorch-dev: the learned part segmenter's point network).
 PACKAGES=(
   build-essential cmake ccache pkg-config zlib1g-dev
   libvtk9-dev libvtk9-qt-dev qtbase5-dev libqt5svg5-dev
@@ -22,6 +23,7 @@ PACKAGES=(
   nlohmann-json3-dev libcli11-dev libpolyclipping-dev libnest2d-dev libnlopt-cxx-dev libboost-dev
   xvfb xauth clang libclang-rt-dev poppler-utils
   python3-dev python3-vtk9 python3-numpy
+  libtorch-dev
 )
 
 log() { printf '[run.sh] %s\n' "$*" >&2; }

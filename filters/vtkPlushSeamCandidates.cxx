@@ -41,6 +41,7 @@ void vtkPlushSeamCandidates::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "StructuralSeams: " << this->StructuralSeams << "\n";
   os << indent << "Segmentation: " << this->Segmentation << " (" << this->SegmentationClusters << " clusters, smoothing "
      << this->SegmentationSmoothing << (this->RefineParts ? ", refined" : "") << ")\n";
+  os << indent << "Segmenter: " << plush::nameOf(plush::kSegmenters, this->Segmenter) << "\n";
   os << indent << "Method: " << plush::nameOf(plush::kSeamMethods, this->Method) << " (templates \"" << this->TemplatesDir
      << "\", choices \"" << this->TemplateChoices << "\")\n";
   os << indent << "Threads: " << this->Threads << "\n";
@@ -62,6 +63,7 @@ void vtkPlushSeamCandidates::Execute(vtkPolyData* input, vtkInformationVector* o
   request.segmentation = this->Segmentation;
   request.segmentationClusters = this->SegmentationClusters;
   request.refineParts = this->RefineParts;
+  request.segmenter = this->Segmenter;
   request.segmentationSmoothing = this->SegmentationSmoothing;
   request.threads = this->Threads;
   request.method = this->Method;
@@ -72,7 +74,7 @@ void vtkPlushSeamCandidates::Execute(vtkPolyData* input, vtkInformationVector* o
   // The parts depend on the mesh and the segmentation's options, not on W:
   // a change of alpha, beta or gamma takes them from the last run.
   const PartsKey key{meshDigest(mesh), this->Method == plush::SeamMethod::Template, this->Segmentation,
-                     this->SegmentationClusters, this->SegmentationSmoothing, this->RefineParts};
+                     this->SegmentationClusters, this->SegmentationSmoothing, this->RefineParts, this->Segmenter};
   this->PartsReused = key == this->LastPartsKey && !this->Stage.facePart.empty();
   if (this->PartsReused) request.facePart = this->Stage.facePart;
   this->Stage = plush::findSeamCandidates(request);

@@ -41,6 +41,10 @@ class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
   /// Move the part boundaries onto the creases by a graph cut. Default on.
   vtkSetMacro(RefineParts, bool);
   vtkGetMacro(RefineParts, bool);
+  /// The parts' segmenter: the shape diameter function (default) or the
+  /// point network (parts/LearnedParts).
+  vtkSetEnumMacro(Segmenter, plush::Segmenter);
+  vtkGetEnumMacro(Segmenter, plush::Segmenter);
   /// The seam method: the appearance method (default) or the template
   /// method (parts, structure lines, template seams; see pattern/MakePattern.h).
   vtkSetEnumMacro(Method, plush::SeamMethod);
@@ -83,14 +87,15 @@ class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
   bool Segmentation = false;
   int SegmentationClusters = 5;
   bool RefineParts = true;
+  plush::Segmenter Segmenter = plush::Segmenter::Sdf;
   double SegmentationSmoothing = 0.26;
   int Threads = 2;
   plush::SeamMethod Method = plush::SeamMethod::Appearance;
   std::string TemplatesDir, TemplateChoices;
   plush::CandidateStage Stage;
   // What the last run's parts were found from: mesh digest, template method,
-  // segmentation, clusters, smoothing, refinement.
-  using PartsKey = std::tuple<std::uint64_t, bool, bool, int, double, bool>;
+  // segmentation, clusters, smoothing, refinement, segmenter.
+  using PartsKey = std::tuple<std::uint64_t, bool, bool, int, double, bool, plush::Segmenter>;
   PartsKey LastPartsKey{};
   bool PartsReused = false;
 };

@@ -11,6 +11,17 @@ add_library(plushcore_cgal STATIC
 target_include_directories(plushcore_cgal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(plushcore_cgal PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
 
+# plushlearn: the point network, the only code that includes libtorch (two
+# translation units: its headers are heavy), behind plain headers.
+find_package(Torch REQUIRED)
+add_library(plushlearn STATIC
+  learn/PointNetSegmenter.cpp
+  learn/SegmenterTraining.cpp
+)
+target_include_directories(plushlearn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(plushlearn PRIVATE ${TORCH_CXX_FLAGS})
+target_link_libraries(plushlearn PRIVATE ${TORCH_LIBRARIES})
+
 add_library(plushcore STATIC
   Parameters.cpp
   Choices.cpp
@@ -39,6 +50,10 @@ add_library(plushcore STATIC
   parts/Componentize.cpp
   parts/StructureLine.cpp
   parts/EditPart.cpp
+  parts/PartRegions.cpp
+  parts/ToyPoints.cpp
+  parts/LearnedParts.cpp
+  learn/MeshPoints.cpp
   mesh/MeshWriter.cpp
   fields/Laplacian.cpp
   fields/Curvature.cpp
@@ -120,6 +135,9 @@ target_include_directories(plushcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The shipped seam template library (plushlab make-templates writes it).
 set_source_files_properties(templates/SeamTemplate.cpp PROPERTIES
   COMPILE_DEFINITIONS PLUSH_TEMPLATES_DIR="${PROJECT_SOURCE_DIR}/resources/templates")
+# The shipped segmenter (plushlab train-segmenter writes it).
+set_source_files_properties(parts/LearnedParts.cpp PROPERTIES
+  COMPILE_DEFINITIONS PLUSH_SEGMENTER_PATH="${PROJECT_SOURCE_DIR}/resources/segmenter/pointnet.pt")
 # GCC 12's flow warnings fire inside CGAL's, Boost's and libstdc++'s templates
 # once they are inlined into these files, where the system-header silence
 # does not reach; each is a known false positive of that compiler.
@@ -134,9 +152,12 @@ pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 find_package(Boost REQUIRED)
 # zlib compresses the PDF's pages.
 find_package(ZLIB REQUIRED)
-target_link_libraries(plushcore PUBLIC Eigen3::Eigen plushcore_cgal Threads::Threads
+target_link_libraries(plushcore PUBLIC Eigen3::Eigen plushcore_cgal plushlearn Threads::Threads
                       PRIVATE nlohmann_json::nlohmann_json PkgConfig::POLYCLIPPING PkgConfig::NLOPT Boost::boost ZLIB::ZLIB)
-set_target_properties(plushcore plushcore_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The CGAL units call back into plushcore (TriMesh, parts/PartRegions): a
+# cycle of static libraries, which CMake repeats on the link line.
+target_link_libraries(plushcore_cgal PRIVATE plushcore)
+set_target_properties(plushcore plushcore_cgal plushlearn PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # plushsimulate: the sewn and stuffed toy (issue 38); Eigen only, no CGAL.
 add_library(plushsimulate STATIC

@@ -52,6 +52,12 @@ enum class SeamMethod {
 inline constexpr Named<SeamMethod> kSeamMethods[] = {
     {SeamMethod::Parts, "parts"}, {SeamMethod::Appearance, "appearance"}, {SeamMethod::Template, "template"}};
 
+// Where a model's parts come from when it has no face labels: CGAL's
+// shape diameter function split at concave creases, or the point network
+// trained on generated toys (parts/LearnedParts); the graph cut refines both.
+enum class Segmenter { Sdf, Learned };
+inline constexpr Named<Segmenter> kSegmenters[] = {{Segmenter::Sdf, "sdf"}, {Segmenter::Learned, "learned"}};
+
 enum class Flattener {
   LengthPreserving,  // Boundary First Flattening, closed jointly across the seams
   MassSpring         // the same, then relaxed by a multilevel mass-spring model

@@ -58,6 +58,7 @@ void forEachParameter(Parameters& p, F&& f) {
   f("segmentation_smoothing", p.segmentationSmoothing);
   f("refine_parts", p.refineParts);
   f("method", choice(p.method, kSeamMethods));
+  f("segmenter", choice(p.segmenter, kSegmenters));
   f("templates_dir", p.templatesDir);
   f("template_choices", p.templateChoices);
   f("flattener", choice(p.flattener, kFlatteners));

@@ -5,7 +5,7 @@ set(PLUSH_SAMPLES_DIR "${PROJECT_SOURCE_DIR}/data/samples" CACHE PATH "Directory
 set(PLUSH_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Shapes made in code (icosphere, ellipsoid, capsule, star, torus).
-add_library(plushshapes STATIC support/Shapes.cpp)
+add_library(plushshapes STATIC support/Shapes.cpp support/PartLabels.cpp)
 target_include_directories(plushshapes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(plushshapes PUBLIC plushcore)
 
@@ -49,6 +49,7 @@ add_executable(unit_tests
   unit/test_joint_closing.cpp
   unit/test_maker_metrics.cpp
   unit/test_alpha_wrap.cpp
+  unit/test_learned_parts.cpp
 )
 target_link_libraries(unit_tests PRIVATE plushshapes plushpatterncheck plushcore GTest::gtest_main ZLIB::ZLIB)
 target_compile_definitions(unit_tests PRIVATE
@@ -62,7 +63,7 @@ target_compile_definitions(filter_tests PRIVATE
 gtest_discover_tests(filter_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(e2e_tests e2e/test_cli.cpp e2e/test_pattern.cpp e2e/test_sheets.cpp e2e/test_report.cpp
-  e2e/test_template_method.cpp e2e/test_wrap.cpp)
+  e2e/test_template_method.cpp e2e/test_wrap.cpp e2e/test_segmenter.cpp)
 target_link_libraries(e2e_tests PRIVATE plushfilters plushshapes plushpatterncheck GTest::gtest_main VTK::IOImage ZLIB::ZLIB)
 target_compile_definitions(e2e_tests PRIVATE
   PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}"
@@ -142,3 +143,8 @@ if(TARGET vtkPlushFiltersPython)
   set_tests_properties(Python.Filters Python.Example PROPERTIES ENVIRONMENT "PYTHONPATH=${PLUSH_PYTHON_DIR}" TIMEOUT 120)
   set_tests_properties(Python.Example PROPERTIES PASS_REGULAR_EXPRESSION "mean curvature [^\n]*, mean (0\\.99[89]|1\\.00[0-2])")
 endif()
+
+# Experiments that print figures (docs/ holds them), built with the tests.
+add_executable(segmenter_agreement tools/segmenter_agreement.cpp)
+target_link_libraries(segmenter_agreement PRIVATE plushshapes)
+target_compile_definitions(segmenter_agreement PRIVATE PLUSH_LABELS_DIR="${PLUSH_TEST_DATA_DIR}/labels")

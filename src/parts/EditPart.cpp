@@ -3,6 +3,8 @@
 #include "mesh/Errors.h"
 #include "mesh/MeshTopology.h"
 #include "parts/Componentize.h"
+#include "parts/LearnedParts.h"
+#include "parts/ToyModel.h"
 #include "parts/MeshUnion.h"
 #include "parts/RefineSegmentation.h"
 #include "seams/SegmentationParts.h"
@@ -38,7 +40,7 @@ void labelFills(TriMesh& component, const std::vector<int>& inputLabels) {
 
 }  // namespace
 
-ModelParts modelParts(const TriMesh& mesh) {
+ModelParts modelParts(const TriMesh& mesh, Segmenter segmenter) {
   // Labels numbered 0..parts-1 in the order of their values.
   ModelParts out;
   auto number = [&out](const std::vector<int>& labels) {
@@ -50,6 +52,14 @@ ModelParts modelParts(const TriMesh& mesh) {
   if (std::set<int>(mesh.faceLabel.begin(), mesh.faceLabel.end()).size() >= 2) {
     number(mesh.faceLabel);
     out.source = "face labels";
+  } else if (segmenter == Segmenter::Learned) {
+    const LearnedParts learned = segmentLearned(mesh, buildTopology(mesh), shippedSegmenter());
+    number(learned.facePart);
+    out.categories.assign(out.parts, "");
+    for (int f = 0; f < mesh.numTriangles(); ++f)
+      out.categories[out.facePart[f]] =
+          partCategoryName(static_cast<PartCategory>(learned.partCategory[learned.facePart[f]]));
+    out.source = "learned segmentation";
   } else {
     number(refineParts(mesh, buildTopology(mesh), segmentParts(mesh).facePart));
     out.source = "segmentation";
@@ -122,7 +132,7 @@ EditedModel editPart(const TriMesh& mesh, const std::vector<int>& facePart, int 
   out.partLabel = ownLabel ? partLabels.begin()->first : labelFaces.rbegin()->first + 1;
 
   // Rotation and scale about the part's area centroid.
-  ModelParts binary{inPart, 2, ""};
+  ModelParts binary{inPart, 2, "", {}};
   const Eigen::Vector3d centroid = summarizeParts(input, binary)[1].centroid;
   const Eigen::Vector3d r = placement.rotationDegrees * (M_PI / 180.0);
   const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *

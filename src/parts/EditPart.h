@@ -5,6 +5,7 @@
 // intersection curve is a structure line.
 #pragma once
 
+#include "Choices.h"
 #include "mesh/TriMesh.h"
 
 #include <string>
@@ -15,13 +16,15 @@ namespace plush {
 struct ModelParts {
   std::vector<int> facePart;  // per triangle, 0..parts-1
   int parts = 0;
-  std::string source;         // "face labels" or "segmentation"
+  std::string source;         // "face labels", "segmentation" or "learned segmentation"
+  std::vector<std::string> categories;  // per part, its category ("head", "arm", ...) when learned; else empty
 };
 
 /// The parts of a closed, prepared model: its face labels (components,
-/// materials) when it has two or more, else the shape-diameter-function
-/// segmentation refined by the graph cut (parts/RefineSegmentation).
-ModelParts modelParts(const TriMesh& mesh);
+/// materials) when it has two or more, else those of `segmenter` refined by
+/// the graph cut: the shape-diameter-function segmentation split at creases
+/// (parts/RefineSegmentation) or the point network's (parts/LearnedParts).
+ModelParts modelParts(const TriMesh& mesh, Segmenter segmenter = Segmenter::Sdf);
 
 struct PartSummary {
   double areaFraction = 0.0;  // of the model's surface

@@ -62,7 +62,7 @@ std::vector<double> faceDistances(const TriMesh& mesh, const MeshTopology& topo,
 }
 
 FaceCut minimumFaceCut(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& region,
-                       const std::vector<char>& tie, const AngDistWeights& weights) {
+                       const std::vector<char>& tie, const AngDistWeights& weights, const FaceSideCosts* sides) {
   std::vector<long> node(mesh.numTriangles(), -1);
   for (std::size_t i = 0; i < region.size(); ++i) node[region[i]] = static_cast<long>(i);
   struct Arc {
@@ -100,6 +100,12 @@ FaceCut minimumFaceCut(const TriMesh& mesh, const MeshTopology& topo, const std:
   for (int f : region) {
     if (tie[f] & 1) addArc(source, node[f], kTie, 0);
     if (tie[f] & 2) addArc(node[f], sink, kTie, 0);
+    if (!sides) continue;
+    // On the sink's side a face cuts its arc from the source, and the other
+    // way round; only the difference of its two costs matters.
+    const double onSource = sides->source[f], onSink = sides->sink[f], least = std::min(onSource, onSink);
+    if (onSink > least) addArc(source, node[f], onSink - least, 0);
+    if (onSource > least) addArc(node[f], sink, onSource - least, 0);
   }
   FaceCut out;
   out.cost = boost::boykov_kolmogorov_max_flow(graph, source, sink);

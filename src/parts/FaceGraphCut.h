@@ -34,11 +34,19 @@ struct FaceCut {
   double cost = 0.0;             // the cut's capacity
 };
 
+/// What it costs to put a face on either side, beside the edges' costs
+/// (per face of the mesh; a segmenter's -log probabilities).
+struct FaceSideCosts {
+  std::vector<double> source, sink;
+};
+
 /// The minimum cut of `region` (faces of the mesh; cut edges only between
 /// two region faces) separating the faces tied to the source (tie[f] & 1)
 /// from those tied to the sink (tie[f] & 2). Capacity of an edge: 1 / (1 + AngDist /
-/// mean AngDist over the region).
+/// mean AngDist over the region); with `sides`, a face on the source side
+/// also costs sides->source[f], on the sink side sides->sink[f].
 FaceCut minimumFaceCut(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& region,
-                       const std::vector<char>& tie, const AngDistWeights& weights = {});
+                       const std::vector<char>& tie, const AngDistWeights& weights = {},
+                       const FaceSideCosts* sides = nullptr);
 
 }  // namespace plush

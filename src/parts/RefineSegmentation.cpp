@@ -60,7 +60,13 @@ void refinePair(const TriMesh& mesh, const MeshTopology& topo, int a, int b, con
       if (labels[g] == a) tie[f] |= 1;
       if (labels[g] == b) tie[f] |= 2;
     }
-  const FaceCut cut = minimumFaceCut(mesh, topo, band, tie, {options.concaveMu, options.convexMu});
+  FaceSideCosts sides;
+  if (options.labelCost) {
+    sides.source.assign(n, 0.0), sides.sink.assign(n, 0.0);
+    for (int f : band) sides.source[f] = options.labelCost(f, a), sides.sink[f] = options.labelCost(f, b);
+  }
+  const FaceCut cut = minimumFaceCut(mesh, topo, band, tie, {options.concaveMu, options.convexMu},
+                                     options.labelCost ? &sides : nullptr);
   for (int f : band) labels[f] = cut.sourceSide[f] ? a : b;
 }
 

@@ -9,6 +9,7 @@
 
 #include "mesh/MeshTopology.h"
 
+#include <functional>
 #include <vector>
 
 namespace plush {
@@ -17,6 +18,10 @@ struct RefineOptions {
   double bandFraction = 0.25;  // of the smaller part's bounding-box diagonal
   double concaveMu = 1.0;      // AngDist = mu (1 - cos alpha) across a concave edge
   double convexMu = 0.1;       // and across a convex one
+  // Optional: what it costs to give face f part p (a segmenter's
+  // -log probability, times a weight against the edges' capacities of at
+  // most 1); empty: the cut follows the creases alone.
+  std::function<double(int face, int part)> labelCost;
 };
 
 /// `facePart`: a part per triangle (any non-negative ids). Returns the

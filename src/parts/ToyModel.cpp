@@ -1,33 +1,16 @@
 #include "parts/ToyModel.h"
 
 #include "mesh/Primitives.h"
+#include "util/SplitMix.h"
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 
 namespace plush {
 namespace {
-
-// SplitMix64: a small generator whose numbers are the same everywhere.
-class ToyRandom {
- public:
-  explicit ToyRandom(unsigned seed) : state_(0x9e3779b97f4a7c15ull * (seed + 1ull)) {}
-  double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53; }
-  bool chance(double p) { return uniform(0, 1) < p; }
-
- private:
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  std::uint64_t state_;
-};
 
 constexpr double kDegree = M_PI / 180.0;
 
@@ -58,7 +41,7 @@ const char* partCategoryName(PartCategory category) {
 }
 
 ToyModel makeToyModel(unsigned seed) {
-  ToyRandom random(seed);
+  SplitMix random(seed);
   ToyModel toy;
   toy.seed = seed;
   const Eigen::Vector3d body(random.uniform(0.35, 0.5), random.uniform(0.45, 0.65), random.uniform(0.3, 0.45));

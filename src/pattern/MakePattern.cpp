@@ -4,6 +4,7 @@
 #include "fields/MirrorPlane.h"
 #include "mesh/Errors.h"
 #include "parts/EditPart.h"
+#include "parts/LearnedParts.h"
 #include "parts/RefineSegmentation.h"
 #include "pattern/MergeNarrowPieces.h"
 #include "pattern/MirrorPattern.h"
@@ -70,7 +71,11 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
   if (static_cast<int>(r.facePart.size()) == mesh.numTriangles()) {
     facePart = r.facePart;
   } else if (byTemplate) {
-    facePart = modelParts(mesh).facePart;
+    facePart = modelParts(mesh, r.segmenter).facePart;
+  } else if ((r.segmentation || r.method == SeamMethod::Parts) && r.segmenter == Segmenter::Learned) {
+    LearnedPartsOptions options;
+    options.refine = r.refineParts;
+    facePart = segmentLearned(mesh, topo, shippedSegmenter(), options).facePart;
   } else if (r.segmentation || r.method == SeamMethod::Parts) {
     SegmentationOptions options;
     options.clusters = r.segmentationClusters;

@@ -1,6 +1,7 @@
 #include "seams/SegmentationParts.h"
 
 #include "mesh/SurfaceMeshConversion.h"
+#include "parts/PartRegions.h"
 
 // CGAL's default graph cut for the segmentation is the bundled MaxFlow
 // code, which reads uninitialised memory (valgrind, in process_sink_orphan):
@@ -11,8 +12,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <numeric>
 #include <string>
 
 // Determinism (CGAL 5.5.1): the SDF rays follow a fixed Vogel (golden-angle)
@@ -34,81 +33,6 @@ void checkArguments(const TriMesh& mesh, const SegmentationOptions& options) {
     throw InvalidInput("segmentation: " + std::to_string(options.clusters) + " clusters, at least 1 needed");
   if (!std::isfinite(options.smoothing) || !std::isfinite(options.minPartArea))
     throw InvalidInput("segmentation: smoothing and minPartArea must be finite");
-}
-
-// Labels split into edge-connected parts, numbered in order of their first face.
-int connectedParts(const SurfaceMesh& sm, const std::vector<int>& label, std::vector<int>& part) {
-  part.assign(label.size(), -1);
-  int count = 0;
-  std::vector<Face> stack;
-  for (std::size_t seed = 0; seed < label.size(); ++seed) {
-    if (part[seed] >= 0) continue;
-    part[seed] = count;
-    stack.push_back(Face(seed));
-    while (!stack.empty()) {
-      const Face f = stack.back();
-      stack.pop_back();
-      for (auto h : CGAL::halfedges_around_face(sm.halfedge(f), sm)) {
-        const Face g = sm.face(sm.opposite(h));
-        if (g == SurfaceMesh::null_face() || part[g] >= 0 || label[g] != label[f]) continue;
-        part[g] = count;
-        stack.push_back(g);
-      }
-    }
-    ++count;
-  }
-  return count;
-}
-
-// Merges parts below `minFraction` of the area, smallest first, each into the
-// neighbour sharing the longest boundary (ties: the lower id). Merging a
-// connected part into an adjacent one keeps every part connected.
-int mergeSmallParts(const TriMesh& mesh, const SurfaceMesh& sm, double minFraction, int parts,
-                    std::vector<int>& part) {
-  std::vector<double> area(parts, 0.0);
-  for (int f = 0; f < mesh.numTriangles(); ++f) area[part[f]] += triangleArea(mesh, f);
-  const double minArea = minFraction * std::accumulate(area.begin(), area.end(), 0.0);
-  // Shared boundary length per pair of adjacent parts; std::map keeps the
-  // iteration order, hence the tie breaking, independent of insertion.
-  std::vector<std::map<int, double>> boundary(parts);
-  for (auto e : sm.edges()) {
-    const auto h = sm.halfedge(e);
-    const Face f = sm.face(h), g = sm.face(sm.opposite(h));
-    if (f == SurfaceMesh::null_face() || g == SurfaceMesh::null_face() || part[f] == part[g]) continue;
-    const double length = (mesh.positions[sm.source(h)] - mesh.positions[sm.target(h)]).norm();
-    boundary[part[f]][part[g]] += length;
-    boundary[part[g]][part[f]] += length;
-  }
-  std::vector<int> into(parts);  // each part's surviving part after the merges
-  std::iota(into.begin(), into.end(), 0);
-  for (;;) {
-    // Parts merged away, and whole small components, have no neighbours.
-    int small = -1;
-    for (int p = 0; p < parts; ++p)
-      if (!boundary[p].empty() && area[p] < minArea && (small < 0 || area[p] < area[small])) small = p;
-    if (small < 0) break;
-    int target = -1;
-    double longest = -1.0;
-    for (const auto& [q, length] : boundary[small])
-      if (length > longest) target = q, longest = length;
-    area[target] += area[small];
-    into[small] = target;
-    for (const auto& [q, length] : boundary[small]) {
-      boundary[q].erase(small);
-      if (q == target) continue;
-      boundary[target][q] += length;
-      boundary[q][target] += length;
-    }
-    boundary[small].clear();
-  }
-  std::vector<int> number(parts, -1);
-  int count = 0;
-  for (int& p : part) {
-    while (into[p] != p) p = into[p];
-    if (number[p] < 0) number[p] = count++;
-    p = number[p];
-  }
-  return count;
 }
 
 // Number of SDF values that differ by more than rounding.
@@ -141,8 +65,9 @@ SegmentationParts segmentWithSdf(const TriMesh& mesh, SurfaceMesh& sm, SdfMap sd
   for (int f = 0; f < nf; ++f) segment[f] = static_cast<int>(segmentMap[Face(f)]);
   // CGAL's segments are connected already; relabelling makes it a guarantee
   // and numbers the parts by first face.
-  const int parts = connectedParts(sm, segment, result.facePart);
-  result.parts = mergeSmallParts(mesh, sm, options.minPartArea, parts, result.facePart);
+  const MeshTopology topo = buildTopology(mesh);
+  const int parts = connectedRegions(topo, segment, result.facePart);
+  result.parts = mergeSmallRegions(mesh, topo, options.minPartArea, parts, result.facePart);
   return result;
 }
 

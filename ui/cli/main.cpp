@@ -7,11 +7,13 @@
 //   plushlab parts MESH              the parts of a model (face labels, else the refined segmentation)
 //   plushlab edit-part MESH --part N -o OUT.obj  a part moved, turned or scaled and merged back
 //   plushlab make-templates -o DIR   the seam template library (resources/templates)
+//   plushlab train-segmenter -o DIR  the part segmenter's network (resources/segmenter)
 //   plushlab params                  the default parameters as params.json
 // Exit codes (DESIGN.md section 7): 0 done, 1 bad input, 2 bad arguments, 3 internal failure.
 #include "MeshFileIO.h"
 #include "Parameters.h"
 #include "PlushPipeline.h"
+#include "TrainSegmenter.h"
 #include "Report.h"
 #include "StuffedToyData.h"
 #include "ViewImage.h"
@@ -91,6 +93,15 @@ int seamThreads = 0;
 // "The subdivided teddy through --wrap").
 constexpr vtkIdType kLargeMesh = 50000;
 
+// --segmenter: where the parts of a model without face labels come from.
+void addSegmenterOption(CLI::App* cmd, std::string& segmenter) {
+  cmd->add_option("--segmenter", segmenter,
+                  "the parts of a model without face labels: sdf (shape diameter function split at creases) or "
+                  "learned (the point network trained on generated toys); the graph cut refines both")
+      ->default_val(plush::nameOf(plush::kSegmenters, plush::Parameters{}.segmenter))
+      ->check(CLI::IsMember(plush::namesOf(plush::kSegmenters)));
+}
+
 // --template names templates of the library, for the template method: a
 // name the library does not have, or the choice with another method, is a
 // bad argument (exit 2) before any work.
@@ -124,7 +135,7 @@ struct ParameterOptions {
   std::vector<std::string> templateChoices;
   int threads = 0;
   // The choices by name (Choices.h), turned into values in resolve.
-  std::string rotations, paper, method, flattener;
+  std::string rotations, paper, method, flattener, segmenter;
 
   void addTo(CLI::App* cmd) {
     const plush::Parameters d;
@@ -226,6 +237,7 @@ struct ParameterOptions {
     cmd->add_option("--template", templateChoices,
                     "PART=NAME: give part PART (as plushlab pattern --method template lists them) template NAME")
         ->delimiter(',');
+    addSegmenterOption(cmd, segmenter);
     cmd->add_option("--flattener", flattener,
                     "length-preserving (Boundary First Flattening) or mass-spring (the same, relaxed by a multilevel "
                     "mass-spring model)")
@@ -285,6 +297,7 @@ struct ParameterOptions {
     if (given("--method")) plush::valueOf(plush::kSeamMethods, method, p.method);
     if (given("--templates")) p.templatesDir = values.templatesDir;
     if (given("--flattener")) plush::valueOf(plush::kFlatteners, flattener, p.flattener);
+    if (given("--segmenter")) plush::valueOf(plush::kSegmenters, segmenter, p.segmenter);
     if (given("--template")) {
       p.templateChoices.clear();
       for (const std::string& choice : templateChoices)
@@ -790,22 +803,23 @@ struct PreparedParts {
   plush::ModelParts parts;
 };
 
-PreparedParts preparedParts(const std::string& mesh) {
+PreparedParts preparedParts(const std::string& mesh, plush::Segmenter segmenter) {
   PreparedParts out;
   out.prepared = plush::prepareMesh(plush::readMeshFile(mesh), fs::path(mesh).filename().string());
-  out.parts = plush::modelParts(out.prepared.mesh);
+  out.parts = plush::modelParts(out.prepared.mesh, segmenter);
   return out;
 }
 
 // The parts of a model, one line each, in the input's units.
-int runParts(const std::string& mesh) {
-  const PreparedParts p = preparedParts(mesh);
+int runParts(const std::string& mesh, plush::Segmenter segmenter) {
+  const PreparedParts p = preparedParts(mesh, segmenter);
   const std::vector<plush::PartSummary> summaries = plush::summarizeParts(p.prepared.mesh, p.parts);
   std::cout << fs::path(mesh).filename().string() << ": " << p.parts.parts << " parts (from the " << p.parts.source
             << ")\n" << std::fixed;
   for (int k = 0; k < p.parts.parts; ++k) {
     const Eigen::Vector3d c = p.prepared.transform.toOriginal(summaries[k].centroid);
-    std::cout << "  part " << k << ": " << std::setprecision(1) << 100.0 * summaries[k].areaFraction
+    std::cout << "  part " << k << (p.parts.categories.empty() ? "" : " (" + p.parts.categories[k] + ")") << ": "
+              << std::setprecision(1) << 100.0 * summaries[k].areaFraction
               << " % of the surface, centre " << std::setprecision(4) << c.x() << " " << c.y() << " " << c.z() << "\n";
   }
   return kDone;
@@ -814,12 +828,12 @@ int runParts(const std::string& mesh) {
 // Part `part` moved by `placement` (translation in the input's units) and
 // merged back, written as OBJ with a group and material per face label.
 int runEditPart(const std::string& mesh, int part, plush::PartPlacement placement, const std::string& output,
-                bool quiet) {
+                plush::Segmenter segmenter, bool quiet) {
   std::error_code ignored;
   if (fs::equivalent(mesh, output, ignored))
     throw CLI::ValidationError("--output", output + " is the input mesh; write the edited model to another file");
   const auto start = std::chrono::steady_clock::now();
-  const PreparedParts p = preparedParts(mesh);
+  const PreparedParts p = preparedParts(mesh, segmenter);
   // A part the model does not have is a bad argument (exit 2), as a bad
   // --scale is; plushlab parts lists them.
   const int parts = p.parts.facePart.empty() ? 0 : *std::max_element(p.parts.facePart.begin(), p.parts.facePart.end()) + 1;
@@ -967,6 +981,8 @@ int main(int argc, char** argv) {
   CLI::App* partsCommand =
       app.add_subcommand("parts", "list the parts of a model: its face labels, else the refined segmentation");
   partsCommand->add_option("MESH", mesh, "mesh file (.off .obj .ply .stl .vtp .vtk)")->required();
+  std::string partsSegmenter = plush::nameOf(plush::kSegmenters, plush::Parameters{}.segmenter);
+  addSegmenterOption(partsCommand, partsSegmenter);
 
   CLI::App* editPartCommand = app.add_subcommand(
       "edit-part", "move, turn or scale one part of a model (see plushlab parts) and merge it back into one surface");
@@ -975,6 +991,7 @@ int main(int argc, char** argv) {
   double partScale = 1.0;
   std::string editOutput;
   editPartCommand->add_option("MESH", mesh, "mesh file (.off .obj .ply .stl .vtp .vtk)")->required();
+  addSegmenterOption(editPartCommand, partsSegmenter);
   editPartCommand->add_option("--part", editedPart, "the part, as plushlab parts numbers them")->required();
   editPartCommand->add_option("--translate", translate, "X,Y,Z in the mesh's units")
       ->delimiter(',')
@@ -1003,6 +1020,26 @@ int main(int argc, char** argv) {
   simulateCommand->add_flag("--no-timings", noTimings, "leave the seconds out of stuffed.json (byte-identical runs)");
   simulateCommand->add_flag("-q,--quiet", quiet, "print nothing but errors");
 
+  CLI::App* trainCommand = app.add_subcommand(
+      "train-segmenter", "train the part segmenter's point network from scratch on generated toys (the shipped one is "
+                         "resources/segmenter/pointnet.pt)");
+  TrainSegmenterRequest train;
+  trainCommand->add_option("-o,--output", train.outDir, "output directory (created when missing)")->required();
+  trainCommand->add_option("--toys", train.toys.toys, "generated toys to learn from (seeds 10000 on)")
+      ->default_val(train.toys.toys)->check(CLI::Range(1, 1000000));
+  trainCommand->add_option("--steps", train.training.steps, "optimiser steps")
+      ->default_val(train.training.steps)->check(CLI::Range(1, 10000000));
+  trainCommand->add_option("--batch", train.training.batch, "clouds per step")
+      ->default_val(train.training.batch)->check(CLI::Range(1, 256));
+  trainCommand->add_option("--points", train.toys.points, "points per cloud")
+      ->default_val(train.toys.points)->check(CLI::Range(300, 16384));
+  trainCommand->add_option("--halving-steps", train.training.halvingSteps, "the learning rate is halved every this many steps")
+      ->default_val(train.training.halvingSteps)->check(CLI::Range(1, 10000000));
+  trainCommand->add_option("--seed", train.training.seed, "the weights' and libtorch's seed")->default_val(train.training.seed);
+  trainCommand->add_option("--threads", train.training.threads, "libtorch threads (the same threads give the same weights)")
+      ->default_val(train.training.threads)->check(CLI::Range(1, 256));
+  trainCommand->add_flag("-q,--quiet", train.quiet, "print nothing but errors");
+
   app.add_subcommand("params", "print the default parameters as params.json");
 
   try {
@@ -1020,14 +1057,17 @@ int main(int argc, char** argv) {
       return runPattern(mesh, outDir, patternParameters.resolve(pattern), quiet, !noTimings,
                         patternSimulate || patternStuffing.compensateRounds > 0 ? &patternStuffing : nullptr);
     if (app.got_subcommand("make-toy")) return runMakeToy(toySeed, toyEdge, outDir, quiet);
-    if (app.got_subcommand("parts")) return runParts(mesh);
+    plush::Segmenter chosenSegmenter = plush::Segmenter::Sdf;
+    plush::valueOf(plush::kSegmenters, partsSegmenter, chosenSegmenter);
+    if (app.got_subcommand("parts")) return runParts(mesh, chosenSegmenter);
     if (app.got_subcommand("make-templates")) return runMakeTemplates(outDir, quiet);
+    if (app.got_subcommand("train-segmenter")) return runTrainSegmenter(train);
     if (app.got_subcommand("edit-part")) {
       plush::PartPlacement placement;
       placement.translation = Eigen::Vector3d(translate[0], translate[1], translate[2]);
       placement.rotationDegrees = Eigen::Vector3d(rotate[0], rotate[1], rotate[2]);
       placement.scale = partScale;
-      return runEditPart(mesh, editedPart, placement, editOutput, quiet);
+      return runEditPart(mesh, editedPart, placement, editOutput, chosenSegmenter, quiet);
     }
     if (app.got_subcommand("simulate")) return runSimulate(simulateDir, stuffing, quiet, !noTimings);
     if (app.got_subcommand("report"))

@@ -74,6 +74,12 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
                    "most similar template (Edit > Choose a template picks another)");
   method_->setObjectName("method");
   form->addRow("seam method", method_);
+  segmenter_ = choice(namesOf(kSegmenters),
+                      "where the parts of a model without face labels come from: sdf, the shape diameter function "
+                      "split at creases; learned, the point network trained on generated toys (it also finds parts "
+                      "that meet without a crease); the graph cut refines both");
+  segmenter_->setObjectName("segmenter");
+  form->addRow("segmenter", segmenter_);
   flattener_ = choice(namesOf(kFlatteners),
                       "length-preserving: Boundary First Flattening; mass-spring: the same, relaxed by a multilevel "
                       "mass-spring model");
@@ -109,7 +115,7 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
 const std::vector<std::string>& ParameterPanel::keys() {
   static const std::vector<std::string> edited = {
       "alpha",  "beta",      "gamma",        "h",         "max_distortion", "max_extreme_points", "segmentation",
-      "segmentation_clusters", "method", "flattener", "centre_seams", "size_mm", "allowance_mm", "fabric_width_mm"};
+      "segmentation_clusters", "method", "segmenter", "flattener", "centre_seams", "size_mm", "allowance_mm", "fabric_width_mm"};
   return edited;
 }
 
@@ -153,6 +159,7 @@ Parameters ParameterPanel::parameters() const {
   p.segmentationClusters = parts_->value();
   valueOf(kSeamMethods, method_->currentText().toStdString(), p.method);
   valueOf(kFlatteners, flattener_->currentText().toStdString(), p.flattener);
+  valueOf(kSegmenters, segmenter_->currentText().toStdString(), p.segmenter);
   valueOf(kCentreSeamModes, centreSeams_->currentText().toStdString(), p.centreSeams);
   p.wrap = wrap_->isChecked();
   p.sizeMm = size_->value();
@@ -165,7 +172,7 @@ void ParameterPanel::setParameters(const Parameters& p) {
   base_ = p;
   const std::initializer_list<QWidget*> inputs = {alpha_,         beta_,       gamma_,        alphaSlider_, betaSlider_,
                                                   gammaSlider_,   h_,          maxDistortion_, extremePoints_,
-                                                  segmentation_, parts_,      method_,       flattener_,   centreSeams_,
+                                                  segmentation_, parts_,      method_,       segmenter_,   flattener_,   centreSeams_,
                                                   wrap_,          size_,          allowance_,  fabricWidth_};
   for (QWidget* w : inputs) w->blockSignals(true);
   alpha_->setValue(p.alpha), alphaSlider_->setValue(static_cast<int>(std::lround(p.alpha * 100)));
@@ -177,6 +184,7 @@ void ParameterPanel::setParameters(const Parameters& p) {
   parts_->setValue(p.segmentationClusters);
   method_->setCurrentText(nameOf(kSeamMethods, p.method));
   flattener_->setCurrentText(nameOf(kFlatteners, p.flattener));
+  segmenter_->setCurrentText(nameOf(kSegmenters, p.segmenter));
   centreSeams_->setCurrentText(nameOf(kCentreSeamModes, p.centreSeams));
   wrap_->setChecked(p.wrap);
   size_->setValue(p.sizeMm);

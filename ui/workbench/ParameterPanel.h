@@ -49,7 +49,7 @@ class ParameterPanel : public QWidget {
                  *fabricWidth_ = nullptr;
   QSpinBox *extremePoints_ = nullptr, *parts_ = nullptr;
   QCheckBox* segmentation_ = nullptr;
-  QComboBox *method_ = nullptr, *flattener_ = nullptr, *centreSeams_ = nullptr;
+  QComboBox *method_ = nullptr, *flattener_ = nullptr, *centreSeams_ = nullptr, *segmenter_ = nullptr;
   QCheckBox* wrap_ = nullptr;
   QTimer* pause_ = nullptr;
 };

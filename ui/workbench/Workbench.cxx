@@ -701,13 +701,15 @@ bool Workbench::findParts(QString* error) {
     return false;
   };
   if (running_ || shownMesh_.isEmpty() || shownMesh_ != meshPath_) return fail("wait for the run to finish");
-  if (partsOf_ == shownMesh_) return true;
+  const Segmenter segmenter = panel_->parameters().segmenter;
+  if (partsOf_ == shownMesh_ && partsSegmenter_ == segmenter) return true;
   statusBar()->showMessage("finding the parts of " + QFileInfo(shownMesh_).fileName() + "...");
   QApplication::setOverrideCursor(Qt::WaitCursor);
   try {
     partsMesh_ = toTriMesh(runner_->pipeline().preparedMesh());
-    parts_ = modelParts(partsMesh_);
+    parts_ = modelParts(partsMesh_, segmenter);
     partsOf_ = shownMesh_;
+    partsSegmenter_ = segmenter;
   } catch (const std::exception& e) {
     QApplication::restoreOverrideCursor();
     return fail(QString("the parts cannot be found: ") + e.what());

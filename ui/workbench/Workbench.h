@@ -251,6 +251,7 @@ class Workbench : public QMainWindow {
   ModelParts parts_;                    // of partsMesh_, the prepared model of partsOf_
   TriMesh partsMesh_;
   QString partsOf_;
+  Segmenter partsSegmenter_ = Segmenter::Sdf;  // what parts_ were found by
   int selectedPart_ = -1;
   vtkSmartPointer<vtkPolyData> selectedPartSurface_;  // drawn over the seams view while partsOf_ is shown
   PartEditDialog* partDialog_ = nullptr;

@@ -1,0 +1,68 @@
+#include "learn/SegmenterTraining.h"
+
+#include "learn/PointNetModule.h"
+#include "mesh/Errors.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace plush {
+namespace {
+
+torch::Tensor crossEntropy(const torch::Tensor& logits, const torch::Tensor& category) {
+  return torch::nn::functional::cross_entropy(logits.reshape({-1, logits.size(-1)}), category.reshape({-1}));
+}
+
+}  // namespace
+
+std::vector<TrainingStep> trainSegmenter(PointNetSegmenter& net,
+                                         const std::function<PointCloud(int step, int item)>& sample,
+                                         const SegmenterTrainingOptions& options,
+                                         const std::function<void(const TrainingStep&)>& progress) {
+  if (options.steps < 1 || options.batch < 1) throw InvalidInput("training needs at least one step of one cloud");
+  torch::manual_seed(options.seed);
+  const int threads = torch::get_num_threads();
+  torch::set_num_threads(std::max(1, options.threads));
+  PointNetSegmenter::Module& module = net.module();
+  module.train();
+  torch::optim::Adam adam(module.parameters(), torch::optim::AdamOptions(options.learningRate));
+  std::vector<TrainingStep> log;
+  for (int step = 0; step < options.steps; ++step) {
+    const int halvings = options.halvingSteps > 0 ? step / options.halvingSteps : 0;
+    const double rate = std::max(options.minLearningRate, options.learningRate * std::pow(0.5, halvings));
+    for (auto& group : adam.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(rate);
+    std::vector<PointCloud> clouds;
+    for (int i = 0; i < options.batch; ++i) clouds.push_back(sample(step, i));
+    const CloudBatch batch = toBatch(clouds);
+    if (!batch.category.defined()) throw InvalidInput("every training cloud needs a category per point");
+    adam.zero_grad();
+    const torch::Tensor logits = module.forward(batch.xyz, batch.normals);
+    const torch::Tensor loss = crossEntropy(logits, batch.category);
+    loss.backward();
+    adam.step();
+    TrainingStep figures;
+    figures.step = step;
+    figures.loss = loss.item<double>();
+    figures.accuracy = logits.argmax(-1).eq(batch.category).to(torch::kDouble).mean().item<double>();
+    figures.learningRate = rate;
+    log.push_back(figures);
+    if (progress) progress(figures);
+  }
+  module.eval();
+  torch::set_num_threads(threads);
+  return log;
+}
+
+double segmenterLoss(const PointNetSegmenter& net, const std::vector<PointCloud>& clouds) {
+  const CloudBatch batch = toBatch(clouds);
+  if (!batch.category.defined()) throw InvalidInput("the clouds need a category per point");
+  torch::NoGradGuard noGrad;
+  PointNetSegmenter::Module& module = net.module();
+  const bool training = module.is_training();
+  module.eval();
+  const double loss = crossEntropy(module.forward(batch.xyz, batch.normals), batch.category).item<double>();
+  module.train(training);
+  return loss;
+}
+
+}  // namespace plush

@@ -1,0 +1,67 @@
+// The learned segmenter from the command line: a generated toy without face
+// labels gets its parts with their categories, patterns with them and
+// passes the check; a tiny training run writes weights that load; a
+// segmenter that does not exist is a bad argument.
+#include "CliRun.h"
+#include "PatternCheck.h"
+#include "TestFiles.h"
+#include "learn/PointNetSegmenter.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using plush::testing::CliRun;
+using plush::testing::readFile;
+
+CliRun run(const std::string& args) { return plush::testing::runCommand(std::string(PLUSHLAB_EXE) + " " + args); }
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("plushlab-e2e-" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST(Segmenter, AToyWithoutLabelsGetsItsNamedPartsAndPatternsWithThem) {
+  const fs::path toy = freshDir("segmenter-toy");
+  ASSERT_EQ(run("make-toy --seed 6 -q -o " + toy.string()).exitCode, 0);
+  const std::string model = (toy / "toy.off").string();
+  const CliRun parts = run("parts " + model + " --segmenter learned");
+  ASSERT_EQ(parts.exitCode, 0) << parts.output;
+  EXPECT_NE(parts.output.find("from the learned segmentation"), std::string::npos) << parts.output;
+  for (const char* category : {"(head)", "(body)", "(arm)", "(leg)", "(ear)"})
+    EXPECT_NE(parts.output.find(category), std::string::npos) << category << "\n" << parts.output;
+  const auto manifest = nlohmann::json::parse(readFile(toy / "toy.json"));
+  EXPECT_NE(parts.output.find(std::to_string(manifest["parts"].size()) + " parts"), std::string::npos)
+      << "the toy has " << manifest["parts"].size() << " parts\n" << parts.output;
+
+  const fs::path out = freshDir("segmenter-pattern");
+  const CliRun pattern = run("pattern " + model + " --segmenter learned -q -o " + out.string());
+  ASSERT_EQ(pattern.exitCode, 0) << pattern.output;
+  const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
+  const auto report = plush::check::checkPattern(json, plush::testing::patternSurface(out, model));
+  for (std::size_t i = 0; i < report.violations.size() && i < 10; ++i) ADD_FAILURE() << report.violations[i];
+
+  EXPECT_EQ(run("parts " + model + " --segmenter crystal-ball").exitCode, 2);
+}
+
+TEST(Segmenter, ATinyTrainingRunWritesWeightsThatLoad) {
+  const fs::path out = freshDir("segmenter-train");
+  const CliRun train = run("train-segmenter -q --steps 3 --toys 4 --points 300 -o " + out.string());
+  ASSERT_EQ(train.exitCode, 0) << train.output;
+  const plush::PointNetSegmenter net = plush::PointNetSegmenter::load((out / "pointnet.pt").string());
+  EXPECT_GT(net.parameterCount(), 100000u);
+  const auto manifest = nlohmann::json::parse(readFile(out / "training.json"));
+  EXPECT_EQ(manifest["training"]["steps"], 3);
+  ASSERT_EQ(manifest["curve"].size(), 1u);
+  EXPECT_GT(manifest["final_loss"].get<double>(), 0.0);
+  EXPECT_EQ(run("train-segmenter -q --steps 0 -o " + out.string()).exitCode, 2);
+}
