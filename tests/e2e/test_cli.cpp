@@ -38,16 +38,12 @@ using plush::testing::readFile;
 using plush::testing::CliRun;
 using plush::testing::runCommand;
 
-CliRun run(const std::string& args) { return runCommand(std::string(PLUSHLAB_EXE) + " " + args); }
+constexpr auto run = plush::testing::runPlushlab;
 
 std::string data(const std::string& name) { return std::string(PLUSH_TEST_DATA_DIR) + "/" + name; }
 std::string sample(const std::string& name) { return std::string(PLUSH_SAMPLES_DIR) + "/" + name; }
 
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("plushlab-e2e-" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+constexpr auto freshDir = plush::testing::freshDirectory;
 
 vtkSmartPointer<vtkPolyData> readVtp(const fs::path& p) {
   vtkNew<vtkXMLPolyDataReader> r;

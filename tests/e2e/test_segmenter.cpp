@@ -19,14 +19,8 @@ namespace {
 
 using plush::testing::CliRun;
 using plush::testing::readFile;
-
-CliRun run(const std::string& args) { return plush::testing::runCommand(std::string(PLUSHLAB_EXE) + " " + args); }
-
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("plushlab-e2e-" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+constexpr auto run = plush::testing::runPlushlab;
+constexpr auto freshDir = plush::testing::freshDirectory;
 
 }  // namespace
 

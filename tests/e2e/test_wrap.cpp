@@ -32,11 +32,10 @@ using plush::testing::readFile;
 
 using plush::testing::CliRun;
 
-CliRun run(const std::string& args) { return plush::testing::runCommand(std::string(PLUSHLAB_EXE) + " " + args); }
+constexpr auto run = plush::testing::runPlushlab;
 
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("plushlab-wrap-" + name);
-  fs::remove_all(dir);
+  const fs::path dir = plush::testing::freshDirectory("wrap-" + name);
   fs::create_directories(dir);
   return dir;
 }

@@ -26,4 +26,9 @@ inline CliRun runCommand(const std::string& line) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), out};
 }
 
+#ifdef PLUSHLAB_EXE
+/// plushlab with `args`, as the shell runs it.
+inline CliRun runPlushlab(const std::string& args) { return runCommand(std::string(PLUSHLAB_EXE) + " " + args); }
+#endif
+
 }  // namespace plush::testing

@@ -20,6 +20,14 @@ inline std::string patternSurface(const std::filesystem::path& dir, const std::s
 }
 
 /// The whole file, or "" when it cannot be read.
+/// An empty place in the temporary directory for a test's output: what an
+/// earlier run left there is removed; the directory itself is not made.
+inline std::filesystem::path freshDirectory(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("plushlab-e2e-" + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
 inline std::string readFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;

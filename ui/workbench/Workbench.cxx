@@ -54,6 +54,7 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QProgressBar>
+#include <QScrollArea>
 #include <QPushButton>
 #include <QSplitter>
 #include <QTemporaryDir>
@@ -143,7 +144,12 @@ Workbench::Workbench(QWidget* parent) : QMainWindow(parent) {
   connect(field_, &QComboBox::currentTextChanged, this, &Workbench::rebuildViews);
   layout->addLayout(show);
   layout->addStretch(1);
-  dock->setWidget(side);
+  // Scrolled, so the panel does not set the window's least height (a laptop's screen).
+  auto* scroll = new QScrollArea(dock);
+  scroll->setWidget(side);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  dock->setWidget(scroll);
   addDockWidget(Qt::LeftDockWidgetArea, dock);
   parametersDock_ = dock;
   connect(panel_, &ParameterPanel::edited, this, &Workbench::changeParameters);
