@@ -99,7 +99,8 @@ foreach(test opensRunsAndEveryViewShowsTheMesh alphaReRunsOnlyTheEdgeWeightsAndC
         cancelKeepsThePreviousResult badFileShowsTheErrorAndKeepsTheMesh aRefusedMeshIsWrappedWhenTheOfferIsTaken
         clickSelectsAPieceInBothViewsAndHoverReadsEdgeWeights seamEditsRunAndUndoGivesBackTheSamePattern
         scriptedScreenshotWritesAPictureAndQuits aPartMovedIsMergedBackAndUndoGivesTheModelBack
-        templateMethodRunsAndAChosenTemplateIsUsed centreSeamsChoiceRerunsEveryStage
+        templateMethodRunsAndAChosenTemplateIsUsed theLearnedSegmenterIsChosenInThePanelAndNamesTheParts
+        centreSeamsChoiceRerunsEveryStage
         maxDistortionRerunsTheRemovalAndFabricWidthOnlyTheLayout piecesTooNarrowToSewAreNamedInTheStatusBar
         stuffedToyDockStuffsEachNewPattern)
   add_test(NAME Workbench.${test} COMMAND "${PLUSH_WITH_DISPLAY}" $<TARGET_FILE:ui_tests> ${test})

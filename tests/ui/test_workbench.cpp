@@ -18,6 +18,7 @@
 #include "parts/MakeToy.h"
 #include "pattern/PatternJson.h"
 
+#include <algorithm>
 #include <QAction>
 #include <QDoubleSpinBox>
 #include <QUndoStack>
@@ -429,6 +430,28 @@ class WorkbenchTest : public QObject {
       if (t.part == part && t.chosen >= 0) used = w.shown().templateNames[t.chosen] == second.toStdString();
     QVERIFY(used);
     QVERIFY(!w.shown().pattern.pieces.empty());
+  }
+
+  void theLearnedSegmenterIsChosenInThePanelAndNamesTheParts() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("toy3.off");
+    QVERIFY(writeText(path, plush::offText(plush::makeToy(3).united)));
+    Workbench w;
+    showAndOpen(w, path);
+    QVERIFY(w.findParts());
+    QCOMPARE(QString::fromStdString(w.parts().source), QString("segmentation"));
+    auto* segmenter = w.panel()->findChild<QComboBox*>("segmenter");
+    QVERIFY(segmenter);
+    QSignalSpy done(&w, &Workbench::runFinished);
+    segmenter->setCurrentText("learned");
+    QVERIFY2(done.wait(120000), qPrintable(w.statusText()));
+    QCOMPARE(w.shown().parameters.segmenter, plush::Segmenter::Learned);
+    QVERIFY(w.findParts());  // found again, by the network
+    QCOMPARE(QString::fromStdString(w.parts().source), QString("learned segmentation"));
+    const std::vector<std::string>& names = w.parts().categories;
+    QCOMPARE(static_cast<int>(names.size()), w.parts().parts);
+    QVERIFY(std::count(names.begin(), names.end(), "head") == 1);
+    QVERIFY(std::count(names.begin(), names.end(), "arm") == 2);
   }
 
   void seamEditsRunAndUndoGivesBackTheSamePattern() {
