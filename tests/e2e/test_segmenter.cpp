@@ -59,3 +59,16 @@ TEST(Segmenter, ATinyTrainingRunWritesWeightsThatLoad) {
   EXPECT_GT(manifest["final_loss"].get<double>(), 0.0);
   EXPECT_EQ(run("train-segmenter -q --steps 0 -o " + out.string()).exitCode, 2);
 }
+
+TEST(Segmenter, MakeToyBlendsTheJunctionsIntoAClosedSurface) {
+  const fs::path crease = freshDir("segmenter-crease"), smooth = freshDir("segmenter-smooth");
+  ASSERT_EQ(run("make-toy --seed 4 -q -o " + crease.string()).exitCode, 0);
+  const CliRun made = run("make-toy --seed 4 --blend 0.06 -q -o " + smooth.string());
+  ASSERT_EQ(made.exitCode, 0) << made.output;
+  EXPECT_NE(readFile(crease / "toy.off"), readFile(smooth / "toy.off"));
+  const auto manifest = nlohmann::json::parse(readFile(smooth / "toy.json"));
+  EXPECT_DOUBLE_EQ(manifest["blend"].get<double>(), 0.06);
+  const CliRun info = run("info " + (smooth / "toy.off").string());
+  EXPECT_EQ(info.exitCode, 0) << info.output;  // still one closed, usable surface
+  EXPECT_EQ(run("make-toy --seed 4 --blend -1 -q -o " + smooth.string()).exitCode, 2);
+}

@@ -22,6 +22,7 @@
 #include "mesh/MeshWriter.h"
 #include "parts/EditPart.h"
 #include "parts/MakeToy.h"
+#include "parts/ToyPoints.h"
 #include "seams/CentreSeams.h"
 #include "templates/MakeTemplates.h"
 #include "templates/TemplateSeams.h"
@@ -742,10 +743,16 @@ int runReport(const std::string& mesh, const std::string& outDir, const plush::P
 // The toy of one seed: toy.off (the union), toy.obj (the union with a group
 // per part and a material per category), components/ (each part closed) and
 // toy.json (the parts and the part of every face of toy.off).
-int runMakeToy(unsigned seed, double edgeLength, const std::string& outDir, bool quiet) {
+int runMakeToy(unsigned seed, double edgeLength, double blend, const std::string& outDir, bool quiet) {
   const auto start = std::chrono::steady_clock::now();
   const plush::OutputDirectory claimed(outDir, {}, {});
-  const plush::Toy toy = plush::makeToy(seed, edgeLength);
+  plush::Toy toy = plush::makeToy(seed, edgeLength);
+  if (blend > 0) {
+    // Smooth junctions: the union's creases become fillets, and each face
+    // belongs to the part it now lies nearest.
+    toy.united = plush::blendJunctions(toy.united, toy.model, blend);
+    toy.facePart = plush::labelFacesByPart(toy.united, toy.model);
+  }
   plush::StagingDirectory stage{fs::path(outDir)};
   auto write = [&](const fs::path& name, const std::string& text) {
     fs::create_directories((stage.path() / name).parent_path());
@@ -783,7 +790,8 @@ int runMakeToy(unsigned seed, double edgeLength, const std::string& outDir, bool
   }
   write("toy.obj", plush::objText(toy.united, toy.facePart, groups, materials));
   const nlohmann::json manifest = {{"format", "plushlab-toy"}, {"version", 1},       {"seed", seed},
-                                   {"edge_length", edgeLength}, {"parts", parts}, {"face_part", toy.facePart}};
+                                   {"edge_length", edgeLength}, {"blend", blend},  {"parts", parts},
+                                   {"face_part", toy.facePart}};
   write("toy.json", manifest.dump(1) + "\n");
   stage.commit();
   if (!quiet) {
@@ -976,6 +984,11 @@ int main(int argc, char** argv) {
   makeToyCommand->add_option("--edge-length", toyEdge, "edge length of the meshes (the toy stands about 2 tall)")
       ->check(CLI::Range(0.01, 0.2))
       ->default_val(0.035);
+  double toyBlend = 0.0;
+  makeToyCommand->add_option("--blend", toyBlend,
+                             "smooth junctions: the parts blend into each other in fillets about this wide (0: creases)")
+      ->check(CLI::Range(0.0, 0.3))
+      ->default_val(0.0);
   makeToyCommand->add_flag("-q,--quiet", quiet, "print nothing but errors");
 
   CLI::App* partsCommand =
@@ -1056,7 +1069,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("pattern"))
       return runPattern(mesh, outDir, patternParameters.resolve(pattern), quiet, !noTimings,
                         patternSimulate || patternStuffing.compensateRounds > 0 ? &patternStuffing : nullptr);
-    if (app.got_subcommand("make-toy")) return runMakeToy(toySeed, toyEdge, outDir, quiet);
+    if (app.got_subcommand("make-toy")) return runMakeToy(toySeed, toyEdge, toyBlend, outDir, quiet);
     plush::Segmenter chosenSegmenter = plush::Segmenter::Sdf;
     plush::valueOf(plush::kSegmenters, partsSegmenter, chosenSegmenter);
     if (app.got_subcommand("parts")) return runParts(mesh, chosenSegmenter);
