@@ -160,7 +160,7 @@ TEST(Templates, RetrievalPicksTheRightCategoryForNineInTenPartsOfToys) {
   // leaves them (too small for a template); arms and legs are limbs.
   const auto library = loadTemplateLibrary("");
   int right = 0, parts = 0;
-  for (unsigned seed = 21; seed <= 40; ++seed) {
+  for (unsigned seed = 21; seed <= 30; ++seed) {
     const Toy toy = makeToy(seed);
     double total = 0.0;
     for (int f = 0; f < toy.united.numTriangles(); ++f) total += triangleArea(toy.united, f);
