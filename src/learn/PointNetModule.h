@@ -17,6 +17,21 @@ struct CloudBatch {
 };
 CloudBatch toBatch(const std::vector<PointCloud>& clouds);
 
+/// libtorch's intra-op threads set for a scope, the caller's back at its end.
+struct TorchThreads {
+  explicit TorchThreads(int threads) : saved(torch::get_num_threads()) { torch::set_num_threads(threads); }
+  ~TorchThreads() { torch::set_num_threads(saved); }
+  int saved;
+};
+
+/// A module in training or evaluation mode for a scope, its mode back at its end.
+struct ModuleMode {
+  ModuleMode(torch::nn::Module& m, bool training) : module(m), saved(m.is_training()) { m.train(training); }
+  ~ModuleMode() { module.train(saved); }
+  torch::nn::Module& module;
+  bool saved;
+};
+
 struct PointNetSegmenter::Module : torch::nn::Module {
   explicit Module(const PointNetSize& size);
   /// Per-point category scores (logits) [B, N, categories].

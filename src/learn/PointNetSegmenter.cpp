@@ -256,14 +256,10 @@ PointNetSegmenter PointNetSegmenter::load(const std::string& path) {
 
 std::vector<float> PointNetSegmenter::probabilities(const std::vector<PointCloud>& clouds) const {
   const CloudBatch batch = toBatch(clouds);
-  const int threads = torch::get_num_threads();
-  torch::set_num_threads(1);
+  const TorchThreads one(1);
+  const ModuleMode evaluating(*module_, false);
   torch::NoGradGuard noGrad;
-  const bool training = module_->is_training();
-  module_->eval();
   const torch::Tensor p = torch::softmax(module_->forward(batch.xyz, batch.normals), -1).contiguous();
-  module_->train(training);
-  torch::set_num_threads(threads);
   return std::vector<float>(p.data_ptr<float>(), p.data_ptr<float>() + p.numel());
 }
 

@@ -21,8 +21,7 @@ std::vector<TrainingStep> trainSegmenter(PointNetSegmenter& net,
                                          const std::function<void(const TrainingStep&)>& progress) {
   if (options.steps < 1 || options.batch < 1) throw InvalidInput("training needs at least one step of one cloud");
   torch::manual_seed(options.seed);
-  const int threads = torch::get_num_threads();
-  torch::set_num_threads(std::max(1, options.threads));
+  const TorchThreads threads(std::max(1, options.threads));
   PointNetSegmenter::Module& module = net.module();
   module.train();
   torch::optim::Adam adam(module.parameters(), torch::optim::AdamOptions(options.learningRate));
@@ -49,7 +48,6 @@ std::vector<TrainingStep> trainSegmenter(PointNetSegmenter& net,
     if (progress) progress(figures);
   }
   module.eval();
-  torch::set_num_threads(threads);
   return log;
 }
 
@@ -58,11 +56,8 @@ double segmenterLoss(const PointNetSegmenter& net, const std::vector<PointCloud>
   if (!batch.category.defined()) throw InvalidInput("the clouds need a category per point");
   torch::NoGradGuard noGrad;
   PointNetSegmenter::Module& module = net.module();
-  const bool training = module.is_training();
-  module.eval();
-  const double loss = crossEntropy(module.forward(batch.xyz, batch.normals), batch.category).item<double>();
-  module.train(training);
-  return loss;
+  const ModuleMode evaluating(module, false);
+  return crossEntropy(module.forward(batch.xyz, batch.normals), batch.category).item<double>();
 }
 
 }  // namespace plush
