@@ -59,31 +59,31 @@ double meanConfidence(const std::vector<float>& p, int categories) {
   return n ? sum / static_cast<double>(n) : 0.0;
 }
 
-}  // namespace
-
-LearnedParts segmentLearned(const TriMesh& mesh, const MeshTopology& topo, const PointNetSegmenter& net,
-                            const LearnedPartsOptions& options) {
-  const int nf = mesh.numTriangles();
-  const int categories = net.size().categories;
-  LearnedParts out;
-  if (nf == 0) return out;
-  // The frame: one cloud per candidate up axis.
-  const std::vector<UpCandidate> candidates = upCandidates();
+// The candidate the network is surest in (ties: the earlier), and how sure.
+std::size_t surestFrame(const TriMesh& mesh, const std::vector<UpCandidate>& candidates, const PointNetSegmenter& net,
+                        int points, double& confidence) {
   std::vector<PointCloud> probes;
-  for (const UpCandidate& c : candidates) probes.push_back(drawClouds(mesh, 1, options.points, 0, c.toNetwork).clouds[0]);
-  std::size_t best = 0;
-  const std::size_t perCloud = static_cast<std::size_t>(options.points) * static_cast<std::size_t>(categories);
+  for (const UpCandidate& c : candidates) probes.push_back(drawClouds(mesh, 1, points, 0, c.toNetwork).clouds[0]);
+  const int categories = net.size().categories;
+  const std::size_t perCloud = static_cast<std::size_t>(points) * static_cast<std::size_t>(categories);
   const std::vector<float> probed = net.probabilities(probes);
+  std::size_t best = 0;
   for (std::size_t c = 0; c < candidates.size(); ++c) {
-    const std::vector<float> p(probed.begin() + static_cast<long>(c * perCloud), probed.begin() + static_cast<long>((c + 1) * perCloud));
-    const double confidence = meanConfidence(p, categories);
-    if (c == 0 || confidence > out.confidence + 1e-6) best = c, out.confidence = confidence;
+    const std::vector<float> p(probed.begin() + static_cast<long>(c * perCloud),
+                               probed.begin() + static_cast<long>((c + 1) * perCloud));
+    const double mean = meanConfidence(p, categories);
+    if (c == 0 || mean > confidence + 1e-6) best = c, confidence = mean;
   }
-  out.up = candidates[best].name;
+  return best;
+}
 
-  // Votes of the clouds in that frame, per face.
-  const Votes votes = drawClouds(mesh, std::max(1, options.clouds), options.points, 1, candidates[best].toNetwork);
-  const std::vector<float> p = net.probabilities(votes.clouds);
+// Per face, `categories` probabilities: the mean of the points on it, then
+// Jacobi rounds that add the neighbours' (carrying votes to faces no point
+// fell on).
+std::vector<double> faceProbabilities(const TriMesh& mesh, const MeshTopology& topo, const Votes& votes,
+                                      const std::vector<float>& p, int categories, int rounds) {
+  const int nf = mesh.numTriangles();
+  const std::size_t perCloud = votes.clouds.empty() ? 0 : static_cast<std::size_t>(votes.clouds[0].size()) * categories;
   std::vector<double> sum(static_cast<std::size_t>(nf) * categories, 0.0), count(static_cast<std::size_t>(nf), 0.0);
   for (std::size_t c = 0; c < votes.clouds.size(); ++c)
     for (std::size_t i = 0; i < votes.faces[c].size(); ++i) {
@@ -91,12 +91,11 @@ LearnedParts segmentLearned(const TriMesh& mesh, const MeshTopology& topo, const
       count[f] += 1.0;
       for (int k = 0; k < categories; ++k) sum[f * categories + k] += p[c * perCloud + i * categories + k];
     }
-  // Smoothing: each face's own votes plus its neighbours' probabilities (Jacobi rounds).
   std::vector<double> prob(sum.size(), 1.0 / categories), next(sum.size());
   for (int f = 0; f < nf; ++f)
     if (count[f] > 0)
       for (int k = 0; k < categories; ++k) prob[f * categories + k] = sum[f * categories + k] / count[f];
-  for (int round = 0; round < options.smoothingRounds; ++round) {
+  for (int round = 0; round < rounds; ++round) {
     for (int f = 0; f < nf; ++f) {
       double weight = count[f];
       for (int k = 0; k < categories; ++k) next[f * categories + k] = sum[f * categories + k];
@@ -111,19 +110,41 @@ LearnedParts segmentLearned(const TriMesh& mesh, const MeshTopology& topo, const
     }
     prob.swap(next);
   }
-  out.faceCategory.resize(nf);
-  for (int f = 0; f < nf; ++f)
-    out.faceCategory[f] = static_cast<int>(std::max_element(prob.begin() + f * categories, prob.begin() + (f + 1) * categories) -
-                                           (prob.begin() + f * categories));
+  return prob;
+}
+
+// Per group of `categories` values, the index of the largest.
+std::vector<int> mostLikely(const std::vector<double>& values, int categories) {
+  std::vector<int> out(values.size() / static_cast<std::size_t>(categories));
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const auto first = values.begin() + static_cast<long>(i * categories);
+    out[i] = static_cast<int>(std::max_element(first, first + categories) - first);
+  }
+  return out;
+}
+
+}  // namespace
+
+LearnedParts segmentLearned(const TriMesh& mesh, const MeshTopology& topo, const PointNetSegmenter& net,
+                            const LearnedPartsOptions& options) {
+  const int nf = mesh.numTriangles();
+  const int categories = net.size().categories;
+  LearnedParts out;
+  if (nf == 0) return out;
+  const std::vector<UpCandidate> candidates = upCandidates();
+  const std::size_t frame = surestFrame(mesh, candidates, net, options.points, out.confidence);
+  out.up = candidates[frame].name;
+  const Votes votes = drawClouds(mesh, std::max(1, options.clouds), options.points, 1, candidates[frame].toNetwork);
+  const std::vector<double> prob =
+      faceProbabilities(mesh, topo, votes, net.probabilities(votes.clouds), categories, options.smoothingRounds);
+  out.faceCategory = mostLikely(prob, categories);
 
   const int regions = connectedRegions(topo, out.faceCategory, out.roughPart);
   out.parts = mergeSmallRegions(mesh, topo, options.minPartArea, regions, out.roughPart);
   // Each part's category: the one most of its area has.
   std::vector<double> area(static_cast<std::size_t>(out.parts) * categories, 0.0);
   for (int f = 0; f < nf; ++f) area[out.roughPart[f] * categories + out.faceCategory[f]] += triangleArea(mesh, f);
-  for (int part = 0; part < out.parts; ++part)
-    out.partCategory.push_back(static_cast<int>(std::max_element(area.begin() + part * categories, area.begin() + (part + 1) * categories) -
-                                                (area.begin() + part * categories)));
+  out.partCategory = mostLikely(area, categories);
   if (!options.refine) {
     out.facePart = out.roughPart;
     return out;
