@@ -55,6 +55,16 @@ target_compile_definitions(unit_tests PRIVATE
   PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
+# Readers and checks on inputs large in one direction (a face of 10^6
+# corners, an edge of 10^5 faces, ...): each must finish well within its
+# TIMEOUT; none asserts a time.
+add_executable(linear_tests unit/test_linear_inputs.cpp)
+target_link_libraries(linear_tests PRIVATE plushshapes plushcore GTest::gtest_main)
+target_compile_definitions(linear_tests PRIVATE
+  PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSHLAB_EXE="$<TARGET_FILE:plushlab>")
+add_dependencies(linear_tests plushlab)
+gtest_discover_tests(linear_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 60)
+
 add_executable(filter_tests filters/test_pipeline.cpp filters/test_mesh_file_io.cpp)
 target_link_libraries(filter_tests PRIVATE plushshapes plushfilters GTest::gtest_main)
 target_compile_definitions(filter_tests PRIVATE

@@ -5,39 +5,61 @@
 namespace plush {
 
 MeshTopology buildTopology(const TriMesh& mesh) {
-  // Every vector is sized before it is filled, and edges are found by
-  // their smaller end instead of in a hash map: this runs a dozen times per
-  // pattern, and with growing vectors and a hash map its time went mostly
-  // into allocations.
+  // Every vector is sized before it is filled, and edges are found without a
+  // hash map: this runs a dozen times per pattern, and with growing vectors
+  // and a hash map its time went mostly into allocations. The time is linear
+  // whatever the vertex valence: the corner edges are bucketed by their
+  // smaller end (a counting sort), and a vertex's bucket is matched against a
+  // stamp per other end. Edges are numbered in order of first appearance
+  // (face by face, corner by corner), as the stages downstream expect.
   MeshTopology topo;
   const int nv = mesh.numVertices();
   const int nf = mesh.numTriangles();
-  std::vector<int> corners(nv, 0);
+  const std::size_t corners = 3 * static_cast<std::size_t>(nf);
+  auto ends = [&](std::size_t h) {  // the corner edge h = 3 f + k, smaller end first
+    const auto& t = mesh.triangles[h / 3];
+    const int a = t[h % 3], b = t[(h % 3 + 1) % 3];
+    return a < b ? std::pair(a, b) : std::pair(b, a);
+  };
+  std::vector<int> valence(nv, 0);
   for (const auto& t : mesh.triangles)
-    for (int v : t) ++corners[v];
+    for (int v : t) ++valence[v];
   topo.vertexFaces.resize(nv);
-  for (int v = 0; v < nv; ++v) topo.vertexFaces[v].reserve(corners[v]);
-  // The edges whose smaller end is v, as (other end, edge), in slots
-  // [first[v], first[v] + used[v]); a vertex is in at most 2 edges per corner.
-  std::vector<int> first(nv + 1, 0), used(nv, 0);
-  for (int v = 0; v < nv; ++v) first[v + 1] = first[v] + 2 * corners[v];
-  std::vector<std::pair<int, int>> slot(first[nv]);
+  for (int v = 0; v < nv; ++v) topo.vertexFaces[v].reserve(valence[v]);
+  // bucket[first[a] ..) holds the corner edges whose smaller end is a, in order.
+  std::vector<std::size_t> first(nv + 1, 0);
+  for (std::size_t h = 0; h < corners; ++h) ++first[ends(h).first + 1];
+  for (int v = 0; v < nv; ++v) first[v + 1] += first[v];
+  std::vector<int> bucket(corners);
+  {
+    std::vector<std::size_t> next(first.begin(), first.end() - 1);
+    for (std::size_t h = 0; h < corners; ++h) bucket[next[ends(h).first]++] = static_cast<int>(h);
+  }
+  // earliest[h]: the first corner edge with the same two ends as h.
+  std::vector<int> earliest(corners), stamp(nv, -1), seen(nv, 0);
+  for (int a = 0; a < nv; ++a)
+    for (std::size_t s = first[a]; s < first[a + 1]; ++s) {
+      const int h = bucket[s];
+      const int b = ends(h).second;
+      if (stamp[b] != a) stamp[b] = a, seen[b] = h;
+      earliest[h] = seen[b];
+    }
+  bucket = {};
   topo.faceEdges.resize(nf);
-  topo.edges.reserve(static_cast<std::size_t>(nf) * 3 / 2 + 1);
-  topo.edgeFaces.reserve(static_cast<std::size_t>(nf) * 3 / 2 + 1);
+  topo.edges.reserve(corners / 2 + 1);
+  topo.edgeFaces.reserve(corners / 2 + 1);
   for (int f = 0; f < nf; ++f) {
     const auto& t = mesh.triangles[f];
     for (int k = 0; k < 3; ++k) {
-      int a = t[k], b = t[(k + 1) % 3];
-      if (a > b) std::swap(a, b);
-      int edge = -1;
-      for (int s = first[a]; s < first[a] + used[a] && edge < 0; ++s)
-        if (slot[s].first == b) edge = slot[s].second;
-      if (edge < 0) {
+      const int h = 3 * f + k;
+      int edge;
+      if (earliest[h] == h) {
         edge = topo.numEdges();
-        slot[first[a] + used[a]++] = {b, edge};
+        const auto [a, b] = ends(h);
         topo.edges.push_back({a, b});
         topo.edgeFaces.emplace_back().reserve(2);
+      } else {
+        edge = topo.faceEdges[earliest[h] / 3][earliest[h] % 3];
       }
       topo.edgeFaces[edge].push_back(f);
       topo.faceEdges[f][k] = edge;
@@ -94,6 +116,7 @@ std::vector<int> ringNeighbourhood(const MeshTopology& topo, int v, int rings,
 
 int faceComponents(const MeshTopology& topo, int numFaces, std::vector<int>& comp) {
   comp.assign(numFaces, -1);
+  std::vector<char> crossed(topo.numEdges(), 0);
   int count = 0;
   std::vector<int> stack;
   for (int seed = 0; seed < numFaces; ++seed) {
@@ -103,12 +126,16 @@ int faceComponents(const MeshTopology& topo, int numFaces, std::vector<int>& com
     while (!stack.empty()) {
       const int f = stack.back();
       stack.pop_back();
-      for (int e : topo.faceEdges[f])
+      // Each edge is crossed once: an edge of k faces costs k, not k^2.
+      for (int e : topo.faceEdges[f]) {
+        if (crossed[e]) continue;
+        crossed[e] = 1;
         for (int g : topo.edgeFaces[e])
           if (comp[g] < 0) {
             comp[g] = count;
             stack.push_back(g);
           }
+      }
     }
     ++count;
   }

@@ -1,0 +1,73 @@
+// Readers and checks on inputs large in one direction (issue 39, items 7 and
+// 9): each ran in quadratic time or memory once. They run under a ctest
+// TIMEOUT (tests/CMakeLists.txt) and assert results and messages, not times;
+// memory is the peak resident size the step added, from /proc/self/status.
+#include "LargeInputs.h"
+#include "Shapes.h"
+#include "mesh/Errors.h"
+#include "mesh/MeshCheck.h"
+#include "mesh/MeshReader.h"
+#include "mesh/MeshTopology.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+#include <string>
+
+using namespace plush;
+
+namespace {
+
+const MeshProblem* problem(const MeshCheckReport& r, const std::string& kind) {
+  for (const MeshProblem& p : r.problems)
+    if (p.kind == kind) return &p;
+  return nullptr;
+}
+
+}  // namespace
+
+// ---- readers ---------------------------------------------------------------------
+
+TEST(LinearReaders, ObjFaceLineOfMillionIndicesIsReadAndRefusedAsDegenerate) {
+  // Its fan's edges have a million faces each: the component walk went
+  // through all of them from each face.
+  const TriMesh mesh = readMeshFromMemory(plush::testing::objFaceLine(1000000), "obj", "face.obj");
+  EXPECT_EQ(mesh.numTriangles(), 999998);
+  const MeshCheckReport r = checkMesh(mesh, "face.obj");
+  const MeshProblem* degenerate = problem(r, "degenerate-face");
+  ASSERT_NE(degenerate, nullptr) << r.text();
+  EXPECT_EQ(degenerate->count, 499998);  // two of every four triangles repeat corner 1
+  EXPECT_EQ(r.components, 1);
+}
+
+// ---- topology and checks --------------------------------------------------------
+
+TEST(LinearTopology, VertexOfMillionFaces) {
+  const TriMesh cone = plush::testing::doubleCone(1000000);
+  const MeshTopology topo = buildTopology(cone);
+  EXPECT_EQ(topo.numEdges(), 3000000);
+  EXPECT_EQ(topo.vertexNeighbours[0].size(), 1000000u);
+  EXPECT_EQ(topo.vertexFaces[1].size(), 1000000u);
+  for (int f : {0, 1, 999999, 1999999})
+    for (int k = 0; k < 3; ++k) EXPECT_GE(topo.faceAcross[f][k], 0);
+}
+
+TEST(LinearTopology, EdgesAreNumberedInOrderOfFirstAppearance) {
+  // The stages downstream see the same edge numbers as before the rewrite:
+  // face by face, corner by corner, a new pair of ends gets the next number.
+  TriMesh m = shapes::icosphere(3);
+  std::mt19937 random(7);
+  std::shuffle(m.triangles.begin(), m.triangles.end(), random);
+  const MeshTopology topo = buildTopology(m);
+  std::map<std::pair<int, int>, int> number;
+  for (int f = 0; f < m.numTriangles(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const auto ends = std::minmax(m.triangles[f][k], m.triangles[f][(k + 1) % 3]);
+      const int e = number.emplace(ends, static_cast<int>(number.size())).first->second;
+      EXPECT_EQ(topo.faceEdges[f][k], e);
+      EXPECT_EQ(topo.edges[e][0], ends.first);
+      EXPECT_EQ(topo.edges[e][1], ends.second);
+    }
+  EXPECT_EQ(topo.numEdges(), static_cast<int>(number.size()));
+}
