@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -194,12 +195,17 @@ MeshCheckReport checkMesh(const TriMesh& mesh, const std::string& sourceName,
     if (onBoundary[v] && boundaryVertices.find(v) == v) ++r.boundaryLoops;
   if (nonManifoldEdges > 0) {
     const auto& e = topo.edges[firstNonManifoldEdge];
+    const std::vector<int>& shared = topo.edgeFaces[firstNonManifoldEdge];
+    // A count and the first few faces: an edge may have a hundred thousand.
+    constexpr std::size_t kShown = 3;
     std::string faces;
-    for (int f : topo.edgeFaces[firstNonManifoldEdge])
-      faces += (faces.empty() ? "" : ", ") + std::to_string(f);
+    for (std::size_t i = 0; i < std::min(shared.size(), kShown); ++i)
+      faces += (i == 0 ? "" : ", ") + std::to_string(shared[i]);
+    if (shared.size() > kShown) faces += ", ...";
     add(r, "non-manifold-edge", nonManifoldEdges,
         plural(nonManifoldEdges, "edge is", "edges are") + " non-manifold (shared by more than two faces)",
-        "e.g. edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]) + " (faces " + faces + ")",
+        "e.g. edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]) + " is shared by " +
+            std::to_string(shared.size()) + " faces (" + faces + ")",
         Severity::Fatal, "PlushLab needs a 2-manifold surface; split or remove the extra faces, or " + kWrapHint);
   }
 

@@ -18,7 +18,7 @@ enum class Severity {
 struct MeshProblem {
   std::string kind;         // stable identifier: "empty", "non-finite", "degenerate-face", ...
   std::string description;  // "3 non-manifold edges (shared by more than two faces)"
-  std::string example;      // "e.g. edge 4-9 (faces 3, 7, 12)"
+  std::string example;      // "e.g. edge 4-9 is shared by 3 faces (3, 7, 12)"
   long long count = 0;
   Severity severity = Severity::Fatal;
   std::string hint;         // what the user can do, may be empty

@@ -2,6 +2,7 @@
 // 9): each ran in quadratic time or memory once. They run under a ctest
 // TIMEOUT (tests/CMakeLists.txt) and assert results and messages, not times;
 // memory is the peak resident size the step added, from /proc/self/status.
+#include "CliRun.h"
 #include "LargeInputs.h"
 #include "Shapes.h"
 #include "mesh/Errors.h"
@@ -11,11 +12,16 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <random>
+#include <sstream>
 #include <string>
 
+namespace fs = std::filesystem;
 using namespace plush;
+using plush::testing::runCommand;
 
 namespace {
 
@@ -23,6 +29,12 @@ const MeshProblem* problem(const MeshCheckReport& r, const std::string& kind) {
   for (const MeshProblem& p : r.problems)
     if (p.kind == kind) return &p;
   return nullptr;
+}
+
+fs::path writeTemp(const std::string& name, const std::string& text) {
+  const fs::path path = fs::temp_directory_path() / ("plushlab-linear-" + name);
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
 }
 
 }  // namespace
@@ -70,4 +82,32 @@ TEST(LinearTopology, EdgesAreNumberedInOrderOfFirstAppearance) {
       EXPECT_EQ(topo.edges[e][1], ends.second);
     }
   EXPECT_EQ(topo.numEdges(), static_cast<int>(number.size()));
+}
+
+TEST(LinearCheck, EdgeOfHundredThousandFacesIsReportedWithACountAndThreeFaces) {
+  // It was checked in 10 s and reported as one line of 689 KB listing them all.
+  const MeshCheckReport r = checkMesh(plush::testing::book(100000), "book.off");
+  const MeshProblem* edge = problem(r, "non-manifold-edge");
+  ASSERT_NE(edge, nullptr) << r.text();
+  EXPECT_EQ(edge->example, "e.g. edge 0-1 is shared by 100000 faces (0, 1, 2, ...)");
+  std::istringstream lines(r.refusal());
+  for (std::string line; std::getline(lines, line);) EXPECT_LT(line.size(), 300u) << line;
+  EXPECT_LT(r.text().size(), 1000u);
+  EXPECT_EQ(r.components, 1);
+}
+
+// ---- the command line -----------------------------------------------------------
+
+TEST(LinearCli, NonManifoldEdgeOfHundredThousandFacesIsOneShortLine) {
+  const TriMesh pages = plush::testing::book(100000);
+  std::string text = "OFF\n" + std::to_string(pages.numVertices()) + " " + std::to_string(pages.numTriangles()) + " 0\n";
+  for (const auto& p : pages.positions)
+    text += std::to_string(p.x()) + " " + std::to_string(p.y()) + " " + std::to_string(p.z()) + "\n";
+  for (const auto& t : pages.triangles)
+    text += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
+  const fs::path off = writeTemp("book.off", text);
+  const auto run = runCommand(std::string(PLUSHLAB_EXE) + " info " + off.string());
+  EXPECT_EQ(run.exitCode, 1);
+  EXPECT_NE(run.output.find("edge 0-1 is shared by 100000 faces (0, 1, 2, ...)"), std::string::npos) << run.output;
+  EXPECT_LT(run.output.size(), 2000u);
 }
