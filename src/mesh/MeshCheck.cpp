@@ -281,7 +281,21 @@ MeshCheckReport checkMesh(const TriMesh& mesh, const std::string& sourceName,
     try {
       orientOutward(oriented, sourceName);
       SelfIntersection si = findSelfIntersections(oriented);
-      r.selfIntersections = si.pairs;
+      if (si.gaveUp) {
+        // The faces around one vertex all have overlapping boxes: name the busiest.
+        int busiest = 0;
+        for (int v = 1; v < r.vertices; ++v)
+          if (topo.vertexFaces[v].size() > topo.vertexFaces[busiest].size()) busiest = v;
+        add(r, "self-intersection-unchecked", si.boxPairs,
+            "self-intersections were not checked: more than " + std::to_string(si.boxPairs) +
+                " pairs of faces lie close enough to need a test, too many to test in a reasonable time",
+            "e.g. vertex " + std::to_string(busiest) + " is shared by " +
+                std::to_string(topo.vertexFaces[busiest].size()) + " faces",
+            Severity::Note,
+            "the pattern is computed anyway; split polygons of many corners or fans of long thin faces in a mesh "
+            "editor to have the mesh checked");
+      }
+      r.selfIntersections = si.gaveUp ? -1 : si.pairs;
       if (si.pairs > 0)
         add(r, "self-intersection", si.pairs,
             plural(si.pairs, "pair of faces intersects", "pairs of faces intersect"),

@@ -29,7 +29,7 @@ inline constexpr double kLargestCoordinate = 1e12;
 
 struct CheckOptions {
   bool fillHoles = false;              // open boundaries are repairable, not fatal
-  bool checkSelfIntersections = true;  // the only check that is not linear time
+  bool checkSelfIntersections = true;  // the costliest check (linear: it gives up on a budget)
   // The mesh will be wrapped (mesh/AlphaWrap): what a wrap mends (holes,
   // non-manifold, degenerate faces, several components) is a note.
   bool wrap = false;
@@ -54,8 +54,10 @@ struct MeshCheckReport {
 };
 
 /// Checks `mesh` (vertex indices in range, as the readers guarantee).
-/// Linear time except the self-intersection test (CGAL box intersection,
-/// run only when the combinatorial checks pass).
+/// Linear time, whatever the vertex valences or faces per edge. The
+/// self-intersection test (CGAL box intersection, run only when the
+/// combinatorial checks pass) gives up, with a note, after a budget of face
+/// pairs linear in the face count (findSelfIntersections).
 MeshCheckReport checkMesh(const TriMesh& mesh, const std::string& sourceName,
                           const CheckOptions& options = {});
 

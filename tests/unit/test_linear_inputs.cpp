@@ -8,6 +8,7 @@
 #include "mesh/Errors.h"
 #include "mesh/MeshCheck.h"
 #include "mesh/MeshReader.h"
+#include "mesh/MeshRepair.h"
 #include "mesh/MeshTopology.h"
 
 #include <gtest/gtest.h>
@@ -53,6 +54,24 @@ TEST(LinearReaders, ObjFaceLineOfMillionIndicesIsReadAndRefusedAsDegenerate) {
   EXPECT_EQ(r.components, 1);
 }
 
+TEST(LinearReaders, OffFaceOfMillionCornersIsReadAndChecked) {
+  // The fan's centre is the smaller end of a million edges: topology looked
+  // each edge up among them.
+  const TriMesh mesh =
+      readMeshFromMemory(plush::testing::pyramidOverOnePolygonOff(1000000), "off", "pyramid.off");
+  EXPECT_EQ(mesh.numTriangles(), 999998 + 1000000);
+  EXPECT_EQ(mesh.sourceFace[999997], 0);  // the base's fan is face 0
+  const MeshCheckReport r = checkMesh(mesh, "pyramid.off");
+  EXPECT_FALSE(r.hasFatal()) << r.text();
+  EXPECT_EQ(r.genus(), 0);
+  // Every fan triangle's box holds the centre: too many pairs to test.
+  const MeshProblem* unchecked = problem(r, "self-intersection-unchecked");
+  ASSERT_NE(unchecked, nullptr) << r.text();
+  EXPECT_EQ(unchecked->severity, Severity::Note);
+  EXPECT_EQ(unchecked->example, "e.g. vertex 0 is shared by 1000000 faces");
+  EXPECT_EQ(r.selfIntersections, -1);
+}
+
 // ---- topology and checks --------------------------------------------------------
 
 TEST(LinearTopology, VertexOfMillionFaces) {
@@ -94,6 +113,28 @@ TEST(LinearCheck, EdgeOfHundredThousandFacesIsReportedWithACountAndThreeFaces) {
   for (std::string line; std::getline(lines, line);) EXPECT_LT(line.size(), 300u) << line;
   EXPECT_LT(r.text().size(), 1000u);
   EXPECT_EQ(r.components, 1);
+}
+
+TEST(LinearCheck, SelfIntersectionTestGivesUpOnItsBudgetAndFindsWithinIt) {
+  const TriMesh sphere = shapes::icosphere(3);
+  const SelfIntersection all = findSelfIntersections(sphere);
+  EXPECT_FALSE(all.gaveUp);
+  EXPECT_EQ(all.pairs, 0);
+  EXPECT_GT(all.boxPairs, 0);
+  EXPECT_LE(all.boxPairs, 10LL * sphere.numTriangles());
+  const SelfIntersection spent = findSelfIntersections(sphere, all.boxPairs - 1);
+  EXPECT_TRUE(spent.gaveUp);
+  EXPECT_EQ(spent.pairs, 0);
+  // Two spheres, one through the other: pairs found, the first in face order.
+  TriMesh two = sphere;
+  for (const auto& p : sphere.positions) two.positions.push_back(p + Eigen::Vector3d(1, 0, 0));
+  for (const auto& t : sphere.triangles)
+    two.triangles.push_back({t[0] + sphere.numVertices(), t[1] + sphere.numVertices(), t[2] + sphere.numVertices()});
+  const SelfIntersection crossing = findSelfIntersections(two);
+  EXPECT_FALSE(crossing.gaveUp);
+  EXPECT_GT(crossing.pairs, 0);
+  EXPECT_LT(crossing.exampleA, sphere.numTriangles());
+  EXPECT_GE(crossing.exampleB, sphere.numTriangles());
 }
 
 // ---- the command line -----------------------------------------------------------
