@@ -29,7 +29,7 @@ add_library(plushcore STATIC
   mesh/SymmetricSurface.cpp
   mesh/RefineAlongCurves.cpp
   mesh/Primitives.cpp
-  mesh/PointGrid.cpp
+  mesh/NearestPoints.cpp
   fields/MirrorPlane.cpp
   parts/ToyModel.cpp
   parts/MakeToy.cpp

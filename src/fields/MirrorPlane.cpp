@@ -2,7 +2,7 @@
 
 #include "fields/Laplacian.h"
 #include "mesh/Normalize.h"
-#include "mesh/PointGrid.h"
+#include "mesh/NearestPoints.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -26,12 +26,11 @@ std::vector<MirrorPlane> findMirrorPlanes(const TriMesh& mesh, double maxMeanErr
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> axes(spread);
 
-  // Cells a few edges long hold some tens of vertices each. A mirror image
-  // farther than `far` from every vertex counts as that far, and so does one
-  // whose nearest vertex faces another way (the image of an arm landing on
-  // the body beside it is no match).
+  // A mirror image farther than `far` from every vertex counts as that far,
+  // and so does one whose nearest vertex faces another way (the image of an
+  // arm landing on the body beside it is no match).
   const double edge = meanEdgeLength(mesh);
-  const PointGrid grid(mesh.positions, std::max(4.0 * edge, 1e-3 * diagonal));
+  const NearestPoints vertices(mesh.positions);
   const std::vector<Eigen::Vector3d> normals = vertexNormals(mesh);
   const double far = 0.05 * diagonal;
   auto meanError = [&](const MirrorPlane& plane, std::vector<int>& match) {
@@ -39,7 +38,7 @@ std::vector<MirrorPlane> findMirrorPlanes(const TriMesh& mesh, double maxMeanErr
     for (int v = 0; v < mesh.numVertices(); ++v) {
       const Eigen::Vector3d q = plane.mirrored(mesh.positions[v]);
       const Eigen::Vector3d n = normals[v] - 2.0 * normals[v].dot(plane.normal) * plane.normal;
-      match[v] = grid.nearest(q, far);
+      match[v] = vertices.nearest(q, far);
       if (match[v] >= 0 && normals[match[v]].dot(n) < 0.5) match[v] = -1;
       if (match[v] < 0) {
         sum += far;

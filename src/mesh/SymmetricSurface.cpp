@@ -1,7 +1,7 @@
 #include "mesh/SymmetricSurface.h"
 
 #include "mesh/MeshTopology.h"
-#include "mesh/PointGrid.h"
+#include "mesh/NearestPoints.h"
 
 #include <algorithm>
 #include <cmath>
@@ -57,12 +57,12 @@ std::vector<int> mirroredLabels(const TriMesh& mesh, const MirrorPlane& plane, c
   }
   if (behind.empty()) return labels;
   const double edge = meanEdgeLength(mesh);
-  const PointGrid grid(behind, edge);
+  const NearestPoints centroids(behind);
   for (std::size_t p = 0; p < half; ++p) {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (int v : halfPolygons[p]) centre += positions[v];
     centre /= static_cast<double>(halfPolygons[p].size());
-    const int nearest = grid.nearest(plane.mirrored(centre), 10.0 * edge);
+    const int nearest = centroids.nearest(plane.mirrored(centre), 10.0 * edge);
     if (nearest >= 0) labels[p + half] = mesh.faceLabel[behindFace[nearest]];
   }
   return labels;
@@ -214,17 +214,21 @@ std::optional<SymmetricSurface> symmetricSurface(const TriMesh& mesh, const Mirr
     if (topo.edgeFaces[e].size() != 2)
       return refuse("the mirrored halves do not close at edge " + std::to_string(topo.edges[e][0]) + "-" +
                     std::to_string(topo.edges[e][1]) + " (" + std::to_string(topo.edgeFaces[e].size()) + " faces)");
+  std::vector<int> reachedFrom(s.numTriangles(), -1);  // the vertex whose fan reached the face
   for (int v = 0; v < s.numVertices(); ++v) {
-    // One fan per vertex: its faces joined across its edges.
+    // One fan per vertex: its faces joined across its edges (in time linear
+    // in its valence: a vertex may have 10^5 faces).
     const auto& faces = topo.vertexFaces[v];
     if (faces.empty()) return refuse("vertex " + std::to_string(v) + " of the symmetric surface has no face");
     std::vector<int> reached{faces[0]};
+    reachedFrom[faces[0]] = v;
     for (std::size_t i = 0; i < reached.size(); ++i)
       for (int k = 0; k < 3; ++k) {
         const int g = topo.faceAcross[reached[i]][k];
         const auto& t = s.triangles[reached[i]];
-        if (g < 0 || (t[k] != v && t[(k + 1) % 3] != v)) continue;
-        if (std::find(reached.begin(), reached.end(), g) == reached.end()) reached.push_back(g);
+        if (g < 0 || (t[k] != v && t[(k + 1) % 3] != v) || reachedFrom[g] == v) continue;
+        reachedFrom[g] = v;
+        reached.push_back(g);
       }
     if (reached.size() != faces.size())
       return refuse("the symmetric surface touches itself at a vertex on the mirror plane");

@@ -10,6 +10,8 @@
 #include "mesh/MeshReader.h"
 #include "mesh/MeshRepair.h"
 #include "mesh/MeshTopology.h"
+#include "mesh/NearestPoints.h"
+#include "mesh/Prepare.h"
 
 #include <gtest/gtest.h>
 
@@ -115,6 +117,39 @@ TEST(LinearCheck, EdgeOfHundredThousandFacesIsReportedWithACountAndThreeFaces) {
   EXPECT_EQ(r.components, 1);
 }
 
+TEST(LinearCheck, CylinderWithCapsOfTwentyThousandCornersIsCheckedAndPrepared) {
+  // plushlab info took 103 s on it: the self-intersection test went through
+  // the 4 10^8 pairs of fan triangles, the mirror-plane search through grid
+  // cells that held every rim vertex.
+  const TriMesh mesh =
+      readMeshFromMemory(plush::testing::cylinderWithPolygonCapsOff(20000), "off", "cylinder.off");
+  const MeshCheckReport r = checkMesh(mesh, "cylinder.off");
+  EXPECT_FALSE(r.hasFatal()) << r.text();
+  EXPECT_EQ(r.genus(), 0);
+  ASSERT_NE(problem(r, "self-intersection-unchecked"), nullptr) << r.text();
+  PrepareOptions options;
+  options.checkSelfIntersections = false;
+  options.mirror = CentreSeamMode::Bilateral;
+  const PreparedMesh prepared = prepareMesh(mesh, "cylinder.off", options);
+  EXPECT_EQ(prepared.mesh.numTriangles(), mesh.numTriangles());
+  EXPECT_GE(prepared.mirrorPlanes, 2);  // a cylinder has many as good as each other
+}
+
+TEST(LinearCheck, ModelOfOneMirrorPlaneAndAVertexOfManyFacesIsMadeSymmetric) {
+  // The pyramid is symmetric about x = y. Its mirror-plane search and the
+  // symmetric surface's fan walk (std::find among a vertex's faces) were
+  // quadratic in the base polygon's corners.
+  const TriMesh mesh =
+      readMeshFromMemory(plush::testing::pyramidOverOnePolygonOff(200000), "off", "pyramid.off");
+  PrepareOptions options;
+  options.checkSelfIntersections = false;
+  options.mirror = CentreSeamMode::Bilateral;
+  const PreparedMesh prepared = prepareMesh(mesh, "pyramid.off", options);
+  ASSERT_TRUE(prepared.symmetry.has_value()) << prepared.symmetryRefusal;
+  EXPECT_NEAR(std::abs(prepared.symmetry->plane.normal.x()), std::sqrt(0.5), 1e-6);
+  EXPECT_NEAR(std::abs(prepared.symmetry->plane.normal.y()), std::sqrt(0.5), 1e-6);
+}
+
 TEST(LinearCheck, SelfIntersectionTestGivesUpOnItsBudgetAndFindsWithinIt) {
   const TriMesh sphere = shapes::icosphere(3);
   const SelfIntersection all = findSelfIntersections(sphere);
@@ -135,6 +170,39 @@ TEST(LinearCheck, SelfIntersectionTestGivesUpOnItsBudgetAndFindsWithinIt) {
   EXPECT_GT(crossing.pairs, 0);
   EXPECT_LT(crossing.exampleA, sphere.numTriangles());
   EXPECT_GE(crossing.exampleB, sphere.numTriangles());
+}
+
+// ---- nearest points ----------------------------------------------------------
+
+TEST(LinearNearestPoints, AgreesWithBruteForceOnDenseCurvesAndClouds) {
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 3000; ++i) {  // a dense arc, a cloud, and duplicates
+    const double a = 1.5 * i / 3000;
+    points.emplace_back(std::cos(a), std::sin(a), 0);
+    points.emplace_back(u(random), u(random), u(random));
+  }
+  points.insert(points.end(), 20000, Eigen::Vector3d(0.5, 0.5, 0.5));
+  const NearestPoints index(points);
+  for (int q = 0; q < 2000; ++q) {
+    const Eigen::Vector3d p(u(random), u(random), 0.3 * u(random));
+    const double maxDistance = q % 2 ? 0.05 : 10.0;
+    int brute = -1;
+    double best = maxDistance * maxDistance;
+    for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+      const double d = (points[i] - p).squaredNorm();
+      if (d < best || (d == best && brute < 0)) best = d, brute = i;
+    }
+    const int found = index.nearest(p, maxDistance);
+    ASSERT_EQ(found < 0, brute < 0) << q;
+    if (found >= 0) {
+      EXPECT_EQ((points[found] - p).squaredNorm(), best) << q;
+    }
+  }
+  const int duplicate = index.nearest(Eigen::Vector3d(0.5, 0.5, 0.5), 1.0);
+  ASSERT_GE(duplicate, 6000);
+  EXPECT_EQ(points[duplicate], Eigen::Vector3d(0.5, 0.5, 0.5));
 }
 
 // ---- the command line -----------------------------------------------------------
