@@ -21,6 +21,12 @@ TriMesh readMesh(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidInput(path + ": cannot open file" + (errno ? " (" + std::string(std::strerror(errno)) + ")" : ""));
   std::string bytes;
+  // Read into one allocation of the file's size: grown by doubling, the
+  // string of a 100 MB file held 64 + 128 MB at its last step.
+  if (std::filesystem::is_regular_file(path, ec)) {
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec) bytes.reserve(static_cast<size_t>(size));
+  }
   char buffer[1 << 16];
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0)
     bytes.append(buffer, static_cast<size_t>(in.gcount()));

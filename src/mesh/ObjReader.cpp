@@ -72,8 +72,10 @@ TriMesh readObj(std::string_view bytes, std::string_view name) {
 
   std::string_view line;
   while (cursor.next(line)) {
-    splitTokens(stripComment(line), tokens);
-    if (tokens.empty()) continue;
+    // The keyword and three values are all a line needs to keep: the rest of
+    // a long line is walked, not split.
+    const std::string_view content = stripComment(line);
+    if (splitTokens(content, tokens, 4) == 0) continue;
     const int64_t lineNo = cursor.lineNumber();
     const std::string_view keyword = tokens[0];
 
@@ -84,20 +86,19 @@ TriMesh readObj(std::string_view bytes, std::string_view name) {
             "vertex " + std::to_string(mesh.positions.size()) + " has fewer than 3 coordinates");
       if (mesh.positions.size() >= static_cast<size_t>(kMaxElements))
         fail(name, "too many vertices");
+      const Where where{"vertex", static_cast<int64_t>(mesh.positions.size())};
       double xyz[3];
+      for (int k = 0; k < 3; ++k) xyz[k] = readDouble(tokens[k + 1], name, lineNo, where);
       // Also checks the optional w or r g b values, which are not used.
-      for (size_t k = 1; k < tokens.size(); ++k) {
-        const double v = readDouble(tokens[k], name, lineNo,
-                                    {"vertex", static_cast<int64_t>(mesh.positions.size())});
-        if (k <= 3) xyz[k - 1] = v;
-      }
+      checkNumbers(content, offsetAfter(content, tokens[3]), name, lineNo, where);
       mesh.positions.emplace_back(xyz[0], xyz[1], xyz[2]);
     } else if (keyword == "f" || keyword == "fo") {
       const int64_t face = faces.polygonCount();
       const int64_t verticesSoFar = static_cast<int64_t>(mesh.positions.size());
       corners.clear();
-      for (size_t k = 1; k < tokens.size(); ++k) {
-        const int64_t v = vertexPartOf(tokens[k], name, lineNo, face);
+      TokenCursor corner(content, offsetAfter(content, keyword), lineNo);
+      for (std::string_view token; corner.next(token);) {
+        const int64_t v = vertexPartOf(token, name, lineNo, face);
         if (v == 0)
           failAtLine(name, lineNo,
                      "face " + std::to_string(face) + " uses vertex index 0 (OBJ counts from 1)");

@@ -73,7 +73,7 @@ PlyHeader parseHeader(std::string_view bytes, std::string_view name) {
   std::vector<std::string_view> tokens;
   while (cursor.next(line)) {
     const int64_t lineNo = cursor.lineNumber();
-    splitTokens(line, tokens);
+    splitTokens(line, tokens, 8);  // enough for any statement; a long line is not split
     if (tokens.empty()) continue;
     const std::string_view keyword = tokens[0];
     if (keyword == "comment" || keyword == "obj_info") continue;

@@ -74,16 +74,17 @@ bool equalsIgnoreCase(std::string_view a, std::string_view b) {
   return a.size() == b.size() && toLower(a) == toLower(b);
 }
 
-void splitTokens(std::string_view line, std::vector<std::string_view>& out) {
+size_t splitTokens(std::string_view line, std::vector<std::string_view>& out, size_t keep) {
   out.clear();
-  size_t i = 0;
+  size_t i = 0, count = 0;
   const size_t n = line.size();
   while (i < n) {
     while (i < n && isSpace(line[i])) ++i;
     const size_t start = i;
     while (i < n && !isSpace(line[i])) ++i;
-    if (i > start) out.push_back(line.substr(start, i - start));
+    if (i > start && count++ < keep) out.push_back(line.substr(start, i - start));
   }
+  return count;
 }
 
 bool LineCursor::next(std::string_view& line) {
@@ -102,21 +103,35 @@ bool LineCursor::next(std::string_view& line) {
   return true;
 }
 
-bool TokenCursor::next(std::string_view& token) {
+void TokenCursor::skipSpace(bool stopAtLineEnd) {
   const size_t n = text_.size();
-  while (pos_ < n && isSpace(text_[pos_])) {
-    if (text_[pos_] == '\n') {
-      ++line_;
-    } else if (text_[pos_] == '\r' && (pos_ + 1 >= n || text_[pos_ + 1] != '\n')) {
-      ++line_;
+  while (pos_ < n) {
+    const char c = text_[pos_];
+    if (comment_ != '\0' && c == comment_) {
+      while (pos_ < n && text_[pos_] != '\n' && text_[pos_] != '\r') ++pos_;
+      continue;
     }
+    if (!isSpace(c)) return;
+    const bool lineEnd = c == '\n' || (c == '\r' && (pos_ + 1 >= n || text_[pos_ + 1] != '\n'));
+    if (lineEnd && stopAtLineEnd) return;
+    if (lineEnd) ++line_;
     ++pos_;
   }
+}
+
+bool TokenCursor::next(std::string_view& token) {
+  skipSpace(false);
+  const size_t n = text_.size();
   if (pos_ >= n) return false;
   const size_t start = pos_;
-  while (pos_ < n && !isSpace(text_[pos_])) ++pos_;
+  while (pos_ < n && !isSpace(text_[pos_]) && (comment_ == '\0' || text_[pos_] != comment_)) ++pos_;
   token = text_.substr(start, pos_ - start);
   return true;
+}
+
+bool TokenCursor::moreOnLine() {
+  skipSpace(true);
+  return pos_ < text_.size() && !isSpace(text_[pos_]);
 }
 
 // ---- numbers ------------------------------------------------------------------
@@ -217,6 +232,15 @@ int64_t readInt64(std::string_view token, std::string_view name, int64_t line, c
     failAtLine(name, line,
                "cannot read " + quoteToken(token) + " as an integer (" + where.str() + ")");
   return v;
+}
+
+size_t checkNumbers(std::string_view line, size_t from, std::string_view name, int64_t lineNo,
+                    const Where& where) {
+  TokenCursor rest(line, from, lineNo);
+  std::string_view token;
+  size_t count = 0;
+  for (; rest.next(token); ++count) readDouble(token, name, lineNo, where);
+  return count;
 }
 
 bool looksLikeInteger(std::string_view token) {

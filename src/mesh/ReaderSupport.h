@@ -51,7 +51,15 @@ std::string toLower(std::string_view s);
 bool equalsIgnoreCase(std::string_view a, std::string_view b);
 
 /// Splits on whitespace into `out` (cleared first); views point into `line`.
-void splitTokens(std::string_view line, std::vector<std::string_view>& out);
+/// Keeps at most `keep` tokens (a line of 10^7 numbers must not become 10^7
+/// views) and returns how many the line has.
+size_t splitTokens(std::string_view line, std::vector<std::string_view>& out,
+                   size_t keep = SIZE_MAX);
+
+/// Offset in `text` just after `token`, a view into it.
+inline size_t offsetAfter(std::string_view text, std::string_view token) {
+  return static_cast<size_t>(token.data() + token.size() - text.data());
+}
 
 /// Removes everything from the first `marker` on.
 inline std::string_view stripComment(std::string_view line, char marker = '#') {
@@ -83,20 +91,28 @@ class LineCursor {
 };
 
 /// Walks whitespace-separated tokens across lines, tracking the line number of
-/// the token last returned (used by the ASCII PLY body, which is free-form).
+/// the token last returned (used by the ASCII PLY body and the OFF data, which
+/// are free-form, and to walk one long line without splitting it). With a
+/// `comment` character, it and the rest of its line are skipped.
 class TokenCursor {
  public:
-  TokenCursor(std::string_view text, size_t start, int64_t firstLine)
-      : text_(text), pos_(start), line_(firstLine) {}
+  TokenCursor(std::string_view text, size_t start, int64_t firstLine, char comment = '\0')
+      : text_(text), pos_(start), line_(firstLine), comment_(comment) {}
 
   bool next(std::string_view& token);
   int64_t lineNumber() const { return line_; }
+  /// Whether a token follows on the line of the last one.
+  bool moreOnLine();
   size_t remainingBytes() const { return pos_ < text_.size() ? text_.size() - pos_ : 0; }
 
  private:
+  // Skips whitespace and comments, counting lines; stops at a line end
+  // instead when `stopAtLineEnd`.
+  void skipSpace(bool stopAtLineEnd);
   std::string_view text_;
   size_t pos_;
   int64_t line_;
+  char comment_;
 };
 
 // ---- numbers ------------------------------------------------------------------
@@ -125,6 +141,11 @@ struct Where {
 /// Throwing variants: "NAME: line L: cannot read 'TOKEN' as a number (WHERE)".
 double readDouble(std::string_view token, std::string_view name, int64_t line, const Where& where);
 int64_t readInt64(std::string_view token, std::string_view name, int64_t line, const Where& where);
+
+/// Checks that every token of `line` from byte `from` on is a number (values
+/// a reader does not use, such as OBJ's w or colour) and returns how many.
+size_t checkNumbers(std::string_view line, size_t from, std::string_view name, int64_t lineNo,
+                    const Where& where);
 
 /// A colour component as a comparable integer: integer spellings are kept
 /// (0..255 scale), float spellings are scaled by 255 (0..1 scale). Only used

@@ -111,7 +111,7 @@ TriMesh readAscii(std::string_view bytes, std::string_view name) {
 
   std::string_view line;
   while (cursor.next(line)) {
-    splitTokens(line, tokens);
+    splitTokens(line, tokens, 8);  // enough for any statement; a long line is not split
     if (tokens.empty()) continue;
     const int64_t lineNo = cursor.lineNumber();
     const std::string keyword = toLower(tokens[0].substr(0, 16));

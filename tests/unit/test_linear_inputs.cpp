@@ -28,6 +28,15 @@ using plush::testing::runCommand;
 
 namespace {
 
+// Peak resident memory since the last resetPeakMemory(), in bytes.
+long long peakMemory() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stoll(line.substr(6)) * 1024;
+  return -1;
+}
+void resetPeakMemory() { std::ofstream("/proc/self/clear_refs") << "5"; }
+
 const MeshProblem* problem(const MeshCheckReport& r, const std::string& kind) {
   for (const MeshProblem& p : r.problems)
     if (p.kind == kind) return &p;
@@ -43,6 +52,30 @@ fs::path writeTemp(const std::string& name, const std::string& text) {
 }  // namespace
 
 // ---- readers ---------------------------------------------------------------------
+
+TEST(LinearReaders, ObjVertexLineOfTenMillionNumbersTakesNoMemoryOfItsOwn) {
+  // Its numbers were split into a vector of views: 16 bytes a number, 1.5 GB
+  // at its peak for a 100 MB file.
+  const std::string text = plush::testing::objLongVertexLine(10000000);
+  resetPeakMemory();
+  const long long before = peakMemory();
+  const TriMesh mesh = readMeshFromMemory(text, "obj", "long.obj");
+  EXPECT_LT(peakMemory() - before, static_cast<long long>(text.size()) / 2);
+  EXPECT_EQ(mesh.numVertices(), 4);
+  EXPECT_EQ(mesh.numTriangles(), 4);
+}
+
+TEST(LinearReaders, FileIsReadIntoOneAllocationOfItsSize) {
+  // Appended to a growing string, a file of S bytes held up to 3 S / 2 while
+  // the string doubled.
+  const fs::path obj = writeTemp("long.obj", plush::testing::objLongVertexLine(10000000));
+  const long long size = static_cast<long long>(fs::file_size(obj));
+  resetPeakMemory();
+  const long long before = peakMemory();
+  EXPECT_EQ(readMesh(obj.string()).numVertices(), 4);
+  EXPECT_LT(peakMemory() - before, size + size / 4);
+  fs::remove(obj);
+}
 
 TEST(LinearReaders, ObjFaceLineOfMillionIndicesIsReadAndRefusedAsDegenerate) {
   // Its fan's edges have a million faces each: the component walk went
@@ -206,6 +239,14 @@ TEST(LinearNearestPoints, AgreesWithBruteForceOnDenseCurvesAndClouds) {
 }
 
 // ---- the command line -----------------------------------------------------------
+
+TEST(LinearCli, OffWithTheCountsAndTheDataOnOneLineIsRead) {
+  const fs::path off = writeTemp("one-line.off", "OFF 4 4 0 0 0 0 1 0 0 0 1 0 0 0 1 3 0 2 1 3 0 1 3 3 0 3 2 3 1 2 3\n");
+  const auto run = runCommand(std::string(PLUSHLAB_EXE) + " info " + off.string());
+  EXPECT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("vertices 4, triangles 4, edges 6"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("genus 0"), std::string::npos) << run.output;
+}
 
 TEST(LinearCli, NonManifoldEdgeOfHundredThousandFacesIsOneShortLine) {
   const TriMesh pages = plush::testing::book(100000);

@@ -161,6 +161,51 @@ TEST(Readers, OffKeywordAndCountsOnOneLineWithComments) {
   EXPECT_EQ(mesh.sourceFace, (std::vector<int>{0, 0, 1}));
 }
 
+TEST(Readers, OffCountsAndDataOnOneLineAreWhitespaceSeparated) {
+  // OFF is whitespace-separated: the data may follow the counts on their line
+  // (it was refused: "expected the OFF keyword or the counts").
+  const TriMesh mesh =
+      fromString("OFF 4 2 0 0 0 0 1 0 0 1 1 0 0 1 0 4 0 1 2 3 3 0 2 3\n", "off");
+  expectConsistent(mesh);
+  EXPECT_EQ(mesh.positions[2], Eigen::Vector3d(1, 1, 0));
+  EXPECT_EQ(mesh.triangles, (std::vector<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}, {0, 2, 3}}));
+  EXPECT_EQ(mesh.sourceFace, (std::vector<int>{0, 0, 1}));
+  // Counts on the keyword's line or their own, the rest wrapped anywhere,
+  // comments between values.
+  const TriMesh wrapped =
+      fromString("OFF\n4 2 0 0 0 0 1 0 # x\n0 1 1 0 0 1\n0 4 0 1 2 3 3\n0 2 3 # end\n", "off");
+  EXPECT_EQ(wrapped.positions, mesh.positions);
+  EXPECT_EQ(wrapped.triangles, mesh.triangles);
+  // So written, a COFF vertex has r g b a; faces have no colour.
+  const TriMesh coloured = fromString(
+      "COFF 4 3 0  0 0 0 1 0 0 1  1 0 0 1 0 0 1  0 1 0 0 0 1 1  0 0 1 0 0 1 1  3 0 1 2  3 1 2 3  3 2 3 0\n", "off");
+  EXPECT_EQ(coloured.positions[1], Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(coloured.faceLabel, (std::vector<int>{0, 1, 1}));
+}
+
+TEST(Readers, OffOnOneLineCutShortIsTruncated) {
+  expectInvalid([] { fromString("OFF 4 4 0 0 0 0 1 0 0 0 1 0 0 0 1 3 0 2 1 3 0 1 3 3 0 3 2 3 1 2\n", "off"); },
+                {"memory.off", "truncated", "4 faces", "after 3 faces"});
+  expectInvalid([] { fromString("OFF 3 1 0 0 0 0 1 0 0 0 1\n", "off"); },
+                {"truncated", "3 vertices", "after 2 vertices"});
+  expectInvalid([] { fromString("OFF 3 1 0 0 0 0 1 0 0 0 1 0 3 0 1 x\n", "off"); },
+                {"line 1", "'x'", "face 0 vertex index"});
+}
+
+TEST(Readers, LongLinesAreWalkedNotSplit) {
+  // Every value is still checked, on a vertex line of OFF or OBJ too.
+  std::string off = "OFF\n3 1 0\n0 0 0";
+  for (int i = 0; i < 1000; ++i) off += " 1";
+  off += " z\n1 0 0\n0 1 0\n3 0 1 2\n";
+  expectInvalid([&] { fromString(off, "off"); }, {"line 3", "'z'", "vertex 0"});
+  std::string obj = "v 0 0 0";
+  for (int i = 0; i < 1000; ++i) obj += " 1";
+  expectInvalid([&] { fromString(obj + " z\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "obj"); },
+                {"line 1", "'z'", "vertex 0"});
+  const TriMesh fine = fromString(obj + "\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "obj");
+  EXPECT_EQ(fine.positions[0], Eigen::Vector3d(0, 0, 0));
+}
+
 TEST(Readers, CoffVertexColoursGiveMajorityLabels) {
   // Vertices 0,1 red, 2,3 blue: (0,1,2) has two red corners, (1,2,3) and
   // (2,3,0) two blue ones.
