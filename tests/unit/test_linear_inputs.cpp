@@ -4,6 +4,7 @@
 // memory is the peak resident size the step added, from /proc/self/status.
 #include "CliRun.h"
 #include "LargeInputs.h"
+#include "Parameters.h"
 #include "Shapes.h"
 #include "mesh/Errors.h"
 #include "mesh/MeshCheck.h"
@@ -260,4 +261,35 @@ TEST(LinearCli, NonManifoldEdgeOfHundredThousandFacesIsOneShortLine) {
   EXPECT_EQ(run.exitCode, 1);
   EXPECT_NE(run.output.find("edge 0-1 is shared by 100000 faces (0, 1, 2, ...)"), std::string::npos) << run.output;
   EXPECT_LT(run.output.size(), 2000u);
+}
+
+TEST(LinearCli, DeeplyNestedParamsJsonIsRefusedBeforeItIsParsed) {
+  // 10 MB of nested arrays took 725 MB to parse and was then refused as no object.
+  const fs::path params = writeTemp("nested.json", plush::testing::nestedJson(1000000));
+  const auto run = runCommand(std::string(PLUSHLAB_EXE) + " pattern " + std::string(PLUSH_TEST_DATA_DIR) +
+                              "/cube.off -o " + (fs::temp_directory_path() / "plushlab-linear-out").string() +
+                              " --params " + params.string());
+  EXPECT_EQ(run.exitCode, 1) << run.output;
+  EXPECT_NE(run.output.find("plushlab-linear-nested.json: arrays and objects nest 1000000 levels deep, more than "
+                            "the 64 a parameter file may (e.g. from line 1 on)"),
+            std::string::npos)
+      << run.output;
+}
+
+TEST(LinearParameters, NestingIsCheckedWithoutParsing) {
+  const std::string text = "{\"alpha\": 1, \"x\": \"[[[[\", \"seam_edits\": " + plush::testing::nestedJson(100000) + "}";
+  resetPeakMemory();
+  const long long before = peakMemory();
+  try {
+    parametersFromJson(text, "p.json");
+    ADD_FAILURE() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(), "p.json: arrays and objects nest 100001 levels deep, more than the 64 a parameter file may "
+                           "(e.g. from line 1 on)");
+  }
+  EXPECT_LT(peakMemory() - before, 1 << 20);
+  // Brackets inside strings do not count; 64 levels are fine for the check.
+  EXPECT_NO_THROW(checkJsonDepth("{\"a\": \"[[[[[[\\\"[[[\"}", "p.json"));
+  EXPECT_NO_THROW(checkJsonDepth(plush::testing::nestedJson(kMaxJsonDepth), "p.json"));
+  EXPECT_THROW(checkJsonDepth(plush::testing::nestedJson(kMaxJsonDepth + 1), "p.json"), InvalidInput);
 }

@@ -238,6 +238,7 @@ struct ParameterOptions {
     plush::Parameters p;
     if (!paramsFile.empty()) {
       std::string text = readTextFile(paramsFile);
+      plush::checkJsonDepth(text, paramsFile);
       // A workbench project keeps its parameters (seam edits too) under "parameters".
       const nlohmann::json project = nlohmann::json::parse(text, nullptr, false);
       if (project.is_object() && project.contains("mesh") && project.contains("parameters"))
