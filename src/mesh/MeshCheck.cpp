@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -194,12 +195,17 @@ MeshCheckReport checkMesh(const TriMesh& mesh, const std::string& sourceName,
     if (onBoundary[v] && boundaryVertices.find(v) == v) ++r.boundaryLoops;
   if (nonManifoldEdges > 0) {
     const auto& e = topo.edges[firstNonManifoldEdge];
+    const std::vector<int>& shared = topo.edgeFaces[firstNonManifoldEdge];
+    // A count and the first few faces: an edge may have a hundred thousand.
+    constexpr std::size_t kShown = 3;
     std::string faces;
-    for (int f : topo.edgeFaces[firstNonManifoldEdge])
-      faces += (faces.empty() ? "" : ", ") + std::to_string(f);
+    for (std::size_t i = 0; i < std::min(shared.size(), kShown); ++i)
+      faces += (i == 0 ? "" : ", ") + std::to_string(shared[i]);
+    if (shared.size() > kShown) faces += ", ...";
     add(r, "non-manifold-edge", nonManifoldEdges,
         plural(nonManifoldEdges, "edge is", "edges are") + " non-manifold (shared by more than two faces)",
-        "e.g. edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]) + " (faces " + faces + ")",
+        "e.g. edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]) + " is shared by " +
+            std::to_string(shared.size()) + " faces (" + faces + ")",
         Severity::Fatal, "PlushLab needs a 2-manifold surface; split or remove the extra faces, or " + kWrapHint);
   }
 
@@ -275,7 +281,21 @@ MeshCheckReport checkMesh(const TriMesh& mesh, const std::string& sourceName,
     try {
       orientOutward(oriented, sourceName);
       SelfIntersection si = findSelfIntersections(oriented);
-      r.selfIntersections = si.pairs;
+      if (si.gaveUp) {
+        // The faces around one vertex all have overlapping boxes: name the busiest.
+        int busiest = 0;
+        for (int v = 1; v < r.vertices; ++v)
+          if (topo.vertexFaces[v].size() > topo.vertexFaces[busiest].size()) busiest = v;
+        add(r, "self-intersection-unchecked", si.boxPairs,
+            "self-intersections were not checked: more than " + std::to_string(si.boxPairs) +
+                " pairs of faces lie close enough to need a test, too many to test in a reasonable time",
+            "e.g. vertex " + std::to_string(busiest) + " is shared by " +
+                std::to_string(topo.vertexFaces[busiest].size()) + " faces",
+            Severity::Note,
+            "the pattern is computed anyway; split polygons of many corners or fans of long thin faces in a mesh "
+            "editor to have the mesh checked");
+      }
+      r.selfIntersections = si.gaveUp ? -1 : si.pairs;
       if (si.pairs > 0)
         add(r, "self-intersection", si.pairs,
             plural(si.pairs, "pair of faces intersects", "pairs of faces intersect"),
