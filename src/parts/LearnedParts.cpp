@@ -62,8 +62,15 @@ double meanConfidence(const std::vector<float>& p, int categories) {
 // The candidate the network is surest in (ties: the earlier), and how sure.
 std::size_t surestFrame(const TriMesh& mesh, const std::vector<UpCandidate>& candidates, const PointNetSegmenter& net,
                         int points, double& confidence) {
+  // One draw of points, read in each frame.
+  const PointCloud drawn = surfacePoints(mesh, points, 0);
   std::vector<PointCloud> probes;
-  for (const UpCandidate& c : candidates) probes.push_back(drawClouds(mesh, 1, points, 0, c.toNetwork).clouds[0]);
+  for (const UpCandidate& c : candidates) {
+    PointCloud probe = drawn;
+    rotateCloud(probe, c.toNetwork);
+    normalizeCloud(probe);
+    probes.push_back(std::move(probe));
+  }
   const int categories = net.size().categories;
   const std::size_t perCloud = static_cast<std::size_t>(points) * static_cast<std::size_t>(categories);
   const std::vector<float> probed = net.probabilities(probes);
