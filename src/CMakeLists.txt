@@ -12,19 +12,26 @@ target_include_directories(plushcore_cgal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(plushcore_cgal PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
 
 # plushlearn: the point network, the only code that includes libtorch (two
-# translation units: its headers are heavy), behind plain headers.
+# translation units: its headers are heavy), a module that plushcore opens
+# the first time a network is used (learn/PointNetBackend.h): libtorch's
+# start-up would cost every program half a second.
 find_package(Torch REQUIRED)
-add_library(plushlearn STATIC
-  learn/PointNetSegmenter.cpp
-  learn/SegmenterTraining.cpp
+add_library(plushlearn MODULE
+  learn/torch/PointNetNetwork.cpp
+  learn/torch/PointNetTraining.cpp
 )
-target_include_directories(plushlearn PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(plushlearn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(plushlearn PRIVATE ${TORCH_CXX_FLAGS})
 target_link_libraries(plushlearn PRIVATE ${TORCH_LIBRARIES})
+# Everything it needs is in libtorch or in headers: nothing may come from the program.
+target_link_options(plushlearn PRIVATE -Wl,--no-undefined)
+set_target_properties(plushlearn PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 add_library(plushcore STATIC
   Parameters.cpp
   Choices.cpp
+  learn/PointNetSegmenter.cpp
+  learn/PointNetBackend.cpp
   mesh/TriMesh.cpp
   mesh/MeshReader.cpp
   mesh/OffReader.cpp
@@ -135,6 +142,9 @@ target_include_directories(plushcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The shipped seam template library (plushlab make-templates writes it).
 set_source_files_properties(templates/SeamTemplate.cpp PROPERTIES
   COMPILE_DEFINITIONS PLUSH_TEMPLATES_DIR="${PROJECT_SOURCE_DIR}/resources/templates")
+# The point network's module, where the build puts it.
+set_source_files_properties(learn/PointNetBackend.cpp PROPERTIES
+  COMPILE_DEFINITIONS PLUSH_LEARN_MODULE="$<TARGET_FILE:plushlearn>")
 # The shipped segmenter (plushlab train-segmenter writes it).
 set_source_files_properties(parts/LearnedParts.cpp PROPERTIES
   COMPILE_DEFINITIONS PLUSH_SEGMENTER_PATH="${PROJECT_SOURCE_DIR}/resources/segmenter/pointnet.pt")
@@ -152,12 +162,14 @@ pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 find_package(Boost REQUIRED)
 # zlib compresses the PDF's pages.
 find_package(ZLIB REQUIRED)
-target_link_libraries(plushcore PUBLIC Eigen3::Eigen plushcore_cgal plushlearn Threads::Threads
+target_link_libraries(plushcore PUBLIC Eigen3::Eigen plushcore_cgal Threads::Threads ${CMAKE_DL_LIBS}
                       PRIVATE nlohmann_json::nlohmann_json PkgConfig::POLYCLIPPING PkgConfig::NLOPT Boost::boost ZLIB::ZLIB)
 # The CGAL units call back into plushcore (TriMesh, parts/PartRegions): a
 # cycle of static libraries, which CMake repeats on the link line.
 target_link_libraries(plushcore_cgal PRIVATE plushcore)
-set_target_properties(plushcore plushcore_cgal plushlearn PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(plushcore plushcore_cgal PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The module is opened at run time: whatever links plushcore needs it built.
+add_dependencies(plushcore plushlearn)
 
 # plushsimulate: the sewn and stuffed toy (issue 38); Eigen only, no CGAL.
 add_library(plushsimulate STATIC

@@ -1,8 +1,8 @@
 // The point network of the data-driven paper's part segmentation (seed 001,
 // section 4.1): PointNet++ (Qi et al. 2017) with single-scale grouping, two
 // set-abstraction levels and a global one, feature propagation back to every
-// point, a part category per point. libtorch stays inside src/learn's .cpp
-// files; this header is plain C++.
+// point, a part category per point. libtorch stays inside the module of
+// src/learn/torch (learn/PointNetBackend.h); this header is plain C++.
 #pragma once
 
 #include "learn/PointCloud.h"
@@ -51,12 +51,16 @@ class PointNetSegmenter {
   /// one thread, so the result does not depend on the machine's cores.
   std::vector<float> probabilities(const std::vector<PointCloud>& clouds) const;
 
-  struct Module;  // the libtorch module (learn/PointNetModule.h)
+  struct Module;  // the libtorch module (learn/torch/PointNetModule.h)
   Module& module() const;
 
  private:
+  explicit PointNetSegmenter(Module* loaded);
+  struct ModuleDeleter {
+    void operator()(Module* module) const;
+  };
   PointNetSize size_;
-  std::unique_ptr<Module> module_;
+  std::unique_ptr<Module, ModuleDeleter> module_;
 };
 
 }  // namespace plush

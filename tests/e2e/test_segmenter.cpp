@@ -72,3 +72,14 @@ TEST(Segmenter, MakeToyBlendsTheJunctionsIntoAClosedSurface) {
   EXPECT_EQ(info.exitCode, 0) << info.output;  // still one closed, usable surface
   EXPECT_EQ(run("make-toy --seed 4 --blend -1 -q -o " + smooth.string()).exitCode, 2);
 }
+
+TEST(Segmenter, AMissingNetworkModuleIsNamedAndOnlyTheLearnedSegmenterNeedsIt) {
+  const std::string model = std::string(PLUSH_SAMPLES_DIR) + "/sphere.off";
+  const std::string missing = "PLUSH_LEARN_MODULE=/nonexistent/libplushlearn.so ";
+  const CliRun learned = plush::testing::runCommand(missing + PLUSHLAB_EXE + " parts " + model + " --segmenter learned");
+  EXPECT_EQ(learned.exitCode, 3) << learned.output;
+  EXPECT_NE(learned.output.find("/nonexistent/libplushlearn.so"), std::string::npos) << learned.output;
+  EXPECT_NE(learned.output.find("PLUSH_LEARN_MODULE"), std::string::npos) << learned.output;
+  const CliRun sdf = plush::testing::runCommand(missing + PLUSHLAB_EXE + " parts " + model);
+  EXPECT_EQ(sdf.exitCode, 0) << sdf.output;
+}

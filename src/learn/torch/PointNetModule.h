@@ -1,8 +1,10 @@
 // The libtorch side of PointNetSegmenter, shared by the network and its
-// training loop (the only two translation units that include libtorch).
+// training loop: the two translation units of the module libplushlearn.so,
+// the only ones that include libtorch (learn/PointNetBackend.h).
 #pragma once
 
 #include "learn/PointNetSegmenter.h"
+#include "learn/SegmenterTraining.h"
 
 #include <torch/torch.h>
 
@@ -41,5 +43,12 @@ struct PointNetSegmenter::Module : torch::nn::Module {
   torch::nn::Sequential sa1{nullptr}, sa2{nullptr}, sa3{nullptr}, fp3{nullptr}, fp2{nullptr}, fp1{nullptr},
       head{nullptr};
 };
+
+/// The training loop and the loss of learn/SegmenterTraining.h on the module.
+std::vector<TrainingStep> trainNetwork(PointNetSegmenter::Module& module,
+                                       const std::function<PointCloud(int step, int item)>& sample,
+                                       const SegmenterTrainingOptions& options,
+                                       const std::function<void(const TrainingStep&)>& progress);
+double networkLoss(PointNetSegmenter::Module& module, const std::vector<PointCloud>& clouds);
 
 }  // namespace plush

@@ -1,6 +1,4 @@
-#include "learn/SegmenterTraining.h"
-
-#include "learn/PointNetModule.h"
+#include "learn/torch/PointNetModule.h"
 #include "mesh/Errors.h"
 
 #include <algorithm>
@@ -15,14 +13,13 @@ torch::Tensor crossEntropy(const torch::Tensor& logits, const torch::Tensor& cat
 
 }  // namespace
 
-std::vector<TrainingStep> trainSegmenter(PointNetSegmenter& net,
-                                         const std::function<PointCloud(int step, int item)>& sample,
-                                         const SegmenterTrainingOptions& options,
-                                         const std::function<void(const TrainingStep&)>& progress) {
+std::vector<TrainingStep> trainNetwork(PointNetSegmenter::Module& module,
+                                       const std::function<PointCloud(int step, int item)>& sample,
+                                       const SegmenterTrainingOptions& options,
+                                       const std::function<void(const TrainingStep&)>& progress) {
   if (options.steps < 1 || options.batch < 1) throw InvalidInput("training needs at least one step of one cloud");
   torch::manual_seed(options.seed);
   const TorchThreads threads(std::max(1, options.threads));
-  PointNetSegmenter::Module& module = net.module();
   module.train();
   torch::optim::Adam adam(module.parameters(), torch::optim::AdamOptions(options.learningRate));
   std::vector<TrainingStep> log;
@@ -51,11 +48,10 @@ std::vector<TrainingStep> trainSegmenter(PointNetSegmenter& net,
   return log;
 }
 
-double segmenterLoss(const PointNetSegmenter& net, const std::vector<PointCloud>& clouds) {
+double networkLoss(PointNetSegmenter::Module& module, const std::vector<PointCloud>& clouds) {
   const CloudBatch batch = toBatch(clouds);
   if (!batch.category.defined()) throw InvalidInput("the clouds need a category per point");
   torch::NoGradGuard noGrad;
-  PointNetSegmenter::Module& module = net.module();
   const ModuleMode evaluating(module, false);
   return crossEntropy(module.forward(batch.xyz, batch.normals), batch.category).item<double>();
 }
