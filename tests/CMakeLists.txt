@@ -81,7 +81,13 @@ target_compile_definitions(e2e_tests PRIVATE
   PLUSHLAB_WORKBENCH_EXE="$<TARGET_FILE:plushlab-workbench>" CHECK_PATTERN_EXE="$<TARGET_FILE:check_pattern>"
   WITH_DISPLAY_SH="${CMAKE_CURRENT_SOURCE_DIR}/support/with_display.sh")
 add_dependencies(e2e_tests plushlab plushlab-render plushlab-workbench check_pattern)
-gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60)
+# Pattern runs that several tests only read are made once per ctest run
+# (support/SharedRun.h) in a folder this fixture empties first.
+set(PLUSH_SHARED_RUNS ${CMAKE_BINARY_DIR}/Testing/shared-runs)
+add_test(NAME shared_runs_emptied COMMAND ${CMAKE_COMMAND} -E rm -rf ${PLUSH_SHARED_RUNS})
+set_tests_properties(shared_runs_emptied PROPERTIES FIXTURES_SETUP shared_runs)
+gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES FIXTURES_REQUIRED shared_runs ENVIRONMENT PLUSH_TEST_CACHE=${PLUSH_SHARED_RUNS})
 
 # Tests that draw run each on an X display of its own (a new Xvfb), so that
 # ctest -j runs them side by side safely.

@@ -3,6 +3,7 @@
 #include "PatternCheck.h"
 #include "SeamLines.h"
 #include "Shapes.h"
+#include "SharedRun.h"
 #include "TestFiles.h"
 #include "fields/MirrorPlane.h"
 #include "mesh/MeshReader.h"
@@ -62,11 +63,11 @@ struct CheckedRun {
 // Runs the CLI on `mesh` with `options` and checks the pattern.
 CheckedRun patternAndCheck(const std::string& mesh, const std::string& name, const std::string& options = "") {
   CheckedRun run;
-  const fs::path out = fs::temp_directory_path() / ("plushlab-pattern-" + name);
-  const int code = runPattern(mesh, out, options, false);
-  const std::string log = readFile(out.string() + ".log");
-  EXPECT_EQ(code, 0) << log;
-  if (code != 0) return run;
+  const plush::testing::SharedRun shared = plush::testing::sharedPatternRun(mesh, options);
+  const fs::path& out = shared.dir;
+  const std::string& log = shared.log;
+  EXPECT_EQ(shared.exitCode, 0) << name << ": " << log;
+  if (shared.exitCode != 0) return run;
   std::smatch rounds;
   if (std::regex_search(log, rounds, std::regex("([0-9]+) recut rounds"))) run.recutRounds = std::stoi(rounds[1]);
   const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
@@ -571,11 +572,10 @@ void expectMirrorPairs(const nlohmann::json& json) {
 TEST(MirrorPattern, TeddyPiecesAreMirrorPairsOnItsSymmetricSurface) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/bear.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
-  const fs::path out = fs::temp_directory_path() / "plushlab-mirror-pattern";
-  ASSERT_EQ(runPattern(mesh, out, "", false), 0) << readFile(out.string() + ".log");
-  EXPECT_NE(readFile(out.string() + ".log").find("mirror-symmetric: the mirror plane leaves a residual of"),
-            std::string::npos)
-      << readFile(out.string() + ".log");
+  const plush::testing::SharedRun run = plush::testing::sharedPatternRun(mesh, "");
+  const fs::path& out = run.dir;
+  ASSERT_EQ(run.exitCode, 0) << run.log;
+  EXPECT_NE(run.log.find("mirror-symmetric: the mirror plane leaves a residual of"), std::string::npos) << run.log;
   const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
   EXPECT_EQ(json["source"]["mesh"], "symmetric.obj");
   const std::string surface = (out / "symmetric.obj").string();

@@ -2,6 +2,7 @@
 // files: pattern.svg, pattern.pdf and pattern.dxf show the pieces, seam
 // labels and notches that pattern.json lists, at 1:1.
 #include "PatternCheck.h"
+#include "SharedRun.h"
 #include "TestFiles.h"
 
 #include <gtest/gtest.h>
@@ -36,18 +37,16 @@ class TeddySheets : public ::testing::Test {
   static void SetUpTestSuite() {
     mesh_ = std::string(PLUSH_SAMPLES_DIR) + "/bear.off";
     if (!fs::exists(mesh_)) return;
-    // ctest runs each test in its own process, in parallel: one folder each.
-    out_ = fs::temp_directory_path() / ("plushlab-sheets-" + std::to_string(getpid()));
-    fs::remove_all(out_);
-    const std::string command = std::string(PLUSHLAB_EXE) + " pattern " + mesh_ + " -o " + out_.string() +
-                                " -q --no-timings > " + out_.string() + ".log 2>&1";
-    const int status = std::system(command.c_str());
-    ok_ = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    // One run shared by the tests of a ctest run (each its own process).
+    const plush::testing::SharedRun run = plush::testing::sharedPatternRun(mesh_, "");
+    out_ = run.dir;
+    log_ = run.log;
+    ok_ = run.exitCode == 0;
     if (ok_) pattern_ = json::parse(readFile(out_ / "pattern.json"));
   }
   void SetUp() override {
     if (!fs::exists(mesh_)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
-    ASSERT_TRUE(ok_) << readFile(out_.string() + ".log");
+    ASSERT_TRUE(ok_) << log_;
   }
   // Per piece id: its notches and seam sides in pattern.json.
   std::map<std::string, int> notchesOf() const {
@@ -63,11 +62,13 @@ class TeddySheets : public ::testing::Test {
   }
   static std::string mesh_;
   static fs::path out_;
+  static std::string log_;
   static bool ok_;
   static json pattern_;
 };
 std::string TeddySheets::mesh_;
 fs::path TeddySheets::out_;
+std::string TeddySheets::log_;
 bool TeddySheets::ok_ = false;
 json TeddySheets::pattern_;
 
@@ -194,7 +195,8 @@ TEST_F(TeddySheets, PdfTilesA4AtOneToOneWithTestSquarePiecesLabelsAndNotches) {
     notches.insert((*it)[1].str());
   EXPECT_EQ(notches.size(), notchCount);
   // pdfinfo (poppler) reads the file and agrees on the pages.
-  const std::string info = (out_ / "pdfinfo.txt").string();
+  // Beside, not in, the shared run's folder, which the tests only read.
+  const std::string info = (fs::temp_directory_path() / ("plushlab-pdfinfo-" + std::to_string(getpid()))).string();
   if (std::system(("pdfinfo " + (out_ / "pattern.pdf").string() + " > " + info + " 2>&1").c_str()) == 0) {
     const std::string text = readFile(info);
     EXPECT_NE(text.find("Pages:           " + std::to_string(pages)), std::string::npos) << text;

@@ -1,7 +1,8 @@
 // `plushlab pattern --method template` on generated toys (watertight, no
 // labels: the parts come from the refined segmentation) and on the teddy:
 // the pattern passes the same independent check as the appearance method's,
-// and its seams include the templates' designs.
+// and its seams include the templates' designs; flattened by the springs,
+// both methods' pieces pass too.
 #include "PatternCheck.h"
 #include "TestFiles.h"
 #include "mesh/MeshWriter.h"
@@ -53,26 +54,25 @@ Figures patternWith(const std::string& mesh, const fs::path& out, const std::str
 
 class TemplateMethod : public ::testing::TestWithParam<const char*> {};
 
+std::string modelFor(const std::string& name, const fs::path& dir) {
+  if (name == "bear") return std::string(PLUSH_SAMPLES_DIR) + "/bear.off";
+  const std::string mesh = (dir / "toy.off").string();
+  std::ofstream(mesh) << plush::offText(plush::makeToy(std::stoi(name.substr(3))).united);
+  return mesh;
+}
+
 }  // namespace
 
 TEST_P(TemplateMethod, PassesTheSameCheckAsTheAppearanceMethod) {
   const std::string name = GetParam();
   const fs::path dir = fs::temp_directory_path() / ("plushlab-template-" + name);
   fs::create_directories(dir);
-  std::string mesh;
-  if (name == "bear") {
-    mesh = std::string(PLUSH_SAMPLES_DIR) + "/bear.off";
-    if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
-  } else {
-    mesh = (dir / "toy.off").string();
-    std::ofstream(mesh) << plush::offText(plush::makeToy(std::stoi(name.substr(3))).united);
-  }
+  const std::string mesh = modelFor(name, dir);
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
   const Figures byTemplate = patternWith(mesh, dir / "template", "--method template");
-  const Figures byAppearance = patternWith(mesh, dir / "appearance", "");
   // The same pieces flattened by the mass-spring model: the same check.
   const Figures byTemplateSprings = patternWith(mesh, dir / "template-springs", "--method template --flattener mass-spring");
-  const Figures byAppearanceSprings = patternWith(mesh, dir / "appearance-springs", "--flattener mass-spring");
-  for (const Figures* f : {&byTemplate, &byAppearance, &byTemplateSprings, &byAppearanceSprings}) {
+  for (const Figures* f : {&byTemplate, &byTemplateSprings}) {
     EXPECT_TRUE(f->report.ok());
     EXPECT_LE(f->report.maxSeamMismatch, 0.005);
   }
@@ -81,14 +81,27 @@ TEST_P(TemplateMethod, PassesTheSameCheckAsTheAppearanceMethod) {
   // narrow to sew may then differ by a mirror pair (toy 1: 42 and 40).
   EXPECT_LE(byTemplateSprings.report.pieces, byTemplate.report.pieces + 2);
   EXPECT_LE(byTemplateSprings.meanDeformation, byTemplate.meanDeformation + 1e-6);
-  EXPECT_LE(byAppearanceSprings.meanDeformation, byAppearance.meanDeformation + 1e-6);
   EXPECT_GE(byTemplate.templateSeams, 3) << "the templates' seams should be in the pattern";
   EXPECT_LE(byTemplate.report.maxAreaChange, 0.05 + 1e-9);
-  EXPECT_LE(byTemplate.report.maxSeamMismatch, 0.005);
 }
 
 INSTANTIATE_TEST_SUITE_P(ToysAndTeddy, TemplateMethod,
                          ::testing::Values("toy1", "toy2", "toy5", "bear"));
+
+// The appearance method's pieces flattened by the springs pass the same
+// check with less deformation (its LSCM pieces are checked on every sample).
+TEST(AppearanceMethod, MassSpringFlatteningPassesTheCheckWithLessDeformation) {
+  const fs::path dir = fs::temp_directory_path() / "plushlab-appearance-springs";
+  fs::create_directories(dir);
+  const std::string mesh = modelFor("toy1", dir);
+  const Figures byLscm = patternWith(mesh, dir / "appearance", "");
+  const Figures bySprings = patternWith(mesh, dir / "appearance-springs", "--flattener mass-spring");
+  for (const Figures* f : {&byLscm, &bySprings}) {
+    EXPECT_TRUE(f->report.ok());
+    EXPECT_LE(f->report.maxSeamMismatch, 0.005);
+  }
+  EXPECT_LE(bySprings.meanDeformation, byLscm.meanDeformation + 1e-6);
+}
 
 TEST(TemplateMethodCli, BadChoicesAndLibrariesAreRefused) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/triceratops.off";

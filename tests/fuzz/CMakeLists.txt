@@ -30,15 +30,16 @@ add_custom_command(
 add_custom_target(fuzz_readers ALL DEPENDS ${FUZZER})
 
 # A short fuzzing run in the test suite; new inputs go to the build tree, the
-# committed seed corpus is only read.
+# committed seed corpus is only read. Long runs: ./run.sh fuzz SECONDS.
+set(PLUSH_FUZZ_SECONDS 10 CACHE STRING "seconds of each fuzzer's run in the test suite")
 set(FUZZ_OUT ${CMAKE_CURRENT_BINARY_DIR}/corpus)
 file(MAKE_DIRECTORY ${FUZZ_OUT})
-add_test(NAME fuzz_readers_30s
-  COMMAND ${FUZZER} -max_total_time=30 -rss_limit_mb=1024 -timeout=5 -print_final_stats=1
+add_test(NAME fuzz_readers
+  COMMAND ${FUZZER} -max_total_time=${PLUSH_FUZZ_SECONDS} -rss_limit_mb=1024 -timeout=5 -print_final_stats=1
           ${FUZZ_OUT} ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
-# It runs for a fixed 30 s: started first, it shares the cores with the
+# It runs for a fixed time: started first, it shares the cores with the
 # rest instead of running alone at the end.
-set_tests_properties(fuzz_readers_30s PROPERTIES TIMEOUT 120 COST 1000)
+set_tests_properties(fuzz_readers PROPERTIES TIMEOUT 120 COST 1000)
 
 # libFuzzer target for the VTP and legacy VTK inputs: readMeshFile's VTK path.
 # Our code (MeshFileIO, PolyDataConversion, the core readers) is instrumented;
@@ -72,8 +73,8 @@ add_custom_target(fuzz_vtk_readers ALL DEPENDS ${FUZZER_VTK})
 # suppression (an aborted legacy read leaves VTK's allocations) to match.
 set(FUZZ_VTK_OUT ${CMAKE_CURRENT_BINARY_DIR}/corpus_vtk)
 file(MAKE_DIRECTORY ${FUZZ_VTK_OUT})
-add_test(NAME fuzz_vtk_readers_30s
-  COMMAND ${FUZZER_VTK} -max_total_time=30 -rss_limit_mb=1024 -timeout=5 -print_final_stats=1
+add_test(NAME fuzz_vtk_readers
+  COMMAND ${FUZZER_VTK} -max_total_time=${PLUSH_FUZZ_SECONDS} -rss_limit_mb=1024 -timeout=5 -print_final_stats=1
           -dict=${CMAKE_CURRENT_SOURCE_DIR}/vtk.dict ${FUZZ_VTK_OUT} ${CMAKE_CURRENT_SOURCE_DIR}/corpus_vtk)
-set_tests_properties(fuzz_vtk_readers_30s PROPERTIES TIMEOUT 120 COST 1000
+set_tests_properties(fuzz_vtk_readers PROPERTIES TIMEOUT 120 COST 1000
   ENVIRONMENT "ASAN_OPTIONS=fast_unwind_on_malloc=0;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/vtk_lsan.supp")

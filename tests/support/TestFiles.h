@@ -19,7 +19,6 @@ inline std::string patternSurface(const std::filesystem::path& dir, const std::s
   return mesh;
 }
 
-/// The whole file, or "" when it cannot be read.
 /// An empty place in the temporary directory for a test's output: what an
 /// earlier run left there is removed; the directory itself is not made.
 inline std::filesystem::path freshDirectory(const std::string& name) {
@@ -28,6 +27,7 @@ inline std::filesystem::path freshDirectory(const std::string& name) {
   return dir;
 }
 
+/// The whole file, or "" when it cannot be read.
 inline std::string readFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
