@@ -365,12 +365,16 @@ void writeFiles(const std::string& directory, const std::vector<std::pair<std::s
   StagedFiles staged;
   for (const auto& [name, data] : files) {
     const fs::path final = fs::path(directory) / name;
+    // Made in memory and written by StagedFiles, which gives the system's
+    // reason when it refuses (VTK's writer says only that it failed).
     vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(staged.stage(final).string().c_str());
+    writer->WriteToOutputStringOn();
     writer->SetInputData(data);
     writer->SetDataModeToAppended();
     writer->SetCompressorTypeToZLib();
-    if (writer->Write() != 1 || writer->GetErrorCode() != 0) throw std::runtime_error("cannot write " + final.string());
+    if (writer->Write() != 1 || writer->GetErrorCode() != 0)
+      throw std::runtime_error("cannot make " + final.string() + " (VTK's XML writer failed)");
+    staged.write(final, writer->GetOutputString());
   }
   for (const auto& [name, text] : texts()) staged.write(fs::path(directory) / name, text);
   staged.commit();

@@ -4,7 +4,11 @@
 // when the process is stopped by SIGINT, SIGTERM or SIGHUP. Two runs into
 // one directory never write the same temporary file, and the leftovers of
 // a run killed outright (SIGKILL; a staging folder at any signal) are
-// removed by the next run into that directory.
+// removed by the next run into that directory. A commit is journalled: a
+// run killed between two of its renames leaves a journal, and the next run
+// into the directory does the renames left, so the directory holds the old
+// set of files or the new one, never a mix (a signal that can be caught
+// completes the commit at once).
 #pragma once
 
 #include <filesystem>
@@ -19,7 +23,8 @@ namespace plush {
 std::filesystem::path stagingName(const std::filesystem::path& target);
 
 /// Removes the temporary files and folders (stagingName's) in `directory`
-/// whose process is gone: what a killed run left.
+/// whose process is gone: what a killed run left. A commit such a run
+/// began (its journal is there) is completed first.
 void removeStaleStaging(const std::filesystem::path& directory);
 
 class StagedFiles {
@@ -36,7 +41,8 @@ class StagedFiles {
   /// std::runtime_error naming `target` and the system's reason.
   void write(const std::filesystem::path& target, const std::string& bytes);
 
-  /// Renames every staged file onto its target, in the order staged.
+  /// Renames every staged file onto its target, in the order staged, under
+  /// a journal (see the file comment); throws when the system refuses.
   void commit();
 
  private:

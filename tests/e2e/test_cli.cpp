@@ -4,6 +4,7 @@
 #include "TestFiles.h"
 #include "mesh/MeshCheck.h"
 #include "mesh/MeshReader.h"
+#include "util/StagedFiles.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -20,10 +21,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <chrono>
+#include <map>
 #include <memory>
+#include <random>
 #include <regex>
+#include <thread>
 #include <set>
 #include <string>
+#include <csignal>
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/wait.h>
@@ -523,6 +529,112 @@ TEST(CliOutput, LeftoversOfAKilledRunAreRemovedByTheNext) {
   fs::remove(out / mine);
 }
 
+// The visible files of `dir` (no dot files) and their bytes.
+std::map<std::string, std::string> visibleFiles(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  std::error_code error;
+  for (fs::directory_iterator it(dir, error), end; !error && it != end; it.increment(error))
+    if (it->path().filename().string()[0] != '.') out[it->path().filename().string()] = readFile(it->path());
+  return out;
+}
+
+std::vector<std::string> dotFiles(const fs::path& dir) {
+  std::vector<std::string> out;
+  std::error_code error;
+  for (fs::directory_iterator it(dir, error), end; !error && it != end; it.increment(error))
+    if (const std::string name = it->path().filename().string(); name[0] == '.' && name != ".plushlab.lock")
+      out.push_back(name);
+  return out;
+}
+
+// A commit (several renames) killed half way: its journal is there, one
+// file renamed and one not; the next run's clean-up finishes it.
+TEST(CliOutput, ACommitCutShortIsCompletedByTheNextRun) {
+  const fs::path out = freshDir("commit-cut-short");
+  fs::create_directories(out);
+  const pid_t gone = fork();
+  if (gone == 0) _exit(0);
+  ASSERT_GT(gone, 0);
+  waitpid(gone, nullptr, 0);
+  const std::string tag = ".partial-" + std::to_string(gone) + "-";
+  std::ofstream(out / "a.txt") << "old a";
+  std::ofstream(out / "b.txt") << "old b";
+  std::ofstream(out / "a.txt") << "new a";  // renamed already
+  std::ofstream(out / (".b.txt" + tag + "1")) << "new b";
+  std::ofstream(out / (".c.txt" + tag + "2")) << "half";  // of a later, unjournalled write
+  std::string journal;
+  for (const char* name : {"a.txt", "b.txt"})
+    journal += (out / ("." + std::string(name) + tag + (name[0] == 'a' ? "0" : "1"))).string() + '\0' +
+               (out / name).string() + '\0';
+  std::ofstream(out / (".plushlab-commit" + tag + "3"), std::ios::binary) << journal;
+  plush::removeStaleStaging(out);
+  EXPECT_EQ(readFile(out / "a.txt"), "new a");
+  EXPECT_EQ(readFile(out / "b.txt"), "new b");
+  EXPECT_FALSE(fs::exists(out / "c.txt"));
+  EXPECT_TRUE(dotFiles(out).empty()) << dotFiles(out).front();
+}
+
+// The issue's kill test: a run stopped by SIGKILL at random points (50
+// tries, delays from a fixed seed) leaves the directory with the old
+// complete set of files or the new one, never a mix, once the next run
+// has cleaned up (plush::removeStaleStaging, which every run's first write
+// calls). The cube patterns and writes in under 0.1 s after 0.6 s of
+// start-up: 40 tries kill anywhere in the run, 10 within 0.1 s of the run
+// claiming the directory (where the files are written), about 20 s in all.
+TEST(CliOutput, ARunKilledAtRandomLeavesTheOldSetOrTheNewOne) {
+  const fs::path old = freshDir("killed-old"), fresh = freshDir("killed-new"), out = freshDir("killed");
+  ASSERT_EQ(run("pattern " + data("cube.off") + " -q --no-timings --size 300 -o " + old.string()).exitCode, 0);
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(run("pattern " + data("cube.off") + " -q --no-timings --size 400 -o " + fresh.string()).exitCode, 0);
+  const double whole = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::map<std::string, std::string> before = visibleFiles(old), after = visibleFiles(fresh);
+  ASSERT_EQ(before.size(), after.size());
+  ASSERT_NE(before.at("pattern.json"), after.at("pattern.json"));
+  std::mt19937 random(39);
+  int killed = 0, completed = 0, finished = 0;
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    fs::remove_all(out);
+    fs::create_directories(out);
+    for (const auto& [name, bytes] : before) std::ofstream(out / name, std::ios::binary) << bytes;
+    const bool afterClaim = attempt >= 40;
+    const double delay = std::uniform_real_distribution<double>(0, afterClaim ? 0.1 : 1.1 * whole)(random);
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      const int null = ::open("/dev/null", O_WRONLY);
+      dup2(null, 1), dup2(null, 2);
+      execl(PLUSHLAB_EXE, PLUSHLAB_EXE, "pattern", data("cube.off").c_str(), "-q", "--no-timings", "--size", "400",
+            "-o", out.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    const auto launched = std::chrono::steady_clock::now();
+    if (afterClaim)  // the lock file appears when the run claims the directory
+      while (!fs::exists(out / ".plushlab.lock") && std::chrono::steady_clock::now() - launched < std::chrono::seconds(5))
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+    std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+    ::kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
+    (WIFSIGNALED(status) ? killed : finished)++;
+    const std::map<std::string, std::string> now = visibleFiles(out);
+    const bool journalled = std::any_of(dotFiles(out).begin(), dotFiles(out).end(),
+                                        [](const std::string& n) { return n.rfind(".plushlab-commit.", 0) == 0; });
+    if (!journalled) EXPECT_TRUE(now == before || now == after) << "try " << attempt << ", killed after " << delay << " s";
+    plush::removeStaleStaging(out);
+    const std::map<std::string, std::string> cleaned = visibleFiles(out);
+    EXPECT_TRUE(cleaned == before || cleaned == after) << "try " << attempt << ", killed after " << delay << " s";
+    if (journalled) EXPECT_TRUE(cleaned == after) << "try " << attempt;
+    completed += cleaned == after;
+    const std::vector<std::string> left = dotFiles(out);
+    EXPECT_TRUE(left.empty()) << "try " << attempt << ": " << left.front();
+  }
+  // Both outcomes were seen: the kills fell before and after the commit.
+  EXPECT_GT(killed, 0);
+  EXPECT_GT(completed, 0);
+  EXPECT_LT(completed, 50);
+  std::cerr << killed << " killed, " << finished << " finished; " << completed << " left the new set\n";
+}
+
 TEST(CliOutput, ARefusedRunLeavesNoDirectoryItMade) {
   const fs::path out = freshDir("refused-leaves-nothing");
   const CliRun r = run("pattern " + data("bad/empty.off") + " -q -o " + out.string());
@@ -540,6 +652,38 @@ TEST(CliOutput, TheSummaryNamesEveryFileWritten) {
     EXPECT_NE(r.output.find(name), std::string::npos) << name << " written but not named: " << r.output;
   }
   EXPECT_NE(r.output.find("maker: "), std::string::npos) << r.output;
+}
+
+TEST(CliOutput, AFullDiskIsAnInternalFailureThatGivesTheSystemsReason) {
+  // A 64 KiB tmpfs in a mount namespace of the test's own (unshare -rm:
+  // root or not, nothing is mounted for anyone else).
+  const fs::path mount = freshDir("full-disk");
+  fs::create_directories(mount);
+  const CliRun r = runCommand("unshare -rm sh -c 'mount -t tmpfs -o size=64k tmpfs " + mount.string() +
+                              " || exit 99; echo mounted; " + PLUSHLAB_EXE + " pattern " + data("cube.off") +
+                              " -q -o " + (mount / "out").string() + "; rc=$?; echo listing:; ls -A " + mount.string() + "; exit $rc'");
+  if (r.output.find("mounted") == std::string::npos) GTEST_SKIP() << "cannot mount a tmpfs here: " << r.output;
+  EXPECT_EQ(r.exitCode, 3) << r.output;
+  EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("cannot write"), std::string::npos) << r.output;
+  // The directory the run made is gone again: nothing half written stays.
+  const std::size_t listing = r.output.find("listing:");
+  ASSERT_NE(listing, std::string::npos) << r.output;
+  EXPECT_EQ(r.output.substr(listing), "listing:\n") << r.output;
+}
+
+TEST(CliOutput, EditPartIntoADirectoryIsABadArgumentBeforeTheWork) {
+  const fs::path out = freshDir("edit-part-into-directory");
+  fs::create_directories(out);
+  for (const std::string& target : {out.string() + "/", out.string()}) {
+    const CliRun r = run("edit-part " + data("cube.off") + " --part 0 --scale 1.1 -o " + target);
+    EXPECT_EQ(r.exitCode, 2) << target << ": " << r.output;
+    EXPECT_NE(r.output.find("is a directory, not a file"), std::string::npos) << r.output;
+  }
+  EXPECT_TRUE(fs::is_empty(out));
+  const CliRun missing = run("edit-part " + data("cube.off") + " --part 0 --scale 1.1 -o " + (out / "new/").string());
+  EXPECT_EQ(missing.exitCode, 2) << missing.output;
+  EXPECT_TRUE(fs::is_empty(out));
 }
 
 // ---- every program: --version, --help and no display (issues 39 and 41) ---

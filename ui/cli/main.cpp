@@ -54,6 +54,8 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <cerrno>
+#include <cstring>
 #include <unistd.h>
 
 namespace {
@@ -841,6 +843,13 @@ int runEditPart(const std::string& mesh, int part, plush::PartPlacement placemen
   std::error_code ignored;
   if (fs::equivalent(mesh, output, ignored))
     throw CLI::ValidationError("--output", output + " is the input mesh; write the edited model to another file");
+  // A folder cannot be the file written: refused before the work, as an
+  // output directory that cannot be used is.
+  if (output.empty() || output.back() == '/' || fs::is_directory(output))
+    throw CLI::ValidationError("--output", output + " is a directory, not a file: name the OBJ file to write (e.g. " +
+                                               (fs::path(output) / "edited.obj").lexically_normal().string() + ")");
+  if (const fs::path folder = fs::absolute(output).parent_path(); fs::is_directory(folder) && ::access(folder.c_str(), W_OK) != 0)
+    throw CLI::ValidationError("--output", output + ": cannot write into " + folder.string() + " (" + std::strerror(errno) + ")");
   const auto start = std::chrono::steady_clock::now();
   const PreparedParts p = preparedParts(mesh, segmenter);
   // A part the model does not have is a bad argument (exit 2), as a bad
