@@ -161,6 +161,7 @@ set_target_properties(plushcore plushcore_cgal plushlearn PROPERTIES POSITION_IN
 
 # plushsimulate: the sewn and stuffed toy (issue 38); Eigen only, no CGAL.
 add_library(plushsimulate STATIC
+  util/JsonDepth.cpp
   simulate/ReadPattern.cpp
   simulate/Sew.cpp
   simulate/Fabric.cpp

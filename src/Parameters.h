@@ -3,6 +3,8 @@
 // all start from `Parameters{}`.
 #pragma once
 
+#include "util/JsonDepth.h"
+
 #include "Choices.h"
 #include "seams/SeamEdit.h"
 
@@ -96,14 +98,7 @@ std::string parametersToJson(const Parameters& p);
 /// "+x", "-y", "z" (= "+z") ... as a unit vector; throws InvalidInput naming `what` otherwise.
 std::array<double, 3> axisDirection(const std::string& name, const std::string& what);
 
-/// How deep params.json (or a workbench project holding it) may nest arrays
-/// and objects: its own keys need 4 levels. Deeper texts are refused before
-/// they are parsed, which takes memory and time by the level.
-inline constexpr int kMaxJsonDepth = 64;
-
-/// Throws InvalidInput naming `sourceName`, the depth and where the text goes
-/// deeper than kMaxJsonDepth. Linear in the text, no allocation.
-void checkJsonDepth(const std::string& text, const std::string& sourceName);
+// kMaxJsonDepth and checkJsonDepth: util/JsonDepth.h.
 
 /// Reads a params.json text over `base`: keys present replace values, unknown
 /// keys or values out of range throw InvalidInput naming `sourceName` and the key

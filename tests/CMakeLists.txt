@@ -106,7 +106,8 @@ target_compile_definitions(ui_tests PRIVATE
 add_dependencies(ui_tests plushlab-workbench)
 vtk_module_autoinit(TARGETS ui_tests MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
 foreach(test opensRunsAndEveryViewShowsTheMesh alphaReRunsOnlyTheEdgeWeightsAndChangesW
-        cancelKeepsThePreviousResult badFileShowsTheErrorAndKeepsTheMesh aRefusedMeshIsWrappedWhenTheOfferIsTaken
+        cancelKeepsThePreviousResult badFileShowsTheErrorAndKeepsTheMesh aProjectNestedTooDeepIsRefused
+        aRefusedMeshIsWrappedWhenTheOfferIsTaken
         clickSelectsAPieceInBothViewsAndHoverReadsEdgeWeights seamEditsRunAndUndoGivesBackTheSamePattern
         scriptedScreenshotWritesAPictureAndQuits aPartMovedIsMergedBackAndUndoGivesTheModelBack
         templateMethodRunsAndAChosenTemplateIsUsed theLearnedSegmenterIsChosenInThePanelAndNamesTheParts

@@ -1,5 +1,7 @@
 #include "simulate/ReadPattern.h"
 
+#include "util/JsonDepth.h"
+
 #include "mesh/Errors.h"
 
 #include <nlohmann/json.hpp>
@@ -148,6 +150,7 @@ PatternSeam readSeam(const Reader& r, const json& j, const std::string& where,
 
 Pattern readPatternJson(const std::string& text, const std::string& name) {
   const Reader r{name};
+  checkJsonDepth(text, name, "a pattern file");  // before parsing, which takes memory by the level
   json j;
   try {
     j = json::parse(text);

@@ -264,6 +264,27 @@ class WorkbenchTest : public QObject {
     QCOMPARE(w.shown().mesh, QString("triceratops.off"));
   }
 
+  // A project nested deeper than any project is refused before it is
+  // parsed, with the reason, and nothing runs (issue 39).
+  void aProjectNestedTooDeepIsRefused() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("deep.json");
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("{\"mesh\": \"x.off\", \"parameters\": " + QByteArray(100000, '[') + QByteArray(100000, ']') + "}");
+    file.close();
+    Workbench w;
+    QSignalSpy started(&w, &Workbench::runFinished);
+    QVERIFY(!w.loadProject(path));
+    QMessageBox* error = nullptr;
+    for (QMessageBox* box : w.findChildren<QMessageBox*>())
+      if (box->isVisible()) error = box;
+    QVERIFY(error);
+    QVERIFY2(error->text().contains("nest 100001 levels deep, more than the 64 a project file may"),
+             qPrintable(error->text()));
+    QCOMPARE(started.count(), 0);
+  }
+
   // The offer to wrap a refused mesh, taken: the wrap parameter is set and
   // the mesh patterned from its wrap.
   void aRefusedMeshIsWrappedWhenTheOfferIsTaken() {

@@ -311,6 +311,17 @@ TEST(SimulateInput, AnotherVersionIsRefused) {
             std::string::npos);
 }
 
+// A pattern nested deeper than any pattern.json is refused before it is
+// parsed (parsing takes memory by the level: 725 MB for 10 MB of '[').
+TEST(SimulateInput, APatternNestedTooDeepIsRefusedBeforeItIsParsed) {
+  const std::string text = "{\"format\": \"plushlab-pattern\", \"version\": 1, \"pieces\": " +
+                           std::string(100000, '[') + std::string(100000, ']') + "}";
+  const std::string message = refusal([&] { readPatternJson(text, "deep.json"); });
+  EXPECT_NE(message.find("deep.json: arrays and objects nest 100001 levels deep, more than the 64 a pattern file may"),
+            std::string::npos)
+      << message;
+}
+
 TEST(SimulateInput, ASeamSideOnAMissingPieceIsRefused) {
   const Pattern pattern = cappedCylinder(50, 100, 4, 30);
   const std::string message =

@@ -1016,7 +1016,9 @@ bool Workbench::loadProject(const QString& path) {
     return false;
   }
   try {
-    const nlohmann::json project = nlohmann::json::parse(in.readAll().toStdString());
+    const std::string text = in.readAll().toStdString();
+    checkJsonDepth(text, path.toStdString(), "a project file");  // before parsing: memory by the level
+    const nlohmann::json project = nlohmann::json::parse(text);
     const Parameters p = parametersFromJson(project.at("parameters").dump(), path.toStdString());
     panel_->setParameters(p);
     // The project's edits replace this session's; they cannot be undone one by one.
