@@ -385,6 +385,25 @@ Piece checkPiece(const json& object, size_t index, const InputMesh& in, double m
              num(area2d) + " mm^2, 3D " + num(area3d) + " mm^2" +
              (shrink != 1.0 ? ", stuffing_shrink " + num(shrink) : std::string()) + ")");
 
+  // Degenerate pieces no cutter can cut, at any size: zero area (under
+  // kZeroAreaShare of the surface) or a needle (2 area / perimeter, half
+  // the width of a strip, under kNeedleShare of the surface's square root).
+  const double surface = ctx.report.surfaceAreaMm2;
+  if (surface > 0 && outlineRead && flipped == 0) {
+    double perimeter = 0;
+    for (std::size_t k = 0; k < piece.outline.size(); ++k) {
+      const Point2 &a = piece.v2[piece.outline[k]], &b = piece.v2[piece.outline[(k + 1) % piece.outline.size()]];
+      perimeter += std::hypot(b[0] - a[0], b[1] - a[1]);
+    }
+    const double width = perimeter > 0 ? 2 * area2d / perimeter : 0;
+    if (!(area2d >= kZeroAreaShare * surface))
+      ctx.fail(who + ": zero-area piece: " + num(area2d) + " mm^2, under " + num(kZeroAreaShare * surface) +
+               " mm^2 (" + num(kZeroAreaShare) + " of the surface)");
+    else if (!(width >= kNeedleShare * std::sqrt(surface)))
+      ctx.fail(who + ": needle piece: 2 area / perimeter " + num(width) + " mm (" + num(area2d) + " mm^2, " +
+               num(perimeter) + " mm around), under " + num(kNeedleShare * std::sqrt(surface)) + " mm");
+  }
+
   const auto boundary = checkDisk(tris, nv, who, ctx);
   if (outlineRead) checkOutline(piece, boundary, ctx);
   return piece;

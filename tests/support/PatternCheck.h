@@ -57,8 +57,17 @@ struct PatternReport {
 /// edge in exactly one seam side; sewn sides meet at the same 3D end points
 /// (1e-6 of the diagonal) and have 2D lengths within 0.5 %; placed pieces on a
 /// sheet do not overlap (cut_outline if non-empty, else the outline; placed =
-/// rotate by rotation_deg counter-clockwise about the origin, then + (x, y)).
+/// rotate by rotation_deg counter-clockwise about the origin, then + (x, y));
+/// no piece zero-area or a needle (kZeroAreaShare, kNeedleShare).
 /// Never throws on any JSON value; an unreadable mesh is a violation.
 PatternReport checkPattern(const nlohmann::json& pattern, const std::string& inputMeshPath);
+
+/// A piece is refused as zero-area when its 2D area is under this share of
+/// the input's surface (at 300 mm the teddy's floor is 0.015 mm^2), and as a
+/// needle when 2 area / perimeter (half a strip's width) is under this share
+/// of the square root of the surface (the teddy's: 0.08 mm). Pieces too
+/// narrow to sew (under twice the allowance across) are far above both.
+inline constexpr double kZeroAreaShare = 1e-7;
+inline constexpr double kNeedleShare = 2e-4;
 
 }  // namespace plush::check

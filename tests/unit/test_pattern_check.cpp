@@ -136,6 +136,25 @@ TEST(PatternCheck, ExactCubePasses) {
   EXPECT_NEAR(r.surfaceAreaMm2, 60000, 1e-6);
 }
 
+// Issue 39 #10: a piece of (almost) no area, or a needle, is refused. The
+// cube's face P1 squashed to 100 x 0.00005 mm (0.005 mm^2, under 1e-7 of
+// the 60,000 mm^2 surface) and to 100 x 0.004 mm (0.4 mm^2, 0.004 mm wide).
+TEST(PatternCheck, ZeroAreaAndNeedlePiecesAreRefused) {
+  const auto squashed = [](double height) {
+    json p = cubePattern();
+    p["pieces"][0]["vertices_2d"] = {{0, 0}, {100, 0}, {100, height}, {0, height}};
+    return checkPattern(p, kCube);
+  };
+  const PatternReport zero = squashed(5e-5);
+  EXPECT_TRUE(hasViolation(zero, {"P1", "zero-area piece", "0.005 mm^2"}));
+  const PatternReport needle = squashed(0.004);
+  EXPECT_TRUE(hasViolation(needle, {"P1", "needle piece"}));
+  EXPECT_FALSE(hasViolation(needle, {"zero-area"}));
+  // A strip 2 mm wide (far too narrow to sew, but cuttable) is neither.
+  EXPECT_FALSE(hasViolation(squashed(2), {"needle"}));
+  EXPECT_FALSE(hasViolation(squashed(2), {"zero-area"}));
+}
+
 TEST(PatternCheck, MissingFace) {
   json p = cubePattern();
   p["pieces"][2]["faces"] = json::array();
