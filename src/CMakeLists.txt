@@ -173,6 +173,7 @@ add_dependencies(plushcore plushlearn)
 
 # plushsimulate: the sewn and stuffed toy (issue 38); Eigen only, no CGAL.
 add_library(plushsimulate STATIC
+  util/JsonDepth.cpp
   simulate/ReadPattern.cpp
   simulate/Sew.cpp
   simulate/Fabric.cpp
