@@ -617,13 +617,18 @@ TEST(CliOutput, ARunKilledAtRandomLeavesTheOldSetOrTheNewOne) {
     waitpid(child, &status, 0);
     (WIFSIGNALED(status) ? killed : finished)++;
     const std::map<std::string, std::string> now = visibleFiles(out);
-    const bool journalled = std::any_of(dotFiles(out).begin(), dotFiles(out).end(),
+    const std::vector<std::string> hidden = dotFiles(out);
+    const bool journalled = std::any_of(hidden.begin(), hidden.end(),
                                         [](const std::string& n) { return n.rfind(".plushlab-commit.", 0) == 0; });
-    if (!journalled) EXPECT_TRUE(now == before || now == after) << "try " << attempt << ", killed after " << delay << " s";
+    if (!journalled) {
+      EXPECT_TRUE(now == before || now == after) << "try " << attempt << ", killed after " << delay << " s";
+    }
     plush::removeStaleStaging(out);
     const std::map<std::string, std::string> cleaned = visibleFiles(out);
     EXPECT_TRUE(cleaned == before || cleaned == after) << "try " << attempt << ", killed after " << delay << " s";
-    if (journalled) EXPECT_TRUE(cleaned == after) << "try " << attempt;
+    if (journalled) {
+      EXPECT_TRUE(cleaned == after) << "try " << attempt;
+    }
     completed += cleaned == after;
     const std::vector<std::string> left = dotFiles(out);
     EXPECT_TRUE(left.empty()) << "try " << attempt << ": " << left.front();
