@@ -20,6 +20,7 @@
 #include "seams/SegmentationParts.h"
 
 #include <algorithm>
+#include <functional>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -413,39 +414,48 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& removed, const PatternRequest
   if (out.mirrored)
     for (int e : edgesBetweenHalves(seams.mesh, seams.topo, *r.symmetry)) fixed[e] = 1;
   const double least = std::max(2.0 * r.sheets.allowanceMm, kNarrowestSewnMm) / layoutScale(out.pattern, r.sheets);
-  // Joins that did not help, and with mirrored halves the other half's
-  // pieces, which the half's images replace.
-  std::set<NarrowJoin> refused;
+  // With mirrored halves the other half's pieces, which the half's images replace.
   std::vector<char> skipped(seams.mesh.numTriangles(), 0);
   if (out.mirrored)
     for (int t = out.mirrored->halfTriangles; t < seams.mesh.numTriangles(); ++t) skipped[t] = 1;
+  // Joins the pieces `find` names one at a time, at most `tries` times,
+  // keeping a join when fewer such pieces are left once flattened again.
+  auto joinPieces = [&](const std::function<std::vector<int>(const Pattern&)>& find, int tries) {
+    int kept = 0;
+    std::set<NarrowJoin> refused;  // joins that did not help
+    std::vector<int> found = find(out.pattern);
+    for (int merge = 0; merge < tries && !found.empty(); ++merge) {
+      const std::vector<std::uint8_t> kindsBefore = assembly.edgeKinds;
+      const std::optional<NarrowJoin> joined =
+          mergeNarrowPiece(found, pieces, seams.mesh, seams.topo, fixed, skipped, refused, assembly.edgeKinds);
+      if (!joined) break;
+      Pattern patternBefore = out.pattern;
+      PieceSet piecesBefore = pieces;
+      const int roundsBefore = out.recutRounds;
+      try {
+        pieces = flattenUntilAllPass();
+        std::vector<int> after = find(out.pattern);
+        if (after.size() < found.size()) {
+          found = std::move(after);
+          ++kept;
+          continue;
+        }
+      } catch (const SolverFailure&) {  // a join that leaves a piece no disk
+      }
+      refused.insert(*joined);
+      assembly.edgeKinds = kindsBefore;
+      out.pattern = std::move(patternBefore);
+      pieces = std::move(piecesBefore);
+      out.recutRounds = roundsBefore;
+    }
+    return kept;
+  };
   const int joins = static_cast<int>(std::clamp<long long>(
       kNarrowJoinFaces / std::max(1, seams.mesh.numTriangles()), kMinNarrowJoins, kMaxNarrowJoins));
-  std::vector<int> narrow = narrowPieceIndices(out.pattern, least);
-  for (int merge = 0; merge < joins && !narrow.empty(); ++merge) {
-    const std::vector<std::uint8_t> kindsBefore = assembly.edgeKinds;
-    const std::optional<NarrowJoin> joined =
-        mergeNarrowPiece(narrow, pieces, seams.mesh, seams.topo, fixed, skipped, refused, assembly.edgeKinds);
-    if (!joined) break;
-    Pattern patternBefore = out.pattern;
-    PieceSet piecesBefore = pieces;
-    const int roundsBefore = out.recutRounds;
-    try {
-      pieces = flattenUntilAllPass();
-      std::vector<int> after = narrowPieceIndices(out.pattern, least);
-      if (after.size() < narrow.size()) {
-        narrow = std::move(after);
-        ++out.narrowMerged;
-        continue;
-      }
-    } catch (const SolverFailure&) {  // a join that leaves a piece no disk
-    }
-    refused.insert(*joined);
-    assembly.edgeKinds = kindsBefore;
-    out.pattern = std::move(patternBefore);
-    pieces = std::move(piecesBefore);
-    out.recutRounds = roundsBefore;
-  }
+  out.narrowMerged = joinPieces([&](const Pattern& p) { return narrowPieceIndices(p, least); }, joins);
+  // Specks (a piece of a triangle or a needle, which no one can cut) are
+  // joined whatever the number of narrow pieces, until none is left.
+  out.specksMerged = joinPieces(speckPieceIndices, 2 * static_cast<int>(speckPieceIndices(out.pattern).size()));
   out.facePiece = std::move(pieces.facePiece);
   out.kinds = std::move(assembly.edgeKinds);
   if (out.mirrored) {

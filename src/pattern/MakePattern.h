@@ -142,6 +142,7 @@ struct FlattenStage {
   int recutRounds = 0;
   int cutToFitFabric = 0;           // pieces cut because the sheets' fabric was too narrow for them
   int narrowMerged = 0;             // pieces too narrow to sew joined to a neighbour
+  int specksMerged = 0;             // specks (pattern/MergeNarrowPieces) joined to a neighbour
   std::map<std::string, double> seconds;
   // With the request's symmetry: the mesh the pieces were cut from (the
   // half's seams and their images; kinds and facePiece are per its edges

@@ -5,6 +5,7 @@
 #include "seams/SeamGraph.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace plush {
@@ -13,6 +14,41 @@ std::vector<int> narrowPieceIndices(const Pattern& pattern, double leastWidth) {
   std::vector<int> out;
   for (std::size_t p = 0; p < pattern.pieces.size(); ++p)
     if (offsetOutline(outlinePoints(pattern.pieces[p]), -0.5 * leastWidth).empty()) out.push_back(static_cast<int>(p));
+  return out;
+}
+
+namespace {
+
+double pieceArea2d(const PatternPiece& piece) {
+  double area = 0.0;
+  for (const auto& t : piece.triangles) {
+    const Eigen::Vector2d u = piece.vertices2d[t[1]] - piece.vertices2d[t[0]];
+    const Eigen::Vector2d v = piece.vertices2d[t[2]] - piece.vertices2d[t[0]];
+    area += 0.5 * std::abs(u.x() * v.y() - u.y() * v.x());
+  }
+  return area;
+}
+
+double outlineLength(const PatternPiece& piece) {
+  double length = 0.0;
+  for (std::size_t k = 0; k < piece.outline.size(); ++k)
+    length += (piece.vertices2d[piece.outline[(k + 1) % piece.outline.size()]] - piece.vertices2d[piece.outline[k]]).norm();
+  return length;
+}
+
+}  // namespace
+
+std::vector<int> speckPieceIndices(const Pattern& pattern) {
+  std::vector<double> areas;
+  double total = 0.0;
+  for (const PatternPiece& piece : pattern.pieces) total += areas.emplace_back(pieceArea2d(piece));
+  std::vector<int> out;
+  for (std::size_t p = 0; p < pattern.pieces.size(); ++p) {
+    const double perimeter = outlineLength(pattern.pieces[p]);
+    const double width = perimeter > 0 ? 2 * areas[p] / perimeter : 0.0;
+    if (areas[p] < kSpeckAreaShare * total || width < kSpeckWidthShare * std::sqrt(total))
+      out.push_back(static_cast<int>(p));
+  }
   return out;
 }
 

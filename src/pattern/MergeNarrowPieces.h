@@ -21,6 +21,13 @@ namespace plush {
 /// vertices2d), in order.
 std::vector<int> narrowPieceIndices(const Pattern& pattern, double leastWidth);
 
+/// The pieces of `pattern` no cutter can cut at any size ("specks"): a 2D
+/// area under kSpeckAreaShare of all pieces' area, or a width (2 area /
+/// perimeter) under kSpeckWidthShare of that area's square root. Ten times
+/// the bounds at which check_pattern refuses a piece as zero-area or a needle.
+constexpr double kSpeckAreaShare = 1e-6, kSpeckWidthShare = 2e-3;
+std::vector<int> speckPieceIndices(const Pattern& pattern);
+
 /// A join of two pieces, each by its smallest face: the narrow one and its neighbour.
 using NarrowJoin = std::pair<int, int>;
 

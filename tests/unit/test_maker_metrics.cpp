@@ -3,6 +3,7 @@
 // a trapezoid and its mirror image (a pair), a strip too narrow to sew, and
 // a piece whose model is 10 % larger than its flat shape (stretch 0.1).
 #include "pattern/MakerMetrics.h"
+#include "pattern/MergeNarrowPieces.h"
 #include "pattern/MirrorPairs.h"
 #include "pattern/PieceShape.h"
 
@@ -83,4 +84,17 @@ TEST(MakerMetrics, StretchIsTheModelsLengthOverTheFabricsAndNarrowStripsAreCount
 }
 
 }  // namespace
+// Specks are judged against all pieces' area: beside two 100 mm squares, a
+// 0.01 mm^2 triangle (under 1e-6 of 20,000 mm^2) and a 50 mm x 0.1 mm strip
+// (2 area / perimeter 0.1 mm, under 2e-3 of 141 mm) are specks; a 5 mm
+// square and a 50 mm x 2 mm strip are not.
+TEST(Specks, ATinyPieceAndANeedleAreSpecksASmallSquareAndAStripAreNot) {
+  Pattern pattern;
+  pattern.pieces = {piece("A", kSquare), piece("B", kSquare), piece("tiny", {{0, 0}, {0.2, 0}, {0, 0.1}}),
+                    piece("needle", {{0, 0}, {50, 0}, {50, 0.1}, {0, 0.1}}),
+                    piece("small", {{0, 0}, {5, 0}, {5, 5}, {0, 5}}),
+                    piece("strip", {{0, 0}, {50, 0}, {50, 2}, {0, 2}})};
+  EXPECT_EQ(speckPieceIndices(pattern), (std::vector<int>{2, 3}));
+}
+
 }  // namespace plush
