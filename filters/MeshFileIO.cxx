@@ -214,9 +214,7 @@ void checkLegacyCounts(const std::string& path, std::uintmax_t fileSize) {
 // cells first (NumberOfPoints="1000000000" in a file of 2 KB asked for 12 GB):
 // a count must fit in the file at the most a compressor packs (zlib: about
 // 1032 to 1), one byte per value.
-void checkXmlCounts(const std::string& path, std::uintmax_t fileSize) {
-  std::ifstream in(path, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+void checkXmlCounts(const std::string& path, const std::string& text, std::uintmax_t fileSize) {
   const std::string key = "NumberOf";
   const long double most = 1100.0L * static_cast<long double>(fileSize) + 1024;
   for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + key.size())) {
@@ -227,6 +225,49 @@ void checkXmlCounts(const std::string& path, std::uintmax_t fileSize) {
     if (!(count >= 0) || count * (name == "NumberOfPoints" ? 3 : 1) > most)
       throw InvalidInput(path + ": " + name + "=\"" + text.substr(q + 2, std::min<std::size_t>(24, text.find('"', q + 2) - q - 2)) +
                          "\" is more than the file's " + std::to_string(fileSize) + " bytes can hold");
+  }
+}
+
+// A compressed array's header (raw appended data) declares its number of
+// blocks and their sizes, and the XML parser allocates a list of that many
+// sizes and a buffer of a block's size before it reads them (a header of
+// 1.4e14 blocks in a file of 2.6 KB asked for 1 PB): the list must fit in
+// the file, a block in what the file inflates to (as checkXmlCounts).
+void checkXmlBlockHeaders(const std::string& path, const std::string& text, std::uintmax_t fileSize) {
+  if (text.find("compressor=\"vtk") == std::string::npos) return;
+  const std::size_t appended = text.find("<AppendedData");
+  if (appended == std::string::npos) return;
+  const std::size_t tagEnd = text.find('>', appended);
+  if (tagEnd == std::string::npos || text.substr(appended, tagEnd - appended).find("\"raw\"") == std::string::npos) return;
+  const std::size_t start = text.find('_', tagEnd);
+  if (start == std::string::npos) return;
+  const std::size_t headerBytes = text.find("header_type=\"UInt64\"") < appended ? 8 : 4;
+  const bool bigEndian = text.find("byte_order=\"BigEndian\"") < appended;
+  auto word = [&](std::size_t at) {
+    unsigned long long v = 0;
+    for (std::size_t b = 0; b < headerBytes; ++b) {
+      const auto byte = static_cast<unsigned char>(text[at + b]);
+      v |= static_cast<unsigned long long>(byte) << (8 * (bigEndian ? headerBytes - 1 - b : b));
+    }
+    return static_cast<long double>(v);
+  };
+  const long double most = 1100.0L * static_cast<long double>(fileSize) + 1024;
+  for (std::size_t at = text.find("<DataArray"); at != std::string::npos && at < appended;
+       at = text.find("<DataArray", at + 1)) {
+    const std::string tag = text.substr(at, text.find('>', at) - at);
+    const std::size_t offsetAt = tag.find(" offset=\"");
+    if (tag.find("format=\"appended\"") == std::string::npos || offsetAt == std::string::npos) continue;
+    const long double offset = std::strtold(tag.c_str() + offsetAt + 9, nullptr);
+    const long double left = static_cast<long double>(text.size()) - static_cast<long double>(start + 1) - offset;
+    if (!(offset >= 0) || left < 3.0L * headerBytes) continue;  // the reader says what is wrong
+    const std::size_t header = start + 1 + static_cast<std::size_t>(offset);
+    const long double blocks = word(header), blockSize = word(header + headerBytes),
+                      lastSize = word(header + 2 * headerBytes);
+    if ((3.0L + blocks) * headerBytes > left || blockSize > most || lastSize > most)
+      throw InvalidInput(path + ": the compressed array at offset " + std::to_string(static_cast<long long>(offset)) +
+                         " declares " + std::to_string(static_cast<unsigned long long>(blocks)) + " blocks of " +
+                         std::to_string(static_cast<unsigned long long>(blockSize)) + " bytes, more than the file's " +
+                         std::to_string(fileSize) + " bytes can hold");
   }
 }
 
@@ -326,7 +367,12 @@ TriMesh readMeshFile(const std::string& path) {
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec || size == 0) throw InvalidInput(path + ": empty file");
   if (ext == "vtk") checkLegacyCounts(path, size);
-  if (ext == "vtp") checkXmlCounts(path, size);
+  if (ext == "vtp") {
+    std::ifstream in(path, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    checkXmlCounts(path, text, size);
+    checkXmlBlockHeaders(path, text, size);
+  }
   vtkSmartPointer<vtkPolyData> raw = ext == "vtp" ? readWithVtk<vtkXMLPolyDataReader>(path, false)
                                                   : readWithVtk<vtkPolyDataReader>(path, true);
   checkPolyData(raw, path);
