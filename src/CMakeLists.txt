@@ -82,6 +82,7 @@ add_library(plushcore STATIC
   flatten/OverlapCheck.cpp
   flatten/PolygonWidth.cpp
   flatten/MassSpringFlattening.cpp
+  flatten/SpringLevels.cpp
   seams/SeamGraph.cpp
   seams/Pieces.cpp
   seams/ShortestPaths.cpp
@@ -153,7 +154,7 @@ set_source_files_properties(parts/LearnedParts.cpp PROPERTIES
 # does not reach; each is a known false positive of that compiler.
 set_source_files_properties(fields/CurveSkeleton.cpp PROPERTIES COMPILE_OPTIONS -Wno-dangling-pointer)
 set_source_files_properties(parts/MeshUnion.cpp parts/FaceGraphCut.cpp seams/SegmentationParts.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-set_source_files_properties(flatten/MassSpringFlattening.cpp PROPERTIES COMPILE_OPTIONS -Wno-free-nonheap-object)
+set_source_files_properties(flatten/SpringLevels.cpp PROPERTIES COMPILE_OPTIONS -Wno-free-nonheap-object)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
