@@ -81,6 +81,7 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
     SegmentationOptions options;
     options.clusters = r.segmentationClusters;
     options.smoothing = r.segmentationSmoothing;
+    options.threads = r.threads;
     facePart = segmentParts(mesh, options).facePart;
     if (r.refineParts) facePart = refineParts(mesh, topo, facePart);
   }

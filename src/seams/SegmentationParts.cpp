@@ -12,7 +12,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <string>
+#include <thread>
+#include <vector>
 
 // Determinism (CGAL 5.5.1): the SDF rays follow a fixed Vogel (golden-angle)
 // disk pattern and the k-means / EM clustering use their own CGAL::Random
@@ -26,6 +29,37 @@ namespace {
 
 using Face = SurfaceMesh::Face_index;
 using SdfMap = SurfaceMesh::Property_map<Face, double>;
+
+// CGAL::sdf_values (cone 2pi/3, 25 rays, postprocessed) with its rays cast on
+// `threads` threads: each face's value is computed alone from the AABB tree
+// (read only once built), so the values are CGAL's, byte for byte, for any
+// count; the smoothing and normalisation then run as sdf_values runs them.
+std::pair<double, double> sdfValues(const SurfaceMesh& sm, SdfMap sdf, int threads) {
+  using Points = SurfaceMesh::Property_map<SurfaceMesh::Vertex_index, SurfaceMesh::Point>;
+  using Kernel = CGAL::Kernel_traits<SurfaceMesh::Point>::Kernel;
+  const CGAL::internal::SDF_calculation<SurfaceMesh, Points, Kernel, true> rays(sm, sm.points(), false, true, Kernel());
+  const std::vector<Face> faces(sm.faces().begin(), sm.faces().end());
+  const std::size_t n = faces.size();
+  const int count = static_cast<int>(std::clamp<std::size_t>(
+      threads > 0 ? static_cast<std::size_t>(threads) : std::max(1u, std::thread::hardware_concurrency()), 1,
+      std::max<std::size_t>(1, n / 1000)));
+  std::vector<std::exception_ptr> failures(count);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < count; ++t)
+    pool.emplace_back([&, t] {
+      try {
+        rays.calculate_sdf_values(faces.begin() + static_cast<long>(n * t / count),
+                                  faces.begin() + static_cast<long>(n * (t + 1) / count), 2.0 / 3.0 * CGAL_PI, 25, sdf);
+      } catch (...) {
+        failures[t] = std::current_exception();
+      }
+    });
+  for (std::thread& thread : pool) thread.join();
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
+  CGAL::internal::Postprocess_sdf_values<SurfaceMesh> postprocess;
+  return postprocess.postprocess<CGAL::internal::Bilateral_filtering<SurfaceMesh>>(sm, sdf);
+}
 
 void checkArguments(const TriMesh& mesh, const SegmentationOptions& options) {
   if (mesh.numTriangles() == 0) throw InvalidInput("segmentation: the mesh has no triangles");
@@ -79,7 +113,7 @@ SegmentationParts segmentParts(const TriMesh& mesh, const SegmentationOptions& o
   const SdfMap sdfMap = sm.add_property_map<Face, double>("f:sdf", 0.0).first;
   std::pair<double, double> range;  // before the normalisation to [0, 1]
   try {
-    range = CGAL::sdf_values(sm, sdfMap);  // cone 2pi/3, 25 rays, postprocessed
+    range = sdfValues(sm, sdfMap, options.threads);
   } catch (const std::exception& e) {
     throw SolverFailure(std::string("SDF computation failed: ") + e.what());
   }

@@ -14,6 +14,7 @@ struct SegmentationOptions {
   int clusters = 5;            // k of CGAL's segmentation_from_sdf_values
   double smoothing = 0.26;     // lambda of its graph cut
   double minPartArea = 0.02;   // parts with less than this fraction of the total surface area are merged
+  int threads = 0;             // of the SDF's rays (0: all cores); its values are the same for any count
 };
 
 struct SegmentationParts {

@@ -106,11 +106,15 @@ TEST(Segmentation, CapsuleStarSeparatesTheArmsFromTheCentre) {
   EXPECT_GE(tipParts.size(), 4u);
 }
 
-TEST(Segmentation, TriceratopsPartsAreConnectedAndReproducible) {
+// The SDF's rays run on several threads: the values and parts are the same
+// for any count.
+TEST(Segmentation, TriceratopsPartsAreConnectedAndReproducibleOnAnyThreads) {
   if (!sampleExists("triceratops.off")) GTEST_SKIP() << "triceratops.off missing: run ./run.sh samples";
   const TriMesh mesh = loadSample("triceratops.off").mesh;
-  const SegmentationOptions options;
+  SegmentationOptions options;
+  options.threads = 3;
   const SegmentationParts first = segmentParts(mesh, options);
+  options.threads = 1;
   expectValidParts(mesh, first);
   expectNoSmallPart(mesh, first, options.minPartArea);
   EXPECT_GE(first.parts, 3);
