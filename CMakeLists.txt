@@ -37,6 +37,18 @@ add_subdirectory(filters)
 add_subdirectory(python)   # optional: the filters for Python
 add_subdirectory(ui)
 
+# cmake --install BUILD --prefix PREFIX: the programs in PREFIX/bin, the point
+# network's module in PREFIX/lib/plushlab, the templates and the segmenter's
+# weights in PREFIX/share/plushlab, where the programs look first
+# (src/util/ShippedFiles.h).
+foreach(program plushlab plushlab-workbench plushlab-render)
+  if(TARGET ${program})
+    install(TARGETS ${program} RUNTIME DESTINATION bin)
+  endif()
+endforeach()
+install(TARGETS plushlearn LIBRARY DESTINATION lib/plushlab)
+install(DIRECTORY resources/templates resources/segmenter DESTINATION share/plushlab)
+
 if(PLUSH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -175,6 +175,7 @@ add_dependencies(plushcore plushlearn)
 # plushsimulate: the sewn and stuffed toy (issue 38); Eigen only, no CGAL.
 add_library(plushsimulate STATIC
   util/JsonDepth.cpp
+  util/ShippedFiles.cpp
   simulate/ReadPattern.cpp
   simulate/Sew.cpp
   simulate/Fabric.cpp

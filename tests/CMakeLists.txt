@@ -73,13 +73,14 @@ target_compile_definitions(filter_tests PRIVATE
 gtest_discover_tests(filter_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(e2e_tests e2e/test_cli.cpp e2e/test_pattern.cpp e2e/test_sheets.cpp e2e/test_report.cpp
-  e2e/test_template_method.cpp e2e/test_wrap.cpp e2e/test_segmenter.cpp)
+  e2e/test_template_method.cpp e2e/test_wrap.cpp e2e/test_segmenter.cpp e2e/test_install.cpp)
 target_link_libraries(e2e_tests PRIVATE plushfilters plushshapes plushpatterncheck GTest::gtest_main VTK::IOImage ZLIB::ZLIB)
 target_compile_definitions(e2e_tests PRIVATE
   PLUSH_TEST_DATA_DIR="${PLUSH_TEST_DATA_DIR}" PLUSH_SAMPLES_DIR="${PLUSH_SAMPLES_DIR}"
   PLUSHLAB_EXE="$<TARGET_FILE:plushlab>" PLUSHLAB_RENDER_EXE="$<TARGET_FILE:plushlab-render>"
   PLUSHLAB_WORKBENCH_EXE="$<TARGET_FILE:plushlab-workbench>" CHECK_PATTERN_EXE="$<TARGET_FILE:check_pattern>"
-  WITH_DISPLAY_SH="${CMAKE_CURRENT_SOURCE_DIR}/support/with_display.sh")
+  WITH_DISPLAY_SH="${CMAKE_CURRENT_SOURCE_DIR}/support/with_display.sh"
+  CMAKE_COMMAND_PATH="${CMAKE_COMMAND}" PLUSH_BUILD_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(e2e_tests plushlab plushlab-render plushlab-workbench check_pattern)
 # Pattern runs that several tests only read are made once per ctest run
 # (support/SharedRun.h) in a folder this fixture empties first.

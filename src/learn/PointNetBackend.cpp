@@ -1,6 +1,7 @@
 #include "learn/PointNetBackend.h"
 
 #include "mesh/Errors.h"
+#include "util/ShippedFiles.h"
 
 #include <dlfcn.h>
 
@@ -11,7 +12,7 @@ namespace plush {
 
 std::string pointNetModulePath() {
   const char* chosen = std::getenv("PLUSH_LEARN_MODULE");
-  return chosen && *chosen ? chosen : PLUSH_LEARN_MODULE;
+  return chosen && *chosen ? chosen : shippedFile("lib/plushlab/libplushlearn.so", PLUSH_LEARN_MODULE);
 }
 
 const PointNetBackend& pointNetBackend() {

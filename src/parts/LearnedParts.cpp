@@ -3,6 +3,7 @@
 #include "learn/MeshPoints.h"
 #include "parts/PartRegions.h"
 #include "parts/RefineSegmentation.h"
+#include "util/ShippedFiles.h"
 
 #include <Eigen/Geometry>
 
@@ -168,7 +169,9 @@ LearnedParts segmentLearned(const TriMesh& mesh, const MeshTopology& topo, const
   return out;
 }
 
-std::string shippedSegmenterPath() { return PLUSH_SEGMENTER_PATH; }
+std::string shippedSegmenterPath() {
+  return shippedFile("share/plushlab/segmenter/pointnet.pt", PLUSH_SEGMENTER_PATH);
+}
 
 const PointNetSegmenter& shippedSegmenter() {
   static std::once_flag once;

@@ -20,9 +20,9 @@
 #include "seams/SegmentationParts.h"
 
 #include <algorithm>
-#include <functional>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <set>
@@ -455,7 +455,8 @@ FlattenStage flattenPieces(const SmoothedSeamMesh& removed, const PatternRequest
       kNarrowJoinFaces / std::max(1, seams.mesh.numTriangles()), kMinNarrowJoins, kMaxNarrowJoins));
   out.narrowMerged = joinPieces([&](const Pattern& p) { return narrowPieceIndices(p, least); }, joins);
   // Specks (a piece of a triangle or a needle, which no one can cut) are
-  // joined whatever the number of narrow pieces, until none is left.
+  // then joined whatever the number of narrow pieces, while a join leaves
+  // fewer specks.
   out.specksMerged = joinPieces(speckPieceIndices, 2 * static_cast<int>(speckPieceIndices(out.pattern).size()));
   out.facePiece = std::move(pieces.facePiece);
   out.kinds = std::move(assembly.edgeKinds);

@@ -4,6 +4,7 @@
 #include "mesh/MeshReader.h"
 #include "mesh/MeshTopology.h"
 #include "mesh/MeshWriter.h"
+#include "util/ShippedFiles.h"
 
 #include <nlohmann/json.hpp>
 
@@ -166,6 +167,6 @@ std::vector<SeamTemplate> readTemplateLibrary(const std::string& directory) {
   return library;
 }
 
-std::string defaultTemplateDirectory() { return PLUSH_TEMPLATES_DIR; }
+std::string defaultTemplateDirectory() { return shippedFile("share/plushlab/templates", PLUSH_TEMPLATES_DIR); }
 
 }  // namespace plush
