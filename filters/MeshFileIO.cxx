@@ -228,46 +228,82 @@ void checkXmlCounts(const std::string& path, const std::string& text, std::uintm
   }
 }
 
-// A compressed array's header (raw appended data) declares its number of
-// blocks and their sizes, and the XML parser allocates a list of that many
-// sizes and a buffer of a block's size before it reads them (a header of
-// 1.4e14 blocks in a file of 2.6 KB asked for 1 PB): the list must fit in
-// the file, a block in what the file inflates to (as checkXmlCounts).
+// The bytes of base64 `text` (up to its first character of another kind).
+std::string fromBase64(const std::string& text) {
+  std::string out;
+  unsigned bits = 0;
+  int count = 0;
+  for (const char c : text) {
+    int v = -1;
+    if (c >= 'A' && c <= 'Z') v = c - 'A';
+    else if (c >= 'a' && c <= 'z') v = c - 'a' + 26;
+    else if (c >= '0' && c <= '9') v = c - '0' + 52;
+    else if (c == '+') v = 62;
+    else if (c == '/') v = 63;
+    else break;
+    bits = (bits << 6) | static_cast<unsigned>(v);
+    if ((count += 6) >= 8) out.push_back(static_cast<char>((bits >> (count -= 8)) & 0xff));
+  }
+  return out;
+}
+
+// A compressed array's header declares its number of blocks and their
+// sizes, and the XML parser allocates a list of that many sizes and a
+// buffer of a block's size before it reads them (a header of 1.4e14 blocks
+// in a file of 2.6 KB asked for 1 PB): the list must fit in what the file
+// holds of the array, a block in what the file inflates to (as
+// checkXmlCounts). Raw appended data and inline base64 ("binary") arrays.
 void checkXmlBlockHeaders(const std::string& path, const std::string& text, std::uintmax_t fileSize) {
   if (text.find("compressor=\"vtk") == std::string::npos) return;
-  const std::size_t appended = text.find("<AppendedData");
-  if (appended == std::string::npos) return;
-  const std::size_t tagEnd = text.find('>', appended);
-  if (tagEnd == std::string::npos || text.substr(appended, tagEnd - appended).find("\"raw\"") == std::string::npos) return;
-  const std::size_t start = text.find('_', tagEnd);
-  if (start == std::string::npos) return;
-  const std::size_t headerBytes = text.find("header_type=\"UInt64\"") < appended ? 8 : 4;
-  const bool bigEndian = text.find("byte_order=\"BigEndian\"") < appended;
-  auto word = [&](std::size_t at) {
-    unsigned long long v = 0;
-    for (std::size_t b = 0; b < headerBytes; ++b) {
-      const auto byte = static_cast<unsigned char>(text[at + b]);
-      v |= static_cast<unsigned long long>(byte) << (8 * (bigEndian ? headerBytes - 1 - b : b));
-    }
-    return static_cast<long double>(v);
-  };
+  const std::size_t fileTag = text.find('>', text.find("<VTKFile"));
+  const std::size_t headerBytes = text.find("header_type=\"UInt64\"") < fileTag ? 8 : 4;
+  const bool bigEndian = text.find("byte_order=\"BigEndian\"") < fileTag;
   const long double most = 1100.0L * static_cast<long double>(fileSize) + 1024;
-  for (std::size_t at = text.find("<DataArray"); at != std::string::npos && at < appended;
-       at = text.find("<DataArray", at + 1)) {
-    const std::string tag = text.substr(at, text.find('>', at) - at);
-    const std::size_t offsetAt = tag.find(" offset=\"");
-    if (tag.find("format=\"appended\"") == std::string::npos || offsetAt == std::string::npos) continue;
-    const long double offset = std::strtold(tag.c_str() + offsetAt + 9, nullptr);
-    const long double left = static_cast<long double>(text.size()) - static_cast<long double>(start + 1) - offset;
-    if (!(offset >= 0) || left < 3.0L * headerBytes) continue;  // the reader says what is wrong
-    const std::size_t header = start + 1 + static_cast<std::size_t>(offset);
-    const long double blocks = word(header), blockSize = word(header + headerBytes),
-                      lastSize = word(header + 2 * headerBytes);
-    if ((3.0L + blocks) * headerBytes > left || blockSize > most || lastSize > most)
-      throw InvalidInput(path + ": the compressed array at offset " + std::to_string(static_cast<long long>(offset)) +
-                         " declares " + std::to_string(static_cast<unsigned long long>(blocks)) + " blocks of " +
+  // `header` holds the first three words (at least); `available` is how many bytes the file has for the header.
+  auto check = [&](const std::string& header, long double available, const std::string& array) {
+    if (header.size() < 3 * headerBytes || available < 3.0L * headerBytes) return;  // the reader says what is wrong
+    auto word = [&](std::size_t k) {
+      unsigned long long v = 0;
+      for (std::size_t b = 0; b < headerBytes; ++b) {
+        const auto byte = static_cast<unsigned char>(header[k * headerBytes + b]);
+        v |= static_cast<unsigned long long>(byte) << (8 * (bigEndian ? headerBytes - 1 - b : b));
+      }
+      return static_cast<long double>(v);
+    };
+    const long double blocks = word(0), blockSize = word(1), lastSize = word(2);
+    if ((3.0L + blocks) * headerBytes > available || blockSize > most || lastSize > most)
+      throw InvalidInput(path + ": the compressed array " + array + " declares " +
+                         std::to_string(static_cast<unsigned long long>(blocks)) + " blocks of " +
                          std::to_string(static_cast<unsigned long long>(blockSize)) + " bytes, more than the file's " +
                          std::to_string(fileSize) + " bytes can hold");
+  };
+  const std::size_t appended = text.find("<AppendedData");
+  const std::size_t appendedTag = appended == std::string::npos ? std::string::npos : text.find('>', appended);
+  const bool raw = appendedTag != std::string::npos &&
+                   text.substr(appended, appendedTag - appended).find("\"raw\"") != std::string::npos;
+  const std::size_t start = raw ? text.find('_', appendedTag) : std::string::npos;
+  for (std::size_t at = text.find("<DataArray"); at != std::string::npos && at < appended;
+       at = text.find("<DataArray", at + 1)) {
+    const std::size_t tagEnd = text.find('>', at);
+    if (tagEnd == std::string::npos) return;
+    const std::string tag = text.substr(at, tagEnd - at);
+    const std::size_t offsetAt = tag.find(" offset=\"");
+    if (tag.find("format=\"appended\"") != std::string::npos && offsetAt != std::string::npos &&
+        start != std::string::npos) {
+      const long double offset = std::strtold(tag.c_str() + offsetAt + 9, nullptr);
+      const long double left = static_cast<long double>(text.size()) - static_cast<long double>(start + 1) - offset;
+      if (!(offset >= 0) || left < 3.0L * headerBytes) continue;
+      check(text.substr(start + 1 + static_cast<std::size_t>(offset), 3 * headerBytes), left,
+            "at offset " + std::to_string(static_cast<long long>(offset)));
+    } else if (tag.find("format=\"binary\"") != std::string::npos) {
+      const std::size_t data = text.find_first_not_of(" \t\r\n", tagEnd + 1);
+      if (data == std::string::npos) return;
+      const std::size_t end = std::min(text.find('<', data), text.size());
+      const std::size_t name = tag.find(" Name=\"");
+      check(fromBase64(text.substr(data, std::min<std::size_t>(end - data, 4 * headerBytes))),
+            0.75L * static_cast<long double>(end - data),
+            name == std::string::npos ? "inline" : tag.substr(name + 1, tag.find('"', name + 7) - name));
+    }
   }
 }
 

@@ -105,6 +105,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"vtp_empty_strip.vtp", "fewer than 3"},
                       BadInput{"vtp_huge_points.vtp", "more than the file's"},
                       BadInput{"vtp_huge_blocks.vtp", "declares 140737488355329 blocks"},
+                      BadInput{"vtp_huge_inline_blocks.vtp", "Name=\"Points\" declares 2147483647 blocks"},
                       BadInput{"vtk_cell_past_its_list.vtk", "past the 2 values"}),
     [](const auto& info) {
       std::string n = info.param.file;
