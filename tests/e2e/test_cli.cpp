@@ -512,14 +512,20 @@ TEST(CliOutput, ADirectoryAnotherRunWritesIntoIsRefused) {
   EXPECT_EQ(after.exitCode, 0) << after.output;
 }
 
+// The id of a process that is gone: a child that has exited and been
+// waited for (-1 when none could be started).
+pid_t goneProcess() {
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  if (child > 0) waitpid(child, nullptr, 0);
+  return child;
+}
+
 TEST(CliOutput, LeftoversOfAKilledRunAreRemovedByTheNext) {
   const fs::path out = freshDir("leftovers");
   fs::create_directories(out);
-  // A process that is gone: a child that has exited and been waited for.
-  const pid_t gone = fork();
-  if (gone == 0) _exit(0);
+  const pid_t gone = goneProcess();
   ASSERT_GT(gone, 0);
-  waitpid(gone, nullptr, 0);
   const std::string stale = ".pattern.json.partial-" + std::to_string(gone) + "-0";
   const std::string mine = ".pattern.json.partial-" + std::to_string(getpid()) + "-0";  // a live process's
   std::ofstream(out / stale) << "half";
@@ -554,10 +560,8 @@ std::vector<std::string> dotFiles(const fs::path& dir) {
 TEST(CliOutput, ACommitCutShortIsCompletedByTheNextRun) {
   const fs::path out = freshDir("commit-cut-short");
   fs::create_directories(out);
-  const pid_t gone = fork();
-  if (gone == 0) _exit(0);
+  const pid_t gone = goneProcess();
   ASSERT_GT(gone, 0);
-  waitpid(gone, nullptr, 0);
   const std::string tag = ".partial-" + std::to_string(gone) + "-";
   std::ofstream(out / "a.txt") << "old a";
   std::ofstream(out / "b.txt") << "old b";

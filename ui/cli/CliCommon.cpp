@@ -10,8 +10,6 @@
 
 namespace plushcli {
 
-namespace fs = std::filesystem;
-
 int seamThreads = 0;
 
 std::string readTextFile(const std::string& path) {

@@ -12,8 +12,6 @@
 
 namespace plushcli {
 
-namespace fs = std::filesystem;
-
 namespace {
 
 // --template names templates of the library, for the template method: a
