@@ -133,6 +133,7 @@ void PlushPipeline::applyParameters() {
   candidates_->SetSegmentationClusters(p.segmentationClusters);
   candidates_->SetSegmentationSmoothing(p.segmentationSmoothing);
   candidates_->SetRefineParts(p.refineParts);
+  candidates_->SetPartSides(p.partSides);
   candidates_->SetSegmenter(p.segmenter);
   candidates_->SetMethod(p.method);
   candidates_->SetTemplatesDir(p.templatesDir);

@@ -63,6 +63,8 @@ void vtkPlushSeamCandidates::Execute(vtkPolyData* input, vtkInformationVector* o
   request.segmentation = this->Segmentation;
   request.segmentationClusters = this->SegmentationClusters;
   request.refineParts = this->RefineParts;
+  request.partSides = this->PartSides;
+  request.symmetry = plush::mirrorSymmetryOf(input);
   request.segmenter = this->Segmenter;
   request.segmentationSmoothing = this->SegmentationSmoothing;
   request.threads = this->Threads;

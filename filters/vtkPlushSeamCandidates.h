@@ -41,6 +41,10 @@ class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
   /// Move the part boundaries onto the creases by a graph cut. Default on.
   vtkSetMacro(RefineParts, bool);
   vtkGetMacro(RefineParts, bool);
+  /// The parts method: each part cut into its sides (front and back, inner
+  /// and outer) and pads before the removal (plush::splitPartSides).
+  vtkSetMacro(PartSides, bool);
+  vtkGetMacro(PartSides, bool);
   /// The parts' segmenter: the shape diameter function (default) or the
   /// point network (parts/LearnedParts).
   vtkSetEnumMacro(Segmenter, plush::Segmenter);
@@ -87,6 +91,7 @@ class vtkPlushSeamCandidates : public vtkPlushAlgorithm {
   bool Segmentation = false;
   int SegmentationClusters = 5;
   bool RefineParts = true;
+  bool PartSides = true;
   plush::Segmenter Segmenter = plush::Segmenter::Sdf;
   double SegmentationSmoothing = 0.26;
   int Threads = 2;

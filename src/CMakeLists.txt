@@ -58,6 +58,7 @@ add_library(plushcore STATIC
   parts/StructureLine.cpp
   parts/EditPart.cpp
   parts/PartRegions.cpp
+  parts/PartSides.cpp
   parts/ToyPoints.cpp
   parts/LearnedParts.cpp
   learn/MeshPoints.cpp

@@ -57,6 +57,7 @@ void forEachParameter(Parameters& p, F&& f) {
   f("keep_part_boundaries", p.keepPartBoundaries);
   f("segmentation_smoothing", p.segmentationSmoothing);
   f("refine_parts", p.refineParts);
+  f("part_sides", p.partSides);
   f("method", choice(p.method, kSeamMethods));
   f("segmenter", choice(p.segmenter, kSegmenters));
   f("templates_dir", p.templatesDir);

@@ -41,6 +41,7 @@ struct Parameters {
   bool keepPartBoundaries = false;      // part boundaries are never removed (each part its own pieces)
   double segmentationSmoothing = 0.26;
   bool refineParts = true;              // parts split at creases, boundaries moved onto them by graph cuts
+  bool partSides = true;                // the parts method: sides (front and back, inner and outer) and pads per part
   Segmenter segmenter = Segmenter::Sdf;  // the parts of a model without face labels: sdf or learned
   // Seam method: the seed's seams and greedy removal, or each part given the
   // seams of its most similar template.

@@ -41,6 +41,7 @@ add_executable(unit_tests
   unit/test_seam_edits.cpp
   unit/test_toy.cpp
   unit/test_refine_segmentation.cpp
+  unit/test_part_sides.cpp
   unit/test_componentize.cpp
   unit/test_edit_part.cpp
   unit/test_spherical_map.cpp

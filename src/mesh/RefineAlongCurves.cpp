@@ -320,7 +320,12 @@ RefinedMesh refineAlongCurves(const TriMesh& mesh, const MeshTopology& topo, con
         int pa = static_cast<int>(ia - cell.begin()), pb = static_cast<int>(ib - cell.begin());
         if (pa > pb) std::swap(pa, pb);
         const int n = static_cast<int>(cell.size());
-        if (pb - pa < 2 || pb - pa > n - 2) continue;  // neighbours in this cell: not a cut of it
+        // Neighbours in this cell: the chord is a side of it already (two
+        // curves along one chord), and the curve's path has its edge.
+        if (pb - pa < 2 || pb - pa > n - 2) {
+          done = true;
+          continue;
+        }
         std::vector<int> inner(cell.begin() + pa, cell.begin() + pb + 1);
         std::vector<int> outer(cell.begin() + pb, cell.end());
         outer.insert(outer.end(), cell.begin(), cell.begin() + pa + 1);

@@ -5,6 +5,7 @@
 #include "mesh/Errors.h"
 #include "parts/EditPart.h"
 #include "parts/LearnedParts.h"
+#include "parts/PartSides.h"
 #include "parts/RefineSegmentation.h"
 #include "pattern/MergeNarrowPieces.h"
 #include "pattern/MirrorPattern.h"
@@ -88,13 +89,22 @@ CandidateStage findSeamCandidates(const PatternRequest& r) {
   out.seconds["segmentation"] = secondsSince(t);
   out.facePart = facePart;
 
+  // The sides' boundaries are part boundaries to the candidates; the
+  // stage's parts stay the segmentation's.
+  std::vector<int> candidateParts = facePart;
+  if (r.method == SeamMethod::Parts && r.partSides && !facePart.empty()) {
+    t = Clock::now();
+    candidateParts = splitPartSides(mesh, topo, facePart, r.symmetry ? &r.symmetry->plane : nullptr).faceSide;
+    out.seconds["part_sides"] = secondsSince(t);
+  }
+
   t = Clock::now();
   SeamCandidateInput candidates;
   candidates.mesh = &mesh;
   candidates.topo = &topo;
   candidates.w = r.w;
   if (r.structuralSeams && !byTemplate) candidates.extremePoints = r.extremePoints;
-  candidates.facePart = facePart;
+  candidates.facePart = std::move(candidateParts);
   candidates.threads = r.threads;
   std::vector<std::uint8_t> kinds = buildSeamCandidates(candidates).edgeKinds;
   out.seconds["seam_candidates"] = secondsSince(t);

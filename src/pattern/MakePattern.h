@@ -37,6 +37,7 @@ struct PatternRequest {
   int segmentationClusters = 5;
   double segmentationSmoothing = 0.26;
   bool refineParts = true;             // parts split at creases, boundaries moved onto them by graph cuts
+  bool partSides = true;               // the parts method: parts cut into sides and pads first (parts/PartSides)
   Segmenter segmenter = Segmenter::Sdf;  // the parts' segmenter (the SDF's clusters and smoothing are its options)
   // The model's parts (per triangle of mesh) from an earlier run on the same
   // mesh with the same segmentation options, used instead of segmenting

@@ -372,11 +372,12 @@ TEST(EditedPattern, ProjectSeamEditsApplyAndThePatternPassesTheCheck) {
 // A piece the removal passed on its own lengths can come out of the joint
 // closing just over h. The closing first gives such a piece stiffer seam
 // edges; before, the pinion's pieces were cut again instead, in 4 rounds
-// (15 pieces, seam length / sqrt(area) 15.25; now 13 and 14.33).
+// (15 pieces, seam length / sqrt(area) 15.25; now 13 and 14.33). Without
+// part sides, which give the pinion 16 pieces and no closing over h.
 TEST(RecutPattern, PinionPiecesPushedOverHByTheClosingAreStiffenedNotCut) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/pinion.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
-  const CheckedRun run = patternAndCheck(mesh, "pinion");
+  const CheckedRun run = patternAndCheck(mesh, "pinion", "--no-part-sides");
   EXPECT_GE(run.recutRounds, 0);
   EXPECT_LE(run.recutRounds, 1);
   EXPECT_LE(run.report.maxAreaChange, 0.05 + 1e-9);
@@ -427,11 +428,12 @@ TEST(RecutPattern, ManWithBayCutsTrianglesOfAFallenPieceAreJoinedAgain) {
 // crossing and got it back with a sewn-up slit in the next round, without
 // end. Seams are now taken away only in the rounds before pieces fall into
 // triangles: 13 pieces after 6 rounds. At --max-distortion 0.125: at the
-// default of 0.175 its pieces pass without a recut (11 pieces).
+// default of 0.175 its pieces pass without a recut (11 pieces); without
+// part sides, with which no piece is recut.
 TEST(RecutPattern, MpiTriangWithBayCutsEnds) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/mpi_triang.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
-  const CheckedRun run = patternAndCheck(mesh, "mpi-triang-bay-cuts", "--bay-cuts --max-distortion 0.125");
+  const CheckedRun run = patternAndCheck(mesh, "mpi-triang-bay-cuts", "--bay-cuts --max-distortion 0.125 --no-part-sides");
   EXPECT_TRUE(run.report.ok());
   EXPECT_GT(run.recutRounds, 0);
 }

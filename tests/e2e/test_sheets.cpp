@@ -251,7 +251,8 @@ TEST_F(TeddySheets, DxfHasAstmLayersAClosedBoundaryPerPieceAndEveryNotch) {
 }
 
 // A piece wider than the fabric is the user's setting to change: exit 1, the
-// piece and the width named, nothing written.
+// piece and the width named, nothing written. (With part sides the
+// triceratops's pieces are all turned to fit 100 mm, the narrowest width.)
 TEST(SheetsCli, FabricTooNarrowIsRefusedWithTheWidth) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/triceratops.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
@@ -259,7 +260,7 @@ TEST(SheetsCli, FabricTooNarrowIsRefusedWithTheWidth) {
   fs::remove_all(out);
   const std::string log = out.string() + ".log";
   const int status = std::system((std::string(PLUSHLAB_EXE) + " pattern " + mesh + " -o " + out.string() +
-                                  " -q --fabric-width 100 > " + log + " 2>&1").c_str());
+                                  " -q --no-part-sides --fabric-width 100 > " + log + " 2>&1").c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1);
   const std::string text = readFile(log);

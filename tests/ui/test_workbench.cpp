@@ -189,7 +189,7 @@ class WorkbenchTest : public QObject {
     Workbench w;
     const auto [candidates, removals] = openSampleCountingSeamRuns(w);
     plush::PlushPipeline& pipeline = w.runner()->pipeline();
-    QCOMPARE(w.shown().pattern.pieces.size(), std::size_t{24});
+    QCOMPARE(w.shown().pattern.pieces.size(), std::size_t{32});
     auto* distortion = w.panel()->findChild<QDoubleSpinBox*>("maxDistortion");
     auto* fabric = w.panel()->findChild<QDoubleSpinBox*>("fabricWidth");
     QVERIFY(distortion && fabric);
@@ -201,7 +201,7 @@ class WorkbenchTest : public QObject {
     QCOMPARE(w.shown().parameters.maxDistortion, 0.10);
     QCOMPARE(pipeline.seamCandidatesFilter()->GetExecutionCount(), candidates);
     QCOMPARE(pipeline.seamRemovalFilter()->GetExecutionCount(), removals + 1);
-    QCOMPARE(w.shown().pattern.pieces.size(), std::size_t{26});
+    QCOMPARE(w.shown().pattern.pieces.size(), std::size_t{34});
     const int layouts = pipeline.layoutFilter()->GetExecutionCount();
     fabric->setValue(900.0);
     QVERIFY2(done.wait(120000), qPrintable(w.statusText()));
@@ -505,7 +505,7 @@ class WorkbenchTest : public QObject {
     QVERIFY(done.wait(120000));
     QVERIFY(patternText() == restored);
     // Remove a seam: it goes (undo brings back the pattern before), or the
-    // removal is refused (or the seam is a centre seam, which stays) with a
+    // removal is refused (or the seam is a centre seam or a part boundary, which stays) with a
     // dialog and the edit is off the stack.
     const std::array<double, 3> seam = plush::testing::seamPointFarFrom(w.shown().seams, candidate);
     QVERIFY(edit(plush::SeamEdit::Action::Remove, seam));
@@ -517,7 +517,8 @@ class WorkbenchTest : public QObject {
       QVERIFY(done.wait(120000));
     } else {
       QVERIFY(w.errorDialog());
-      QVERIFY2(w.errorDialog()->text().contains("refused") || w.errorDialog()->text().contains("centre seam"),
+      QVERIFY2(w.errorDialog()->text().contains("refused") || w.errorDialog()->text().contains("centre seam") ||
+                   w.errorDialog()->text().contains("part boundaries are kept"),
                qPrintable(w.errorDialog()->text()));
     }
     QCOMPARE(w.undoStack()->index(), 1);
@@ -541,7 +542,8 @@ class WorkbenchTest : public QObject {
       QVERIFY(done.wait(120000));
     } else {
       QVERIFY(w.errorDialog() && w.errorDialog()->isVisible());
-      QVERIFY2(w.errorDialog()->text().contains("refused") || w.errorDialog()->text().contains("no seam"),
+      QVERIFY2(w.errorDialog()->text().contains("refused") || w.errorDialog()->text().contains("no seam") ||
+                   w.errorDialog()->text().contains("part boundaries are kept"),
                qPrintable(w.errorDialog()->text()));
       QCOMPARE(w.undoStack()->count(), 1);
       QVERIFY(!w.undoStack()->canRedo());

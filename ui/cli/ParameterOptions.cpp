@@ -124,6 +124,9 @@ void ParameterOptions::addPatternOptionsTo(CLI::App* cmd) {
                 "along the tube (shorter seams on most meshes, slower)");
   cmd->add_flag("--no-second-removal", noSecondRemoval,
                 "the removal runs once: not again from its seams pulled taut where they shipped longer than taut");
+  cmd->add_flag("--no-part-sides", noPartSides,
+                "the parts method: no sides and pads cut into the parts first (front and back of an ear, a body, "
+                "a head; inner and outer sides and a sole of a limb); W alone decides the seams inside a part");
   cmd->add_flag("--no-smooth-seams", noSmoothSeams,
                 "leave the final seams on the mesh edges (no straightening, no refinement)");
   cmd->add_option("--segmentation-parts", values.segmentationClusters, "clusters of the SDF segmentation")
@@ -188,6 +191,7 @@ plush::Parameters ParameterOptions::resolve(CLI::App* cmd) const {
   if (given("--paper")) plush::valueOf(plush::kPapers, paper, p.paper);
   if (given("--segmentation")) p.segmentation = values.segmentation;
   if (given("--no-smooth-seams")) p.smoothSeams = false;
+  if (given("--no-part-sides")) p.partSides = false;
   if (given("--darts")) p.darts = values.darts;
   if (given("--bay-cuts")) p.bayCuts = values.bayCuts;
   if (given("--reroute-seams")) p.rerouteSeams = values.rerouteSeams;

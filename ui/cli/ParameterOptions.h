@@ -16,6 +16,7 @@ struct ParameterOptions {
   std::string paramsFile;
   plush::Parameters values;
   bool noSmoothSeams = false;
+  bool noPartSides = false;
   bool noSecondRemoval = false;
   bool noStructuralSeams = false;
   bool centreSeamsOnAnyPlane = false;

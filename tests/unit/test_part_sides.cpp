@@ -1,0 +1,134 @@
+// Part sides (parts/PartSides) on shapes with known sides: a flat disc gets a
+// front and a back that meet at its rim, a round body across a mirror plane
+// a front and a back about its silhouette seen in the plane, and a generated
+// toy's parts the shapes its generator gave them.
+#include "Shapes.h"
+#include "parts/MakeToy.h"
+#include "parts/PartSides.h"
+
+#include <Eigen/Geometry>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+using namespace plush;
+
+namespace {
+
+Eigen::Vector3d faceNormal(const TriMesh& mesh, int f) {
+  const auto& t = mesh.triangles[f];
+  return (mesh.positions[t[1]] - mesh.positions[t[0]]).cross(mesh.positions[t[2]] - mesh.positions[t[0]]).normalized();
+}
+
+// The area of each side label.
+std::map<int, double> sideAreas(const TriMesh& mesh, const std::vector<int>& faceSide) {
+  std::map<int, double> area;
+  for (int f = 0; f < mesh.numTriangles(); ++f) area[faceSide[f]] += triangleArea(mesh, f);
+  return area;
+}
+
+// The share of the area of faces facing `direction` by more than `cosine`
+// (either way) that lies on the side they face.
+double facingAgreement(const TriMesh& mesh, const std::vector<int>& faceSide, const Eigen::Vector3d& direction,
+                       double cosine) {
+  double agree = 0, all = 0;
+  for (int f = 0; f < mesh.numTriangles(); ++f) {
+    const double c = faceNormal(mesh, f).dot(direction);
+    if (std::abs(c) < cosine) continue;
+    const double a = triangleArea(mesh, f);
+    all += a;
+    if ((c > 0) == (faceSide[f] == 0)) agree += a;
+  }
+  return all > 0 ? agree / all : 0.0;
+}
+
+}  // namespace
+
+TEST(PartSides, AFlatDiscGetsAFrontAndABackThatMeetAtItsRim) {
+  const TriMesh disc = shapes::ellipsoid(4, 1.0, 1.0, 0.25);
+  const MeshTopology topo = buildTopology(disc);
+  const PartSidesResult sides = splitPartSides(disc, topo, std::vector<int>(disc.numTriangles(), 0), nullptr);
+  ASSERT_EQ(sides.parts.size(), 1u);
+  EXPECT_EQ(sides.parts[0].shape, PartShape::Flat);
+  EXPECT_GT(std::abs(sides.parts[0].facing.z()), 0.999);
+  const std::map<int, double> area = sideAreas(disc, sides.faceSide);
+  ASSERT_EQ(area.size(), 2u);
+  EXPECT_NEAR(area.begin()->second / surfaceArea(disc), 0.5, 0.03);
+  // Away from the rim, every face is on the side it faces.
+  EXPECT_NEAR(facingAgreement(disc, sides.faceSide, sides.parts[0].facing, 0.3), 1.0, 1e-9);
+}
+
+TEST(PartSides, ARoundBodyAcrossAMirrorPlaneIsCutAboutItsSilhouetteSeenInThePlane) {
+  // Widest along y, deepest along x (the plane's normal), shallowest along
+  // z: seen from the front (z) its silhouette is the side seam.
+  const TriMesh body = shapes::ellipsoid(4, 0.9, 1.4, 0.6);
+  const MeshTopology topo = buildTopology(body);
+  MirrorPlane plane;  // x = 0
+  const PartSidesResult sides = splitPartSides(body, topo, std::vector<int>(body.numTriangles(), 0), &plane);
+  ASSERT_EQ(sides.parts.size(), 1u);
+  EXPECT_NE(sides.parts[0].shape, PartShape::Limb);
+  EXPECT_LT(std::abs(sides.parts[0].facing.x()), 1e-9);  // in the plane: the sides mirror themselves
+  EXPECT_GT(std::abs(sides.parts[0].facing.z()), 0.999);
+  const std::map<int, double> area = sideAreas(body, sides.faceSide);
+  ASSERT_EQ(area.size(), 2u);
+  EXPECT_NEAR(area.begin()->second / surfaceArea(body), 0.5, 0.03);
+  EXPECT_NEAR(facingAgreement(body, sides.faceSide, sides.parts[0].facing, 0.3), 1.0, 1e-9);
+  // Without the plane it is seen along the direction it faces most, z too.
+  const PartSidesResult free = splitPartSides(body, topo, std::vector<int>(body.numTriangles(), 0), nullptr);
+  EXPECT_GT(std::abs(free.parts[0].facing.z()), 0.999);
+}
+
+TEST(PartSides, ANarrowSideIsNotCut) {
+  // A thin rod, as one part: each side would be a strip a few percent of
+  // its length wide.
+  const TriMesh rod = shapes::ellipsoid(4, 0.04, 0.04, 1.0);
+  const MeshTopology topo = buildTopology(rod);
+  const PartSidesResult sides = splitPartSides(rod, topo, std::vector<int>(rod.numTriangles(), 0), nullptr);
+  EXPECT_TRUE(sides.parts[0].facing.isZero());
+  EXPECT_EQ(sides.faceSide, std::vector<int>(rod.numTriangles(), 0));
+  // With no least width it is.
+  PartSidesOptions any;
+  any.minSideShare = 0.0;
+  const PartSidesResult cut = splitPartSides(rod, topo, std::vector<int>(rod.numTriangles(), 0), nullptr, any);
+  EXPECT_EQ(sideAreas(rod, cut.faceSide).size(), 2u);
+}
+
+TEST(PartSides, AToysEarsAreFlatItsLimbsPointAwayAndItsBodyIsCutInThePlane) {
+  const Toy toy = makeToy(3);
+  const MeshTopology topo = buildTopology(toy.united);
+  MirrorPlane plane;  // the generator's toys are symmetric about x = 0 (up +y, face +z)
+  const PartSidesResult sides = splitPartSides(toy.united, topo, toy.facePart, &plane);
+  ASSERT_EQ(sides.parts.size(), toy.model.parts.size());
+  int ears = 0, limbs = 0;
+  for (std::size_t p = 0; p < toy.model.parts.size(); ++p) {
+    const ToyPart& part = toy.model.parts[p];
+    const PartSide& side = sides.parts[p];
+    SCOPED_TRACE(part.name);
+    switch (part.category) {
+      case PartCategory::Body:
+        EXPECT_FALSE(side.facing.isZero());
+        EXPECT_LT(std::abs(side.facing.x()), 1e-9);
+        break;
+      case PartCategory::Ear:
+        EXPECT_EQ(side.shape, PartShape::Flat);
+        ++ears;
+        break;
+      case PartCategory::Arm:
+      case PartCategory::Leg: {
+        EXPECT_EQ(side.shape, PartShape::Limb);
+        // From where it joins the body towards its end.
+        const Eigen::Vector3d out = (part.end - part.center).normalized();
+        EXPECT_GT(side.axis.dot(out), 0.7);
+        ++limbs;
+        break;
+      }
+      default: break;
+    }
+  }
+  EXPECT_GE(ears, 2);
+  EXPECT_GE(limbs, 4);
+  // Deterministic.
+  EXPECT_EQ(splitPartSides(toy.united, topo, toy.facePart, &plane).faceSide, sides.faceSide);
+}
