@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <utility>
 
 namespace plush {
@@ -75,6 +76,13 @@ int orientOutward(TriMesh& mesh, const std::string& sourceName) {
     }
   }
   return flipped;
+}
+
+void rotateToLeastCorner(TriMesh& mesh) {
+  for (auto& t : mesh.triangles) {
+    const auto least = std::min_element(t.begin(), t.end());
+    std::rotate(t.begin(), least, t.end());
+  }
 }
 
 }  // namespace plush

@@ -13,4 +13,10 @@ namespace plush {
 /// Throws InvalidInput when a component is not orientable (a Moebius band).
 int orientOutward(TriMesh& mesh, const std::string& sourceName);
 
+/// Turns each triangle's corners (keeping its orientation) so that its
+/// least vertex index comes first. Which corner a file lists first would
+/// otherwise reach the pattern (edge numbering, sums over corners, ties):
+/// a mesh and its inside-out copy, oriented alike, differ only so.
+void rotateToLeastCorner(TriMesh& mesh);
+
 }  // namespace plush

@@ -222,6 +222,8 @@ PreparedMesh prepareMesh(const TriMesh& input, const std::string& sourceName,
     out.flippedTriangles += orientOutward(out.mesh, sourceName);
     if (out.holes.addedTriangles > 0) describeFilledSurface(out.unitedComponents > 0 ? out.unionMesh : input, out);
   }
+  // After the filled surface is described: it reads the readers' fans by their first corner.
+  rotateToLeastCorner(out.mesh);
   out.transform = normalizeToUnitDiagonal(out.mesh);
   if (out.holes.addedTriangles > 0) out.surfaceFile = "filled.obj";
   if (options.mirror != CentreSeamMode::Off) makeSymmetric(options.mirror, out);

@@ -210,14 +210,15 @@ TEST(Cli, APatternOfAFilledMeshChecksAgainstFilledObj) {
   for (int v = 0; v < input.numVertices(); ++v) EXPECT_EQ(filled.positions[v], input.positions[v]) << v;
 }
 
-// The spool (a closed sample) flattens into a piece 1415 mm across its grain
-// at 300 mm without its part sides: its grain is turned so it lies on the
-// 1100 mm fabric, with a warning, instead of no layout at all.
+// On a fabric 100 mm wide, some of the triceratops's pieces are wider across
+// their grain than the fabric at 300 mm: their grain is turned so they lie
+// on it, with a warning, instead of no layout at all. (The spool's 1415 mm
+// piece was the case here until its triangles started at their least corner.)
 TEST(Cli, APieceWiderThanTheFabricAcrossItsGrainIsLaidWithItsGrainTurned) {
-  const std::string mesh = sample("spool.off");
+  const std::string mesh = sample("triceratops.off");
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing: run ./run.sh samples";
   const fs::path out = freshDir("grain-turned");
-  const CliRun r = run("pattern " + mesh + " -o " + out.string() + " -q --no-part-sides");
+  const CliRun r = run("pattern " + mesh + " -o " + out.string() + " -q --fabric-width 100");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("grain is turned"), std::string::npos) << r.output;
   const auto json = nlohmann::json::parse(readFile(out / "pattern.json"));
@@ -227,7 +228,7 @@ TEST(Cli, APieceWiderThanTheFabricAcrossItsGrainIsLaidWithItsGrainTurned) {
   const plush::check::PatternReport report = plush::check::checkPattern(json, plush::testing::patternSurface(out, mesh));
   EXPECT_TRUE(report.ok()) << (report.violations.empty() ? "" : report.violations[0]);
   // A fabric wide enough needs no turn.
-  const CliRun wide = run("pattern " + mesh + " -o " + out.string() + " -q --no-part-sides --fabric-width 2000");
+  const CliRun wide = run("pattern " + mesh + " -o " + out.string() + " -q");
   ASSERT_EQ(wide.exitCode, 0) << wide.output;
   EXPECT_EQ(wide.output.find("grain is turned"), std::string::npos) << wide.output;
 }

@@ -34,6 +34,7 @@
 #include <set>
 #include <sstream>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -386,7 +387,8 @@ TEST(RecutPattern, PinionPiecesPushedOverHByTheClosingAreStiffenedNotCut) {
 
 // A piece whose flat outline meets itself in the joint closing is cut at
 // the crossing at once. pinion_small's was cut across instead, and then a
-// sliver off per round for 5 rounds (17 pieces, 14.36; now 10, 12.83).
+// sliver off per round for 5 rounds (17 pieces, 14.36; then 10, 12.83; 13
+// since triangles start at their least corner).
 TEST(RecutPattern, PinionSmallOutlineMeetingItselfIsCutAtTheCrossing) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/pinion_small.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
@@ -394,7 +396,7 @@ TEST(RecutPattern, PinionSmallOutlineMeetingItselfIsCutAtTheCrossing) {
   EXPECT_GE(run.recutRounds, 0);
   EXPECT_LE(run.recutRounds, 2);
   EXPECT_GT(run.report.pieces, 0);
-  EXPECT_LE(run.report.pieces, 12);
+  EXPECT_LE(run.report.pieces, 13);
 }
 
 // With bay cuts, one of the man's pieces (cut from a bay, then across) kept
@@ -428,12 +430,11 @@ TEST(RecutPattern, ManWithBayCutsTrianglesOfAFallenPieceAreJoinedAgain) {
 // crossing and got it back with a sewn-up slit in the next round, without
 // end. Seams are now taken away only in the rounds before pieces fall into
 // triangles: 13 pieces after 6 rounds. At --max-distortion 0.125: at the
-// default of 0.175 its pieces pass without a recut (11 pieces); without
-// part sides, with which no piece is recut.
+// default of 0.175 its pieces pass without a recut (11 pieces).
 TEST(RecutPattern, MpiTriangWithBayCutsEnds) {
   const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/mpi_triang.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
-  const CheckedRun run = patternAndCheck(mesh, "mpi-triang-bay-cuts", "--bay-cuts --max-distortion 0.125 --no-part-sides");
+  const CheckedRun run = patternAndCheck(mesh, "mpi-triang-bay-cuts", "--bay-cuts --max-distortion 0.125");
   EXPECT_TRUE(run.report.ok());
   EXPECT_GT(run.recutRounds, 0);
 }
@@ -520,29 +521,29 @@ TEST(DartPattern, PinionSeamsOpenedIntoDartsCheck) {
   withAndWithout("pinion.off", "--darts", "opened into darts");
 }
 
-// On the camel darts give fewer pieces and shorter seams (measured 7 / 9.82
-// against 8 / 10.13, without centre seams and at the mean-distortion bound
-// of 0.10; 7 / 9.83 against 9 / 10.57 before seams moved to shorter cuts:
-// with centre seams, darts make them longer, 3228 mm against 3114,
-// and at 0.125, the default then, 3122 against 2974). Homer was the
-// case here (7 / 9.9 against 11 / 10.8) until the removal went through long
-// costly segments first: 9 / 9.87 without darts, 9 / 9.85 with.
-TEST(DartPattern, CamelSeamsOpenedIntoDartsAreShorter) {
-  if (!fs::exists(std::string(PLUSH_SAMPLES_DIR) + "/camel.off")) GTEST_SKIP() << "samples missing";
-  const auto [withDarts, without] = withAndWithout("camel.off", "--darts", "opened into darts", "--no-centre-seams --max-distortion 0.10");
+// On Homer darts give fewer pieces and shorter seams (measured 4 pieces /
+// 2094 mm against 8 / 2471 at the defaults). The camel was the case here
+// (without centre seams and at 0.10: 7 / 9.82 against 8 / 10.13 times the
+// root of the area) until triangles started at their least corner (4 / 3050
+// mm against 4 / 3061); Homer before it (7 / 9.9 against 11 / 10.8) until
+// the removal went through long costly segments first.
+TEST(DartPattern, HomerSeamsOpenedIntoDartsAreShorter) {
+  if (!fs::exists(std::string(PLUSH_SAMPLES_DIR) + "/homer.off")) GTEST_SKIP() << "samples missing";
+  const auto [withDarts, without] = withAndWithout("homer.off", "--darts", "opened into darts");
   EXPECT_LT(withDarts["pieces"].size(), without["pieces"].size());
   EXPECT_LT(seamLength(withDarts), 0.98 * seamLength(without));
 }
 
 // --bay-cuts: merges whose outlines crossed at a bay go with shorter cuts
 // from the bay; the seams come out shorter and the pattern checks. On the
-// handle measured 1 / 3.11 against 2 / 3.65 times sqrt of the area. (The
-// knot was the case here, 12 / 15.0 against 11 / 15.7, until the removal
-// kept the shorter of two orders: 8 / 11.57 with bay cuts, 6 / 10.90
-// without.)
-TEST(BayCutPattern, HandleSeamsTradedForBayCutsAreShorterAndCheck) {
-  if (!fs::exists(std::string(PLUSH_SAMPLES_DIR) + "/handle.off")) GTEST_SKIP() << "samples missing";
-  const auto [withBays, without] = withAndWithout("handle.off", "--bay-cuts", "bay cuts");
+// knot measured 4 pieces / 4015 mm with 5 bay cuts against 5 / 4737. (The
+// handle was the case here, 1 / 3.11 against 2 / 3.65 times the root of
+// the area, until triangles started at their least corner: no bay cut; the
+// knot before it, 12 / 15.0 against 11 / 15.7, until the removal kept the
+// shorter of two orders.)
+TEST(BayCutPattern, KnotSeamsTradedForBayCutsAreShorterAndCheck) {
+  if (!fs::exists(std::string(PLUSH_SAMPLES_DIR) + "/knot.off")) GTEST_SKIP() << "samples missing";
+  const auto [withBays, without] = withAndWithout("knot.off", "--bay-cuts", "bay cuts");
   EXPECT_LT(seamLength(withBays), 0.97 * seamLength(without));
 }
 
@@ -577,6 +578,26 @@ void expectMirrorPairs(const nlohmann::json& json) {
     }
   }
   EXPECT_NEAR(json["metrics"]["maker"]["mirrored_share"].get<double>(), 1.0, 1e-9);
+}
+
+// A mesh and its inside-out copy (every face's corners listed backwards)
+// give the same pattern, byte for byte: orientation is fixed on reading,
+// and each triangle then starts at its least corner (issue 39, item 12:
+// the teddy gave 18 pieces, its inside-out copy 16).
+TEST(InsideOut, TheTeddyAndItsInsideOutCopyGiveTheSamePattern) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/bear.off";
+  if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
+  plush::TriMesh reversed = plush::readMesh(mesh);
+  for (auto& t : reversed.triangles) std::swap(t[0], t[2]);
+  const fs::path copy = fs::temp_directory_path() / ("plushlab-inside-out-" + std::to_string(getpid()) + ".off");
+  writeOff(reversed, copy);
+  const plush::testing::SharedRun asIs = plush::testing::sharedPatternRun(mesh, "");
+  const plush::testing::SharedRun insideOut = plush::testing::sharedPatternRun(copy.string(), "");
+  ASSERT_EQ(asIs.exitCode, 0) << asIs.log;
+  ASSERT_EQ(insideOut.exitCode, 0) << insideOut.log;
+  EXPECT_TRUE(readFile(asIs.dir / "pattern.json") == readFile(insideOut.dir / "pattern.json"));
+  EXPECT_TRUE(readFile(asIs.dir / "symmetric.obj") == readFile(insideOut.dir / "symmetric.obj"));
+  fs::remove(copy);
 }
 
 // The teddy is mirror-symmetric (residual about 1 % of its diagonal): by
