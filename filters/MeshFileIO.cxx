@@ -22,6 +22,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -154,29 +155,37 @@ void checkLegacyCounts(const std::string& path, std::uintmax_t fileSize) {
   const std::size_t version = text.find("Version ");
   const bool cellsListed = version == std::string::npos || std::atoi(text.c_str() + version + 8) < 5;
   auto tooMany = [&](long double values) { return values * (ascii ? 2 : 1) > static_cast<long double>(fileSize) + 2; };
+  // The reader reads words, whatever whitespace parts them (a vertical tab
+  // or a space as well as a line break), so a keyword is any word.
+  auto space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
   std::size_t at = 0;
-  for (int lineNo = 1; at < text.size(); ++lineNo) {
-    std::size_t end = text.find('\n', at);
-    if (end == std::string::npos) end = text.size();
-    std::istringstream words(text.substr(at, std::min<std::size_t>(end - at, 256)));
-    at = end + 1;
-    std::string keyword;
-    if (!(words >> keyword)) continue;
+  int lineNo = 1;
+  auto nextWord = [&](std::string& word) {
+    while (at < text.size() && space(text[at])) lineNo += text[at++] == '\n';
+    const std::size_t start = at;
+    while (at < text.size() && !space(text[at]) && at - start < 64) ++at;
+    word = text.substr(start, at - start);
+    while (at < text.size() && !space(text[at])) ++at;
+    return !word.empty();
+  };
+  std::string keyword;
+  while (nextWord(keyword)) {
     std::transform(keyword.begin(), keyword.end(), keyword.begin(), [](unsigned char c) { return std::toupper(c); });
     long double values = -1;
     std::string count, size;
     const bool cells =
         keyword == "VERTICES" || keyword == "LINES" || keyword == "POLYGONS" || keyword == "TRIANGLE_STRIPS";
-    if (keyword == "POINTS" && words >> count) {
+    const int keywordLine = lineNo;
+    if (keyword == "POINTS" && nextWord(count)) {
       values = 3.0L * std::strtold(count.c_str(), nullptr);
-    } else if (cells && words >> count >> size) {
+    } else if (cells && nextWord(count) && nextWord(size)) {
       values = std::strtold(count.c_str(), nullptr) + std::strtold(size.c_str(), nullptr);
-    } else if ((keyword == "POINT_DATA" || keyword == "CELL_DATA") && words >> count) {
+    } else if ((keyword == "POINT_DATA" || keyword == "CELL_DATA") && nextWord(count)) {
       values = std::strtold(count.c_str(), nullptr);
     } else {
       continue;
     }
-    const std::string where = path + ": line " + std::to_string(lineNo) + ": " + keyword;
+    const std::string where = path + ": line " + std::to_string(keywordLine) + ": " + keyword;
     if (!(values >= 0) || tooMany(values))
       throw InvalidInput(where + " declares " + count + (size.empty() ? "" : " and " + size) +
                          ", more than the file's " + std::to_string(fileSize) + " bytes can hold");
@@ -184,7 +193,9 @@ void checkLegacyCounts(const std::string& path, std::uintmax_t fileSize) {
     // size values follow: per cell its number of ids, then the ids.
     const long long n = std::atoll(size.c_str());
     long long left = 0;  // ids left in the current cell
-    const char* p = text.c_str() + std::min(at, text.size());
+    std::size_t from = at;  // ASCII ids follow the size; binary ones the end of its line
+    if (!ascii) from = std::min(text.find('\n', at), text.size() - 1) + 1;
+    const char* p = text.c_str() + std::min(from, text.size());
     for (long long i = 0; i < n; ++i) {
       long long v;
       if (ascii) {
