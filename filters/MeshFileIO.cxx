@@ -171,21 +171,33 @@ void checkLegacyCounts(const std::string& path, std::uintmax_t fileSize) {
   std::string keyword;
   while (nextWord(keyword)) {
     std::transform(keyword.begin(), keyword.end(), keyword.begin(), [](unsigned char c) { return std::toupper(c); });
+    // A binary string array gives each string's length in its own bytes,
+    // which the reader allocates unchecked (2^58 bytes from a 3 KB file);
+    // a mesh needs none.
+    if (!ascii && lineNo > 2 &&
+        (keyword.rfind("STRING", 0) == 0 || keyword.rfind("UTF8_STRING", 0) == 0 || keyword.rfind("VARIANT", 0) == 0))
+      throw InvalidInput(path + ": line " + std::to_string(lineNo) + ": a binary array of type " +
+                         keyword.substr(0, 11) + ", which is not read (a mesh's arrays are numbers)");
     long double values = -1;
     std::string count, size;
-    const bool cells =
-        keyword == "VERTICES" || keyword == "LINES" || keyword == "POLYGONS" || keyword == "TRIANGLE_STRIPS";
+    // The reader takes a word for a keyword when it starts with it
+    // ("POINTSarbage" is POINTS).
+    auto is = [&](const char* name) { return keyword.rfind(name, 0) == 0; };
+    const bool cells = is("VERTICES") || is("LINES") || is("POLYGONS") || is("TRIANGLE_STRIPS");
     const int keywordLine = lineNo;
-    if (keyword == "POINTS" && nextWord(count)) {
+    if (is("POINTS") && nextWord(count)) {
       values = 3.0L * std::strtold(count.c_str(), nullptr);
     } else if (cells && nextWord(count) && nextWord(size)) {
       values = std::strtold(count.c_str(), nullptr) + std::strtold(size.c_str(), nullptr);
-    } else if ((keyword == "POINT_DATA" || keyword == "CELL_DATA") && nextWord(count)) {
+    } else if ((is("POINT_DATA") || is("CELL_DATA")) && nextWord(count)) {
       values = std::strtold(count.c_str(), nullptr);
     } else {
       continue;
     }
-    const std::string where = path + ": line " + std::to_string(keywordLine) + ": " + keyword;
+    std::string shown = keyword.substr(0, 24);  // as printable text
+    for (char& c : shown)
+      if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
+    const std::string where = path + ": line " + std::to_string(keywordLine) + ": " + shown;
     if (!(values >= 0) || tooMany(values))
       throw InvalidInput(where + " declares " + count + (size.empty() ? "" : " and " + size) +
                          ", more than the file's " + std::to_string(fileSize) + " bytes can hold");

@@ -103,6 +103,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"vtk_huge_points.vtk", "more than the file's"},
                       BadInput{"vtk_huge_points_after_a_tab.vtk", "line 4: POINTS declares 1000000000"},
                       BadInput{"vtk_huge_points_on_one_line.vtk", "line 4: POINTS declares 1000000000"},
+                      BadInput{"vtk_binary_string_array.vtk", "a binary array of type UTF8_STRING"},
+                      BadInput{"vtk_keyword_with_a_tail.vtk", "POINTSARBAGE?? declares 1000000000"},
                       BadInput{"vtk_short_cell_array.vtk", "not a readable VTK poly data file"},
                       BadInput{"vtp_empty_strip.vtp", "fewer than 3"},
                       BadInput{"vtp_huge_points.vtp", "more than the file's"},
