@@ -41,6 +41,7 @@ void vtkPlushSeamCandidates::PrintSelf(ostream& os, vtkIndent indent) {
   os << indent << "StructuralSeams: " << this->StructuralSeams << "\n";
   os << indent << "Segmentation: " << this->Segmentation << " (" << this->SegmentationClusters << " clusters, smoothing "
      << this->SegmentationSmoothing << (this->RefineParts ? ", refined" : "") << ")\n";
+  os << indent << "PartSides: " << this->PartSides << "\n";
   os << indent << "Segmenter: " << plush::nameOf(plush::kSegmenters, this->Segmenter) << "\n";
   os << indent << "Method: " << plush::nameOf(plush::kSeamMethods, this->Method) << " (templates \"" << this->TemplatesDir
      << "\", choices \"" << this->TemplateChoices << "\")\n";

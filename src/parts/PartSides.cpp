@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -114,6 +115,46 @@ bool sidesWide(const TriMesh& mesh, const MeshTopology& topo, const std::vector<
   return regionWidth(mesh, topo, faces, one) >= least && regionWidth(mesh, topo, faces, other) >= least;
 }
 
+// Keeps each side of `faces` in one piece: every connected patch of a side
+// but its largest (by area) goes to the other side, which surrounds it. A
+// minimum cut leaves such islands where faces face neither way much (a
+// tube's flank), and each would be a piece of its own.
+void joinIslands(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces, std::vector<char>& side) {
+  std::vector<int> patch(mesh.numTriangles(), -1);
+  std::vector<char> in(mesh.numTriangles(), 0);
+  for (int f : faces) in[f] = 1;
+  for (int pass = 0; pass < 2; ++pass) {
+    std::fill(patch.begin(), patch.end(), -1);
+    std::vector<double> area;
+    std::vector<char> patchSide;
+    for (int seed : faces) {
+      if (patch[seed] >= 0) continue;
+      const int id = static_cast<int>(area.size());
+      area.push_back(0.0);
+      patchSide.push_back(side[seed]);
+      std::vector<int> stack{seed};
+      patch[seed] = id;
+      while (!stack.empty()) {
+        const int f = stack.back();
+        stack.pop_back();
+        area[id] += triangleArea(mesh, f);
+        for (int e : topo.faceEdges[f])
+          for (int g : topo.edgeFaces[e])
+            if (g != f && in[g] && patch[g] < 0 && side[g] == side[f]) patch[g] = id, stack.push_back(g);
+      }
+    }
+    int largest[2] = {-1, -1};
+    for (int id = 0; id < static_cast<int>(area.size()); ++id) {
+      int& l = largest[patchSide[id] ? 1 : 0];
+      if (l < 0 || area[id] > area[l]) l = id;
+    }
+    bool moved = false;
+    for (int f : faces)
+      if (patch[f] != largest[side[f] ? 1 : 0]) side[f] = !side[f], moved = true;
+    if (!moved) break;
+  }
+}
+
 }  // namespace
 
 const char* partShapeName(PartShape shape) {
@@ -171,7 +212,8 @@ PartSidesResult splitPartSides(const TriMesh& mesh, const MeshTopology& topo, co
       side.shape = PartShape::Limb;
       side.axis = (r.centroid - rim[p] / rimLength[p]).normalized();
       // A blunt end (a sole, a paw) is a pad of its own.
-      const std::vector<char> end = sideFacing(mesh, topo, r.faces, side.axis, options.padCosine, options);
+      std::vector<char> end = sideFacing(mesh, topo, r.faces, side.axis, options.padCosine, options);
+      if (!end.empty()) joinIslands(mesh, topo, r.faces, end);
       double endArea = 0;
       for (int f : r.faces)
         if (!end.empty() && end[f]) endArea += triangleArea(mesh, f);
@@ -196,7 +238,8 @@ PartSidesResult splitPartSides(const TriMesh& mesh, const MeshTopology& topo, co
       side.facing = r.acrossPlane && plane ? largestAcross(r.normals, plane->normal) : eigen.eigenvectors().col(2);
     }
     side.facing = withSign(side.facing);
-    const std::vector<char> front = sideFacing(mesh, topo, rest, side.facing, 0.0, options);
+    std::vector<char> front = sideFacing(mesh, topo, rest, side.facing, 0.0, options);
+    if (!front.empty()) joinIslands(mesh, topo, rest, front);
     if (front.empty() || !sidesWide(mesh, topo, rest, front, leastWidth)) {
       side.facing.setZero();
       continue;
