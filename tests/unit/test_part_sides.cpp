@@ -3,14 +3,20 @@
 // a front and a back about its silhouette seen in the plane, and a generated
 // toy's parts the shapes its generator gave them.
 #include "Shapes.h"
+#include "mesh/MeshReader.h"
+#include "mesh/Prepare.h"
 #include "parts/MakeToy.h"
+#include "parts/RefineSegmentation.h"
+#include "seams/SegmentationParts.h"
 #include "parts/PartSides.h"
 
 #include <Eigen/Geometry>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 using namespace plush;
@@ -131,4 +137,48 @@ TEST(PartSides, AToysEarsAreFlatItsLimbsPointAwayAndItsBodyIsCutInThePlane) {
   EXPECT_GE(limbs, 4);
   // Deterministic.
   EXPECT_EQ(splitPartSides(toy.united, topo, toy.facePart, &plane).faceSide, sides.faceSide);
+}
+
+namespace {
+
+// The number of connected patches of faces with each label.
+std::map<int, int> patchesPerLabel(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& label) {
+  std::vector<char> seen(mesh.numTriangles(), 0);
+  std::map<int, int> patches;
+  for (int seed = 0; seed < mesh.numTriangles(); ++seed) {
+    if (seen[seed]) continue;
+    ++patches[label[seed]];
+    std::vector<int> stack{seed};
+    seen[seed] = 1;
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      for (int e : topo.faceEdges[f])
+        for (int g : topo.edgeFaces[e])
+          if (!seen[g] && label[g] == label[f]) seen[g] = 1, stack.push_back(g);
+    }
+  }
+  return patches;
+}
+
+}  // namespace
+
+TEST(PartSides, EachSideOfTheFemursPartsIsOnePatch) {
+  // Along a bone's shaft its faces face neither way much; the minimum cut
+  // left islands of one side inside the other there, each a piece of its
+  // own (the femur's pattern had 91 pieces too narrow to sew, 15 now).
+  const std::string path = std::string(PLUSH_SAMPLES_DIR) + "/femur.off";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "samples missing";
+  const TriMesh mesh = prepareMesh(readMesh(path), "femur").mesh;
+  const MeshTopology topo = buildTopology(mesh);
+  const std::vector<int> parts = refineParts(mesh, topo, segmentParts(mesh).facePart);
+  const std::map<int, int> before = patchesPerLabel(mesh, topo, parts);
+  const PartSidesResult sides = splitPartSides(mesh, topo, parts, nullptr);
+  int cut = 0;
+  for (const PartSide& side : sides.parts) cut += !side.facing.isZero();
+  EXPECT_GT(cut, 0);
+  // At most two patches a side (where a part's pad leaves the rest in two
+  // pieces, a side can be whole in only one of them); islands gave 58.
+  for (const auto& [label, count] : patchesPerLabel(mesh, topo, sides.faceSide))
+    EXPECT_LE(count, std::max(2, before.count(label) ? before.at(label) : 1)) << "side " << label;
 }
