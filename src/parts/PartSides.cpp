@@ -115,11 +115,14 @@ bool sidesWide(const TriMesh& mesh, const MeshTopology& topo, const std::vector<
   return regionWidth(mesh, topo, faces, one) >= least && regionWidth(mesh, topo, faces, other) >= least;
 }
 
-// Keeps each side of `faces` in one piece: every connected patch of a side
-// but its largest (by area) goes to the other side, which surrounds it. A
-// minimum cut leaves such islands where faces face neither way much (a
-// tube's flank), and each would be a piece of its own.
-void joinIslands(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces, std::vector<char>& side) {
+// Islands of a side of `faces` go to the other side, which surrounds them:
+// every connected patch of a side under `islandShare` of its largest (by
+// area). A minimum cut leaves such islands where faces face neither way
+// much (a tube's flank), and each would be a piece of its own; a patch as
+// large as a quarter of the side is a side of its own (a part whose pad
+// leaves its rest in two).
+void joinIslands(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces, double islandShare,
+                 std::vector<char>& side) {
   std::vector<int> patch(mesh.numTriangles(), -1);
   std::vector<char> in(mesh.numTriangles(), 0);
   for (int f : faces) in[f] = 1;
@@ -149,8 +152,10 @@ void joinIslands(const TriMesh& mesh, const MeshTopology& topo, const std::vecto
       if (l < 0 || area[id] > area[l]) l = id;
     }
     bool moved = false;
-    for (int f : faces)
-      if (patch[f] != largest[side[f] ? 1 : 0]) side[f] = !side[f], moved = true;
+    for (int f : faces) {
+      const int kept = largest[side[f] ? 1 : 0];
+      if (patch[f] != kept && area[patch[f]] < islandShare * area[kept]) side[f] = !side[f], moved = true;
+    }
     if (!moved) break;
   }
 }
@@ -213,7 +218,7 @@ PartSidesResult splitPartSides(const TriMesh& mesh, const MeshTopology& topo, co
       side.axis = (r.centroid - rim[p] / rimLength[p]).normalized();
       // A blunt end (a sole, a paw) is a pad of its own.
       std::vector<char> end = sideFacing(mesh, topo, r.faces, side.axis, options.padCosine, options);
-      if (!end.empty()) joinIslands(mesh, topo, r.faces, end);
+      if (!end.empty()) joinIslands(mesh, topo, r.faces, options.islandShare, end);
       double endArea = 0;
       for (int f : r.faces)
         if (!end.empty() && end[f]) endArea += triangleArea(mesh, f);
@@ -239,7 +244,7 @@ PartSidesResult splitPartSides(const TriMesh& mesh, const MeshTopology& topo, co
     }
     side.facing = withSign(side.facing);
     std::vector<char> front = sideFacing(mesh, topo, rest, side.facing, 0.0, options);
-    if (!front.empty()) joinIslands(mesh, topo, rest, front);
+    if (!front.empty()) joinIslands(mesh, topo, rest, options.islandShare, front);
     if (front.empty() || !sidesWide(mesh, topo, rest, front, leastWidth)) {
       side.facing.setZero();
       continue;

@@ -41,6 +41,9 @@ struct PartSidesOptions {
   // model's largest extent; pads when they and the rest are. 0.05: 15 mm on
   // a toy of 300 mm (docs/experiments.md, "Part sides").
   double minSideShare = 0.05;
+  // A patch of a side under this share of the side's largest patch goes to
+  // the other side (docs/experiments.md, "Part sides on every closed sample").
+  double islandShare = 0.25;
   // Parts with less of the surface than this stay whole.
   double minPartShare = 0.004;
 };

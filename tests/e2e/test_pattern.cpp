@@ -429,12 +429,14 @@ TEST(RecutPattern, ManWithBayCutsTrianglesOfAFallenPieceAreJoinedAgain) {
 // With bay cuts, a 65-face piece of mpi_triang lost a face to the cut at its
 // crossing and got it back with a sewn-up slit in the next round, without
 // end. Seams are now taken away only in the rounds before pieces fall into
-// triangles: 13 pieces after 6 rounds. At --max-distortion 0.125: at the
-// default of 0.175 its pieces pass without a recut (11 pieces).
-TEST(RecutPattern, MpiTriangWithBayCutsEnds) {
-  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/mpi_triang.off";
+// triangles. mpi_triang no longer recuts at all (since part sides and
+// triangles starting at their least corner); the handle does with bay cuts
+// at 0.125 (1 bay cut, 1 recut round), and the recut ends in a pattern
+// that checks.
+TEST(RecutPattern, HandleWithBayCutsRecutsAndEnds) {
+  const std::string mesh = std::string(PLUSH_SAMPLES_DIR) + "/handle.off";
   if (!fs::exists(mesh)) GTEST_SKIP() << "samples missing";
-  const CheckedRun run = patternAndCheck(mesh, "mpi-triang-bay-cuts", "--bay-cuts --max-distortion 0.125");
+  const CheckedRun run = patternAndCheck(mesh, "handle-bay-cuts", "--bay-cuts --max-distortion 0.125");
   EXPECT_TRUE(run.report.ok());
   EXPECT_GT(run.recutRounds, 0);
 }
