@@ -1,12 +1,14 @@
 #include "parts/PartSides.h"
 
 #include "parts/FaceGraphCut.h"
+#include "seams/Pieces.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 
 namespace plush {
@@ -65,11 +67,12 @@ Region region(const TriMesh& mesh, std::vector<int> faces, const MirrorPlane* pl
 // The faces of `faces` on the side `direction` faces, by a minimum cut: faces
 // facing it by more than `offset + tied` (cosine) are tied to that side,
 // those under `offset - tied` to the other; a face costs its cosine's distance
-// from `offset` on the side it does not face. Empty when either tie is empty.
+// from `offset` on the side it does not face, times its area over `meanFace`.
+// Empty when either tie is empty.
 std::vector<char> sideFacing(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces,
-                             const Eigen::Vector3d& direction, double offset, const PartSidesOptions& options) {
+                             const Eigen::Vector3d& direction, double offset, double meanFace,
+                             const PartSidesOptions& options) {
   const int n = mesh.numTriangles();
-  const double meanFace = surfaceArea(mesh) / std::max(1, n);
   std::vector<char> tie(n, 0);
   FaceSideCosts costs;
   costs.source.assign(n, 0.0), costs.sink.assign(n, 0.0);
@@ -123,53 +126,36 @@ bool sidesWide(const TriMesh& mesh, const MeshTopology& topo, const std::vector<
 // leaves its rest in two).
 void joinIslands(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& faces, double islandShare,
                  std::vector<char>& side) {
-  std::vector<int> patch(mesh.numTriangles(), -1);
-  std::vector<char> in(mesh.numTriangles(), 0);
+  const int n = mesh.numTriangles();
+  std::vector<char> in(n, 0);
   for (int f : faces) in[f] = 1;
   for (int pass = 0; pass < 2; ++pass) {
-    std::fill(patch.begin(), patch.end(), -1);
-    std::vector<double> area;
-    std::vector<char> patchSide;
-    for (int seed : faces) {
-      if (patch[seed] >= 0) continue;
-      const int id = static_cast<int>(area.size());
-      area.push_back(0.0);
-      patchSide.push_back(side[seed]);
-      std::vector<int> stack{seed};
-      patch[seed] = id;
-      while (!stack.empty()) {
-        const int f = stack.back();
-        stack.pop_back();
-        area[id] += triangleArea(mesh, f);
-        for (int e : topo.faceEdges[f])
-          for (int g : topo.edgeFaces[e])
-            if (g != f && in[g] && patch[g] < 0 && side[g] == side[f]) patch[g] = id, stack.push_back(g);
-      }
-    }
+    // The patches: the faces' components over edges inside one side.
+    std::vector<std::uint8_t> between(topo.numEdges(), 0);
+    for (int f : faces)
+      for (int e : topo.faceEdges[f])
+        for (int g : topo.edgeFaces[e])
+          if (g != f && in[g] && side[g] != side[f]) between[e] = 1;
+    const std::vector<std::vector<int>> patches = splitPiece(topo, n, faces, between);
+    std::vector<double> area(patches.size(), 0.0);
     int largest[2] = {-1, -1};
-    for (int id = 0; id < static_cast<int>(area.size()); ++id) {
-      int& l = largest[patchSide[id] ? 1 : 0];
-      if (l < 0 || area[id] > area[l]) l = id;
+    for (std::size_t k = 0; k < patches.size(); ++k) {
+      for (int f : patches[k]) area[k] += triangleArea(mesh, f);
+      int& l = largest[side[patches[k].front()] ? 1 : 0];
+      if (l < 0 || area[k] > area[l]) l = static_cast<int>(k);
     }
     bool moved = false;
-    for (int f : faces) {
-      const int kept = largest[side[f] ? 1 : 0];
-      if (patch[f] != kept && area[patch[f]] < islandShare * area[kept]) side[f] = !side[f], moved = true;
+    for (std::size_t k = 0; k < patches.size(); ++k) {
+      const int kept = largest[side[patches[k].front()] ? 1 : 0];
+      if (static_cast<int>(k) == kept || area[k] >= islandShare * area[kept]) continue;
+      for (int f : patches[k]) side[f] = !side[f];
+      moved = true;
     }
     if (!moved) break;
   }
 }
 
 }  // namespace
-
-const char* partShapeName(PartShape shape) {
-  switch (shape) {
-    case PartShape::Limb: return "limb";
-    case PartShape::Flat: return "flat";
-    case PartShape::Round: return "round";
-  }
-  return "round";
-}
 
 PartSidesResult splitPartSides(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& facePart,
                                const MirrorPlane* plane, const PartSidesOptions& options) {
@@ -197,6 +183,7 @@ PartSidesResult splitPartSides(const TriMesh& mesh, const MeshTopology& topo, co
     }
   }
   const double total = surfaceArea(mesh);
+  const double meanFace = total / std::max(1, n);
   Eigen::AlignedBox3d box;
   for (const auto& v : mesh.positions) box.extend(v);
   const double leastWidth = options.minSideShare * (mesh.positions.empty() ? 0.0 : box.sizes().maxCoeff());
@@ -217,7 +204,7 @@ PartSidesResult splitPartSides(const TriMesh& mesh, const MeshTopology& topo, co
       side.shape = PartShape::Limb;
       side.axis = (r.centroid - rim[p] / rimLength[p]).normalized();
       // A blunt end (a sole, a paw) is a pad of its own.
-      std::vector<char> end = sideFacing(mesh, topo, r.faces, side.axis, options.padCosine, options);
+      std::vector<char> end = sideFacing(mesh, topo, r.faces, side.axis, options.padCosine, meanFace, options);
       if (!end.empty()) joinIslands(mesh, topo, r.faces, options.islandShare, end);
       double endArea = 0;
       for (int f : r.faces)
@@ -243,7 +230,7 @@ PartSidesResult splitPartSides(const TriMesh& mesh, const MeshTopology& topo, co
       side.facing = r.acrossPlane && plane ? largestAcross(r.normals, plane->normal) : eigen.eigenvectors().col(2);
     }
     side.facing = withSign(side.facing);
-    std::vector<char> front = sideFacing(mesh, topo, rest, side.facing, 0.0, options);
+    std::vector<char> front = sideFacing(mesh, topo, rest, side.facing, 0.0, meanFace, options);
     if (!front.empty()) joinIslands(mesh, topo, rest, options.islandShare, front);
     if (front.empty() || !sidesWide(mesh, topo, rest, front, leastWidth)) {
       side.facing.setZero();

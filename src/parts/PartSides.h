@@ -66,6 +66,4 @@ struct PartSidesResult {
 PartSidesResult splitPartSides(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& facePart,
                                const MirrorPlane* plane, const PartSidesOptions& options = {});
 
-const char* partShapeName(PartShape shape);
-
 }  // namespace plush

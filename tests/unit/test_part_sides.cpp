@@ -7,6 +7,7 @@
 #include "mesh/Prepare.h"
 #include "parts/MakeToy.h"
 #include "parts/RefineSegmentation.h"
+#include "seams/Pieces.h"
 #include "seams/SegmentationParts.h"
 #include "parts/PartSides.h"
 
@@ -143,21 +144,12 @@ namespace {
 
 // The number of connected patches of faces with each label.
 std::map<int, int> patchesPerLabel(const TriMesh& mesh, const MeshTopology& topo, const std::vector<int>& label) {
-  std::vector<char> seen(mesh.numTriangles(), 0);
+  std::vector<std::uint8_t> between(topo.numEdges(), 0);
+  for (int e = 0; e < topo.numEdges(); ++e)
+    for (int f : topo.edgeFaces[e])
+      if (label[f] != label[topo.edgeFaces[e].front()]) between[e] = 1;
   std::map<int, int> patches;
-  for (int seed = 0; seed < mesh.numTriangles(); ++seed) {
-    if (seen[seed]) continue;
-    ++patches[label[seed]];
-    std::vector<int> stack{seed};
-    seen[seed] = 1;
-    while (!stack.empty()) {
-      const int f = stack.back();
-      stack.pop_back();
-      for (int e : topo.faceEdges[f])
-        for (int g : topo.edgeFaces[e])
-          if (!seen[g] && label[g] == label[f]) seen[g] = 1, stack.push_back(g);
-    }
-  }
+  for (const std::vector<int>& piece : findPieces(topo, mesh.numTriangles(), between).faces) ++patches[label[piece.front()]];
   return patches;
 }
 
